@@ -1,0 +1,5 @@
+#include "cli/cli.h"
+
+namespace armbench {
+int RunCli(int, char**) { return 0; }
+}

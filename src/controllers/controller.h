@@ -1,0 +1,44 @@
+// The controller plugin interface. A controller sees only what a real drive sees: the measured
+// joint angles (never the true velocity), the reference, and the time. It is called exactly
+// once per control tick by the engine; its output is held until the next tick.
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "plugins/plugin_setup.h"
+
+namespace armbench {
+
+struct ControlInput {
+  double t = 0;                                  // time of this tick [s]
+  const Eigen::VectorXd* q_meas = nullptr;       // measured joint angles [rad]
+  const Eigen::VectorXd* q_ref = nullptr;        // reference angle q_d [rad]
+  const Eigen::VectorXd* qd_ref = nullptr;       // reference velocity [rad/s]
+  const Eigen::VectorXd* qdd_ref = nullptr;      // reference acceleration [rad/s^2]
+};
+
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  // Called once before the first tick with the first measurement. May allocate.
+  virtual void Reset(const Eigen::VectorXd& q_meas0) = 0;
+  // One control tick: write the commanded joint torque. Real-time safe: no allocation, no
+  // throw, no I/O. tau has size n.
+  virtual void Update(const ControlInput& in, Eigen::Ref<Eigen::VectorXd> tau) = 0;
+  // Extra per-joint signals logged as columns "<name><j>" (e.g. "v", "eps", "E"). Fixed at
+  // construction; Signal(k) returns the current value of signal k (size n).
+  virtual std::vector<std::string> SignalNames() const { return {}; }
+  virtual const Eigen::VectorXd& Signal(int k) const;
+};
+
+struct ControllerInfo {
+  const char* name;     // scenario "controller.kind"
+  const char* summary;  // one line for `armbench list`
+  std::vector<ParamSpec> (*params)();
+  std::unique_ptr<Controller> (*make)(PluginSetup setup, const ParamValues& params);
+};
+
+}  // namespace armbench

@@ -1,0 +1,41 @@
+// The torque-observer plugin interface. An observer sees the measured joint angles and the
+// torque commanded over the last control period (as a real drive knows from its current loop),
+// never the true velocity or the true torque. Called exactly once per control tick.
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "plugins/plugin_setup.h"
+
+namespace armbench {
+
+struct ObserverInput {
+  double t = 0;                              // time of this tick [s]
+  const Eigen::VectorXd* q_meas = nullptr;   // measured joint angles [rad]
+  const Eigen::VectorXd* tau_cmd = nullptr;  // torque commanded over the last period [N m]
+};
+
+class Observer {
+ public:
+  virtual ~Observer() = default;
+  // Called once before the first tick with the first measurement. May allocate.
+  virtual void Reset(const Eigen::VectorXd& q_meas0) = 0;
+  // One sample: advance the observer by one control period. Real-time safe: no allocation,
+  // no throw, no I/O.
+  virtual void Update(const ObserverInput& in) = 0;
+  // Current estimates (size n): joint torque tau_hat [N m] and joint velocity qd_hat [rad/s].
+  virtual const Eigen::VectorXd& TauHat() const = 0;
+  virtual const Eigen::VectorXd& QdHat() const = 0;
+};
+
+struct ObserverInfo {
+  const char* name;     // scenario "observers[i].kind"
+  const char* summary;  // one line for `armbench list`
+  std::vector<ParamSpec> (*params)();
+  std::unique_ptr<Observer> (*make)(PluginSetup setup, const ParamValues& params);
+};
+
+}  // namespace armbench

@@ -1,0 +1,142 @@
+#include "plugins/params.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.h"
+
+namespace armbench {
+namespace {
+
+std::string Dump(const nlohmann::json& v) { return v.dump(); }
+
+bool RuleHolds(ParamRule rule, double x) {
+  if (!std::isfinite(x)) return false;
+  switch (rule) {
+    case ParamRule::kAny: return true;
+    case ParamRule::kPositive: return x > 0;
+    case ParamRule::kNonNegative: return x >= 0;
+    case ParamRule::kOpenUnit: return x > 0 && x < 1;
+    case ParamRule::kUnitInterval: return x > 0 && x <= 1;
+  }
+  return false;
+}
+
+std::string RuleText(ParamRule rule) {
+  switch (rule) {
+    case ParamRule::kAny: return "a finite number";
+    case ParamRule::kPositive: return "a number > 0";
+    case ParamRule::kNonNegative: return "a number >= 0";
+    case ParamRule::kOpenUnit: return "a number in (0, 1)";
+    case ParamRule::kUnitInterval: return "a number in (0, 1]";
+  }
+  return "a number";
+}
+
+double CheckNumber(const nlohmann::json& v, ParamRule rule, const std::string& file,
+                   const std::string& path) {
+  if (!v.is_number() || !RuleHolds(rule, v.get<double>()))
+    throw InputError(file, path, "expected " + RuleText(rule) + ", got " + Dump(v));
+  return v.get<double>();
+}
+
+}  // namespace
+
+std::string DescribeRule(ParamKind kind, ParamRule rule) {
+  switch (kind) {
+    case ParamKind::kNumber: return RuleText(rule);
+    case ParamKind::kVector: return "per-joint vector (or one scalar) of " + RuleText(rule).substr(2) + "s";
+    case ParamKind::kBool: return "true or false";
+    case ParamKind::kString: return "a string";
+  }
+  return "";
+}
+
+double ParamValues::Number(const std::string& name) const {
+  auto it = numbers_.find(name);
+  ARMBENCH_DEMAND(it != numbers_.end());
+  return it->second;
+}
+const Eigen::VectorXd& ParamValues::Vector(const std::string& name) const {
+  auto it = vectors_.find(name);
+  ARMBENCH_DEMAND(it != vectors_.end());
+  return it->second;
+}
+bool ParamValues::Bool(const std::string& name) const {
+  auto it = bools_.find(name);
+  ARMBENCH_DEMAND(it != bools_.end());
+  return it->second;
+}
+const std::string& ParamValues::String(const std::string& name) const {
+  auto it = strings_.find(name);
+  ARMBENCH_DEMAND(it != strings_.end());
+  return it->second;
+}
+
+ParamValues ParseParams(const std::vector<ParamSpec>& specs, const nlohmann::json& object, int n,
+                        const std::string& file, const std::string& path,
+                        const std::vector<std::string>& ignore_keys) {
+  const std::string prefix = path.empty() ? "" : path + ".";
+  if (!object.is_object()) throw InputError(file, path, "expected an object, got " + Dump(object));
+  for (auto it = object.begin(); it != object.end(); ++it) {
+    const std::string& key = it.key();
+    if (std::find(ignore_keys.begin(), ignore_keys.end(), key) != ignore_keys.end()) continue;
+    bool known = std::any_of(specs.begin(), specs.end(), [&](const ParamSpec& s) { return s.name == key; });
+    if (!known) {
+      std::string valid;
+      for (const auto& s : specs) valid += (valid.empty() ? "" : ", ") + s.name;
+      throw InputError(file, prefix + key,
+                       "unknown field; expected one of: " + (valid.empty() ? "(none)" : valid));
+    }
+  }
+  ParamValues out;
+  for (const ParamSpec& s : specs) {
+    const std::string p = prefix + s.name;
+    nlohmann::json v = object.contains(s.name) ? object.at(s.name) : s.default_value;
+    if (v.is_null()) throw InputError(file, p, "required field is missing");
+    switch (s.kind) {
+      case ParamKind::kNumber:
+        out.numbers_[s.name] = CheckNumber(v, s.rule, file, p);
+        out.resolved_[s.name] = v;
+        break;
+      case ParamKind::kVector: {
+        Eigen::VectorXd vec(n);
+        if (v.is_number()) {
+          vec.setConstant(CheckNumber(v, s.rule, file, p));
+        } else if (v.is_array()) {
+          if (static_cast<int>(v.size()) != n)
+            throw InputError(file, p,
+                             "expected " + std::to_string(n) + " values (one per joint) or one scalar, got " +
+                                 std::to_string(v.size()));
+          for (int i = 0; i < n; ++i)
+            vec[i] = CheckNumber(v[i], s.rule, file, p + "[" + std::to_string(i) + "]");
+        } else {
+          throw InputError(file, p, "expected " + DescribeRule(s.kind, s.rule) + ", got " + Dump(v));
+        }
+        out.vectors_[s.name] = vec;
+        out.resolved_[s.name] = std::vector<double>(vec.data(), vec.data() + n);
+        break;
+      }
+      case ParamKind::kBool:
+        if (!v.is_boolean()) throw InputError(file, p, "expected true or false, got " + Dump(v));
+        out.bools_[s.name] = v.get<bool>();
+        out.resolved_[s.name] = v;
+        break;
+      case ParamKind::kString: {
+        if (!v.is_string()) throw InputError(file, p, "expected a string, got " + Dump(v));
+        std::string str = v.get<std::string>();
+        if (!s.choices.empty() && std::find(s.choices.begin(), s.choices.end(), str) == s.choices.end()) {
+          std::string valid;
+          for (const auto& c : s.choices) valid += (valid.empty() ? "" : ", ") + c;
+          throw InputError(file, p, "expected one of: " + valid + "; got " + Dump(v));
+        }
+        out.strings_[s.name] = str;
+        out.resolved_[s.name] = v;
+        break;
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace armbench

@@ -1,0 +1,2 @@
+// Replaced by the video module.
+namespace armbench {}

@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages armbench needs (only those missing), then configures and
+# builds a Release tree in build/. Sourced-safe: every other tools/ script calls it first.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+# libqhull-dev: mujoco-config.cmake names /usr/include/libqhull_r, which only it provides.
+packages=(build-essential cmake pkg-config git
+  libmujoco-dev libeigen3-dev libosmesa6-dev libcli11-dev nlohmann-json3-dev
+  libgtest-dev libbenchmark-dev libpng-dev libqhull-dev
+  libavcodec-dev libavformat-dev libavutil-dev libswscale-dev)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "setup: installing missing Debian packages: ${missing[*]}" >&2
+  sudo=""
+  if [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
+fi
+
+jobs=$(nproc 2>/dev/null || echo 2)
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+log=build/build.log
+if ! cmake --build build -j"$jobs" >"$log" 2>&1; then
+  grep -E -A3 'error|Error' "$log" | head -60 >&2
+  echo "setup: build failed; full log in $log" >&2
+  exit 1
+fi
