@@ -93,6 +93,7 @@ ParamValues ParseParams(const std::vector<ParamSpec>& specs, const nlohmann::jso
   for (const ParamSpec& s : specs) {
     const std::string p = prefix + s.name;
     nlohmann::json v = object.contains(s.name) ? object.at(s.name) : s.default_value;
+    if (v.is_null() && s.optional) continue;
     if (v.is_null()) throw InputError(file, p, "required field is missing");
     switch (s.kind) {
       case ParamKind::kNumber:

@@ -33,11 +33,15 @@ struct ParamSpec {
   ParamRule rule = ParamRule::kAny;
   std::string meaning;           // one line, shown by `armbench list`
   std::vector<std::string> choices = {};  // for kString: allowed values (empty = any)
+  // When true and default_value is null, the parameter may be absent: ParamValues::Has() is
+  // false and the plugin derives it (e.g. a2 = (a1 + 1) / 2). `meaning` says how.
+  bool optional = false;
 };
 
 // Validated parameter values. Built only by ParseParams, so every value present is valid.
 class ParamValues {
  public:
+  bool Has(const std::string& name) const { return resolved_.contains(name); }
   double Number(const std::string& name) const;
   const Eigen::VectorXd& Vector(const std::string& name) const;
   bool Bool(const std::string& name) const;
