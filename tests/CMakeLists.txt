@@ -6,7 +6,7 @@ file(GLOB ARMBENCH_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/te
 foreach(src ${ARMBENCH_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE armbench_cli GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE armbench_cli GTest::gmock GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE ARMBENCH_EXE="$<TARGET_FILE:armbench>")
   add_dependencies(${name} armbench)

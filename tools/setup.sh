@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 # libqhull-dev: mujoco-config.cmake names /usr/include/libqhull_r, which only it provides.
 packages=(build-essential cmake pkg-config git
   libmujoco-dev libeigen3-dev libosmesa6-dev libcli11-dev nlohmann-json3-dev
-  libgtest-dev libbenchmark-dev libpng-dev libqhull-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libpng-dev libqhull-dev
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev)
 
 missing=()

@@ -8,11 +8,21 @@ namespace armbench {
 
 // Each plugin file defines its Info(); declared here so the table is the only place to edit.
 const ControllerInfo& PdGravityInfo();
+const ControllerInfo& LopdSInfo();
+const ControllerInfo& SofpdInfo();
+const ControllerInfo& SofpdSInfo();
+const ControllerInfo& SopdInfo();
+const ControllerInfo& SopdSInfo();
 
 const std::vector<ControllerInfo>& ControllerRegistry() {
   static const std::vector<ControllerInfo> table = [] {
     std::vector<ControllerInfo> t = {
         PdGravityInfo(),
+        LopdSInfo(),
+        SofpdInfo(),
+        SofpdSInfo(),
+        SopdInfo(),
+        SopdSInfo(),
     };
     std::sort(t.begin(), t.end(), [](const auto& a, const auto& b) {
       return std::string(a.name) < std::string(b.name);

@@ -7,11 +7,16 @@
 namespace armbench {
 
 // Each plugin file defines its Info(); declared here so the table is the only place to edit.
-// (observers are added here: e.g. const ObserverInfo& StsmoInfo();)
+const ObserverInfo& LinearObserverInfo();
+const ObserverInfo& MomentumObserverInfo();
+const ObserverInfo& StsmoInfo();
 
 const std::vector<ObserverInfo>& ObserverRegistry() {
   static const std::vector<ObserverInfo> table = [] {
     std::vector<ObserverInfo> t = {
+        LinearObserverInfo(),
+        MomentumObserverInfo(),
+        StsmoInfo(),
     };
     std::sort(t.begin(), t.end(), [](const auto& a, const auto& b) {
       return std::string(a.name) < std::string(b.name);

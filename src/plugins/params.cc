@@ -18,6 +18,8 @@ bool RuleHolds(ParamRule rule, double x) {
     case ParamRule::kNonNegative: return x >= 0;
     case ParamRule::kOpenUnit: return x > 0 && x < 1;
     case ParamRule::kUnitInterval: return x > 0 && x <= 1;
+    case ParamRule::kPositiveInt: return x >= 1 && x == std::floor(x) && x < 9.007199254740992e15;
+    case ParamRule::kNonNegativeInt: return x >= 0 && x == std::floor(x) && x < 9.007199254740992e15;
   }
   return false;
 }
@@ -29,6 +31,8 @@ std::string RuleText(ParamRule rule) {
     case ParamRule::kNonNegative: return "a number >= 0";
     case ParamRule::kOpenUnit: return "a number in (0, 1)";
     case ParamRule::kUnitInterval: return "a number in (0, 1]";
+    case ParamRule::kPositiveInt: return "an integer >= 1";
+    case ParamRule::kNonNegativeInt: return "an integer >= 0";
   }
   return "a number";
 }
@@ -45,9 +49,10 @@ double CheckNumber(const nlohmann::json& v, ParamRule rule, const std::string& f
 std::string DescribeRule(ParamKind kind, ParamRule rule) {
   switch (kind) {
     case ParamKind::kNumber: return RuleText(rule);
-    case ParamKind::kVector: return "per-joint vector (or one scalar) of " + RuleText(rule).substr(2) + "s";
+    case ParamKind::kVector: return "per-joint vector or one scalar, each " + RuleText(rule);
     case ParamKind::kBool: return "true or false";
     case ParamKind::kString: return "a string";
+    case ParamKind::kTable: return "per-joint rows (n arrays of equal length), each entry " + RuleText(rule);
   }
   return "";
 }
@@ -65,6 +70,11 @@ const Eigen::VectorXd& ParamValues::Vector(const std::string& name) const {
 bool ParamValues::Bool(const std::string& name) const {
   auto it = bools_.find(name);
   ARMBENCH_DEMAND(it != bools_.end());
+  return it->second;
+}
+const Eigen::MatrixXd& ParamValues::Table(const std::string& name) const {
+  auto it = tables_.find(name);
+  ARMBENCH_DEMAND(it != tables_.end());
   return it->second;
 }
 const std::string& ParamValues::String(const std::string& name) const {
@@ -116,6 +126,27 @@ ParamValues ParseParams(const std::vector<ParamSpec>& specs, const nlohmann::jso
         }
         out.vectors_[s.name] = vec;
         out.resolved_[s.name] = std::vector<double>(vec.data(), vec.data() + n);
+        break;
+      }
+      case ParamKind::kTable: {
+        if (!v.is_array() || static_cast<int>(v.size()) != n)
+          throw InputError(file, p, "expected " + std::to_string(n) + " rows (one array per joint), got " + Dump(v));
+        size_t k = 0;
+        for (int i = 0; i < n; ++i) {
+          const std::string pi = p + "[" + std::to_string(i) + "]";
+          if (!v[i].is_array()) throw InputError(file, pi, "expected an array of numbers, got " + Dump(v[i]));
+          if (i == 0) k = v[i].size();
+          if (v[i].size() != k)
+            throw InputError(file, pi, "expected " + std::to_string(k) + " values (as row 0), got " +
+                                           std::to_string(v[i].size()));
+        }
+        Eigen::MatrixXd table(n, k);
+        for (int i = 0; i < n; ++i)
+          for (size_t c = 0; c < k; ++c)
+            table(i, c) = CheckNumber(v[i][c], s.rule, file,
+                                      p + "[" + std::to_string(i) + "][" + std::to_string(c) + "]");
+        out.tables_[s.name] = table;
+        out.resolved_[s.name] = v;
         break;
       }
       case ParamKind::kBool:

@@ -16,6 +16,7 @@ enum class ParamKind {
   kVector,  // per-joint vector: a JSON array of length n, or a scalar broadcast to all joints
   kBool,
   kString,
+  kTable,   // per-joint rows: a JSON array of n arrays of numbers, all rows the same length K
 };
 
 enum class ParamRule {
@@ -24,6 +25,8 @@ enum class ParamRule {
   kNonNegative,  // >= 0
   kOpenUnit,     // in (0, 1)
   kUnitInterval, // in (0, 1]
+  kPositiveInt,  // an integer >= 1
+  kNonNegativeInt,  // an integer >= 0
 };
 
 struct ParamSpec {
@@ -46,6 +49,8 @@ class ParamValues {
   const Eigen::VectorXd& Vector(const std::string& name) const;
   bool Bool(const std::string& name) const;
   const std::string& String(const std::string& name) const;
+  // kTable: n x K matrix (row i = joint i).
+  const Eigen::MatrixXd& Table(const std::string& name) const;
   // The fully resolved parameters (defaults filled in), for scenario.json.
   const nlohmann::json& Resolved() const { return resolved_; }
 
@@ -57,6 +62,7 @@ class ParamValues {
   std::map<std::string, Eigen::VectorXd> vectors_;
   std::map<std::string, bool> bools_;
   std::map<std::string, std::string> strings_;
+  std::map<std::string, Eigen::MatrixXd> tables_;
   nlohmann::json resolved_ = nlohmann::json::object();
 };
 

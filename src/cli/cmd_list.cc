@@ -1,0 +1,54 @@
+// `armbench list`: every registered controller, observer and reference kind with its
+// parameters, defaults and meaning; `--schema`: every scenario field.
+#include <cstdio>
+
+#include "cli/commands.h"
+#include "controllers/registry.h"
+#include "observers/registry.h"
+#include "references/reference.h"
+#include "scenario/schema.h"
+
+namespace armbench {
+namespace {
+
+std::string DefaultText(const ParamSpec& p) {
+  if (p.default_value.is_null()) return p.optional ? "(derived)" : "(required)";
+  return p.default_value.dump();
+}
+
+void PrintParams(const std::vector<ParamSpec>& params) {
+  for (const auto& p : params)
+    std::printf("    %-22s %-14s %s; %s\n", p.name.c_str(), DefaultText(p).c_str(), p.meaning.c_str(),
+                DescribeRule(p.kind, p.rule).c_str());
+}
+
+template <class Table>
+void PrintFamily(const char* title, const Table& table) {
+  std::printf("%s:\n", title);
+  for (const auto& info : table) {
+    std::printf("  %s: %s\n", info.name, info.summary);
+    PrintParams(info.params());
+  }
+  std::printf("\n");
+}
+
+}  // namespace
+
+int CommandList(bool schema) {
+  if (schema) {
+    for (const auto& s : ScenarioSchema()) {
+      std::printf("%s  (%s)\n", s.path.empty() ? "<top level>" : s.path.c_str(), s.meaning.c_str());
+      PrintParams(s.fields);
+      for (const auto& sub : s.subsections) std::printf("    %-22s (section)\n", sub.c_str());
+    }
+    return 0;
+  }
+  std::printf("parameter              default        meaning; type\n\n");
+  PrintFamily("controllers (controller.kind)", ControllerRegistry());
+  PrintFamily("observers (observers[].kind)", ObserverRegistry());
+  PrintFamily("references (reference.kind)", ReferenceRegistry());
+  std::printf("Every scenario field: armbench list --schema (documented in docs/scenario.md)\n");
+  return 0;
+}
+
+}  // namespace armbench

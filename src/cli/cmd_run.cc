@@ -1,0 +1,185 @@
+// `armbench run`, `armbench compare` and `armbench validate`.
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+
+#include "cli/commands.h"
+#include "core/error.h"
+#include "runner/batch.h"
+#include "runner/output_dir.h"
+#include "video/clip.h"
+
+namespace armbench {
+namespace fs = std::filesystem;
+
+void AddRunOptions(CLI::App* app, RunArgs& a, bool compare) {
+  if (compare)
+    app->add_option("scenarios", a.scenarios, "scenario JSON files; every run of each becomes a viewport")->required();
+  else
+    app->add_option("scenario", a.scenarios, "scenario JSON file")->required()->expected(1);
+  app->add_option("--out", a.out, "results directory (default results/runs/<scenario name>)");
+  app->add_option("--set", a.sets, "override a field: PATH=JSON, e.g. controller.kp=[10,6,6] (repeatable)");
+  app->add_flag("--quiet", a.quiet, "no progress messages");
+  app->add_option("--jobs", a.jobs, "runs of a sweep/variants in parallel threads (results do not depend on it)")
+      ->check(CLI::Range(1, 64));
+  app->add_flag("--sweep-series", a.sweep_series, "also write timeseries.csv for every sweep combination");
+  app->add_option("--video", a.video, "write an H.264 MP4 of the run(s)");
+  app->add_option("--fps", a.fps, "video frames per simulated second (default: video.fps of the scenario, 30)");
+  app->add_option("--size", a.size, "video size WIDTHxHEIGHT, both even (default 640x480)");
+  app->add_option("--camera", a.camera, "MJCF camera name (default: a free camera framing the arm)");
+  app->add_option("--frame", a.frame, "write one frame at simulated time T as PNG: --frame T out.png")->expected(2);
+  if (compare) app->callback([&a] {
+    if (a.video.empty() && a.frame.empty()) throw CLI::ValidationError("compare", "needs --video FILE and/or --frame T out.png");
+  });
+}
+
+namespace {
+
+struct VideoPlan {
+  bool wanted = false;
+  video::ClipOptions options;
+  double still_t = 0;
+  std::string still_path;
+};
+
+void CheckWritable(const std::string& path, const std::string& flag) {
+  fs::path p = fs::absolute(path);
+  std::error_code ec;
+  if (!fs::is_directory(p.parent_path(), ec) || access(p.parent_path().c_str(), W_OK) != 0)
+    throw InputError(flag + " " + path + ": cannot write: directory '" + p.parent_path().string() +
+                     "' does not exist or is not writable");
+  if (fs::is_directory(p, ec)) throw InputError(flag + " " + path + ": cannot write: is a directory");
+}
+
+VideoPlan PlanVideo(const RunArgs& a, const Scenario& s) {
+  VideoPlan plan;
+  plan.wanted = !a.video.empty() || !a.frame.empty();
+  if (!plan.wanted) return plan;
+  video::ClipOptions& o = plan.options;
+  o.fps = a.fps != 0 ? a.fps : s.video.fps;
+  o.width = s.video.width;
+  o.height = s.video.height;
+  o.camera = a.camera.empty() ? s.video.camera : a.camera;
+  if (!a.size.empty()) {
+    int w = 0, h = 0;
+    char tail = 0;
+    if (std::sscanf(a.size.c_str(), "%dx%d%c", &w, &h, &tail) != 2 || w <= 0 || h <= 0)
+      throw InputError("--size " + a.size + ": expected WIDTHxHEIGHT like 640x480");
+    o.width = w;
+    o.height = h;
+  }
+  if (!(o.fps > 0)) throw InputError("--fps " + std::to_string(o.fps) + ": expected a number > 0");
+  o.progress = !a.quiet && isatty(STDERR_FILENO);
+  if (!a.video.empty()) CheckWritable(a.video, "--video");
+  if (!a.frame.empty()) {
+    char* end = nullptr;
+    plan.still_t = std::strtod(a.frame[0].c_str(), &end);
+    if (end == a.frame[0].c_str() || *end != '\0' || plan.still_t < 0)
+      throw InputError("--frame " + a.frame[0] + ": expected a time T >= 0 in seconds");
+    plan.still_path = a.frame[1];
+    CheckWritable(plan.still_path, "--frame");
+  }
+  return plan;
+}
+
+void Render(const VideoPlan& plan, const std::vector<video::Track>& tracks, const RunArgs& a, bool quiet) {
+  if (!a.video.empty()) {
+    video::WriteClip(tracks, plan.options, a.video);
+    if (!quiet) std::fprintf(stderr, "armbench: wrote %s\n", a.video.c_str());
+  }
+  if (!plan.still_path.empty()) {
+    video::WriteStill(tracks, plan.options, plan.still_t, plan.still_path);
+    if (!quiet) std::fprintf(stderr, "armbench: wrote %s\n", plan.still_path.c_str());
+  }
+}
+
+struct ScenarioRun {
+  Scenario scenario;
+  BatchResult result;
+  std::unique_ptr<OutputDir> out;
+};
+
+ScenarioRun RunOne(const std::string& file, const RunArgs& a, const VideoPlan& plan) {
+  ScenarioRun sr;
+  sr.scenario = LoadScenario(file, a.sets);
+  const Scenario& s = sr.scenario;
+  if (plan.wanted) {
+    MjModelPtr m = LoadMjcf(s.model, s.file + ": model");
+    video::ValidateClipOptions(plan.options, {m.get()}, a.video.empty() ? "--frame" : "--video");
+  }
+  std::string dir = a.out;
+  if (dir.empty()) dir = "results/runs/" + s.name;
+  else if (a.scenarios.size() > 1) dir = (fs::path(a.out) / s.name).string();
+  ExpandChildren(s);  // validate every child before creating any output
+  sr.out = std::make_unique<OutputDir>(dir);
+  BatchOptions opt;
+  opt.jobs = a.jobs;
+  opt.quiet = a.quiet;
+  opt.sweep_series = a.sweep_series;
+  if (plan.wanted) opt.frames = FrameRequest{plan.options.fps};
+  sr.result = RunBatch(s, opt, *sr.out);
+  const bool single = sr.result.children.size() == 1 && sr.result.children[0].spec.label.empty();
+  if (single && sr.result.any_failed) throw RunFailed(sr.result.children[0].failure + "; no results written");
+  sr.out->WriteText("metrics.json", sr.result.metrics.dump(2) + "\n");
+  if (!sr.result.report.empty()) sr.out->WriteText("report.txt", sr.result.report);
+  return sr;
+}
+
+void Finish(ScenarioRun& sr, bool quiet) {
+  sr.out->Commit();
+  if (!quiet) std::fprintf(stderr, "armbench: results in %s\n", sr.out->final_dir().c_str());
+  if (!sr.result.report.empty()) std::fputs(sr.result.report.c_str(), stdout);
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+int CommandRun(const RunArgs& a) {
+  // Validate everything the run will need before running anything.
+  Scenario probe = LoadScenario(a.scenarios.at(0), a.sets);
+  const VideoPlan plan = PlanVideo(a, probe);
+  ScenarioRun sr = RunOne(a.scenarios[0], a, plan);
+  if (plan.wanted) {
+    std::vector<video::Track> tracks;
+    for (auto& c : sr.result.children)
+      if (c.track) tracks.push_back(*c.track);
+    for (size_t i = 0; i < tracks.size(); ++i)
+      if (!sr.result.children[i].spec.label.empty()) tracks[i].label = sr.result.children[i].spec.label;
+    Render(plan, tracks, a, a.quiet);
+  }
+  Finish(sr, a.quiet);
+  return sr.result.any_failed ? kExitRunFailed : kExitOk;
+}
+
+int CommandCompare(const RunArgs& a) {
+  std::vector<Scenario> probes;
+  for (const auto& f : a.scenarios) probes.push_back(LoadScenario(f, a.sets));
+  const VideoPlan plan = PlanVideo(a, probes.front());
+  std::vector<ScenarioRun> runs;
+  for (const auto& f : a.scenarios) runs.push_back(RunOne(f, a, plan));
+  std::vector<video::Track> tracks;
+  bool failed = false;
+  for (auto& sr : runs) {
+    for (auto& c : sr.result.children) {
+      failed |= !c.failure.empty();
+      if (!c.track) continue;
+      tracks.push_back(*c.track);
+      if (!c.spec.label.empty()) tracks.back().label = c.spec.label;
+    }
+  }
+  Render(plan, tracks, a, a.quiet);
+  for (auto& sr : runs) Finish(sr, a.quiet);
+  return failed ? kExitRunFailed : kExitOk;
+}
+
+int CommandValidate(const std::string& file, const std::vector<std::string>& sets) {
+  Scenario s = LoadScenario(file, sets);
+  std::vector<ChildSpec> children = ExpandChildren(s);
+  for (const auto& c : children) PrepareRun(ChildScenario(s, c));  // builds every plugin
+  std::printf("%s: ok (%zu run%s, %d joints, model %s)\n", file.c_str(), children.size(),
+              children.size() == 1 ? "" : "s", s.n, s.model.c_str());
+  return 0;
+}
+
+}  // namespace armbench

@@ -1,0 +1,31 @@
+// The subcommands behind the CLI. Each throws InputError / RunFailed; RunCli maps them to
+// exit codes.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
+
+namespace armbench {
+
+struct RunArgs {
+  std::vector<std::string> scenarios;  // run: exactly one
+  std::string out;
+  std::vector<std::string> sets;
+  bool quiet = false;
+  int jobs = 1;
+  bool sweep_series = false;
+  std::string video;
+  double fps = 0;        // 0 = the scenario's video.fps
+  std::string size;      // "" = the scenario's video.size
+  std::string camera;    // "" = the scenario's video.camera
+  std::vector<std::string> frame;  // {T, out.png}
+};
+
+void AddRunOptions(CLI::App* app, RunArgs& args, bool compare);
+int CommandRun(const RunArgs& args);
+int CommandCompare(const RunArgs& args);
+int CommandValidate(const std::string& file, const std::vector<std::string>& sets);
+int CommandList(bool schema);
+
+}  // namespace armbench

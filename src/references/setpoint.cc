@@ -1,0 +1,36 @@
+// A constant joint setpoint q_d (the controller paper's regulation task).
+#include "references/reference.h"
+
+namespace armbench {
+namespace {
+
+class Setpoint final : public Reference {
+ public:
+  explicit Setpoint(Eigen::VectorXd q) : q_(std::move(q)) {}
+  void Evaluate(double, Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> qd,
+                Eigen::Ref<Eigen::VectorXd> qdd) const override {
+    q = q_;
+    qd.setZero();
+    qdd.setZero();
+  }
+  bool IsSetpoint() const override { return true; }
+
+ private:
+  Eigen::VectorXd q_;
+};
+
+std::vector<ParamSpec> Params() {
+  return {{"q", ParamKind::kVector, nullptr, ParamRule::kAny, "joint setpoint q_d [rad] (required)"}};
+}
+
+}  // namespace
+
+const ReferenceInfo& SetpointInfo() {
+  static const ReferenceInfo info{"setpoint", "constant joint setpoint q_d", &Params,
+                                  [](int, const ParamValues& p) -> std::unique_ptr<Reference> {
+                                    return std::make_unique<Setpoint>(p.Vector("q"));
+                                  }};
+  return info;
+}
+
+}  // namespace armbench

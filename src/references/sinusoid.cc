@@ -1,0 +1,71 @@
+// A finite Fourier series per joint, the excitation trajectory of dynamic identification:
+//   q_i(t) = offset_i + sum_k amplitude_ik sin(2 pi frequency_ik t + phase_ik),
+// with exact first and second derivatives.
+#include <cmath>
+
+#include "core/error.h"
+#include "references/reference.h"
+
+namespace armbench {
+namespace {
+
+class Sinusoid final : public Reference {
+ public:
+  Sinusoid(Eigen::VectorXd offset, Eigen::MatrixXd amp, Eigen::MatrixXd freq, Eigen::MatrixXd phase)
+      : offset_(std::move(offset)), amp_(std::move(amp)), w_(2 * M_PI * freq), phase_(std::move(phase)) {}
+
+  void Evaluate(double t, Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> qd,
+                Eigen::Ref<Eigen::VectorXd> qdd) const override {
+    for (Eigen::Index i = 0; i < offset_.size(); ++i) {
+      double p = offset_[i], v = 0, a = 0;
+      for (Eigen::Index k = 0; k < amp_.cols(); ++k) {
+        const double arg = w_(i, k) * t + phase_(i, k);
+        const double s = std::sin(arg), c = std::cos(arg);
+        p += amp_(i, k) * s;
+        v += amp_(i, k) * w_(i, k) * c;
+        a -= amp_(i, k) * w_(i, k) * w_(i, k) * s;
+      }
+      q[i] = p;
+      qd[i] = v;
+      qdd[i] = a;
+    }
+  }
+
+ private:
+  Eigen::VectorXd offset_;
+  Eigen::MatrixXd amp_, w_, phase_;
+};
+
+std::vector<ParamSpec> Params() {
+  return {
+      {"offset", ParamKind::kVector, 0.0, ParamRule::kAny, "per-joint offset [rad]"},
+      {"amplitude", ParamKind::kTable, nullptr, ParamRule::kAny,
+       "per-joint rows of sine amplitudes [rad] (required)"},
+      {"frequency_hz", ParamKind::kTable, nullptr, ParamRule::kNonNegative,
+       "per-joint rows of frequencies [Hz], same shape as amplitude (required)"},
+      {"phase", ParamKind::kTable, nullptr, ParamRule::kAny,
+       "per-joint rows of phases [rad], same shape as amplitude (required)"},
+  };
+}
+
+std::unique_ptr<Reference> Make(int, const ParamValues& p) {
+  const auto& a = p.Table("amplitude");
+  const auto& f = p.Table("frequency_hz");
+  const auto& ph = p.Table("phase");
+  if (f.cols() != a.cols() || ph.cols() != a.cols())
+    throw InputError("reference: amplitude, frequency_hz and phase must have the same number of "
+                     "terms per joint (" +
+                     std::to_string(a.cols()) + ", " + std::to_string(f.cols()) + ", " +
+                     std::to_string(ph.cols()) + ")");
+  return std::make_unique<Sinusoid>(p.Vector("offset"), a, f, ph);
+}
+
+}  // namespace
+
+const ReferenceInfo& SinusoidInfo() {
+  static const ReferenceInfo info{
+      "sinusoid", "sum of sinusoids per joint (finite Fourier series excitation trajectory)", &Params, &Make};
+  return info;
+}
+
+}  // namespace armbench

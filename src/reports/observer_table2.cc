@@ -1,0 +1,247 @@
+// The observer study's report: Table 2 of the paper (max and RMS torque-estimation error per
+// joint, linear vs sliding-mode observer, improvement %), the data of Figs. 3 and 4, and the
+// claims ledger T1-T4.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <functional>
+
+#include "reports/paper_values.h"
+#include "reports/reports.h"
+
+namespace armbench {
+using nlohmann::json;
+
+namespace {
+
+std::vector<double> Improvement(const std::vector<double>& lin, const std::vector<double>& sl) {
+  std::vector<double> out(lin.size());
+  for (size_t j = 0; j < lin.size(); ++j) out[j] = lin[j] > 0 ? 100.0 * (lin[j] - sl[j]) / lin[j] : 0.0;
+  return out;
+}
+
+std::vector<double> FromArray(const double* a, int n) { return std::vector<double>(a, a + n); }
+
+int FindObserverOfKind(const PreparedRun& run, const std::string& kind) {
+  for (size_t i = 0; i < run.scenario.observers.size(); ++i)
+    if (run.scenario.observers[i].kind == kind) return static_cast<int>(i);
+  return -1;
+}
+
+std::string Join(const std::vector<double>& v, const char* fmt) {
+  std::string s;
+  char buf[64];
+  for (double x : v) {
+    std::snprintf(buf, sizeof(buf), fmt, x);
+    s += (s.empty() ? "" : " ") + std::string(buf);
+  }
+  return s;
+}
+
+// RMS against the true velocity and roughness (RMS of sample-to-sample change) of a velocity
+// estimate, over rows [from, rows).
+void VelocityStats(const Record& r, long from, int n, const std::function<double(long, int)>& est,
+                   std::vector<double>& rms, std::vector<double>& rough) {
+  rms.assign(n, 0.0);
+  rough.assign(n, 0.0);
+  long count = 0;
+  for (long k = std::max(from, 1L); k < r.rows; ++k, ++count) {
+    for (int j = 0; j < n; ++j) {
+      const double e = est(k, j) - r.At(k, r.layout.qd + j);
+      const double dv = est(k, j) - est(k - 1, j);
+      rms[j] += e * e;
+      rough[j] += dv * dv;
+    }
+  }
+  for (int j = 0; j < n; ++j) {
+    rms[j] = std::sqrt(rms[j] / std::max(1L, count));
+    rough[j] = std::sqrt(rough[j] / std::max(1L, count));
+  }
+}
+
+void WriteFigureData(const PreparedRun& run, const Record& r, long from, const OutputDir& out,
+                     const std::string& prefix, int sliding) {
+  const int n = r.layout.n;
+  const double dt = run.scenario.timestep;
+  const size_t n_obs = r.layout.observer_ids.size();
+  // Fig. 3: histogram of tau_hat - tau per joint and observer; common bins per joint.
+  {
+    std::ofstream f(out.Path(prefix + "fig3_error_histograms.csv"));
+    f << "joint,observer,bin_low,bin_high,count,density\n";
+    const int bins = 60;
+    for (int j = 0; j < n; ++j) {
+      double span = 0;
+      for (size_t i = 0; i < n_obs; ++i)
+        for (long k = from; k < r.rows; ++k)
+          span = std::max(span, std::fabs(r.At(k, r.layout.tau_hat[i] + j) - r.At(k, r.layout.tau + j)));
+      if (span == 0) span = 1;
+      const double w = 2 * span / bins;
+      for (size_t i = 0; i < n_obs; ++i) {
+        std::vector<long> count(bins, 0);
+        for (long k = from; k < r.rows; ++k) {
+          const double e = r.At(k, r.layout.tau_hat[i] + j) - r.At(k, r.layout.tau + j);
+          count[std::clamp(static_cast<int>((e + span) / w), 0, bins - 1)]++;
+        }
+        const double total = std::max(1L, r.rows - from);
+        char line[256];
+        for (int b = 0; b < bins; ++b) {
+          std::snprintf(line, sizeof(line), "%d,%s,%.17g,%.17g,%ld,%.17g\n", j + 1, r.layout.observer_ids[i].c_str(),
+                        -span + b * w, -span + (b + 1) * w, count[b], count[b] / total / w);
+          f << line;
+        }
+      }
+    }
+  }
+  // Fig. 4: STSMO velocity estimate against the finite difference of the measured angle.
+  {
+    std::ofstream f(out.Path(prefix + "fig4_velocity.csv"));
+    f << "t";
+    for (int j = 1; j <= n; ++j) f << ",qd" << j << ",stsmo.qd_hat" << j << ",fd" << j;
+    f << "\n";
+    char buf[64];
+    for (long k = 1; k < r.rows; ++k) {
+      std::snprintf(buf, sizeof(buf), "%.17g", r.At(k, r.layout.t));
+      f << buf;
+      for (int j = 0; j < n; ++j) {
+        const double fd = (r.At(k, r.layout.q_meas + j) - r.At(k - 1, r.layout.q_meas + j)) / dt;
+        std::snprintf(buf, sizeof(buf), ",%.17g,%.17g,%.17g", r.At(k, r.layout.qd + j),
+                      r.At(k, r.layout.qd_hat[sliding] + j), fd);
+        f << buf;
+      }
+      f << "\n";
+    }
+  }
+}
+
+json Claim(const std::string& id, const std::string& text, const std::string& paper, const std::string& ours,
+           bool holds) {
+  return {{"id", id}, {"claim", text}, {"paper", paper}, {"ours", ours}, {"verdict", holds ? "reproduced" : "not reproduced"}};
+}
+
+}  // namespace
+
+void AnalyzeObserverRun(const PreparedRun& run, const Record& r, json& metrics, const OutputDir* out,
+                        const std::string* subdir) {
+  const int lin = FindObserverOfKind(run, "linear"), sl = FindObserverOfKind(run, "stsmo");
+  if (lin < 0 || sl < 0) return;
+  const int n = r.layout.n;
+  const Scenario& s = run.scenario;
+  const long from = std::min<long>(r.rows, std::lround(s.metrics_from / s.timestep));
+  const json& ml = metrics["observers"][s.observers[lin].id];
+  const json& ms = metrics["observers"][s.observers[sl].id];
+  json t;
+  t["linear"] = s.observers[lin].id;
+  t["sliding"] = s.observers[sl].id;
+  for (const char* stat : {"max", "rms"}) {
+    const std::string key = std::string("tau_error_") + stat;
+    std::vector<double> a = ml[key], b = ms[key];
+    t[std::string(stat) + "_error"] = {{"linear", a}, {"sliding", b}, {"improvement_percent", Improvement(a, b)}};
+  }
+  const bool paper_shape = n == 6;
+  if (paper_shape) {
+    auto pl = FromArray(paper::kMaxLinear, 6), ps = FromArray(paper::kMaxSliding, 6);
+    auto rl = FromArray(paper::kRmsLinear, 6), rs = FromArray(paper::kRmsSliding, 6);
+    t["paper"] = {{"max_error",
+                   {{"linear", pl}, {"sliding", ps}, {"improvement_percent_printed", FromArray(paper::kMaxImprovementPrinted, 6)},
+                    {"improvement_percent_from_rows", Improvement(pl, ps)}}},
+                  {"rms_error",
+                   {{"linear", rl}, {"sliding", rs}, {"improvement_percent_printed", FromArray(paper::kRmsImprovementPrinted, 6)},
+                    {"improvement_percent_from_rows", Improvement(rl, rs)}}}};
+  }
+  // Fig. 4 statistics.
+  std::vector<double> v_rms, v_rough, fd_rms, fd_rough;
+  VelocityStats(r, from, n, [&](long k, int j) { return r.At(k, r.layout.qd_hat[sl] + j); }, v_rms, v_rough);
+  const double dt = s.timestep;
+  VelocityStats(r, from, n,
+                [&](long k, int j) {
+                  return k == 0 ? 0.0 : (r.At(k, r.layout.q_meas + j) - r.At(k - 1, r.layout.q_meas + j)) / dt;
+                },
+                fd_rms, fd_rough);
+  t["velocity"] = {{"stsmo_rms_error", v_rms}, {"finite_difference_rms_error", fd_rms},
+                   {"stsmo_roughness", v_rough}, {"finite_difference_roughness", fd_rough}};
+
+  // Claims ledger.
+  std::vector<double> maxl = t["max_error"]["linear"], maxs = t["max_error"]["sliding"];
+  std::vector<double> rmsl = t["rms_error"]["linear"], rmss = t["rms_error"]["sliding"];
+  auto count_below = [](const std::vector<double>& a, const std::vector<double>& b) {
+    int c = 0;
+    for (size_t j = 0; j < a.size(); ++j) c += b[j] < a[j];
+    return c;
+  };
+  json claims = json::array();
+  const int t1 = count_below(maxl, maxs), t2 = count_below(rmsl, rmss);
+  claims.push_back(Claim("T1", "sliding-mode max error below linear on every joint", "6 of 6 joints",
+                         std::to_string(t1) + " of " + std::to_string(n) + " joints", t1 == n));
+  claims.push_back(Claim("T2", "sliding-mode RMS error below linear on every joint", "6 of 6 joints",
+                         std::to_string(t2) + " of " + std::to_string(n) + " joints", t2 == n));
+  if (paper_shape) {
+    std::vector<double> ours_max = t["max_error"]["improvement_percent"], ours_rms = t["rms_error"]["improvement_percent"];
+    std::vector<double> p_max = t["paper"]["max_error"]["improvement_percent_from_rows"],
+                        p_rms = t["paper"]["rms_error"]["improvement_percent_from_rows"];
+    bool within = true;
+    for (int j = 0; j < 6; ++j)
+      within = within && std::fabs(ours_max[j] - p_max[j]) <= 10 && std::fabs(ours_rms[j] - p_rms[j]) <= 10;
+    claims.push_back(Claim("T3", "per-joint improvement percentages (rule: every joint within 10 points of the paper's, max and RMS)",
+                           "max " + Join(p_max, "%.1f") + " / RMS " + Join(p_rms, "%.1f"),
+                           "max " + Join(ours_max, "%.1f") + " / RMS " + Join(ours_rms, "%.1f"), within));
+  }
+  int smoother = 0;
+  for (int j = 0; j < n; ++j) smoother += v_rough[j] < fd_rough[j];
+  claims.push_back(Claim("T4", "STSMO velocity estimate smoother than the finite difference (roughness = RMS of sample-to-sample change)",
+                         "smoother (Fig. 4, joints 1 and 3)",
+                         "smoother on " + std::to_string(smoother) + " of " + std::to_string(n) + " joints; roughness stsmo " +
+                             Join(v_rough, "%.3g") + " vs fd " + Join(fd_rough, "%.3g") + " rad/s",
+                         smoother == n));
+  t["claims"] = claims;
+  metrics["table2"] = t;
+  if (out && subdir) WriteFigureData(run, r, from, *out, *subdir, sl);
+}
+
+std::string FormatObserverTable2(const json& t) {
+  std::string s;
+  char buf[256];
+  const size_t n = t["max_error"]["linear"].size();
+  const bool paper = t.contains("paper");
+  s += "Table 2: torque estimation error (N m), linear observer '" + t["linear"].get<std::string>() +
+       "' vs sliding-mode observer '" + t["sliding"].get<std::string>() + "'" + (paper ? "; [paper] beside ours" : "") + "\n";
+  s += "                              ";
+  for (size_t j = 0; j < n; ++j) {
+    std::snprintf(buf, sizeof(buf), paper ? "   joint %zu        " : " joint %zu", j + 1);
+    s += buf;
+  }
+  s += "\n";
+  auto row = [&](const std::string& label, const json& ours, const json* theirs, bool pct) {
+    std::snprintf(buf, sizeof(buf), "%-30s", label.c_str());
+    s += buf;
+    for (size_t j = 0; j < n; ++j) {
+      if (theirs) std::snprintf(buf, sizeof(buf), pct ? " %7.2f%% [%6.2f%%]" : " %8.4f [%7.4f]", ours[j].get<double>(), (*theirs)[j].get<double>());
+      else std::snprintf(buf, sizeof(buf), pct ? " %7.2f%%" : " %8.4f", ours[j].get<double>());
+      s += buf;
+    }
+    s += "\n";
+  };
+  for (const char* stat : {"max", "rms"}) {
+    const std::string key = std::string(stat) + "_error";
+    const std::string title = std::string(stat) == "max" ? "max error" : "RMS error";
+    const json* pl = paper ? &t["paper"][key]["linear"] : nullptr;
+    const json* ps = paper ? &t["paper"][key]["sliding"] : nullptr;
+    const json* pi = paper ? &t["paper"][key]["improvement_percent_from_rows"] : nullptr;
+    row(title + "  linear", t[key]["linear"], pl, false);
+    row(title + "  sliding-mode", t[key]["sliding"], ps, false);
+    row(title + "  improvement", t[key]["improvement_percent"], pi, true);
+    if (paper) row(title + "  (paper as printed)", t["paper"][key]["improvement_percent_printed"],
+                   &t["paper"][key]["improvement_percent_from_rows"], true);
+  }
+  if (paper)
+    s += "Improvement = (linear - sliding) / linear, computed from the error rows. The paper prints RMS\n"
+         "improvements 57.70% (joint 1) and 6.66% (joint 5); its own rows give 53.81% and 57.88%.\n";
+  s += "\nClaims ledger (observer paper):\n";
+  for (const auto& c : t["claims"]) {
+    s += "  " + c["id"].get<std::string>() + " [" + c["verdict"].get<std::string>() + "] " + c["claim"].get<std::string>() + "\n";
+    s += "      paper: " + c["paper"].get<std::string>() + "\n      ours:  " + c["ours"].get<std::string>() + "\n";
+  }
+  return s;
+}
+
+}  // namespace armbench

@@ -1,0 +1,102 @@
+// A sweep's summary: one row per combination of the axes, with each observer's torque error
+// (per joint in summary.csv, mean over joints in the printed table) and, when the runs carry
+// the observer study's Table 2, whether claims T1 and T2 hold there.
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+#include "reports/reports.h"
+
+namespace armbench {
+using nlohmann::json;
+
+namespace {
+
+double Mean(const json& v) {
+  double s = 0;
+  for (const auto& x : v) s += x.get<double>();
+  return v.empty() ? 0 : s / v.size();
+}
+
+}  // namespace
+
+std::string SweepReport(const Scenario& parent, const std::vector<ChildResult>& runs, json& report,
+                        const OutputDir& out) {
+  std::vector<std::string> axes;
+  for (const auto& a : parent.sweep["axes"]) axes.push_back(a["name"]);
+  std::string text = "Sweep " + parent.name + ": " + std::to_string(runs.size()) + " combinations\n";
+  char buf[256];
+  std::ofstream csv(out.Path("summary.csv"));
+  // CSV header: axes, then per observer and joint tau_error_max / tau_error_rms, then T1, T2.
+  std::vector<std::string> obs_ids;
+  for (const auto& o : runs.front().run->scenario.observers) obs_ids.push_back(o.id);
+  const int n = parent.n;
+  for (const auto& a : axes) csv << a << ",";
+  csv << "status";
+  for (const auto& id : obs_ids)
+    for (const char* st : {"tau_error_max", "tau_error_rms"})
+      for (int j = 1; j <= n; ++j) csv << "," << id << "." << st << j;
+  csv << ",T1_joints,T2_joints\n";
+
+  for (const auto& a : axes) {
+    std::snprintf(buf, sizeof(buf), "%-12s", a.c_str());
+    text += buf;
+  }
+  for (const auto& id : obs_ids) {
+    std::snprintf(buf, sizeof(buf), " %-22s", (id + " max/rms").c_str());
+    text += buf;
+  }
+  text += "  T1 (max)  T2 (rms)\n";
+  json rows = json::array();
+  for (const auto& c : runs) {
+    json row;
+    row["axes"] = c.spec.axis_values;
+    for (const auto& a : axes) {
+      std::snprintf(buf, sizeof(buf), "%-12s", c.spec.axis_values[a].get<std::string>().c_str());
+      text += buf;
+      csv << c.spec.axis_values[a].get<std::string>() << ",";
+    }
+    if (!c.failure.empty()) {
+      text += " FAILED: " + c.failure + "\n";
+      csv << "failed\n";
+      row["failed"] = c.failure;
+      rows.push_back(row);
+      continue;
+    }
+    csv << "ok";
+    for (const auto& id : obs_ids) {
+      const json& m = c.metrics["observers"][id];
+      std::snprintf(buf, sizeof(buf), " %9.4f / %-10.4f", Mean(m["tau_error_max"]), Mean(m["tau_error_rms"]));
+      text += buf;
+      for (const char* st : {"tau_error_max", "tau_error_rms"})
+        for (const auto& x : m[st]) {
+          std::snprintf(buf, sizeof(buf), ",%.17g", x.get<double>());
+          csv << buf;
+        }
+      row[id] = {{"tau_error_max", m["tau_error_max"]}, {"tau_error_rms", m["tau_error_rms"]}};
+    }
+    if (c.metrics.contains("table2")) {
+      std::string t1, t2;
+      for (const auto& cl : c.metrics["table2"]["claims"]) {
+        const std::string id = cl["id"];
+        const bool holds = cl["verdict"] == "reproduced";
+        if (id == "T1") t1 = cl["ours"].get<std::string>().substr(0, 6), row["T1"] = holds;
+        if (id == "T2") t2 = cl["ours"].get<std::string>().substr(0, 6), row["T2"] = holds;
+      }
+      std::snprintf(buf, sizeof(buf), "  %-9s %-9s", (t1 + (row["T1"].get<bool>() ? "*" : "")).c_str(),
+                    (t2 + (row["T2"].get<bool>() ? "*" : "")).c_str());
+      text += buf;
+      csv << "," << t1.substr(0, 1) << "," << t2.substr(0, 1);
+    } else {
+      csv << ",,";
+    }
+    csv << "\n";
+    text += "\n";
+    rows.push_back(row);
+  }
+  text += "(T1/T2: joints where the sliding-mode error is below the linear one; * = holds on every joint)\n";
+  report["rows"] = rows;
+  return text;
+}
+
+}  // namespace armbench

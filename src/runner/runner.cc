@@ -1,0 +1,278 @@
+#include "runner/runner.h"
+
+#include <cmath>
+#include <cstring>
+
+#include "controllers/registry.h"
+#include "core/error.h"
+#include "model/friction.h"
+#include "observers/registry.h"
+#include "runner/control_trampoline.h"
+#include "runner/encoder_model.h"
+
+namespace armbench {
+
+std::unique_ptr<NominalDynamics> BuildNominal(const NominalConfig& c, const Scenario& s) {
+  const std::string path = c.model.empty() ? s.model : c.model;
+  MjModelPtr m = LoadMjcf(path, s.file + ": nominal model");
+  if (c.mass_scale != 1.0) ScaleLinkMasses(m.get(), c.mass_scale);
+  FrictionParams f = (c.friction ? *c.friction : s.friction).Scaled(c.friction_scale);
+  return std::make_unique<NominalDynamics>(std::move(m), std::move(f));
+}
+
+namespace {
+
+PluginSetup MakeSetup(const PreparedRun& run, const NominalConfig& nominal) {
+  PluginSetup setup;
+  setup.n = run.layout.n;
+  setup.dt = run.scenario.timestep * run.scenario.control_period_steps;
+  setup.layout = run.layout;
+  setup.nominal = BuildNominal(nominal, run.scenario);
+  return setup;
+}
+
+// Builds a plugin, turning load-time errors of its factory into the scenario's error line.
+template <class Info>
+auto MakePlugin(const Info* info, PluginSetup setup, const PluginConfig& c, const Scenario& s,
+                const std::string& path) {
+  ParamValues v = ParseParams(info->params(), c.params, s.n, s.file, path);
+  try {
+    return info->make(std::move(setup), v);
+  } catch (const InputError& e) {
+    throw InputError(s.file + ": " + path + ": " + e.what());
+  }
+}
+
+}  // namespace
+
+PreparedRun PrepareRun(const Scenario& s) {
+  PreparedRun run;
+  run.scenario = s;
+  run.model = LoadMjcf(s.model, s.file + ": model");
+  run.layout = ResolveArm(run.model.get(), s.file + ": model");
+  mjModel* m = run.model.get();
+  m->opt.timestep = s.timestep;
+  m->opt.integrator = s.integrator == "implicit" ? mjINT_IMPLICIT : mjINT_EULER;
+  if (s.torque_limit == "ignore") {
+    for (int a = 0; a < m->nu; ++a) m->actuator_ctrllimited[a] = m->actuator_forcelimited[a] = 0;
+  }
+  const ReferenceInfo* rinfo = FindReference(s.reference.kind);
+  ARMBENCH_DEMAND(rinfo);
+  run.reference = rinfo->make(s.n, ParseParams(rinfo->params(), s.reference.params, s.n, s.file, "reference"));
+  const ControllerInfo* cinfo = FindController(s.controller.kind);
+  ARMBENCH_DEMAND(cinfo);
+  run.controller = MakePlugin(cinfo, MakeSetup(run, s.controller.nominal), s.controller, s, "controller");
+  std::vector<std::string> ids;
+  for (size_t i = 0; i < s.observers.size(); ++i) {
+    const ObserverInfo* oinfo = FindObserver(s.observers[i].kind);
+    ARMBENCH_DEMAND(oinfo);
+    run.observers.push_back(MakePlugin(oinfo, MakeSetup(run, s.observers[i].nominal), s.observers[i], s,
+                                       "observers[" + std::to_string(i) + "]"));
+    ids.push_back(s.observers[i].id);
+  }
+  run.record_layout = RecordLayout::Make(s.n, ids, run.controller->SignalNames());
+  run.steps = std::lround(s.duration / s.timestep);
+  return run;
+}
+
+namespace {
+
+// Per-run state driven by the control trampoline. Everything is sized in the constructor.
+class RunContext final : public ControlHook {
+ public:
+  RunContext(PreparedRun& run, mjData* d, Record& record)
+      : run_(run), s_(run.scenario), d_(d), record_(record), L_(record.layout), n_(run.layout.n),
+        encoder_(s_.noise_std, s_.resolution, s_.seed) {
+    q_meas_.setZero(n_);
+    q_ref_.setZero(n_);
+    qd_ref_.setZero(n_);
+    qdd_ref_.setZero(n_);
+    tau_cmd_.setZero(n_);
+    tau_applied_.setZero(n_);
+    friction_.setZero(n_);
+    qd_.setZero(n_);
+    for (int w = 0; w < mjNWARNING; ++w) warnings_[w] = d->warning[w].number;
+  }
+
+  void Start() {
+    encoder_.Measure(d_->qpos, q_meas_);
+    run_.controller->Reset(q_meas_);
+    for (auto& o : run_.observers) o->Reset(q_meas_);
+  }
+
+  void BeginStep(long k) { step_ = k; }
+
+  // Called by MuJoCo inside every mj_forward; ticks once per control period, counted in steps.
+  void OnControl(const mjModel*, mjData* d) override {
+    if (step_ != last_seen_step_) {
+      last_seen_step_ = step_;
+      double* row = record_.Row(step_);
+      row[L_.t] = d->time;
+      std::memcpy(row + L_.q, d->qpos, n_ * sizeof(double));
+      std::memcpy(row + L_.qd, d->qvel, n_ * sizeof(double));
+      if (step_ % s_.control_period_steps == 0) Tick(d->time);
+    }
+    // Sample-and-hold command and the plant's friction, eq. (2), re-applied at every call so an
+    // extra mj_forward between steps sees exactly the same inputs.
+    for (int j = 0; j < n_; ++j) d->ctrl[run_.layout.actuator_of_joint[j]] = tau_cmd_[j];
+    for (int j = 0; j < n_; ++j) qd_[j] = d->qvel[j];
+    FrictionTorque(s_.friction, qd_, friction_);
+    for (int j = 0; j < n_; ++j) d->qfrc_applied[j] = -friction_[j];
+  }
+
+  // After mj_step: record the torque actually applied over the step and check for divergence.
+  // Returns false (with `why`) when the run failed.
+  bool EndStep(std::string* why) {
+    double* row = record_.Row(step_);
+    for (int j = 0; j < n_; ++j) tau_applied_[j] = d_->qfrc_actuator[j];
+    std::memcpy(row + L_.q_meas, q_meas_.data(), n_ * sizeof(double));
+    std::memcpy(row + L_.tau, tau_applied_.data(), n_ * sizeof(double));
+    std::memcpy(row + L_.ref, q_ref_.data(), n_ * sizeof(double));
+    std::memcpy(row + L_.tau_cmd, tau_cmd_.data(), n_ * sizeof(double));
+    for (int j = 0; j < n_; ++j) row[L_.e + j] = row[L_.q + j] - q_ref_[j];
+    for (size_t i = 0; i < run_.observers.size(); ++i) {
+      std::memcpy(row + L_.tau_hat[i], run_.observers[i]->TauHat().data(), n_ * sizeof(double));
+      std::memcpy(row + L_.qd_hat[i], run_.observers[i]->QdHat().data(), n_ * sizeof(double));
+    }
+    for (size_t k = 0; k < L_.signal.size(); ++k)
+      std::memcpy(row + L_.signal[k], run_.controller->Signal(static_cast<int>(k)).data(), n_ * sizeof(double));
+    for (int w = 0; w < mjNWARNING; ++w) {
+      if (d_->warning[w].number != warnings_[w]) {
+        *why = std::string("MuJoCo warning: ") + mju_warningText(w, d_->warning[w].lastinfo) +
+               " (MuJoCo resets a diverged state; the run is stopped instead)";
+        return false;
+      }
+    }
+    for (int c = 0; c < L_.cols; ++c) {
+      if (!std::isfinite(row[c])) {
+        *why = "non-finite value in " + L_.names[c];
+        return false;
+      }
+    }
+    for (int j = 0; j < n_; ++j) {
+      if (!std::isfinite(d_->qpos[j]) || !std::isfinite(d_->qvel[j])) {
+        *why = "non-finite plant state";
+        return false;
+      }
+    }
+    return true;
+  }
+
+ private:
+  void Tick(double t) {
+    encoder_.Measure(d_->qpos, q_meas_);
+    run_.reference->Evaluate(t, q_ref_, qd_ref_, qdd_ref_);
+    ControlInput cin;
+    cin.t = t;
+    cin.q_meas = &q_meas_;
+    cin.q_ref = &q_ref_;
+    cin.qd_ref = &qd_ref_;
+    cin.qdd_ref = &qdd_ref_;
+    ObserverInput oin;
+    oin.t = t;
+    oin.q_meas = &q_meas_;
+    oin.tau_cmd = &tau_applied_;  // what the drive delivered over the last period
+    for (auto& o : run_.observers) o->Update(oin);
+    run_.controller->Update(cin, tau_cmd_);
+  }
+
+  PreparedRun& run_;
+  const Scenario& s_;
+  mjData* d_;
+  Record& record_;
+  const RecordLayout& L_;
+  const int n_;
+  EncoderModel encoder_;
+  long step_ = 0, last_seen_step_ = -1;
+  Eigen::VectorXd q_meas_, q_ref_, qd_ref_, qdd_ref_, tau_cmd_, tau_applied_, friction_, qd_;
+  int warnings_[mjNWARNING];
+};
+
+void PrepareTrack(const PreparedRun& run, const FrameRequest& req, video::Track& track, long* frames) {
+  const Scenario& s = run.scenario;
+  track.model = run.model.get();
+  track.label = s.name;
+  track.subtitle = "controller " + s.controller.kind;
+  if (run.reference->IsSetpoint()) {
+    Eigen::VectorXd q(s.n), qd(s.n), qdd(s.n);
+    run.reference->Evaluate(0, q, qd, qdd);
+    track.ghost_qpos.assign(q.data(), q.data() + s.n);
+  }
+  if (run.observers.empty()) {
+    track.columns = {"e [rad]", "tau [N m]"};
+  } else {
+    track.columns = {"tau [N m]"};
+    for (const auto& o : s.observers) track.columns.push_back(o.id);
+  }
+  *frames = static_cast<long>(std::floor(s.duration * req.fps + 1e-9)) + 1;
+  track.frames.resize(*frames);
+  for (auto& f : track.frames) {
+    f.qpos.assign(run.model->nq, 0.0);
+    f.values.assign(s.n * track.columns.size(), 0.0);
+  }
+}
+
+void CaptureFrame(const PreparedRun& run, const double* row, const RecordLayout& L, video::Frame& f) {
+  const int n = L.n;
+  f.t = row[L.t];
+  std::copy(row + L.q, row + L.q + n, f.qpos.begin());
+  const size_t cols = f.values.size() / n;
+  for (int j = 0; j < n; ++j) {
+    double* v = f.values.data() + j * cols;
+    if (run.observers.empty()) {
+      v[0] = row[L.e + j];
+      v[1] = row[L.tau + j];
+    } else {
+      v[0] = row[L.tau + j];
+      for (size_t i = 0; i < run.observers.size(); ++i) v[1 + i] = row[L.tau_hat[i] + j];
+    }
+  }
+}
+
+}  // namespace
+
+RunOutput ExecuteRun(PreparedRun& run, const FrameRequest* frames) {
+  const Scenario& s = run.scenario;
+  const mjModel* m = run.model.get();
+  MjDataPtr data(mj_makeData(m));
+  mjData* d = data.get();
+  if (s.start_on_reference) {
+    Eigen::VectorXd q(s.n), qd(s.n), qdd(s.n);
+    run.reference->Evaluate(0, q, qd, qdd);
+    for (int j = 0; j < s.n; ++j) d->qpos[j] = q[j], d->qvel[j] = qd[j];
+  } else {
+    for (int j = 0; j < s.n; ++j) d->qpos[j] = s.q0[j], d->qvel[j] = s.qd0[j];
+  }
+  RunOutput out;
+  out.record.layout = run.record_layout;
+  out.record.rows = run.steps;
+  out.record.data.assign(static_cast<size_t>(run.steps) * run.record_layout.cols, 0.0);
+
+  long n_frames = 0, next_frame = 0;
+  if (frames) {
+    out.track.emplace();
+    PrepareTrack(run, *frames, *out.track, &n_frames);
+  }
+  RunContext ctx(run, d, out.record);
+  ActiveControlScope scope(&ctx);
+  ctx.Start();
+  std::string why;
+  for (long k = 0; k < run.steps; ++k) {
+    ctx.BeginStep(k);
+    mj_step(m, d);
+    if (!ctx.EndStep(&why)) {
+      char t[32];
+      std::snprintf(t, sizeof(t), "%.3f", k * s.timestep);
+      throw RunFailed(s.file + ": run failed at t = " + t + " s: " + why);
+    }
+    if (frames && next_frame < n_frames &&
+        k == std::lround(next_frame / frames->fps / s.timestep)) {
+      CaptureFrame(run, out.record.Row(k), out.record.layout, out.track->frames[next_frame]);
+      ++next_frame;
+    }
+  }
+  if (frames) out.track->frames.resize(next_frame);
+  return out;
+}
+
+}  // namespace armbench

@@ -1,0 +1,51 @@
+// Preparing and executing one run of a scenario (no variants/sweep: see batch.h).
+// PrepareRun does all the work that may fail on bad input — loading models, building and
+// validating every plugin — so a bad name or parameter fails at load, not at step 10,000.
+// ExecuteRun then steps the plant; it fails only when the simulation does (RunFailed).
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "controllers/controller.h"
+#include "model/arm_model.h"
+#include "observers/observer.h"
+#include "references/reference.h"
+#include "runner/record.h"
+#include "scenario/scenario.h"
+#include "video/clip.h"
+
+namespace armbench {
+
+struct PreparedRun {
+  Scenario scenario;
+  MjModelPtr model;    // the plant, with the scenario's timestep, integrator and limits applied
+  ArmLayout layout;    // as the MJCF declares it (tau_max even when limits are ignored)
+  std::unique_ptr<Reference> reference;
+  std::unique_ptr<Controller> controller;
+  std::vector<std::unique_ptr<Observer>> observers;
+  RecordLayout record_layout;
+  long steps = 0;
+};
+
+// Throws InputError.
+PreparedRun PrepareRun(const Scenario& s);
+
+// Builds a plugin's nominal model from its config (exposed for reports and tests).
+std::unique_ptr<NominalDynamics> BuildNominal(const NominalConfig& c, const Scenario& s);
+
+struct FrameRequest {
+  double fps = 30;
+};
+
+struct RunOutput {
+  Record record;
+  std::optional<video::Track> track;  // recorded frames when a FrameRequest was given
+};
+
+// Steps the run to the end. Throws RunFailed on NaN/Inf state or any MuJoCo warning, naming
+// the time and the cause. A PreparedRun is executed at most once.
+RunOutput ExecuteRun(PreparedRun& run, const FrameRequest* frames = nullptr);
+
+}  // namespace armbench

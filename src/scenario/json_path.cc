@@ -1,0 +1,97 @@
+#include "scenario/json_path.h"
+
+#include <vector>
+
+#include "core/error.h"
+
+namespace armbench {
+namespace {
+
+struct Segment {
+  std::string key;  // object key; empty for an index segment
+  long index = -1;  // array index; -2 = wildcard "*"
+};
+
+std::vector<Segment> SplitPath(const std::string& path, const std::string& origin) {
+  std::vector<Segment> segs;
+  size_t i = 0;
+  auto bad = [&](const std::string& why) { throw InputError(origin + ": bad path '" + path + "': " + why); };
+  if (path.empty()) bad("empty");
+  while (i < path.size()) {
+    if (path[i] == '[') {
+      size_t close = path.find(']', i);
+      if (close == std::string::npos) bad("missing ']'");
+      std::string inner = path.substr(i + 1, close - i - 1);
+      Segment s;
+      if (inner == "*") {
+        s.index = -2;
+      } else {
+        if (inner.empty() || inner.find_first_not_of("0123456789") != std::string::npos)
+          bad("index '" + inner + "' is not a non-negative integer");
+        s.index = std::stol(inner);
+      }
+      segs.push_back(s);
+      i = close + 1;
+      if (i < path.size() && path[i] == '.') ++i;
+    } else {
+      size_t end = path.find_first_of(".[", i);
+      std::string key = path.substr(i, end == std::string::npos ? std::string::npos : end - i);
+      if (key.empty()) bad("empty field name");
+      Segment s;
+      if (key == "*") s.index = -2; else s.key = key;
+      segs.push_back(s);
+      i = end == std::string::npos ? path.size() : end;
+      if (i < path.size() && path[i] == '.') ++i;
+    }
+  }
+  return segs;
+}
+
+void SetAt(nlohmann::json& node, const std::vector<Segment>& segs, size_t k, const nlohmann::json& value,
+           const std::string& done, const std::string& origin) {
+  if (k == segs.size()) {
+    node = value;
+    return;
+  }
+  const Segment& s = segs[k];
+  if (s.index == -2) {
+    if (!node.is_array()) throw InputError(origin + ": " + done + ": '*' needs an array here");
+    for (size_t j = 0; j < node.size(); ++j)
+      SetAt(node[j], segs, k + 1, value, done + "[" + std::to_string(j) + "]", origin);
+    return;
+  }
+  if (s.index >= 0) {
+    if (!node.is_array()) throw InputError(origin + ": " + done + ": not an array, cannot index [" +
+                                           std::to_string(s.index) + "]");
+    if (static_cast<size_t>(s.index) >= node.size())
+      throw InputError(origin + ": " + done + "[" + std::to_string(s.index) + "]: index out of range (" +
+                       std::to_string(node.size()) + " elements)");
+    SetAt(node[s.index], segs, k + 1, value, done + "[" + std::to_string(s.index) + "]", origin);
+    return;
+  }
+  if (node.is_null()) node = nlohmann::json::object();
+  if (!node.is_object())
+    throw InputError(origin + ": " + (done.empty() ? s.key : done) + ": not an object, cannot set field '" +
+                     s.key + "'");
+  SetAt(node[s.key], segs, k + 1, value, done.empty() ? s.key : done + "." + s.key, origin);
+}
+
+}  // namespace
+
+std::pair<std::string, nlohmann::json> ParseAssignment(const std::string& text, const std::string& origin) {
+  size_t eq = text.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw InputError(origin + ": expected PATH=JSON (e.g. duration=2), got '" + text + "'");
+  std::string path = text.substr(0, eq), raw = text.substr(eq + 1);
+  if (raw.empty()) throw InputError(origin + ": expected a JSON value after '=' in '" + text + "'");
+  nlohmann::json value = nlohmann::json::parse(raw, nullptr, /*allow_exceptions=*/false);
+  if (value.is_discarded()) value = raw;  // a bare word: a string
+  return {path, value};
+}
+
+void SetJsonPath(nlohmann::json& doc, const std::string& path, const nlohmann::json& value,
+                 const std::string& origin) {
+  SetAt(doc, SplitPath(path, origin), 0, value, "", origin);
+}
+
+}  // namespace armbench

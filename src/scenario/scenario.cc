@@ -1,0 +1,353 @@
+#include "scenario/scenario.h"
+
+#include <mujoco/mujoco.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include "controllers/registry.h"
+#include "core/error.h"
+#include "model/arm_model.h"
+#include "observers/registry.h"
+#include "references/reference.h"
+#include "scenario/json_path.h"
+#include "scenario/schema.h"
+
+namespace armbench {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+// The object at doc[key], or an empty object when absent. Anything else is an error.
+json Section(const json& doc, const std::string& key, const std::string& file, const std::string& path) {
+  if (!doc.contains(key) || doc.at(key).is_null()) return json::object();
+  const json& v = doc.at(key);
+  if (!v.is_object()) throw InputError(file, path, "expected an object, got " + v.dump());
+  return v;
+}
+
+std::string ResolvePath(const std::string& file, const std::string& rel) {
+  fs::path p(rel);
+  if (p.is_relative()) p = fs::path(file).parent_path() / p;
+  return fs::absolute(p).lexically_normal().string();
+}
+
+FrictionParams ParseFriction(const json& obj, int n, const std::string& file, const std::string& path,
+                             const std::string& section) {
+  ParamValues v = ParseParams(SchemaFor(section).fields, obj, n, file, path);
+  return {v.Vector("coulomb"), v.Vector("viscous"), v.Vector("offset")};
+}
+
+NominalConfig ParseNominal(const json& owner, int n, const std::string& file, const std::string& path) {
+  NominalConfig c;
+  json obj = Section(owner, "nominal", file, path + ".nominal");
+  ParamValues v = ParseParams(SchemaFor("nominal").fields, obj, n, file, path + ".nominal", {"friction"});
+  const std::string model = v.String("model");
+  c.model = model.empty() ? "" : ResolvePath(file, model);
+  c.mass_scale = v.Number("mass_scale");
+  c.friction_scale = v.Number("friction_scale");
+  if (obj.contains("friction"))
+    c.friction = ParseFriction(Section(obj, "friction", file, path + ".nominal.friction"), n, file,
+                               path + ".nominal.friction", "nominal.friction");
+  if (!c.model.empty()) {  // the nominal model must be loadable and the same shape as the plant
+    MjModelPtr m = LoadMjcf(c.model, file + ": " + path + ".nominal.model");
+    ArmLayout L = ResolveArm(m.get(), file + ": " + path + ".nominal.model");
+    if (L.n != n)
+      throw InputError(file, path + ".nominal.model",
+                       "expected a model with " + std::to_string(n) + " joints like the plant, got " +
+                           std::to_string(L.n));
+  }
+  return c;
+}
+
+// Validates the plugin's own parameters (all fields but the ones the engine owns).
+template <class Info>
+PluginConfig ParsePlugin(const json& obj, const Info* info, int n, const std::string& file,
+                         const std::string& path, const std::vector<std::string>& engine_keys) {
+  PluginConfig c;
+  c.kind = info->name;
+  ParamValues v = ParseParams(info->params(), obj, n, file, path, engine_keys);
+  c.params = v.Resolved();
+  c.nominal = ParseNominal(obj, n, file, path);
+  return c;
+}
+
+std::string KindOf(const json& obj, const std::string& file, const std::string& path) {
+  if (!obj.contains("kind")) throw InputError(file, path + ".kind", "required field is missing");
+  if (!obj.at("kind").is_string()) throw InputError(file, path + ".kind", "expected a string, got " + obj.at("kind").dump());
+  return obj.at("kind").get<std::string>();
+}
+
+void CheckVariants(const json& doc, const std::string& file) {
+  const json& vs = doc.at("variants");
+  if (!vs.is_array() || vs.empty()) throw InputError(file, "variants", "expected a non-empty array of {name, set}");
+  std::set<std::string> names;
+  for (size_t i = 0; i < vs.size(); ++i) {
+    const std::string p = "variants[" + std::to_string(i) + "]";
+    const json& v = vs[i];
+    if (!v.is_object()) throw InputError(file, p, "expected an object {name, set}, got " + v.dump());
+    for (auto it = v.begin(); it != v.end(); ++it)
+      if (it.key() != "name" && it.key() != "set")
+        throw InputError(file, p + "." + it.key(), "unknown field; expected one of: name, set");
+    if (!v.contains("name") || !v["name"].is_string() || v["name"].get<std::string>().empty())
+      throw InputError(file, p + ".name", "expected a non-empty string");
+    const std::string name = v["name"];
+    if (name.find_first_of("/\\") != std::string::npos || name == "." || name == "..")
+      throw InputError(file, p + ".name", "expected a plain directory name, got \"" + name + "\"");
+    if (!names.insert(name).second) throw InputError(file, p + ".name", "duplicate variant name \"" + name + "\"");
+    if (!v.contains("set") || !v["set"].is_object())
+      throw InputError(file, p + ".set", "expected an object {PATH: JSON value}");
+  }
+}
+
+void CheckSweep(const json& doc, const std::string& file) {
+  const json& sw = doc.at("sweep");
+  if (!sw.is_object()) throw InputError(file, "sweep", "expected an object {axes: [...]}");
+  for (auto it = sw.begin(); it != sw.end(); ++it)
+    if (it.key() != "axes") throw InputError(file, "sweep." + it.key(), "unknown field; expected one of: axes");
+  if (!sw.contains("axes") || !sw["axes"].is_array() || sw["axes"].empty())
+    throw InputError(file, "sweep.axes", "expected a non-empty array of {name, paths, values}");
+  for (size_t i = 0; i < sw["axes"].size(); ++i) {
+    const std::string p = "sweep.axes[" + std::to_string(i) + "]";
+    const json& a = sw["axes"][i];
+    if (!a.is_object()) throw InputError(file, p, "expected an object {name, paths, values}");
+    for (auto it = a.begin(); it != a.end(); ++it)
+      if (it.key() != "name" && it.key() != "paths" && it.key() != "values" && it.key() != "labels")
+        throw InputError(file, p + "." + it.key(), "unknown field; expected one of: name, paths, values, labels");
+    if (!a.contains("name") || !a["name"].is_string()) throw InputError(file, p + ".name", "expected a string");
+    if (!a.contains("paths") || !a["paths"].is_array() || a["paths"].empty())
+      throw InputError(file, p + ".paths", "expected a non-empty array of field paths");
+    for (const auto& path : a["paths"])
+      if (!path.is_string()) throw InputError(file, p + ".paths", "expected strings, got " + path.dump());
+    if (!a.contains("values") || !a["values"].is_array() || a["values"].empty())
+      throw InputError(file, p + ".values", "expected a non-empty array");
+    const size_t np = a["paths"].size();
+    if (a.contains("labels")) {
+      const json& l = a["labels"];
+      bool ok = l.is_array() && l.size() == a["values"].size();
+      for (const auto& x : l) ok = ok && x.is_string() && !x.get<std::string>().empty() &&
+                                   x.get<std::string>().find('/') == std::string::npos;
+      if (!ok)
+        throw InputError(file, p + ".labels", "expected an array of " + std::to_string(a["values"].size()) +
+                                                  " non-empty strings without '/' (one per value)");
+    }
+    for (size_t k = 0; k < a["values"].size(); ++k)
+      if (np > 1 && (!a["values"][k].is_array() || a["values"][k].size() != np))
+        throw InputError(file, p + ".values[" + std::to_string(k) + "]",
+                         "expected an array of " + std::to_string(np) + " values (one per path), got " +
+                             a["values"][k].dump());
+  }
+}
+
+}  // namespace
+
+Scenario ParseScenario(const json& doc, const std::string& file) {
+  if (!doc.is_object()) throw InputError(file, "", "expected a JSON object at the top level");
+  Scenario s;
+  s.file = file;
+  s.raw = doc;
+  const SchemaSection& top = SchemaFor("");
+  std::vector<std::string> subsections = top.subsections;
+  subsections.push_back("provenance");  // written by armbench into scenario.json; ignored here
+  ParamValues tv = ParseParams(top.fields, doc, 0, file, "", subsections);
+  s.name = tv.String("name");
+  if (s.name.empty()) s.name = fs::path(file).stem().string();
+  s.description = tv.String("description");
+  s.model = ResolvePath(file, tv.String("model"));
+  s.duration = tv.Number("duration");
+  s.seed = static_cast<std::uint64_t>(tv.Number("seed"));
+  s.timestep = tv.Number("timestep");
+  s.integrator = tv.String("integrator");
+  s.control_period_steps = static_cast<int>(tv.Number("control_period_steps"));
+  s.report = tv.String("report");
+  if (s.duration / s.timestep > 1e8)
+    throw InputError(file, "duration", "expected at most 1e8 steps (duration / timestep), got " +
+                                           std::to_string(s.duration / s.timestep));
+
+  MjModelPtr model = LoadMjcf(s.model, file + ": model");
+  const ArmLayout layout = ResolveArm(model.get(), file + ": model '" + tv.String("model") + "'");
+  const int n = s.n = layout.n;
+
+  ParamValues iv = ParseParams(SchemaFor("initial").fields, Section(doc, "initial", file, "initial"), n, file, "initial");
+  s.q0 = iv.Vector("q");
+  s.qd0 = iv.Vector("qd");
+  s.start_on_reference = iv.Bool("on_reference");
+
+  json plant = Section(doc, "plant", file, "plant");
+  ParamValues pv = ParseParams(SchemaFor("plant").fields, plant, n, file, "plant", {"friction"});
+  s.torque_limit = pv.String("torque_limit");
+  s.friction = ParseFriction(Section(plant, "friction", file, "plant.friction"), n, file, "plant.friction", "plant.friction");
+
+  json sensors = Section(doc, "sensors", file, "sensors");
+  ParseParams({}, sensors, n, file, "sensors", {"position"});
+  ParamValues sv = ParseParams(SchemaFor("sensors.position").fields, Section(sensors, "position", file, "sensors.position"),
+                               n, file, "sensors.position");
+  s.noise_std = sv.Number("noise_std");
+  s.resolution = sv.Number("resolution");
+
+  // reference
+  {
+    json r = Section(doc, "reference", file, "reference");
+    const std::string kind = KindOf(r, file, "reference");
+    const ReferenceInfo* info = FindReference(kind);
+    if (!info) throw InputError(file, "reference.kind", "unknown reference '" + kind + "'; expected one of: " + ReferenceNames());
+    ParamValues rv = ParseParams(info->params(), r, n, file, "reference", {"kind"});
+    try {
+      info->make(n, rv);
+    } catch (const InputError& e) {
+      throw InputError(file + ": " + e.what());
+    }
+    s.reference = {kind, rv.Resolved()};
+  }
+  // controller
+  {
+    json c = Section(doc, "controller", file, "controller");
+    const std::string kind = KindOf(c, file, "controller");
+    const ControllerInfo* info = FindController(kind);
+    if (!info)
+      throw InputError(file, "controller.kind", "unknown controller '" + kind + "'; expected one of: " + ControllerNames());
+    s.controller = ParsePlugin(c, info, n, file, "controller", {"kind", "nominal"});
+    s.controller.id = kind;
+  }
+  // observers
+  if (doc.contains("observers")) {
+    const json& obs = doc.at("observers");
+    if (!obs.is_array()) throw InputError(file, "observers", "expected an array of observers, got " + obs.dump());
+    std::set<std::string> ids;
+    for (size_t i = 0; i < obs.size(); ++i) {
+      const std::string p = "observers[" + std::to_string(i) + "]";
+      if (!obs[i].is_object()) throw InputError(file, p, "expected an object, got " + obs[i].dump());
+      const std::string kind = KindOf(obs[i], file, p);
+      const ObserverInfo* info = FindObserver(kind);
+      if (!info) throw InputError(file, p + ".kind", "unknown observer '" + kind + "'; expected one of: " + ObserverNames());
+      PluginConfig oc = ParsePlugin(obs[i], info, n, file, p, {"kind", "id", "nominal"});
+      ParamValues idv = ParseParams({SchemaFor("observers[]").fields[1]}, json::object({{"id", obs[i].value("id", json(""))}}),
+                                    n, file, p);
+      oc.id = idv.String("id").empty() ? kind : idv.String("id");
+      if (oc.id.find_first_of(",\" \n") != std::string::npos)
+        throw InputError(file, p + ".id", "expected an id without commas, quotes or spaces, got \"" + oc.id + "\"");
+      if (!ids.insert(oc.id).second)
+        throw InputError(file, p + ".id", "duplicate observer id \"" + oc.id + "\"; give each observer its own id");
+      s.observers.push_back(std::move(oc));
+    }
+  }
+  ParamValues lv = ParseParams(SchemaFor("log").fields, Section(doc, "log", file, "log"), n, file, "log");
+  s.log_every = static_cast<int>(lv.Number("every"));
+  ParamValues mv = ParseParams(SchemaFor("metrics").fields, Section(doc, "metrics", file, "metrics"), n, file, "metrics");
+  s.metrics_from = mv.Number("from");
+  s.settle_tolerance = mv.Number("settle_tolerance");
+  s.precision_band = mv.Number("precision_band");
+  ParamValues vv = ParseParams(SchemaFor("video").fields, Section(doc, "video", file, "video"), n, file, "video");
+  s.video.fps = vv.Number("fps");
+  s.video.camera = vv.String("camera");
+  {
+    const std::string size = vv.String("size");
+    int w = 0, h = 0;
+    char tail = 0;
+    if (std::sscanf(size.c_str(), "%dx%d%c", &w, &h, &tail) != 2 || w <= 0 || h <= 0)
+      throw InputError(file, "video.size", "expected WIDTHxHEIGHT like 640x480, got \"" + size + "\"");
+    s.video.width = w;
+    s.video.height = h;
+  }
+  if (doc.contains("variants")) {
+    CheckVariants(doc, file);
+    s.variants = doc.at("variants");
+  }
+  if (doc.contains("sweep")) {
+    CheckSweep(doc, file);
+    s.sweep = doc.at("sweep");
+  }
+  if (!s.variants.is_null() && !s.sweep.is_null())
+    throw InputError(file, "sweep", "expected either variants or sweep, not both");
+  return s;
+}
+
+Scenario LoadScenario(const std::string& file, const std::vector<std::string>& overrides) {
+  std::ifstream in(file);
+  if (!in) throw InputError(file, "", "cannot open scenario file");
+  json doc = json::parse(in, nullptr, /*allow_exceptions=*/false, /*ignore_comments=*/true);
+  if (doc.is_discarded()) {
+    // Re-parse with exceptions for the position of the syntax error.
+    std::ifstream again(file);
+    try {
+      doc = json::parse(again, nullptr, true, true);
+    } catch (const json::parse_error& e) {
+      std::string what = e.what();
+      throw InputError(file, "", "invalid JSON: " + what.substr(what.find(':') + 2));
+    }
+  }
+  if (overrides.empty()) return ParseScenario(doc, file);
+  json base = doc;
+  for (const std::string& o : overrides) {
+    auto [path, value] = ParseAssignment(o, "--set " + o);
+    SetJsonPath(doc, path, value, "--set " + o);
+  }
+  try {
+    return ParseScenario(doc, file);
+  } catch (const InputError& e) {
+    // Blame the override when the file alone is fine.
+    try {
+      ParseScenario(base, file);
+    } catch (const InputError&) {
+      throw e;
+    }
+    std::string what = e.what();
+    if (what.rfind(file + ": ", 0) == 0) what = what.substr(file.size() + 2);
+    std::string all;
+    for (const auto& o : overrides) all += (all.empty() ? "" : " ") + std::string("--set ") + o;
+    throw InputError(all + ": " + what);
+  }
+}
+
+json ResolvedScenarioJson(const Scenario& s) {
+  auto vec = [](const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); };
+  auto friction = [&](const FrictionParams& f) {
+    return json{{"coulomb", vec(f.coulomb)}, {"viscous", vec(f.viscous)}, {"offset", vec(f.offset)}};
+  };
+  auto nominal = [&](const NominalConfig& c) {
+    json j{{"model", c.model}, {"mass_scale", c.mass_scale}, {"friction_scale", c.friction_scale}};
+    if (c.friction) j["friction"] = friction(*c.friction);
+    return j;
+  };
+  json j;
+  j["name"] = s.name;
+  j["description"] = s.description;
+  j["model"] = s.model;
+  j["duration"] = s.duration;
+  j["seed"] = s.seed;
+  j["timestep"] = s.timestep;
+  j["integrator"] = s.integrator;
+  j["control_period_steps"] = s.control_period_steps;
+  j["report"] = s.report;
+  j["initial"] = {{"q", vec(s.q0)}, {"qd", vec(s.qd0)}, {"on_reference", s.start_on_reference}};
+  j["plant"] = {{"torque_limit", s.torque_limit}, {"friction", friction(s.friction)}};
+  j["sensors"] = {{"position", {{"noise_std", s.noise_std}, {"resolution", s.resolution}}}};
+  j["reference"] = s.reference.params;
+  j["reference"]["kind"] = s.reference.kind;
+  j["controller"] = s.controller.params;
+  j["controller"]["kind"] = s.controller.kind;
+  j["controller"]["nominal"] = nominal(s.controller.nominal);
+  j["observers"] = json::array();
+  for (const auto& o : s.observers) {
+    json oj = o.params;
+    oj["kind"] = o.kind;
+    oj["id"] = o.id;
+    oj["nominal"] = nominal(o.nominal);
+    j["observers"].push_back(oj);
+  }
+  j["log"] = {{"every", s.log_every}};
+  j["metrics"] = {{"from", s.metrics_from},
+                  {"settle_tolerance", s.settle_tolerance},
+                  {"precision_band", s.precision_band}};
+  j["video"] = {{"fps", s.video.fps},
+                {"size", std::to_string(s.video.width) + "x" + std::to_string(s.video.height)},
+                {"camera", s.video.camera}};
+  if (!s.variants.is_null()) j["variants"] = s.variants;
+  if (!s.sweep.is_null()) j["sweep"] = s.sweep;
+  j["provenance"] = {{"armbench_version", ARMBENCH_VERSION}, {"mujoco_version", mj_versionString()}};
+  return j;
+}
+
+}  // namespace armbench

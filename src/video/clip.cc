@@ -1,0 +1,135 @@
+// WriteClip / WriteStill: validation, atomic output, and the two-thread render -> encode
+// pipeline (the render thread owns the GL context; the encoder thread converts and encodes).
+#include "video/clip.h"
+
+#include <atomic>
+#include <cmath>
+#include <exception>
+#include <thread>
+
+#include "core/error.h"
+#include "video/atomic_output.h"
+#include "video/camera.h"
+#include "video/frame_queue.h"
+#include "video/frame_renderer.h"
+#include "video/gl_context.h"
+#include "video/mp4_encoder.h"
+#include "video/png_writer.h"
+#include "video/progress.h"
+
+namespace armbench::video {
+namespace {
+
+// Frames rendered ahead of the encoder: enough to absorb jitter, little memory (~1 MB each).
+constexpr int kQueuedFrames = 3;
+// One frame per 1 ms simulation step at most (armbench's timestep).
+constexpr double kMaxFps = 1000;
+
+std::string SizeText(int width, int height) {
+  return std::to_string(width) + "x" + std::to_string(height);
+}
+
+std::vector<const mjModel*> ModelsOf(const std::vector<Track>& tracks) {
+  std::vector<const mjModel*> models;
+  for (const Track& t : tracks) models.push_back(t.model);
+  return models;
+}
+
+const char* ModelName(const mjModel* m) { return m->names; }  // names[0] is the model name
+
+// Renders every clip frame on this thread and encodes on a second one, so the two overlap.
+void RenderAndEncode(FrameRenderer& renderer, Mp4Encoder& encoder, ProgressBar& progress) {
+  FrameQueue queue(kQueuedFrames, renderer.frame_bytes());
+  std::exception_ptr encoder_error;
+  std::atomic<int> encoded{0};
+  std::thread encoder_thread([&] {
+    try {
+      while (unsigned char* rgb = queue.PopFull()) {
+        encoder.Encode(rgb, /*bottom_up=*/true);
+        queue.ReleaseEmpty(rgb);
+        ++encoded;
+      }
+    } catch (...) {
+      encoder_error = std::current_exception();
+      queue.Abort();
+    }
+  });
+  try {
+    for (int k = 0; k < renderer.clip_frames(); ++k) {
+      unsigned char* rgb = queue.AcquireEmpty();
+      if (!rgb) break;  // the encoder failed; its error is rethrown below
+      renderer.RenderClipFrame(k, rgb);
+      queue.PushFull(rgb);
+      progress.Update(encoded);
+    }
+    queue.Close();
+  } catch (...) {
+    queue.Abort();
+    encoder_thread.join();
+    throw;
+  }
+  encoder_thread.join();
+  if (encoder_error) std::rethrow_exception(encoder_error);
+}
+
+}  // namespace
+
+void ValidateClipOptions(const ClipOptions& options, const std::vector<const mjModel*>& models,
+                         const std::string& origin) {
+  const std::string at = origin.empty() ? "" : origin + ": ";
+  const std::string size = SizeText(options.width, options.height);
+  if (options.width <= 0 || options.height <= 0)
+    throw InputError(at + "size " + size + ": expected positive width and height");
+  if (options.width % 2 != 0 || options.height % 2 != 0)
+    throw InputError(at + "size " + size +
+                     ": expected even width and height (H.264 yuv420p), got " + size);
+  if (!(options.fps > 0) || !std::isfinite(options.fps) || options.fps > kMaxFps) {
+    char fps[64];
+    std::snprintf(fps, sizeof(fps), "%g", options.fps);
+    throw InputError(at + "fps " + fps + ": expected a frame rate in (0, 1000] frames per " +
+                     "simulated second");
+  }
+  const GlLimits& limits = MachineGlLimits();
+  if (options.width > limits.max_width || options.height > limits.max_height)
+    throw InputError(at + "size " + size + ": above this machine's OpenGL limit " +
+                     limits.Describe());
+  if (!options.camera.empty()) {
+    for (const mjModel* m : models) {
+      if (!m || mj_name2id(m, mjOBJ_CAMERA, options.camera.c_str()) >= 0) continue;
+      const std::string names = CameraNames(m);
+      throw InputError(at + "camera '" + options.camera + "': model '" + ModelName(m) +
+                       "' has " +
+                       (names.empty() ? std::string("no cameras; omit the camera for the "
+                                                    "default free camera")
+                                      : "no such camera; valid cameras: " + names));
+    }
+  }
+}
+
+void WriteClip(const std::vector<Track>& tracks, const ClipOptions& options,
+               const std::string& path) {
+  CheckTracks(tracks);
+  ValidateClipOptions(options, ModelsOf(tracks), "");
+  AtomicOutput output(path);  // fails now, before rendering, if the path is unwritable
+  FrameRenderer renderer(tracks, options);
+  Mp4Encoder encoder(output.temp_path(), options.width, options.height, options.fps);
+  ProgressBar progress(path, renderer.clip_frames(), options.progress);
+  RenderAndEncode(renderer, encoder, progress);
+  encoder.Finish();
+  output.Commit();
+  progress.Finish();
+}
+
+void WriteStill(const std::vector<Track>& tracks, const ClipOptions& options, double t,
+                const std::string& path) {
+  CheckTracks(tracks);
+  ValidateClipOptions(options, ModelsOf(tracks), "");
+  AtomicOutput output(path);
+  FrameRenderer renderer(tracks, options);
+  std::vector<unsigned char> rgb(renderer.frame_bytes());
+  renderer.RenderNearest(t, rgb.data());
+  WritePng(output.temp_path(), options.width, options.height, rgb.data(), /*bottom_up=*/true);
+  output.Commit();
+}
+
+}  // namespace armbench::video

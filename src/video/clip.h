@@ -1,0 +1,53 @@
+// Headless clips of recorded runs. The runner records, during the run, one Frame every 1/fps
+// s of simulated time (joint angles and the numbers for the overlay, no strings, no GL); after
+// the run, this module renders the recorded frames offscreen (OSMesa) with its own mjData,
+// posing the arm with mj_kinematics (never mj_forward, which would call the controller), and
+// encodes them to H.264 MP4. Rendering therefore cannot change the run's results.
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <string>
+#include <vector>
+
+namespace armbench::video {
+
+struct Frame {
+  double t = 0;                  // simulated time [s]
+  std::vector<double> qpos;      // model qpos at t (size nq)
+  std::vector<double> values;    // overlay table, row-major: n_joints rows x columns.size()
+};
+
+struct Track {
+  const mjModel* model = nullptr;   // not owned, read-only; must outlive the call
+  std::string label;                // viewport label, e.g. "sofpd_s" or the scenario name
+  std::string subtitle;             // second line, e.g. "controller sofpd_s" / "observers ..."
+  std::vector<double> ghost_qpos;   // empty: no ghost; else a translucent arm drawn at this qpos
+  std::vector<std::string> columns; // overlay column headers, e.g. {"e [rad]"} or {"tau", "stsmo"}
+  std::vector<Frame> frames;        // in time order, one per 1/fps s of simulated time
+};
+
+struct ClipOptions {
+  int width = 640;        // whole clip width [px], even
+  int height = 480;       // whole clip height [px], even
+  double fps = 30;        // frames per simulated second
+  std::string camera;     // "" = free camera framing the whole arm; else an MJCF camera name
+  bool progress = false;  // progress bar with ETA on stderr (the CLI sets it when stderr is a tty)
+};
+
+// Validates options for these models: even sizes > 0, fps > 0, camera exists in every model.
+// `origin` prefixes messages ("--size", "video.fps", ...). Throws armbench::InputError.
+void ValidateClipOptions(const ClipOptions& options, const std::vector<const mjModel*>& models,
+                         const std::string& origin);
+
+// Renders the tracks side by side (one viewport each, with its label) into an H.264 MP4 at
+// `path`. Written to a temporary name in the same directory and renamed when complete: a
+// failure leaves no file under `path`. Throws armbench::InputError (e.g. unwritable path,
+// size above the GL limit) or std::runtime_error.
+void WriteClip(const std::vector<Track>& tracks, const ClipOptions& options, const std::string& path);
+
+// Renders one still at simulated time t (the nearest recorded frame) as PNG, same layout.
+void WriteStill(const std::vector<Track>& tracks, const ClipOptions& options, double t,
+                const std::string& path);
+
+}  // namespace armbench::video

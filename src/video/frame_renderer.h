@@ -1,0 +1,58 @@
+// Renders whole clip frames: every track in its own viewport, overlays included, read back as
+// RGB. Owns the OSMesa context, one ModelRenderContext per distinct model, and one TrackView
+// per track. All calls must come from the thread that constructed it (the GL context is
+// current there).
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "video/clip.h"
+#include "video/gl_context.h"
+#include "video/render_context.h"
+#include "video/track_view.h"
+
+namespace armbench::video {
+
+class FrameRenderer {
+ public:
+  // tracks must outlive the renderer and be valid (CheckTracks). Throws armbench::InputError
+  // if the size is above the GL limits, std::runtime_error if GL fails.
+  FrameRenderer(const std::vector<Track>& tracks, const ClipOptions& options);
+  ~FrameRenderer();
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  // Frames in the clip: the longest track's; shorter tracks hold their last frame.
+  int clip_frames() const { return clip_frames_; }
+  const GlLimits& limits() const { return limits_; }
+  size_t frame_bytes() const { return static_cast<size_t>(width_) * height_ * 3; }
+
+  // Renders clip frame k (track i shows its frame min(k, n_i - 1)) and reads it back into rgb
+  // (frame_bytes(), RGB24, rows bottom-up as OpenGL returns them). No allocation.
+  void RenderClipFrame(int k, unsigned char* rgb);
+  // Same for the frame of each track nearest to simulated time t.
+  void RenderNearest(double t, unsigned char* rgb);
+  // Renders only (no readback), for benchmarks; then ReadPixels reads it back.
+  void RenderOnly(int k);
+  void ReadPixels(unsigned char* rgb);
+
+ private:
+  void Render();  // draws frame_of_track_
+
+  int width_, height_, clip_frames_ = 0;
+  OsMesaContext gl_;
+  GlLimits limits_;
+  std::vector<std::unique_ptr<ModelRenderContext>> contexts_;
+  std::vector<std::unique_ptr<TrackView>> views_;  // views_[i] draws tracks[i]
+  std::vector<int> context_of_track_;
+  std::vector<mjrRect> viewports_;
+  std::vector<int> frame_of_track_;
+  std::vector<unsigned char> scratch_;  // one viewport, when several contexts share a frame
+};
+
+// Programming-error checks on the recorded tracks (ARMBENCH_DEMAND): at least one track, each
+// with a model, at least one frame, qpos of size nq, values of size rows x columns.
+void CheckTracks(const std::vector<Track>& tracks);
+
+}  // namespace armbench::video

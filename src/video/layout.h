@@ -1,0 +1,15 @@
+// Where each track's viewport sits in the frame.
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <vector>
+
+namespace armbench::video {
+
+// Viewports in OpenGL pixel coordinates (origin bottom-left) for n tracks in a width x height
+// frame: one row of n columns for n <= 3, else a grid of ceil(sqrt(n)) columns filled row by
+// row from the top-left. The viewports tile the frame exactly (sizes differ by at most 1 px).
+std::vector<mjrRect> TileViewports(int n, int width, int height);
+
+}  // namespace armbench::video

@@ -1,0 +1,95 @@
+#include "video/overlay.h"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace armbench::video {
+namespace {
+
+constexpr int kPad = 5;       // box padding and distance from the viewport edge [px]
+constexpr int kLineGap = 3;   // extra space between rows [px]
+constexpr int kColumnGap = 12;  // space between table columns [px]
+constexpr float kHeaderGray = 0.7f;
+
+}  // namespace
+
+const char* FormatValue(double v, char* buf, int size) {
+  std::snprintf(buf, size, "%+.3f", v);
+  return buf;
+}
+
+int TextWidth(const char* text, const mjrContext* con) {
+  int width = 0;
+  for (const char* c = text; *c; ++c) width += con->charWidth[static_cast<unsigned char>(*c)];
+  return width;
+}
+
+void DrawCaption(mjrRect viewport, const std::string& label, const std::string& subtitle,
+                 double t, const mjrContext* con) {
+  char text[mjMAXOVERLAY];
+  if (subtitle.empty())
+    std::snprintf(text, sizeof(text), "%.200s\nt = %.3f s", label.c_str(), t);
+  else
+    std::snprintf(text, sizeof(text), "%.200s\n%.200s\nt = %.3f s", label.c_str(),
+                  subtitle.c_str(), t);
+  mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, text, nullptr, con);
+}
+
+OverlayTable::OverlayTable(const std::vector<std::string>& columns,
+                           const std::vector<Frame>& frames, const mjrContext* con)
+    : columns_(columns) {
+  if (columns_.empty() || frames.empty()) return;
+  rows_ = static_cast<int>(frames.front().values.size() / columns_.size());
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "j%d", rows_);
+  label_width_ = TextWidth(buf, con);
+  column_width_.resize(columns_.size());
+  for (size_t c = 0; c < columns_.size(); ++c) column_width_[c] = TextWidth(columns_[c].c_str(), con);
+  for (const Frame& f : frames)
+    for (size_t i = 0; i < f.values.size(); ++i) {
+      const size_t c = i % columns_.size();
+      column_width_[c] =
+          std::max(column_width_[c], TextWidth(FormatValue(f.values[i], buf, sizeof(buf)), con));
+    }
+}
+
+void OverlayTable::Draw(mjrRect viewport, const std::vector<double>& values,
+                        const mjrContext* con) const {
+  if (empty()) return;
+  const int line = con->charHeight + kLineGap;
+  int width = kPad + label_width_;
+  for (int w : column_width_) width += kColumnGap + w;
+  width += kPad;
+  const int height = 2 * kPad + (rows_ + 1) * line - kLineGap;
+  const mjrRect box{viewport.left + kPad, viewport.bottom + kPad, width, height};
+  // mjr_rectangle leaves glViewport at `box`; mjr_text then places text in coordinates relative
+  // to it (0..1), so pixel positions inside the box are divided by its size.
+  mjr_rectangle(box, 0, 0, 0, 0.5f);
+  const float sx = 1.0f / width, sy = 1.0f / height;
+  // Row r (0 = header) has its text baseline cell bottom at this height from the box bottom.
+  auto row_y = [&](int r) { return height - kPad - (r + 1) * con->charHeight - r * kLineGap; };
+  char buf[64];
+  int x = kPad + label_width_;
+  for (size_t c = 0; c < columns_.size(); ++c) {
+    x += kColumnGap + column_width_[c];
+    const char* header = columns_[c].c_str();
+    mjr_text(mjFONT_NORMAL, header, con, sx * (x - TextWidth(header, con)), sy * row_y(0),
+             kHeaderGray, kHeaderGray, kHeaderGray);
+  }
+  for (int r = 0; r < rows_; ++r) {
+    std::snprintf(buf, sizeof(buf), "j%d", r + 1);
+    mjr_text(mjFONT_NORMAL, buf, con, sx * kPad, sy * row_y(r + 1), kHeaderGray, kHeaderGray,
+             kHeaderGray);
+    x = kPad + label_width_;
+    for (size_t c = 0; c < columns_.size(); ++c) {
+      x += kColumnGap + column_width_[c];
+      const size_t i = r * columns_.size() + c;
+      if (i >= values.size()) break;
+      FormatValue(values[i], buf, sizeof(buf));
+      mjr_text(mjFONT_NORMAL, buf, con, sx * (x - TextWidth(buf, con)), sy * row_y(r + 1), 1, 1,
+               1);
+    }
+  }
+}
+
+}  // namespace armbench::video

@@ -1,2 +1,0 @@
-// Replaced by the video module.
-namespace armbench {}

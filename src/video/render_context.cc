@@ -1,0 +1,44 @@
+#include "video/render_context.h"
+
+#include <stdexcept>
+#include <string>
+
+#include "core/mujoco_hooks.h"
+
+namespace armbench::video {
+
+ModelRenderContext::ModelRenderContext(const mjModel* model, int width, int height,
+                                       int fontscale)
+    : source_(model) {
+  InstallMujocoHooks();
+  copy_.reset(mj_copyModel(nullptr, model));
+  if (!copy_) throw std::runtime_error("headless rendering: cannot copy the model");
+  copy_->vis.global.offwidth = width;
+  copy_->vis.global.offheight = height;
+  mjr_defaultContext(&con_);
+  try {
+    mjr_makeContext(copy_.get(), &con_, fontscale);
+    mjr_setBuffer(mjFB_OFFSCREEN, &con_);
+  } catch (const MuJoCoError& e) {
+    mjr_freeContext(&con_);
+    throw std::runtime_error(std::string("headless rendering: ") + e.what());
+  }
+  if (con_.currentBuffer != mjFB_OFFSCREEN || con_.offWidth != width ||
+      con_.offHeight != height) {
+    mjr_freeContext(&con_);
+    throw std::runtime_error("headless rendering: cannot make a " + std::to_string(width) + "x" +
+                             std::to_string(height) + " offscreen framebuffer");
+  }
+}
+
+ModelRenderContext::~ModelRenderContext() { mjr_freeContext(&con_); }
+
+void ModelRenderContext::Select() { mjr_setBuffer(mjFB_OFFSCREEN, &con_); }
+
+int FontScaleForHeight(int height) {
+  if (height < 800) return mjFONTSCALE_100;
+  if (height < 1400) return mjFONTSCALE_150;
+  return mjFONTSCALE_200;
+}
+
+}  // namespace armbench::video

@@ -1,0 +1,113 @@
+// ResolveArm (model/arm_model.h): which MJCF models have the armbench shape (n hinge joints,
+// one plain gear-1 motor each), and that every rejection names the origin and the problem.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "core/error.h"
+#include "model/arm_model.h"
+
+namespace armbench {
+namespace {
+
+using testing::HasSubstr;
+
+// A model with the given <body> contents (joints, geoms) and <actuator> contents.
+std::string Model(const std::string& bodies, const std::string& actuators) {
+  return "<mujoco><option timestep='0.001' integrator='Euler'/><worldbody>" + bodies +
+         "</worldbody><actuator>" + actuators + "</actuator></mujoco>";
+}
+
+const char kLink[] = "<geom type='capsule' fromto='0 0 0 0 0 -0.3' size='0.02' mass='1'/>";
+
+std::string TwoHinges() {
+  return std::string("<body name='a'><joint name='j1' type='hinge' axis='0 1 0'/>") + kLink +
+         "<body name='b' pos='0 0 -0.3'><joint name='j2' type='hinge' axis='0 1 0'/>" + kLink +
+         "</body></body>";
+}
+
+// Runs ResolveArm on the inline model and returns the error message ("" if accepted).
+std::string Rejection(const std::string& xml) {
+  MjModelPtr m = LoadMjcfString(xml);
+  try {
+    ResolveArm(m.get(), "inline.xml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ArmLayout, AcceptsOneDofPendulum) {
+  MjModelPtr m = LoadMjcfString(Model(
+      std::string("<body><joint name='swing' type='hinge' axis='0 1 0'/>") + kLink + "</body>",
+      "<motor joint='swing' gear='1' ctrllimited='true' ctrlrange='-4 2.5'/>"));
+  const ArmLayout L = ResolveArm(m.get(), "pendulum");
+  ASSERT_EQ(L.n, 1);
+  EXPECT_EQ(L.joint_names[0], "swing");
+  EXPECT_EQ(L.actuator_of_joint[0], 0);
+  EXPECT_DOUBLE_EQ(L.tau_max[0], 2.5);  // the smaller of |lower| and |upper|
+}
+
+TEST(ArmLayout, UnlimitedMotorHasInfiniteTorqueLimit) {
+  MjModelPtr m = LoadMjcfString(
+      Model(std::string("<body><joint name='swing' type='hinge'/>") + kLink + "</body>",
+            "<motor joint='swing' gear='1'/>"));
+  EXPECT_TRUE(std::isinf(ResolveArm(m.get(), "pendulum").tau_max[0]));
+}
+
+TEST(ArmLayout, ResolvesActuatorsListedOutOfJointOrder) {
+  MjModelPtr m = LoadMjcfString(Model(TwoHinges(),
+                                      "<motor joint='j2' ctrllimited='true' ctrlrange='-3 3'/>"
+                                      "<motor joint='j1' ctrllimited='true' ctrlrange='-7 7'/>"));
+  const ArmLayout L = ResolveArm(m.get(), "two");
+  EXPECT_EQ(L.actuator_of_joint[0], 1);
+  EXPECT_EQ(L.actuator_of_joint[1], 0);
+  EXPECT_DOUBLE_EQ(L.tau_max[0], 7);
+  EXPECT_DOUBLE_EQ(L.tau_max[1], 3);
+}
+
+TEST(ArmLayout, RejectsSlideJoint) {
+  const std::string why = Rejection(
+      Model(std::string("<body><joint name='rail' type='slide' axis='1 0 0'/>") + kLink + "</body>",
+            "<motor joint='rail'/>"));
+  EXPECT_THAT(why, HasSubstr("inline.xml"));
+  EXPECT_THAT(why, HasSubstr("not a hinge"));
+}
+
+TEST(ArmLayout, RejectsFreeJoint) {
+  const std::string why =
+      Rejection(Model(std::string("<body><freejoint name='float'/>") + kLink + "</body>", ""));
+  EXPECT_THAT(why, HasSubstr("inline.xml"));
+  EXPECT_THAT(why, HasSubstr("expected only hinge joints"));
+  EXPECT_THAT(why, HasSubstr("nq=7 nv=6"));
+}
+
+TEST(ArmLayout, RejectsMissingActuator) {
+  const std::string why = Rejection(Model(TwoHinges(), "<motor joint='j1'/>"));
+  EXPECT_THAT(why, HasSubstr("inline.xml"));
+  EXPECT_THAT(why, HasSubstr("one motor actuator per joint (2), got 1"));
+}
+
+TEST(ArmLayout, RejectsGearOtherThanOne) {
+  const std::string why =
+      Rejection(Model(TwoHinges(), "<motor joint='j1'/><motor joint='j2' gear='100'/>"));
+  EXPECT_THAT(why, HasSubstr("actuator 1"));
+  EXPECT_THAT(why, HasSubstr("gear != 1"));
+}
+
+TEST(ArmLayout, RejectsTwoActuatorsOnOneJoint) {
+  const std::string why = Rejection(Model(TwoHinges(), "<motor joint='j1'/><motor joint='j1'/>"));
+  EXPECT_THAT(why, HasSubstr("inline.xml"));
+  EXPECT_THAT(why, HasSubstr("joint j1 has two actuators"));
+}
+
+TEST(ArmLayout, RejectsPositionServo) {
+  const std::string why =
+      Rejection(Model(TwoHinges(), "<motor joint='j1'/><position joint='j2' kp='10'/>"));
+  EXPECT_THAT(why, HasSubstr("actuator 1 is not a plain motor"));
+}
+
+}  // namespace
+}  // namespace armbench

@@ -1,0 +1,97 @@
+// Synchronization matrix T (controller paper eq. (11)) and the SOFPD+S torque bound and gain
+// condition (eq. (21)-(23)).
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+
+#include "math/synchronization.h"
+
+namespace armbench {
+namespace {
+
+TEST(SynchronizationMatrix, ExactEntriesForThreeAxes) {
+  Eigen::Matrix3d want;
+  want << 2, -1, -1,  //
+      -1, 2, -1,      //
+      -1, -1, 2;
+  EXPECT_EQ(SynchronizationMatrix(3), Eigen::MatrixXd(want));
+}
+
+TEST(SynchronizationMatrix, TwoAxesApplyTheFormulaLiterally) {
+  // Both neighbours of each axis are the other one: E_1 = 2 e_1 - e_2 - e_2.
+  Eigen::Matrix2d want;
+  want << 2, -2, -2, 2;
+  EXPECT_EQ(SynchronizationMatrix(2), Eigen::MatrixXd(want));
+}
+
+TEST(SynchronizationMatrix, SixAxesCyclicBand) {
+  const Eigen::MatrixXd T = SynchronizationMatrix(6);
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) {
+      const int d = (j - i + 6) % 6;
+      const double want = d == 0 ? 2.0 : (d == 1 || d == 5) ? -1.0 : 0.0;
+      EXPECT_EQ(T(i, j), want) << i << "," << j;
+    }
+}
+
+TEST(SynchronizationMatrix, SymmetricPsdRowsSumToZero) {
+  for (int n : {2, 3, 6}) {
+    const Eigen::MatrixXd T = SynchronizationMatrix(n);
+    EXPECT_EQ((T - T.transpose()).norm(), 0.0) << n;
+    const Eigen::VectorXd eig = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(T).eigenvalues();
+    EXPECT_GE(eig.minCoeff(), -1e-12) << n;
+    EXPECT_NEAR(eig.minCoeff(), 0.0, 1e-12) << n;  // e = const is never "out of sync"
+    EXPECT_NEAR(T.rowwise().sum().cwiseAbs().maxCoeff(), 0.0, 0.0) << n;
+  }
+}
+
+TEST(TorqueBound, PaperGainsHandComputed) {
+  // Section 4: kappa_g = [0, 3.085, 0.990], Kp = diag(10, 6, 6), Kd = diag(14, 6, 6),
+  // Ke = diag(8, 8, 8), lambda = 0.2.
+  const Eigen::Vector3d kappa(0, 3.085, 0.990), kp(10, 6, 6), kd(14, 6, 6), ke(8, 8, 8);
+  const Eigen::VectorXd b = TorqueBound(kappa, kp, kd, ke, 0.2);
+  // joint 1: 0 + 10 + 14 + 1.4*8 + 0.2*8 + 0.2*8 = 38.4
+  // joint 2: 3.085 + 6 + 6 + 11.2 + 1.6 + 1.6 = 29.485
+  // joint 3: 0.990 + 6 + 6 + 11.2 + 1.6 + 1.6 = 27.39
+  EXPECT_NEAR(b[0], 38.4, 1e-12);
+  EXPECT_NEAR(b[1], 29.485, 1e-12);
+  EXPECT_NEAR(b[2], 27.39, 1e-12);
+  const Eigen::Vector3d tau_max(50, 30, 30);
+  EXPECT_TRUE(GainConditionHolds(kappa, kp, kd, ke, 0.2, tau_max));  // eq. (23)
+  // Joint 2 has 0.515 N m to spare: kp_2 = 6.5 passes (29.985), 6.53 fails (30.015).
+  EXPECT_TRUE(GainConditionHolds(kappa, Eigen::Vector3d(10, 6.5, 6), kd, ke, 0.2, tau_max));
+  EXPECT_FALSE(GainConditionHolds(kappa, Eigen::Vector3d(10, 6.53, 6), kd, ke, 0.2, tau_max));
+  EXPECT_FALSE(GainConditionHolds(kappa, kp, kd, ke, 0.3, tau_max));  // 3.085+12+8*1.6+8*.6
+}
+
+TEST(TorqueBound, NeighboursAreCyclicAndPerJoint) {
+  // Different ke per joint: joint 1's neighbours are joints 2 and 3 (= n).
+  const Eigen::Vector3d zero(0, 0, 0), ke(1, 2, 4);
+  const Eigen::VectorXd b = TorqueBound(zero, zero, zero, ke, 0.5);
+  EXPECT_NEAR(b[0], 2 * 1 + 0.5 * 4 + 0.5 * 2, 1e-15);
+  EXPECT_NEAR(b[1], 2 * 2 + 0.5 * 1 + 0.5 * 4, 1e-15);
+  EXPECT_NEAR(b[2], 2 * 4 + 0.5 * 2 + 0.5 * 1, 1e-15);
+  // n = 2: both neighbours are the other joint.
+  const Eigen::VectorXd b2 = TorqueBound(Eigen::Vector2d(0, 0), Eigen::Vector2d(0, 0),
+                                         Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 2), 0.5);
+  EXPECT_NEAR(b2[0], 4.0, 1e-15);
+  EXPECT_NEAR(b2[1], 5.0, 1e-15);
+}
+
+TEST(TorqueBound, Lemma3IsTheTightRowBoundOfTheSynchronizationTerm) {
+  // max over |s_j| <= 1 of |((I + lambda T)^T Ke s)_i| is the absolute row sum; eq. (21) must
+  // equal it (it is attained by a sign pattern), for n = 2, 3, 6 and unequal gains.
+  for (int n : {2, 3, 6}) {
+    Eigen::VectorXd ke(n);
+    for (int i = 0; i < n; ++i) ke[i] = 1.0 + 0.7 * i;
+    const double lambda = 0.35;
+    const Eigen::MatrixXd C = Eigen::MatrixXd::Identity(n, n) + lambda * SynchronizationMatrix(n);
+    const Eigen::MatrixXd M = C.transpose() * ke.asDiagonal();
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
+    const Eigen::VectorXd b = TorqueBound(zero, zero, zero, ke, lambda);
+    for (int i = 0; i < n; ++i) EXPECT_NEAR(b[i], M.row(i).cwiseAbs().sum(), 1e-12) << n;
+  }
+}
+
+}  // namespace
+}  // namespace armbench

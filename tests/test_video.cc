@@ -1,0 +1,478 @@
+// Headless clips: write MP4s and PNGs of synthetic tracks, decode them back with
+// libavformat/libavcodec and libpng, and check what a viewer would see.
+#include <gtest/gtest.h>
+
+extern "C" {
+#include <libavcodec/avcodec.h>
+#include <libavformat/avformat.h>
+#include <libswscale/swscale.h>
+}
+#include <png.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+#include "model/arm_model.h"
+#include "video/atomic_output.h"
+#include "video/camera.h"
+#include "video/clip.h"
+#include "video/layout.h"
+#include "video/progress.h"
+
+namespace armbench::video {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A 3-link arm over a finite, saturated green floor with nothing else in the scene: the
+// background (no skybox) renders black, so "green at the bottom, dark at the top" means upright.
+constexpr const char* kTestArm = R"(
+<mujoco model="test_arm">
+  <worldbody>
+    <light pos="0 0 3" dir="0 0 -1" directional="true"/>
+    <camera name="side" pos="0 -2.5 0.6" xyaxes="1 0 0 0 0.2 1"/>
+    <geom name="floor" type="plane" size="1.5 1.5 0.1" rgba="0.1 0.8 0.1 1"/>
+    <body name="l1" pos="0 0 0.05">
+      <joint name="j1" type="hinge" axis="0 0 1"/>
+      <geom type="capsule" fromto="0 0 0 0 0 0.4" size="0.05" rgba="0.9 0.3 0.3 1"/>
+      <body name="l2" pos="0 0 0.4">
+        <joint name="j2" type="hinge" axis="0 1 0"/>
+        <geom type="capsule" fromto="0 0 0 0.35 0 0" size="0.04" rgba="0.3 0.3 0.9 1"/>
+        <body name="l3" pos="0.35 0 0">
+          <joint name="j3" type="hinge" axis="0 1 0"/>
+          <geom type="capsule" fromto="0 0 0 0.3 0 0" size="0.035" rgba="0.9 0.9 0.3 1"/>
+        </body>
+      </body>
+    </body>
+  </worldbody>
+  <actuator>
+    <motor joint="j1"/><motor joint="j2"/><motor joint="j3"/>
+  </actuator>
+</mujoco>)";
+
+constexpr double kFps = 30;
+constexpr double kSeconds = 2;
+
+// Every joint moves: q_i = A_i sin(2 pi f_i t + phase_i) with incommensurate frequencies, so the
+// arm never stands still. The overlay table shows q and q/2 if `with_table`.
+Track SineTrack(const mjModel* m, const std::string& label, double phase, bool with_table) {
+  Track track;
+  track.model = m;
+  track.label = label;
+  track.subtitle = "controller test";
+  if (with_table) track.columns = {"q [rad]", "q/2"};
+  const int frames = static_cast<int>(std::lround(kSeconds * kFps));
+  for (int k = 0; k < frames; ++k) {
+    Frame f;
+    f.t = k / kFps;
+    for (int i = 0; i < m->nq; ++i) {
+      const double q = (0.6 + 0.2 * i) * std::sin(2 * M_PI * (0.5 + 0.2 * i) * f.t + phase + i);
+      f.qpos.push_back(q);
+      if (with_table) f.values.insert(f.values.end(), {q, q / 2});
+    }
+    track.frames.push_back(f);
+  }
+  return track;
+}
+
+class TempDir {
+ public:
+  TempDir() {
+    char pattern[] = "/tmp/armbench_video_XXXXXX";
+    path_ = mkdtemp(pattern);
+  }
+  ~TempDir() { fs::remove_all(path_); }
+  std::string operator/(const std::string& name) const { return path_ + "/" + name; }
+  const std::string& path() const { return path_; }
+  std::vector<std::string> Entries() const {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(path_)) names.push_back(e.path().filename());
+    return names;
+  }
+
+ private:
+  std::string path_;
+};
+
+// An RGB24 image, rows top-down.
+struct Image {
+  int width = 0, height = 0;
+  std::vector<unsigned char> rgb;
+  const unsigned char* At(int x, int y) const { return &rgb[(size_t(y) * width + x) * 3]; }
+};
+
+struct Video {
+  std::string codec;
+  int width = 0, height = 0;
+  AVPixelFormat pix_fmt = AV_PIX_FMT_NONE;
+  double fps = 0;
+  std::vector<Image> frames;
+};
+
+// Decodes every frame to RGB24 with libavformat/libavcodec/libswscale.
+Video Decode(const std::string& path) {
+  Video v;
+  AVFormatContext* format = nullptr;
+  if (avformat_open_input(&format, path.c_str(), nullptr, nullptr) < 0) return v;
+  avformat_find_stream_info(format, nullptr);
+  const int s = av_find_best_stream(format, AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
+  if (s < 0) {
+    avformat_close_input(&format);
+    return v;
+  }
+  const AVCodecParameters* par = format->streams[s]->codecpar;
+  v.codec = avcodec_get_name(par->codec_id);
+  v.width = par->width;
+  v.height = par->height;
+  v.pix_fmt = static_cast<AVPixelFormat>(par->format);
+  v.fps = av_q2d(format->streams[s]->avg_frame_rate);
+  const AVCodec* codec = avcodec_find_decoder(par->codec_id);
+  AVCodecContext* decoder = avcodec_alloc_context3(codec);
+  avcodec_parameters_to_context(decoder, par);
+  avcodec_open2(decoder, codec, nullptr);
+  AVPacket* packet = av_packet_alloc();
+  AVFrame* frame = av_frame_alloc();
+  SwsContext* sws = nullptr;
+  auto drain = [&] {
+    while (avcodec_receive_frame(decoder, frame) == 0) {
+      sws = sws_getCachedContext(sws, frame->width, frame->height,
+                                 static_cast<AVPixelFormat>(frame->format), frame->width,
+                                 frame->height, AV_PIX_FMT_RGB24, SWS_BILINEAR, nullptr, nullptr,
+                                 nullptr);
+      Image image;
+      image.width = frame->width;
+      image.height = frame->height;
+      image.rgb.resize(size_t(image.width) * image.height * 3);
+      uint8_t* dst[1] = {image.rgb.data()};
+      int dst_stride[1] = {3 * image.width};
+      sws_scale(sws, frame->data, frame->linesize, 0, frame->height, dst, dst_stride);
+      v.frames.push_back(std::move(image));
+    }
+  };
+  while (av_read_frame(format, packet) >= 0) {
+    if (packet->stream_index == s) avcodec_send_packet(decoder, packet);
+    av_packet_unref(packet);
+    drain();
+  }
+  avcodec_send_packet(decoder, nullptr);
+  drain();
+  sws_freeContext(sws);
+  av_frame_free(&frame);
+  av_packet_free(&packet);
+  avcodec_free_context(&decoder);
+  avformat_close_input(&format);
+  return v;
+}
+
+// Reads an 8-bit RGB PNG with libpng (simplified API). Empty image on failure.
+Image ReadPng(const std::string& path) {
+  Image image;
+  png_image png;
+  std::memset(&png, 0, sizeof(png));
+  png.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&png, path.c_str())) return image;
+  EXPECT_EQ(png.format & PNG_FORMAT_FLAG_COLOR, PNG_FORMAT_FLAG_COLOR);
+  png.format = PNG_FORMAT_RGB;
+  image.width = png.width;
+  image.height = png.height;
+  image.rgb.resize(PNG_IMAGE_SIZE(png));
+  if (!png_image_finish_read(&png, nullptr, image.rgb.data(), 0, nullptr)) return Image{};
+  return image;
+}
+
+double Luma(const unsigned char* p) { return 0.299 * p[0] + 0.587 * p[1] + 0.114 * p[2]; }
+
+// Luma variance over the columns [x0, x1) of the image.
+double LumaVariance(const Image& im, int x0, int x1) {
+  double sum = 0, sum2 = 0, n = 0;
+  for (int y = 0; y < im.height; ++y)
+    for (int x = x0; x < x1; ++x) {
+      const double l = Luma(im.At(x, y));
+      sum += l;
+      sum2 += l * l;
+      ++n;
+    }
+  return sum2 / n - (sum / n) * (sum / n);
+}
+double LumaVariance(const Image& im) { return LumaVariance(im, 0, im.width); }
+
+// Mean |luma difference| over rows [y0, height): below the top-left caption.
+double MeanLumaDifference(const Image& a, const Image& b, int y0) {
+  double sum = 0, n = 0;
+  for (int y = y0; y < a.height; ++y)
+    for (int x = 0; x < a.width; ++x, ++n) sum += std::fabs(Luma(a.At(x, y)) - Luma(b.At(x, y)));
+  return sum / n;
+}
+
+// Mean "greenness" G - max(R, B) over rows [y0, y1): large on the test floor, ~0 on the black
+// background and on the red/blue/yellow arm.
+double Greenness(const Image& im, int y0, int y1) {
+  double sum = 0, n = 0;
+  for (int y = y0; y < y1; ++y)
+    for (int x = 0; x < im.width; ++x, ++n) {
+      const unsigned char* p = im.At(x, y);
+      sum += p[1] - std::max(p[0], p[2]);
+    }
+  return sum / n;
+}
+
+// Upright: the floor (green) fills the bottom quarter, the top quarter is background. A
+// flipped image (rows bottom-up) would swap them. Holds for the free camera looking down at
+// -20 deg: its top edge ray points above the horizon, its bottom edge hits the floor near the
+// arm's base.
+void ExpectUpright(const Image& im) {
+  const double bottom = Greenness(im, im.height * 3 / 4, im.height);
+  const double top = Greenness(im, 0, im.height / 4);
+  EXPECT_GT(bottom, 40) << "bottom quarter should show the green floor";
+  EXPECT_LT(top, 10) << "top quarter should show the black background";
+}
+
+class VideoTest : public ::testing::Test {
+ protected:
+  void SetUp() override { arm_ = LoadMjcfString(kTestArm); }
+  MjModelPtr arm_;
+  TempDir dir_;
+};
+
+TEST_F(VideoTest, ClipOfMovingArmDecodesAsUprightH264) {
+  ClipOptions options;
+  options.width = 320;
+  options.height = 240;
+  options.fps = kFps;
+  const std::vector<Track> tracks = {SineTrack(arm_.get(), "sine", 0, /*with_table=*/false)};
+  const std::string path = dir_ / "clip.mp4";
+  WriteClip(tracks, options, path);
+  EXPECT_EQ(dir_.Entries(), std::vector<std::string>{"clip.mp4"});  // no temporary left
+
+  const Video v = Decode(path);
+  EXPECT_EQ(v.codec, "h264");
+  EXPECT_EQ(v.width, 320);
+  EXPECT_EQ(v.height, 240);
+  EXPECT_EQ(v.pix_fmt, AV_PIX_FMT_YUV420P);
+  EXPECT_NEAR(v.fps, kFps, 1e-6);
+  ASSERT_NEAR(static_cast<double>(v.frames.size()), kSeconds * kFps, 1);
+  EXPECT_GT(LumaVariance(v.frames.front()), 100);
+  EXPECT_GT(LumaVariance(v.frames.back()), 100);
+  ExpectUpright(v.frames.front());
+  ExpectUpright(v.frames.back());
+  // The arm moves every frame (measured: mean difference >= ~0.5 luma levels per pixel; the
+  // encoder's noise between identical frames is < 0.05).
+  double smallest = 1e9;
+  for (size_t k = 1; k < v.frames.size(); ++k)
+    smallest = std::min(smallest, MeanLumaDifference(v.frames[k - 1], v.frames[k], 240 * 3 / 10));
+  EXPECT_GT(smallest, 0.15);
+  // Rendering used a copy of the model: the caller's offscreen size is untouched.
+  EXPECT_EQ(arm_->vis.global.offwidth, 640);
+}
+
+TEST_F(VideoTest, SideBySideShowsEveryTrack) {
+  ClipOptions options;
+  options.width = 320;
+  options.height = 240;
+  // Track 2 uses a second copy of the model (its own render context) and has a ghost.
+  MjModelPtr other = LoadMjcfString(kTestArm);
+  std::vector<Track> tracks = {SineTrack(arm_.get(), "left", 0, true),
+                               SineTrack(other.get(), "right", 2.0, true)};
+  tracks[1].ghost_qpos = {0.5, -0.5, 0.5};
+  const std::string path = dir_ / "pair.mp4";
+  WriteClip(tracks, options, path);
+  const Video v = Decode(path);
+  ASSERT_NEAR(static_cast<double>(v.frames.size()), kSeconds * kFps, 1);
+  for (const Image* im : {&v.frames.front(), &v.frames.back()}) {
+    EXPECT_GT(LumaVariance(*im, 0, 160), 100) << "left viewport blank";
+    EXPECT_GT(LumaVariance(*im, 160, 320), 100) << "right viewport blank";
+    ExpectUpright(*im);
+  }
+  // The two halves show different poses.
+  double difference = 0;
+  const Image& im = v.frames[v.frames.size() / 2];
+  for (int y = 0; y < im.height; ++y)
+    for (int x = 0; x < 160; ++x) difference += std::fabs(Luma(im.At(x, y)) - Luma(im.At(x + 160, y)));
+  EXPECT_GT(difference / (160.0 * 240), 2);
+}
+
+TEST_F(VideoTest, StillIsAnUprightPngOfTheRequestedSize) {
+  ClipOptions options;
+  options.width = 256;
+  options.height = 192;
+  const std::vector<Track> tracks = {SineTrack(arm_.get(), "still", 0, true)};
+  const std::string path = dir_ / "still.png";
+  WriteStill(tracks, options, 1.0, path);
+  EXPECT_EQ(dir_.Entries(), std::vector<std::string>{"still.png"});
+  const Image im = ReadPng(path);
+  ASSERT_EQ(im.width, 256);
+  ASSERT_EQ(im.height, 192);
+  EXPECT_GT(LumaVariance(im), 100);
+  ExpectUpright(im);
+}
+
+TEST_F(VideoTest, NamedCameraRenders) {
+  ClipOptions options;
+  options.width = 160;
+  options.height = 120;
+  options.camera = "side";
+  const std::vector<Track> tracks = {SineTrack(arm_.get(), "side", 0, false)};
+  WriteStill(tracks, options, 0.5, dir_ / "side.png");
+  const Image im = ReadPng(dir_ / "side.png");
+  ASSERT_EQ(im.width, 160);
+  EXPECT_GT(LumaVariance(im), 100);
+}
+
+TEST_F(VideoTest, Er3ClipWithTableAndFrontCamera) {
+  const std::string er3 = std::string(ARMBENCH_SOURCE_DIR) + "/models/er3.xml";
+  if (!fs::exists(er3)) GTEST_SKIP() << er3 << " not present";
+  MjModelPtr m = LoadMjcf(er3, "test");
+  ClipOptions options;  // 640x480 at 30 fps
+  options.camera = mj_name2id(m.get(), mjOBJ_CAMERA, "front") >= 0 ? "front" : "";
+  Track track;
+  track.model = m.get();
+  track.label = "er3";
+  track.columns = {"e [rad]", "tau"};
+  for (int k = 0; k < 15; ++k) {
+    Frame f;
+    f.t = k / 30.0;
+    for (int i = 0; i < m->nq; ++i) {
+      f.qpos.push_back(0.5 * std::sin(2 * M_PI * f.t + i));
+      f.values.insert(f.values.end(), {0.01 * i, -10.0 * i});
+    }
+    track.frames.push_back(f);
+  }
+  WriteClip({track}, options, dir_ / "er3.mp4");
+  const Video v = Decode(dir_ / "er3.mp4");
+  EXPECT_EQ(v.width, 640);
+  EXPECT_EQ(v.height, 480);
+  ASSERT_EQ(v.frames.size(), 15u);
+  EXPECT_GT(LumaVariance(v.frames.front()), 100);
+}
+
+// Runs f, expects an InputError whose message contains every needle, and no file in dir.
+template <class F>
+void ExpectInputError(F f, const std::vector<std::string>& needles, const TempDir& dir) {
+  try {
+    f();
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    for (const std::string& needle : needles)
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos)
+          << "'" << e.what() << "' lacks '" << needle << "'";
+  }
+  EXPECT_TRUE(dir.Entries().empty()) << "left " << dir.Entries().front();
+}
+
+TEST_F(VideoTest, BadOptionsAreInputErrorsAndLeaveNoFile) {
+  const std::vector<Track> tracks = {SineTrack(arm_.get(), "bad", 0, false)};
+  const std::string path = dir_ / "bad.mp4";
+  ClipOptions odd;
+  odd.width = 641;
+  ExpectInputError([&] { WriteClip(tracks, odd, path); },
+                   {"641x480", "expected even width and height (H.264 yuv420p)"}, dir_);
+  ExpectInputError([&] { WriteStill(tracks, odd, 0, dir_ / "bad.png"); }, {"641x480"}, dir_);
+  for (double fps : {0.0, -30.0, std::nan("")}) {
+    ClipOptions bad_fps;
+    bad_fps.fps = fps;
+    ExpectInputError([&] { WriteClip(tracks, bad_fps, path); }, {"fps", "expected a frame rate"},
+                     dir_);
+  }
+  ClipOptions camera;
+  camera.camera = "nope";
+  ExpectInputError([&] { WriteClip(tracks, camera, path); },
+                   {"camera 'nope'", "test_arm", "valid cameras: side"}, dir_);
+  ClipOptions huge;
+  huge.width = 40000;
+  ExpectInputError([&] { WriteClip(tracks, huge, path); },
+                   {"40000x480", "above this machine's OpenGL limit", "GL_MAX_RENDERBUFFER_SIZE"},
+                   dir_);
+  // The origin prefixes ValidateClipOptions' messages.
+  ExpectInputError([&] { ValidateClipOptions(odd, {arm_.get()}, "--video"); },
+                   {"--video: size 641x480"}, dir_);
+}
+
+TEST_F(VideoTest, UnwritableOutputIsAnInputErrorBeforeRendering) {
+  const std::vector<Track> tracks = {SineTrack(arm_.get(), "bad", 0, false)};
+  const std::string missing_dir = dir_ / "no/such/dir/clip.mp4";
+  ExpectInputError([&] { WriteClip(tracks, ClipOptions{}, missing_dir); },
+                   {missing_dir + ": cannot write: No such file or directory"}, dir_);
+  ExpectInputError([&] { WriteClip(tracks, ClipOptions{}, "/proc/x/y.mp4"); },
+                   {"/proc/x/y.mp4: cannot write:"}, dir_);
+  fs::create_directory(dir_ / "sub");
+  try {
+    WriteStill(tracks, ClipOptions{}, 0, dir_ / "sub");
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("is a directory"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(dir_.Entries(), std::vector<std::string>{"sub"});
+  EXPECT_TRUE(fs::is_empty(dir_ / "sub"));
+}
+
+TEST(AtomicOutput, RemovesTheTemporaryUnlessCommitted) {
+  TempDir dir;
+  const std::string path = dir / "out.bin";
+  {
+    AtomicOutput output(path);
+    EXPECT_EQ(output.temp_path(), path + ".tmp-" + std::to_string(getpid()));
+    EXPECT_TRUE(fs::exists(output.temp_path()));
+    EXPECT_FALSE(fs::exists(path));
+  }  // a failure: destroyed without Commit
+  EXPECT_TRUE(dir.Entries().empty());
+  {
+    AtomicOutput output(path);
+    std::FILE* f = std::fopen(output.temp_path().c_str(), "w");
+    std::fputs("new", f);
+    std::fclose(f);
+    output.Commit();
+  }
+  EXPECT_EQ(dir.Entries(), std::vector<std::string>{"out.bin"});
+  EXPECT_EQ(fs::file_size(path), 3u);
+}
+
+TEST(Layout, TilesTheFrame) {
+  auto two = TileViewports(2, 640, 480);
+  ASSERT_EQ(two.size(), 2u);
+  EXPECT_EQ((std::vector<int>{two[0].left, two[0].bottom, two[0].width, two[0].height}),
+            (std::vector<int>{0, 0, 320, 480}));
+  EXPECT_EQ((std::vector<int>{two[1].left, two[1].bottom, two[1].width, two[1].height}),
+            (std::vector<int>{320, 0, 320, 480}));
+  // 4 tracks: 2x2 grid, track 0 top-left (OpenGL y points up: bottom = 240).
+  auto four = TileViewports(4, 640, 480);
+  EXPECT_EQ((std::vector<int>{four[0].left, four[0].bottom}), (std::vector<int>{0, 240}));
+  EXPECT_EQ((std::vector<int>{four[3].left, four[3].bottom}), (std::vector<int>{320, 0}));
+  // 5 tracks in 3 columns x 2 rows of a 100x50 frame: widths 33/33/34, no gap or overlap.
+  auto five = TileViewports(5, 100, 50);
+  long area = 0;
+  for (const mjrRect& r : five) area += long(r.width) * r.height;
+  EXPECT_EQ(area, 100L * 50 - 34 * 25);  // the 6th cell (bottom right) is empty
+  EXPECT_EQ(five[2].width, 34);
+}
+
+TEST(Camera, FramingDistanceFitsTheBoxCorners) {
+  // Cube of half-side 1 at the origin seen head-on (azimuth 0, elevation 0) with a 90 deg
+  // field of view and aspect 1: the near corners (depth D - 1) need D - 1 >= 1, so D = 2,
+  // times the 10 % margin.
+  Bounds box;
+  const double lo[3] = {-1, -1, -1}, hi[3] = {1, 1, 1};
+  box.Add(lo, 0);
+  box.Add(hi, 0);
+  const mjvCamera cam = FramingCamera(box, 90, 1, 0, 0);
+  EXPECT_EQ(cam.type, mjCAMERA_FREE);
+  EXPECT_NEAR(cam.distance, 2.2, 1e-12);
+  EXPECT_NEAR(cam.lookat[2], 0, 1e-12);
+  // A viewport half as wide: horizontal tan = 0.5, so D - 1 >= 1 / 0.5 and D = 3.
+  EXPECT_NEAR(FramingCamera(box, 90, 0.5, 0, 0).distance, 3.3, 1e-12);
+}
+
+TEST(Progress, LineShowsPercentCountsAndEta) {
+  const std::string line = ProgressBar::Line("clip.mp4", 30, 60, 1.0);
+  EXPECT_NE(line.find("clip.mp4 [##########..........]"), std::string::npos) << line;
+  EXPECT_NE(line.find(" 50%  30/60 frames  30.0 fps  ETA 0:01"), std::string::npos) << line;
+}
+
+}  // namespace
+}  // namespace armbench::video
