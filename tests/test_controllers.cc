@@ -1,7 +1,7 @@
 // The five position controllers of the controller paper (Wang, Ji, Zhai 2023) and their shared
-// law: Sig/Sat hand values, each law's torque and filter step against hand-computed numbers
-// (tools: the expected literals below were computed independently, term by term, from
-// eq. (16)-(18), (38)-(44)), parameter validation and the registry.
+// law: Sig/Sat hand values, each law's torque and filter step against numbers computed by
+// hand, term by term, from eq. (16)-(18) and (38)-(44) (outside this code base), parameter
+// validation and the registry.
 #include <gtest/gtest.h>
 
 #include <cmath>

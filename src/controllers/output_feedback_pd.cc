@@ -61,6 +61,7 @@ void OutputFeedbackPd::Update(const ControlInput& in, Eigen::Ref<Eigen::VectorXd
   const Eigen::VectorXd& q = *in.q_meas;
   const Eigen::VectorXd& q_d = *in.q_ref;  // constant set-point: regulation, not tracking
   const Eigen::Index n = q.size();
+  ARMBENCH_DEMAND(n == qc_.size() && q_d.size() == n && tau.size() == n);
   const Shape& F = law_.feedback;
   const Shape& Phi = law_.filter;
   nominal_->Gravity(q, g_);  // g(q) of the controller's model at the measured angle

@@ -39,8 +39,8 @@ std::string Join(const std::vector<double>& v, const char* fmt) {
   return s;
 }
 
-// RMS against the true velocity and roughness (RMS of sample-to-sample change) of a velocity
-// estimate, over rows [from, rows).
+// RMS error against the true velocity, and roughness: the RMS of the sample-to-sample change
+// of that error (the estimate's own jitter, with the true motion taken out), over [from, rows).
 void VelocityStats(const Record& r, long from, int n, const std::function<double(long, int)>& est,
                    std::vector<double>& rms, std::vector<double>& rough) {
   rms.assign(n, 0.0);
@@ -49,7 +49,7 @@ void VelocityStats(const Record& r, long from, int n, const std::function<double
   for (long k = std::max(from, 1L); k < r.rows; ++k, ++count) {
     for (int j = 0; j < n; ++j) {
       const double e = est(k, j) - r.At(k, r.layout.qd + j);
-      const double dv = est(k, j) - est(k - 1, j);
+      const double dv = e - (est(k - 1, j) - r.At(k - 1, r.layout.qd + j));
       rms[j] += e * e;
       rough[j] += dv * dv;
     }
@@ -188,7 +188,7 @@ void AnalyzeObserverRun(const PreparedRun& run, const Record& r, json& metrics, 
   }
   int smoother = 0;
   for (int j = 0; j < n; ++j) smoother += v_rough[j] < fd_rough[j];
-  claims.push_back(Claim("T4", "STSMO velocity estimate smoother than the finite difference (roughness = RMS of sample-to-sample change)",
+  claims.push_back(Claim("T4", "STSMO velocity estimate smoother than the finite difference (roughness = RMS of the sample-to-sample change of the estimation error)",
                          "smoother (Fig. 4, joints 1 and 3)",
                          "smoother on " + std::to_string(smoother) + " of " + std::to_string(n) + " joints; roughness stsmo " +
                              Join(v_rough, "%.3g") + " vs fd " + Join(fd_rough, "%.3g") + " rad/s",
