@@ -65,8 +65,10 @@
   </default>
 
   <worldbody>
-    <light name="key" pos="1.0 0.8 2.5" dir="-0.35 -0.3 -1" directional="true" diffuse="0.8 0.8 0.8"/>
-    <light name="fill" pos="-1.0 -1.0 2.0" dir="0.4 0.4 -1" directional="true" diffuse="0.3 0.3 0.3"/>
+    <light name="key" pos="1.0 0.8 2.5" dir="-0.35 -0.3 -1" directional="true"
+           diffuse="0.8 0.8 0.8"/>
+    <light name="fill" pos="-1.0 -1.0 2.0" dir="0.4 0.4 -1" directional="true"
+           diffuse="0.3 0.3 0.3"/>
     <!-- Looks at (0.05, 0, 0.2) from the front-right, 1.12 m away:
          x = forward x up, y = back x x for forward = (-0.85, -0.6, -0.4). -->
     <camera name="front" pos="0.9 0.6 0.6" xyaxes="-0.6 0.85 0 -0.34 -0.24 1.0825" fovy="45"/>
@@ -91,7 +93,8 @@
         <body name="link3" pos="0.2 0 0">
           <!-- D_33 = 1.524 -->
           <joint name="j3" axis="0 -1 0" damping="1.524"/>
-          <inertial pos="0.15 0 0" mass="0.67278287" diaginertia="0.00013456 0.00511315 0.00511315"/>
+          <inertial pos="0.15 0 0" mass="0.67278287"
+                    diaginertia="0.00013456 0.00511315 0.00511315"/>
           <geom type="cylinder" fromto="0 0.03 0 0 -0.03 0" size="0.03" material="joint"/>
           <geom type="capsule" fromto="0 0 0 0.3 0 0" size="0.018"/>
           <!-- link-3 tip, l3 = 0.30 -->

@@ -20,7 +20,8 @@
   forearm 0.2955, spherical wrist (axes 4, 5, 6 meet), flange 0.0785 beyond the wrist centre;
   reach about 0.67 m. armbench uses the standard-DH reading. tests/test_er3_model.cc checks that
   this model's "flange" site equals the standard-DH FK of src/model/dh.h to 1e-9 at random q,
-  and documents the rejected reading (its axes 1 and 2 are parallel and horizontal).
+  and documents the rejected reading (its axes 1 and 2 are parallel and horizontal, and
+  alpha_5 = a_5 = 0 makes axes 5 and 6 one line, leaving 5 usable DOF).
   Pose at q = 0 (standard reading): upper arm vertical, forearm horizontal along +x, flange
   pointing along +x.
 
@@ -34,11 +35,12 @@
 
   INERTIA (not published; assumptions, chosen to be plausible for a 3 kg-payload cast-aluminium
   arm of this size). Link masses lump casting, motor, gearbox and cabling; they follow the
-  shoulder-heavy distribution of published small arms (UR3: 2.0, 3.42, 1.26, 0.8, 0.8, 0.35 kg)
-  scaled up to an industrial arm (Efort quotes about 25-30 kg for this class including the fixed
-  base). Each link's inertia is that of a uniform solid cylinder of its envelope with the link's
-  mass (radius r, length h; axial m r^2/2, transverse m (3 r^2 + h^2)/12), principal axes
-  along the body axes; the COM lies on the link's DH segment.
+  shoulder-heavy distribution of a published small arm (UR3 link masses as given with Universal
+  Robots' DH parameters: 2.0, 3.42, 1.26, 0.8, 0.8, 0.35 kg), scaled up about 2x for a geared
+  cast industrial arm, so that the moving mass lands in the 20-30 kg range assumed for a 3 kg
+  class arm of 0.67 m reach. Each link's inertia is that of a uniform solid cylinder of its
+  envelope with the link's mass (radius r, length h; axial m r^2/2, transverse
+  m (3 r^2 + h^2)/12), principal axes along the body axes; the COM lies on the link's DH segment.
       link  mass  COM in body frame     envelope (axis; r, h)       diag inertia [kg m^2]
       1     7.0   (0, 0, 0.27)          z; 0.08, 0.22 (turret)      0.039433 0.039433 0.0224
       2     6.0   (0.13, 0, 0)          x; 0.05, 0.35 (upper arm)   0.0075   0.065    0.065
@@ -46,7 +48,7 @@
       4     3.0   (0, 0, 0.13)          z; 0.04, 0.30 (forearm)     0.0237   0.0237   0.0024
       5     1.2   (0, 0.01, 0)          z; 0.035, 0.09 (wrist)      0.001178 0.001178 0.000735
       6     0.4   (0, 0, 0.05)          z; 0.03, 0.06 (flange)      0.00021  0.00021  0.00018
-  Moving mass 21.1 kg (+ an unmodelled fixed base of ~5 kg: world geometry, no dynamics).
+  Moving mass 21.1 kg (+ a fixed base, assumed ~5 kg, that is world geometry with no dynamics).
   No payload is included; add a body under link6 for payload studies.
 
   Armature = reflected motor inertia J_rotor * N^2 (assumed servo sizes and gear ratios):
@@ -62,13 +64,14 @@
   Joint ranges (typical ER3-class values, assumed; no datasheet at hand), deg:
       J1 +-170, J2 +-135, J3 +-150, J4 +-170, J5 +-120, J6 +-360.
   Torque limits (ctrlrange) = rated continuous output torque of the assumed drives,
-  rated motor torque (3000 rpm servos: 400 W 1.27, 200 W 0.64, 100 W 0.32 N m) x N x 0.8
-  gear efficiency, rounded down:
+  rated motor torque (P / (3000 rpm): 400 W 1.27, 200 W 0.64, 100 W 0.32 N m) x N x 0.8
+  assumed gear efficiency, rounded down:
       J1 1.27*120*0.8 = 122 -> 120;  J2 -> 120;  J3 0.64*100*0.8 = 51 -> 50;
       J4, J5 0.32*100*0.8 = 25.6 -> 25;  J6 0.32*80*0.8 = 20.5 -> 20   [N m]
   Check (tests/test_er3_model.cc): max static gravity torque with a 3 kg point payload at the
   flange, over all q (GravityBounds), is J1 0, J2 60.0, J3 20.2, J4 2.6, J5 2.6, J6 0 N m,
-  so every limit is at least twice that, leaving the rest for acceleration and friction.
+  so every limit is at least twice that, leaving the rest for acceleration and friction
+  (without payload: J2 40.3, J3 9.2, J4 0.31, J5 0.31 N m).
 
   SIMULATION: 1 ms Euler (armbench rule); no contacts at all (every geom contype = conaffinity
   = 0 through the default class), so the arm may pass through itself and the floor, which is a
@@ -98,8 +101,10 @@
   </default>
 
   <worldbody>
-    <light name="key" pos="1.0 0.8 2.5" dir="-0.35 -0.3 -1" directional="true" diffuse="0.8 0.8 0.8"/>
-    <light name="fill" pos="-1.0 -1.0 2.0" dir="0.4 0.4 -1" directional="true" diffuse="0.3 0.3 0.3"/>
+    <light name="key" pos="1.0 0.8 2.5" dir="-0.35 -0.3 -1" directional="true"
+           diffuse="0.8 0.8 0.8"/>
+    <light name="fill" pos="-1.0 -1.0 2.0" dir="0.4 0.4 -1" directional="true"
+           diffuse="0.3 0.3 0.3"/>
     <!-- Looks at the arm's middle (0.15, 0, 0.45) from the front-right, 1.39 m away:
          x = forward x up, y = back x x for forward = (-1.1, -0.75, -0.4). -->
     <camera name="front" pos="1.25 0.75 0.85" xyaxes="-0.75 1.1 0 -0.44 -0.3 1.7725" fovy="45"/>

@@ -171,7 +171,9 @@ TEST(ObserverRegistry, SortedUniqueAndFindable) {
   std::set<std::string> names;
   for (size_t i = 0; i < reg.size(); ++i) {
     names.insert(reg[i].name);
-    if (i > 0) EXPECT_LT(std::string(reg[i - 1].name), std::string(reg[i].name));
+    if (i > 0) {
+      EXPECT_LT(std::string(reg[i - 1].name), std::string(reg[i].name));
+    }
     EXPECT_EQ(FindObserver(reg[i].name), &reg[i]);
     EXPECT_NE(reg[i].params, nullptr);
     EXPECT_NE(reg[i].make, nullptr);
@@ -526,6 +528,12 @@ TEST(Observers, UpdateDoesNotAllocate) {
       }
       g_count_mallocs = false;
       EXPECT_EQ(g_mallocs.load(), 0);
+      // Positive control: the counter does see an Eigen allocation.
+      g_count_mallocs = true;
+      Eigen::VectorXd probe = Eigen::VectorXd::Ones(64);
+      g_count_mallocs = false;
+      EXPECT_GT(g_mallocs.load(), 0);
+      EXPECT_EQ(probe.sum(), 64.0);
       EXPECT_TRUE(obs->TauHat().allFinite());
     }
   }

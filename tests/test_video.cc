@@ -142,10 +142,9 @@ Video Decode(const std::string& path) {
   SwsContext* sws = nullptr;
   auto drain = [&] {
     while (avcodec_receive_frame(decoder, frame) == 0) {
-      sws = sws_getCachedContext(sws, frame->width, frame->height,
-                                 static_cast<AVPixelFormat>(frame->format), frame->width,
-                                 frame->height, AV_PIX_FMT_RGB24, SWS_BILINEAR, nullptr, nullptr,
-                                 nullptr);
+      sws = sws_getCachedContext(
+          sws, frame->width, frame->height, static_cast<AVPixelFormat>(frame->format), frame->width,
+          frame->height, AV_PIX_FMT_RGB24, SWS_BILINEAR, nullptr, nullptr, nullptr);
       Image image;
       image.width = frame->width;
       image.height = frame->height;
@@ -262,12 +261,13 @@ TEST_F(VideoTest, ClipOfMovingArmDecodesAsUprightH264) {
   EXPECT_GT(LumaVariance(v.frames.back()), 100);
   ExpectUpright(v.frames.front());
   ExpectUpright(v.frames.back());
-  // The arm moves every frame (measured: mean difference >= ~0.5 luma levels per pixel; the
-  // encoder's noise between identical frames is < 0.05).
+  // The arm moves every frame: mean |luma difference| between consecutive frames, below the
+  // caption (whose time changes every frame). Measured: smallest 0.18 levels per pixel; the
+  // same clip with the arm standing still gives 0.00.
   double smallest = 1e9;
   for (size_t k = 1; k < v.frames.size(); ++k)
     smallest = std::min(smallest, MeanLumaDifference(v.frames[k - 1], v.frames[k], 240 * 3 / 10));
-  EXPECT_GT(smallest, 0.15);
+  EXPECT_GT(smallest, 0.05);
   // Rendering used a copy of the model: the caller's offscreen size is untouched.
   EXPECT_EQ(arm_->vis.global.offwidth, 640);
 }
@@ -294,7 +294,8 @@ TEST_F(VideoTest, SideBySideShowsEveryTrack) {
   double difference = 0;
   const Image& im = v.frames[v.frames.size() / 2];
   for (int y = 0; y < im.height; ++y)
-    for (int x = 0; x < 160; ++x) difference += std::fabs(Luma(im.At(x, y)) - Luma(im.At(x + 160, y)));
+    for (int x = 0; x < 160; ++x)
+      difference += std::fabs(Luma(im.At(x, y)) - Luma(im.At(x + 160, y)));
   EXPECT_GT(difference / (160.0 * 240), 2);
 }
 

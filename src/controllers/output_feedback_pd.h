@@ -1,9 +1,9 @@
 // The common law of the controller paper's five position regulators (Wang, Ji, Zhai 2023):
 //
-//   tau  = g(q) - Kp F(e) - Kd F(v) - (I + lambda T)^T Ke F(eps)        eq.
-//   (16)/(39)/(40)/(42)/(44) e    = q - q_d,   eps = (I + lambda T) e,   E = T e eq. (11)-(12) v =
-//   q_c + B q                                                    eq. (17) q_c' = -A Phi(q_c + B q)
-//   eq. (18)/(38)/(41)/(43)
+//   tau  = g(q) - Kp F(e) - Kd F(v) - (I + lambda T)^T Ke F(eps)  (16), (39), (40), (42), (44)
+//   e    = q - q_d,  eps = (I + lambda T) e,  E = T e             (11), (12)
+//   v    = q_c + B q                                              (17)
+//   q_c' = -A Phi(q_c + B q)                                      (18), (38), (41), (43)
 //
 // F shapes the feedback (Sat^a1 for the finite-time family, identity for LOPD+S, Tanh for the
 // Loria-type laws) and Phi shapes the filter (Sig^a2 in eq. (18), Sat^a2 in Remark 2 / eq. (38),

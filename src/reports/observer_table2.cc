@@ -99,7 +99,7 @@ void WriteFigureData(const PreparedRun& run, const Record& r, long from, const O
     f << "t";
     for (int j = 1; j <= n; ++j) f << ",qd" << j << ",stsmo.qd_hat" << j << ",fd" << j;
     f << "\n";
-    char buf[64];
+    char buf[96];
     for (long k = 1; k < r.rows; ++k) {
       std::snprintf(buf, sizeof(buf), "%.17g", r.At(k, r.layout.t));
       f << buf;

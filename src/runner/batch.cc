@@ -105,7 +105,7 @@ void RunChild(const Scenario& parent, const BatchOptions& opt, OutputDir& out, C
     if (!r.failure.empty()) out.WriteText(prefix + "FAILED.txt", r.failure + "\n");
     else out.WriteText(prefix + "metrics.json", r.metrics.dump(2) + "\n");
   }
-  if (!opt.quiet) {
+  if (!opt.quiet && !prefix.empty()) {  // progress of a batch; a single run reports at the end
     static std::mutex print_mutex;
     std::lock_guard<std::mutex> lock(print_mutex);
     std::fprintf(stderr, "armbench: %s %s\n", s.name.c_str(), r.failure.empty() ? "done" : "FAILED");

@@ -107,10 +107,12 @@ class RunContext final : public ControlHook {
     if (step_ != last_seen_step_) {
       last_seen_step_ = step_;
       double* row = record_.Row(step_);
-      row[L_.t] = d->time;
+      // Time of step k as k h (MuJoCo's d->time accumulates rounding over a long run).
+      const double t = step_ * s_.timestep;
+      row[L_.t] = t;
       std::memcpy(row + L_.q, d->qpos, n_ * sizeof(double));
       std::memcpy(row + L_.qd, d->qvel, n_ * sizeof(double));
-      if (step_ % s_.control_period_steps == 0) Tick(d->time);
+      if (step_ % s_.control_period_steps == 0) Tick(t);
     }
     // Sample-and-hold command and the plant's friction, eq. (2), re-applied at every call so an
     // extra mj_forward between steps sees exactly the same inputs.
@@ -231,7 +233,7 @@ void CaptureFrame(const PreparedRun& run, const double* row, const RecordLayout&
 
 }  // namespace
 
-RunOutput ExecuteRun(PreparedRun& run, const FrameRequest* frames) {
+RunOutput ExecuteRun(PreparedRun& run, const FrameRequest* frames, const BetweenSteps& between_steps) {
   const Scenario& s = run.scenario;
   const mjModel* m = run.model.get();
   MjDataPtr data(mj_makeData(m));
@@ -265,6 +267,7 @@ RunOutput ExecuteRun(PreparedRun& run, const FrameRequest* frames) {
       std::snprintf(t, sizeof(t), "%.3f", k * s.timestep);
       throw RunFailed(s.file + ": run failed at t = " + t + " s: " + why);
     }
+    if (between_steps) between_steps(m, d);
     if (frames && next_frame < n_frames &&
         k == std::lround(next_frame / frames->fps / s.timestep)) {
       CaptureFrame(run, out.record.Row(k), out.record.layout, out.track->frames[next_frame]);

@@ -4,6 +4,7 @@
 // ExecuteRun then steps the plant; it fails only when the simulation does (RunFailed).
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -39,6 +40,10 @@ struct FrameRequest {
   double fps = 30;
 };
 
+// Called between two physics steps with the plant's model and data (tests use it to call
+// mj_forward between steps and prove the results do not change).
+using BetweenSteps = std::function<void(const mjModel*, mjData*)>;
+
 struct RunOutput {
   Record record;
   std::optional<video::Track> track;  // recorded frames when a FrameRequest was given
@@ -46,6 +51,7 @@ struct RunOutput {
 
 // Steps the run to the end. Throws RunFailed on NaN/Inf state or any MuJoCo warning, naming
 // the time and the cause. A PreparedRun is executed at most once.
-RunOutput ExecuteRun(PreparedRun& run, const FrameRequest* frames = nullptr);
+RunOutput ExecuteRun(PreparedRun& run, const FrameRequest* frames = nullptr,
+                     const BetweenSteps& between_steps = nullptr);
 
 }  // namespace armbench

@@ -97,8 +97,7 @@ void ValidateClipOptions(const ClipOptions& options, const std::vector<const mjM
     for (const mjModel* m : models) {
       if (!m || mj_name2id(m, mjOBJ_CAMERA, options.camera.c_str()) >= 0) continue;
       const std::string names = CameraNames(m);
-      throw InputError(at + "camera '" + options.camera + "': model '" + ModelName(m) +
-                       "' has " +
+      throw InputError(at + "camera '" + options.camera + "': model '" + ModelName(m) + "' has " +
                        (names.empty() ? std::string("no cameras; omit the camera for the "
                                                     "default free camera")
                                       : "no such camera; valid cameras: " + names));
@@ -111,7 +110,7 @@ void WriteClip(const std::vector<Track>& tracks, const ClipOptions& options,
   CheckTracks(tracks);
   ValidateClipOptions(options, ModelsOf(tracks), "");
   AtomicOutput output(path);  // fails now, before rendering, if the path is unwritable
-  FrameRenderer renderer(tracks, options);
+  FrameRenderer renderer(tracks, options, RenderQuality::kFast);
   Mp4Encoder encoder(output.temp_path(), options.width, options.height, options.fps);
   ProgressBar progress(path, renderer.clip_frames(), options.progress);
   RenderAndEncode(renderer, encoder, progress);
@@ -125,7 +124,7 @@ void WriteStill(const std::vector<Track>& tracks, const ClipOptions& options, do
   CheckTracks(tracks);
   ValidateClipOptions(options, ModelsOf(tracks), "");
   AtomicOutput output(path);
-  FrameRenderer renderer(tracks, options);
+  FrameRenderer renderer(tracks, options, RenderQuality::kModel);
   std::vector<unsigned char> rgb(renderer.frame_bytes());
   renderer.RenderNearest(t, rgb.data());
   WritePng(output.temp_path(), options.width, options.height, rgb.data(), /*bottom_up=*/true);

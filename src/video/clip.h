@@ -13,18 +13,18 @@
 namespace armbench::video {
 
 struct Frame {
-  double t = 0;                  // simulated time [s]
-  std::vector<double> qpos;      // model qpos at t (size nq)
-  std::vector<double> values;    // overlay table, row-major: n_joints rows x columns.size()
+  double t = 0;                // simulated time [s]
+  std::vector<double> qpos;    // model qpos at t (size nq)
+  std::vector<double> values;  // overlay table, row-major: n_joints rows x columns.size()
 };
 
 struct Track {
-  const mjModel* model = nullptr;   // not owned, read-only; must outlive the call
-  std::string label;                // viewport label, e.g. "sofpd_s" or the scenario name
-  std::string subtitle;             // second line, e.g. "controller sofpd_s" / "observers ..."
-  std::vector<double> ghost_qpos;   // empty: no ghost; else a translucent arm drawn at this qpos
-  std::vector<std::string> columns; // overlay column headers, e.g. {"e [rad]"} or {"tau", "stsmo"}
-  std::vector<Frame> frames;        // in time order, one per 1/fps s of simulated time
+  const mjModel* model = nullptr;    // not owned, read-only; must outlive the call
+  std::string label;                 // viewport label, e.g. "sofpd_s" or the scenario name
+  std::string subtitle;              // second line, e.g. "controller sofpd_s" / "observers ..."
+  std::vector<double> ghost_qpos;    // empty: no ghost; else a translucent arm drawn at this qpos
+  std::vector<std::string> columns;  // overlay column headers, e.g. {"e [rad]"} or {"tau", "stsmo"}
+  std::vector<Frame> frames;         // in time order, one per 1/fps s of simulated time
 };
 
 struct ClipOptions {
@@ -44,7 +44,8 @@ void ValidateClipOptions(const ClipOptions& options, const std::vector<const mjM
 // `path`. Written to a temporary name in the same directory and renamed when complete: a
 // failure leaves no file under `path`. Throws armbench::InputError (e.g. unwritable path,
 // size above the GL limit) or std::runtime_error.
-void WriteClip(const std::vector<Track>& tracks, const ClipOptions& options, const std::string& path);
+void WriteClip(const std::vector<Track>& tracks, const ClipOptions& options,
+               const std::string& path);
 
 // Renders one still at simulated time t (the nearest recorded frame) as PNG, same layout.
 void WriteStill(const std::vector<Track>& tracks, const ClipOptions& options, double t,

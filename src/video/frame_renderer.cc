@@ -47,7 +47,8 @@ void CheckTracks(const std::vector<Track>& tracks) {
   }
 }
 
-FrameRenderer::FrameRenderer(const std::vector<Track>& tracks, const ClipOptions& options)
+FrameRenderer::FrameRenderer(const std::vector<Track>& tracks, const ClipOptions& options,
+                             RenderQuality quality)
     : width_(options.width), height_(options.height) {
   CheckTracks(tracks);
   limits_ = gl_.QueryLimits();
@@ -61,7 +62,8 @@ FrameRenderer::FrameRenderer(const std::vector<Track>& tracks, const ClipOptions
     int c = 0;
     while (c < static_cast<int>(contexts_.size()) && contexts_[c]->source() != t.model) ++c;
     if (c == static_cast<int>(contexts_.size()))
-      contexts_.push_back(std::make_unique<ModelRenderContext>(t.model, width_, height_, fontscale));
+      contexts_.push_back(
+          std::make_unique<ModelRenderContext>(t.model, width_, height_, fontscale, quality));
     context_of_track_.push_back(c);
   }
 
@@ -81,11 +83,10 @@ FrameRenderer::FrameRenderer(const std::vector<Track>& tracks, const ClipOptions
   for (size_t i = 0; i < tracks.size(); ++i) {
     const ModelRenderContext* context = contexts_[context_of_track_[i]].get();
     const mjrRect& vp = viewports_[i];
-    const mjvCamera camera =
-        options.camera.empty()
-            ? FramingCamera(all, context->model()->vis.global.fovy,
-                            static_cast<double>(vp.width) / vp.height)
-            : NamedCamera(context->model(), options.camera);
+    const mjvCamera camera = options.camera.empty()
+                                 ? FramingCamera(all, context->model()->vis.global.fovy,
+                                                 static_cast<double>(vp.width) / vp.height)
+                                 : NamedCamera(context->model(), options.camera);
     views_.push_back(std::make_unique<TrackView>(tracks[i], context, camera));
     clip_frames_ = std::max(clip_frames_, views_.back()->frame_count());
     largest_viewport = std::max(largest_viewport, static_cast<size_t>(vp.width) * vp.height * 3);
@@ -103,7 +104,8 @@ void FrameRenderer::Render() {
   for (size_t c = 0; c < contexts_.size(); ++c) {
     contexts_[c]->Select();
     for (size_t i = 0; i < views_.size(); ++i)
-      if (context_of_track_[i] == static_cast<int>(c)) views_[i]->Draw(frame_of_track_[i], viewports_[i]);
+      if (context_of_track_[i] == static_cast<int>(c))
+        views_[i]->Draw(frame_of_track_[i], viewports_[i]);
   }
 }
 

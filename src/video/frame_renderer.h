@@ -18,7 +18,8 @@ class FrameRenderer {
  public:
   // tracks must outlive the renderer and be valid (CheckTracks). Throws armbench::InputError
   // if the size is above the GL limits, std::runtime_error if GL fails.
-  FrameRenderer(const std::vector<Track>& tracks, const ClipOptions& options);
+  FrameRenderer(const std::vector<Track>& tracks, const ClipOptions& options,
+                RenderQuality quality);
   ~FrameRenderer();
 
   int width() const { return width_; }

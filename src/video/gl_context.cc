@@ -1,8 +1,8 @@
 #include "video/gl_context.h"
 
 // OSMesa declares the GL entry points; include it before anything else that could pull GL in.
-#include <GL/osmesa.h>
 #include <GL/gl.h>
+#include <GL/osmesa.h>
 #include <dlfcn.h>
 
 #include <algorithm>
@@ -50,13 +50,15 @@ std::string GlLimits::Describe() const {
 
 struct OsMesaContext::Impl {
   OSMesaContext context = nullptr;
-  std::vector<unsigned char> drawable = std::vector<unsigned char>(kDrawableSize * kDrawableSize * 4);
+  std::vector<unsigned char> drawable =
+      std::vector<unsigned char>(kDrawableSize * kDrawableSize * 4);
 };
 
 OsMesaContext::OsMesaContext() : impl_(std::make_unique<Impl>()) {
   CheckNoCompetingGlLoader();
   impl_->context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
-  if (!impl_->context) throw std::runtime_error("headless rendering: OSMesaCreateContextExt failed");
+  if (!impl_->context)
+    throw std::runtime_error("headless rendering: OSMesaCreateContextExt failed");
   try {
     MakeCurrent();
   } catch (...) {

@@ -109,7 +109,8 @@ Mp4Encoder::Mp4Encoder(const std::string& path, int width, int height, double fp
   I.height = height;
   I.codec = FindH264Encoder();
   if (!I.codec)
-    throw std::runtime_error(path + ": this FFmpeg (libavcodec) has no H.264 encoder "
+    throw std::runtime_error(path +
+                             ": this FFmpeg (libavcodec) has no H.264 encoder "
                              "(libx264 or libopenh264)");
 
   int rc = avformat_alloc_output_context2(&I.format, nullptr, "mp4", path.c_str());

@@ -6,15 +6,15 @@
 namespace armbench::video {
 namespace {
 
-constexpr int kPad = 5;       // box padding and distance from the viewport edge [px]
-constexpr int kLineGap = 3;   // extra space between rows [px]
+constexpr int kPad = 5;         // box padding and distance from the viewport edge [px]
+constexpr int kLineGap = 3;     // extra space between rows [px]
 constexpr int kColumnGap = 12;  // space between table columns [px]
 constexpr float kHeaderGray = 0.7f;
 
 }  // namespace
 
 const char* FormatValue(double v, char* buf, int size) {
-  std::snprintf(buf, size, "%+.3f", v);
+  std::snprintf(buf, size, "%+.3f", v + 0.0);  // + 0.0 turns -0 into +0
   return buf;
 }
 
@@ -24,15 +24,39 @@ int TextWidth(const char* text, const mjrContext* con) {
   return width;
 }
 
-void DrawCaption(mjrRect viewport, const std::string& label, const std::string& subtitle,
-                 double t, const mjrContext* con) {
+void DrawCaption(mjrRect viewport, const std::string& label, const std::string& subtitle, double t,
+                 const mjrContext* con) {
   char text[mjMAXOVERLAY];
   if (subtitle.empty())
     std::snprintf(text, sizeof(text), "%.200s\nt = %.3f s", label.c_str(), t);
   else
-    std::snprintf(text, sizeof(text), "%.200s\n%.200s\nt = %.3f s", label.c_str(),
-                  subtitle.c_str(), t);
+    std::snprintf(text, sizeof(text), "%.200s\n%.200s\nt = %.3f s", label.c_str(), subtitle.c_str(),
+                  t);
   mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, text, nullptr, con);
+}
+
+void CaptionSize(const std::string& label, const std::string& subtitle, double t_max,
+                 const mjrContext* con, int* width, int* height) {
+  char time[64];
+  std::snprintf(time, sizeof(time), "t = %.3f s", t_max);
+  int widest = std::max(TextWidth(label.c_str(), con), TextWidth(time, con));
+  int lines = 2;
+  if (!subtitle.empty()) {
+    widest = std::max(widest, TextWidth(subtitle.c_str(), con));
+    lines = 3;
+  }
+  *width = kPad + widest + 8;
+  *height = kPad + lines * con->charHeight + (lines - 1) * kPad;
+}
+
+mjrRect PlaceTable(mjrRect viewport, int caption_width, int caption_height, int table_width,
+                   int table_height) {
+  const int top = viewport.bottom + viewport.height - kPad;
+  if (caption_width + table_width + 3 * kPad <= viewport.width)
+    return mjrRect{viewport.left + viewport.width - kPad - table_width, top - table_height,
+                   table_width, table_height};
+  return mjrRect{viewport.left + kPad, top - caption_height - kPad - table_height, table_width,
+                 table_height};
 }
 
 OverlayTable::OverlayTable(const std::vector<std::string>& columns,
@@ -44,24 +68,25 @@ OverlayTable::OverlayTable(const std::vector<std::string>& columns,
   std::snprintf(buf, sizeof(buf), "j%d", rows_);
   label_width_ = TextWidth(buf, con);
   column_width_.resize(columns_.size());
-  for (size_t c = 0; c < columns_.size(); ++c) column_width_[c] = TextWidth(columns_[c].c_str(), con);
+  for (size_t c = 0; c < columns_.size(); ++c)
+    column_width_[c] = TextWidth(columns_[c].c_str(), con);
   for (const Frame& f : frames)
     for (size_t i = 0; i < f.values.size(); ++i) {
       const size_t c = i % columns_.size();
       column_width_[c] =
           std::max(column_width_[c], TextWidth(FormatValue(f.values[i], buf, sizeof(buf)), con));
     }
+  line_ = con->charHeight + kLineGap;
+  width_ = kPad + label_width_;
+  for (int w : column_width_) width_ += kColumnGap + w;
+  width_ += kPad;
+  height_ = 2 * kPad + (rows_ + 1) * line_ - kLineGap;
 }
 
-void OverlayTable::Draw(mjrRect viewport, const std::vector<double>& values,
+void OverlayTable::Draw(mjrRect box, const std::vector<double>& values,
                         const mjrContext* con) const {
   if (empty()) return;
-  const int line = con->charHeight + kLineGap;
-  int width = kPad + label_width_;
-  for (int w : column_width_) width += kColumnGap + w;
-  width += kPad;
-  const int height = 2 * kPad + (rows_ + 1) * line - kLineGap;
-  const mjrRect box{viewport.left + kPad, viewport.bottom + kPad, width, height};
+  const int width = box.width, height = box.height;
   // mjr_rectangle leaves glViewport at `box`; mjr_text then places text in coordinates relative
   // to it (0..1), so pixel positions inside the box are divided by its size.
   mjr_rectangle(box, 0, 0, 0, 0.5f);
@@ -86,8 +111,7 @@ void OverlayTable::Draw(mjrRect viewport, const std::vector<double>& values,
       const size_t i = r * columns_.size() + c;
       if (i >= values.size()) break;
       FormatValue(values[i], buf, sizeof(buf));
-      mjr_text(mjFONT_NORMAL, buf, con, sx * (x - TextWidth(buf, con)), sy * row_y(r + 1), 1, 1,
-               1);
+      mjr_text(mjFONT_NORMAL, buf, con, sx * (x - TextWidth(buf, con)), sy * row_y(r + 1), 1, 1, 1);
     }
   }
 }

@@ -1,6 +1,7 @@
 // 2D overlays drawn with MuJoCo's own text functions after mjr_render: a caption box
 // (label, subtitle, simulated time) at the top left and a numeric table (one row per joint,
-// one column per Track::columns entry) at the bottom left of a viewport.
+// one column per Track::columns entry) at the top right, where the free camera shows sky
+// rather than the arm; under the caption if the viewport is too narrow for both side by side.
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -13,8 +14,17 @@
 namespace armbench::video {
 
 // Top-left box: "label\nsubtitle\nt = 1.234 s" (mjr_overlay). No allocation.
-void DrawCaption(mjrRect viewport, const std::string& label, const std::string& subtitle,
-                 double t, const mjrContext* con);
+void DrawCaption(mjrRect viewport, const std::string& label, const std::string& subtitle, double t,
+                 const mjrContext* con);
+// Size [px] of the caption box mjr_overlay draws for these texts, the time line measured at
+// t_max (the widest). As mjr_overlay computes it: 5 + widest line + 8 by 5 + lines x char
+// height + 5 between lines.
+void CaptionSize(const std::string& label, const std::string& subtitle, double t_max,
+                 const mjrContext* con, int* width, int* height);
+// Where a table_width x table_height table goes in `viewport` next to (or under) a caption of
+// caption_width x caption_height at the top left.
+mjrRect PlaceTable(mjrRect viewport, int caption_width, int caption_height, int table_width,
+                   int table_height);
 
 // Bottom-left table "   <col 1> <col 2> ... / j1 +0.123 ...". Column widths are fixed over
 // the whole clip (measured over all frames at construction), so the table does not jitter.
@@ -24,14 +34,18 @@ class OverlayTable {
   OverlayTable(const std::vector<std::string>& columns, const std::vector<Frame>& frames,
                const mjrContext* con);
   bool empty() const { return columns_.empty() || rows_ == 0; }
-  // Draws the values of one frame (values.size() == rows x columns). No allocation.
-  void Draw(mjrRect viewport, const std::vector<double>& values, const mjrContext* con) const;
+  int width() const { return width_; }    // [px]
+  int height() const { return height_; }  // [px]
+  // Draws the values of one frame (values.size() == rows x columns) in `box` (width() x
+  // height(), from PlaceTable). No allocation.
+  void Draw(mjrRect box, const std::vector<double>& values, const mjrContext* con) const;
 
  private:
   std::vector<std::string> columns_;
   int rows_ = 0;
   int label_width_ = 0;            // width of the "jN" column [px]
   std::vector<int> column_width_;  // [px]
+  int line_ = 0, width_ = 0, height_ = 0;
 };
 
 // Writes "%+.3f" of v into buf (no allocation); returns buf.

@@ -6,8 +6,12 @@
 namespace armbench::video {
 
 ProgressBar::ProgressBar(std::string what, int total, bool enabled, std::FILE* out)
-    : what_(std::move(what)), total_(total), enabled_(enabled), out_(out),
-      start_(Clock::now()), last_draw_(start_) {}
+    : what_(std::move(what)),
+      total_(total),
+      enabled_(enabled),
+      out_(out),
+      start_(Clock::now()),
+      last_draw_(start_) {}
 
 ProgressBar::~ProgressBar() {
   if (drawn_ && !finished_) std::fputc('\n', out_);

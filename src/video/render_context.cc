@@ -1,5 +1,6 @@
 #include "video/render_context.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -7,14 +8,30 @@
 
 namespace armbench::video {
 
-ModelRenderContext::ModelRenderContext(const mjModel* model, int width, int height,
-                                       int fontscale)
+namespace {
+
+void ReduceQuality(mjModel* m) {
+  m->vis.quality.offsamples = 0;
+  m->vis.quality.shadowsize = std::min(m->vis.quality.shadowsize, kFastShadowSize);
+  bool shadow_kept = false;
+  for (int i = 0; i < m->nlight; ++i) {
+    if (!m->light_castshadow[i]) continue;
+    if (shadow_kept) m->light_castshadow[i] = 0;
+    shadow_kept = true;
+  }
+}
+
+}  // namespace
+
+ModelRenderContext::ModelRenderContext(const mjModel* model, int width, int height, int fontscale,
+                                       RenderQuality quality)
     : source_(model) {
   InstallMujocoHooks();
   copy_.reset(mj_copyModel(nullptr, model));
   if (!copy_) throw std::runtime_error("headless rendering: cannot copy the model");
   copy_->vis.global.offwidth = width;
   copy_->vis.global.offheight = height;
+  if (quality == RenderQuality::kFast) ReduceQuality(copy_.get());
   mjr_defaultContext(&con_);
   try {
     mjr_makeContext(copy_.get(), &con_, fontscale);
@@ -23,8 +40,7 @@ ModelRenderContext::ModelRenderContext(const mjModel* model, int width, int heig
     mjr_freeContext(&con_);
     throw std::runtime_error(std::string("headless rendering: ") + e.what());
   }
-  if (con_.currentBuffer != mjFB_OFFSCREEN || con_.offWidth != width ||
-      con_.offHeight != height) {
+  if (con_.currentBuffer != mjFB_OFFSCREEN || con_.offWidth != width || con_.offHeight != height) {
     mjr_freeContext(&con_);
     throw std::runtime_error("headless rendering: cannot make a " + std::to_string(width) + "x" +
                              std::to_string(height) + " offscreen framebuffer");

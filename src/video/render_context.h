@@ -9,17 +9,30 @@
 
 namespace armbench::video {
 
+// How much of the model's visual quality to keep. Software rendering (llvmpipe) of the ER3 at
+// 640x480 costs, in CPU time per frame (all threads, measured on the 2-core dev machine):
+// model quality (4x MSAA, two lights casting 4096^2 shadow maps, floor reflection) ~95 ms;
+// no MSAA ~60 ms; no MSAA and one shadow-casting light at 1024^2 ~22 ms; no shadows ~12 ms.
+enum class RenderQuality {
+  kModel,  // as the model asks (stills: one frame, speed does not matter)
+  kFast,   // clips: no multisampling, only the first shadow-casting light keeps its shadow,
+           // shadow map at most kFastShadowSize; reflections stay
+};
+constexpr int kFastShadowSize = 1024;
+
 class ModelRenderContext {
  public:
   // Needs a current GL context (OsMesaContext). Copies `model` (the caller's stays untouched)
-  // with its offscreen buffer sized width x height, makes the mjrContext and selects the
-  // offscreen buffer. fontscale is an mjtFontScale. Throws std::runtime_error.
-  ModelRenderContext(const mjModel* model, int width, int height, int fontscale);
+  // with its offscreen buffer sized width x height and the visual quality reduced as asked,
+  // makes the mjrContext and selects the offscreen buffer. fontscale is an mjtFontScale.
+  // Throws std::runtime_error.
+  ModelRenderContext(const mjModel* model, int width, int height, int fontscale,
+                     RenderQuality quality);
   ~ModelRenderContext();
   ModelRenderContext(const ModelRenderContext&) = delete;
   ModelRenderContext& operator=(const ModelRenderContext&) = delete;
 
-  const mjModel* source() const { return source_; }  // the caller's model (identity)
+  const mjModel* source() const { return source_; }     // the caller's model (identity)
   const mjModel* model() const { return copy_.get(); }  // the copy all rendering uses
   const mjrContext* con() const { return &con_; }
   // Binds this context's offscreen framebuffer (call before rendering with it).

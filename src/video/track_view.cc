@@ -1,6 +1,7 @@
 #include "video/track_view.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/error.h"
 
@@ -14,8 +15,7 @@ int SceneCapacity(const mjModel* m) { return 2 * (m->ngeom + m->nsite) + 200; }
 
 }  // namespace
 
-TrackView::TrackView(const Track& track, const ModelRenderContext* context,
-                     const mjvCamera& camera)
+TrackView::TrackView(const Track& track, const ModelRenderContext* context, const mjvCamera& camera)
     : track_(track),
       context_(context),
       data_(mj_makeData(context->model())),
@@ -32,6 +32,10 @@ TrackView::TrackView(const Track& track, const ModelRenderContext* context,
   mjv_defaultOption(&option_);
   mjv_defaultScene(&scene_);
   mjv_makeScene(m, &scene_, SceneCapacity(m));
+  double t_max = 0;
+  for (const Frame& f : track.frames) t_max = std::max(t_max, std::fabs(f.t));
+  CaptionSize(track.label, track.subtitle, t_max, context->con(), &caption_width_,
+              &caption_height_);
 }
 
 TrackView::~TrackView() { mjv_freeScene(&scene_); }
@@ -62,10 +66,13 @@ void TrackView::Draw(int index, mjrRect viewport) {
   const mjrContext* con = context_->con();
   mjr_render(viewport, &scene_, con);
   DrawCaption(viewport, track_.label, track_.subtitle, frame.t, con);
-  table_.Draw(viewport, frame.values, con);
+  if (!table_.empty())
+    table_.Draw(
+        PlaceTable(viewport, caption_width_, caption_height_, table_.width(), table_.height()),
+        frame.values, con);
   if (viewport.left > 0)  // separator from the viewport on the left
-    mjr_rectangle(mjrRect{viewport.left, viewport.bottom, 2, viewport.height}, 0.05f, 0.05f,
-                  0.05f, 1);
+    mjr_rectangle(mjrRect{viewport.left, viewport.bottom, 2, viewport.height}, 0.05f, 0.05f, 0.05f,
+                  1);
 }
 
 }  // namespace armbench::video

@@ -41,6 +41,7 @@ class TrackView {
   mjvCamera camera_;
   mjvScene scene_;
   OverlayTable table_;
+  int caption_width_ = 0, caption_height_ = 0;  // [px], for placing the table beside it
 };
 
 }  // namespace armbench::video

@@ -1,0 +1,211 @@
+// The runner: one update per control tick counted in steps, sample-and-hold, invariance to
+// extra mj_forward calls, determinism, divergence detection, the sensor and friction models.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <thread>
+
+#include <Eigen/Cholesky>
+
+#include "core/error.h"
+#include "runner/encoder_model.h"
+#include "runner/runner.h"
+#include "scenario/scenario.h"
+
+namespace armbench {
+namespace {
+
+using nlohmann::json;
+
+const std::string kScenarioFile = std::string(ARMBENCH_SOURCE_DIR) + "/scenarios/inline_test.json";
+
+json Arm3Setpoint() {
+  return json::parse(R"({
+    "model": "../models/arm3.xml", "duration": 0.2,
+    "initial": {"q": [0, 0, 0]},
+    "reference": {"kind": "setpoint", "q": [1, 1, 1]},
+    "controller": {"kind": "sofpd_s"},
+    "sensors": {"position": {"noise_std": 1e-4, "resolution": 1e-5}},
+    "seed": 7
+  })");
+}
+
+// Forwards to the real controller and records when it was called.
+class CountingController final : public Controller {
+ public:
+  explicit CountingController(std::unique_ptr<Controller> inner) : inner_(std::move(inner)) {}
+  void Reset(const Eigen::VectorXd& q0) override { inner_->Reset(q0); }
+  void Update(const ControlInput& in, Eigen::Ref<Eigen::VectorXd> tau) override {
+    times.push_back(in.t);
+    inner_->Update(in, tau);
+  }
+  std::vector<std::string> SignalNames() const override { return inner_->SignalNames(); }
+  const Eigen::VectorXd& Signal(int k) const override { return inner_->Signal(k); }
+  std::vector<double> times;
+
+ private:
+  std::unique_ptr<Controller> inner_;
+};
+
+TEST(Runner, UpdatesOncePerControlTickCountedInSteps) {
+  json doc = Arm3Setpoint();
+  doc["control_period_steps"] = 5;
+  PreparedRun run = PrepareRun(ParseScenario(doc, kScenarioFile));
+  auto* counter = new CountingController(std::move(run.controller));
+  run.controller.reset(counter);
+  // Extra mj_forward calls between steps must not add ticks (they do call mjcb_control).
+  RunOutput out = ExecuteRun(run, nullptr, [](const mjModel* m, mjData* d) {
+    mj_forward(m, d);
+    mj_forward(m, d);
+  });
+  ASSERT_EQ(run.steps, 200);
+  ASSERT_EQ(counter->times.size(), 40u);
+  for (size_t i = 0; i < counter->times.size(); ++i) EXPECT_NEAR(counter->times[i], i * 5e-3, 1e-12);
+  // Sample-and-hold: the commanded torque changes only at tick steps.
+  const auto& L = out.record.layout;
+  for (long k = 1; k < out.record.rows; ++k) {
+    if (k % 5 == 0) continue;
+    for (int j = 0; j < 3; ++j) EXPECT_EQ(out.record.At(k, L.tau_cmd + j), out.record.At(k - 1, L.tau_cmd + j));
+  }
+}
+
+TEST(Runner, ExtraForwardCallsDoNotChangeResults) {
+  PreparedRun a = PrepareRun(ParseScenario(Arm3Setpoint(), kScenarioFile));
+  PreparedRun b = PrepareRun(ParseScenario(Arm3Setpoint(), kScenarioFile));
+  RunOutput ra = ExecuteRun(a);
+  RunOutput rb = ExecuteRun(b, nullptr, [](const mjModel* m, mjData* d) { mj_forward(m, d); });
+  ASSERT_EQ(ra.record.data.size(), rb.record.data.size());
+  EXPECT_EQ(0, std::memcmp(ra.record.data.data(), rb.record.data.data(), ra.record.data.size() * sizeof(double)));
+}
+
+TEST(Runner, SameSeedSameNumbersOnAnyThread) {
+  auto run_once = [] {
+    PreparedRun r = PrepareRun(ParseScenario(Arm3Setpoint(), kScenarioFile));
+    return ExecuteRun(r).record.data;
+  };
+  std::vector<double> main_thread = run_once();
+  std::vector<double> t1, t2;
+  std::thread a([&] { t1 = run_once(); });
+  std::thread b([&] { t2 = run_once(); });
+  a.join();
+  b.join();
+  EXPECT_EQ(main_thread, t1);
+  EXPECT_EQ(main_thread, t2);
+  json other = Arm3Setpoint();
+  other["seed"] = 8;
+  PreparedRun r = PrepareRun(ParseScenario(other, kScenarioFile));
+  EXPECT_NE(ExecuteRun(r).record.data, main_thread);  // the seed does matter
+}
+
+TEST(Runner, ControllerSeesMeasuredNotTrueAngles) {
+  PreparedRun run = PrepareRun(ParseScenario(Arm3Setpoint(), kScenarioFile));
+  RunOutput out = ExecuteRun(run);
+  const auto& L = out.record.layout;
+  double max_diff = 0;
+  for (long k = 0; k < out.record.rows; ++k) {
+    const double qm = out.record.At(k, L.q_meas);
+    EXPECT_NEAR(std::remainder(qm, 1e-5), 0.0, 1e-12);  // quantised to the resolution
+    max_diff = std::max(max_diff, std::fabs(qm - out.record.At(k, L.q)));
+  }
+  EXPECT_GT(max_diff, 1e-5);  // noise is there
+  EXPECT_LT(max_diff, 1e-3);  // and of the configured size (std 1e-4)
+}
+
+TEST(Runner, TorqueLimitClampOrIgnore) {
+  json doc = Arm3Setpoint();
+  doc["controller"] = json::parse(R"({"kind": "lopd_s"})");  // unsaturated: exceeds 50/30/30
+  doc["duration"] = 1.0;
+  doc["reference"]["q"] = json::parse("[3.14159, 3.14159, 3.14159]");
+  doc["plant"]["torque_limit"] = "clamp";
+  PreparedRun c = PrepareRun(ParseScenario(doc, kScenarioFile));
+  RunOutput rc = ExecuteRun(c);
+  doc["plant"]["torque_limit"] = "ignore";
+  PreparedRun i = PrepareRun(ParseScenario(doc, kScenarioFile));
+  RunOutput ri = ExecuteRun(i);
+  const auto& L = rc.record.layout;
+  const double limits[3] = {50, 30, 30};
+  double peak_cmd = 0, peak_ignored = 0;
+  for (long k = 0; k < rc.record.rows; ++k) {
+    for (int j = 0; j < 3; ++j) {
+      EXPECT_LE(std::fabs(rc.record.At(k, L.tau + j)), limits[j] + 1e-12);
+      peak_cmd = std::max(peak_cmd, std::fabs(rc.record.At(k, L.tau_cmd + j)) / limits[j]);
+      peak_ignored = std::max(peak_ignored, std::fabs(ri.record.At(k, L.tau + j)) / limits[j]);
+    }
+  }
+  EXPECT_GT(peak_cmd, 1.0);      // the command exceeded the limit ...
+  EXPECT_GT(peak_ignored, 1.0);  // ... and with "ignore" the plant applied it
+}
+
+TEST(Runner, DivergenceIsReportedNotReset) {
+  json doc = Arm3Setpoint();
+  doc["controller"] = json::parse(R"({"kind": "pd_gravity", "kp": 1e9, "kd": 1e7})");
+  doc["plant"]["torque_limit"] = "ignore";
+  PreparedRun run = PrepareRun(ParseScenario(doc, kScenarioFile));
+  try {
+    ExecuteRun(run);
+    FAIL() << "expected RunFailed";
+  } catch (const RunFailed& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("run failed at t = "));
+  }
+}
+
+TEST(Runner, PlantFrictionIsEquationTwo) {
+  // Joint 1 moving at 1 rad/s with Coulomb 5 and offset 0.5 N m: eq. (2) gives f = 5.5 N m.
+  // The first Euler step must then satisfy MuJoCo's Euler update, which treats the MJCF joint
+  // damping D implicitly: (M + h D)(qd1 - qd0)/h = tau - bias - D qd0 - f(qd0).
+  json doc = Arm3Setpoint();
+  doc["duration"] = 0.002;
+  doc["controller"] = json::parse(R"({"kind": "pd_gravity", "kp": 1e-9, "kd": 0, "feedforward": false})");
+  doc["sensors"]["position"] = json::parse(R"({"noise_std": 0, "resolution": 0})");
+  doc["plant"]["friction"] = json::parse(R"({"coulomb": [5, 0, 0], "viscous": [0, 0, 0], "offset": [0.5, 0, 0]})");
+  doc["initial"]["q"] = json::parse("[0, 0.3, -0.2]");
+  doc["initial"]["qd"] = json::parse("[1.0, 0, 0]");
+  PreparedRun run = PrepareRun(ParseScenario(doc, kScenarioFile));
+  RunOutput out = ExecuteRun(run);
+  const auto& L = out.record.layout;
+  NominalDynamics dyn(LoadMjcf(run.scenario.model, "test"), FrictionParams::Zero(3));
+  Eigen::VectorXd q(3), qd(3), tau(3), bias(3), accel(3);
+  Eigen::MatrixXd M(3, 3);
+  for (int j = 0; j < 3; ++j) {
+    q[j] = out.record.At(0, L.q + j);
+    qd[j] = out.record.At(0, L.qd + j);
+    tau[j] = out.record.At(0, L.tau + j);
+    accel[j] = (out.record.At(1, L.qd + j) - qd[j]) / 1e-3;
+  }
+  dyn.MassMatrix(q, M);
+  dyn.Bias(q, qd, bias);
+  Eigen::VectorXd D(3), f(3);
+  for (int j = 0; j < 3; ++j) D[j] = run.model->dof_damping[j];
+  f << 5.5, 0, 0;
+  Eigen::MatrixXd lhs = M;
+  lhs.diagonal() += 1e-3 * D;
+  const Eigen::VectorXd expected = lhs.ldlt().solve(tau - bias - D.cwiseProduct(qd) - f);
+  for (int j = 0; j < 3; ++j) EXPECT_NEAR(accel[j], expected[j], 1e-9 * (1 + std::fabs(expected[j])));
+  EXPECT_LT(accel[0], -1.0);  // friction decelerates joint 1 noticeably
+}
+
+TEST(EncoderModel, QuantisesAndAddsSeededGaussianNoise) {
+  EncoderModel quant(0.0, 0.01, 1);
+  Eigen::VectorXd out(3);
+  const double q[3] = {0.014, -0.016, 0.005};
+  quant.Measure(q, out);
+  EXPECT_DOUBLE_EQ(out[0], 0.01);
+  EXPECT_DOUBLE_EQ(out[1], -0.02);
+  EXPECT_DOUBLE_EQ(out[2], 0.01);  // round half away from zero
+  EncoderModel a(1.0, 0.0, 42), b(1.0, 0.0, 42);
+  double sum = 0, sum2 = 0;
+  const int n = 200000;
+  for (int i = 0; i < n; ++i) {
+    const double x = a.StandardNormal();
+    EXPECT_EQ(x, b.StandardNormal());
+    sum += x;
+    sum2 += x * x;
+  }
+  EXPECT_NEAR(sum / n, 0.0, 0.01);
+  EXPECT_NEAR(sum2 / n, 1.0, 0.01);
+}
+
+}  // namespace
+}  // namespace armbench
