@@ -385,8 +385,8 @@ TEST(MomentumConvergence, PendulumFollowsTorqueWithFirstOrderLag) {
   CheckMomentum(kPendulumXml, PendulumDrive(), Eigen::VectorXd::Constant(1, 0.3), "pendulum");
 }
 
-// Coupled: with the C^T v term (M_dot v - C v) missing, the angles-only residual of joint 1
-// would be off by |C^T v| (several tenths of N m at these speeds), far outside the bound.
+// Coupled: with the M_dot v term (hence C^T v) removed from the integrand, this test measured
+// errors of 0.16-0.21 N m against bounds x2 of 0.026-0.12 N m, so it checks the coupled terms.
 TEST(MomentumConvergence, DoublePendulumFollowsTorqueWithFirstOrderLag) {
   Eigen::VectorXd q0(2);
   q0 << 0.2, -0.4;

@@ -15,6 +15,8 @@ extern "C" {
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -299,6 +301,24 @@ TEST_F(VideoTest, SideBySideShowsEveryTrack) {
   EXPECT_GT(difference / (160.0 * 240), 2);
 }
 
+// llvmpipe renders deterministically and libx264's frame threads are deterministic, so the
+// same recording gives the same bytes whatever the thread timing of the pipeline.
+TEST_F(VideoTest, SameTracksGiveIdenticalBytes) {
+  ClipOptions options;
+  options.width = 160;
+  options.height = 120;
+  const std::vector<Track> tracks = {SineTrack(arm_.get(), "same", 0, true)};
+  WriteClip(tracks, options, dir_ / "a.mp4");
+  WriteClip(tracks, options, dir_ / "b.mp4");
+  auto bytes = [](const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  const std::string a = bytes(dir_ / "a.mp4");
+  EXPECT_GT(a.size(), 1000u);
+  EXPECT_TRUE(a == bytes(dir_ / "b.mp4"));
+}
+
 TEST_F(VideoTest, StillIsAnUprightPngOfTheRequestedSize) {
   ClipOptions options;
   options.width = 256;
@@ -373,26 +393,26 @@ TEST_F(VideoTest, BadOptionsAreInputErrorsAndLeaveNoFile) {
   ClipOptions odd;
   odd.width = 641;
   ExpectInputError([&] { WriteClip(tracks, odd, path); },
-                   {"641x480", "expected even width and height (H.264 yuv420p)"}, dir_);
+                   {"expected even width and height (H.264 yuv420p), got 641x480"}, dir_);
   ExpectInputError([&] { WriteStill(tracks, odd, 0, dir_ / "bad.png"); }, {"641x480"}, dir_);
   for (double fps : {0.0, -30.0, std::nan("")}) {
     ClipOptions bad_fps;
     bad_fps.fps = fps;
-    ExpectInputError([&] { WriteClip(tracks, bad_fps, path); }, {"fps", "expected a frame rate"},
-                     dir_);
+    ExpectInputError([&] { WriteClip(tracks, bad_fps, path); },
+                     {"expected a frame rate in (0, 1000]"}, dir_);
   }
   ClipOptions camera;
   camera.camera = "nope";
   ExpectInputError([&] { WriteClip(tracks, camera, path); },
-                   {"camera 'nope'", "test_arm", "valid cameras: side"}, dir_);
+                   {"camera 'nope' not found in model 'test_arm'; valid cameras: side"}, dir_);
   ClipOptions huge;
   huge.width = 40000;
   ExpectInputError([&] { WriteClip(tracks, huge, path); },
-                   {"40000x480", "above this machine's OpenGL limit", "GL_MAX_RENDERBUFFER_SIZE"},
+                   {"expected a size of at most", "GL_MAX_RENDERBUFFER_SIZE", "got 40000x480"},
                    dir_);
   // The origin prefixes ValidateClipOptions' messages.
   ExpectInputError([&] { ValidateClipOptions(odd, {arm_.get()}, "--video"); },
-                   {"--video: size 641x480"}, dir_);
+                   {"--video: expected even width"}, dir_);
 }
 
 TEST_F(VideoTest, UnwritableOutputIsAnInputErrorBeforeRendering) {

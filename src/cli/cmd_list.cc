@@ -17,9 +17,14 @@ std::string DefaultText(const ParamSpec& p) {
 }
 
 void PrintParams(const std::vector<ParamSpec>& params) {
-  for (const auto& p : params)
-    std::printf("    %-22s %-14s %s; %s\n", p.name.c_str(), DefaultText(p).c_str(), p.meaning.c_str(),
-                DescribeRule(p.kind, p.rule).c_str());
+  for (const auto& p : params) {
+    std::string type = DescribeRule(p.kind, p.rule);
+    if (!p.choices.empty()) {
+      type = "one of:";
+      for (const auto& c : p.choices) type += " " + c;
+    }
+    std::printf("    %-22s %-14s %s; %s\n", p.name.c_str(), DefaultText(p).c_str(), p.meaning.c_str(), type.c_str());
+  }
 }
 
 template <class Table>

@@ -1,6 +1,7 @@
 // `armbench run`, `armbench compare` and `armbench validate`.
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
@@ -57,7 +58,7 @@ VideoPlan PlanVideo(const RunArgs& a, const Scenario& s) {
   plan.wanted = !a.video.empty() || !a.frame.empty();
   if (!plan.wanted) return plan;
   video::ClipOptions& o = plan.options;
-  o.fps = a.fps != 0 ? a.fps : s.video.fps;
+  o.fps = std::isnan(a.fps) ? s.video.fps : a.fps;
   o.width = s.video.width;
   o.height = s.video.height;
   o.camera = a.camera.empty() ? s.video.camera : a.camera;
@@ -69,7 +70,11 @@ VideoPlan PlanVideo(const RunArgs& a, const Scenario& s) {
     o.width = w;
     o.height = h;
   }
-  if (!(o.fps > 0)) throw InputError("--fps " + std::to_string(o.fps) + ": expected a number > 0");
+  if (!(o.fps > 0)) {
+    char buf[64];
+    std::snprintf(buf, sizeof(buf), "%g", o.fps);
+    throw InputError(std::string("--fps ") + buf + ": expected a number > 0");
+  }
   o.progress = !a.quiet && isatty(STDERR_FILENO);
   if (!a.video.empty()) CheckWritable(a.video, "--video");
   if (!a.frame.empty()) {

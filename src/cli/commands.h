@@ -3,6 +3,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -16,7 +17,7 @@ struct RunArgs {
   int jobs = 1;
   bool sweep_series = false;
   std::string video;
-  double fps = 0;        // 0 = the scenario's video.fps
+  double fps = std::numeric_limits<double>::quiet_NaN();  // NaN (not given) = the scenario's video.fps
   std::string size;      // "" = the scenario's video.size
   std::string camera;    // "" = the scenario's video.camera
   std::vector<std::string> frame;  // {T, out.png}

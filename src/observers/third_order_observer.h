@@ -26,9 +26,9 @@
 // where g was evaluated in the same step, because mj_crb has already been run there for g
 // (one CRB per tick instead of two). Since theta3 = M^-1(theta1) tau, the exact inverse is
 // tau = M(theta1) theta3; M(sat_N(th1~)) differs from M(theta1) by at most
-// |dM/dq| |theta1 - th1~| (the observer starts at th1~ = q_meas0 and e1 converges to
-// ~(k1 Ts)^3 ~ 1e-5 rad for eq. (5)), far below the torque-estimation error itself, and it
-// keeps tau_hat a function of the observer state alone (no direct feed-through of sensor noise).
+// |dM/dq| |theta1 - th1~| (the observer starts at th1~ = q_meas0 and, for eq. (5), e1 chatters
+// at ~(k1 Ts / 2)^3 = 1.6e-5 rad once converged), far below the torque-estimation error itself, and
+// it keeps tau_hat a function of the observer state alone (no direct feed-through of sensor noise).
 // sat_N only changes anything when |th1~_i| > N or |th2~_i| > N (Assumption 1: the true
 // angles and velocities stay inside N; the paper's N = 10 rad, rad/s).
 //

@@ -8,7 +8,11 @@
 namespace armbench {
 namespace {
 
-std::string Dump(const nlohmann::json& v) { return v.dump(); }
+// nlohmann writes NaN and Inf as null; say what they are.
+std::string Dump(const nlohmann::json& v) {
+  if (v.is_number_float() && !std::isfinite(v.get<double>())) return std::isnan(v.get<double>()) ? "NaN" : "Inf";
+  return v.dump();
+}
 
 bool RuleHolds(ParamRule rule, double x) {
   if (!std::isfinite(x)) return false;
@@ -52,6 +56,7 @@ std::string DescribeRule(ParamKind kind, ParamRule rule) {
     case ParamKind::kVector: return "per-joint vector or one scalar, each " + RuleText(rule);
     case ParamKind::kBool: return "true or false";
     case ParamKind::kString: return "a string";
+    case ParamKind::kJson: return "JSON, as described";
     case ParamKind::kTable: return "per-joint rows (n arrays of equal length), each entry " + RuleText(rule);
   }
   return "";
@@ -149,6 +154,9 @@ ParamValues ParseParams(const std::vector<ParamSpec>& specs, const nlohmann::jso
         out.resolved_[s.name] = v;
         break;
       }
+      case ParamKind::kJson:
+        out.resolved_[s.name] = v;
+        break;
       case ParamKind::kBool:
         if (!v.is_boolean()) throw InputError(file, p, "expected true or false, got " + Dump(v));
         out.bools_[s.name] = v.get<bool>();

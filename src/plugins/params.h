@@ -17,6 +17,7 @@ enum class ParamKind {
   kBool,
   kString,
   kTable,   // per-joint rows: a JSON array of n arrays of numbers, all rows the same length K
+  kJson,    // structured value checked by its owner (variants, sweep axes); documentation only
 };
 
 enum class ParamRule {

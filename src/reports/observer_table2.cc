@@ -9,6 +9,7 @@
 
 #include "reports/paper_values.h"
 #include "reports/reports.h"
+#include "runner/metrics.h"
 
 namespace armbench {
 using nlohmann::json;
@@ -72,18 +73,19 @@ void WriteFigureData(const PreparedRun& run, const Record& r, long from, const O
     const int bins = 60;
     for (int j = 0; j < n; ++j) {
       double span = 0;
+      const long k0 = std::max<long>(from, kObserverTorqueLag);
+      auto err = [&](size_t i, long k) {  // aligned as in metrics.json (runner/metrics.h)
+        return r.At(k, r.layout.tau_hat[i] + j) - r.At(k - kObserverTorqueLag, r.layout.tau + j);
+      };
       for (size_t i = 0; i < n_obs; ++i)
-        for (long k = from; k < r.rows; ++k)
-          span = std::max(span, std::fabs(r.At(k, r.layout.tau_hat[i] + j) - r.At(k, r.layout.tau + j)));
+        for (long k = k0; k < r.rows; ++k) span = std::max(span, std::fabs(err(i, k)));
       if (span == 0) span = 1;
       const double w = 2 * span / bins;
       for (size_t i = 0; i < n_obs; ++i) {
         std::vector<long> count(bins, 0);
-        for (long k = from; k < r.rows; ++k) {
-          const double e = r.At(k, r.layout.tau_hat[i] + j) - r.At(k, r.layout.tau + j);
-          count[std::clamp(static_cast<int>((e + span) / w), 0, bins - 1)]++;
-        }
-        const double total = std::max(1L, r.rows - from);
+        for (long k = k0; k < r.rows; ++k)
+          count[std::clamp(static_cast<int>((err(i, k) + span) / w), 0, bins - 1)]++;
+        const double total = std::max(1L, r.rows - k0);
         char line[256];
         for (int b = 0; b < bins; ++b) {
           std::snprintf(line, sizeof(line), "%d,%s,%.17g,%.17g,%ld,%.17g\n", j + 1, r.layout.observer_ids[i].c_str(),
@@ -230,7 +232,7 @@ std::string FormatObserverTable2(const json& t) {
     row(title + "  linear", t[key]["linear"], pl, false);
     row(title + "  sliding-mode", t[key]["sliding"], ps, false);
     row(title + "  improvement", t[key]["improvement_percent"], pi, true);
-    if (paper) row(title + "  (paper as printed)", t["paper"][key]["improvement_percent_printed"],
+    if (paper) row(title + "  paper printed [rows]", t["paper"][key]["improvement_percent_printed"],
                    &t["paper"][key]["improvement_percent_from_rows"], true);
   }
   if (paper)

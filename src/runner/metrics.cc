@@ -12,15 +12,17 @@ using nlohmann::json;
 
 std::vector<double> Vec(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
 
-// max |x| and RMS of column block [col, col+n) minus [ref, ref+n) over rows [from, rows).
-void ErrorStats(const Record& r, int col, int ref, long from, Eigen::VectorXd& max_abs, Eigen::VectorXd& rms) {
+// max |x| and RMS of column block [col, col+n) of row k minus [ref, ref+n) of row k - lag, over
+// rows [from, rows).
+void ErrorStats(const Record& r, int col, int ref, long from, Eigen::VectorXd& max_abs, Eigen::VectorXd& rms,
+                int lag = 0) {
   const int n = r.layout.n;
   max_abs.setZero(n);
   rms.setZero(n);
   long count = 0;
-  for (long k = from; k < r.rows; ++k, ++count) {
+  for (long k = std::max<long>(from, lag); k < r.rows; ++k, ++count) {
     for (int j = 0; j < n; ++j) {
-      const double e = r.At(k, col + j) - r.At(k, ref + j);
+      const double e = r.At(k, col + j) - r.At(k - lag, ref + j);
       max_abs[j] = std::max(max_abs[j], std::fabs(e));
       rms[j] += e * e;
     }
@@ -127,7 +129,9 @@ json ComputeMetrics(const PreparedRun& run, const Record& r) {
   json obs = json::object();
   for (size_t i = 0; i < r.layout.observer_ids.size(); ++i) {
     Eigen::VectorXd tmax, trms, vmax, vrms;
-    ErrorStats(r, r.layout.tau_hat[i], r.layout.tau, from, tmax, trms);
+    // tau_hat of row k has consumed q(t_k); the last torque that q(t_k) can reveal is the one
+    // applied over [t_{k-1}, t_k], i.e. tau of row k - 1 (kObserverTorqueLag).
+    ErrorStats(r, r.layout.tau_hat[i], r.layout.tau, from, tmax, trms, kObserverTorqueLag);
     ErrorStats(r, r.layout.qd_hat[i], r.layout.qd, from, vmax, vrms);
     obs[r.layout.observer_ids[i]] = {{"kind", s.observers[i].kind},
                                      {"tau_error_max", Vec(tmax)},

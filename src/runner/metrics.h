@@ -8,6 +8,12 @@
 
 namespace armbench {
 
+// Observer torque estimates are scored against the torque applied one physics step earlier:
+// tau_hat in row k (after the observer consumed q(t_k)) against tau in row k - 1, the torque
+// applied over [t_{k-1}, t_k] and so the last one the measured angle can reveal. Velocity
+// estimates are scored against the true velocity of the same row.
+inline constexpr int kObserverTorqueLag = 1;
+
 // Tracking error, torque peaks and limit use, each observer's torque/velocity error over the
 // metrics window, and for setpoint runs the regulation figures (settling, overshoot, IAE,
 // final error, synchronization error). Layout documented in the README.

@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <exception>
 #include <thread>
 
@@ -79,28 +80,27 @@ void ValidateClipOptions(const ClipOptions& options, const std::vector<const mjM
   const std::string at = origin.empty() ? "" : origin + ": ";
   const std::string size = SizeText(options.width, options.height);
   if (options.width <= 0 || options.height <= 0)
-    throw InputError(at + "size " + size + ": expected positive width and height");
+    throw InputError(at + "expected a positive width and height, got " + size);
   if (options.width % 2 != 0 || options.height % 2 != 0)
-    throw InputError(at + "size " + size +
-                     ": expected even width and height (H.264 yuv420p), got " + size);
+    throw InputError(at + "expected even width and height (H.264 yuv420p), got " + size);
   if (!(options.fps > 0) || !std::isfinite(options.fps) || options.fps > kMaxFps) {
     char fps[64];
     std::snprintf(fps, sizeof(fps), "%g", options.fps);
-    throw InputError(at + "fps " + fps + ": expected a frame rate in (0, 1000] frames per " +
-                     "simulated second");
+    throw InputError(at + "expected a frame rate in (0, 1000] frames per simulated second, got " +
+                     fps);
   }
   const GlLimits& limits = MachineGlLimits();
   if (options.width > limits.max_width || options.height > limits.max_height)
-    throw InputError(at + "size " + size + ": above this machine's OpenGL limit " +
-                     limits.Describe());
+    throw InputError(at + "expected a size of at most " + limits.Describe() + ", got " + size);
   if (!options.camera.empty()) {
     for (const mjModel* m : models) {
       if (!m || mj_name2id(m, mjOBJ_CAMERA, options.camera.c_str()) >= 0) continue;
       const std::string names = CameraNames(m);
-      throw InputError(at + "camera '" + options.camera + "': model '" + ModelName(m) + "' has " +
-                       (names.empty() ? std::string("no cameras; omit the camera for the "
-                                                    "default free camera")
-                                      : "no such camera; valid cameras: " + names));
+      throw InputError(at + "camera '" + options.camera + "' not found in model '" + ModelName(m) +
+                       "'; " +
+                       (names.empty() ? std::string("the model has no cameras (omit the camera "
+                                                    "for the default free camera)")
+                                      : "valid cameras: " + names));
     }
   }
 }

@@ -53,8 +53,8 @@ FrameRenderer::FrameRenderer(const std::vector<Track>& tracks, const ClipOptions
   CheckTracks(tracks);
   limits_ = gl_.QueryLimits();
   if (width_ > limits_.max_width || height_ > limits_.max_height)
-    throw InputError("size " + std::to_string(width_) + "x" + std::to_string(height_) +
-                     ": above this machine's OpenGL limit " + limits_.Describe());
+    throw InputError("expected a size of at most " + limits_.Describe() + ", got " +
+                     std::to_string(width_) + "x" + std::to_string(height_));
 
   // One render context per distinct model (an mjrContext holds one model's assets).
   const int fontscale = FontScaleForHeight(height_);

@@ -1,0 +1,131 @@
+// Speed of the engine against MuJoCo itself, on the same model (cf. MuJoCo's
+// sample/testspeed.cc): (a) a bare mj_step loop, (b) the full runner step (plant friction,
+// sensors, controller, observers, logging) of the committed scenarios, reported as time per
+// step and as the ratio b/a; (c) one update of each observer on the ER3, alone and as a share
+// of the full er3_table2 step.
+//   build/bench/bench_step            (or tools/bench.sh for every benchmark)
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <map>
+
+#include "observers/registry.h"
+#include "runner/runner.h"
+#include "scenario/scenario.h"
+
+namespace armbench {
+namespace {
+
+const std::string kRoot = ARMBENCH_SOURCE_DIR;
+
+std::string ModelPath(const std::string& name) { return kRoot + "/models/" + name + ".xml"; }
+
+// Nanoseconds per bare mj_step on a model at rest from its reference pose (best of 5 x 20000).
+double BareStepNs(const std::string& model) {
+  static std::map<std::string, double> cache;
+  if (cache.count(model)) return cache[model];
+  MjModelPtr m = LoadMjcf(ModelPath(model), "bench");
+  MjDataPtr d(mj_makeData(m.get()));
+  double best = 1e300;
+  for (int rep = 0; rep < 5; ++rep) {
+    mj_resetData(m.get(), d.get());
+    auto t0 = std::chrono::steady_clock::now();
+    for (int k = 0; k < 20000; ++k) mj_step(m.get(), d.get());
+    best = std::min(best, std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() / 20000);
+  }
+  return cache[model] = best;
+}
+
+// Nanoseconds per full runner step of er3_table2 (three observers), measured once.
+double FullStepNs() {
+  static double ns = 0;
+  if (ns > 0) return ns;
+  PreparedRun run = PrepareRun(LoadScenario(kRoot + "/scenarios/er3_table2.json", {"duration=5"}));
+  auto t0 = std::chrono::steady_clock::now();
+  ExecuteRun(run);
+  return ns = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() / run.steps;
+}
+
+void BM_BareMjStep(benchmark::State& state, const std::string& model) {
+  MjModelPtr m = LoadMjcf(ModelPath(model), "bench");
+  MjDataPtr d(mj_makeData(m.get()));
+  long steps = 0;
+  for (auto _ : state) {
+    mj_step(m.get(), d.get());
+    ++steps;
+  }
+  state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
+}
+BENCHMARK_CAPTURE(BM_BareMjStep, er3, std::string("er3"));
+BENCHMARK_CAPTURE(BM_BareMjStep, arm3, std::string("arm3"));
+
+// One iteration = one whole run of `steps` steps (prepare excluded).
+void BM_RunnerStep(benchmark::State& state, const std::string& scenario, const std::string& model,
+                   const std::vector<std::string>& sets) {
+  const double bare = BareStepNs(model);
+  Scenario s = LoadScenario(kRoot + "/scenarios/" + scenario + ".json", sets);
+  double total_ns = 0;
+  long steps = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    PreparedRun run = PrepareRun(s);
+    state.ResumeTiming();
+    auto t0 = std::chrono::steady_clock::now();
+    RunOutput out = ExecuteRun(run);
+    total_ns += std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count();
+    steps += run.steps;
+    benchmark::DoNotOptimize(out.record.data.data());
+  }
+  state.counters["ns_per_step"] = total_ns / steps;
+  state.counters["bare_ns_per_step"] = bare;
+  state.counters["ratio_vs_bare"] = total_ns / steps / bare;
+}
+// er3_table2 without its variants (one run, 2 s), arm3: the SOFPD+S run of simulation 1.
+BENCHMARK_CAPTURE(BM_RunnerStep, er3_table2, std::string("er3_table2"), std::string("er3"),
+                  std::vector<std::string>{"duration=2"})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_RunnerStep, er3_pd_only, std::string("er3_table2"), std::string("er3"),
+                  std::vector<std::string>{"duration=2", "observers=[]"})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_RunnerStep, arm3_sofpd_s, std::string("arm3_sim1"), std::string("arm3"),
+                  std::vector<std::string>{"duration=2", "variants=[{\"name\":\"x\",\"set\":{}}]"})
+    ->Unit(benchmark::kMillisecond);
+
+// One observer update on the ER3 along a moving measurement.
+void BM_ObserverUpdate(benchmark::State& state, const std::string& kind) {
+  Scenario s = LoadScenario(kRoot + "/scenarios/er3_table2.json", {"duration=2"});
+  PluginSetup setup;
+  setup.n = s.n;
+  setup.dt = s.timestep;
+  MjModelPtr m = LoadMjcf(s.model, "bench");
+  setup.layout = ResolveArm(m.get(), "bench");
+  setup.nominal = BuildNominal(NominalConfig{}, s);
+  const ObserverInfo* info = FindObserver(kind);
+  auto obs = info->make(std::move(setup), ParseParams(info->params(), nlohmann::json::object(), s.n, "bench", kind));
+  Eigen::VectorXd q = Eigen::VectorXd::Constant(s.n, 0.3), tau = Eigen::VectorXd::Constant(s.n, 5.0);
+  obs->Reset(q);
+  ObserverInput in;
+  in.q_meas = &q;
+  in.tau_cmd = &tau;
+  long k = 0;
+  auto t0 = std::chrono::steady_clock::now();
+  for (auto _ : state) {
+    in.t = k * 1e-3;
+    q.array() = 0.3 + 0.2 * std::sin(in.t);
+    obs->Update(in);
+    benchmark::DoNotOptimize(obs->TauHat().data());
+    ++k;
+  }
+  const double ns = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() / k;
+  state.counters["ns_per_update"] = ns;
+  state.counters["share_of_er3_table2_step"] = ns / FullStepNs();
+  state.counters["ratio_vs_bare_step"] = ns / BareStepNs("er3");
+}
+BENCHMARK_CAPTURE(BM_ObserverUpdate, stsmo, std::string("stsmo"));
+BENCHMARK_CAPTURE(BM_ObserverUpdate, linear, std::string("linear"));
+BENCHMARK_CAPTURE(BM_ObserverUpdate, momentum, std::string("momentum"));
+
+}  // namespace
+}  // namespace armbench
+
+BENCHMARK_MAIN();

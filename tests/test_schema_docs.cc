@@ -1,0 +1,30 @@
+// docs/scenario.md documents exactly the fields the validator enforces: every field of the
+// schema appears on the page as `section.field`, and the page names no field the schema lacks.
+#include <gtest/gtest.h>
+
+#include <regex>
+#include <set>
+
+#include "cli_support.h"
+#include "scenario/schema.h"
+
+namespace armbench {
+namespace {
+
+TEST(SchemaDocs, EveryFieldIsDocumented) {
+  const std::string doc = armbench::testing::ReadFile(std::string(ARMBENCH_SOURCE_DIR) + "/docs/scenario.md");
+  ASSERT_FALSE(doc.empty());
+  std::set<std::string> paths;
+  for (const auto& section : ScenarioSchema()) {
+    for (const auto& f : section.fields) paths.insert(section.path.empty() ? f.name : section.path + "." + f.name);
+    for (const auto& sub : section.subsections) paths.insert(section.path.empty() ? sub : section.path + "." + sub);
+  }
+  for (const auto& p : paths) EXPECT_NE(doc.find("| `" + p + "` |"), std::string::npos) << p << " is not in docs/scenario.md";
+  // And no table row documents a field that does not exist.
+  std::regex row(R"(\n\| `([^`]+)` \|)");
+  for (auto it = std::sregex_iterator(doc.begin(), doc.end(), row); it != std::sregex_iterator(); ++it)
+    EXPECT_TRUE(paths.count((*it)[1].str())) << (*it)[1].str() << " is documented but not in the schema";
+}
+
+}  // namespace
+}  // namespace armbench
