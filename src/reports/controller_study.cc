@@ -71,7 +71,7 @@ std::string ControllerStudyReport(const Scenario& parent, const std::vector<Chil
   text += "settling = first time after which |e_i| stays within " + Fmt(json(100 * parent.settle_tolerance), "%.0f") +
           "% of |e_i(0)|\n\n";
   std::snprintf(buf, sizeof(buf), "%-10s %-23s %-7s %-19s %-9s %-9s %-23s %-8s %-23s %-5s\n", "run", "settling j1..n [s]",
-                "spread", "overshoot j1..n [%]", "IAE sum", "|e(T)|max", "peak |tau| j1..n [N m]", "t>max", "bound (22) j1..n",
+                "spread", "overshoot j1..n [%]", "IAE sum", "|e(T)|max", "peak |tau_cmd| j1..n", "t>max", "bound (22) j1..n",
                 "held");
   text += buf;
   for (const auto& c : runs) {

@@ -193,7 +193,8 @@ void AnalyzeObserverRun(const PreparedRun& run, const Record& r, json& metrics, 
   claims.push_back(Claim("T4", "STSMO velocity estimate smoother than the finite difference (roughness = RMS of the sample-to-sample change of the estimation error)",
                          "smoother (Fig. 4, joints 1 and 3)",
                          "smoother on " + std::to_string(smoother) + " of " + std::to_string(n) + " joints; roughness stsmo " +
-                             Join(v_rough, "%.3g") + " vs fd " + Join(fd_rough, "%.3g") + " rad/s",
+                             Join(v_rough, "%.3g") + " vs fd " + Join(fd_rough, "%.3g") + " rad/s; RMS error vs true velocity stsmo " +
+                             Join(v_rms, "%.3g") + " vs fd " + Join(fd_rms, "%.3g") + " rad/s",
                          smoother == n));
   t["claims"] = claims;
   metrics["table2"] = t;
