@@ -31,7 +31,10 @@ double BareStepNs(const std::string& model) {
     mj_resetData(m.get(), d.get());
     auto t0 = std::chrono::steady_clock::now();
     for (int k = 0; k < 20000; ++k) mj_step(m.get(), d.get());
-    best = std::min(best, std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() / 20000);
+    best = std::min(
+        best,
+        std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() /
+            20000);
   }
   return cache[model] = best;
 }
@@ -43,7 +46,9 @@ double FullStepNs() {
   PreparedRun run = PrepareRun(LoadScenario(kRoot + "/scenarios/er3_table2.json", {"duration=5"}));
   auto t0 = std::chrono::steady_clock::now();
   ExecuteRun(run);
-  return ns = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() / run.steps;
+  return ns = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0)
+                  .count() /
+              run.steps;
 }
 
 void BM_BareMjStep(benchmark::State& state, const std::string& model) {
@@ -54,7 +59,8 @@ void BM_BareMjStep(benchmark::State& state, const std::string& model) {
     mj_step(m.get(), d.get());
     ++steps;
   }
-  state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
+  state.counters["steps_per_s"] =
+      benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
 }
 BENCHMARK_CAPTURE(BM_BareMjStep, er3, std::string("er3"));
 BENCHMARK_CAPTURE(BM_BareMjStep, arm3, std::string("arm3"));
@@ -72,7 +78,8 @@ void BM_RunnerStep(benchmark::State& state, const std::string& scenario, const s
     state.ResumeTiming();
     auto t0 = std::chrono::steady_clock::now();
     RunOutput out = ExecuteRun(run);
-    total_ns += std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count();
+    total_ns +=
+        std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count();
     steps += run.steps;
     benchmark::DoNotOptimize(out.record.data.data());
   }
@@ -101,8 +108,10 @@ void BM_ObserverUpdate(benchmark::State& state, const std::string& kind) {
   setup.layout = ResolveArm(m.get(), "bench");
   setup.nominal = BuildNominal(NominalConfig{}, s);
   const ObserverInfo* info = FindObserver(kind);
-  auto obs = info->make(std::move(setup), ParseParams(info->params(), nlohmann::json::object(), s.n, "bench", kind));
-  Eigen::VectorXd q = Eigen::VectorXd::Constant(s.n, 0.3), tau = Eigen::VectorXd::Constant(s.n, 5.0);
+  auto obs = info->make(std::move(setup),
+                        ParseParams(info->params(), nlohmann::json::object(), s.n, "bench", kind));
+  Eigen::VectorXd q = Eigen::VectorXd::Constant(s.n, 0.3),
+                  tau = Eigen::VectorXd::Constant(s.n, 5.0);
   obs->Reset(q);
   ObserverInput in;
   in.q_meas = &q;
@@ -116,7 +125,8 @@ void BM_ObserverUpdate(benchmark::State& state, const std::string& kind) {
     benchmark::DoNotOptimize(obs->TauHat().data());
     ++k;
   }
-  const double ns = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() / k;
+  const double ns =
+      std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() / k;
   state.counters["ns_per_update"] = ns;
   state.counters["share_of_er3_table2_step"] = ns / FullStepNs();
   state.counters["ratio_vs_bare_step"] = ns / BareStepNs("er3");

@@ -52,7 +52,8 @@ struct CliResult {
 // Runs `armbench <args>` (args are passed to the shell as written).
 inline CliResult RunArmbench(const std::string& args) {
   ScratchDir io;
-  const std::string cmd = std::string(ARMBENCH_EXE) + " " + args + " >" + (io / "out") + " 2>" + (io / "err") + " </dev/null";
+  const std::string cmd = std::string(ARMBENCH_EXE) + " " + args + " >" + (io / "out") + " 2>" +
+                          (io / "err") + " </dev/null";
   const int status = std::system(cmd.c_str());
   CliResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

@@ -38,19 +38,23 @@ TEST(CliRun, WritesTheOutputContract) {
   EXPECT_TRUE(metrics.contains("table2"));
   auto resolved = nlohmann::json::parse(ReadFile(dir / "run/scenario.json"));
   EXPECT_EQ(resolved["duration"], 1.0);
-  EXPECT_EQ(resolved["observers"][1]["k3"], nlohmann::json::parse("[1800,1800,1800,1800,1800,1800]"));
+  EXPECT_EQ(resolved["observers"][1]["k3"],
+            nlohmann::json::parse("[1800,1800,1800,1800,1800,1800]"));
   EXPECT_TRUE(resolved["provenance"].contains("mujoco_version"));
   EXPECT_TRUE(fs::exists(dir / "run/fig3_error_histograms.csv"));
   EXPECT_TRUE(fs::exists(dir / "run/fig4_velocity.csv"));
   // The resolved scenario reruns to the same numbers.
-  CliResult again = RunArmbench("run " + (dir / "run/scenario.json") + " --out " + (dir / "rerun") + " --quiet");
+  CliResult again =
+      RunArmbench("run " + (dir / "run/scenario.json") + " --out " + (dir / "rerun") + " --quiet");
   ASSERT_EQ(again.exit_code, 0) << again.err;
   EXPECT_EQ(ReadFile(dir / "run/timeseries.csv"), ReadFile(dir / "rerun/timeseries.csv"));
 }
 
 TEST(CliRun, SameSeedGivesByteIdenticalSeries) {
   ScratchDir dir;
-  const std::string args = "run " + kScenarios + "arm3_sim1.json --set duration=1 --set sensors.position.noise_std=1e-4 --quiet --out ";
+  const std::string args =
+      "run " + kScenarios +
+      "arm3_sim1.json --set duration=1 --set sensors.position.noise_std=1e-4 --quiet --out ";
   ASSERT_EQ(RunArmbench(args + (dir / "a")).exit_code, 0);
   ASSERT_EQ(RunArmbench(args + (dir / "b")).exit_code, 0);
   ASSERT_EQ(RunArmbench(args + (dir / "c") + " --set seed=2").exit_code, 0);
@@ -62,7 +66,8 @@ TEST(CliRun, SameSeedGivesByteIdenticalSeries) {
 
 TEST(CliRun, ResultsDoNotDependOnJobs) {
   ScratchDir dir;
-  const std::string args = "run " + kScenarios + "arm3_clamped.json --set duration=1 --quiet --out ";
+  const std::string args =
+      "run " + kScenarios + "arm3_clamped.json --set duration=1 --quiet --out ";
   ASSERT_EQ(RunArmbench(args + (dir / "j1") + " --jobs 1").exit_code, 0);
   ASSERT_EQ(RunArmbench(args + (dir / "j2") + " --jobs 2").exit_code, 0);
   int files = 0;
@@ -77,7 +82,8 @@ TEST(CliRun, ResultsDoNotDependOnJobs) {
 
 TEST(CliRun, PrintsTheStudyTables) {
   ScratchDir dir;
-  CliResult r = RunArmbench("run " + kScenarios + "arm3_sim2.json --out " + (dir / "s") + " --quiet");
+  CliResult r =
+      RunArmbench("run " + kScenarios + "arm3_sim2.json --out " + (dir / "s") + " --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("Claims ledger"));
   EXPECT_THAT(r.out, HasSubstr("C4 ["));

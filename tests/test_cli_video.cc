@@ -23,19 +23,23 @@ TEST(CliVideo, RenderingDoesNotChangeResults) {
   ScratchDir dir;
   const std::string base = "run " + kScenarios + "arm3_sim1.json --set duration=1 --quiet --out ";
   ASSERT_EQ(RunArmbench(base + (dir / "plain")).exit_code, 0);
-  CliResult r = RunArmbench(base + (dir / "video") + " --video " + (dir / "clip.mp4") + " --size 320x240 --frame 0.5 " +
-                            (dir / "still.png"));
+  CliResult r = RunArmbench(base + (dir / "video") + " --video " + (dir / "clip.mp4") +
+                            " --size 320x240 --frame 0.5 " + (dir / "still.png"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_GT(fs::file_size(dir / "clip.mp4"), 1000u);
   EXPECT_GT(fs::file_size(dir / "still.png"), 1000u);
-  for (const char* f : {"sofpd_s/timeseries.csv", "lopd_s/timeseries.csv", "sofpd_s/metrics.json", "metrics.json"})
-    EXPECT_EQ(ReadFile(dir / (std::string("plain/") + f)), ReadFile(dir / (std::string("video/") + f))) << f;
+  for (const char* f :
+       {"sofpd_s/timeseries.csv", "lopd_s/timeseries.csv", "sofpd_s/metrics.json", "metrics.json"})
+    EXPECT_EQ(ReadFile(dir / (std::string("plain/") + f)),
+              ReadFile(dir / (std::string("video/") + f)))
+        << f;
 }
 
 TEST(CliVideo, ObserverRunClip) {
   ScratchDir dir;
-  CliResult r = RunArmbench("run " + kScenarios + "er3_table2.json --set duration=0.5 --quiet --out " + (dir / "o") +
-                            " --video " + (dir / "er3.mp4") + " --camera front --fps 20");
+  CliResult r =
+      RunArmbench("run " + kScenarios + "er3_table2.json --set duration=0.5 --quiet --out " +
+                  (dir / "o") + " --video " + (dir / "er3.mp4") + " --camera front --fps 20");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_GT(fs::file_size(dir / "er3.mp4"), 1000u);
 }
@@ -51,24 +55,28 @@ class CliBadVideo : public ::testing::TestWithParam<BadVideo> {};
 TEST_P(CliBadVideo, IsBadInputAndLeavesNothing) {
   ScratchDir dir;
   std::string args = GetParam().args;
-  for (size_t p; (p = args.find("DIR")) != std::string::npos;) args.replace(p, 3, dir.path().string());
-  CliResult r = RunArmbench("run " + kScenarios + "arm3_sim1.json --set duration=0.2 --out " + (dir / "out") + " " + args);
+  for (size_t p; (p = args.find("DIR")) != std::string::npos;)
+    args.replace(p, 3, dir.path().string());
+  CliResult r = RunArmbench("run " + kScenarios + "arm3_sim1.json --set duration=0.2 --out " +
+                            (dir / "out") + " " + args);
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_THAT(r.err, HasSubstr(GetParam().expected));
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_FALSE(fs::exists(dir / "out"));
-  for (const auto& e : fs::directory_iterator(dir.path())) ADD_FAILURE() << "left behind: " << e.path();
+  for (const auto& e : fs::directory_iterator(dir.path()))
+    ADD_FAILURE() << "left behind: " << e.path();
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Cases, CliBadVideo,
-    ::testing::Values(BadVideo{"odd_size", "--video DIR/a.mp4 --size 641x480", "expected even width and height"},
-                      BadVideo{"zero_fps", "--video DIR/a.mp4 --fps 0", "--fps"},
-                      BadVideo{"negative_fps", "--video DIR/a.mp4 --fps -5", "--fps"},
-                      BadVideo{"unknown_camera", "--video DIR/a.mp4 --camera nope", "nope"},
-                      BadVideo{"unwritable", "--video /nonexistent-dir/a.mp4", "cannot write"},
-                      BadVideo{"bad_size_syntax", "--video DIR/a.mp4 --size big", "expected WIDTHxHEIGHT"},
-                      BadVideo{"bad_frame_time", "--frame soon DIR/a.png", "--frame soon: expected a time"}),
+    ::testing::Values(
+        BadVideo{"odd_size", "--video DIR/a.mp4 --size 641x480", "expected even width and height"},
+        BadVideo{"zero_fps", "--video DIR/a.mp4 --fps 0", "--fps"},
+        BadVideo{"negative_fps", "--video DIR/a.mp4 --fps -5", "--fps"},
+        BadVideo{"unknown_camera", "--video DIR/a.mp4 --camera nope", "nope"},
+        BadVideo{"unwritable", "--video /nonexistent-dir/a.mp4", "cannot write"},
+        BadVideo{"bad_size_syntax", "--video DIR/a.mp4 --size big", "expected WIDTHxHEIGHT"},
+        BadVideo{"bad_frame_time", "--frame soon DIR/a.png", "--frame soon: expected a time"}),
     [](const ::testing::TestParamInfo<BadVideo>& info) { return std::string(info.param.name); });
 
 }  // namespace

@@ -14,7 +14,8 @@ namespace {
 TEST(ControllerStudy, EveryControllerReachesAndStaysWithinPrecisionBand) {
   armbench::testing::ScratchDir dir;
   auto r = armbench::testing::RunArmbench("run " + std::string(ARMBENCH_SOURCE_DIR) +
-                                          "/scenarios/arm3_all.json --quiet --jobs 2 --out " + (dir / "all"));
+                                          "/scenarios/arm3_all.json --quiet --jobs 2 --out " +
+                                          (dir / "all"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   auto m = nlohmann::json::parse(armbench::testing::ReadFile(dir / "all/metrics.json"));
   int controllers = 0;
@@ -26,7 +27,8 @@ TEST(ControllerStudy, EveryControllerReachesAndStaysWithinPrecisionBand) {
       ASSERT_FALSE(t.is_null()) << "never stays within 1e-3 rad";
       EXPECT_LE(t.get<double>(), 10.0);
     }
-    for (const auto& e : run["setpoint"]["final_error"]) EXPECT_LT(std::fabs(e.get<double>()), 1e-3);
+    for (const auto& e : run["setpoint"]["final_error"])
+      EXPECT_LT(std::fabs(e.get<double>()), 1e-3);
     ++controllers;
   }
   EXPECT_EQ(controllers, 5);

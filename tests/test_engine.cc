@@ -62,12 +62,14 @@ TEST(Runner, UpdatesOncePerControlTickCountedInSteps) {
   });
   ASSERT_EQ(run.steps, 200);
   ASSERT_EQ(counter->times.size(), 40u);
-  for (size_t i = 0; i < counter->times.size(); ++i) EXPECT_NEAR(counter->times[i], i * 5e-3, 1e-12);
+  for (size_t i = 0; i < counter->times.size(); ++i)
+    EXPECT_NEAR(counter->times[i], i * 5e-3, 1e-12);
   // Sample-and-hold: the commanded torque changes only at tick steps.
   const auto& L = out.record.layout;
   for (long k = 1; k < out.record.rows; ++k) {
     if (k % 5 == 0) continue;
-    for (int j = 0; j < 3; ++j) EXPECT_EQ(out.record.At(k, L.tau_cmd + j), out.record.At(k - 1, L.tau_cmd + j));
+    for (int j = 0; j < 3; ++j)
+      EXPECT_EQ(out.record.At(k, L.tau_cmd + j), out.record.At(k - 1, L.tau_cmd + j));
   }
 }
 
@@ -77,7 +79,8 @@ TEST(Runner, ExtraForwardCallsDoNotChangeResults) {
   RunOutput ra = ExecuteRun(a);
   RunOutput rb = ExecuteRun(b, nullptr, [](const mjModel* m, mjData* d) { mj_forward(m, d); });
   ASSERT_EQ(ra.record.data.size(), rb.record.data.size());
-  EXPECT_EQ(0, std::memcmp(ra.record.data.data(), rb.record.data.data(), ra.record.data.size() * sizeof(double)));
+  EXPECT_EQ(0, std::memcmp(ra.record.data.data(), rb.record.data.data(),
+                           ra.record.data.size() * sizeof(double)));
 }
 
 TEST(Runner, SameSeedSameNumbersOnAnyThread) {
@@ -157,9 +160,11 @@ TEST(Runner, PlantFrictionIsEquationTwo) {
   // damping D implicitly: (M + h D)(qd1 - qd0)/h = tau - bias - D qd0 - f(qd0).
   json doc = Arm3Setpoint();
   doc["duration"] = 0.002;
-  doc["controller"] = json::parse(R"({"kind": "pd_gravity", "kp": 1e-9, "kd": 0, "feedforward": false})");
+  doc["controller"] =
+      json::parse(R"({"kind": "pd_gravity", "kp": 1e-9, "kd": 0, "feedforward": false})");
   doc["sensors"]["position"] = json::parse(R"({"noise_std": 0, "resolution": 0})");
-  doc["plant"]["friction"] = json::parse(R"({"coulomb": [5, 0, 0], "viscous": [0, 0, 0], "offset": [0.5, 0, 0]})");
+  doc["plant"]["friction"] =
+      json::parse(R"({"coulomb": [5, 0, 0], "viscous": [0, 0, 0], "offset": [0.5, 0, 0]})");
   doc["initial"]["q"] = json::parse("[0, 0.3, -0.2]");
   doc["initial"]["qd"] = json::parse("[1.0, 0, 0]");
   PreparedRun run = PrepareRun(ParseScenario(doc, kScenarioFile));
@@ -182,7 +187,8 @@ TEST(Runner, PlantFrictionIsEquationTwo) {
   Eigen::MatrixXd lhs = M;
   lhs.diagonal() += 1e-3 * D;
   const Eigen::VectorXd expected = lhs.ldlt().solve(tau - bias - D.cwiseProduct(qd) - f);
-  for (int j = 0; j < 3; ++j) EXPECT_NEAR(accel[j], expected[j], 1e-9 * (1 + std::fabs(expected[j])));
+  for (int j = 0; j < 3; ++j)
+    EXPECT_NEAR(accel[j], expected[j], 1e-9 * (1 + std::fabs(expected[j])));
   EXPECT_LT(accel[0], -1.0);  // friction decelerates joint 1 noticeably
 }
 

@@ -37,7 +37,8 @@ TEST(ParseAssignment, RejectsMissingPartsWithOneLine) {
 }
 
 TEST(SetJsonPath, CreatesObjectsAndIndexesArrays) {
-  json doc = json::parse(R"({"controller": {"kp": [1, 2, 3]}, "observers": [{"kind": "a"}, {"kind": "b"}]})");
+  json doc = json::parse(
+      R"({"controller": {"kp": [1, 2, 3]}, "observers": [{"kind": "a"}, {"kind": "b"}]})");
   SetJsonPath(doc, "controller.kp[2]", 9, "t");
   EXPECT_EQ(doc["controller"]["kp"], json::parse("[1,2,9]"));
   SetJsonPath(doc, "sensors.position.noise_std", 1e-4, "t");
@@ -61,13 +62,15 @@ TEST(SetJsonPath, BadPathsNameTheProblem) {
     SetJsonPath(doc, "observers[4].k1", 1, "--set observers[4].k1=1");
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("--set observers[4].k1=1: observers[4]: index out of range (1 elements)"));
+    EXPECT_THAT(
+        e.what(),
+        HasSubstr("--set observers[4].k1=1: observers[4]: index out of range (1 elements)"));
   }
-  EXPECT_THROW(SetJsonPath(doc, "duration.x", 1, "t"), InputError);     // into a number
-  EXPECT_THROW(SetJsonPath(doc, "duration[0]", 1, "t"), InputError);    // index a number
-  EXPECT_THROW(SetJsonPath(doc, "a..b", 1, "t"), InputError);           // empty segment
-  EXPECT_THROW(SetJsonPath(doc, "observers[x]", 1, "t"), InputError);   // bad index
-  EXPECT_THROW(SetJsonPath(doc, "observers[0", 1, "t"), InputError);    // unclosed
+  EXPECT_THROW(SetJsonPath(doc, "duration.x", 1, "t"), InputError);    // into a number
+  EXPECT_THROW(SetJsonPath(doc, "duration[0]", 1, "t"), InputError);   // index a number
+  EXPECT_THROW(SetJsonPath(doc, "a..b", 1, "t"), InputError);          // empty segment
+  EXPECT_THROW(SetJsonPath(doc, "observers[x]", 1, "t"), InputError);  // bad index
+  EXPECT_THROW(SetJsonPath(doc, "observers[0", 1, "t"), InputError);   // unclosed
 }
 
 }  // namespace

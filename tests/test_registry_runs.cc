@@ -23,7 +23,8 @@ bool AllFinite(const Record& r) {
 
 TEST(Registry, SortedUniqueAndUnknownIsNull) {
   auto check = [](const auto& table) {
-    for (size_t i = 1; i < table.size(); ++i) EXPECT_LT(std::string(table[i - 1].name), std::string(table[i].name));
+    for (size_t i = 1; i < table.size(); ++i)
+      EXPECT_LT(std::string(table[i - 1].name), std::string(table[i].name));
   };
   check(ControllerRegistry());
   check(ObserverRegistry());
@@ -45,12 +46,14 @@ TEST(Registry, EveryControllerRunsAndMovesTowardTheSetpoint) {
     ASSERT_TRUE(AllFinite(out.record));
     const auto& L = out.record.layout;
     for (int j = 0; j < 3; ++j)
-      EXPECT_LT(std::fabs(out.record.At(out.record.rows - 1, L.e + j)), 0.5 * 0.5) << "joint " << j + 1;
+      EXPECT_LT(std::fabs(out.record.At(out.record.rows - 1, L.e + j)), 0.5 * 0.5)
+          << "joint " << j + 1;
   }
 }
 
 TEST(Registry, EveryObserverRidesOnTheEr3AndTracksTheTorque) {
-  json doc = json::parse(R"({"model": "../models/er3.xml", "duration": 1.0, "initial": {"on_reference": true},
+  json doc = json::parse(
+      R"({"model": "../models/er3.xml", "duration": 1.0, "initial": {"on_reference": true},
     "reference": {"kind": "sinusoid", "offset": [0, 0.2, 0.3, 0, 0.6, 0],
       "amplitude": [[0.2], [0.2], [0.2], [0.2], [0.2], [0.2]],
       "frequency_hz": [[0.5], [0.5], [0.5], [0.5], [0.5], [0.5]], "phase": [[0], [0], [0], [0], [0], [0]]},

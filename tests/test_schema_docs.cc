@@ -12,18 +12,24 @@ namespace armbench {
 namespace {
 
 TEST(SchemaDocs, EveryFieldIsDocumented) {
-  const std::string doc = armbench::testing::ReadFile(std::string(ARMBENCH_SOURCE_DIR) + "/docs/scenario.md");
+  const std::string doc =
+      armbench::testing::ReadFile(std::string(ARMBENCH_SOURCE_DIR) + "/docs/scenario.md");
   ASSERT_FALSE(doc.empty());
   std::set<std::string> paths;
   for (const auto& section : ScenarioSchema()) {
-    for (const auto& f : section.fields) paths.insert(section.path.empty() ? f.name : section.path + "." + f.name);
-    for (const auto& sub : section.subsections) paths.insert(section.path.empty() ? sub : section.path + "." + sub);
+    for (const auto& f : section.fields)
+      paths.insert(section.path.empty() ? f.name : section.path + "." + f.name);
+    for (const auto& sub : section.subsections)
+      paths.insert(section.path.empty() ? sub : section.path + "." + sub);
   }
-  for (const auto& p : paths) EXPECT_NE(doc.find("| `" + p + "` |"), std::string::npos) << p << " is not in docs/scenario.md";
+  for (const auto& p : paths)
+    EXPECT_NE(doc.find("| `" + p + "` |"), std::string::npos) << p << " is not in docs/scenario.md";
   // And no table row documents a field that does not exist.
   std::regex row(R"(\n\| `([^`]+)` \|)");
-  for (auto it = std::sregex_iterator(doc.begin(), doc.end(), row); it != std::sregex_iterator(); ++it)
-    EXPECT_TRUE(paths.count((*it)[1].str())) << (*it)[1].str() << " is documented but not in the schema";
+  for (auto it = std::sregex_iterator(doc.begin(), doc.end(), row); it != std::sregex_iterator();
+       ++it)
+    EXPECT_TRUE(paths.count((*it)[1].str()))
+        << (*it)[1].str() << " is documented but not in the schema";
 }
 
 }  // namespace

@@ -23,17 +23,20 @@ int RunCli(int argc, char** argv) {
   AddRunOptions(run, run_args, /*compare=*/false);
 
   RunArgs cmp_args;
-  CLI::App* compare = app.add_subcommand("compare", "run several scenarios and render them side by side in one clip");
+  CLI::App* compare = app.add_subcommand(
+      "compare", "run several scenarios and render them side by side in one clip");
   AddRunOptions(compare, cmp_args, /*compare=*/true);
 
   std::string validate_file;
   std::vector<std::string> validate_sets;
-  CLI::App* validate = app.add_subcommand("validate", "check a scenario and the model it names without running it");
+  CLI::App* validate =
+      app.add_subcommand("validate", "check a scenario and the model it names without running it");
   validate->add_option("scenario", validate_file, "scenario JSON file")->required();
   validate->add_option("--set", validate_sets, "override a field: PATH=JSON (repeatable)");
 
   bool list_schema = false;
-  CLI::App* list = app.add_subcommand("list", "list controllers, observers and reference kinds with their parameters");
+  CLI::App* list = app.add_subcommand(
+      "list", "list controllers, observers and reference kinds with their parameters");
   list->add_flag("--schema", list_schema, "list every scenario field instead");
 
   try {

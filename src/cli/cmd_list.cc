@@ -23,7 +23,8 @@ void PrintParams(const std::vector<ParamSpec>& params) {
       type = "one of:";
       for (const auto& c : p.choices) type += " " + c;
     }
-    std::printf("    %-22s %-14s %s; %s\n", p.name.c_str(), DefaultText(p).c_str(), p.meaning.c_str(), type.c_str());
+    std::printf("    %-22s %-14s %s; %s\n", p.name.c_str(), DefaultText(p).c_str(),
+                p.meaning.c_str(), type.c_str());
   }
 }
 

@@ -16,23 +16,34 @@ namespace fs = std::filesystem;
 
 void AddRunOptions(CLI::App* app, RunArgs& a, bool compare) {
   if (compare)
-    app->add_option("scenarios", a.scenarios, "scenario JSON files; every run of each becomes a viewport")->required();
+    app->add_option("scenarios", a.scenarios,
+                    "scenario JSON files; every run of each becomes a viewport")
+        ->required();
   else
     app->add_option("scenario", a.scenarios, "scenario JSON file")->required()->expected(1);
   app->add_option("--out", a.out, "results directory (default results/runs/<scenario name>)");
-  app->add_option("--set", a.sets, "override a field: PATH=JSON, e.g. controller.kp=[10,6,6] (repeatable)");
+  app->add_option("--set", a.sets,
+                  "override a field: PATH=JSON, e.g. controller.kp=[10,6,6] (repeatable)");
   app->add_flag("--quiet", a.quiet, "no progress messages");
-  app->add_option("--jobs", a.jobs, "runs of a sweep/variants in parallel threads (results do not depend on it)")
+  app->add_option("--jobs", a.jobs,
+                  "runs of a sweep/variants in parallel threads (results do not depend on it)")
       ->check(CLI::Range(1, 64));
-  app->add_flag("--sweep-series", a.sweep_series, "also write timeseries.csv for every sweep combination");
+  app->add_flag("--sweep-series", a.sweep_series,
+                "also write timeseries.csv for every sweep combination");
   app->add_option("--video", a.video, "write an H.264 MP4 of the run(s)");
-  app->add_option("--fps", a.fps, "video frames per simulated second (default: video.fps of the scenario, 30)");
+  app->add_option("--fps", a.fps,
+                  "video frames per simulated second (default: video.fps of the scenario, 30)");
   app->add_option("--size", a.size, "video size WIDTHxHEIGHT, both even (default 640x480)");
-  app->add_option("--camera", a.camera, "MJCF camera name (default: a free camera framing the arm)");
-  app->add_option("--frame", a.frame, "write one frame at simulated time T as PNG: --frame T out.png")->expected(2);
-  if (compare) app->callback([&a] {
-    if (a.video.empty() && a.frame.empty()) throw CLI::ValidationError("compare", "needs --video FILE and/or --frame T out.png");
-  });
+  app->add_option("--camera", a.camera,
+                  "MJCF camera name (default: a free camera framing the arm)");
+  app->add_option("--frame", a.frame,
+                  "write one frame at simulated time T as PNG: --frame T out.png")
+      ->expected(2);
+  if (compare)
+    app->callback([&a] {
+      if (a.video.empty() && a.frame.empty())
+        throw CLI::ValidationError("compare", "needs --video FILE and/or --frame T out.png");
+    });
 }
 
 namespace {
@@ -50,7 +61,8 @@ void CheckWritable(const std::string& path, const std::string& flag) {
   if (!fs::is_directory(p.parent_path(), ec) || access(p.parent_path().c_str(), W_OK) != 0)
     throw InputError(flag + " " + path + ": cannot write: directory '" + p.parent_path().string() +
                      "' does not exist or is not writable");
-  if (fs::is_directory(p, ec)) throw InputError(flag + " " + path + ": cannot write: is a directory");
+  if (fs::is_directory(p, ec))
+    throw InputError(flag + " " + path + ": cannot write: is a directory");
 }
 
 VideoPlan PlanVideo(const RunArgs& a, const Scenario& s) {
@@ -88,7 +100,8 @@ VideoPlan PlanVideo(const RunArgs& a, const Scenario& s) {
   return plan;
 }
 
-void Render(const VideoPlan& plan, const std::vector<video::Track>& tracks, const RunArgs& a, bool quiet) {
+void Render(const VideoPlan& plan, const std::vector<video::Track>& tracks, const RunArgs& a,
+            bool quiet) {
   if (!a.video.empty()) {
     video::WriteClip(tracks, plan.options, a.video);
     if (!quiet) std::fprintf(stderr, "armbench: wrote %s\n", a.video.c_str());
@@ -114,8 +127,10 @@ ScenarioRun RunOne(const std::string& file, const RunArgs& a, const VideoPlan& p
     video::ValidateClipOptions(plan.options, {m.get()}, a.video.empty() ? "--frame" : "--video");
   }
   std::string dir = a.out;
-  if (dir.empty()) dir = "results/runs/" + s.name;
-  else if (a.scenarios.size() > 1) dir = (fs::path(a.out) / s.name).string();
+  if (dir.empty())
+    dir = "results/runs/" + s.name;
+  else if (a.scenarios.size() > 1)
+    dir = (fs::path(a.out) / s.name).string();
   ExpandChildren(s);  // validate every child before creating any output
   sr.out = std::make_unique<OutputDir>(dir);
   BatchOptions opt;
@@ -125,7 +140,8 @@ ScenarioRun RunOne(const std::string& file, const RunArgs& a, const VideoPlan& p
   if (plan.wanted) opt.frames = FrameRequest{plan.options.fps};
   sr.result = RunBatch(s, opt, *sr.out);
   const bool single = sr.result.children.size() == 1 && sr.result.children[0].spec.label.empty();
-  if (single && sr.result.any_failed) throw RunFailed(sr.result.children[0].failure + "; no results written");
+  if (single && sr.result.any_failed)
+    throw RunFailed(sr.result.children[0].failure + "; no results written");
   sr.out->WriteText("metrics.json", sr.result.metrics.dump(2) + "\n");
   if (!sr.result.report.empty()) sr.out->WriteText("report.txt", sr.result.report);
   return sr;
@@ -150,7 +166,8 @@ int CommandRun(const RunArgs& a) {
     for (auto& c : sr.result.children)
       if (c.track) tracks.push_back(*c.track);
     for (size_t i = 0; i < tracks.size(); ++i)
-      if (!sr.result.children[i].spec.label.empty()) tracks[i].label = sr.result.children[i].spec.label;
+      if (!sr.result.children[i].spec.label.empty())
+        tracks[i].label = sr.result.children[i].spec.label;
     Render(plan, tracks, a, a.quiet);
   }
   Finish(sr, a.quiet);

@@ -17,10 +17,11 @@ struct RunArgs {
   int jobs = 1;
   bool sweep_series = false;
   std::string video;
-  double fps = std::numeric_limits<double>::quiet_NaN();  // NaN (not given) = the scenario's video.fps
-  std::string size;      // "" = the scenario's video.size
-  std::string camera;    // "" = the scenario's video.camera
-  std::vector<std::string> frame;  // {T, out.png}
+  double fps =
+      std::numeric_limits<double>::quiet_NaN();  // NaN (not given) = the scenario's video.fps
+  std::string size;                              // "" = the scenario's video.size
+  std::string camera;                            // "" = the scenario's video.camera
+  std::vector<std::string> frame;                // {T, out.png}
 };
 
 void AddRunOptions(CLI::App* app, RunArgs& args, bool compare);

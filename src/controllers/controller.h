@@ -13,11 +13,11 @@
 namespace armbench {
 
 struct ControlInput {
-  double t = 0;                                  // time of this tick [s]
-  const Eigen::VectorXd* q_meas = nullptr;       // measured joint angles [rad]
-  const Eigen::VectorXd* q_ref = nullptr;        // reference angle q_d [rad]
-  const Eigen::VectorXd* qd_ref = nullptr;       // reference velocity [rad/s]
-  const Eigen::VectorXd* qdd_ref = nullptr;      // reference acceleration [rad/s^2]
+  double t = 0;                              // time of this tick [s]
+  const Eigen::VectorXd* q_meas = nullptr;   // measured joint angles [rad]
+  const Eigen::VectorXd* q_ref = nullptr;    // reference angle q_d [rad]
+  const Eigen::VectorXd* qd_ref = nullptr;   // reference velocity [rad/s]
+  const Eigen::VectorXd* qdd_ref = nullptr;  // reference acceleration [rad/s^2]
 };
 
 class Controller {

@@ -82,8 +82,9 @@ std::vector<ParamSpec> Params() {
 
 const ControllerInfo& PdGravityInfo() {
   static const ControllerInfo info{
-      "pd_gravity", "PD+ : joint PD on measured angles plus model gravity (and optional feedforward)",
-      &Params, [](PluginSetup s, const ParamValues& p) -> std::unique_ptr<Controller> {
+      "pd_gravity",
+      "PD+ : joint PD on measured angles plus model gravity (and optional feedforward)", &Params,
+      [](PluginSetup s, const ParamValues& p) -> std::unique_ptr<Controller> {
         return std::make_unique<PdGravity>(std::move(s), p);
       }};
   return info;

@@ -17,12 +17,7 @@ const ControllerInfo& SopdSInfo();
 const std::vector<ControllerInfo>& ControllerRegistry() {
   static const std::vector<ControllerInfo> table = [] {
     std::vector<ControllerInfo> t = {
-        PdGravityInfo(),
-        LopdSInfo(),
-        SofpdInfo(),
-        SofpdSInfo(),
-        SopdInfo(),
-        SopdSInfo(),
+        PdGravityInfo(), LopdSInfo(), SofpdInfo(), SofpdSInfo(), SopdInfo(), SopdSInfo(),
     };
     std::sort(t.begin(), t.end(), [](const auto& a, const auto& b) {
       return std::string(a.name) < std::string(b.name);
@@ -40,7 +35,8 @@ const ControllerInfo* FindController(const std::string& name) {
 
 std::string ControllerNames() {
   std::string s;
-  for (const auto& info : ControllerRegistry()) s += (s.empty() ? "" : ", ") + std::string(info.name);
+  for (const auto& info : ControllerRegistry())
+    s += (s.empty() ? "" : ", ") + std::string(info.name);
   return s;
 }
 

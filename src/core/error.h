@@ -37,11 +37,11 @@ class RunFailed : public std::runtime_error {
 }  // namespace armbench
 
 // Invariant checks for programming errors (never for user input): print and abort.
-#define ARMBENCH_DEMAND(cond)                                                              \
-  do {                                                                                     \
-    if (!(cond)) {                                                                         \
-      std::fprintf(stderr, "armbench: internal error: %s:%d: failed %s\n", __FILE__,       \
-                   __LINE__, #cond);                                                       \
-      std::abort();                                                                        \
-    }                                                                                      \
+#define ARMBENCH_DEMAND(cond)                                                                  \
+  do {                                                                                         \
+    if (!(cond)) {                                                                             \
+      std::fprintf(stderr, "armbench: internal error: %s:%d: failed %s\n", __FILE__, __LINE__, \
+                   #cond);                                                                     \
+      std::abort();                                                                            \
+    }                                                                                          \
   } while (0)

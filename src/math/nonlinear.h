@@ -19,9 +19,7 @@ inline double SigPow(double x, double a) { return std::pow(std::fabs(x), a) * Sg
 inline double SatN(double x, double n) { return x > n ? n : (x < -n ? -n : x); }
 
 // Controller paper eq. (15): sat^a(x) = |x|^a sgn(x) for |x| < 1, sgn(x) for |x| >= 1.
-inline double SatPow(double x, double a) {
-  return std::fabs(x) < 1.0 ? SigPow(x, a) : Sgn(x);
-}
+inline double SatPow(double x, double a) { return std::fabs(x) < 1.0 ? SigPow(x, a) : Sgn(x); }
 
 // Vector forms: out_i = f(x_i). Sizes must match (programming error otherwise).
 template <class F>

@@ -21,7 +21,8 @@ MjModelPtr LoadMjcf(const std::string& path, const std::string& origin) {
   if (!m) {
     std::string why = err;
     while (!why.empty() && (why.back() == '\n' || why.back() == ' ')) why.pop_back();
-    for (char& c : why) if (c == '\n') c = ' ';
+    for (char& c : why)
+      if (c == '\n') c = ' ';
     throw InputError(origin + ": cannot load model '" + path + "': " + why);
   }
   return MjModelPtr(m);
@@ -66,7 +67,8 @@ ArmLayout ResolveArm(const mjModel* m, const std::string& origin) {
       fail("actuator " + std::to_string(a) + " does not act on a joint");
     if (m->actuator_dyntype[a] != mjDYN_NONE || m->actuator_gaintype[a] != mjGAIN_FIXED ||
         m->actuator_biastype[a] != mjBIAS_NONE || m->actuator_gainprm[a * mjNGAIN] != 1.0)
-      fail("actuator " + std::to_string(a) + " is not a plain motor (gain 1, no bias, no dynamics)");
+      fail("actuator " + std::to_string(a) +
+           " is not a plain motor (gain 1, no bias, no dynamics)");
     if (m->actuator_gear[a * 6] != 1.0)
       fail("actuator " + std::to_string(a) + " has gear != 1; express torques at the joint");
     int j = m->actuator_trnid[a * 2];
@@ -74,7 +76,8 @@ ArmLayout ResolveArm(const mjModel* m, const std::string& origin) {
     L.actuator_of_joint[j] = a;
     double lim = std::numeric_limits<double>::infinity();
     if (m->actuator_ctrllimited[a])
-      lim = std::min(std::fabs(m->actuator_ctrlrange[2 * a]), std::fabs(m->actuator_ctrlrange[2 * a + 1]));
+      lim = std::min(std::fabs(m->actuator_ctrlrange[2 * a]),
+                     std::fabs(m->actuator_ctrlrange[2 * a + 1]));
     if (m->actuator_forcelimited[a])
       lim = std::min(lim, std::min(std::fabs(m->actuator_forcerange[2 * a]),
                                    std::fabs(m->actuator_forcerange[2 * a + 1])));

@@ -43,7 +43,8 @@ void NominalDynamics::MassMatrix(const Eigen::Ref<const Eigen::VectorXd>& q,
 }
 
 void NominalDynamics::Bias(const Eigen::Ref<const Eigen::VectorXd>& q,
-                           const Eigen::Ref<const Eigen::VectorXd>& qd, Eigen::Ref<Eigen::VectorXd> bias) {
+                           const Eigen::Ref<const Eigen::VectorXd>& qd,
+                           Eigen::Ref<Eigen::VectorXd> bias) {
   ARMBENCH_DEMAND(bias.size() == n_);
   SetState(q, qd);
   mj_comVel(model_.get(), data_.get());
@@ -51,12 +52,14 @@ void NominalDynamics::Bias(const Eigen::Ref<const Eigen::VectorXd>& q,
   for (int i = 0; i < n_; ++i) bias[i] = data_->qfrc_bias[i];
 }
 
-void NominalDynamics::Gravity(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Ref<Eigen::VectorXd> g) {
+void NominalDynamics::Gravity(const Eigen::Ref<const Eigen::VectorXd>& q,
+                              Eigen::Ref<Eigen::VectorXd> g) {
   work2_.setZero();
   Bias(q, work2_, g);
 }
 
-void NominalDynamics::Friction(const Eigen::Ref<const Eigen::VectorXd>& qd, Eigen::Ref<Eigen::VectorXd> f) {
+void NominalDynamics::Friction(const Eigen::Ref<const Eigen::VectorXd>& qd,
+                               Eigen::Ref<Eigen::VectorXd> f) {
   FrictionTorque(friction_, qd, f);
   for (int i = 0; i < n_; ++i) f[i] += model_->dof_damping[i] * qd[i];
 }
@@ -78,7 +81,8 @@ void NominalDynamics::FreeAcceleration(const Eigen::Ref<const Eigen::VectorXd>& 
   }
 }
 
-void NominalDynamics::SolveM(const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Ref<Eigen::VectorXd> out) {
+void NominalDynamics::SolveM(const Eigen::Ref<const Eigen::VectorXd>& y,
+                             Eigen::Ref<Eigen::VectorXd> out) {
   ARMBENCH_DEMAND(y.size() == n_ && out.size() == n_);
   work2_ = y;
   mj_solveM(model_.get(), data_.get(), out.data(), work2_.data(), 1);

@@ -37,14 +37,15 @@ class NominalDynamics {
   // Observer paper eq. (3)/(A.2): g(q, qd) = -M^-1(q) (C(q, qd) qd + G(q) + f(qd)).
   // Also returns M(q) in M_out when non-null (it is computed anyway).
   void FreeAcceleration(const Eigen::Ref<const Eigen::VectorXd>& q,
-                        const Eigen::Ref<const Eigen::VectorXd>& qd, Eigen::Ref<Eigen::VectorXd> acc,
-                        Eigen::MatrixXd* M_out = nullptr);
+                        const Eigen::Ref<const Eigen::VectorXd>& qd,
+                        Eigen::Ref<Eigen::VectorXd> acc, Eigen::MatrixXd* M_out = nullptr);
   // out = M(q)^-1 y using MuJoCo's sparse factorisation, at the q of the last call to
   // MassMatrix / FreeAcceleration.
   void SolveM(const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Ref<Eigen::VectorXd> out);
 
  private:
-  void SetState(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& qd);
+  void SetState(const Eigen::Ref<const Eigen::VectorXd>& q,
+                const Eigen::Ref<const Eigen::VectorXd>& qd);
   void Inertia();  // mj_crb + mj_factorM at the current scratch state
 
   MjModelPtr model_;

@@ -10,33 +10,48 @@ namespace {
 
 // nlohmann writes NaN and Inf as null; say what they are.
 std::string Dump(const nlohmann::json& v) {
-  if (v.is_number_float() && !std::isfinite(v.get<double>())) return std::isnan(v.get<double>()) ? "NaN" : "Inf";
+  if (v.is_number_float() && !std::isfinite(v.get<double>()))
+    return std::isnan(v.get<double>()) ? "NaN" : "Inf";
   return v.dump();
 }
 
 bool RuleHolds(ParamRule rule, double x) {
   if (!std::isfinite(x)) return false;
   switch (rule) {
-    case ParamRule::kAny: return true;
-    case ParamRule::kPositive: return x > 0;
-    case ParamRule::kNonNegative: return x >= 0;
-    case ParamRule::kOpenUnit: return x > 0 && x < 1;
-    case ParamRule::kUnitInterval: return x > 0 && x <= 1;
-    case ParamRule::kPositiveInt: return x >= 1 && x == std::floor(x) && x < 9.007199254740992e15;
-    case ParamRule::kNonNegativeInt: return x >= 0 && x == std::floor(x) && x < 9.007199254740992e15;
+    case ParamRule::kAny:
+      return true;
+    case ParamRule::kPositive:
+      return x > 0;
+    case ParamRule::kNonNegative:
+      return x >= 0;
+    case ParamRule::kOpenUnit:
+      return x > 0 && x < 1;
+    case ParamRule::kUnitInterval:
+      return x > 0 && x <= 1;
+    case ParamRule::kPositiveInt:
+      return x >= 1 && x == std::floor(x) && x < 9.007199254740992e15;
+    case ParamRule::kNonNegativeInt:
+      return x >= 0 && x == std::floor(x) && x < 9.007199254740992e15;
   }
   return false;
 }
 
 std::string RuleText(ParamRule rule) {
   switch (rule) {
-    case ParamRule::kAny: return "a finite number";
-    case ParamRule::kPositive: return "a number > 0";
-    case ParamRule::kNonNegative: return "a number >= 0";
-    case ParamRule::kOpenUnit: return "a number in (0, 1)";
-    case ParamRule::kUnitInterval: return "a number in (0, 1]";
-    case ParamRule::kPositiveInt: return "an integer >= 1";
-    case ParamRule::kNonNegativeInt: return "an integer >= 0";
+    case ParamRule::kAny:
+      return "a finite number";
+    case ParamRule::kPositive:
+      return "a number > 0";
+    case ParamRule::kNonNegative:
+      return "a number >= 0";
+    case ParamRule::kOpenUnit:
+      return "a number in (0, 1)";
+    case ParamRule::kUnitInterval:
+      return "a number in (0, 1]";
+    case ParamRule::kPositiveInt:
+      return "an integer >= 1";
+    case ParamRule::kNonNegativeInt:
+      return "an integer >= 0";
   }
   return "a number";
 }
@@ -52,12 +67,18 @@ double CheckNumber(const nlohmann::json& v, ParamRule rule, const std::string& f
 
 std::string DescribeRule(ParamKind kind, ParamRule rule) {
   switch (kind) {
-    case ParamKind::kNumber: return RuleText(rule);
-    case ParamKind::kVector: return "per-joint vector or one scalar, each " + RuleText(rule);
-    case ParamKind::kBool: return "true or false";
-    case ParamKind::kString: return "a string";
-    case ParamKind::kJson: return "JSON, as described";
-    case ParamKind::kTable: return "per-joint rows (n arrays of equal length), each entry " + RuleText(rule);
+    case ParamKind::kNumber:
+      return RuleText(rule);
+    case ParamKind::kVector:
+      return "per-joint vector or one scalar, each " + RuleText(rule);
+    case ParamKind::kBool:
+      return "true or false";
+    case ParamKind::kString:
+      return "a string";
+    case ParamKind::kJson:
+      return "JSON, as described";
+    case ParamKind::kTable:
+      return "per-joint rows (n arrays of equal length), each entry " + RuleText(rule);
   }
   return "";
 }
@@ -96,7 +117,8 @@ ParamValues ParseParams(const std::vector<ParamSpec>& specs, const nlohmann::jso
   for (auto it = object.begin(); it != object.end(); ++it) {
     const std::string& key = it.key();
     if (std::find(ignore_keys.begin(), ignore_keys.end(), key) != ignore_keys.end()) continue;
-    bool known = std::any_of(specs.begin(), specs.end(), [&](const ParamSpec& s) { return s.name == key; });
+    bool known =
+        std::any_of(specs.begin(), specs.end(), [&](const ParamSpec& s) { return s.name == key; });
     if (!known) {
       std::string valid;
       for (const auto& s : specs) valid += (valid.empty() ? "" : ", ") + s.name;
@@ -122,12 +144,14 @@ ParamValues ParseParams(const std::vector<ParamSpec>& specs, const nlohmann::jso
         } else if (v.is_array()) {
           if (static_cast<int>(v.size()) != n)
             throw InputError(file, p,
-                             "expected " + std::to_string(n) + " values (one per joint) or one scalar, got " +
+                             "expected " + std::to_string(n) +
+                                 " values (one per joint) or one scalar, got " +
                                  std::to_string(v.size()));
           for (int i = 0; i < n; ++i)
             vec[i] = CheckNumber(v[i], s.rule, file, p + "[" + std::to_string(i) + "]");
         } else {
-          throw InputError(file, p, "expected " + DescribeRule(s.kind, s.rule) + ", got " + Dump(v));
+          throw InputError(file, p,
+                           "expected " + DescribeRule(s.kind, s.rule) + ", got " + Dump(v));
         }
         out.vectors_[s.name] = vec;
         out.resolved_[s.name] = std::vector<double>(vec.data(), vec.data() + n);
@@ -135,15 +159,19 @@ ParamValues ParseParams(const std::vector<ParamSpec>& specs, const nlohmann::jso
       }
       case ParamKind::kTable: {
         if (!v.is_array() || static_cast<int>(v.size()) != n)
-          throw InputError(file, p, "expected " + std::to_string(n) + " rows (one array per joint), got " + Dump(v));
+          throw InputError(
+              file, p,
+              "expected " + std::to_string(n) + " rows (one array per joint), got " + Dump(v));
         size_t k = 0;
         for (int i = 0; i < n; ++i) {
           const std::string pi = p + "[" + std::to_string(i) + "]";
-          if (!v[i].is_array()) throw InputError(file, pi, "expected an array of numbers, got " + Dump(v[i]));
+          if (!v[i].is_array())
+            throw InputError(file, pi, "expected an array of numbers, got " + Dump(v[i]));
           if (i == 0) k = v[i].size();
           if (v[i].size() != k)
-            throw InputError(file, pi, "expected " + std::to_string(k) + " values (as row 0), got " +
-                                           std::to_string(v[i].size()));
+            throw InputError(file, pi,
+                             "expected " + std::to_string(k) + " values (as row 0), got " +
+                                 std::to_string(v[i].size()));
         }
         Eigen::MatrixXd table(n, k);
         for (int i = 0; i < n; ++i)
@@ -165,7 +193,8 @@ ParamValues ParseParams(const std::vector<ParamSpec>& specs, const nlohmann::jso
       case ParamKind::kString: {
         if (!v.is_string()) throw InputError(file, p, "expected a string, got " + Dump(v));
         std::string str = v.get<std::string>();
-        if (!s.choices.empty() && std::find(s.choices.begin(), s.choices.end(), str) == s.choices.end()) {
+        if (!s.choices.empty() &&
+            std::find(s.choices.begin(), s.choices.end(), str) == s.choices.end()) {
           std::string valid;
           for (const auto& c : s.choices) valid += (valid.empty() ? "" : ", ") + c;
           throw InputError(file, p, "expected one of: " + valid + "; got " + Dump(v));

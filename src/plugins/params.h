@@ -16,17 +16,17 @@ enum class ParamKind {
   kVector,  // per-joint vector: a JSON array of length n, or a scalar broadcast to all joints
   kBool,
   kString,
-  kTable,   // per-joint rows: a JSON array of n arrays of numbers, all rows the same length K
-  kJson,    // structured value checked by its owner (variants, sweep axes); documentation only
+  kTable,  // per-joint rows: a JSON array of n arrays of numbers, all rows the same length K
+  kJson,   // structured value checked by its owner (variants, sweep axes); documentation only
 };
 
 enum class ParamRule {
-  kAny,          // any finite number
-  kPositive,     // > 0
-  kNonNegative,  // >= 0
-  kOpenUnit,     // in (0, 1)
-  kUnitInterval, // in (0, 1]
-  kPositiveInt,  // an integer >= 1
+  kAny,             // any finite number
+  kPositive,        // > 0
+  kNonNegative,     // >= 0
+  kOpenUnit,        // in (0, 1)
+  kUnitInterval,    // in (0, 1]
+  kPositiveInt,     // an integer >= 1
   kNonNegativeInt,  // an integer >= 0
 };
 
@@ -35,7 +35,7 @@ struct ParamSpec {
   ParamKind kind = ParamKind::kNumber;
   nlohmann::json default_value;  // number, array, bool or string; null = required
   ParamRule rule = ParamRule::kAny;
-  std::string meaning;           // one line, shown by `armbench list`
+  std::string meaning;                    // one line, shown by `armbench list`
   std::vector<std::string> choices = {};  // for kString: allowed values (empty = any)
   // When true and default_value is null, the parameter may be absent: ParamValues::Has() is
   // false and the plugin derives it (e.g. a2 = (a1 + 1) / 2). `meaning` says how.

@@ -11,7 +11,8 @@ const ReferenceInfo& SinusoidInfo();
 const std::vector<ReferenceInfo>& ReferenceRegistry() {
   static const std::vector<ReferenceInfo> table = [] {
     std::vector<ReferenceInfo> t = {SetpointInfo(), SinusoidInfo()};
-    std::sort(t.begin(), t.end(), [](const auto& a, const auto& b) { return std::string(a.name) < b.name; });
+    std::sort(t.begin(), t.end(),
+              [](const auto& a, const auto& b) { return std::string(a.name) < b.name; });
     return t;
   }();
   return table;
@@ -25,7 +26,8 @@ const ReferenceInfo* FindReference(const std::string& name) {
 
 std::string ReferenceNames() {
   std::string s;
-  for (const auto& info : ReferenceRegistry()) s += (s.empty() ? "" : ", ") + std::string(info.name);
+  for (const auto& info : ReferenceRegistry())
+    s += (s.empty() ? "" : ", ") + std::string(info.name);
   return s;
 }
 

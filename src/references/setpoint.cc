@@ -20,7 +20,8 @@ class Setpoint final : public Reference {
 };
 
 std::vector<ParamSpec> Params() {
-  return {{"q", ParamKind::kVector, nullptr, ParamRule::kAny, "joint setpoint q_d [rad] (required)"}};
+  return {
+      {"q", ParamKind::kVector, nullptr, ParamRule::kAny, "joint setpoint q_d [rad] (required)"}};
 }
 
 }  // namespace

@@ -12,7 +12,10 @@ namespace {
 class Sinusoid final : public Reference {
  public:
   Sinusoid(Eigen::VectorXd offset, Eigen::MatrixXd amp, Eigen::MatrixXd freq, Eigen::MatrixXd phase)
-      : offset_(std::move(offset)), amp_(std::move(amp)), w_(2 * M_PI * freq), phase_(std::move(phase)) {}
+      : offset_(std::move(offset)),
+        amp_(std::move(amp)),
+        w_(2 * M_PI * freq),
+        phase_(std::move(phase)) {}
 
   void Evaluate(double t, Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> qd,
                 Eigen::Ref<Eigen::VectorXd> qdd) const override {
@@ -53,10 +56,11 @@ std::unique_ptr<Reference> Make(int, const ParamValues& p) {
   const auto& f = p.Table("frequency_hz");
   const auto& ph = p.Table("phase");
   if (f.cols() != a.cols() || ph.cols() != a.cols())
-    throw InputError("reference: amplitude, frequency_hz and phase must have the same number of "
-                     "terms per joint (" +
-                     std::to_string(a.cols()) + ", " + std::to_string(f.cols()) + ", " +
-                     std::to_string(ph.cols()) + ")");
+    throw InputError(
+        "reference: amplitude, frequency_hz and phase must have the same number of "
+        "terms per joint (" +
+        std::to_string(a.cols()) + ", " + std::to_string(f.cols()) + ", " +
+        std::to_string(ph.cols()) + ")");
   return std::make_unique<Sinusoid>(p.Vector("offset"), a, f, ph);
 }
 
@@ -64,7 +68,8 @@ std::unique_ptr<Reference> Make(int, const ParamValues& p) {
 
 const ReferenceInfo& SinusoidInfo() {
   static const ReferenceInfo info{
-      "sinusoid", "sum of sinusoids per joint (finite Fourier series excitation trajectory)", &Params, &Make};
+      "sinusoid", "sum of sinusoids per joint (finite Fourier series excitation trajectory)",
+      &Params, &Make};
   return info;
 }
 

@@ -42,14 +42,19 @@ std::string FmtVec(const json& v, const char* fmt = "%.3f") {
   return s;
 }
 
-json Claim(const std::string& id, const std::string& text, const std::string& paper, const std::string& ours,
-           bool holds) {
-  return {{"id", id}, {"claim", text}, {"paper", paper}, {"ours", ours}, {"verdict", holds ? "reproduced" : "not reproduced"}};
+json Claim(const std::string& id, const std::string& text, const std::string& paper,
+           const std::string& ours, bool holds) {
+  return {{"id", id},
+          {"claim", text},
+          {"paper", paper},
+          {"ours", ours},
+          {"verdict", holds ? "reproduced" : "not reproduced"}};
 }
 
 }  // namespace
 
-std::string ControllerStudyReport(const Scenario& parent, const std::vector<ChildResult>& runs, json& report) {
+std::string ControllerStudyReport(const Scenario& parent, const std::vector<ChildResult>& runs,
+                                  json& report) {
   const int n = parent.n;
   // kappa_g of eq. (8) for the plant, over a dense grid (exact for n <= 3 at this density).
   json kappa = nullptr;
@@ -67,12 +72,13 @@ std::string ControllerStudyReport(const Scenario& parent, const std::vector<Chil
   std::string text;
   char buf[512];
   text += "Controller study: " + parent.name + " (torque limits: " + parent.torque_limit + ")\n";
-  if (!kappa.is_null()) text += "kappa_g (max |g_i(q)|, dense grid): " + FmtVec(kappa, "%.4f") + " N m\n";
-  text += "settling = first time after which |e_i| stays within " + Fmt(json(100 * parent.settle_tolerance), "%.0f") +
-          "% of |e_i(0)|\n\n";
-  std::snprintf(buf, sizeof(buf), "%-10s %-23s %-7s %-19s %-9s %-9s %-23s %-8s %-23s %-5s\n", "run", "settling j1..n [s]",
-                "spread", "overshoot j1..n [%]", "IAE sum", "|e(T)|max", "peak |tau_cmd| j1..n", "t>max", "bound (22) j1..n",
-                "held");
+  if (!kappa.is_null())
+    text += "kappa_g (max |g_i(q)|, dense grid): " + FmtVec(kappa, "%.4f") + " N m\n";
+  text += "settling = first time after which |e_i| stays within " +
+          Fmt(json(100 * parent.settle_tolerance), "%.0f") + "% of |e_i(0)|\n\n";
+  std::snprintf(buf, sizeof(buf), "%-10s %-23s %-7s %-19s %-9s %-9s %-23s %-8s %-23s %-5s\n", "run",
+                "settling j1..n [s]", "spread", "overshoot j1..n [%]", "IAE sum", "|e(T)|max",
+                "peak |tau_cmd| j1..n", "t>max", "bound (22) j1..n", "held");
   text += buf;
   for (const auto& c : runs) {
     const std::string& label = c.spec.label;
@@ -104,28 +110,34 @@ std::string ControllerStudyReport(const Scenario& parent, const std::vector<Chil
     std::string bound_text = "-", held_text = "-";
     if (Saturated(s.controller.kind) && kappa_g.size() == n && n >= 2) {
       const json& p = s.controller.params;
-      const Eigen::VectorXd kp = VecOr(p, "kp", n, 0), kd = VecOr(p, "kd", n, 0), ke = VecOr(p, "ke", n, 0);
+      const Eigen::VectorXd kp = VecOr(p, "kp", n, 0), kd = VecOr(p, "kd", n, 0),
+                            ke = VecOr(p, "ke", n, 0);
       const double lambda = p.value("lambda", 0.0);
       const Eigen::VectorXd bound = TorqueBound(kappa_g, kp, kd, ke, lambda);
       bool held = true;
-      for (int j = 0; j < n; ++j) held = held && tq["peak_abs_cmd"][j].get<double>() <= bound[j] + 1e-9;
+      for (int j = 0; j < n; ++j)
+        held = held && tq["peak_abs_cmd"][j].get<double>() <= bound[j] + 1e-9;
       row["bound_eq22"] = std::vector<double>(bound.data(), bound.data() + n);
       row["bound_eq22_held"] = held;
       bound_text = FmtVec(row["bound_eq22"], "%.2f");
       held_text = held ? "yes" : "NO";
     }
     table[label] = row;
-    std::snprintf(buf, sizeof(buf), "%-10s %-23s %-7s %-19s %-9.4f %-9.2e %-23s %-8.3f %-23s %-5s\n", label.c_str(),
+    std::snprintf(buf, sizeof(buf),
+                  "%-10s %-23s %-7s %-19s %-9.4f %-9.2e %-23s %-8.3f %-23s %-5s\n", label.c_str(),
                   FmtVec(sp["settling_time"], "%.3f").c_str(), Fmt(sp["settling_spread"]).c_str(),
-                  FmtVec(sp["overshoot_percent"], "%.1f").c_str(), iae, fin, FmtVec(tq["peak_abs_cmd"], "%.2f").c_str(), frac,
-                  bound_text.c_str(), held_text.c_str());
+                  FmtVec(sp["overshoot_percent"], "%.1f").c_str(), iae, fin,
+                  FmtVec(tq["peak_abs_cmd"], "%.2f").c_str(), frac, bound_text.c_str(),
+                  held_text.c_str());
     text += buf;
   }
   report["runs"] = table;
 
   // Claims ledger.
   json claims = json::array();
-  auto settle_all = [&](const ChildResult* c) { return c->metrics["setpoint"]["settling_time_all"]; };
+  auto settle_all = [&](const ChildResult* c) {
+    return c->metrics["setpoint"]["settling_time_all"];
+  };
   auto spread = [&](const ChildResult* c) { return c->metrics["setpoint"]["settling_spread"]; };
   auto slower = [](const json& a, const json& b) {  // a slower than b (never settling is slowest)
     if (a.is_null()) return !b.is_null();
@@ -136,18 +148,24 @@ std::string ControllerStudyReport(const Scenario& parent, const std::vector<Chil
     const json& row = table[sofpd_s->spec.label];
     bool in_limits = true;
     for (int j = 0; j < n; ++j)
-      in_limits = in_limits && row["peak_abs_tau_cmd"][j].get<double>() <= sofpd_s->run->layout.tau_max[j];
+      in_limits =
+          in_limits && row["peak_abs_tau_cmd"][j].get<double>() <= sofpd_s->run->layout.tau_max[j];
     const bool held = row.value("bound_eq22_held", false);
-    claims.push_back(Claim("C1", "SOFPD+S keeps |tau_i| <= tau_max_i and within bound (22) at all times",
-                           "inside tau_max = [50 30 30] N m",
-                           "peak |tau| " + FmtVec(row["peak_abs_tau_cmd"], "%.2f") + " N m; bound (22) " +
-                               (row.contains("bound_eq22") ? FmtVec(row["bound_eq22"], "%.2f") : std::string("n/a")),
-                           in_limits && held));
+    claims.push_back(Claim(
+        "C1", "SOFPD+S keeps |tau_i| <= tau_max_i and within bound (22) at all times",
+        "inside tau_max = [50 30 30] N m",
+        "peak |tau| " + FmtVec(row["peak_abs_tau_cmd"], "%.2f") + " N m; bound (22) " +
+            (row.contains("bound_eq22") ? FmtVec(row["bound_eq22"], "%.2f") : std::string("n/a")),
+        in_limits && held));
     const json ts = settle_all(sofpd_s), sp = spread(sofpd_s);
-    const bool together = !ts.is_null() && !sp.is_null() && sp.get<double>() <= 0.25 * ts.get<double>();
-    claims.push_back(Claim("C3", "SOFPD+S brings all joints to q_d together (rule: spread <= 25% of the slowest joint's settling time)",
+    const bool together =
+        !ts.is_null() && !sp.is_null() && sp.get<double>() <= 0.25 * ts.get<double>();
+    claims.push_back(Claim("C3",
+                           "SOFPD+S brings all joints to q_d together (rule: spread <= 25% of the "
+                           "slowest joint's settling time)",
                            "all three at about 0.8 s",
-                           "settling " + FmtVec(sofpd_s->metrics["setpoint"]["settling_time"]) + " s, spread " + Fmt(sp) + " s",
+                           "settling " + FmtVec(sofpd_s->metrics["setpoint"]["settling_time"]) +
+                               " s, spread " + Fmt(sp) + " s",
                            together));
   }
   if (sofpd_s && by_kind.count("lopd_s")) {
@@ -155,14 +173,17 @@ std::string ControllerStudyReport(const Scenario& parent, const std::vector<Chil
     std::string ratios;
     bool twice = true, exceeds = false;
     for (int j = 0; j < n; ++j) {
-      const double a = l->metrics["torque"]["peak_abs_cmd"][j], b = sofpd_s->metrics["torque"]["peak_abs_cmd"][j];
+      const double a = l->metrics["torque"]["peak_abs_cmd"][j],
+                   b = sofpd_s->metrics["torque"]["peak_abs_cmd"][j];
       const double ratio = b > 0 ? a / b : INFINITY;
       twice = twice && ratio >= 2.0;
       exceeds = exceeds || a > l->run->layout.tau_max[j];
       std::snprintf(buf, sizeof(buf), "%s%.2f", ratios.empty() ? "" : " ", ratio);
       ratios += buf;
     }
-    claims.push_back(Claim("C2", "LOPD+S needs more than about twice the SOFPD+S torque and exceeds tau_max (rule: peak ratio >= 2 on every joint, tau_max exceeded)",
+    claims.push_back(Claim("C2",
+                           "LOPD+S needs more than about twice the SOFPD+S torque and exceeds "
+                           "tau_max (rule: peak ratio >= 2 on every joint, tau_max exceeded)",
                            "more than 2x, far above tau_max",
                            "peak ratio LOPD+S/SOFPD+S per joint " + ratios + "; LOPD+S peak " +
                                FmtVec(l->metrics["torque"]["peak_abs_cmd"], "%.1f") + " N m",
@@ -170,28 +191,33 @@ std::string ControllerStudyReport(const Scenario& parent, const std::vector<Chil
   }
   if (sofpd_s && by_kind.count("sopd")) {
     const ChildResult* c = by_kind["sopd"];
-    const bool ok = slower(settle_all(c), settle_all(sofpd_s)) && slower(spread(c), spread(sofpd_s));
+    const bool ok =
+        slower(settle_all(c), settle_all(sofpd_s)) && slower(spread(c), spread(sofpd_s));
     claims.push_back(Claim("C4", "SOPD+ is slower and less synchronized than SOFPD+S",
                            "SOPD+ joints at about 2, 2.4, 3 s vs 0.8 s",
-                           "SOPD+ settling " + FmtVec(c->metrics["setpoint"]["settling_time"]) + " s (spread " + Fmt(spread(c)) +
-                               ") vs SOFPD+S " + FmtVec(sofpd_s->metrics["setpoint"]["settling_time"]) + " s (spread " +
-                               Fmt(spread(sofpd_s)) + ")",
+                           "SOPD+ settling " + FmtVec(c->metrics["setpoint"]["settling_time"]) +
+                               " s (spread " + Fmt(spread(c)) + ") vs SOFPD+S " +
+                               FmtVec(sofpd_s->metrics["setpoint"]["settling_time"]) +
+                               " s (spread " + Fmt(spread(sofpd_s)) + ")",
                            ok));
   }
   if (sofpd_s && by_kind.count("sopd_s")) {
     const ChildResult* c = by_kind["sopd_s"];
     claims.push_back(Claim("C5", "SOPD+S reaches q_d later than SOFPD+S", "about 1 s vs 0.8 s",
-                           "SOPD+S all joints by " + Fmt(settle_all(c)) + " s vs SOFPD+S " + Fmt(settle_all(sofpd_s)) + " s",
+                           "SOPD+S all joints by " + Fmt(settle_all(c)) + " s vs SOFPD+S " +
+                               Fmt(settle_all(sofpd_s)) + " s",
                            slower(settle_all(c), settle_all(sofpd_s))));
   }
   if (sofpd_s && by_kind.count("sofpd")) {
     const ChildResult* c = by_kind["sofpd"];
-    const bool ok = slower(settle_all(c), settle_all(sofpd_s)) || slower(spread(c), spread(sofpd_s));
-    claims.push_back(Claim("C6", "SOFPD+ is slower or less synchronized than SOFPD+S with the same gains",
-                           "faster response and better synchronization with the sync term",
-                           "SOFPD+ all by " + Fmt(settle_all(c)) + " s (spread " + Fmt(spread(c)) + ") vs SOFPD+S " +
-                               Fmt(settle_all(sofpd_s)) + " s (spread " + Fmt(spread(sofpd_s)) + ")",
-                           ok));
+    const bool ok =
+        slower(settle_all(c), settle_all(sofpd_s)) || slower(spread(c), spread(sofpd_s));
+    claims.push_back(Claim(
+        "C6", "SOFPD+ is slower or less synchronized than SOFPD+S with the same gains",
+        "faster response and better synchronization with the sync term",
+        "SOFPD+ all by " + Fmt(settle_all(c)) + " s (spread " + Fmt(spread(c)) + ") vs SOFPD+S " +
+            Fmt(settle_all(sofpd_s)) + " s (spread " + Fmt(spread(sofpd_s)) + ")",
+        ok));
   }
   {
     std::string ours;
@@ -204,22 +230,31 @@ std::string ControllerStudyReport(const Scenario& parent, const std::vector<Chil
       double worst = 0;
       bool ok = true;
       for (const auto& t : c.metrics["setpoint"]["precision_time"]) {
-        if (t.is_null()) ok = false;
-        else worst = std::max(worst, t.get<double>());
+        if (t.is_null())
+          ok = false;
+        else
+          worst = std::max(worst, t.get<double>());
       }
       ok = ok && worst <= 10.0;
       all = all && ok;
-      ours += (ours.empty() ? "" : "; ") + c.spec.label + " " + (ok ? Fmt(json(worst)) + " s" : std::string("not within 10 s"));
+      ours += (ours.empty() ? "" : "; ") + c.spec.label + " " +
+              (ok ? Fmt(json(worst)) + " s" : std::string("not within 10 s"));
     }
-    claims.push_back(Claim("S", "every controller reaches |e| < " + Fmt(json(parent.precision_band), "%g") +
-                                    " rad on every joint within 10 s and stays there",
+    claims.push_back(Claim("S",
+                           "every controller reaches |e| < " +
+                               Fmt(json(parent.precision_band), "%g") +
+                               " rad on every joint within 10 s and stays there",
                            "all stable (Theorem 1 / LaSalle)", ours, all));
   }
   report["claims"] = claims;
-  text += "\nClaims ledger (controller paper; times depend on the unpublished inertia, ordering is judged):\n";
+  text +=
+      "\nClaims ledger (controller paper; times depend on the unpublished inertia, ordering is "
+      "judged):\n";
   for (const auto& c : claims) {
-    text += "  " + c["id"].get<std::string>() + " [" + c["verdict"].get<std::string>() + "] " + c["claim"].get<std::string>() + "\n";
-    text += "      paper: " + c["paper"].get<std::string>() + "\n      ours:  " + c["ours"].get<std::string>() + "\n";
+    text += "  " + c["id"].get<std::string>() + " [" + c["verdict"].get<std::string>() + "] " +
+            c["claim"].get<std::string>() + "\n";
+    text += "      paper: " + c["paper"].get<std::string>() +
+            "\n      ours:  " + c["ours"].get<std::string>() + "\n";
   }
   return text;
 }

@@ -18,7 +18,8 @@ namespace {
 
 std::vector<double> Improvement(const std::vector<double>& lin, const std::vector<double>& sl) {
   std::vector<double> out(lin.size());
-  for (size_t j = 0; j < lin.size(); ++j) out[j] = lin[j] > 0 ? 100.0 * (lin[j] - sl[j]) / lin[j] : 0.0;
+  for (size_t j = 0; j < lin.size(); ++j)
+    out[j] = lin[j] > 0 ? 100.0 * (lin[j] - sl[j]) / lin[j] : 0.0;
   return out;
 }
 
@@ -88,8 +89,9 @@ void WriteFigureData(const PreparedRun& run, const Record& r, long from, const O
         const double total = std::max(1L, r.rows - k0);
         char line[256];
         for (int b = 0; b < bins; ++b) {
-          std::snprintf(line, sizeof(line), "%d,%s,%.17g,%.17g,%ld,%.17g\n", j + 1, r.layout.observer_ids[i].c_str(),
-                        -span + b * w, -span + (b + 1) * w, count[b], count[b] / total / w);
+          std::snprintf(line, sizeof(line), "%d,%s,%.17g,%.17g,%ld,%.17g\n", j + 1,
+                        r.layout.observer_ids[i].c_str(), -span + b * w, -span + (b + 1) * w,
+                        count[b], count[b] / total / w);
           f << line;
         }
       }
@@ -116,15 +118,19 @@ void WriteFigureData(const PreparedRun& run, const Record& r, long from, const O
   }
 }
 
-json Claim(const std::string& id, const std::string& text, const std::string& paper, const std::string& ours,
-           bool holds) {
-  return {{"id", id}, {"claim", text}, {"paper", paper}, {"ours", ours}, {"verdict", holds ? "reproduced" : "not reproduced"}};
+json Claim(const std::string& id, const std::string& text, const std::string& paper,
+           const std::string& ours, bool holds) {
+  return {{"id", id},
+          {"claim", text},
+          {"paper", paper},
+          {"ours", ours},
+          {"verdict", holds ? "reproduced" : "not reproduced"}};
 }
 
 }  // namespace
 
-void AnalyzeObserverRun(const PreparedRun& run, const Record& r, json& metrics, const OutputDir* out,
-                        const std::string* subdir) {
+void AnalyzeObserverRun(const PreparedRun& run, const Record& r, json& metrics,
+                        const OutputDir* out, const std::string* subdir) {
   const int lin = FindObserverOfKind(run, "linear"), sl = FindObserverOfKind(run, "stsmo");
   if (lin < 0 || sl < 0) return;
   const int n = r.layout.n;
@@ -138,30 +144,40 @@ void AnalyzeObserverRun(const PreparedRun& run, const Record& r, json& metrics, 
   for (const char* stat : {"max", "rms"}) {
     const std::string key = std::string("tau_error_") + stat;
     std::vector<double> a = ml[key], b = ms[key];
-    t[std::string(stat) + "_error"] = {{"linear", a}, {"sliding", b}, {"improvement_percent", Improvement(a, b)}};
+    t[std::string(stat) + "_error"] = {
+        {"linear", a}, {"sliding", b}, {"improvement_percent", Improvement(a, b)}};
   }
   const bool paper_shape = n == 6;
   if (paper_shape) {
     auto pl = FromArray(paper::kMaxLinear, 6), ps = FromArray(paper::kMaxSliding, 6);
     auto rl = FromArray(paper::kRmsLinear, 6), rs = FromArray(paper::kRmsSliding, 6);
     t["paper"] = {{"max_error",
-                   {{"linear", pl}, {"sliding", ps}, {"improvement_percent_printed", FromArray(paper::kMaxImprovementPrinted, 6)},
+                   {{"linear", pl},
+                    {"sliding", ps},
+                    {"improvement_percent_printed", FromArray(paper::kMaxImprovementPrinted, 6)},
                     {"improvement_percent_from_rows", Improvement(pl, ps)}}},
                   {"rms_error",
-                   {{"linear", rl}, {"sliding", rs}, {"improvement_percent_printed", FromArray(paper::kRmsImprovementPrinted, 6)},
+                   {{"linear", rl},
+                    {"sliding", rs},
+                    {"improvement_percent_printed", FromArray(paper::kRmsImprovementPrinted, 6)},
                     {"improvement_percent_from_rows", Improvement(rl, rs)}}}};
   }
   // Fig. 4 statistics.
   std::vector<double> v_rms, v_rough, fd_rms, fd_rough;
-  VelocityStats(r, from, n, [&](long k, int j) { return r.At(k, r.layout.qd_hat[sl] + j); }, v_rms, v_rough);
+  VelocityStats(
+      r, from, n, [&](long k, int j) { return r.At(k, r.layout.qd_hat[sl] + j); }, v_rms, v_rough);
   const double dt = s.timestep;
-  VelocityStats(r, from, n,
-                [&](long k, int j) {
-                  return k == 0 ? 0.0 : (r.At(k, r.layout.q_meas + j) - r.At(k - 1, r.layout.q_meas + j)) / dt;
-                },
-                fd_rms, fd_rough);
-  t["velocity"] = {{"stsmo_rms_error", v_rms}, {"finite_difference_rms_error", fd_rms},
-                   {"stsmo_roughness", v_rough}, {"finite_difference_roughness", fd_rough}};
+  VelocityStats(
+      r, from, n,
+      [&](long k, int j) {
+        return k == 0 ? 0.0
+                      : (r.At(k, r.layout.q_meas + j) - r.At(k - 1, r.layout.q_meas + j)) / dt;
+      },
+      fd_rms, fd_rough);
+  t["velocity"] = {{"stsmo_rms_error", v_rms},
+                   {"finite_difference_rms_error", fd_rms},
+                   {"stsmo_roughness", v_rough},
+                   {"finite_difference_roughness", fd_rough}};
 
   // Claims ledger.
   std::vector<double> maxl = t["max_error"]["linear"], maxs = t["max_error"]["sliding"];
@@ -173,27 +189,37 @@ void AnalyzeObserverRun(const PreparedRun& run, const Record& r, json& metrics, 
   };
   json claims = json::array();
   const int t1 = count_below(maxl, maxs), t2 = count_below(rmsl, rmss);
-  claims.push_back(Claim("T1", "sliding-mode max error below linear on every joint", "6 of 6 joints",
+  claims.push_back(Claim("T1", "sliding-mode max error below linear on every joint",
+                         "6 of 6 joints",
                          std::to_string(t1) + " of " + std::to_string(n) + " joints", t1 == n));
-  claims.push_back(Claim("T2", "sliding-mode RMS error below linear on every joint", "6 of 6 joints",
+  claims.push_back(Claim("T2", "sliding-mode RMS error below linear on every joint",
+                         "6 of 6 joints",
                          std::to_string(t2) + " of " + std::to_string(n) + " joints", t2 == n));
   if (paper_shape) {
-    std::vector<double> ours_max = t["max_error"]["improvement_percent"], ours_rms = t["rms_error"]["improvement_percent"];
+    std::vector<double> ours_max = t["max_error"]["improvement_percent"],
+                        ours_rms = t["rms_error"]["improvement_percent"];
     std::vector<double> p_max = t["paper"]["max_error"]["improvement_percent_from_rows"],
                         p_rms = t["paper"]["rms_error"]["improvement_percent_from_rows"];
     bool within = true;
     for (int j = 0; j < 6; ++j)
-      within = within && std::fabs(ours_max[j] - p_max[j]) <= 10 && std::fabs(ours_rms[j] - p_rms[j]) <= 10;
-    claims.push_back(Claim("T3", "per-joint improvement percentages (rule: every joint within 10 points of the paper's, max and RMS)",
+      within = within && std::fabs(ours_max[j] - p_max[j]) <= 10 &&
+               std::fabs(ours_rms[j] - p_rms[j]) <= 10;
+    claims.push_back(Claim("T3",
+                           "per-joint improvement percentages (rule: every joint within 10 points "
+                           "of the paper's, max and RMS)",
                            "max " + Join(p_max, "%.1f") + " / RMS " + Join(p_rms, "%.1f"),
-                           "max " + Join(ours_max, "%.1f") + " / RMS " + Join(ours_rms, "%.1f"), within));
+                           "max " + Join(ours_max, "%.1f") + " / RMS " + Join(ours_rms, "%.1f"),
+                           within));
   }
   int smoother = 0;
   for (int j = 0; j < n; ++j) smoother += v_rough[j] < fd_rough[j];
-  claims.push_back(Claim("T4", "STSMO velocity estimate smoother than the finite difference (roughness = RMS of the sample-to-sample change of the estimation error)",
+  claims.push_back(Claim("T4",
+                         "STSMO velocity estimate smoother than the finite difference (roughness = "
+                         "RMS of the sample-to-sample change of the estimation error)",
                          "smoother (Fig. 4, joints 1 and 3)",
-                         "smoother on " + std::to_string(smoother) + " of " + std::to_string(n) + " joints; roughness stsmo " +
-                             Join(v_rough, "%.3g") + " vs fd " + Join(fd_rough, "%.3g") + " rad/s; RMS error vs true velocity stsmo " +
+                         "smoother on " + std::to_string(smoother) + " of " + std::to_string(n) +
+                             " joints; roughness stsmo " + Join(v_rough, "%.3g") + " vs fd " +
+                             Join(fd_rough, "%.3g") + " rad/s; RMS error vs true velocity stsmo " +
                              Join(v_rms, "%.3g") + " vs fd " + Join(fd_rms, "%.3g") + " rad/s",
                          smoother == n));
   t["claims"] = claims;
@@ -206,8 +232,9 @@ std::string FormatObserverTable2(const json& t) {
   char buf[256];
   const size_t n = t["max_error"]["linear"].size();
   const bool paper = t.contains("paper");
-  s += "Table 2: torque estimation error (N m), linear observer '" + t["linear"].get<std::string>() +
-       "' vs sliding-mode observer '" + t["sliding"].get<std::string>() + "'" + (paper ? "; [paper] beside ours" : "") + "\n";
+  s += "Table 2: torque estimation error (N m), linear observer '" +
+       t["linear"].get<std::string>() + "' vs sliding-mode observer '" +
+       t["sliding"].get<std::string>() + "'" + (paper ? "; [paper] beside ours" : "") + "\n";
   s += "                              ";
   for (size_t j = 0; j < n; ++j) {
     std::snprintf(buf, sizeof(buf), paper ? "   joint %zu        " : " joint %zu", j + 1);
@@ -218,8 +245,11 @@ std::string FormatObserverTable2(const json& t) {
     std::snprintf(buf, sizeof(buf), "%-30s", label.c_str());
     s += buf;
     for (size_t j = 0; j < n; ++j) {
-      if (theirs) std::snprintf(buf, sizeof(buf), pct ? " %7.2f%% [%6.2f%%]" : " %8.4f [%7.4f]", ours[j].get<double>(), (*theirs)[j].get<double>());
-      else std::snprintf(buf, sizeof(buf), pct ? " %7.2f%%" : " %8.4f", ours[j].get<double>());
+      if (theirs)
+        std::snprintf(buf, sizeof(buf), pct ? " %7.2f%% [%6.2f%%]" : " %8.4f [%7.4f]",
+                      ours[j].get<double>(), (*theirs)[j].get<double>());
+      else
+        std::snprintf(buf, sizeof(buf), pct ? " %7.2f%%" : " %8.4f", ours[j].get<double>());
       s += buf;
     }
     s += "\n";
@@ -233,16 +263,21 @@ std::string FormatObserverTable2(const json& t) {
     row(title + "  linear", t[key]["linear"], pl, false);
     row(title + "  sliding-mode", t[key]["sliding"], ps, false);
     row(title + "  improvement", t[key]["improvement_percent"], pi, true);
-    if (paper) row(title + "  paper printed [rows]", t["paper"][key]["improvement_percent_printed"],
-                   &t["paper"][key]["improvement_percent_from_rows"], true);
+    if (paper)
+      row(title + "  paper printed [rows]", t["paper"][key]["improvement_percent_printed"],
+          &t["paper"][key]["improvement_percent_from_rows"], true);
   }
   if (paper)
-    s += "Improvement = (linear - sliding) / linear, computed from the error rows. The paper prints RMS\n"
-         "improvements 57.70% (joint 1) and 6.66% (joint 5); its own rows give 53.81% and 57.88%.\n";
+    s +=
+        "Improvement = (linear - sliding) / linear, computed from the error rows. The paper prints "
+        "RMS\n"
+        "improvements 57.70% (joint 1) and 6.66% (joint 5); its own rows give 53.81% and 57.88%.\n";
   s += "\nClaims ledger (observer paper):\n";
   for (const auto& c : t["claims"]) {
-    s += "  " + c["id"].get<std::string>() + " [" + c["verdict"].get<std::string>() + "] " + c["claim"].get<std::string>() + "\n";
-    s += "      paper: " + c["paper"].get<std::string>() + "\n      ours:  " + c["ours"].get<std::string>() + "\n";
+    s += "  " + c["id"].get<std::string>() + " [" + c["verdict"].get<std::string>() + "] " +
+         c["claim"].get<std::string>() + "\n";
+    s += "      paper: " + c["paper"].get<std::string>() +
+         "\n      ours:  " + c["ours"].get<std::string>() + "\n";
   }
   return s;
 }

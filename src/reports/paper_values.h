@@ -12,10 +12,10 @@ inline constexpr double kRmsSliding[6] = {2.7364, 9.1417, 1.4407, 0.6511, 0.8224
 inline constexpr double kRmsImprovementPrinted[6] = {57.70, 15.80, 3.64, 14.66, 6.66, 51.33};
 
 // Controller paper (Wang, Ji, Zhai 2023), section 4.
-inline constexpr double kSofpdSSettle = 0.8;                     // s, all three joints
-inline constexpr double kSopdSettle[3] = {2.0, 2.4, 3.0};        // s, joints 1-3
-inline constexpr double kSopdSSettle = 1.0;                      // s
-inline constexpr double kKappaG[3] = {0.0, 3.085, 0.990};        // N m
-inline constexpr double kTauMax[3] = {50.0, 30.0, 30.0};         // N m
+inline constexpr double kSofpdSSettle = 0.8;               // s, all three joints
+inline constexpr double kSopdSettle[3] = {2.0, 2.4, 3.0};  // s, joints 1-3
+inline constexpr double kSopdSSettle = 1.0;                // s
+inline constexpr double kKappaG[3] = {0.0, 3.085, 0.990};  // N m
+inline constexpr double kTauMax[3] = {50.0, 30.0, 30.0};   // N m
 
 }  // namespace armbench::paper

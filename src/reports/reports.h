@@ -30,7 +30,7 @@ std::string ControllerStudyReport(const Scenario& parent, const std::vector<Chil
                                   nlohmann::json& report);
 
 // A sweep: one summary row per combination (also written to out/summary.csv).
-std::string SweepReport(const Scenario& parent, const std::vector<ChildResult>& runs, nlohmann::json& report,
-                        const OutputDir& out);
+std::string SweepReport(const Scenario& parent, const std::vector<ChildResult>& runs,
+                        nlohmann::json& report, const OutputDir& out);
 
 }  // namespace armbench

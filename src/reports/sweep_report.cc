@@ -24,7 +24,8 @@ std::string SweepReport(const Scenario& parent, const std::vector<ChildResult>& 
                         const OutputDir& out) {
   std::vector<std::string> axes;
   for (const auto& a : parent.sweep["axes"]) axes.push_back(a["name"]);
-  std::string text = "Sweep " + parent.name + ": " + std::to_string(runs.size()) + " combinations\n";
+  std::string text =
+      "Sweep " + parent.name + ": " + std::to_string(runs.size()) + " combinations\n";
   char buf[256];
   std::ofstream csv(out.Path("summary.csv"));
   // CSV header: axes, then per observer and joint tau_error_max / tau_error_rms, then T1, T2.
@@ -66,7 +67,8 @@ std::string SweepReport(const Scenario& parent, const std::vector<ChildResult>& 
     csv << "ok";
     for (const auto& id : obs_ids) {
       const json& m = c.metrics["observers"][id];
-      std::snprintf(buf, sizeof(buf), " %9.4f / %-10.4f", Mean(m["tau_error_max"]), Mean(m["tau_error_rms"]));
+      std::snprintf(buf, sizeof(buf), " %9.4f / %-10.4f", Mean(m["tau_error_max"]),
+                    Mean(m["tau_error_rms"]));
       text += buf;
       for (const char* st : {"tau_error_max", "tau_error_rms"})
         for (const auto& x : m[st]) {
@@ -83,7 +85,8 @@ std::string SweepReport(const Scenario& parent, const std::vector<ChildResult>& 
         if (id == "T1") t1 = cl["ours"].get<std::string>().substr(0, 6), row["T1"] = holds;
         if (id == "T2") t2 = cl["ours"].get<std::string>().substr(0, 6), row["T2"] = holds;
       }
-      std::snprintf(buf, sizeof(buf), "  %-9s %-9s", (t1 + (row["T1"].get<bool>() ? "*" : "")).c_str(),
+      std::snprintf(buf, sizeof(buf), "  %-9s %-9s",
+                    (t1 + (row["T1"].get<bool>() ? "*" : "")).c_str(),
                     (t2 + (row["T2"].get<bool>() ? "*" : "")).c_str());
       text += buf;
       csv << "," << t1.substr(0, 1) << "," << t2.substr(0, 1);
@@ -94,7 +97,9 @@ std::string SweepReport(const Scenario& parent, const std::vector<ChildResult>& 
     text += "\n";
     rows.push_back(row);
   }
-  text += "(T1/T2: joints where the sliding-mode error is below the linear one; * = holds on every joint)\n";
+  text +=
+      "(T1/T2: joints where the sliding-mode error is below the linear one; * = holds on every "
+      "joint)\n";
   report["rows"] = rows;
   return text;
 }

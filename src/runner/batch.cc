@@ -30,7 +30,8 @@ std::string ValueLabel(const json& v) {
 std::vector<ChildSpec> ExpandChildren(const Scenario& s) {
   std::vector<ChildSpec> children;
   if (!s.variants.is_null()) {
-    for (const auto& v : s.variants) children.push_back({v["name"].get<std::string>(), v["set"], nullptr});
+    for (const auto& v : s.variants)
+      children.push_back({v["name"].get<std::string>(), v["set"], nullptr});
   } else if (!s.sweep.is_null()) {
     children.push_back({"", json::object(), json::object()});
     for (const auto& axis : s.sweep["axes"]) {
@@ -42,7 +43,8 @@ std::vector<ChildSpec> ExpandChildren(const Scenario& s) {
           const auto& paths = axis["paths"];
           for (size_t p = 0; p < paths.size(); ++p)
             d.overrides[paths[p].get<std::string>()] = paths.size() > 1 ? value[p] : value;
-          const std::string label = axis.contains("labels") ? axis["labels"][k].get<std::string>() : ValueLabel(value);
+          const std::string label =
+              axis.contains("labels") ? axis["labels"][k].get<std::string>() : ValueLabel(value);
           d.axis_values[axis["name"].get<std::string>()] = label;
           d.label += (d.label.empty() ? "" : "_") + axis["name"].get<std::string>() + "=" + label;
           next.push_back(d);
@@ -62,11 +64,14 @@ Scenario ChildScenario(const Scenario& parent, const ChildSpec& child) {
   json doc = parent.raw;
   doc.erase("variants");
   doc.erase("sweep");
-  const std::string origin = parent.file + ": " + (parent.variants.is_null() ? "sweep " : "variants ") + child.label;
+  const std::string origin =
+      parent.file + ": " + (parent.variants.is_null() ? "sweep " : "variants ") + child.label;
   for (auto it = child.overrides.begin(); it != child.overrides.end(); ++it)
     SetJsonPath(doc, it.key(), it.value(), origin + ": " + it.key());
-  if (!doc.contains("name")) doc["name"] = parent.name + "/" + child.label;
-  else doc["name"] = doc["name"].get<std::string>() + "/" + child.label;
+  if (!doc.contains("name"))
+    doc["name"] = parent.name + "/" + child.label;
+  else
+    doc["name"] = doc["name"].get<std::string>() + "/" + child.label;
   try {
     return ParseScenario(doc, parent.file);
   } catch (const InputError& e) {
@@ -102,13 +107,16 @@ void RunChild(const Scenario& parent, const BatchOptions& opt, OutputDir& out, C
   // A labelled child's files are complete here; a single run's metrics.json is written by the
   // caller, after the study report has been added to it.
   if (!prefix.empty()) {
-    if (!r.failure.empty()) out.WriteText(prefix + "FAILED.txt", r.failure + "\n");
-    else out.WriteText(prefix + "metrics.json", r.metrics.dump(2) + "\n");
+    if (!r.failure.empty())
+      out.WriteText(prefix + "FAILED.txt", r.failure + "\n");
+    else
+      out.WriteText(prefix + "metrics.json", r.metrics.dump(2) + "\n");
   }
   if (!opt.quiet && !prefix.empty()) {  // progress of a batch; a single run reports at the end
     static std::mutex print_mutex;
     std::lock_guard<std::mutex> lock(print_mutex);
-    std::fprintf(stderr, "armbench: %s %s\n", s.name.c_str(), r.failure.empty() ? "done" : "FAILED");
+    std::fprintf(stderr, "armbench: %s %s\n", s.name.c_str(),
+                 r.failure.empty() ? "done" : "FAILED");
   }
 }
 
@@ -140,7 +148,8 @@ BatchResult RunBatch(const Scenario& s, const BatchOptions& opt, OutputDir& out)
     for (auto& t : pool) t.join();
   }
   for (auto& e : errors)
-    if (e) std::rethrow_exception(e);  // the first failing child, by index: thread-count independent
+    if (e)
+      std::rethrow_exception(e);  // the first failing child, by index: thread-count independent
 
   for (const auto& c : result.children) result.any_failed |= !c.failure.empty();
   if (specs.size() == 1 && specs[0].label.empty()) {

@@ -18,9 +18,9 @@
 namespace armbench {
 
 struct ChildSpec {
-  std::string label;                 // output subdirectory; "" for a single run
-  nlohmann::json overrides;          // {PATH: value}
-  nlohmann::json axis_values;        // sweep: {axis name: label}; variants: null
+  std::string label;           // output subdirectory; "" for a single run
+  nlohmann::json overrides;    // {PATH: value}
+  nlohmann::json axis_values;  // sweep: {axis name: label}; variants: null
 };
 
 // Expands variants/sweep (one empty-label child when neither is present) and validates each
@@ -30,9 +30,9 @@ Scenario ChildScenario(const Scenario& parent, const ChildSpec& child);
 
 struct ChildResult {
   ChildSpec spec;
-  std::unique_ptr<PreparedRun> run;   // kept for the models a recorded track refers to
-  nlohmann::json metrics;             // null when the run failed
-  std::string failure;                // RunFailed message, empty on success
+  std::unique_ptr<PreparedRun> run;  // kept for the models a recorded track refers to
+  nlohmann::json metrics;            // null when the run failed
+  std::string failure;               // RunFailed message, empty on success
   std::optional<video::Track> track;
 };
 
@@ -46,8 +46,8 @@ struct BatchOptions {
 
 struct BatchResult {
   std::vector<ChildResult> children;
-  nlohmann::json metrics;   // what metrics.json at the top of the output holds
-  std::string report;       // the study's table and claims ledger, printed by the CLI
+  nlohmann::json metrics;  // what metrics.json at the top of the output holds
+  std::string report;      // the study's table and claims ledger, printed by the CLI
   bool any_failed = false;
 };
 

@@ -14,8 +14,8 @@ std::vector<double> Vec(const Eigen::VectorXd& v) { return {v.data(), v.data() +
 
 // max |x| and RMS of column block [col, col+n) of row k minus [ref, ref+n) of row k - lag, over
 // rows [from, rows).
-void ErrorStats(const Record& r, int col, int ref, long from, Eigen::VectorXd& max_abs, Eigen::VectorXd& rms,
-                int lag = 0) {
+void ErrorStats(const Record& r, int col, int ref, long from, Eigen::VectorXd& max_abs,
+                Eigen::VectorXd& rms, int lag = 0) {
   const int n = r.layout.n;
   max_abs.setZero(n);
   rms.setZero(n);
@@ -108,7 +108,8 @@ json ComputeMetrics(const PreparedRun& run, const Record& r) {
                   above = Eigen::VectorXd::Zero(n);
   for (long k = 0; k < r.rows; ++k) {
     for (int j = 0; j < n; ++j) {
-      const double tau = std::fabs(r.At(k, r.layout.tau + j)), cmd = std::fabs(r.At(k, r.layout.tau_cmd + j));
+      const double tau = std::fabs(r.At(k, r.layout.tau + j)),
+                   cmd = std::fabs(r.At(k, r.layout.tau_cmd + j));
       peak[j] = std::max(peak[j], tau);
       peak_cmd[j] = std::max(peak_cmd[j], cmd);
       if (cmd > run.layout.tau_max[j]) above[j] += 1;
@@ -116,7 +117,8 @@ json ComputeMetrics(const PreparedRun& run, const Record& r) {
   }
   json limit = json::array(), exceeded = json::array();
   for (int j = 0; j < n; ++j) {
-    limit.push_back(std::isfinite(run.layout.tau_max[j]) ? json(run.layout.tau_max[j]) : json(nullptr));
+    limit.push_back(std::isfinite(run.layout.tau_max[j]) ? json(run.layout.tau_max[j])
+                                                         : json(nullptr));
     exceeded.push_back(above[j] > 0);
   }
   m["torque"] = {{"peak_abs", Vec(peak)},

@@ -11,7 +11,8 @@
 namespace armbench {
 namespace fs = std::filesystem;
 
-OutputDir::OutputDir(const std::string& final_dir) : final_(fs::path(final_dir).lexically_normal().string()) {
+OutputDir::OutputDir(const std::string& final_dir)
+    : final_(fs::path(final_dir).lexically_normal().string()) {
   while (final_.size() > 1 && final_.back() == '/') final_.pop_back();
   tmp_ = final_ + ".tmp-" + std::to_string(getpid());
   std::error_code ec;

@@ -15,11 +15,11 @@ struct RecordLayout {
   int n = 0;
   int t = 0, q = 0, qd = 0, q_meas = 0, tau = 0, ref = 0, tau_cmd = 0, e = 0;
   std::vector<std::string> observer_ids;
-  std::vector<int> tau_hat, qd_hat;        // per observer: first column
-  std::vector<std::string> signal_names;   // controller signals
-  std::vector<int> signal;                 // per signal: first column
+  std::vector<int> tau_hat, qd_hat;       // per observer: first column
+  std::vector<std::string> signal_names;  // controller signals
+  std::vector<int> signal;                // per signal: first column
   int cols = 0;
-  std::vector<std::string> names;          // all column names, in order
+  std::vector<std::string> names;  // all column names, in order
 
   static RecordLayout Make(int n, const std::vector<std::string>& observer_ids,
                            const std::vector<std::string>& signal_names);

@@ -58,16 +58,18 @@ PreparedRun PrepareRun(const Scenario& s) {
   }
   const ReferenceInfo* rinfo = FindReference(s.reference.kind);
   ARMBENCH_DEMAND(rinfo);
-  run.reference = rinfo->make(s.n, ParseParams(rinfo->params(), s.reference.params, s.n, s.file, "reference"));
+  run.reference =
+      rinfo->make(s.n, ParseParams(rinfo->params(), s.reference.params, s.n, s.file, "reference"));
   const ControllerInfo* cinfo = FindController(s.controller.kind);
   ARMBENCH_DEMAND(cinfo);
-  run.controller = MakePlugin(cinfo, MakeSetup(run, s.controller.nominal), s.controller, s, "controller");
+  run.controller =
+      MakePlugin(cinfo, MakeSetup(run, s.controller.nominal), s.controller, s, "controller");
   std::vector<std::string> ids;
   for (size_t i = 0; i < s.observers.size(); ++i) {
     const ObserverInfo* oinfo = FindObserver(s.observers[i].kind);
     ARMBENCH_DEMAND(oinfo);
-    run.observers.push_back(MakePlugin(oinfo, MakeSetup(run, s.observers[i].nominal), s.observers[i], s,
-                                       "observers[" + std::to_string(i) + "]"));
+    run.observers.push_back(MakePlugin(oinfo, MakeSetup(run, s.observers[i].nominal),
+                                       s.observers[i], s, "observers[" + std::to_string(i) + "]"));
     ids.push_back(s.observers[i].id);
   }
   run.record_layout = RecordLayout::Make(s.n, ids, run.controller->SignalNames());
@@ -81,7 +83,12 @@ namespace {
 class RunContext final : public ControlHook {
  public:
   RunContext(PreparedRun& run, mjData* d, Record& record)
-      : run_(run), s_(run.scenario), d_(d), record_(record), L_(record.layout), n_(run.layout.n),
+      : run_(run),
+        s_(run.scenario),
+        d_(d),
+        record_(record),
+        L_(record.layout),
+        n_(run.layout.n),
         encoder_(s_.noise_std, s_.resolution, s_.seed) {
     q_meas_.setZero(n_);
     q_ref_.setZero(n_);
@@ -137,7 +144,8 @@ class RunContext final : public ControlHook {
       std::memcpy(row + L_.qd_hat[i], run_.observers[i]->QdHat().data(), n_ * sizeof(double));
     }
     for (size_t k = 0; k < L_.signal.size(); ++k)
-      std::memcpy(row + L_.signal[k], run_.controller->Signal(static_cast<int>(k)).data(), n_ * sizeof(double));
+      std::memcpy(row + L_.signal[k], run_.controller->Signal(static_cast<int>(k)).data(),
+                  n_ * sizeof(double));
     for (int w = 0; w < mjNWARNING; ++w) {
       if (d_->warning[w].number != warnings_[w]) {
         *why = std::string("MuJoCo warning: ") + mju_warningText(w, d_->warning[w].lastinfo) +
@@ -190,7 +198,8 @@ class RunContext final : public ControlHook {
   int warnings_[mjNWARNING];
 };
 
-void PrepareTrack(const PreparedRun& run, const FrameRequest& req, video::Track& track, long* frames) {
+void PrepareTrack(const PreparedRun& run, const FrameRequest& req, video::Track& track,
+                  long* frames) {
   const Scenario& s = run.scenario;
   track.model = run.model.get();
   track.label = s.name;
@@ -214,7 +223,8 @@ void PrepareTrack(const PreparedRun& run, const FrameRequest& req, video::Track&
   }
 }
 
-void CaptureFrame(const PreparedRun& run, const double* row, const RecordLayout& L, video::Frame& f) {
+void CaptureFrame(const PreparedRun& run, const double* row, const RecordLayout& L,
+                  video::Frame& f) {
   const int n = L.n;
   f.t = row[L.t];
   std::copy(row + L.q, row + L.q + n, f.qpos.begin());
@@ -233,7 +243,8 @@ void CaptureFrame(const PreparedRun& run, const double* row, const RecordLayout&
 
 }  // namespace
 
-RunOutput ExecuteRun(PreparedRun& run, const FrameRequest* frames, const BetweenSteps& between_steps) {
+RunOutput ExecuteRun(PreparedRun& run, const FrameRequest* frames,
+                     const BetweenSteps& between_steps) {
   const Scenario& s = run.scenario;
   const mjModel* m = run.model.get();
   MjDataPtr data(mj_makeData(m));

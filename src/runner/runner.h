@@ -21,8 +21,8 @@ namespace armbench {
 
 struct PreparedRun {
   Scenario scenario;
-  MjModelPtr model;    // the plant, with the scenario's timestep, integrator and limits applied
-  ArmLayout layout;    // as the MJCF declares it (tau_max even when limits are ignored)
+  MjModelPtr model;  // the plant, with the scenario's timestep, integrator and limits applied
+  ArmLayout layout;  // as the MJCF declares it (tau_max even when limits are ignored)
   std::unique_ptr<Reference> reference;
   std::unique_ptr<Controller> controller;
   std::vector<std::unique_ptr<Observer>> observers;

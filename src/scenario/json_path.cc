@@ -15,7 +15,9 @@ struct Segment {
 std::vector<Segment> SplitPath(const std::string& path, const std::string& origin) {
   std::vector<Segment> segs;
   size_t i = 0;
-  auto bad = [&](const std::string& why) { throw InputError(origin + ": bad path '" + path + "': " + why); };
+  auto bad = [&](const std::string& why) {
+    throw InputError(origin + ": bad path '" + path + "': " + why);
+  };
   if (path.empty()) bad("empty");
   while (i < path.size()) {
     if (path[i] == '[') {
@@ -38,7 +40,10 @@ std::vector<Segment> SplitPath(const std::string& path, const std::string& origi
       std::string key = path.substr(i, end == std::string::npos ? std::string::npos : end - i);
       if (key.empty()) bad("empty field name");
       Segment s;
-      if (key == "*") s.index = -2; else s.key = key;
+      if (key == "*")
+        s.index = -2;
+      else
+        s.key = key;
       segs.push_back(s);
       i = end == std::string::npos ? path.size() : end;
       if (i < path.size() && path[i] == '.') ++i;
@@ -47,8 +52,8 @@ std::vector<Segment> SplitPath(const std::string& path, const std::string& origi
   return segs;
 }
 
-void SetAt(nlohmann::json& node, const std::vector<Segment>& segs, size_t k, const nlohmann::json& value,
-           const std::string& done, const std::string& origin) {
+void SetAt(nlohmann::json& node, const std::vector<Segment>& segs, size_t k,
+           const nlohmann::json& value, const std::string& done, const std::string& origin) {
   if (k == segs.size()) {
     node = value;
     return;
@@ -61,24 +66,26 @@ void SetAt(nlohmann::json& node, const std::vector<Segment>& segs, size_t k, con
     return;
   }
   if (s.index >= 0) {
-    if (!node.is_array()) throw InputError(origin + ": " + done + ": not an array, cannot index [" +
-                                           std::to_string(s.index) + "]");
+    if (!node.is_array())
+      throw InputError(origin + ": " + done + ": not an array, cannot index [" +
+                       std::to_string(s.index) + "]");
     if (static_cast<size_t>(s.index) >= node.size())
-      throw InputError(origin + ": " + done + "[" + std::to_string(s.index) + "]: index out of range (" +
-                       std::to_string(node.size()) + " elements)");
+      throw InputError(origin + ": " + done + "[" + std::to_string(s.index) +
+                       "]: index out of range (" + std::to_string(node.size()) + " elements)");
     SetAt(node[s.index], segs, k + 1, value, done + "[" + std::to_string(s.index) + "]", origin);
     return;
   }
   if (node.is_null()) node = nlohmann::json::object();
   if (!node.is_object())
-    throw InputError(origin + ": " + (done.empty() ? s.key : done) + ": not an object, cannot set field '" +
-                     s.key + "'");
+    throw InputError(origin + ": " + (done.empty() ? s.key : done) +
+                     ": not an object, cannot set field '" + s.key + "'");
   SetAt(node[s.key], segs, k + 1, value, done.empty() ? s.key : done + "." + s.key, origin);
 }
 
 }  // namespace
 
-std::pair<std::string, nlohmann::json> ParseAssignment(const std::string& text, const std::string& origin) {
+std::pair<std::string, nlohmann::json> ParseAssignment(const std::string& text,
+                                                       const std::string& origin) {
   size_t eq = text.find('=');
   if (eq == std::string::npos || eq == 0)
     throw InputError(origin + ": expected PATH=JSON (e.g. duration=2), got '" + text + "'");

@@ -21,7 +21,8 @@ using nlohmann::json;
 namespace {
 
 // The object at doc[key], or an empty object when absent. Anything else is an error.
-json Section(const json& doc, const std::string& key, const std::string& file, const std::string& path) {
+json Section(const json& doc, const std::string& key, const std::string& file,
+             const std::string& path) {
   if (!doc.contains(key) || doc.at(key).is_null()) return json::object();
   const json& v = doc.at(key);
   if (!v.is_object()) throw InputError(file, path, "expected an object, got " + v.dump());
@@ -34,16 +35,18 @@ std::string ResolvePath(const std::string& file, const std::string& rel) {
   return fs::absolute(p).lexically_normal().string();
 }
 
-FrictionParams ParseFriction(const json& obj, int n, const std::string& file, const std::string& path,
-                             const std::string& section) {
+FrictionParams ParseFriction(const json& obj, int n, const std::string& file,
+                             const std::string& path, const std::string& section) {
   ParamValues v = ParseParams(SchemaFor(section).fields, obj, n, file, path);
   return {v.Vector("coulomb"), v.Vector("viscous"), v.Vector("offset")};
 }
 
-NominalConfig ParseNominal(const json& owner, int n, const std::string& file, const std::string& path) {
+NominalConfig ParseNominal(const json& owner, int n, const std::string& file,
+                           const std::string& path) {
   NominalConfig c;
   json obj = Section(owner, "nominal", file, path + ".nominal");
-  ParamValues v = ParseParams(SchemaFor("nominal").fields, obj, n, file, path + ".nominal", {"friction"});
+  ParamValues v =
+      ParseParams(SchemaFor("nominal").fields, obj, n, file, path + ".nominal", {"friction"});
   const std::string model = v.String("model");
   c.model = model.empty() ? "" : ResolvePath(file, model);
   c.mass_scale = v.Number("mass_scale");
@@ -56,8 +59,8 @@ NominalConfig ParseNominal(const json& owner, int n, const std::string& file, co
     ArmLayout L = ResolveArm(m.get(), file + ": " + path + ".nominal.model");
     if (L.n != n)
       throw InputError(file, path + ".nominal.model",
-                       "expected a model with " + std::to_string(n) + " joints like the plant, got " +
-                           std::to_string(L.n));
+                       "expected a model with " + std::to_string(n) +
+                           " joints like the plant, got " + std::to_string(L.n));
   }
   return c;
 }
@@ -76,18 +79,21 @@ PluginConfig ParsePlugin(const json& obj, const Info* info, int n, const std::st
 
 std::string KindOf(const json& obj, const std::string& file, const std::string& path) {
   if (!obj.contains("kind")) throw InputError(file, path + ".kind", "required field is missing");
-  if (!obj.at("kind").is_string()) throw InputError(file, path + ".kind", "expected a string, got " + obj.at("kind").dump());
+  if (!obj.at("kind").is_string())
+    throw InputError(file, path + ".kind", "expected a string, got " + obj.at("kind").dump());
   return obj.at("kind").get<std::string>();
 }
 
 void CheckVariants(const json& doc, const std::string& file) {
   const json& vs = doc.at("variants");
-  if (!vs.is_array() || vs.empty()) throw InputError(file, "variants", "expected a non-empty array of {name, set}");
+  if (!vs.is_array() || vs.empty())
+    throw InputError(file, "variants", "expected a non-empty array of {name, set}");
   std::set<std::string> names;
   for (size_t i = 0; i < vs.size(); ++i) {
     const std::string p = "variants[" + std::to_string(i) + "]";
     const json& v = vs[i];
-    if (!v.is_object()) throw InputError(file, p, "expected an object {name, set}, got " + v.dump());
+    if (!v.is_object())
+      throw InputError(file, p, "expected an object {name, set}, got " + v.dump());
     for (auto it = v.begin(); it != v.end(); ++it)
       if (it.key() != "name" && it.key() != "set")
         throw InputError(file, p + "." + it.key(), "unknown field; expected one of: name, set");
@@ -96,7 +102,8 @@ void CheckVariants(const json& doc, const std::string& file) {
     const std::string name = v["name"];
     if (name.find_first_of("/\\") != std::string::npos || name == "." || name == "..")
       throw InputError(file, p + ".name", "expected a plain directory name, got \"" + name + "\"");
-    if (!names.insert(name).second) throw InputError(file, p + ".name", "duplicate variant name \"" + name + "\"");
+    if (!names.insert(name).second)
+      throw InputError(file, p + ".name", "duplicate variant name \"" + name + "\"");
     if (!v.contains("set") || !v["set"].is_object())
       throw InputError(file, p + ".set", "expected an object {PATH: JSON value}");
   }
@@ -106,7 +113,8 @@ void CheckSweep(const json& doc, const std::string& file) {
   const json& sw = doc.at("sweep");
   if (!sw.is_object()) throw InputError(file, "sweep", "expected an object {axes: [...]}");
   for (auto it = sw.begin(); it != sw.end(); ++it)
-    if (it.key() != "axes") throw InputError(file, "sweep." + it.key(), "unknown field; expected one of: axes");
+    if (it.key() != "axes")
+      throw InputError(file, "sweep." + it.key(), "unknown field; expected one of: axes");
   if (!sw.contains("axes") || !sw["axes"].is_array() || sw["axes"].empty())
     throw InputError(file, "sweep.axes", "expected a non-empty array of {name, paths, values}");
   for (size_t i = 0; i < sw["axes"].size(); ++i) {
@@ -115,29 +123,34 @@ void CheckSweep(const json& doc, const std::string& file) {
     if (!a.is_object()) throw InputError(file, p, "expected an object {name, paths, values}");
     for (auto it = a.begin(); it != a.end(); ++it)
       if (it.key() != "name" && it.key() != "paths" && it.key() != "values" && it.key() != "labels")
-        throw InputError(file, p + "." + it.key(), "unknown field; expected one of: name, paths, values, labels");
-    if (!a.contains("name") || !a["name"].is_string()) throw InputError(file, p + ".name", "expected a string");
+        throw InputError(file, p + "." + it.key(),
+                         "unknown field; expected one of: name, paths, values, labels");
+    if (!a.contains("name") || !a["name"].is_string())
+      throw InputError(file, p + ".name", "expected a string");
     if (!a.contains("paths") || !a["paths"].is_array() || a["paths"].empty())
       throw InputError(file, p + ".paths", "expected a non-empty array of field paths");
     for (const auto& path : a["paths"])
-      if (!path.is_string()) throw InputError(file, p + ".paths", "expected strings, got " + path.dump());
+      if (!path.is_string())
+        throw InputError(file, p + ".paths", "expected strings, got " + path.dump());
     if (!a.contains("values") || !a["values"].is_array() || a["values"].empty())
       throw InputError(file, p + ".values", "expected a non-empty array");
     const size_t np = a["paths"].size();
     if (a.contains("labels")) {
       const json& l = a["labels"];
       bool ok = l.is_array() && l.size() == a["values"].size();
-      for (const auto& x : l) ok = ok && x.is_string() && !x.get<std::string>().empty() &&
-                                   x.get<std::string>().find('/') == std::string::npos;
+      for (const auto& x : l)
+        ok = ok && x.is_string() && !x.get<std::string>().empty() &&
+             x.get<std::string>().find('/') == std::string::npos;
       if (!ok)
-        throw InputError(file, p + ".labels", "expected an array of " + std::to_string(a["values"].size()) +
-                                                  " non-empty strings without '/' (one per value)");
+        throw InputError(file, p + ".labels",
+                         "expected an array of " + std::to_string(a["values"].size()) +
+                             " non-empty strings without '/' (one per value)");
     }
     for (size_t k = 0; k < a["values"].size(); ++k)
       if (np > 1 && (!a["values"][k].is_array() || a["values"][k].size() != np))
         throw InputError(file, p + ".values[" + std::to_string(k) + "]",
-                         "expected an array of " + std::to_string(np) + " values (one per path), got " +
-                             a["values"][k].dump());
+                         "expected an array of " + std::to_string(np) +
+                             " values (one per path), got " + a["values"][k].dump());
   }
 }
 
@@ -163,14 +176,16 @@ Scenario ParseScenario(const json& doc, const std::string& file) {
   s.control_period_steps = static_cast<int>(tv.Number("control_period_steps"));
   s.report = tv.String("report");
   if (s.duration / s.timestep > 1e8)
-    throw InputError(file, "duration", "expected at most 1e8 steps (duration / timestep), got " +
-                                           std::to_string(s.duration / s.timestep));
+    throw InputError(file, "duration",
+                     "expected at most 1e8 steps (duration / timestep), got " +
+                         std::to_string(s.duration / s.timestep));
 
   MjModelPtr model = LoadMjcf(s.model, file + ": model");
   const ArmLayout layout = ResolveArm(model.get(), file + ": model '" + tv.String("model") + "'");
   const int n = s.n = layout.n;
 
-  ParamValues iv = ParseParams(SchemaFor("initial").fields, Section(doc, "initial", file, "initial"), n, file, "initial");
+  ParamValues iv = ParseParams(SchemaFor("initial").fields,
+                               Section(doc, "initial", file, "initial"), n, file, "initial");
   s.q0 = iv.Vector("q");
   s.qd0 = iv.Vector("qd");
   s.start_on_reference = iv.Bool("on_reference");
@@ -178,12 +193,14 @@ Scenario ParseScenario(const json& doc, const std::string& file) {
   json plant = Section(doc, "plant", file, "plant");
   ParamValues pv = ParseParams(SchemaFor("plant").fields, plant, n, file, "plant", {"friction"});
   s.torque_limit = pv.String("torque_limit");
-  s.friction = ParseFriction(Section(plant, "friction", file, "plant.friction"), n, file, "plant.friction", "plant.friction");
+  s.friction = ParseFriction(Section(plant, "friction", file, "plant.friction"), n, file,
+                             "plant.friction", "plant.friction");
 
   json sensors = Section(doc, "sensors", file, "sensors");
   ParseParams({}, sensors, n, file, "sensors", {"position"});
-  ParamValues sv = ParseParams(SchemaFor("sensors.position").fields, Section(sensors, "position", file, "sensors.position"),
-                               n, file, "sensors.position");
+  ParamValues sv = ParseParams(SchemaFor("sensors.position").fields,
+                               Section(sensors, "position", file, "sensors.position"), n, file,
+                               "sensors.position");
   s.noise_std = sv.Number("noise_std");
   s.resolution = sv.Number("resolution");
 
@@ -192,7 +209,9 @@ Scenario ParseScenario(const json& doc, const std::string& file) {
     json r = Section(doc, "reference", file, "reference");
     const std::string kind = KindOf(r, file, "reference");
     const ReferenceInfo* info = FindReference(kind);
-    if (!info) throw InputError(file, "reference.kind", "unknown reference '" + kind + "'; expected one of: " + ReferenceNames());
+    if (!info)
+      throw InputError(file, "reference.kind",
+                       "unknown reference '" + kind + "'; expected one of: " + ReferenceNames());
     ParamValues rv = ParseParams(info->params(), r, n, file, "reference", {"kind"});
     try {
       info->make(n, rv);
@@ -207,39 +226,50 @@ Scenario ParseScenario(const json& doc, const std::string& file) {
     const std::string kind = KindOf(c, file, "controller");
     const ControllerInfo* info = FindController(kind);
     if (!info)
-      throw InputError(file, "controller.kind", "unknown controller '" + kind + "'; expected one of: " + ControllerNames());
+      throw InputError(file, "controller.kind",
+                       "unknown controller '" + kind + "'; expected one of: " + ControllerNames());
     s.controller = ParsePlugin(c, info, n, file, "controller", {"kind", "nominal"});
     s.controller.id = kind;
   }
   // observers
   if (doc.contains("observers")) {
     const json& obs = doc.at("observers");
-    if (!obs.is_array()) throw InputError(file, "observers", "expected an array of observers, got " + obs.dump());
+    if (!obs.is_array())
+      throw InputError(file, "observers", "expected an array of observers, got " + obs.dump());
     std::set<std::string> ids;
     for (size_t i = 0; i < obs.size(); ++i) {
       const std::string p = "observers[" + std::to_string(i) + "]";
-      if (!obs[i].is_object()) throw InputError(file, p, "expected an object, got " + obs[i].dump());
+      if (!obs[i].is_object())
+        throw InputError(file, p, "expected an object, got " + obs[i].dump());
       const std::string kind = KindOf(obs[i], file, p);
       const ObserverInfo* info = FindObserver(kind);
-      if (!info) throw InputError(file, p + ".kind", "unknown observer '" + kind + "'; expected one of: " + ObserverNames());
+      if (!info)
+        throw InputError(file, p + ".kind",
+                         "unknown observer '" + kind + "'; expected one of: " + ObserverNames());
       PluginConfig oc = ParsePlugin(obs[i], info, n, file, p, {"kind", "id", "nominal"});
-      ParamValues idv = ParseParams({SchemaFor("observers[]").fields[1]}, json::object({{"id", obs[i].value("id", json(""))}}),
-                                    n, file, p);
+      ParamValues idv =
+          ParseParams({SchemaFor("observers[]").fields[1]},
+                      json::object({{"id", obs[i].value("id", json(""))}}), n, file, p);
       oc.id = idv.String("id").empty() ? kind : idv.String("id");
       if (oc.id.find_first_of(",\" \n") != std::string::npos)
-        throw InputError(file, p + ".id", "expected an id without commas, quotes or spaces, got \"" + oc.id + "\"");
+        throw InputError(file, p + ".id",
+                         "expected an id without commas, quotes or spaces, got \"" + oc.id + "\"");
       if (!ids.insert(oc.id).second)
-        throw InputError(file, p + ".id", "duplicate observer id \"" + oc.id + "\"; give each observer its own id");
+        throw InputError(file, p + ".id",
+                         "duplicate observer id \"" + oc.id + "\"; give each observer its own id");
       s.observers.push_back(std::move(oc));
     }
   }
-  ParamValues lv = ParseParams(SchemaFor("log").fields, Section(doc, "log", file, "log"), n, file, "log");
+  ParamValues lv =
+      ParseParams(SchemaFor("log").fields, Section(doc, "log", file, "log"), n, file, "log");
   s.log_every = static_cast<int>(lv.Number("every"));
-  ParamValues mv = ParseParams(SchemaFor("metrics").fields, Section(doc, "metrics", file, "metrics"), n, file, "metrics");
+  ParamValues mv = ParseParams(SchemaFor("metrics").fields,
+                               Section(doc, "metrics", file, "metrics"), n, file, "metrics");
   s.metrics_from = mv.Number("from");
   s.settle_tolerance = mv.Number("settle_tolerance");
   s.precision_band = mv.Number("precision_band");
-  ParamValues vv = ParseParams(SchemaFor("video").fields, Section(doc, "video", file, "video"), n, file, "video");
+  ParamValues vv = ParseParams(SchemaFor("video").fields, Section(doc, "video", file, "video"), n,
+                               file, "video");
   s.video.fps = vv.Number("fps");
   s.video.camera = vv.String("camera");
   {
@@ -247,7 +277,8 @@ Scenario ParseScenario(const json& doc, const std::string& file) {
     int w = 0, h = 0;
     char tail = 0;
     if (std::sscanf(size.c_str(), "%dx%d%c", &w, &h, &tail) != 2 || w <= 0 || h <= 0)
-      throw InputError(file, "video.size", "expected WIDTHxHEIGHT like 640x480, got \"" + size + "\"");
+      throw InputError(file, "video.size",
+                       "expected WIDTHxHEIGHT like 640x480, got \"" + size + "\"");
     s.video.width = w;
     s.video.height = h;
   }
@@ -302,9 +333,12 @@ Scenario LoadScenario(const std::string& file, const std::vector<std::string>& o
 }
 
 json ResolvedScenarioJson(const Scenario& s) {
-  auto vec = [](const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); };
+  auto vec = [](const Eigen::VectorXd& v) {
+    return std::vector<double>(v.data(), v.data() + v.size());
+  };
   auto friction = [&](const FrictionParams& f) {
-    return json{{"coulomb", vec(f.coulomb)}, {"viscous", vec(f.viscous)}, {"offset", vec(f.offset)}};
+    return json{
+        {"coulomb", vec(f.coulomb)}, {"viscous", vec(f.viscous)}, {"offset", vec(f.offset)}};
   };
   auto nominal = [&](const NominalConfig& c) {
     json j{{"model", c.model}, {"mass_scale", c.mass_scale}, {"friction_scale", c.friction_scale}};
@@ -346,7 +380,8 @@ json ResolvedScenarioJson(const Scenario& s) {
                 {"camera", s.video.camera}};
   if (!s.variants.is_null()) j["variants"] = s.variants;
   if (!s.sweep.is_null()) j["sweep"] = s.sweep;
-  j["provenance"] = {{"armbench_version", ARMBENCH_VERSION}, {"mujoco_version", mj_versionString()}};
+  j["provenance"] = {{"armbench_version", ARMBENCH_VERSION},
+                     {"mujoco_version", mj_versionString()}};
   return j;
 }
 

@@ -16,16 +16,16 @@ namespace armbench {
 
 // The model an observer or controller believes in (observer paper, Remark 1).
 struct NominalConfig {
-  std::string model;                      // MJCF path; "" = the plant's model
-  double mass_scale = 1.0;                // link masses and inertias x this
-  double friction_scale = 1.0;            // friction parameters x this
-  std::optional<FrictionParams> friction; // eq. (2) parameters; unset = the plant's
+  std::string model;                       // MJCF path; "" = the plant's model
+  double mass_scale = 1.0;                 // link masses and inertias x this
+  double friction_scale = 1.0;             // friction parameters x this
+  std::optional<FrictionParams> friction;  // eq. (2) parameters; unset = the plant's
 };
 
 struct PluginConfig {
-  std::string kind;        // registry name
-  std::string id;          // column prefix / label (observers); defaults to kind
-  nlohmann::json params;   // the plugin's own fields, validated against its ParamSpec list
+  std::string kind;       // registry name
+  std::string id;         // column prefix / label (observers); defaults to kind
+  nlohmann::json params;  // the plugin's own fields, validated against its ParamSpec list
   NominalConfig nominal;
 };
 
@@ -41,11 +41,11 @@ struct VideoConfig {
 };
 
 struct Scenario {
-  std::string file;        // scenario file as given (for messages)
-  nlohmann::json raw;      // the document after --set overrides
+  std::string file;    // scenario file as given (for messages)
+  nlohmann::json raw;  // the document after --set overrides
   std::string name;
   std::string description;
-  std::string model;       // resolved path of the plant MJCF
+  std::string model;  // resolved path of the plant MJCF
   double duration = 0;
   std::uint64_t seed = 1;
   double timestep = 1e-3;
@@ -57,8 +57,8 @@ struct Scenario {
   std::string torque_limit = "clamp";  // "clamp" | "ignore"
   FrictionParams friction;
   // sensors
-  double noise_std = 0;    // Gaussian angle noise [rad]
-  double resolution = 0;   // encoder quantisation step [rad]; 0 = none
+  double noise_std = 0;   // Gaussian angle noise [rad]
+  double resolution = 0;  // encoder quantisation step [rad]; 0 = none
   ReferenceConfig reference;
   PluginConfig controller;
   std::vector<PluginConfig> observers;

@@ -10,9 +10,9 @@
 namespace armbench {
 
 struct SchemaSection {
-  std::string path;               // "" (top level), "plant", "sensors.position", ...
+  std::string path;  // "" (top level), "plant", "sensors.position", ...
   std::string meaning;
-  std::vector<ParamSpec> fields;  // leaf fields of this section
+  std::vector<ParamSpec> fields;         // leaf fields of this section
   std::vector<std::string> subsections;  // object/array-valued keys handled separately
 };
 
