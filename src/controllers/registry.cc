@@ -2,7 +2,7 @@
 // messages and in `armbench list` is derived from it.
 #include "controllers/registry.h"
 
-#include <algorithm>
+#include "plugins/registry_table.h"
 
 namespace armbench {
 
@@ -15,29 +15,21 @@ const ControllerInfo& SopdInfo();
 const ControllerInfo& SopdSInfo();
 
 const std::vector<ControllerInfo>& ControllerRegistry() {
-  static const std::vector<ControllerInfo> table = [] {
-    std::vector<ControllerInfo> t = {
-        PdGravityInfo(), LopdSInfo(), SofpdInfo(), SofpdSInfo(), SopdInfo(), SopdSInfo(),
-    };
-    std::sort(t.begin(), t.end(), [](const auto& a, const auto& b) {
-      return std::string(a.name) < std::string(b.name);
-    });
-    return t;
-  }();
+  static const std::vector<ControllerInfo> table = SortedByName<ControllerInfo>({
+      PdGravityInfo(),
+      LopdSInfo(),
+      SofpdInfo(),
+      SofpdSInfo(),
+      SopdInfo(),
+      SopdSInfo(),
+  });
   return table;
 }
 
 const ControllerInfo* FindController(const std::string& name) {
-  for (const auto& info : ControllerRegistry())
-    if (name == info.name) return &info;
-  return nullptr;
+  return FindByName(ControllerRegistry(), name);
 }
 
-std::string ControllerNames() {
-  std::string s;
-  for (const auto& info : ControllerRegistry())
-    s += (s.empty() ? "" : ", ") + std::string(info.name);
-  return s;
-}
+std::string ControllerNames() { return JoinNames(ControllerRegistry()); }
 
 }  // namespace armbench

@@ -31,6 +31,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "math/filtered_difference.h"
 #include "observers/observer.h"
 
 namespace armbench {
@@ -42,7 +43,8 @@ class MomentumObserver final : public Observer {
       : nominal_(std::move(setup.nominal)),
         dt_(setup.dt),
         k_o_(p.Vector("K_O")),
-        use_tau_cmd_(p.Bool("use_tau_cmd")) {
+        use_tau_cmd_(p.Bool("use_tau_cmd")),
+        velocity_(setup.n, setup.dt, p.Number("velocity_cutoff_hz")) {
     const int n = setup.n;
     ARMBENCH_DEMAND(nominal_ && nominal_->n() == n && dt_ > 0 && k_o_.size() == n);
     for (int i = 0; i < n; ++i)
@@ -50,10 +52,6 @@ class MomentumObserver final : public Observer {
         throw InputError("momentum observer: K_O[" + std::to_string(i) +
                          "] * dt = " + std::to_string(k_o_[i] * dt_) +
                          " must be < 1 (discrete residual pole 1 - K_O dt)");
-    const double w = 2.0 * M_PI * p.Number("velocity_cutoff_hz");
-    beta_ = dt_ * w / (1.0 + dt_ * w);
-    q_prev_.setZero(n);
-    v_.setZero(n);
     p_.setZero(n);
     p0_.setZero(n);
     integral_.setZero(n);
@@ -67,11 +65,10 @@ class MomentumObserver final : public Observer {
   }
 
   void Reset(const Eigen::VectorXd& q0) override {
-    ARMBENCH_DEMAND(q0.size() == q_prev_.size());
-    q_prev_ = q0;
-    v_.setZero();
+    ARMBENCH_DEMAND(q0.size() == p0_.size());
+    velocity_.Reset(q0);
     nominal_->MassMatrix(q0, M_prev_);
-    p0_.noalias() = M_prev_ * v_;
+    p0_.noalias() = M_prev_ * velocity_.velocity();
     integral_.setZero();
     r_.setZero();
     tau_hat_.setZero();
@@ -79,13 +76,9 @@ class MomentumObserver final : public Observer {
 
   void Update(const ObserverInput& in) override {
     const Eigen::VectorXd& q = *in.q_meas;
-    ARMBENCH_DEMAND(q.size() == q_prev_.size());
+    ARMBENCH_DEMAND(q.size() == p0_.size());
     ARMBENCH_DEMAND(!use_tau_cmd_ || (in.tau_cmd && in.tau_cmd->size() == q.size()));
-    for (Eigen::Index i = 0; i < q.size(); ++i) {
-      const double fd = (q[i] - q_prev_[i]) / dt_;
-      v_[i] += beta_ * (fd - v_[i]);
-    }
-    q_prev_ = q;
+    const Eigen::VectorXd& v_ = velocity_.Update(q);
     nominal_->MassMatrix(q, M_);
     p_.noalias() = M_ * v_;
     M_prev_ -= M_;  // M_prev_ := M_{k-1} - M_k
@@ -102,14 +95,15 @@ class MomentumObserver final : public Observer {
   }
 
   const Eigen::VectorXd& TauHat() const override { return tau_hat_; }
-  const Eigen::VectorXd& QdHat() const override { return v_; }
+  const Eigen::VectorXd& QdHat() const override { return velocity_.velocity(); }
 
  private:
   std::unique_ptr<NominalDynamics> nominal_;
-  double dt_, beta_ = 1;
+  double dt_;
   Eigen::VectorXd k_o_;
   bool use_tau_cmd_;
-  Eigen::VectorXd q_prev_, v_, p_, p0_, integral_, r_, tau_hat_, bias_, friction_, mdot_v_;
+  FilteredDifference velocity_;
+  Eigen::VectorXd p_, p0_, integral_, r_, tau_hat_, bias_, friction_, mdot_v_;
   Eigen::MatrixXd M_, M_prev_;
 };
 

@@ -2,7 +2,7 @@
 // messages and in `armbench list` is derived from it.
 #include "observers/registry.h"
 
-#include <algorithm>
+#include "plugins/registry_table.h"
 
 namespace armbench {
 
@@ -12,30 +12,18 @@ const ObserverInfo& MomentumObserverInfo();
 const ObserverInfo& StsmoInfo();
 
 const std::vector<ObserverInfo>& ObserverRegistry() {
-  static const std::vector<ObserverInfo> table = [] {
-    std::vector<ObserverInfo> t = {
-        LinearObserverInfo(),
-        MomentumObserverInfo(),
-        StsmoInfo(),
-    };
-    std::sort(t.begin(), t.end(), [](const auto& a, const auto& b) {
-      return std::string(a.name) < std::string(b.name);
-    });
-    return t;
-  }();
+  static const std::vector<ObserverInfo> table = SortedByName<ObserverInfo>({
+      LinearObserverInfo(),
+      MomentumObserverInfo(),
+      StsmoInfo(),
+  });
   return table;
 }
 
 const ObserverInfo* FindObserver(const std::string& name) {
-  for (const auto& info : ObserverRegistry())
-    if (name == info.name) return &info;
-  return nullptr;
+  return FindByName(ObserverRegistry(), name);
 }
 
-std::string ObserverNames() {
-  std::string s;
-  for (const auto& info : ObserverRegistry()) s += (s.empty() ? "" : ", ") + std::string(info.name);
-  return s;
-}
+std::string ObserverNames() { return JoinNames(ObserverRegistry()); }
 
 }  // namespace armbench

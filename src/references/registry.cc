@@ -1,7 +1,8 @@
 // The reference-kind table, sorted by name.
-#include <algorithm>
 
 #include "references/reference.h"
+
+#include "plugins/registry_table.h"
 
 namespace armbench {
 
@@ -9,26 +10,15 @@ const ReferenceInfo& SetpointInfo();
 const ReferenceInfo& SinusoidInfo();
 
 const std::vector<ReferenceInfo>& ReferenceRegistry() {
-  static const std::vector<ReferenceInfo> table = [] {
-    std::vector<ReferenceInfo> t = {SetpointInfo(), SinusoidInfo()};
-    std::sort(t.begin(), t.end(),
-              [](const auto& a, const auto& b) { return std::string(a.name) < b.name; });
-    return t;
-  }();
+  static const std::vector<ReferenceInfo> table =
+      SortedByName<ReferenceInfo>({SetpointInfo(), SinusoidInfo()});
   return table;
 }
 
 const ReferenceInfo* FindReference(const std::string& name) {
-  for (const auto& info : ReferenceRegistry())
-    if (name == info.name) return &info;
-  return nullptr;
+  return FindByName(ReferenceRegistry(), name);
 }
 
-std::string ReferenceNames() {
-  std::string s;
-  for (const auto& info : ReferenceRegistry())
-    s += (s.empty() ? "" : ", ") + std::string(info.name);
-  return s;
-}
+std::string ReferenceNames() { return JoinNames(ReferenceRegistry()); }
 
 }  // namespace armbench

@@ -10,6 +10,7 @@
 
 #include "math/synchronization.h"
 #include "model/gravity_bound.h"
+#include "reports/claims.h"
 #include "reports/paper_values.h"
 #include "reports/reports.h"
 
@@ -40,15 +41,6 @@ std::string FmtVec(const json& v, const char* fmt = "%.3f") {
   std::string s;
   for (const auto& x : v) s += (s.empty() ? "" : " ") + Fmt(x, fmt);
   return s;
-}
-
-json Claim(const std::string& id, const std::string& text, const std::string& paper,
-           const std::string& ours, bool holds) {
-  return {{"id", id},
-          {"claim", text},
-          {"paper", paper},
-          {"ours", ours},
-          {"verdict", holds ? "reproduced" : "not reproduced"}};
 }
 
 }  // namespace
@@ -250,12 +242,7 @@ std::string ControllerStudyReport(const Scenario& parent, const std::vector<Chil
   text +=
       "\nClaims ledger (controller paper; times depend on the unpublished inertia, ordering is "
       "judged):\n";
-  for (const auto& c : claims) {
-    text += "  " + c["id"].get<std::string>() + " [" + c["verdict"].get<std::string>() + "] " +
-            c["claim"].get<std::string>() + "\n";
-    text += "      paper: " + c["paper"].get<std::string>() +
-            "\n      ours:  " + c["ours"].get<std::string>() + "\n";
-  }
+  text += FormatClaims(claims);
   return text;
 }
 

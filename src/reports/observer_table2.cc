@@ -7,6 +7,7 @@
 #include <fstream>
 #include <functional>
 
+#include "reports/claims.h"
 #include "reports/paper_values.h"
 #include "reports/reports.h"
 #include "runner/metrics.h"
@@ -116,15 +117,6 @@ void WriteFigureData(const PreparedRun& run, const Record& r, long from, const O
       f << "\n";
     }
   }
-}
-
-json Claim(const std::string& id, const std::string& text, const std::string& paper,
-           const std::string& ours, bool holds) {
-  return {{"id", id},
-          {"claim", text},
-          {"paper", paper},
-          {"ours", ours},
-          {"verdict", holds ? "reproduced" : "not reproduced"}};
 }
 
 }  // namespace
@@ -273,12 +265,7 @@ std::string FormatObserverTable2(const json& t) {
         "RMS\n"
         "improvements 57.70% (joint 1) and 6.66% (joint 5); its own rows give 53.81% and 57.88%.\n";
   s += "\nClaims ledger (observer paper):\n";
-  for (const auto& c : t["claims"]) {
-    s += "  " + c["id"].get<std::string>() + " [" + c["verdict"].get<std::string>() + "] " +
-         c["claim"].get<std::string>() + "\n";
-    s += "      paper: " + c["paper"].get<std::string>() +
-         "\n      ours:  " + c["ours"].get<std::string>() + "\n";
-  }
+  s += FormatClaims(t["claims"]);
   return s;
 }
 
