@@ -215,6 +215,7 @@ void AnalyzeObserverRun(const PreparedRun& run, const Record& r, json& metrics,
                              Join(v_rms, "%.3g") + " vs fd " + Join(fd_rms, "%.3g") + " rad/s",
                          smoother == n));
   t["claims"] = claims;
+  t["joints_holding"] = {{"T1", t1}, {"T2", t2}, {"T4", smoother}};
   metrics["table2"] = t;
   if (out && subdir) WriteFigureData(run, r, from, *out, *subdir, sl);
 }

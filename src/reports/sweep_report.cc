@@ -37,7 +37,7 @@ std::string SweepReport(const Scenario& parent, const std::vector<ChildResult>& 
   for (const auto& id : obs_ids)
     for (const char* st : {"tau_error_max", "tau_error_rms"})
       for (int j = 1; j <= n; ++j) csv << "," << id << "." << st << j;
-  csv << ",T1_joints,T2_joints\n";
+  csv << ",T1_joints,T2_joints,T4_joints\n";
 
   for (const auto& a : axes) {
     std::snprintf(buf, sizeof(buf), "%-12s", a.c_str());
@@ -47,7 +47,7 @@ std::string SweepReport(const Scenario& parent, const std::vector<ChildResult>& 
     std::snprintf(buf, sizeof(buf), " %-22s", (id + " max/rms").c_str());
     text += buf;
   }
-  text += "  T1 (max)  T2 (rms)\n";
+  text += "  T1 (max)  T2 (rms)  T4 (velocity)\n";
   json rows = json::array();
   for (const auto& c : runs) {
     json row;
@@ -78,28 +78,24 @@ std::string SweepReport(const Scenario& parent, const std::vector<ChildResult>& 
       row[id] = {{"tau_error_max", m["tau_error_max"]}, {"tau_error_rms", m["tau_error_rms"]}};
     }
     if (c.metrics.contains("table2")) {
-      std::string t1, t2;
-      for (const auto& cl : c.metrics["table2"]["claims"]) {
-        const std::string id = cl["id"];
-        const bool holds = cl["verdict"] == "reproduced";
-        if (id == "T1") t1 = cl["ours"].get<std::string>().substr(0, 6), row["T1"] = holds;
-        if (id == "T2") t2 = cl["ours"].get<std::string>().substr(0, 6), row["T2"] = holds;
+      const json& held = c.metrics["table2"]["joints_holding"];
+      for (const char* id : {"T1", "T2", "T4"}) {
+        const int k = held[id].get<int>();
+        row[id] = k == n;
+        std::snprintf(buf, sizeof(buf), "  %d of %d%s ", k, n, k == n ? "*" : " ");
+        text += buf;
+        csv << "," << k;
       }
-      std::snprintf(buf, sizeof(buf), "  %-9s %-9s",
-                    (t1 + (row["T1"].get<bool>() ? "*" : "")).c_str(),
-                    (t2 + (row["T2"].get<bool>() ? "*" : "")).c_str());
-      text += buf;
-      csv << "," << t1.substr(0, 1) << "," << t2.substr(0, 1);
     } else {
-      csv << ",,";
+      csv << ",,,";
     }
     csv << "\n";
     text += "\n";
     rows.push_back(row);
   }
   text +=
-      "(T1/T2: joints where the sliding-mode error is below the linear one; * = holds on every "
-      "joint)\n";
+      "(T1/T2: joints where the sliding-mode max/RMS torque error is below the linear one; T4: joints\n"
+      " where the STSMO velocity estimate is smoother than the finite difference; * = every joint)\n";
   report["rows"] = rows;
   return text;
 }
