@@ -217,6 +217,7 @@ std::string ControllerStudyReport(const Scenario& parent, const std::vector<Chil
     for (const auto& c : runs) {
       if (!c.failure.empty()) {
         all = false;
+        ours += (ours.empty() ? "" : "; ") + c.spec.label + " failed";
         continue;
       }
       double worst = 0;
