@@ -21,28 +21,7 @@
 #include "model/nominal_dynamics.h"
 #include "observers/registry.h"
 
-// ---- malloc counter (glibc): every malloc/calloc/realloc of the process passes through here.
-namespace {
-std::atomic<bool> g_count_mallocs{false};
-std::atomic<long> g_mallocs{0};
-}  // namespace
-extern "C" {
-void* __libc_malloc(size_t);
-void* __libc_calloc(size_t, size_t);
-void* __libc_realloc(void*, size_t);
-void* malloc(size_t size) {
-  if (g_count_mallocs.load(std::memory_order_relaxed)) g_mallocs.fetch_add(1);
-  return __libc_malloc(size);
-}
-void* calloc(size_t n, size_t size) {
-  if (g_count_mallocs.load(std::memory_order_relaxed)) g_mallocs.fetch_add(1);
-  return __libc_calloc(n, size);
-}
-void* realloc(void* p, size_t size) {
-  if (g_count_mallocs.load(std::memory_order_relaxed)) g_mallocs.fetch_add(1);
-  return __libc_realloc(p, size);
-}
-}
+#include "malloc_counter.h"
 
 namespace armbench {
 namespace {

@@ -34,3 +34,18 @@ TEST(SchemaDocs, EveryFieldIsDocumented) {
 
 }  // namespace
 }  // namespace armbench
+
+namespace armbench {
+namespace {
+
+TEST(PluginDocs, MatchArmbenchList) {
+  const std::string doc =
+      armbench::testing::ReadFile(std::string(ARMBENCH_SOURCE_DIR) + "/docs/plugins.md");
+  auto r = armbench::testing::RunArmbench("list");
+  ASSERT_EQ(r.exit_code, 0);
+  EXPECT_NE(doc.find("```\n" + r.out + "```\n"), std::string::npos)
+      << "docs/plugins.md is stale: regenerate it with tools/gen_plugins_doc.sh";
+}
+
+}  // namespace
+}  // namespace armbench

@@ -1,0 +1,67 @@
+// The per-step path allocates nothing: no malloc between two physics steps of a run, for every
+// registered controller and with every observer riding on the run (plant friction, sensor
+// model, reference, controller, observers, recording, divergence checks included).
+#include <gtest/gtest.h>
+
+#include "controllers/registry.h"
+#include "malloc_counter.h"
+#include "observers/registry.h"
+#include "runner/runner.h"
+
+namespace armbench {
+namespace {
+
+using nlohmann::json;
+const std::string kFile = std::string(ARMBENCH_SOURCE_DIR) + "/scenarios/inline_test.json";
+
+// Mallocs during steps 3 .. end (the first steps may warm lazily-initialised libraries).
+long MallocsDuringSteps(const json& doc) {
+  PreparedRun run = PrepareRun(ParseScenario(doc, kFile));
+  long step = 0, total = 0;
+  ExecuteRun(run, nullptr, [&](const mjModel*, mjData*) {
+    g_count_mallocs = false;
+    if (step >= 3) total += g_mallocs.load();
+    g_mallocs = 0;
+    ++step;
+    g_count_mallocs = true;
+  });
+  g_count_mallocs = false;
+  return total;
+}
+
+TEST(StepAllocations, EveryControllerOnArm3) {
+  for (const auto& info : ControllerRegistry()) {
+    json doc = json::parse(R"({"model": "../models/arm3.xml", "duration": 0.2,
+      "sensors": {"position": {"noise_std": 1e-4, "resolution": 1e-6}},
+      "plant": {"friction": {"coulomb": 1, "viscous": 0.5, "offset": 0.1}},
+      "reference": {"kind": "setpoint", "q": [1, 1, 1]}})");
+    doc["controller"] = {{"kind", info.name}};
+    EXPECT_EQ(MallocsDuringSteps(doc), 0) << info.name;
+  }
+}
+
+TEST(StepAllocations, EveryObserverOnEr3) {
+  json doc = json::parse(
+      R"({"model": "../models/er3.xml", "duration": 0.2, "initial": {"on_reference": true},
+    "sensors": {"position": {"noise_std": 1e-5, "resolution": 4e-7}},
+    "plant": {"friction": {"coulomb": 2, "viscous": 1, "offset": 0.1}},
+    "reference": {"kind": "sinusoid", "offset": 0.2, "amplitude": [[0.2], [0.2], [0.2], [0.2], [0.2], [0.2]],
+      "frequency_hz": [[0.5], [0.5], [0.5], [0.5], [0.5], [0.5]], "phase": [[0], [1], [2], [3], [4], [5]]},
+    "controller": {"kind": "pd_gravity", "kp": [800, 800, 400, 100, 100, 40], "kd": [40, 40, 20, 5, 5, 2]}})");
+  doc["observers"] = json::array();
+  for (const auto& info : ObserverRegistry()) doc["observers"].push_back({{"kind", info.name}});
+  doc["observers"].push_back({{"kind", "momentum"}, {"id", "momentum_cmd"}, {"use_tau_cmd", true}});
+  EXPECT_EQ(MallocsDuringSteps(doc), 0);
+}
+
+TEST(StepAllocations, CounterSeesAllocations) {  // the test above is not vacuous
+  g_mallocs = 0;
+  g_count_mallocs = true;
+  auto* p = new std::vector<double>(100);
+  g_count_mallocs = false;
+  delete p;
+  EXPECT_GE(g_mallocs.load(), 1);
+}
+
+}  // namespace
+}  // namespace armbench
