@@ -16,6 +16,7 @@
 #include "controllers/registry.h"
 #include "math/synchronization.h"
 #include "model/arm_model.h"
+#include "model/gravity_bound.h"
 #include "model/nominal_dynamics.h"
 
 namespace armbench {
@@ -23,60 +24,13 @@ namespace {
 
 using nlohmann::json;
 
-// Used when models/arm3.xml (the paper's 3-DOF arm) is not there: same kind of arm, vertical
-// joint 1, two pitch joints, the paper's damping D, tau_max = [50 30 30] as ctrlrange.
-const char kInlineArm3[] = R"(<mujoco model="arm3_inline">
-  <option timestep="0.001" integrator="Euler" gravity="0 0 -9.81"/>
-  <worldbody>
-    <body name="l1"><joint name="j1" axis="0 0 1" damping="0.193"/>
-      <geom type="capsule" fromto="0 0 0 0 0 0.2" size="0.04" mass="1"/>
-      <body name="l2" pos="0 0 0.2"><joint name="j2" axis="0 1 0" damping="0.852"/>
-        <geom type="capsule" fromto="0 0 0 0.2 0 0" size="0.03" mass="0.5"/>
-        <body name="l3" pos="0.2 0 0"><joint name="j3" axis="0 1 0" damping="1.524"/>
-          <geom type="capsule" fromto="0 0 0 0.25 0 0" size="0.025" mass="0.8"/>
-        </body></body></body>
-  </worldbody>
-  <actuator>
-    <motor joint="j1" ctrllimited="true" ctrlrange="-50 50"/>
-    <motor joint="j2" ctrllimited="true" ctrlrange="-30 30"/>
-    <motor joint="j3" ctrllimited="true" ctrlrange="-30 30"/>
-  </actuator></mujoco>)";
-
-const char kArm3Path[] = "models/arm3.xml";  // tests run from the repository root
-
+// The paper's 3-DOF arm; tests run from the repository root.
 MjModelPtr LoadArm() {
-  if (std::ifstream(kArm3Path).good()) return LoadMjcf(kArm3Path, "test");
-  return LoadMjcfString(kInlineArm3);
+  return LoadMjcf(std::string(ARMBENCH_SOURCE_DIR) + "/models/arm3.xml", "test");
 }
 
-// kappa_g_i = sup_q |g_i(q)| (Property 3, eq. (8)): a 25^3 grid over one turn of every joint,
-// then, per joint, five rounds of a 9^3 grid shrinking around the best point so far.
-Eigen::VectorXd GravityBound(NominalDynamics& nd) {
-  const int n = nd.n();
-  Eigen::VectorXd kappa = Eigen::VectorXd::Zero(n), g(n), q(n);
-  std::vector<Eigen::VectorXd> best(n, Eigen::VectorXd::Zero(n));
-  auto visit = [&](const Eigen::VectorXd& x) {
-    nd.Gravity(x, g);
-    for (int i = 0; i < n; ++i)
-      if (std::fabs(g[i]) > kappa[i]) kappa[i] = std::fabs(g[i]), best[i] = x;
-  };
-  auto grid = [&](const Eigen::VectorXd& centre, double half, int m) {
-    std::vector<int> idx(n, 0);
-    while (true) {
-      for (int j = 0; j < n; ++j) q[j] = centre[j] - half + 2.0 * half * idx[j] / (m - 1);
-      visit(q);
-      int j = 0;
-      while (j < n && ++idx[j] == m) idx[j++] = 0;
-      if (j == n) break;
-    }
-  };
-  grid(Eigen::VectorXd::Zero(n), M_PI, 25);
-  for (int i = 0; i < n; ++i) {
-    double half = 2.0 * M_PI / 24;
-    for (int round = 0; round < 5; ++round, half /= 4) grid(Eigen::VectorXd(best[i]), half, 9);
-  }
-  return kappa;
-}
+// kappa_g_i = sup_q |g_i(q)| (Property 3, eq. (8)), by the same search the reports use.
+Eigen::VectorXd GravityBound(NominalDynamics& nd) { return GravityBounds(nd, 25); }
 
 struct Stats {
   double worst_margin = 1e300;         // min over ticks, joints of bound_i - |tau_i|

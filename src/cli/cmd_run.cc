@@ -118,9 +118,9 @@ struct ScenarioRun {
   std::unique_ptr<OutputDir> out;
 };
 
-ScenarioRun RunOne(const std::string& file, const RunArgs& a, const VideoPlan& plan) {
+ScenarioRun RunOne(Scenario scenario, const RunArgs& a, const VideoPlan& plan) {
   ScenarioRun sr;
-  sr.scenario = LoadScenario(file, a.sets);
+  sr.scenario = std::move(scenario);
   const Scenario& s = sr.scenario;
   if (plan.wanted) {
     MjModelPtr m = LoadMjcf(s.model, s.file + ": model");
@@ -131,7 +131,6 @@ ScenarioRun RunOne(const std::string& file, const RunArgs& a, const VideoPlan& p
     dir = "results/runs/" + s.name;
   else if (a.scenarios.size() > 1)
     dir = (fs::path(a.out) / s.name).string();
-  ExpandChildren(s);  // validate every child before creating any output
   sr.out = std::make_unique<OutputDir>(dir);
   BatchOptions opt;
   opt.jobs = a.jobs;
@@ -157,10 +156,11 @@ void Finish(ScenarioRun& sr, bool quiet) {
 }  // namespace
 
 int CommandRun(const RunArgs& a) {
-  // Validate everything the run will need before running anything.
-  Scenario probe = LoadScenario(a.scenarios.at(0), a.sets);
-  const VideoPlan plan = PlanVideo(a, probe);
-  ScenarioRun sr = RunOne(a.scenarios[0], a, plan);
+  // Validate everything the run will need before running anything (RunBatch validates every
+  // child before the first step).
+  Scenario s = LoadScenario(a.scenarios.at(0), a.sets);
+  const VideoPlan plan = PlanVideo(a, s);
+  ScenarioRun sr = RunOne(std::move(s), a, plan);
   if (plan.wanted) {
     std::vector<video::Track> tracks;
     for (auto& c : sr.result.children)
@@ -175,11 +175,12 @@ int CommandRun(const RunArgs& a) {
 }
 
 int CommandCompare(const RunArgs& a) {
-  std::vector<Scenario> probes;
-  for (const auto& f : a.scenarios) probes.push_back(LoadScenario(f, a.sets));
-  const VideoPlan plan = PlanVideo(a, probes.front());
+  std::vector<Scenario> scenarios;
+  for (const auto& f : a.scenarios) scenarios.push_back(LoadScenario(f, a.sets));
+  const VideoPlan plan = PlanVideo(a, scenarios.front());
+  for (const auto& s : scenarios) ExpandChildren(s);  // every scenario valid before any runs
   std::vector<ScenarioRun> runs;
-  for (const auto& f : a.scenarios) runs.push_back(RunOne(f, a, plan));
+  for (auto& s : scenarios) runs.push_back(RunOne(std::move(s), a, plan));
   std::vector<video::Track> tracks;
   bool failed = false;
   for (auto& sr : runs) {

@@ -122,8 +122,8 @@ ParamValues ParseParams(const std::vector<ParamSpec>& specs, const nlohmann::jso
     if (!known) {
       std::string valid;
       for (const auto& s : specs) valid += (valid.empty() ? "" : ", ") + s.name;
-      throw InputError(file, prefix + key,
-                       "unknown field; expected one of: " + (valid.empty() ? "(none)" : valid));
+      for (const auto& k : ignore_keys) valid += (valid.empty() ? "" : ", ") + k;
+      throw InputError(file, prefix + key, "unknown field; expected one of: " + valid);
     }
   }
   ParamValues out;
