@@ -94,8 +94,10 @@ std::string SweepReport(const Scenario& parent, const std::vector<ChildResult>& 
     rows.push_back(row);
   }
   text +=
-      "(T1/T2: joints where the sliding-mode max/RMS torque error is below the linear one; T4: joints\n"
-      " where the STSMO velocity estimate is smoother than the finite difference; * = every joint)\n";
+      "(T1/T2: joints where the sliding-mode max/RMS torque error is below the linear one; T4: "
+      "joints\n"
+      " where the STSMO velocity estimate is smoother than the finite difference; * = every "
+      "joint)\n";
   report["rows"] = rows;
   return text;
 }
