@@ -5,6 +5,7 @@
 // of the full er3_table2 step.
 //   build/bench/bench_step            (or tools/bench.sh for every benchmark)
 #include <benchmark/benchmark.h>
+#include "build_info.h"
 
 #include <chrono>
 #include <map>

@@ -3,6 +3,7 @@
 // wall-clock time ("fps" counters; llvmpipe and libx264 use several threads, so real time is
 // what matters).
 #include <benchmark/benchmark.h>
+#include "build_info.h"
 
 #include <unistd.h>
 #include <cmath>

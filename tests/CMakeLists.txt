@@ -8,7 +8,6 @@ foreach(src ${ARMBENCH_TEST_SOURCES})
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE armbench_cli GTest::gmock GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_compile_definitions(${name} PRIVATE ARMBENCH_EXE="$<TARGET_FILE:armbench>")
   add_dependencies(${name} armbench)
   gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60
                        PROPERTIES TIMEOUT 600)

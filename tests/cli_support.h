@@ -4,6 +4,7 @@
 
 #include <sys/wait.h>
 #include <unistd.h>
+#include "build_info.h"
 
 #include <cstdio>
 #include <cstdlib>

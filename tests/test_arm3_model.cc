@@ -1,6 +1,7 @@
 // models/arm3.xml against controller paper section 4: gravity bounds kappa_g, damping D,
 // tau_max, a vertical first joint, and a contact-free path from q = 0 to q_d = [pi pi pi].
 #include <gtest/gtest.h>
+#include "build_info.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>

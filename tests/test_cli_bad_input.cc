@@ -2,6 +2,7 @@
 // expected, exit code 2 (3 for a failed run), and leaves no results behind.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include "build_info.h"
 
 #include <filesystem>
 

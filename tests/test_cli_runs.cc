@@ -2,6 +2,7 @@
 // the same seed, independent of --jobs), resolved scenario.json reruns exactly.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include "build_info.h"
 
 #include <filesystem>
 #include <nlohmann/json.hpp>

@@ -2,6 +2,7 @@
 // bad input (exit 2, one line, no partial file, no results).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include "build_info.h"
 
 #include <filesystem>
 

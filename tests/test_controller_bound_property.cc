@@ -3,6 +3,7 @@
 // Tanh/Sat laws (SOFPD+, SOPD+, SOPD+S) are checked against the same bound with their own
 // synchronization gains (ke = 0 without synchronization).
 #include <gtest/gtest.h>
+#include "build_info.h"
 
 #include <cmath>
 #include <cstdio>

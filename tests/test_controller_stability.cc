@@ -3,6 +3,7 @@
 // reaches |e| < 1e-3 rad on every joint within 10 s and stays there to the end of the run
 // (12 s). A controller that does not is a finding to report, not a test to drop.
 #include <gtest/gtest.h>
+#include "build_info.h"
 
 #include <nlohmann/json.hpp>
 

@@ -2,6 +2,7 @@
 // extra mj_forward calls, determinism, divergence detection, the sensor and friction models.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include "build_info.h"
 
 #include <cmath>
 #include <cstring>

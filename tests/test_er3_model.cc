@@ -2,6 +2,7 @@
 // reading of the table, the literal modified-DH reading is not an articulated arm, and the
 // model has the armbench shape with the documented inertial and limit choices.
 #include <gtest/gtest.h>
+#include "build_info.h"
 
 #include <Eigen/Cholesky>
 #include <cmath>

@@ -6,6 +6,7 @@
 // Regenerate on purpose (and say why, with old and new numbers, in the change):
 //   tools/regen_golden.sh        (= ARMBENCH_UPDATE_GOLDEN=1 build/tests/test_golden)
 #include <gtest/gtest.h>
+#include "build_info.h"
 
 #include <cmath>
 #include <cstdlib>

@@ -2,6 +2,7 @@
 // registered controller and with every observer riding on the run (plant friction, sensor
 // model, reference, controller, observers, recording, divergence checks included).
 #include <gtest/gtest.h>
+#include "build_info.h"
 
 #include "controllers/registry.h"
 #include "malloc_counter.h"

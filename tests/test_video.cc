@@ -1,6 +1,7 @@
 // Headless clips: write MP4s and PNGs of synthetic tracks, decode them back with
 // libavformat/libavcodec and libpng, and check what a viewer would see.
 #include <gtest/gtest.h>
+#include "build_info.h"
 
 extern "C" {
 #include <libavcodec/avcodec.h>

@@ -23,7 +23,14 @@ if ((${#missing[@]})); then
 fi
 
 jobs=$(nproc 2>/dev/null || echo 2)
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+# ccache, when present, is used with paths relative to this checkout, so a second clone or
+# worktree reuses the objects of the first (optional: the build works the same without it).
+launcher=()
+if command -v ccache >/dev/null 2>&1; then
+  launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+  export CCACHE_BASEDIR="$PWD"
+fi
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" >/dev/null
 log=build/build.log
 if ! cmake --build build -j"$jobs" >"$log" 2>&1; then
   grep -E -A3 'error|Error' "$log" | head -60 >&2

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <set>
 
+#include "build_info.h"
 #include "controllers/registry.h"
 #include "core/error.h"
 #include "model/arm_model.h"
