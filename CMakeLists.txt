@@ -8,6 +8,7 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 add_compile_options(-Wall -Wextra)
+include(cmake/sanitizers.cmake)
 
 # Every dependency is a Debian 12 package (see tools/setup.sh); nothing is downloaded.
 find_package(mujoco 2.2 REQUIRED)
@@ -60,5 +61,8 @@ add_executable(armbench ${CMAKE_SOURCE_DIR}/src/main.cc)
 target_link_libraries(armbench PRIVATE armbench_cli)
 
 enable_testing()
+add_subdirectory(fuzz)
 add_subdirectory(tests)
-add_subdirectory(bench)
+if(NOT ARMBENCH_SANITIZE)
+  add_subdirectory(bench)  # timings of an instrumented build mean nothing
+endif()

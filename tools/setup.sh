@@ -1,6 +1,10 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages armbench needs (only those missing), then configures and
 # builds a Release tree in build/. Sourced-safe: every other tools/ script calls it first.
+# Other trees (tools/test.sh --sanitize, tools/fuzz.sh) set ARMBENCH_BUILD_DIR,
+# ARMBENCH_BUILD_TYPE, ARMBENCH_CMAKE_ARGS (extra cmake arguments, space-separated),
+# ARMBENCH_EXTRA_PACKAGES and ARMBENCH_BUILD_TARGETS (space-separated; default all); unset, this
+# script does what it always did.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -9,6 +13,11 @@ packages=(build-essential cmake pkg-config git
   libmujoco-dev libeigen3-dev libosmesa6-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev libpng-dev libqhull-dev
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev)
+read -r -a extra_packages <<<"${ARMBENCH_EXTRA_PACKAGES:-}"
+packages+=("${extra_packages[@]}")
+build_dir=${ARMBENCH_BUILD_DIR:-build}
+read -r -a cmake_args <<<"${ARMBENCH_CMAKE_ARGS:-}"
+read -r -a build_targets <<<"${ARMBENCH_BUILD_TARGETS:-all}"
 
 missing=()
 for p in "${packages[@]}"; do
@@ -30,9 +39,10 @@ if command -v ccache >/dev/null 2>&1; then
   launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
   export CCACHE_BASEDIR="$PWD"
 fi
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" >/dev/null
-log=build/build.log
-if ! cmake --build build -j"$jobs" >"$log" 2>&1; then
+cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE="${ARMBENCH_BUILD_TYPE:-Release}" "${launcher[@]}" \
+  "${cmake_args[@]}" >/dev/null
+log=$build_dir/build.log
+if ! cmake --build "$build_dir" -j"$jobs" --target "${build_targets[@]}" >"$log" 2>&1; then
   grep -E -A3 'error|Error' "$log" | head -60 >&2
   echo "setup: build failed; full log in $log" >&2
   exit 1

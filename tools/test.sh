@@ -1,7 +1,22 @@
 #!/usr/bin/env bash
 # The test job: build, then run the whole ctest suite (unit, model, regression, CLI, video).
+#   tools/test.sh [CTEST ARGS]              Release tree build/ (the README's test command; CI)
+#   tools/test.sh --sanitize [CTEST ARGS]   AddressSanitizer + UndefinedBehaviorSanitizer tree
+#                                           build-asan/ (RelWithDebInfo), same suite
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash tools/setup.sh
-cd build
+if [ "${1:-}" = "--sanitize" ]; then
+  shift
+  source tools/sanitizer_env.sh
+  # clang, like the fuzz tree (tools/fuzz.sh): its sanitizer runtime, and it builds this tree in
+  # about half the time gcc-12 needs with -fsanitize=undefined.
+  ARMBENCH_BUILD_DIR=build-asan ARMBENCH_BUILD_TYPE=RelWithDebInfo \
+    ARMBENCH_EXTRA_PACKAGES="clang libclang-rt-14-dev" \
+    ARMBENCH_CMAKE_ARGS="-DCMAKE_CXX_COMPILER=clang++ -DARMBENCH_SANITIZE=address,undefined" \
+    bash tools/setup.sh
+  cd build-asan
+else
+  bash tools/setup.sh
+  cd build
+fi
 ctest --output-on-failure -j"$(nproc 2>/dev/null || echo 2)" "$@"

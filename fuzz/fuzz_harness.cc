@@ -1,0 +1,162 @@
+#include "fuzz_harness.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+#include "build_info.h"
+#include "core/error.h"
+#include "runner/batch.h"
+
+namespace armbench::fuzz {
+namespace fs = std::filesystem;
+
+FuzzInput SplitFuzzInput(const std::string& text) {
+  static const std::string kMarker = "\n--set ";
+  FuzzInput in;
+  size_t at = text.find(kMarker);
+  in.document = text.substr(0, at);
+  while (at != std::string::npos) {
+    const size_t begin = at + kMarker.size();
+    at = text.find(kMarker, begin);
+    in.sets.push_back(text.substr(begin, at == std::string::npos ? at : at - begin));
+  }
+  return in;
+}
+
+Sandbox& Sandbox::Get() {
+  static Sandbox sandbox;  // created on first use
+  return sandbox;
+}
+
+Sandbox::Sandbox() {
+  const char* tmp = std::getenv("TMPDIR");
+  std::string pattern = std::string(tmp && *tmp ? tmp : "/tmp") + "/armbench-fuzz-XXXXXX";
+  if (!mkdtemp(pattern.data())) {
+    std::perror("fuzz: mkdtemp");
+    std::abort();
+  }
+  root_ = pattern;
+  fs::create_directory(fs::path(root_) / "scenarios");
+  fs::create_directory_symlink(fs::path(ARMBENCH_SOURCE_DIR) / "models",
+                               fs::path(root_) / "models");
+  static const std::string* root_for_exit = &root_;
+  std::atexit([] {
+    std::error_code ec;
+    fs::remove_all(*root_for_exit, ec);  // removes the symlink, never the models it points to
+  });
+}
+
+std::string Sandbox::WriteScenario(const std::string& document) const {
+  const std::string path = root_ + "/scenarios/fuzz.json";
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << document;
+  return path;
+}
+
+const char* OutcomeName(Outcome o) {
+  switch (o) {
+    case Outcome::kAccepted:
+      return "accepted";
+    case Outcome::kBadInput:
+      return "bad input (InputError)";
+    case Outcome::kRunFailed:
+      return "run failed (RunFailed)";
+    case Outcome::kSkipped:
+      return "skipped by the harness";
+  }
+  return "?";
+}
+
+bool WithinHarnessBounds(const Scenario& s) {
+  constexpr size_t kMaxRuns = 32, kMaxObservers = 8;
+  if (s.observers.size() > kMaxObservers) return false;
+  if (s.variants.is_array() && s.variants.size() > kMaxRuns) return false;
+  if (s.sweep.is_object() && s.sweep.contains("axes") && s.sweep["axes"].is_array()) {
+    size_t runs = 1;
+    for (const auto& axis : s.sweep["axes"]) {
+      if (!axis.is_object() || !axis.contains("values") || !axis["values"].is_array()) continue;
+      runs *= std::max<size_t>(1, axis["values"].size());
+      if (runs > kMaxRuns) return false;
+    }
+  }
+  return true;
+}
+
+namespace {
+
+template <class Body>
+Outcome Classify(Body&& body) {
+  try {
+    return body();
+  } catch (const InputError&) {
+    return Outcome::kBadInput;
+  } catch (const RunFailed&) {
+    return Outcome::kRunFailed;
+  }
+}
+
+constexpr double kMaxDuration = 0.05;  // [s] simulated, per run
+constexpr double kMaxSteps = 500;      // per run (a tiny timestep must not make it slow)
+
+// Labels become output subdirectories. Escaping the output directory is a known finding
+// (issue 13, "Why" 3, fixed in the validator); the run target must not write outside its
+// sandbox meanwhile, so it leaves such inputs to the validate target.
+bool IsPlainPathComponent(const std::string& label) {
+  return !label.empty() && label != "." && label != ".." && label.find('/') == std::string::npos;
+}
+
+bool CheapAndContained(const Scenario& s, const std::vector<ChildSpec>& children) {
+  for (const ChildSpec& c : children) {
+    if (!c.label.empty() && !IsPlainPathComponent(c.label)) return false;
+    const Scenario child = ChildScenario(s, c);
+    if (!(child.duration <= kMaxDuration) || child.duration / child.timestep > kMaxSteps)
+      return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+Outcome ValidateTarget(const std::string& bytes) {
+  return Classify([&] {
+    const FuzzInput in = SplitFuzzInput(bytes);
+    const std::string file = Sandbox::Get().WriteScenario(in.document);
+    Scenario s = LoadScenario(file, in.sets);
+    if (!WithinHarnessBounds(s)) return Outcome::kSkipped;
+    for (const ChildSpec& c : ExpandChildren(s)) PrepareRun(ChildScenario(s, c));
+    try {
+      ParseScenario(ResolvedScenarioJson(s), file);
+    } catch (const InputError& e) {
+      throw std::logic_error(std::string("the resolved scenario of a valid one is rejected: ") +
+                             e.what());
+    }
+    return Outcome::kAccepted;
+  });
+}
+
+Outcome ShortRunTarget(const std::string& bytes) {
+  return Classify([&] {
+    FuzzInput in = SplitFuzzInput(bytes);
+    const std::string file = Sandbox::Get().WriteScenario(in.document);
+    Scenario s = LoadScenario(file, in.sets);
+    if (!WithinHarnessBounds(s)) return Outcome::kSkipped;
+    if (s.duration > kMaxDuration) {  // cap, keeping any shorter duration the input asks for
+      in.sets.push_back("duration=" + std::to_string(kMaxDuration));
+      s = LoadScenario(file, in.sets);
+    }
+    const std::vector<ChildSpec> children = ExpandChildren(s);
+    if (!CheapAndContained(s, children)) return Outcome::kSkipped;
+    OutputDir out(Sandbox::Get().root() + "/out/run");  // removed when it goes out of scope
+    BatchOptions options;
+    options.quiet = true;
+    RunBatch(s, options, out);
+    return Outcome::kAccepted;
+  });
+}
+
+}  // namespace armbench::fuzz

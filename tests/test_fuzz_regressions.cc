@@ -1,0 +1,96 @@
+// Replays inputs through the libFuzzer target bodies (fuzz/fuzz_harness.h) in the normal
+// suite: the committed scenarios (the seed corpus) and every input a fuzzer found, saved in
+// tests/data/fuzz/ (format: scenario document, then "\n--set PATH=JSON" lines). Each saved
+// input has its expected outcome here; none may escape as another exception (exit 1).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "build_info.h"
+#include "cli_support.h"
+#include "core/mujoco_hooks.h"
+#include "fuzz_harness.h"
+
+namespace armbench::fuzz {
+namespace {
+namespace fs = std::filesystem;
+
+using armbench::testing::ReadFile;
+
+// A committed scenario plus --set lines, in the fuzz input format.
+std::string WithSets(const std::string& scenario, const std::vector<std::string>& sets) {
+  std::string bytes = ReadFile((fs::path(ARMBENCH_SOURCE_DIR) / "scenarios" / scenario).string());
+  for (const auto& s : sets) bytes += "\n--set " + s;
+  return bytes;
+}
+
+class FuzzRegressions : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { InstallMujocoHooks(); }
+};
+
+TEST_F(FuzzRegressions, InputFormatSplitsOverrideLines) {
+  const FuzzInput in = SplitFuzzInput("{\"a\": 1}\n--set duration=1\n--set x={\n}");
+  EXPECT_EQ(in.document, "{\"a\": 1}");
+  ASSERT_EQ(in.sets.size(), 2u);
+  EXPECT_EQ(in.sets[0], "duration=1");
+  EXPECT_EQ(in.sets[1], "x={\n}");
+}
+
+// The seeds are valid, so the targets reach validation and the run, not only the JSON parser.
+TEST_F(FuzzRegressions, EverySeedScenarioIsAcceptedByBothTargets) {
+  for (const auto& e : fs::directory_iterator(fs::path(ARMBENCH_SOURCE_DIR) / "scenarios")) {
+    const std::string bytes = ReadFile(e.path().string());
+    EXPECT_EQ(ValidateTarget(bytes), Outcome::kAccepted) << e.path();
+    EXPECT_EQ(ShortRunTarget(bytes), Outcome::kAccepted) << e.path();
+  }
+}
+
+TEST_F(FuzzRegressions, BadInputIsAnOutcomeNotAnException) {
+  EXPECT_EQ(ValidateTarget("{"), Outcome::kBadInput);
+  EXPECT_EQ(ValidateTarget(WithSets("arm3_sim2.json", {"duration=-1"})), Outcome::kBadInput);
+}
+
+// --- Known findings, not yet fixed: each is DISABLED_ until the code it names is hardened (issue
+// 13; those files belong to other changes). Enable it with the fix. Exact input in each case.
+
+// A run of zero steps passes validation, then the setpoint metrics index an empty record
+// (SIGSEGV). Expected: bad input at load (issue 13, item 5). src/scenario, src/runner/metrics.
+TEST_F(FuzzRegressions, DISABLED_ZeroStepRunIsBadInput) {
+  EXPECT_EQ(ShortRunTarget(WithSets("arm3_sim2.json", {"duration=1e-4"})), Outcome::kBadInput);
+}
+
+// log.every = 3e9 passes the positive-integer check and overflows int: the resolved
+// scenario.json says -2147483648 (caught by the target's round-trip property). src/scenario.
+TEST_F(FuzzRegressions, DISABLED_LogEveryBeyondIntIsBadInput) {
+  EXPECT_EQ(ValidateTarget(WithSets("arm3_sim1.json", {"log.every=3e9"})), Outcome::kBadInput);
+}
+
+// control_period_steps = 3e9 likewise. src/scenario.
+TEST_F(FuzzRegressions, DISABLED_ControlPeriodBeyondIntIsBadInput) {
+  EXPECT_EQ(ValidateTarget(WithSets("arm3_sim1.json", {"control_period_steps=3e9"})),
+            Outcome::kBadInput);
+}
+
+// Invalid UTF-8 in a --set value is accepted (validate says ok), then writing scenario.json
+// throws nlohmann::json type_error 316 (exit 1). src/scenario/json_path.
+TEST_F(FuzzRegressions, DISABLED_InvalidUtf8InSetValueIsBadInput) {
+  EXPECT_EQ(ShortRunTarget(WithSets("arm3_sim1.json", {"description=\xff\xfe"})),
+            Outcome::kBadInput);
+}
+
+// An array index beyond long: std::stol throws std::out_of_range (exit 1). src/scenario/json_path.
+TEST_F(FuzzRegressions, DISABLED_HugeArrayIndexIsBadInput) {
+  EXPECT_EQ(ValidateTarget(WithSets("er3_table2.json", {"observers[99999999999999999999].k1=1"})),
+            Outcome::kBadInput);
+}
+
+// report=sweep on a variants scenario: json type_error inside the sweep report (exit 1).
+// src/reports/sweep_report.cc.
+TEST_F(FuzzRegressions, DISABLED_SweepReportOnVariantsIsBadInputOrWorks) {
+  const Outcome o = ShortRunTarget(WithSets("arm3_sim2.json", {"report=sweep"}));
+  EXPECT_TRUE(o == Outcome::kBadInput || o == Outcome::kAccepted) << OutcomeName(o);
+}
+
+}  // namespace
+}  // namespace armbench::fuzz
