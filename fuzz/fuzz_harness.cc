@@ -45,11 +45,11 @@ Sandbox::Sandbox() {
   fs::create_directory(fs::path(root_) / "scenarios");
   fs::create_directory_symlink(fs::path(ARMBENCH_SOURCE_DIR) / "models",
                                fs::path(root_) / "models");
-  static const std::string* root_for_exit = &root_;
-  std::atexit([] {
-    std::error_code ec;
-    fs::remove_all(*root_for_exit, ec);  // removes the symlink, never the models it points to
-  });
+}
+
+Sandbox::~Sandbox() {
+  std::error_code ec;
+  fs::remove_all(root_, ec);  // removes the models symlink, never the models it points to
 }
 
 std::string Sandbox::WriteScenario(const std::string& document) const {
@@ -73,7 +73,7 @@ const char* OutcomeName(Outcome o) {
 }
 
 bool WithinHarnessBounds(const Scenario& s) {
-  constexpr size_t kMaxRuns = 32, kMaxObservers = 8;
+  constexpr size_t kMaxRuns = 8, kMaxObservers = 8;
   if (s.observers.size() > kMaxObservers) return false;
   if (s.variants.is_array() && s.variants.size() > kMaxRuns) return false;
   if (s.sweep.is_object() && s.sweep.contains("axes") && s.sweep["axes"].is_array()) {

@@ -25,10 +25,12 @@ FuzzInput SplitFuzzInput(const std::string& bytes);
 
 // A temporary directory laid out like the repository (models/ is a symlink to the source
 // tree's, scenarios/ holds the input), so the seeds' "../models/..." paths resolve. One per
-// process, because libFuzzer's entry points carry no context; removed at exit.
+// process, because libFuzzer's entry points carry no context; removed at exit (a crash leaves
+// it in TMPDIR).
 class Sandbox {
  public:
   static Sandbox& Get();
+  ~Sandbox();
   // Writes `document` to <sandbox>/scenarios/fuzz.json and returns that path.
   std::string WriteScenario(const std::string& document) const;
   const std::string& root() const { return root_; }
@@ -50,7 +52,7 @@ Outcome ValidateTarget(const std::string& bytes);
 // sandbox and never committed. Simulated time is capped at 0.05 s and 500 steps per run.
 Outcome ShortRunTarget(const std::string& bytes);
 
-// Inputs the targets skip because their cost grows without bound (more than 32 runs or 8
+// Inputs the targets skip because their cost grows without bound (more than 8 runs or 8
 // observers): the validator does not bound them yet (issue 13, item 5), and a target that
 // spends minutes on one input finds nothing else.
 bool WithinHarnessBounds(const Scenario& s);

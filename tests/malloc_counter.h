@@ -35,7 +35,7 @@ inline void CountMalloc() {
 }  // namespace malloc_counter
 
 #ifdef ARMBENCH_MALLOC_COUNTER_ASAN
-namespace malloc_counter {
+inline namespace malloc_counter {
 // Installed before main() by a static initialiser; the hooks must not allocate.
 const bool g_hooks_installed = [] {
   __sanitizer_install_malloc_and_free_hooks([](const volatile void*, size_t) { CountMalloc(); },

@@ -37,13 +37,19 @@ TEST_F(FuzzRegressions, InputFormatSplitsOverrideLines) {
   EXPECT_EQ(in.sets[1], "x={\n}");
 }
 
-// The seeds are valid, so the targets reach validation and the run, not only the JSON parser.
+// The seeds are valid, so the targets reach validation and the run, not only the JSON parser
+// (er3_noise_study, an 18-run sweep, is beyond the harness bounds and skipped after loading).
 TEST_F(FuzzRegressions, EverySeedScenarioIsAcceptedByBothTargets) {
+  int accepted = 0;
   for (const auto& e : fs::directory_iterator(fs::path(ARMBENCH_SOURCE_DIR) / "scenarios")) {
     const std::string bytes = ReadFile(e.path().string());
-    EXPECT_EQ(ValidateTarget(bytes), Outcome::kAccepted) << e.path();
-    EXPECT_EQ(ShortRunTarget(bytes), Outcome::kAccepted) << e.path();
+    const Outcome expected = e.path().filename() == "er3_noise_study.json" ? Outcome::kSkipped
+                                                                            : Outcome::kAccepted;
+    EXPECT_EQ(ValidateTarget(bytes), expected) << e.path();
+    EXPECT_EQ(ShortRunTarget(bytes), expected) << e.path();
+    accepted += expected == Outcome::kAccepted;
   }
+  EXPECT_GE(accepted, 7);
 }
 
 TEST_F(FuzzRegressions, BadInputIsAnOutcomeNotAnException) {

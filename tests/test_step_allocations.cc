@@ -56,11 +56,12 @@ TEST(StepAllocations, EveryObserverOnEr3) {
 }
 
 TEST(StepAllocations, CounterSeesAllocations) {  // the test above is not vacuous
+  std::vector<double>* volatile escaped;  // volatile: clang may elide an unobserved new/delete
   g_mallocs = 0;
   g_count_mallocs = true;
-  auto* p = new std::vector<double>(100);
+  escaped = new std::vector<double>(100);
   g_count_mallocs = false;
-  delete p;
+  delete escaped;
   EXPECT_GE(g_mallocs.load(), 1);
 }
 
