@@ -5,87 +5,105 @@
 namespace armbench {
 
 NominalDynamics::NominalDynamics(MjModelPtr model, FrictionParams friction)
-    : model_(std::move(model)), data_(mj_makeData(model_.get())), friction_(std::move(friction)) {
-  ARMBENCH_DEMAND(model_ && data_);
-  n_ = model_->nv;
-  ARMBENCH_DEMAND(model_->nq == n_);
+    : NominalDynamics(std::make_shared<RigidBodyEvaluator>(std::move(model)), std::move(friction)) {
+}
+
+NominalDynamics::NominalDynamics(std::shared_ptr<RigidBodyEvaluator> rigid_body,
+                                 FrictionParams friction)
+    : rigid_body_(std::move(rigid_body)), friction_(std::move(friction)) {
+  ARMBENCH_DEMAND(rigid_body_);
+  n_ = rigid_body_->n();
   ARMBENCH_DEMAND(friction_.coulomb.size() == n_ && friction_.viscous.size() == n_ &&
                   friction_.offset.size() == n_);
+  zero_.setZero(n_);
   work_.setZero(n_);
   work2_.setZero(n_);
+  last_q_.setZero(n_);
 }
 
-void NominalDynamics::SetState(const Eigen::Ref<const Eigen::VectorXd>& q,
-                               const Eigen::Ref<const Eigen::VectorXd>& qd) {
-  ARMBENCH_DEMAND(q.size() == n_ && qd.size() == n_);
-  mjData* d = data_.get();
-  for (int i = 0; i < n_; ++i) {
-    d->qpos[i] = q[i];
-    d->qvel[i] = qd[i];
-  }
-  mj_kinematics(model_.get(), d);
-  mj_comPos(model_.get(), d);
+void NominalDynamics::AtPosition(const Eigen::Ref<const Eigen::VectorXd>& q) {
+  ARMBENCH_DEMAND(q.size() == n_);
+  if (q.data() != last_q_.data()) last_q_ = q;
+  if (rigid_body_->AtPosition(q.data())) ++counts_.positions;
 }
 
-void NominalDynamics::Inertia() {
-  mj_crb(model_.get(), data_.get());
-  mj_factorM(model_.get(), data_.get());
+void NominalDynamics::AtVelocity(const Eigen::Ref<const Eigen::VectorXd>& qd) {
+  ARMBENCH_DEMAND(qd.size() == n_);
+  if (rigid_body_->AtVelocity(qd.data())) ++counts_.velocities;
+}
+
+void NominalDynamics::EnsureInertia() {
+  if (rigid_body_->EnsureInertia()) ++counts_.inertias;
+}
+
+void NominalDynamics::EnsureFactor() {
+  EnsureInertia();
+  if (rigid_body_->EnsureFactor()) ++counts_.factorisations;
+}
+
+void NominalDynamics::EnsureBias() {
+  if (rigid_body_->EnsureBias()) ++counts_.biases;
 }
 
 void NominalDynamics::MassMatrix(const Eigen::Ref<const Eigen::VectorXd>& q,
                                  Eigen::Ref<Eigen::MatrixXd> M) {
   ARMBENCH_DEMAND(M.rows() == n_ && M.cols() == n_);
-  work_.setZero();
-  SetState(q, work_);
-  Inertia();
+  AtPosition(q);
+  EnsureInertia();
   // mj_fullM writes row-major; M is symmetric so the layout does not matter.
-  mj_fullM(model_.get(), M.data(), data_->qM);
+  mj_fullM(model(), M.data(), rigid_body_->data()->qM);
 }
 
 void NominalDynamics::Bias(const Eigen::Ref<const Eigen::VectorXd>& q,
                            const Eigen::Ref<const Eigen::VectorXd>& qd,
                            Eigen::Ref<Eigen::VectorXd> bias) {
   ARMBENCH_DEMAND(bias.size() == n_);
-  SetState(q, qd);
-  mj_comVel(model_.get(), data_.get());
-  mj_rne(model_.get(), data_.get(), 0, data_->qfrc_bias);
-  for (int i = 0; i < n_; ++i) bias[i] = data_->qfrc_bias[i];
+  AtPosition(q);
+  AtVelocity(qd);
+  EnsureBias();
+  const double* b = rigid_body_->data()->qfrc_bias;
+  for (int i = 0; i < n_; ++i) bias[i] = b[i];
 }
 
 void NominalDynamics::Gravity(const Eigen::Ref<const Eigen::VectorXd>& q,
                               Eigen::Ref<Eigen::VectorXd> g) {
-  work2_.setZero();
-  Bias(q, work2_, g);
+  Bias(q, zero_, g);
 }
 
 void NominalDynamics::Friction(const Eigen::Ref<const Eigen::VectorXd>& qd,
                                Eigen::Ref<Eigen::VectorXd> f) {
   FrictionTorque(friction_, qd, f);
-  for (int i = 0; i < n_; ++i) f[i] += model_->dof_damping[i] * qd[i];
+  const double* damping = model()->dof_damping;
+  for (int i = 0; i < n_; ++i) f[i] += damping[i] * qd[i];
 }
 
 void NominalDynamics::FreeAcceleration(const Eigen::Ref<const Eigen::VectorXd>& q,
                                        const Eigen::Ref<const Eigen::VectorXd>& qd,
                                        Eigen::Ref<Eigen::VectorXd> acc, Eigen::MatrixXd* M_out) {
   ARMBENCH_DEMAND(acc.size() == n_);
-  SetState(q, qd);
-  Inertia();
-  mj_comVel(model_.get(), data_.get());
-  mj_rne(model_.get(), data_.get(), 0, data_->qfrc_bias);
+  AtPosition(q);
+  EnsureFactor();
+  AtVelocity(qd);
+  EnsureBias();
+  const mjData* d = rigid_body_->data();
   Friction(qd, work_);
-  for (int i = 0; i < n_; ++i) work_[i] = -(data_->qfrc_bias[i] + work_[i]);
-  mj_solveM(model_.get(), data_.get(), acc.data(), work_.data(), 1);  // eq. (A.2)
+  for (int i = 0; i < n_; ++i) work_[i] = -(d->qfrc_bias[i] + work_[i]);
+  rigid_body_->SolveM(work_.data(), acc.data());  // eq. (A.2)
   if (M_out) {
     ARMBENCH_DEMAND(M_out->rows() == n_ && M_out->cols() == n_);
-    mj_fullM(model_.get(), M_out->data(), data_->qM);
+    mj_fullM(model(), M_out->data(), d->qM);
   }
 }
 
 void NominalDynamics::SolveM(const Eigen::Ref<const Eigen::VectorXd>& y,
                              Eigen::Ref<Eigen::VectorXd> out) {
   ARMBENCH_DEMAND(y.size() == n_ && out.size() == n_);
+  // Another plugin sharing the evaluator may have moved it since: back to this one's q
+  // (free when it did not).
+  AtPosition(last_q_);
+  EnsureFactor();
   work2_ = y;
-  mj_solveM(model_.get(), data_.get(), out.data(), work2_.data(), 1);
+  rigid_body_->SolveM(work2_.data(), out.data());
 }
 
 }  // namespace armbench

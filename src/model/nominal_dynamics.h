@@ -2,26 +2,38 @@
 // on a private scratch mjData (never the plant's), plus the friction of eq. (2). The model may
 // differ from the plant (another MJCF, scaled masses, other friction): observer paper, Remark 1.
 //
+// The rigid-body terms come from a RigidBodyEvaluator (model/rigid_body_evaluator.h), which
+// computes each stage (kinematics, M, factorisation, bias) at most once per state. Plugins of
+// one run whose nominal models are the same rigid body (same MJCF, same mass scale) share one
+// evaluator (runner.cc), so the controller's M(q_meas) is the one the momentum observer
+// already computed at the same q_meas in the same tick; the friction stays per plugin. Sharing
+// changes no number: a stage is reused only at a bitwise identical state.
+//
 // Every query allocates nothing: scratch storage is sized once in the constructor. Evaluation
 // uses mj_kinematics, mj_comPos, mj_crb, mj_comVel and mj_rne only (never mj_forward, which
 // would run the control callback again).
 #pragma once
 
 #include <Eigen/Core>
+#include <memory>
 
 #include "model/arm_model.h"
 #include "model/friction.h"
+#include "model/rigid_body_evaluator.h"
 
 namespace armbench {
 
 class NominalDynamics {
  public:
+  // A private evaluator over `model`.
   NominalDynamics(MjModelPtr model, FrictionParams friction);
+  // An evaluator possibly shared with other plugins of the same run.
+  NominalDynamics(std::shared_ptr<RigidBodyEvaluator> rigid_body, FrictionParams friction);
   NominalDynamics(const NominalDynamics&) = delete;
   NominalDynamics& operator=(const NominalDynamics&) = delete;
 
   int n() const { return n_; }
-  const mjModel* model() const { return model_.get(); }
+  const mjModel* model() const { return rigid_body_->model(); }
   const FrictionParams& friction() const { return friction_; }
 
   // M(q), dense n x n, including armature. M must be n x n.
@@ -40,19 +52,26 @@ class NominalDynamics {
                         const Eigen::Ref<const Eigen::VectorXd>& qd,
                         Eigen::Ref<Eigen::VectorXd> acc, Eigen::MatrixXd* M_out = nullptr);
   // out = M(q)^-1 y using MuJoCo's sparse factorisation, at the q of the last call to
-  // MassMatrix / FreeAcceleration.
+  // MassMatrix / FreeAcceleration (factorised on first use at that q).
   void SolveM(const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Ref<Eigen::VectorXd> out);
 
- private:
-  void SetState(const Eigen::Ref<const Eigen::VectorXd>& q,
-                const Eigen::Ref<const Eigen::VectorXd>& qd);
-  void Inertia();  // mj_crb + mj_factorM at the current scratch state
+  // The rigid-body stages this object's queries actually computed (a stage served by the
+  // evaluator's cache, e.g. one another plugin computed at the same state, is not counted).
+  // Tests divide by the number of ticks: at most one evaluation per state and tick.
+  const EvaluationCounts& counts() const { return counts_; }
 
-  MjModelPtr model_;
-  MjDataPtr data_;
+ private:
+  void AtPosition(const Eigen::Ref<const Eigen::VectorXd>& q);
+  void AtVelocity(const Eigen::Ref<const Eigen::VectorXd>& qd);
+  void EnsureInertia();
+  void EnsureFactor();
+  void EnsureBias();
+
+  std::shared_ptr<RigidBodyEvaluator> rigid_body_;
   FrictionParams friction_;
   int n_;
-  Eigen::VectorXd work_, work2_;
+  Eigen::VectorXd zero_, work_, work2_, last_q_;  // last_q_: the q SolveM factorises at
+  EvaluationCounts counts_;
 };
 
 }  // namespace armbench

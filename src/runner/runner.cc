@@ -13,21 +13,32 @@
 namespace armbench {
 
 std::unique_ptr<NominalDynamics> BuildNominal(const NominalConfig& c, const Scenario& s) {
+  EvaluatorCache private_cache;
+  return BuildNominal(c, s, private_cache);
+}
+
+std::unique_ptr<NominalDynamics> BuildNominal(const NominalConfig& c, const Scenario& s,
+                                              EvaluatorCache& cache) {
   const std::string path = c.model.empty() ? s.model : c.model;
-  MjModelPtr m = LoadMjcf(path, s.file + ": nominal model");
-  if (c.mass_scale != 1.0) ScaleLinkMasses(m.get(), c.mass_scale);
+  std::shared_ptr<RigidBodyEvaluator>& rigid_body = cache[{path, c.mass_scale}];
+  if (!rigid_body) {
+    MjModelPtr m = LoadMjcf(path, s.file + ": nominal model");
+    if (c.mass_scale != 1.0) ScaleLinkMasses(m.get(), c.mass_scale);
+    rigid_body = std::make_shared<RigidBodyEvaluator>(std::move(m));
+  }
   FrictionParams f = (c.friction ? *c.friction : s.friction).Scaled(c.friction_scale);
-  return std::make_unique<NominalDynamics>(std::move(m), std::move(f));
+  return std::make_unique<NominalDynamics>(rigid_body, std::move(f));
 }
 
 namespace {
 
-PluginSetup MakeSetup(const PreparedRun& run, const NominalConfig& nominal) {
+PluginSetup MakeSetup(const PreparedRun& run, const NominalConfig& nominal,
+                      EvaluatorCache& evaluators) {
   PluginSetup setup;
   setup.n = run.layout.n;
   setup.dt = run.scenario.timestep * run.scenario.control_period_steps;
   setup.layout = run.layout;
-  setup.nominal = BuildNominal(nominal, run.scenario);
+  setup.nominal = BuildNominal(nominal, run.scenario, evaluators);
   return setup;
 }
 
@@ -60,18 +71,20 @@ PreparedRun PrepareRun(const Scenario& s) {
   ARMBENCH_DEMAND(rinfo);
   run.reference =
       rinfo->make(s.n, ParseParams(rinfo->params(), s.reference.params, s.n, s.file, "reference"));
+  EvaluatorCache evaluators;
   const ControllerInfo* cinfo = FindController(s.controller.kind);
   ARMBENCH_DEMAND(cinfo);
-  run.controller =
-      MakePlugin(cinfo, MakeSetup(run, s.controller.nominal), s.controller, s, "controller");
+  run.controller = MakePlugin(cinfo, MakeSetup(run, s.controller.nominal, evaluators), s.controller,
+                              s, "controller");
   std::vector<std::string> ids;
   for (size_t i = 0; i < s.observers.size(); ++i) {
     const ObserverInfo* oinfo = FindObserver(s.observers[i].kind);
     ARMBENCH_DEMAND(oinfo);
-    run.observers.push_back(MakePlugin(oinfo, MakeSetup(run, s.observers[i].nominal),
+    run.observers.push_back(MakePlugin(oinfo, MakeSetup(run, s.observers[i].nominal, evaluators),
                                        s.observers[i], s, "observers[" + std::to_string(i) + "]"));
     ids.push_back(s.observers[i].id);
   }
+  for (auto& [key, evaluator] : evaluators) run.evaluators.push_back(evaluator);
   run.record_layout = RecordLayout::Make(s.n, ids, run.controller->SignalNames());
   run.steps = std::lround(s.duration / s.timestep);
   return run;

@@ -5,8 +5,11 @@
 #pragma once
 
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "controllers/controller.h"
@@ -28,13 +31,24 @@ struct PreparedRun {
   std::vector<std::unique_ptr<Observer>> observers;
   RecordLayout record_layout;
   long steps = 0;
+  // The rigid-body evaluators of the plugins' nominal models, one per distinct rigid body
+  // (MJCF path, mass scale): plugins with the same one share it (model/nominal_dynamics.h).
+  std::vector<std::shared_ptr<RigidBodyEvaluator>> evaluators;
 };
 
 // Throws InputError.
 PreparedRun PrepareRun(const Scenario& s);
 
-// Builds a plugin's nominal model from its config (exposed for reports and tests).
+// Builds a plugin's nominal model from its config (exposed for reports and tests), with a
+// private rigid-body evaluator.
 std::unique_ptr<NominalDynamics> BuildNominal(const NominalConfig& c, const Scenario& s);
+
+// Rigid-body evaluators by (MJCF path, mass scale), shared by the plugins of one run.
+using EvaluatorCache =
+    std::map<std::pair<std::string, double>, std::shared_ptr<RigidBodyEvaluator>>;
+// As above, reusing (or adding to `cache`) the evaluator of the same rigid body.
+std::unique_ptr<NominalDynamics> BuildNominal(const NominalConfig& c, const Scenario& s,
+                                              EvaluatorCache& cache);
 
 struct FrameRequest {
   double fps = 30;

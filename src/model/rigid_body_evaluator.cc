@@ -1,0 +1,88 @@
+#include "model/rigid_body_evaluator.h"
+
+#include <cstring>
+
+#include "core/error.h"
+
+namespace armbench {
+namespace {
+
+MjModelPtr DynamicsOnly(MjModelPtr m) {
+  ARMBENCH_DEMAND(m);
+  // Sizes only: mj_makeData below allocates no geom/site arrays; mj_deleteModel frees the
+  // model's one buffer whatever the counts say.
+  m->ngeom = 0;
+  m->nsite = 0;
+  return m;
+}
+
+bool SameState(const double* a, const double* b, int n) {
+  return std::memcmp(a, b, sizeof(double) * n) == 0;
+}
+
+}  // namespace
+
+RigidBodyEvaluator::RigidBodyEvaluator(MjModelPtr model)
+    : model_(DynamicsOnly(std::move(model))), data_(mj_makeData(model_.get())) {
+  ARMBENCH_DEMAND(data_);
+  n_ = model_->nv;
+  ARMBENCH_DEMAND(model_->nq == n_);
+}
+
+bool RigidBodyEvaluator::AtPosition(const double* q) {
+  mjData* d = data_.get();
+  if (position_ && SameState(q, d->qpos, n_)) return false;
+  std::memcpy(d->qpos, q, sizeof(double) * n_);
+  mj_kinematics(model_.get(), d);
+  mj_comPos(model_.get(), d);
+  ++counts_.positions;
+  position_ = true;
+  inertia_ = factor_ = velocity_ = bias_ = false;
+  return true;
+}
+
+bool RigidBodyEvaluator::EnsureInertia() {
+  ARMBENCH_DEMAND(position_);
+  if (inertia_) return false;
+  mj_crb(model_.get(), data_.get());
+  ++counts_.inertias;
+  inertia_ = true;
+  return true;
+}
+
+bool RigidBodyEvaluator::EnsureFactor() {
+  EnsureInertia();
+  if (factor_) return false;
+  mj_factorM(model_.get(), data_.get());
+  ++counts_.factorisations;
+  factor_ = true;
+  return true;
+}
+
+bool RigidBodyEvaluator::AtVelocity(const double* qd) {
+  ARMBENCH_DEMAND(position_);
+  mjData* d = data_.get();
+  if (velocity_ && SameState(qd, d->qvel, n_)) return false;
+  std::memcpy(d->qvel, qd, sizeof(double) * n_);
+  mj_comVel(model_.get(), d);
+  ++counts_.velocities;
+  velocity_ = true;
+  bias_ = false;
+  return true;
+}
+
+bool RigidBodyEvaluator::EnsureBias() {
+  ARMBENCH_DEMAND(velocity_);
+  if (bias_) return false;
+  mj_rne(model_.get(), data_.get(), 0, data_->qfrc_bias);
+  ++counts_.biases;
+  bias_ = true;
+  return true;
+}
+
+void RigidBodyEvaluator::SolveM(const double* y, double* x) {
+  ARMBENCH_DEMAND(factor_);
+  mj_solveM(model_.get(), data_.get(), x, y, 1);
+}
+
+}  // namespace armbench
