@@ -1,5 +1,5 @@
 // Throughput of writing timeseries.csv (MB/s of CSV text), on the record of a real er3_table2
-// run (2 s, 2000 rows x 67 columns: the digits of real states, not of round test numbers):
+// run (2 s, 2000 rows x 85 columns: the digits of real states, not of round test numbers):
 //   to /dev/null   formatting and the write calls alone;
 //   to a file      plus the kernel's page cache (the file is rewritten each iteration).
 //   build/bench/bench_csv            (or tools/bench.sh for every benchmark)

@@ -3,11 +3,16 @@
 // sensors, controller, observers, logging) of the committed scenarios, reported as time per
 // step and as the ratio b/a; (c) one update of each observer on the ER3, alone and as a share
 // of the full er3_table2 step.
-//   build/bench/bench_step            (or tools/bench.sh for every benchmark)
+// Times are the thread's CPU time (CLOCK_THREAD_CPUTIME_ID), not wall time: on a shared machine
+// wall time counts the other processes' turns on the core; on a quiet one the two agree. Run
+// with repetitions and read the medians; tools/callgrind_step.sh gives the same ratios in
+// instructions, which do not depend on the load at all.
+//   build/bench/bench_step --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 #include "build_info.h"
 
-#include <chrono>
+#include <time.h>
+
 #include <map>
 
 #include "observers/registry.h"
@@ -21,6 +26,13 @@ const std::string kRoot = ARMBENCH_SOURCE_DIR;
 
 std::string ModelPath(const std::string& name) { return kRoot + "/models/" + name + ".xml"; }
 
+// CPU time of the calling thread [ns].
+double CpuNs() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e9 + ts.tv_nsec;
+}
+
 // Nanoseconds per bare mj_step on a model at rest from its reference pose (best of 5 x 20000).
 double BareStepNs(const std::string& model) {
   static std::map<std::string, double> cache;
@@ -30,12 +42,9 @@ double BareStepNs(const std::string& model) {
   double best = 1e300;
   for (int rep = 0; rep < 5; ++rep) {
     mj_resetData(m.get(), d.get());
-    auto t0 = std::chrono::steady_clock::now();
+    const double t0 = CpuNs();
     for (int k = 0; k < 20000; ++k) mj_step(m.get(), d.get());
-    best = std::min(
-        best,
-        std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() /
-            20000);
+    best = std::min(best, (CpuNs() - t0) / 20000);
   }
   return cache[model] = best;
 }
@@ -45,11 +54,9 @@ double FullStepNs() {
   static double ns = 0;
   if (ns > 0) return ns;
   PreparedRun run = PrepareRun(LoadScenario(kRoot + "/scenarios/er3_table2.json", {"duration=5"}));
-  auto t0 = std::chrono::steady_clock::now();
+  const double t0 = CpuNs();
   ExecuteRun(run);
-  return ns = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0)
-                  .count() /
-              run.steps;
+  return ns = (CpuNs() - t0) / run.steps;
 }
 
 void BM_BareMjStep(benchmark::State& state, const std::string& model) {
@@ -77,10 +84,9 @@ void BM_RunnerStep(benchmark::State& state, const std::string& scenario, const s
     state.PauseTiming();
     PreparedRun run = PrepareRun(s);
     state.ResumeTiming();
-    auto t0 = std::chrono::steady_clock::now();
+    const double t0 = CpuNs();
     RunOutput out = ExecuteRun(run);
-    total_ns +=
-        std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count();
+    total_ns += CpuNs() - t0;
     steps += run.steps;
     benchmark::DoNotOptimize(out.record.data.data());
   }
@@ -118,7 +124,7 @@ void BM_ObserverUpdate(benchmark::State& state, const std::string& kind) {
   in.q_meas = &q;
   in.tau_cmd = &tau;
   long k = 0;
-  auto t0 = std::chrono::steady_clock::now();
+  const double t0 = CpuNs();
   for (auto _ : state) {
     in.t = k * 1e-3;
     q.array() = 0.3 + 0.2 * std::sin(in.t);
@@ -126,8 +132,7 @@ void BM_ObserverUpdate(benchmark::State& state, const std::string& kind) {
     benchmark::DoNotOptimize(obs->TauHat().data());
     ++k;
   }
-  const double ns =
-      std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() / k;
+  const double ns = (CpuNs() - t0) / k;
   state.counters["ns_per_update"] = ns;
   state.counters["share_of_er3_table2_step"] = ns / FullStepNs();
   state.counters["ratio_vs_bare_step"] = ns / BareStepNs("er3");

@@ -1,33 +1,97 @@
 #include "runner/csv_writer.h"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
 #include <charconv>
-#include <cstdio>
-#include <memory>
+#include <cstring>
 #include <stdexcept>
+#include <vector>
 
 namespace armbench {
+namespace {
+
+// Longest shortest-round-trip double: sign, 17 digits, point, "e-308" = 24 characters.
+constexpr size_t kMaxNumberChars = 24;
+constexpr size_t kBufferBytes = size_t{1} << 20;  // one write(2) per MiB
+
+// A file written through one large buffer with write(2); every write and the close checked.
+class BufferedFile {
+ public:
+  explicit BufferedFile(const std::string& path)
+      : path_(path), fd_(::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644)) {
+    if (fd_ < 0) Fail("cannot open for writing");
+    buffer_.resize(kBufferBytes);
+  }
+  ~BufferedFile() {
+    if (fd_ >= 0) ::close(fd_);  // only after a failure: Close() has not run
+  }
+  BufferedFile(const BufferedFile&) = delete;
+  BufferedFile& operator=(const BufferedFile&) = delete;
+
+  // Room for at least `bytes` more characters at Cursor(), flushing first when needed.
+  char* Reserve(size_t bytes) {
+    if (buffer_.size() - used_ < bytes) Flush();
+    if (buffer_.size() < bytes) buffer_.resize(bytes);
+    return buffer_.data() + used_;
+  }
+  void Commit(char* end) { used_ = static_cast<size_t>(end - buffer_.data()); }
+
+  void Close() {
+    Flush();
+    const int fd = fd_;
+    fd_ = -1;
+    if (::close(fd) != 0) Fail("write failed");
+  }
+
+ private:
+  void Flush() {
+    const char* p = buffer_.data();
+    size_t left = used_;
+    while (left > 0) {
+      const ssize_t w = ::write(fd_, p, left);
+      if (w < 0 && errno == EINTR) continue;
+      if (w <= 0) Fail("write failed");
+      p += w;
+      left -= static_cast<size_t>(w);
+    }
+    used_ = 0;
+  }
+  [[noreturn]] void Fail(const char* what) const {
+    throw std::runtime_error(path_ + ": " + what + " (" + std::strerror(errno) + ")");
+  }
+
+  std::string path_;
+  int fd_;
+  std::vector<char> buffer_;
+  size_t used_ = 0;
+};
+
+}  // namespace
 
 void WriteTimeseriesCsv(const Record& r, int every, const std::string& path) {
-  std::unique_ptr<FILE, int (*)(FILE*)> f(std::fopen(path.c_str(), "wb"), &std::fclose);
-  if (!f) throw std::runtime_error(path + ": cannot open for writing");
-  std::string line;
-  for (int c = 0; c < r.layout.cols; ++c) line += (c ? "," : "") + r.layout.names[c];
-  line += '\n';
-  std::fwrite(line.data(), 1, line.size(), f.get());
-  char buf[32];
+  BufferedFile f(path);
+  std::string header;
+  for (int c = 0; c < r.layout.cols; ++c) header += (c ? "," : "") + r.layout.names[c];
+  header += '\n';
+  char* out = f.Reserve(header.size());
+  f.Commit(std::copy(header.begin(), header.end(), out));
+  const int cols = r.layout.cols;
+  const size_t max_row = static_cast<size_t>(cols) * (kMaxNumberChars + 1) + 1;
   for (long k = 0; k < r.rows; k += every) {
-    line.clear();
     const double* row = r.Row(k);
-    for (int c = 0; c < r.layout.cols; ++c) {
-      if (c) line += ',';
-      auto res = std::to_chars(buf, buf + sizeof(buf), row[c]);
-      line.append(buf, res.ptr);
+    char* p = f.Reserve(max_row);
+    char* const end = p + max_row;
+    for (int c = 0; c < cols; ++c) {
+      if (c) *p++ = ',';
+      p = std::to_chars(p, end, row[c]).ptr;  // shortest form that round-trips exactly
     }
-    line += '\n';
-    if (std::fwrite(line.data(), 1, line.size(), f.get()) != line.size())
-      throw std::runtime_error(path + ": write failed");
+    *p++ = '\n';
+    f.Commit(p);
   }
-  if (std::fflush(f.get()) != 0) throw std::runtime_error(path + ": write failed");
+  f.Close();
 }
 
 }  // namespace armbench
