@@ -1,0 +1,192 @@
+// The cost of the plugins' model evaluations, counted: every registered plugin evaluates its
+// nominal model at one state at most once per tick (one kinematics pass, one M, at most one
+// factorisation), plugins of one run with the same rigid body share the work, and neither the
+// caching nor the dynamics-only scratch model changes a single bit of M or the bias.
+#include <gtest/gtest.h>
+#include "build_info.h"
+
+#include <cstring>
+
+#include "controllers/registry.h"
+#include "model/nominal_dynamics.h"
+#include "observers/registry.h"
+#include "runner/runner.h"
+#include "scenario/scenario.h"
+
+namespace armbench {
+namespace {
+
+const std::string kRoot = ARMBENCH_SOURCE_DIR;
+const std::string kEr3 = kRoot + "/models/er3.xml";
+const std::string kArm3 = kRoot + "/models/arm3.xml";
+
+bool BitwiseEqual(const double* a, const double* b, int n) {
+  return std::memcmp(a, b, sizeof(double) * n) == 0;
+}
+
+Eigen::VectorXd StateAt(int n, int k, double phase) {
+  Eigen::VectorXd q(n);
+  for (int i = 0; i < n; ++i) q[i] = std::sin(0.37 * k + i + phase) * 1.5;
+  return q;
+}
+
+// M and the bias straight from MuJoCo on the full (unstripped) model, one fresh pass each.
+struct PlainMujoco {
+  MjModelPtr m = LoadMjcf(kEr3, "test");
+  MjDataPtr d{mj_makeData(m.get())};
+  void Eval(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, Eigen::MatrixXd& M,
+            Eigen::VectorXd& bias) {
+    for (int i = 0; i < m->nv; ++i) d->qpos[i] = q[i], d->qvel[i] = qd[i];
+    mj_kinematics(m.get(), d.get());
+    mj_comPos(m.get(), d.get());
+    mj_crb(m.get(), d.get());
+    mj_comVel(m.get(), d.get());
+    mj_rne(m.get(), d.get(), 0, d->qfrc_bias);
+    mj_fullM(m.get(), M.data(), d->qM);
+    for (int i = 0; i < m->nv; ++i) bias[i] = d->qfrc_bias[i];
+  }
+};
+
+TEST(NominalDynamics, CachedAndSharedEvaluationIsBitwiseMujocos) {
+  PlainMujoco plain;
+  const int n = plain.m->nv;
+  // Two plugins sharing one evaluator, called interleaved, and one with its own.
+  auto shared = std::make_shared<RigidBodyEvaluator>(LoadMjcf(kEr3, "test"));
+  NominalDynamics a(shared, FrictionParams::Zero(n)), b(shared, FrictionParams::Zero(n));
+  NominalDynamics own(LoadMjcf(kEr3, "test"), FrictionParams::Zero(n));
+  Eigen::MatrixXd M_ref(n, n), M(n, n);
+  Eigen::VectorXd bias_ref(n), bias(n);
+  for (int k = 0; k < 40; ++k) {
+    const Eigen::VectorXd q = StateAt(n, k, 0.0), qd = StateAt(n, k, 1.0);
+    plain.Eval(q, qd, M_ref, bias_ref);
+    for (NominalDynamics* dyn : {&a, &b, &own, &a}) {
+      dyn->MassMatrix(q, M);
+      dyn->Bias(q, qd, bias);
+      ASSERT_TRUE(BitwiseEqual(M.data(), M_ref.data(), n * n)) << k;
+      ASSERT_TRUE(BitwiseEqual(bias.data(), bias_ref.data(), n)) << k;
+    }
+    b.Bias(q, Eigen::VectorXd::Zero(n), bias);  // another velocity in between
+    a.Bias(q, qd, bias);
+    ASSERT_TRUE(BitwiseEqual(bias.data(), bias_ref.data(), n)) << k;
+  }
+  // 40 states: the shared evaluator placed the arm 40 times, the private one too.
+  EXPECT_EQ(shared->counts().positions, 40);
+  EXPECT_EQ(own.counts().positions, 40);
+  EXPECT_EQ(a.counts().positions + b.counts().positions, 40);
+  EXPECT_EQ(shared->counts().inertias, 40);
+  EXPECT_EQ(shared->counts().factorisations, 0);  // nobody solved with M
+}
+
+TEST(NominalDynamics, RepeatedQueriesAtOneStateComputeOnce) {
+  NominalDynamics dyn(LoadMjcf(kEr3, "test"), FrictionParams::Zero(6));
+  const Eigen::VectorXd q = StateAt(6, 3, 0.0), qd = StateAt(6, 3, 1.0);
+  Eigen::MatrixXd M(6, 6);
+  Eigen::VectorXd out(6);
+  dyn.FreeAcceleration(q, qd, out, &M);
+  dyn.MassMatrix(q, M);
+  dyn.Bias(q, qd, out);
+  dyn.SolveM(qd, out);
+  dyn.FreeAcceleration(q, qd, out, &M);
+  const EvaluationCounts& c = dyn.counts();
+  EXPECT_EQ(c.positions, 1);
+  EXPECT_EQ(c.inertias, 1);
+  EXPECT_EQ(c.factorisations, 1);
+  EXPECT_EQ(c.velocities, 1);
+  EXPECT_EQ(c.biases, 1);
+  dyn.Gravity(q, out);  // same position, zero velocity: one more velocity pass only
+  EXPECT_EQ(c.positions, 1);
+  EXPECT_EQ(c.velocities, 2);
+}
+
+// Per-tick counts of one plugin along a moving measurement (Reset's own work excluded).
+void ExpectAtMostOneEvaluationPerTick(const EvaluationCounts& before, const EvaluationCounts& after,
+                                      long ticks, const std::string& name) {
+  EXPECT_LE(after.positions - before.positions, ticks) << name;
+  EXPECT_LE(after.inertias - before.inertias, ticks) << name;
+  EXPECT_LE(after.factorisations - before.factorisations, ticks) << name;
+  EXPECT_LE(after.velocities - before.velocities, ticks) << name;
+  EXPECT_LE(after.biases - before.biases, ticks) << name;
+  EXPECT_GE(after.positions - before.positions, ticks) << name << " evaluates its model";
+}
+
+TEST(NominalDynamics, EveryObserverEvaluatesItsModelOncePerTick) {
+  for (const auto& info : ObserverRegistry()) {
+    for (bool use_tau_cmd : {false, true}) {
+      if (use_tau_cmd && std::string(info.name) != "momentum") continue;
+      PluginSetup setup;
+      setup.n = 6;
+      setup.dt = 1e-3;
+      MjModelPtr m = LoadMjcf(kEr3, "test");
+      setup.layout = ResolveArm(m.get(), "test");
+      setup.nominal = std::make_unique<NominalDynamics>(std::move(m), FrictionParams::Zero(6));
+      const NominalDynamics* nominal = setup.nominal.get();
+      nlohmann::json params = nlohmann::json::object();
+      if (use_tau_cmd) params["use_tau_cmd"] = true;
+      auto obs = info.make(std::move(setup), ParseParams(info.params(), params, 6, "t", "o"));
+      Eigen::VectorXd q = StateAt(6, 0, 0.0), tau = StateAt(6, 0, 2.0);
+      obs->Reset(q);
+      const EvaluationCounts before = nominal->counts();
+      ObserverInput in;
+      in.q_meas = &q;
+      in.tau_cmd = &tau;
+      const long ticks = 50;
+      for (long k = 1; k <= ticks; ++k) {
+        in.t = k * 1e-3;
+        q = StateAt(6, static_cast<int>(k), 0.0) * 0.01 + StateAt(6, 0, 0.0);
+        obs->Update(in);
+      }
+      ExpectAtMostOneEvaluationPerTick(before, nominal->counts(), ticks, info.name);
+    }
+  }
+}
+
+TEST(NominalDynamics, EveryControllerEvaluatesItsModelOncePerTick) {
+  for (const auto& info : ControllerRegistry()) {
+    PluginSetup setup;
+    setup.n = 3;
+    setup.dt = 1e-3;
+    MjModelPtr m = LoadMjcf(kArm3, "test");
+    setup.layout = ResolveArm(m.get(), "test");
+    setup.nominal = std::make_unique<NominalDynamics>(std::move(m), FrictionParams::Zero(3));
+    const NominalDynamics* nominal = setup.nominal.get();
+    auto ctl = info.make(std::move(setup),
+                         ParseParams(info.params(), nlohmann::json::object(), 3, "t", "c"));
+    Eigen::VectorXd q = StateAt(3, 0, 0.0), ref = StateAt(3, 0, 1.0),
+                    zero = Eigen::VectorXd::Zero(3);
+    ctl->Reset(q);
+    const EvaluationCounts before = nominal->counts();
+    ControlInput in;
+    in.q_meas = &q;
+    in.q_ref = &ref;
+    in.qd_ref = &ref;  // a moving reference for PD+'s feedforward
+    in.qdd_ref = &zero;
+    Eigen::VectorXd tau(3);
+    const long ticks = 50;
+    for (long k = 1; k <= ticks; ++k) {
+      in.t = k * 1e-3;
+      q = StateAt(3, static_cast<int>(k), 0.0);
+      ctl->Update(in, tau);
+    }
+    ExpectAtMostOneEvaluationPerTick(before, nominal->counts(), ticks, info.name);
+  }
+}
+
+// er3_table2: PD+ and the momentum observer both evaluate at q_meas and share the evaluator;
+// the two third-order observers each evaluate at their own estimate. Three placements of the
+// arm per tick (and one factorisation per third-order observer), for four plugins.
+TEST(NominalDynamics, Er3Table2PlacesTheArmThreeTimesPerTick) {
+  PreparedRun run =
+      PrepareRun(LoadScenario(kRoot + "/scenarios/er3_table2.json", {"duration=0.2"}));
+  ASSERT_EQ(run.evaluators.size(), 1u);  // every plugin uses the plant's model unscaled
+  const EvaluationCounts before = run.evaluators[0]->counts();
+  ExecuteRun(run);
+  const EvaluationCounts after = run.evaluators[0]->counts();
+  const long ticks = run.steps / run.scenario.control_period_steps;
+  EXPECT_LE(after.positions - before.positions, 3 * ticks + 1);  // + the momentum's Reset
+  EXPECT_GE(after.positions - before.positions, 3 * ticks - 2);  // observers start at q_meas0
+  EXPECT_LE(after.factorisations - before.factorisations, 2 * ticks);
+  EXPECT_LE(after.biases - before.biases, 4 * ticks);
+}
+
+}  // namespace
+}  // namespace armbench
