@@ -74,6 +74,7 @@ TEST(CliRun, ResultsDoNotDependOnJobs) {
   int files = 0;
   for (const auto& e : fs::recursive_directory_iterator(dir / "j1")) {
     if (!e.is_regular_file()) continue;
+    if (e.path().filename() == ".armbench-result") continue;  // names its process and time
     const std::string rel = fs::relative(e.path(), dir / "j1").string();
     EXPECT_EQ(ReadFile(e.path().string()), ReadFile(dir / ("j2/" + rel))) << rel;
     ++files;

@@ -400,7 +400,7 @@ TEST_F(VideoTest, BadOptionsAreInputErrorsAndLeaveNoFile) {
     ClipOptions bad_fps;
     bad_fps.fps = fps;
     ExpectInputError([&] { WriteClip(tracks, bad_fps, path); },
-                     {"expected a frame rate in (0, 1000]"}, dir_);
+                     {"expected a frame rate in [0.01, 1000]"}, dir_);
   }
   ClipOptions camera;
   camera.camera = "nope";
@@ -439,8 +439,10 @@ TEST(AtomicOutput, RemovesTheTemporaryUnlessCommitted) {
   const std::string path = dir / "out.bin";
   {
     AtomicOutput output(path);
-    EXPECT_EQ(output.temp_path(), path + ".tmp-" + std::to_string(getpid()));
-    EXPECT_TRUE(fs::exists(output.temp_path()));
+    const std::string prefix = path + ".tmp-" + std::to_string(getpid()) + "-";
+    EXPECT_EQ(output.temp_path().rfind(prefix, 0), 0u) << output.temp_path();
+    EXPECT_EQ(fs::path(output.temp_path()).filename(), "out.bin");  // same extension
+    EXPECT_TRUE(fs::is_directory(fs::path(output.temp_path()).parent_path()));
     EXPECT_FALSE(fs::exists(path));
   }  // a failure: destroyed without Commit
   EXPECT_TRUE(dir.Entries().empty());

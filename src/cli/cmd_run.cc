@@ -1,12 +1,13 @@
 // `armbench run`, `armbench compare` and `armbench validate`.
-#include <unistd.h>
-
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <set>
 
 #include "cli/commands.h"
+#include "cli/video_plan.h"
 #include "core/error.h"
+#include "core/temp_registry.h"
+#include "model/arm_model.h"
 #include "runner/batch.h"
 #include "runner/output_dir.h"
 #include "video/clip.h"
@@ -21,7 +22,13 @@ void AddRunOptions(CLI::App* app, RunArgs& a, bool compare) {
         ->required();
   else
     app->add_option("scenario", a.scenarios, "scenario JSON file")->required()->expected(1);
-  app->add_option("--out", a.out, "results directory (default results/runs/<scenario name>)");
+  app->add_option("--out", a.out,
+                  compare ? "results directory, one subdirectory per scenario (default "
+                            "results/compare/<name>+<name>...)"
+                          : "results directory (default results/runs/<scenario name>)");
+  app->add_flag("--force", a.force,
+                "replace an existing --out that is not an armbench result (never /, $HOME, the "
+                "current directory or its ancestors)");
   app->add_option("--set", a.sets,
                   "override a field: PATH=JSON, e.g. controller.kp=[10,6,6] (repeatable)");
   app->add_flag("--quiet", a.quiet, "no progress messages");
@@ -30,7 +37,7 @@ void AddRunOptions(CLI::App* app, RunArgs& a, bool compare) {
       ->check(CLI::Range(1, 64));
   app->add_flag("--sweep-series", a.sweep_series,
                 "also write timeseries.csv for every sweep combination");
-  app->add_option("--video", a.video, "write an H.264 MP4 of the run(s)");
+  app->add_option("--video", a.video, "write an H.264 clip of the run(s): .mp4, .mkv or .mov");
   app->add_option("--fps", a.fps,
                   "video frames per simulated second (default: video.fps of the scenario, 30)");
   app->add_option("--size", a.size, "video size WIDTHxHEIGHT, both even (default 640x480)");
@@ -48,58 +55,6 @@ void AddRunOptions(CLI::App* app, RunArgs& a, bool compare) {
 
 namespace {
 
-struct VideoPlan {
-  bool wanted = false;
-  video::ClipOptions options;
-  double still_t = 0;
-  std::string still_path;
-};
-
-void CheckWritable(const std::string& path, const std::string& flag) {
-  fs::path p = fs::absolute(path);
-  std::error_code ec;
-  if (!fs::is_directory(p.parent_path(), ec) || access(p.parent_path().c_str(), W_OK) != 0)
-    throw InputError(flag + " " + path + ": cannot write: directory '" + p.parent_path().string() +
-                     "' does not exist or is not writable");
-  if (fs::is_directory(p, ec))
-    throw InputError(flag + " " + path + ": cannot write: is a directory");
-}
-
-VideoPlan PlanVideo(const RunArgs& a, const Scenario& s) {
-  VideoPlan plan;
-  plan.wanted = !a.video.empty() || !a.frame.empty();
-  if (!plan.wanted) return plan;
-  video::ClipOptions& o = plan.options;
-  o.fps = std::isnan(a.fps) ? s.video.fps : a.fps;
-  o.width = s.video.width;
-  o.height = s.video.height;
-  o.camera = a.camera.empty() ? s.video.camera : a.camera;
-  if (!a.size.empty()) {
-    int w = 0, h = 0;
-    char tail = 0;
-    if (std::sscanf(a.size.c_str(), "%dx%d%c", &w, &h, &tail) != 2 || w <= 0 || h <= 0)
-      throw InputError("--size " + a.size + ": expected WIDTHxHEIGHT like 640x480");
-    o.width = w;
-    o.height = h;
-  }
-  if (!(o.fps > 0)) {
-    char buf[64];
-    std::snprintf(buf, sizeof(buf), "%g", o.fps);
-    throw InputError(std::string("--fps ") + buf + ": expected a number > 0");
-  }
-  o.progress = !a.quiet && isatty(STDERR_FILENO);
-  if (!a.video.empty()) CheckWritable(a.video, "--video");
-  if (!a.frame.empty()) {
-    char* end = nullptr;
-    plan.still_t = std::strtod(a.frame[0].c_str(), &end);
-    if (end == a.frame[0].c_str() || *end != '\0' || plan.still_t < 0)
-      throw InputError("--frame " + a.frame[0] + ": expected a time T >= 0 in seconds");
-    plan.still_path = a.frame[1];
-    CheckWritable(plan.still_path, "--frame");
-  }
-  return plan;
-}
-
 void Render(const VideoPlan& plan, const std::vector<video::Track>& tracks, const RunArgs& a,
             bool quiet) {
   if (!a.video.empty()) {
@@ -115,84 +70,145 @@ void Render(const VideoPlan& plan, const std::vector<video::Track>& tracks, cons
 struct ScenarioRun {
   Scenario scenario;
   BatchResult result;
-  std::unique_ptr<OutputDir> out;
 };
 
-ScenarioRun RunOne(Scenario scenario, const RunArgs& a, const VideoPlan& plan) {
+// The files a run reads: the results must never be written over them.
+void AddInputs(const Scenario& s, OutputPolicy& policy) {
+  policy.inputs.push_back(s.file);
+  policy.inputs.push_back(s.model);
+  for (const PluginConfig* p : {&s.controller})
+    if (!p->nominal.model.empty()) policy.inputs.push_back(p->nominal.model);
+  for (const PluginConfig& o : s.observers)
+    if (!o.nominal.model.empty()) policy.inputs.push_back(o.nominal.model);
+}
+
+ScenarioRun RunOne(Scenario scenario, const RunArgs& a, const VideoPlan& plan, OutputDir& out) {
   ScenarioRun sr;
   sr.scenario = std::move(scenario);
   const Scenario& s = sr.scenario;
-  if (plan.wanted) {
-    MjModelPtr m = LoadMjcf(s.model, s.file + ": model");
-    video::ValidateClipOptions(plan.options, {m.get()}, a.video.empty() ? "--frame" : "--video");
-  }
-  std::string dir = a.out;
-  if (dir.empty())
-    dir = "results/runs/" + s.name;
-  else if (a.scenarios.size() > 1)
-    dir = (fs::path(a.out) / s.name).string();
-  sr.out = std::make_unique<OutputDir>(dir);
   BatchOptions opt;
   opt.jobs = a.jobs;
   opt.quiet = a.quiet;
   opt.sweep_series = a.sweep_series;
   if (plan.wanted) opt.frames = FrameRequest{plan.options.fps};
-  sr.result = RunBatch(s, opt, *sr.out);
+  try {
+    sr.result = RunBatch(s, opt, out);
+  } catch (const RunFailed& e) {
+    throw RunFailed(out.NameOutputs(e.what()));
+  }
   const bool single = sr.result.children.size() == 1 && sr.result.children[0].spec.label.empty();
   if (single && sr.result.any_failed)
-    throw RunFailed(sr.result.children[0].failure + "; no results written");
-  sr.out->WriteText("metrics.json", sr.result.metrics.dump(2) + "\n");
-  if (!sr.result.report.empty()) sr.out->WriteText("report.txt", sr.result.report);
+    throw RunFailed(out.NameOutputs(sr.result.children[0].failure) + "; no results written");
+  out.WriteText("metrics.json", sr.result.metrics.dump(2) + "\n");
+  if (!sr.result.report.empty()) out.WriteText("report.txt", sr.result.report);
   return sr;
 }
 
-void Finish(ScenarioRun& sr, bool quiet) {
-  sr.out->Commit();
-  if (!quiet) std::fprintf(stderr, "armbench: results in %s\n", sr.out->final_dir().c_str());
+// Video options need the models for the camera: checked before anything runs.
+void CheckCamera(const VideoPlan& plan, const RunArgs& a, const std::vector<Scenario>& all) {
+  if (!plan.wanted) return;
+  for (const Scenario& s : all) {
+    MjModelPtr m = LoadMjcf(s.model, s.file + ": model");
+    video::ValidateClipOptions(plan.options, {m.get()}, a.video.empty() ? "--frame" : "--video");
+  }
+}
+
+void PrintReport(const ScenarioRun& sr) {
   if (!sr.result.report.empty()) std::fputs(sr.result.report.c_str(), stdout);
   std::fflush(stdout);
+}
+
+std::vector<video::Track> TracksOf(const std::vector<ScenarioRun>& runs) {
+  std::vector<video::Track> tracks;
+  for (const auto& sr : runs)
+    for (const auto& c : sr.result.children) {
+      if (!c.track) continue;
+      tracks.push_back(*c.track);
+      if (!c.spec.label.empty()) tracks.back().label = c.spec.label;
+    }
+  return tracks;
+}
+
+// compare's subdirectory of each scenario: its name, made unique with ".2", ".3", ...
+std::vector<std::string> SubdirNames(const std::vector<Scenario>& all) {
+  std::set<std::string> taken;
+  for (const Scenario& s : all) taken.insert(s.name);
+  std::vector<std::string> names;
+  std::set<std::string> used;
+  for (const Scenario& s : all) {
+    std::string name = s.name;
+    // Skip names in use and other scenarios' own names.
+    for (int k = 2; used.count(name) || (name != s.name && taken.count(name)); ++k)
+      name = s.name + "." + std::to_string(k);
+    used.insert(name);
+    names.push_back(name);
+  }
+  return names;
+}
+
+std::string DefaultCompareDir(const std::vector<Scenario>& all) {
+  std::string joined;
+  for (const Scenario& s : all) joined += (joined.empty() ? "" : "+") + s.name;
+  if (joined.size() > 200)
+    joined = all.front().name + "+" + std::to_string(all.size() - 1) + "-more";
+  return "results/compare/" + joined;
 }
 
 }  // namespace
 
 int CommandRun(const RunArgs& a) {
+  InstallSignalCleanup();
   // Validate everything the run will need before running anything (RunBatch validates every
   // child before the first step).
   Scenario s = LoadScenario(a.scenarios.at(0), a.sets);
-  const VideoPlan plan = PlanVideo(a, s);
-  ScenarioRun sr = RunOne(std::move(s), a, plan);
-  if (plan.wanted) {
-    std::vector<video::Track> tracks;
-    for (auto& c : sr.result.children)
-      if (c.track) tracks.push_back(*c.track);
-    for (size_t i = 0; i < tracks.size(); ++i)
-      if (!sr.result.children[i].spec.label.empty())
-        tracks[i].label = sr.result.children[i].spec.label;
-    Render(plan, tracks, a, a.quiet);
+  const VideoPlan plan = PlanVideo(a, {&s});
+  CheckCamera(plan, a, {s});
+  std::string dir = a.out;
+  if (dir.empty()) {
+    CheckPathComponent(s.name, s.file + ": name");  // the default path stays in results/runs/
+    dir = "results/runs/" + s.name;
   }
-  Finish(sr, a.quiet);
-  return sr.result.any_failed ? kExitRunFailed : kExitOk;
+  OutputPolicy policy;
+  policy.force = a.force;
+  AddInputs(s, policy);
+  OutputDir out(dir, policy);
+  std::vector<ScenarioRun> runs;
+  runs.push_back(RunOne(std::move(s), a, plan, out));
+  if (plan.wanted) Render(plan, TracksOf(runs), a, a.quiet);
+  out.Commit();
+  if (!a.quiet) std::fprintf(stderr, "armbench: results in %s\n", out.final_dir().c_str());
+  PrintReport(runs.front());
+  return runs.front().result.any_failed ? kExitRunFailed : kExitOk;
 }
 
 int CommandCompare(const RunArgs& a) {
+  InstallSignalCleanup();
   std::vector<Scenario> scenarios;
   for (const auto& f : a.scenarios) scenarios.push_back(LoadScenario(f, a.sets));
-  const VideoPlan plan = PlanVideo(a, scenarios.front());
+  std::vector<const Scenario*> pointers;
+  for (const auto& s : scenarios) pointers.push_back(&s);
+  const VideoPlan plan = PlanVideo(a, pointers);
+  CheckCamera(plan, a, scenarios);
   for (const auto& s : scenarios) ExpandChildren(s);  // every scenario valid before any runs
-  std::vector<ScenarioRun> runs;
-  for (auto& s : scenarios) runs.push_back(RunOne(std::move(s), a, plan));
-  std::vector<video::Track> tracks;
-  bool failed = false;
-  for (auto& sr : runs) {
-    for (auto& c : sr.result.children) {
-      failed |= !c.failure.empty();
-      if (!c.track) continue;
-      tracks.push_back(*c.track);
-      if (!c.spec.label.empty()) tracks.back().label = c.spec.label;
-    }
+  OutputPolicy policy;
+  policy.force = a.force;
+  for (const auto& s : scenarios) {
+    CheckPathComponent(s.name, s.file + ": name");
+    AddInputs(s, policy);
   }
-  Render(plan, tracks, a, a.quiet);
-  for (auto& sr : runs) Finish(sr, a.quiet);
+  const std::vector<std::string> subdirs = SubdirNames(scenarios);
+  OutputDir out(a.out.empty() ? DefaultCompareDir(scenarios) : a.out, policy);
+  std::vector<ScenarioRun> runs;
+  for (size_t i = 0; i < scenarios.size(); ++i) {
+    std::unique_ptr<OutputDir> sub = out.Subdir(subdirs[i]);
+    runs.push_back(RunOne(std::move(scenarios[i]), a, plan, *sub));
+  }
+  bool failed = false;
+  for (const auto& sr : runs) failed |= sr.result.any_failed;
+  Render(plan, TracksOf(runs), a, a.quiet);
+  out.Commit();
+  if (!a.quiet) std::fprintf(stderr, "armbench: results in %s\n", out.final_dir().c_str());
+  for (const auto& sr : runs) PrintReport(sr);
   return failed ? kExitRunFailed : kExitOk;
 }
 
@@ -200,6 +216,7 @@ int CommandValidate(const std::string& file, const std::vector<std::string>& set
   Scenario s = LoadScenario(file, sets);
   std::vector<ChildSpec> children = ExpandChildren(s);
   for (const auto& c : children) PrepareRun(ChildScenario(s, c));  // builds every plugin
+  ValidateScenarioVideo(s);
   std::printf("%s: ok (%zu run%s, %d joints, model %s)\n", file.c_str(), children.size(),
               children.size() == 1 ? "" : "s", s.n, s.model.c_str());
   return 0;

@@ -3,7 +3,6 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
-#include <limits>
 #include <string>
 #include <vector>
 
@@ -16,12 +15,12 @@ struct RunArgs {
   bool quiet = false;
   int jobs = 1;
   bool sweep_series = false;
+  bool force = false;  // --force: replace an existing --out that is not an armbench result
   std::string video;
-  double fps =
-      std::numeric_limits<double>::quiet_NaN();  // NaN (not given) = the scenario's video.fps
-  std::string size;                              // "" = the scenario's video.size
-  std::string camera;                            // "" = the scenario's video.camera
-  std::vector<std::string> frame;                // {T, out.png}
+  std::string fps;                 // "" = the scenario's video.fps
+  std::string size;                // "" = the scenario's video.size
+  std::string camera;              // "" = the scenario's video.camera
+  std::vector<std::string> frame;  // {T, out.png}
 };
 
 void AddRunOptions(CLI::App* app, RunArgs& args, bool compare);

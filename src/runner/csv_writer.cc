@@ -1,19 +1,30 @@
 #include "runner/csv_writer.h"
 
+#include <cerrno>
 #include <charconv>
 #include <cstdio>
+#include <cstring>
 #include <memory>
-#include <stdexcept>
+
+#include "core/error.h"
 
 namespace armbench {
+namespace {
+
+// A write error (disk full) means the run's results cannot be kept: RunFailed, exit 3.
+[[noreturn]] void CannotWrite(const std::string& path) {
+  throw RunFailed(path + ": cannot write: " + std::strerror(errno));
+}
+
+}  // namespace
 
 void WriteTimeseriesCsv(const Record& r, int every, const std::string& path) {
   std::unique_ptr<FILE, int (*)(FILE*)> f(std::fopen(path.c_str(), "wb"), &std::fclose);
-  if (!f) throw std::runtime_error(path + ": cannot open for writing");
+  if (!f) CannotWrite(path);
   std::string line;
   for (int c = 0; c < r.layout.cols; ++c) line += (c ? "," : "") + r.layout.names[c];
   line += '\n';
-  std::fwrite(line.data(), 1, line.size(), f.get());
+  if (std::fwrite(line.data(), 1, line.size(), f.get()) != line.size()) CannotWrite(path);
   char buf[32];
   for (long k = 0; k < r.rows; k += every) {
     line.clear();
@@ -24,10 +35,9 @@ void WriteTimeseriesCsv(const Record& r, int every, const std::string& path) {
       line.append(buf, res.ptr);
     }
     line += '\n';
-    if (std::fwrite(line.data(), 1, line.size(), f.get()) != line.size())
-      throw std::runtime_error(path + ": write failed");
+    if (std::fwrite(line.data(), 1, line.size(), f.get()) != line.size()) CannotWrite(path);
   }
-  if (std::fflush(f.get()) != 0) throw std::runtime_error(path + ": write failed");
+  if (std::fclose(f.release()) != 0) CannotWrite(path);
 }
 
 }  // namespace armbench

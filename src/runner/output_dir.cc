@@ -1,59 +1,235 @@
 #include "runner/output_dir.h"
 
+#include <fcntl.h>
+#include <stdio.h>  // renameat2 (glibc >= 2.28)
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <ctime>
 #include <filesystem>
-#include <fstream>
 #include <system_error>
 
+#include "build_info.h"
 #include "core/error.h"
+#include "core/temp_paths.h"
+#include "core/temp_registry.h"
 
 namespace armbench {
 namespace fs = std::filesystem;
+namespace {
 
-OutputDir::OutputDir(const std::string& final_dir)
-    : final_(fs::path(final_dir).lexically_normal().string()) {
-  while (final_.size() > 1 && final_.back() == '/') final_.pop_back();
-  tmp_ = final_ + ".tmp-" + std::to_string(getpid());
-  std::error_code ec;
-  fs::remove_all(tmp_, ec);
-  fs::create_directories(tmp_, ec);
-  if (ec) throw InputError(final_ + ": cannot create output directory: " + ec.message());
+std::string Errno() { return std::strerror(errno); }
+
+// True when `a` is `b` or one of its ancestors (both absolute and normalised).
+bool IsSameOrAncestor(const fs::path& a, const fs::path& b) {
+  auto ia = a.begin(), ib = b.begin();
+  for (; ia != a.end(); ++ia, ++ib) {
+    if (ia->empty()) continue;  // a trailing separator
+    if (ib == b.end() || *ia != *ib) return false;
+  }
+  return true;
 }
 
-OutputDir::~OutputDir() {
-  if (!committed_) {
-    std::error_code ec;
-    fs::remove_all(tmp_, ec);
+fs::path Resolved(const fs::path& p) {
+  std::error_code ec;
+  fs::path r = fs::weakly_canonical(fs::absolute(p, ec), ec);
+  return ec ? fs::absolute(p, ec).lexically_normal() : r;
+}
+
+bool Exists(const std::string& path) {
+  struct stat st;
+  return lstat(path.c_str(), &st) == 0;
+}
+
+// Creates each component of `rel` below the existing directory `root` (never `root` itself,
+// which an interrupt may have removed).
+void MakeSubdirs(const std::string& root, const fs::path& rel, const std::string& shown) {
+  std::string dir = root;
+  for (const auto& part : rel) {
+    dir += "/" + part.string();
+    if (mkdir(dir.c_str(), 0777) != 0 && errno != EEXIST)
+      throw RunFailed(shown + ": cannot create directory: " + Errno());
   }
 }
 
-std::string OutputDir::Path(const std::string& name) const {
-  fs::path p = fs::path(tmp_) / name;
+bool NotSupported(int err) { return err == EINVAL || err == ENOSYS || err == ENOTSUP; }
+
+std::string MarkerLine() {
+  char time[32] = "";
+  const std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  std::strftime(time, sizeof(time), "%Y-%m-%dT%H:%M:%SZ", &utc);
+  return std::string("{\"armbench_result\": 1, \"version\": \"") + ARMBENCH_VERSION +
+         "\", \"pid\": " + std::to_string(getpid()) + ", \"time\": \"" + time + "\"}\n";
+}
+
+}  // namespace
+
+void CheckPathComponent(const std::string& name, const std::string& what) {
+  bool ok = !name.empty() && name != "." && name != ".." && name.size() <= 255;
+  for (char c : name)
+    ok = ok && ((c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') ||
+                std::strchr("._+=-", c));
+  if (!ok)
+    throw InputError(what + ": expected a single path component of [A-Za-z0-9._+=-], got '" + name +
+                     "'");
+}
+
+OutputDir::OutputDir(const std::string& final_dir, const OutputPolicy& policy) {
+  if (final_dir.empty()) throw InputError("--out: expected a directory path, got ''");
+  std::string raw = final_dir;
+  while (raw.size() > 1 && raw.back() == '/') raw.pop_back();
+  const std::string last = fs::path(raw).filename().string();
+  if (raw == "/" || last == "." || last == ".." || last.empty())
+    throw InputError(final_dir + ": expected a directory to create, not '/', '.' or '..'");
+  final_ = fs::path(raw).lexically_normal().string();
+  force_ = policy.force;
+  CheckDestination(policy);
+  const fs::path parent = fs::path(final_).parent_path();
   std::error_code ec;
-  fs::create_directories(p.parent_path(), ec);
-  return p.string();
+  if (!parent.empty()) fs::create_directories(parent, ec);
+  if (ec) throw InputError(final_ + ": cannot create the output: " + ec.message());
+  RemoveStaleTemporaries(final_);
+  tmp_ = CreateTemporaryDir(final_);
+}
+
+OutputDir::OutputDir(const OutputDir& parent, const std::string& subdir)
+    : final_(parent.final_ + "/" + subdir), tmp_(parent.tmp_ + "/" + subdir), owner_(false) {
+  if (mkdir(tmp_.c_str(), 0777) != 0 && errno != EEXIST)
+    throw RunFailed(final_ + ": cannot create directory: " + Errno());
+}
+
+void OutputDir::CheckDestination(const OutputPolicy& policy) const {
+  const fs::path target = Resolved(final_);
+  std::error_code ec;
+  const auto refuse = [&](const std::string& what) {
+    throw InputError(final_ + ": refusing to write the results over " + what +
+                     "; choose another --out");
+  };
+  if (target == target.root_path()) refuse("'/'");
+  const fs::path cwd = Resolved(fs::current_path(ec));
+  if (IsSameOrAncestor(target, cwd)) refuse("the current directory or one of its ancestors");
+  if (const char* home = std::getenv("HOME"); home && *home && target == Resolved(home))
+    refuse("$HOME");
+  for (const std::string& input : policy.inputs)
+    if (!input.empty() && IsSameOrAncestor(target, Resolved(input)))
+      refuse("'" + input + "', an input of this run");
+  for (fs::path up = target.parent_path(); up != up.root_path() && !up.empty();
+       up = up.parent_path())
+    if (IsArmbenchResult(up.string()) && !policy.force)
+      throw InputError(final_ + ": is inside the armbench result '" + up.string() +
+                       "'; choose another --out (or pass --force)");
+  if (Exists(final_) && !IsArmbenchResult(final_) && !policy.force)
+    throw InputError(final_ + ": exists and is not an armbench result (no " + ResultMarkerName() +
+                     "); choose another --out or pass --force to replace it");
+}
+
+OutputDir::~OutputDir() {
+  if (!owner_ || committed_) return;
+  std::error_code ec;
+  fs::remove_all(tmp_, ec);
+  ReleaseTemporary(tmp_);
+}
+
+std::unique_ptr<OutputDir> OutputDir::Subdir(const std::string& name) const {
+  CheckPathComponent(name, final_ + ": subdirectory");
+  return std::unique_ptr<OutputDir>(new OutputDir(*this, name));
+}
+
+std::string OutputDir::Path(const std::string& name) const {
+  const fs::path rel = fs::path(name).lexically_normal();
+  bool inside = !rel.empty() && rel.is_relative();
+  for (const auto& part : rel) inside = inside && part != ".." && part != ".";
+  if (!inside) throw InputError(final_ + ": '" + name + "' is not a path inside the output");
+  MakeSubdirs(tmp_, rel.parent_path(), final_ + "/" + rel.parent_path().string());
+  return tmp_ + "/" + rel.string();
 }
 
 void OutputDir::WriteText(const std::string& name, const std::string& content) const {
   const std::string path = Path(name);
-  std::ofstream out(path, std::ios::binary);
-  out << content;
-  out.close();
-  if (!out) throw std::runtime_error(path + ": write failed");
+  const std::string shown = final_ + "/" + name;
+  const int fd = open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
+  if (fd < 0) throw RunFailed(shown + ": cannot write: " + Errno());
+  size_t done = 0;
+  while (done < content.size()) {
+    const ssize_t n = write(fd, content.data() + done, content.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const std::string why = n < 0 ? Errno() : "short write";
+      close(fd);
+      throw RunFailed(shown + ": cannot write: " + why);
+    }
+    done += static_cast<size_t>(n);
+  }
+  if (close(fd) != 0) throw RunFailed(shown + ": cannot write: " + Errno());
+}
+
+std::string OutputDir::NameOutputs(std::string message) const {
+  for (size_t p; (p = message.find(tmp_)) != std::string::npos;)
+    message.replace(p, tmp_.size(), final_);
+  return message;
 }
 
 void OutputDir::Commit() {
-  std::error_code ec;
-  const std::string old = final_ + ".old-" + std::to_string(getpid());
-  if (fs::exists(final_)) {
-    fs::rename(final_, old, ec);
-    if (ec) throw std::runtime_error(final_ + ": cannot replace previous results: " + ec.message());
+  ARMBENCH_DEMAND(owner_ && !committed_);
+  WriteText(ResultMarkerName(), MarkerLine());
+  // The destination may have changed during the run: the same rule as at the start.
+  const bool replace = Exists(final_);
+  if (replace && !IsArmbenchResult(final_) && !force_)
+    throw RunFailed(final_ +
+                    ": appeared during the run and is not an armbench result; results "
+                    "not written");
+  const std::string moved = final_ + ": cannot move the results into place: ";
+  if (replace) {
+    int err = 0;
+    ReleaseTemporary(tmp_, [&] {
+      if (renameat2(AT_FDCWD, tmp_.c_str(), AT_FDCWD, final_.c_str(), RENAME_EXCHANGE) != 0)
+        err = errno;
+    });
+    if (err != 0 && NotSupported(err)) {
+      // No atomic exchange on this file system: two renames, with a short window without DIR.
+      RegisterTemporary(tmp_);
+      const std::string old = tmp_ + "-old";
+      RegisterTemporary(old);
+      if (rename(final_.c_str(), old.c_str()) != 0) throw RunFailed(moved + Errno());
+      ReleaseTemporary(tmp_, [&] {
+        if (rename(tmp_.c_str(), final_.c_str()) != 0)
+          err = errno;
+        else
+          err = 0;
+      });
+      if (err != 0) throw RunFailed(moved + std::strerror(err));
+      unlink((old + "/" + ResultMarkerName()).c_str());
+      std::error_code ec;
+      fs::remove_all(old, ec);
+      ReleaseTemporary(old);
+    } else if (err != 0) {
+      RegisterTemporary(tmp_);
+      throw RunFailed(moved + std::strerror(err));
+    } else {
+      // tmp_ now holds the old result: drop its marker first, so that if this removal is cut
+      // short the leftover is recognised as a stale temporary by the next run.
+      unlink((tmp_ + "/" + ResultMarkerName()).c_str());
+      std::error_code ec;
+      fs::remove_all(tmp_, ec);
+    }
+  } else {
+    int err = 0;
+    ReleaseTemporary(tmp_, [&] {
+      if (renameat2(AT_FDCWD, tmp_.c_str(), AT_FDCWD, final_.c_str(), RENAME_NOREPLACE) != 0)
+        err = errno;
+      if (err != 0 && NotSupported(err)) err = rename(tmp_.c_str(), final_.c_str()) ? errno : 0;
+    });
+    if (err != 0) {
+      RegisterTemporary(tmp_);
+      throw RunFailed(moved + std::strerror(err));
+    }
   }
-  fs::rename(tmp_, final_, ec);
-  if (ec) throw std::runtime_error(final_ + ": cannot move results into place: " + ec.message());
   committed_ = true;
-  fs::remove_all(old, ec);
 }
 
 }  // namespace armbench

@@ -1,14 +1,16 @@
 #include "video/atomic_output.h"
 
-#include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 
 #include "core/error.h"
+#include "core/temp_paths.h"
+#include "core/temp_registry.h"
 
 namespace armbench::video {
 namespace {
@@ -19,23 +21,38 @@ namespace {
 
 }  // namespace
 
-AtomicOutput::AtomicOutput(const std::string& path)
-    : path_(path), temp_path_(path + ".tmp-" + std::to_string(getpid())) {
+AtomicOutput::AtomicOutput(const std::string& path) : path_(path) {
   if (path.empty()) CannotWrite("<output>", "empty path");
+  const std::string name = std::filesystem::path(path).filename().string();
+  if (name.empty() || name == "." || name == "..") CannotWrite(path, "is a directory");
   struct stat st;
-  if (stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) CannotWrite(path, "is a directory");
-  const int fd = open(temp_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) CannotWrite(path, std::strerror(errno));
-  close(fd);
+  if (lstat(path.c_str(), &st) == 0) {
+    if (S_ISDIR(st.st_mode)) CannotWrite(path, "is a directory");
+    if (!S_ISREG(st.st_mode)) CannotWrite(path, "exists and is not a regular file");
+  }
+  RemoveStaleTemporaries(path);
+  temp_dir_ = CreateTemporaryDir(path);
+  temp_path_ = temp_dir_ + "/" + name;
 }
 
 AtomicOutput::~AtomicOutput() {
-  if (!committed_) std::remove(temp_path_.c_str());
+  if (committed_) return;
+  std::error_code ec;
+  std::filesystem::remove_all(temp_dir_, ec);
+  ReleaseTemporary(temp_dir_);
 }
 
 void AtomicOutput::Commit() {
-  if (std::rename(temp_path_.c_str(), path_.c_str()) != 0) CannotWrite(path_, std::strerror(errno));
+  int err = 0;
+  ReleaseTemporary(temp_dir_, [&] {
+    if (std::rename(temp_path_.c_str(), path_.c_str()) != 0) err = errno;
+  });
+  if (err != 0) {
+    RegisterTemporary(temp_dir_);
+    throw RunFailed(path_ + ": cannot write: " + std::strerror(err));
+  }
   committed_ = true;
+  rmdir(temp_dir_.c_str());
 }
 
 }  // namespace armbench::video

@@ -1,6 +1,10 @@
-// Writing an output file atomically: everything goes to "<path>.tmp-<pid>" in the same
-// directory, which is renamed to <path> only when complete; on failure (the object is destroyed
-// without Commit) the temporary is removed, so <path> is either the old file or the new one.
+// Writing an output file atomically and safely: the file is written as
+// "<path>.tmp-<pid>-<random>/<name>", inside a private directory created exclusively next to
+// <path> (so no planted file or symlink can be followed, whatever the writer library opens),
+// registered for cleanup on SIGINT/SIGTERM (core/temp_registry.h), and renamed to <path> only
+// when complete. On failure (destroyed without Commit) the temporary is removed, so <path> is
+// either the old file or the new one. Stale temporaries of dead processes next to <path> are
+// removed first.
 #pragma once
 
 #include <string>
@@ -9,20 +13,22 @@ namespace armbench::video {
 
 class AtomicOutput {
  public:
-  // Creates the (empty) temporary now, so an unwritable destination is reported before any
-  // work: throws armbench::InputError "<path>: cannot write: <reason>".
+  // Creates the temporary directory now, so an unwritable destination is reported before any
+  // work: throws armbench::InputError "<path>: cannot write: <reason>"; an existing <path>
+  // must be a regular file.
   explicit AtomicOutput(const std::string& path);
   ~AtomicOutput();  // removes the temporary unless committed
   AtomicOutput(const AtomicOutput&) = delete;
   AtomicOutput& operator=(const AtomicOutput&) = delete;
 
   const std::string& path() const { return path_; }
+  // Where the writer writes; same file name (and extension) as path().
   const std::string& temp_path() const { return temp_path_; }
-  // Renames the finished temporary to path(). Throws InputError "<path>: cannot write: ...".
+  // Renames the finished temporary to path(). Throws RunFailed "<path>: cannot write: ...".
   void Commit();
 
  private:
-  std::string path_, temp_path_;
+  std::string path_, temp_dir_, temp_path_;
   bool committed_ = false;
 };
 

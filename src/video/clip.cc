@@ -25,6 +25,11 @@ namespace {
 constexpr int kQueuedFrames = 3;
 // One frame per 1 ms simulation step at most (armbench's timestep).
 constexpr double kMaxFps = 1000;
+// At least one frame per 100 simulated seconds (time base 1/fps stays representable).
+constexpr double kMinFps = 0.01;
+// 8K UHD. The software renderer needs several bytes per pixel in several buffers: 8192x8192
+// took 5.8 GB and 166 s for one still here, and 16384x16384 cannot make its framebuffer.
+constexpr long kMaxPixels = 7680L * 4320L;
 
 std::string SizeText(int width, int height) {
   return std::to_string(width) + "x" + std::to_string(height);
@@ -73,6 +78,14 @@ void RenderAndEncode(FrameRenderer& renderer, Mp4Encoder& encoder, ProgressBar& 
   if (encoder_error) std::rethrow_exception(encoder_error);
 }
 
+// The writers name the temporary; the user wants to hear about the file they asked for.
+[[noreturn]] void RethrowNamingOutput(const RunFailed& e, const AtomicOutput& output) {
+  std::string what = e.what();
+  for (size_t p; (p = what.find(output.temp_path())) != std::string::npos;)
+    what.replace(p, output.temp_path().size(), output.path());
+  throw RunFailed(what);
+}
+
 }  // namespace
 
 void ValidateClipOptions(const ClipOptions& options, const std::vector<const mjModel*>& models,
@@ -83,12 +96,14 @@ void ValidateClipOptions(const ClipOptions& options, const std::vector<const mjM
     throw InputError(at + "expected a positive width and height, got " + size);
   if (options.width % 2 != 0 || options.height % 2 != 0)
     throw InputError(at + "expected even width and height (H.264 yuv420p), got " + size);
-  if (!(options.fps > 0) || !std::isfinite(options.fps) || options.fps > kMaxFps) {
+  if (!(options.fps >= kMinFps) || !std::isfinite(options.fps) || options.fps > kMaxFps) {
     char fps[64];
     std::snprintf(fps, sizeof(fps), "%g", options.fps);
-    throw InputError(at + "expected a frame rate in (0, 1000] frames per simulated second, got " +
-                     fps);
+    throw InputError(
+        at + "expected a frame rate in [0.01, 1000] frames per simulated second, got " + fps);
   }
+  if (static_cast<long>(options.width) * options.height > kMaxPixels)
+    throw InputError(at + "expected at most 7680x4320 = 33177600 pixels, got " + size);
   const GlLimits& limits = MachineGlLimits();
   if (options.width > limits.max_width || options.height > limits.max_height)
     throw InputError(at + "expected a size of at most " + limits.Describe() + ", got " + size);
@@ -111,10 +126,14 @@ void WriteClip(const std::vector<Track>& tracks, const ClipOptions& options,
   ValidateClipOptions(options, ModelsOf(tracks), "");
   AtomicOutput output(path);  // fails now, before rendering, if the path is unwritable
   FrameRenderer renderer(tracks, options, RenderQuality::kFast);
-  Mp4Encoder encoder(output.temp_path(), options.width, options.height, options.fps);
   ProgressBar progress(path, renderer.clip_frames(), options.progress);
-  RenderAndEncode(renderer, encoder, progress);
-  encoder.Finish();
+  try {
+    Mp4Encoder encoder(output.temp_path(), options.width, options.height, options.fps);
+    RenderAndEncode(renderer, encoder, progress);
+    encoder.Finish();
+  } catch (const RunFailed& e) {
+    RethrowNamingOutput(e, output);
+  }
   output.Commit();
   progress.Finish();
 }
@@ -127,7 +146,11 @@ void WriteStill(const std::vector<Track>& tracks, const ClipOptions& options, do
   FrameRenderer renderer(tracks, options, RenderQuality::kModel);
   std::vector<unsigned char> rgb(renderer.frame_bytes());
   renderer.RenderNearest(t, rgb.data());
-  WritePng(output.temp_path(), options.width, options.height, rgb.data(), /*bottom_up=*/true);
+  try {
+    WritePng(output.temp_path(), options.width, options.height, rgb.data(), /*bottom_up=*/true);
+  } catch (const RunFailed& e) {
+    RethrowNamingOutput(e, output);
+  }
   output.Commit();
 }
 

@@ -9,9 +9,12 @@ extern "C" {
 }
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <mutex>
 #include <stdexcept>
+
+#include "core/error.h"
 
 namespace armbench::video {
 namespace {
@@ -52,6 +55,17 @@ void QuietFfmpegLog() {
 
 }  // namespace
 
+std::string ContainerForPath(const std::string& path) {
+  const size_t dot = path.find_last_of("./");
+  if (dot == std::string::npos || path[dot] != '.') return "";
+  std::string ext = path.substr(dot + 1);
+  for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  if (ext == "mp4") return "mp4";
+  if (ext == "mkv") return "matroska";
+  if (ext == "mov") return "mov";
+  return "";
+}
+
 std::string H264EncoderName() {
   const AVCodec* codec = FindH264Encoder();
   return codec ? codec->name : "";
@@ -85,6 +99,10 @@ struct Mp4Encoder::Impl {
   [[noreturn]] void Fail(const std::string& what, int code) const {
     throw std::runtime_error(path + ": " + what + ": " + AvError(code));
   }
+  // A failure to write the file (disk full, I/O error): the run failed, exit 3.
+  [[noreturn]] void FailWrite(const std::string& what, int code) const {
+    throw RunFailed(path + ": cannot write: " + what + ": " + AvError(code));
+  }
 
   // Moves every packet the encoder has ready into the file.
   void WritePackets() {
@@ -95,7 +113,7 @@ struct Mp4Encoder::Impl {
       av_packet_rescale_ts(packet, encoder->time_base, stream->time_base);
       packet->stream_index = stream->index;
       rc = av_interleaved_write_frame(format, packet);  // takes the packet's reference
-      if (rc < 0) Fail("writing", rc);
+      if (rc < 0) FailWrite("writing", rc);
     }
   }
 };
@@ -113,8 +131,11 @@ Mp4Encoder::Mp4Encoder(const std::string& path, int width, int height, double fp
                              ": this FFmpeg (libavcodec) has no H.264 encoder "
                              "(libx264 or libopenh264)");
 
-  int rc = avformat_alloc_output_context2(&I.format, nullptr, "mp4", path.c_str());
-  if (rc < 0 || !I.format) I.Fail("cannot set up the MP4 muxer", rc);
+  const std::string container = ContainerForPath(path);
+  if (container.empty())
+    throw std::runtime_error(path + ": expected a .mp4, .mkv or .mov file name");
+  int rc = avformat_alloc_output_context2(&I.format, nullptr, container.c_str(), path.c_str());
+  if (rc < 0 || !I.format) I.Fail("cannot set up the " + container + " muxer", rc);
   I.encoder = avcodec_alloc_context3(I.codec);
   if (!I.encoder) throw std::runtime_error(path + ": cannot allocate the H.264 encoder");
 
@@ -152,13 +173,14 @@ Mp4Encoder::Mp4Encoder(const std::string& path, int width, int height, double fp
   if (rc < 0) I.Fail("cannot set stream parameters", rc);
 
   rc = avio_open(&I.format->pb, path.c_str(), AVIO_FLAG_WRITE);
-  if (rc < 0) I.Fail("cannot open for writing", rc);
+  if (rc < 0) I.FailWrite("cannot open", rc);
   AVDictionary* muxer_options = nullptr;
-  // moov atom first: players can start before the whole file is read (rewrites the file once).
-  av_dict_set(&muxer_options, "movflags", "+faststart", 0);
+  // MP4/MOV: moov atom first, players can start before the whole file is read (rewrites the
+  // file once). Matroska has its index up front anyway.
+  if (container != "matroska") av_dict_set(&muxer_options, "movflags", "+faststart", 0);
   rc = avformat_write_header(I.format, &muxer_options);
   av_dict_free(&muxer_options);
-  if (rc < 0) I.Fail("cannot write the MP4 header", rc);
+  if (rc < 0) I.FailWrite("cannot write the header", rc);
   I.header_written = true;
 
   I.frame = av_frame_alloc();
@@ -198,9 +220,9 @@ void Mp4Encoder::Finish() {
   if (rc < 0) I.Fail("encoding", rc);
   I.WritePackets();
   rc = av_write_trailer(I.format);
-  if (rc < 0) I.Fail("cannot write the MP4 trailer", rc);
+  if (rc < 0) I.FailWrite("cannot write the trailer", rc);
   rc = avio_closep(&I.format->pb);
-  if (rc < 0) I.Fail("cannot close", rc);
+  if (rc < 0) I.FailWrite("cannot close", rc);
   I.finished = true;
 }
 

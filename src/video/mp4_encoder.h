@@ -1,4 +1,5 @@
-// H.264 (yuv420p) in MP4 with libavformat/libavcodec/libswscale; no external ffmpeg program.
+// H.264 (yuv420p) in MP4, Matroska or QuickTime (chosen by the file's extension: .mp4, .mkv,
+// .mov) with libavformat/libavcodec/libswscale; no external ffmpeg program.
 // Encoder: libx264 if this libavcodec has it, else libopenh264 (see mp4_encoder.cc for why).
 #pragma once
 
@@ -9,8 +10,9 @@ namespace armbench::video {
 
 class Mp4Encoder {
  public:
-  // Opens `path` (written as MP4 whatever its name) for width x height frames (even) at fps
-  // frames per second: time base 1/fps, frame k has pts k. Throws std::runtime_error.
+  // Opens `path` (its container from its extension, see ContainerForPath) for width x height
+  // frames (even) at fps frames per second: time base 1/fps, frame k has pts k. Throws
+  // RunFailed when the file cannot be written (disk full), std::runtime_error otherwise.
   Mp4Encoder(const std::string& path, int width, int height, double fps);
   ~Mp4Encoder();  // without Finish(): frees everything, the file is left incomplete
   Mp4Encoder(const Mp4Encoder&) = delete;
@@ -29,6 +31,10 @@ class Mp4Encoder {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+// libavformat's muxer for the extension of `path` (case-insensitive): "mp4" (.mp4), "matroska"
+// (.mkv), "mov" (.mov); "" for any other extension.
+std::string ContainerForPath(const std::string& path);
 
 // Name of the H.264 encoder Mp4Encoder will use, or "" if this libavcodec has none.
 std::string H264EncoderName();

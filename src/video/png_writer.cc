@@ -9,6 +9,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "core/error.h"
+
 namespace armbench::video {
 namespace {
 
@@ -59,8 +61,9 @@ void WritePng(const std::string& path, int width, int height, const unsigned cha
   if (!file) throw std::runtime_error(path + ": cannot write: " + std::strerror(errno));
   const char* error = WritePngStream(file, width, height, rows.data());
   const bool closed = std::fclose(file) == 0;
-  if (error) throw std::runtime_error(path + ": " + error);
-  if (!closed) throw std::runtime_error(path + ": cannot write: " + std::strerror(errno));
+  // Every failure after the file opened is a failure to write it (libpng: "Write Error").
+  if (error) throw RunFailed(path + ": cannot write: " + error);
+  if (!closed) throw RunFailed(path + ": cannot write: " + std::strerror(errno));
 }
 
 }  // namespace armbench::video
