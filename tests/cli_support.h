@@ -50,11 +50,12 @@ struct CliResult {
   std::string out, err;
 };
 
-// Runs `armbench <args>` (args are passed to the shell as written).
-inline CliResult RunArmbench(const std::string& args) {
+// Runs `armbench <args>` (args are passed to the shell as written), after `prefix` (e.g.
+// "cd DIR && HOME=X " or "ulimit -f 8; ").
+inline CliResult RunArmbench(const std::string& args, const std::string& prefix = "") {
   ScratchDir io;
-  const std::string cmd = std::string(ARMBENCH_EXE) + " " + args + " >" + (io / "out") + " 2>" +
-                          (io / "err") + " </dev/null";
+  const std::string cmd = prefix + std::string(ARMBENCH_EXE) + " " + args + " >" + (io / "out") +
+                          " 2>" + (io / "err") + " </dev/null";
   const int status = std::system(cmd.c_str());
   CliResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

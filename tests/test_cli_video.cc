@@ -45,6 +45,35 @@ TEST(CliVideo, ObserverRunClip) {
   EXPECT_GT(fs::file_size(dir / "er3.mp4"), 1000u);
 }
 
+// The container follows the extension (libavformat's muxer for it), never an MP4 named .mkv.
+TEST(CliVideo, ContainerFollowsTheExtension) {
+  ScratchDir dir;
+  const std::string base =
+      "run " + kScenarios + "arm3_sim1.json --set duration=0.3 --quiet --size 64x48 --out ";
+  ASSERT_EQ(RunArmbench(base + (dir / "a") + " --video " + (dir / "c.mkv")).exit_code, 0);
+  ASSERT_EQ(RunArmbench(base + (dir / "b") + " --video " + (dir / "c.mov")).exit_code, 0);
+  ASSERT_EQ(RunArmbench(base + (dir / "c") + " --video " + (dir / "c.MP4")).exit_code, 0);
+  const std::string mkv = ReadFile(dir / "c.mkv"), mov = ReadFile(dir / "c.mov"),
+                    mp4 = ReadFile(dir / "c.MP4");
+  EXPECT_EQ(mkv.substr(0, 4), "\x1a\x45\xdf\xa3");  // EBML header
+  EXPECT_EQ(mov.substr(4, 8), "ftypqt  ");          // QuickTime brand
+  EXPECT_EQ(mp4.substr(4, 4), "ftyp");
+  EXPECT_NE(mp4.substr(8, 4), "qt  ");
+}
+
+TEST(CliVideo, ValidateChecksTheScenarioVideoFields) {
+  for (const auto& [set, needle] : std::vector<std::pair<std::string, std::string>>{
+           {"video.camera=nope", "camera 'nope' not found"},
+           {"video.fps=1e-300", "expected a frame rate in [0.01, 1000]"},
+           {"video.size=16384x16384", "expected at most 7680x4320"}}) {
+    CliResult r = RunArmbench("validate " + kScenarios + "arm3_sim1.json --set " + set);
+    EXPECT_EQ(r.exit_code, 2) << set << ": " << r.err;
+    EXPECT_THAT(r.err, HasSubstr(needle));
+    EXPECT_THAT(r.err, HasSubstr("arm3_sim1.json: video"));
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+}
+
 struct BadVideo {
   const char* name;
   std::string args;
@@ -77,7 +106,23 @@ INSTANTIATE_TEST_SUITE_P(
         BadVideo{"unknown_camera", "--video DIR/a.mp4 --camera nope", "nope"},
         BadVideo{"unwritable", "--video /nonexistent-dir/a.mp4", "cannot write"},
         BadVideo{"bad_size_syntax", "--video DIR/a.mp4 --size big", "expected WIDTHxHEIGHT"},
-        BadVideo{"bad_frame_time", "--frame soon DIR/a.png", "--frame soon: expected a time"}),
+        BadVideo{"bad_frame_time", "--frame soon DIR/a.png", "--frame soon: expected a time"},
+        BadVideo{"frame_beyond_duration", "--frame 5 DIR/a.png",
+                 "--frame 5: expected a time within the run, at most 0.2 s"},
+        BadVideo{"avi_container", "--video DIR/a.avi",
+                 "a.avi: expected a file name "
+                 "ending in .mp4, .mkv or .mov"},
+        BadVideo{"no_extension", "--video DIR/clip", "expected a file name ending in .mp4"},
+        BadVideo{"size_overflow", "--video DIR/a.mp4 --size 99999999999x2",
+                 "--size 99999999999x2: expected WIDTHxHEIGHT"},
+        BadVideo{"size_trailing", "--video DIR/a.mp4 --size 640x480x2", "--size 640x480x2"},
+        BadVideo{"size_too_many_pixels", "--video DIR/a.mp4 --size 16384x16384",
+                 "--size 16384x16384: expected at most 7680x4320"},
+        BadVideo{"tiny_fps", "--video DIR/a.mp4 --fps 1e-300",
+                 "--fps 1e-300: expected a frame rate in [0.01, 1000]"},
+        BadVideo{"huge_fps", "--video DIR/a.mp4 --fps 1e400", "--fps 1e400: expected a number"},
+        BadVideo{"nan_fps", "--video DIR/a.mp4 --fps nan", "--fps nan: expected a number"},
+        BadVideo{"still_on_device", "--frame 0.1 /dev/full", "exists and is not a regular file"}),
     [](const ::testing::TestParamInfo<BadVideo>& info) { return std::string(info.param.name); });
 
 }  // namespace

@@ -93,8 +93,8 @@ ScenarioRun RunOne(Scenario scenario, const RunArgs& a, const VideoPlan& plan, O
   if (plan.wanted) opt.frames = FrameRequest{plan.options.fps};
   try {
     sr.result = RunBatch(s, opt, out);
-  } catch (const RunFailed& e) {
-    throw RunFailed(out.NameOutputs(e.what()));
+  } catch (const WriteFailed& e) {
+    throw RunFailed(out.NameOutputs(e.what()));  // the file as the user will look for it
   }
   const bool single = sr.result.children.size() == 1 && sr.result.children[0].spec.label.empty();
   if (single && sr.result.any_failed)
@@ -154,10 +154,7 @@ std::string DefaultCompareDir(const std::vector<Scenario>& all) {
   return "results/compare/" + joined;
 }
 
-}  // namespace
-
-int CommandRun(const RunArgs& a) {
-  InstallSignalCleanup();
+int RunOrFail(const RunArgs& a) {
   // Validate everything the run will need before running anything (RunBatch validates every
   // child before the first step).
   Scenario s = LoadScenario(a.scenarios.at(0), a.sets);
@@ -181,8 +178,7 @@ int CommandRun(const RunArgs& a) {
   return runs.front().result.any_failed ? kExitRunFailed : kExitOk;
 }
 
-int CommandCompare(const RunArgs& a) {
-  InstallSignalCleanup();
+int CompareOrFail(const RunArgs& a) {
   std::vector<Scenario> scenarios;
   for (const auto& f : a.scenarios) scenarios.push_back(LoadScenario(f, a.sets));
   std::vector<const Scenario*> pointers;
@@ -210,6 +206,26 @@ int CommandCompare(const RunArgs& a) {
   if (!a.quiet) std::fprintf(stderr, "armbench: results in %s\n", out.final_dir().c_str());
   for (const auto& sr : runs) PrintReport(sr);
   return failed ? kExitRunFailed : kExitOk;
+}
+
+}  // namespace
+
+int CommandRun(const RunArgs& a) {
+  InstallSignalCleanup();
+  try {
+    return RunOrFail(a);
+  } catch (const WriteFailed& e) {
+    throw RunFailed(e.what());
+  }
+}
+
+int CommandCompare(const RunArgs& a) {
+  InstallSignalCleanup();
+  try {
+    return CompareOrFail(a);
+  } catch (const WriteFailed& e) {
+    throw RunFailed(e.what());
+  }
 }
 
 int CommandValidate(const std::string& file, const std::vector<std::string>& sets) {

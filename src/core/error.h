@@ -34,6 +34,14 @@ class RunFailed : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// An output file could not be written (disk full, I/O error): exit code 3 like RunFailed, but
+// a separate type, so that a batch stops instead of recording it as one run's failure; the CLI
+// reports it as RunFailed. what(): "<file>: cannot write: <reason>".
+class WriteFailed : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 }  // namespace armbench
 
 // Invariant checks for programming errors (never for user input): print and abort.

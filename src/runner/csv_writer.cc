@@ -11,9 +11,9 @@
 namespace armbench {
 namespace {
 
-// A write error (disk full) means the run's results cannot be kept: RunFailed, exit 3.
+// A write error (disk full) means the run's results cannot be kept: exit 3.
 [[noreturn]] void CannotWrite(const std::string& path) {
-  throw RunFailed(path + ": cannot write: " + std::strerror(errno));
+  throw WriteFailed(path + ": cannot write: " + std::strerror(errno));
 }
 
 }  // namespace

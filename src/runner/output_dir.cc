@@ -51,7 +51,7 @@ void MakeSubdirs(const std::string& root, const fs::path& rel, const std::string
   for (const auto& part : rel) {
     dir += "/" + part.string();
     if (mkdir(dir.c_str(), 0777) != 0 && errno != EEXIST)
-      throw RunFailed(shown + ": cannot create directory: " + Errno());
+      throw WriteFailed(shown + ": cannot create directory: " + Errno());
   }
 }
 
@@ -100,7 +100,7 @@ OutputDir::OutputDir(const std::string& final_dir, const OutputPolicy& policy) {
 OutputDir::OutputDir(const OutputDir& parent, const std::string& subdir)
     : final_(parent.final_ + "/" + subdir), tmp_(parent.tmp_ + "/" + subdir), owner_(false) {
   if (mkdir(tmp_.c_str(), 0777) != 0 && errno != EEXIST)
-    throw RunFailed(final_ + ": cannot create directory: " + Errno());
+    throw WriteFailed(final_ + ": cannot create directory: " + Errno());
 }
 
 void OutputDir::CheckDestination(const OutputPolicy& policy) const {
@@ -153,7 +153,7 @@ void OutputDir::WriteText(const std::string& name, const std::string& content) c
   const std::string path = Path(name);
   const std::string shown = final_ + "/" + name;
   const int fd = open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
-  if (fd < 0) throw RunFailed(shown + ": cannot write: " + Errno());
+  if (fd < 0) throw WriteFailed(shown + ": cannot write: " + Errno());
   size_t done = 0;
   while (done < content.size()) {
     const ssize_t n = write(fd, content.data() + done, content.size() - done);
@@ -161,11 +161,11 @@ void OutputDir::WriteText(const std::string& name, const std::string& content) c
     if (n <= 0) {
       const std::string why = n < 0 ? Errno() : "short write";
       close(fd);
-      throw RunFailed(shown + ": cannot write: " + why);
+      throw WriteFailed(shown + ": cannot write: " + why);
     }
     done += static_cast<size_t>(n);
   }
-  if (close(fd) != 0) throw RunFailed(shown + ": cannot write: " + Errno());
+  if (close(fd) != 0) throw WriteFailed(shown + ": cannot write: " + Errno());
 }
 
 std::string OutputDir::NameOutputs(std::string message) const {

@@ -41,9 +41,9 @@ class OutputDir {
   // Path of a file inside the (temporary) directory; its subdirectories are created. `name` is
   // relative and has no '.'/'..' components.
   std::string Path(const std::string& name) const;
-  // Writes a new file; a write error (disk full) throws RunFailed naming DIR/name (exit 3).
+  // Writes a new file; a write error (disk full) throws WriteFailed naming DIR/name (exit 3).
   void WriteText(const std::string& name, const std::string& content) const;
-  // Throws RunFailed when the results cannot be put in place.
+  // Throws RunFailed when the results cannot be put in place, WriteFailed for the marker.
   void Commit();
   const std::string& final_dir() const { return final_; }
   // `message` with the temporary's path replaced by the final one (for errors of writers that

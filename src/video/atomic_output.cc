@@ -49,7 +49,7 @@ void AtomicOutput::Commit() {
   });
   if (err != 0) {
     RegisterTemporary(temp_dir_);
-    throw RunFailed(path_ + ": cannot write: " + std::strerror(err));
+    throw WriteFailed(path_ + ": cannot write: " + std::strerror(err));
   }
   committed_ = true;
   rmdir(temp_dir_.c_str());

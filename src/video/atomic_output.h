@@ -24,7 +24,7 @@ class AtomicOutput {
   const std::string& path() const { return path_; }
   // Where the writer writes; same file name (and extension) as path().
   const std::string& temp_path() const { return temp_path_; }
-  // Renames the finished temporary to path(). Throws RunFailed "<path>: cannot write: ...".
+  // Renames the finished temporary to path(). Throws WriteFailed "<path>: cannot write: ...".
   void Commit();
 
  private:

@@ -79,11 +79,11 @@ void RenderAndEncode(FrameRenderer& renderer, Mp4Encoder& encoder, ProgressBar& 
 }
 
 // The writers name the temporary; the user wants to hear about the file they asked for.
-[[noreturn]] void RethrowNamingOutput(const RunFailed& e, const AtomicOutput& output) {
+[[noreturn]] void RethrowNamingOutput(const WriteFailed& e, const AtomicOutput& output) {
   std::string what = e.what();
   for (size_t p; (p = what.find(output.temp_path())) != std::string::npos;)
     what.replace(p, output.temp_path().size(), output.path());
-  throw RunFailed(what);
+  throw WriteFailed(what);
 }
 
 }  // namespace
@@ -131,7 +131,7 @@ void WriteClip(const std::vector<Track>& tracks, const ClipOptions& options,
     Mp4Encoder encoder(output.temp_path(), options.width, options.height, options.fps);
     RenderAndEncode(renderer, encoder, progress);
     encoder.Finish();
-  } catch (const RunFailed& e) {
+  } catch (const WriteFailed& e) {
     RethrowNamingOutput(e, output);
   }
   output.Commit();
@@ -148,7 +148,7 @@ void WriteStill(const std::vector<Track>& tracks, const ClipOptions& options, do
   renderer.RenderNearest(t, rgb.data());
   try {
     WritePng(output.temp_path(), options.width, options.height, rgb.data(), /*bottom_up=*/true);
-  } catch (const RunFailed& e) {
+  } catch (const WriteFailed& e) {
     RethrowNamingOutput(e, output);
   }
   output.Commit();

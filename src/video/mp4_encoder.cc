@@ -101,7 +101,7 @@ struct Mp4Encoder::Impl {
   }
   // A failure to write the file (disk full, I/O error): the run failed, exit 3.
   [[noreturn]] void FailWrite(const std::string& what, int code) const {
-    throw RunFailed(path + ": cannot write: " + what + ": " + AvError(code));
+    throw WriteFailed(path + ": cannot write: " + what + ": " + AvError(code));
   }
 
   // Moves every packet the encoder has ready into the file.

@@ -12,7 +12,7 @@ class Mp4Encoder {
  public:
   // Opens `path` (its container from its extension, see ContainerForPath) for width x height
   // frames (even) at fps frames per second: time base 1/fps, frame k has pts k. Throws
-  // RunFailed when the file cannot be written (disk full), std::runtime_error otherwise.
+  // WriteFailed when the file cannot be written (disk full), std::runtime_error otherwise.
   Mp4Encoder(const std::string& path, int width, int height, double fps);
   ~Mp4Encoder();  // without Finish(): frees everything, the file is left incomplete
   Mp4Encoder(const Mp4Encoder&) = delete;

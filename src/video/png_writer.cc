@@ -62,8 +62,8 @@ void WritePng(const std::string& path, int width, int height, const unsigned cha
   const char* error = WritePngStream(file, width, height, rows.data());
   const bool closed = std::fclose(file) == 0;
   // Every failure after the file opened is a failure to write it (libpng: "Write Error").
-  if (error) throw RunFailed(path + ": cannot write: " + error);
-  if (!closed) throw RunFailed(path + ": cannot write: " + std::strerror(errno));
+  if (error) throw WriteFailed(path + ": cannot write: " + error);
+  if (!closed) throw WriteFailed(path + ": cannot write: " + std::strerror(errno));
 }
 
 }  // namespace armbench::video
