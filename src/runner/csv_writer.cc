@@ -7,8 +7,9 @@
 #include <cerrno>
 #include <charconv>
 #include <cstring>
-#include <stdexcept>
 #include <vector>
+
+#include "core/error.h"
 
 namespace armbench {
 namespace {
@@ -22,7 +23,7 @@ class BufferedFile {
  public:
   explicit BufferedFile(const std::string& path)
       : path_(path), fd_(::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644)) {
-    if (fd_ < 0) Fail("cannot open for writing");
+    if (fd_ < 0) Fail();
     buffer_.resize(kBufferBytes);
   }
   ~BufferedFile() {
@@ -43,7 +44,7 @@ class BufferedFile {
     Flush();
     const int fd = fd_;
     fd_ = -1;
-    if (::close(fd) != 0) Fail("write failed");
+    if (::close(fd) != 0) Fail();
   }
 
  private:
@@ -53,14 +54,19 @@ class BufferedFile {
     while (left > 0) {
       const ssize_t w = ::write(fd_, p, left);
       if (w < 0 && errno == EINTR) continue;
-      if (w <= 0) Fail("write failed");
+      if (w < 0) Fail();
+      if (w == 0) {
+        errno = ENOSPC;
+        Fail();
+      }
       p += w;
       left -= static_cast<size_t>(w);
     }
     used_ = 0;
   }
-  [[noreturn]] void Fail(const char* what) const {
-    throw std::runtime_error(path_ + ": " + what + " (" + std::strerror(errno) + ")");
+  // A write error (disk full) means the run's results cannot be kept: exit 3 (WriteFailed).
+  [[noreturn]] void Fail() const {
+    throw WriteFailed(path_ + ": cannot write: " + std::strerror(errno));
   }
 
   std::string path_;
