@@ -50,11 +50,11 @@ struct CliResult {
   std::string out, err;
 };
 
-// Runs `armbench <args>` (args are passed to the shell as written).
-inline CliResult RunArmbench(const std::string& args) {
+// Runs `armbench <args>` (args are passed to the shell as written), in `cwd` when given.
+inline CliResult RunArmbench(const std::string& args, const std::string& cwd = "") {
   ScratchDir io;
-  const std::string cmd = std::string(ARMBENCH_EXE) + " " + args + " >" + (io / "out") + " 2>" +
-                          (io / "err") + " </dev/null";
+  const std::string cmd = (cwd.empty() ? "" : "cd " + cwd + " && ") + std::string(ARMBENCH_EXE) +
+                          " " + args + " >" + (io / "out") + " 2>" + (io / "err") + " </dev/null";
   const int status = std::system(cmd.c_str());
   CliResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

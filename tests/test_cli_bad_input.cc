@@ -4,7 +4,12 @@
 #include <gtest/gtest.h>
 #include "build_info.h"
 
+#include <sys/stat.h>
+
 #include <filesystem>
+#include <map>
+#include <tuple>
+#include <vector>
 
 #include "cli_support.h"
 
@@ -22,17 +27,38 @@ const std::string kModels = std::string(ARMBENCH_SOURCE_DIR) + "/models";
 // A valid arm3 scenario body with one field replaced or added by `extra` (raw JSON members).
 std::string Scenario(const std::string& extra, bool with_duration = true) {
   return std::string("{\"model\": \"") + kModels + "/arm3.xml\"," +
-         (with_duration ? "\"duration\": 0.1," : "") +
+         (with_duration ? "\"duration\": 0.6," : "") +
          "\"reference\": {\"kind\": \"setpoint\", \"q\": [1, 1, 1]}," + extra + "}";
 }
 
 struct Case {
   const char* name;
   std::string scenario;  // file content ("" = do not write a file)
-  std::string args;      // after "run <file>"
+  std::string args;      // after "run <file>"; "$DIR" is replaced by the scratch directory
   std::string expected;  // substring of the one stderr line
   int code = 2;
+  void (*setup)(const ScratchDir&) = nullptr;  // extra files (a FIFO, a directory, ...)
 };
+
+// Every entry under `root` with its size and modification time: "nothing outside the output
+// directory touched" means this is the same before and after a failed run.
+std::map<std::string, std::string> Snapshot(const std::filesystem::path& root) {
+  std::map<std::string, std::string> entries;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(root)) {
+    struct stat st;
+    lstat(e.path().c_str(), &st);
+    entries[e.path().string()] = std::to_string(st.st_mode) + " " + std::to_string(st.st_size) +
+                                 " " + std::to_string(st.st_mtim.tv_sec) + "." +
+                                 std::to_string(st.st_mtim.tv_nsec);
+  }
+  return entries;
+}
+
+std::string Replace(std::string s, const std::string& from, const std::string& to) {
+  for (size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size()))
+    s.replace(at, from.size(), to);
+  return s;
+}
 
 class BadInput : public ::testing::TestWithParam<Case> {};
 
@@ -41,15 +67,46 @@ TEST_P(BadInput, OneLineAndExitCode) {
   ScratchDir dir;
   const std::string file = dir / "x.json";
   if (!c.scenario.empty()) WriteFile(file, c.scenario);
+  if (c.setup) c.setup(dir);
+  const auto before = Snapshot(dir.path());
   const std::string out = dir / "out";
-  CliResult r = RunArmbench("run " + file + " --out " + out + " " + c.args);
+  CliResult r = RunArmbench("run " + file + " --out " + out + " " +
+                            Replace(c.args, "$DIR", dir.path().string()));
   EXPECT_EQ(r.exit_code, c.code) << r.err;
   EXPECT_THAT(r.err, HasSubstr(c.expected));
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_THAT(r.err, ::testing::StartsWith("armbench: ")) << r.err;
   EXPECT_FALSE(std::filesystem::exists(out)) << "a failed run must not leave results";
-  for (const auto& e : std::filesystem::directory_iterator(dir.path()))
-    EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
+  EXPECT_EQ(Snapshot(dir.path()), before) << "a failed run must not touch anything else";
 }
+
+// Building blocks of the malformed inputs below.
+std::string Repeat(const std::string& s, int n) {
+  std::string r;
+  for (int i = 0; i < n; ++i) r += s;
+  return r;
+}
+std::string Range(int n) {
+  std::string r;
+  for (int i = 0; i < n; ++i) r += (i ? "," : "") + std::to_string(i);
+  return r;
+}
+const std::string kVariants =
+    ", \"variants\": [{\"name\": \"a\", \"set\": {\"controller\": {\"kind\": \"sofpd_s\"}}}]";
+std::string WithVariantName(const std::string& json_name) {
+  return Scenario(std::string("\"controller\": {\"kind\": \"sofpd_s\"}") +
+                  ", \"variants\": [{\"name\": " + json_name + ", \"set\": {}}]");
+}
+std::string WithAxis(const std::string& axis_members) {
+  return Scenario(std::string("\"controller\": {\"kind\": \"sofpd_s\"}") +
+                  ", \"sweep\": {\"axes\": [{" + axis_members + "}]}");
+}
+std::string WithObserverId(const std::string& json_id) {
+  return Scenario(std::string("\"controller\": {\"kind\": \"sofpd_s\"}") +
+                  ", \"observers\": [{\"kind\": \"stsmo\", \"id\": " + json_id + "}]");
+}
+void MakeFifo(const ScratchDir& dir) { mkfifo((dir / "fifo.xml").c_str(), 0644); }
+void MakeDirectory(const ScratchDir& dir) { std::filesystem::create_directory(dir / "dir.xml"); }
 
 const std::string kCtl = "\"controller\": {\"kind\": \"sofpd_s\"}";
 
@@ -89,7 +146,7 @@ INSTANTIATE_TEST_SUITE_P(
              "x.json: observers[1].id: duplicate observer id \"stsmo\""},
         Case{"nan_like_gain", Scenario("\"controller\": {\"kind\": \"sofpd_s\", \"a1\": 1.5}"), "",
              "x.json: controller.a1: expected a number in (0, 1), got 1.5"},
-        Case{"wrong_type", Scenario(kCtl + ", \"duration\": \"long\""), "",
+        Case{"wrong_type", Scenario(kCtl + ", \"duration\": \"long\"", false), "",
              "x.json: duration: expected a number > 0, got \"long\""},
         Case{"set_unknown_path", Scenario(kCtl), "--set controler.kp=1",
              "--set controler.kp=1: controler: unknown field"},
@@ -103,7 +160,188 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"diverged_run",
              Scenario("\"controller\": {\"kind\": \"pd_gravity\", \"kp\": 1e9, \"kd\": 1e7}, "
                       "\"plant\": {\"torque_limit\": \"ignore\"}"),
-             "", "x.json: run failed at t = ", 3}),
+             "", "x.json: run failed at t = ", 3},
+        // Names become path components: one alphabet, checked at load (names.h).
+        Case{"name_climbs_out", Scenario(kCtl + ", \"name\": \"../../src\""), "",
+             "x.json: name: expected a name of 1..200 characters from [A-Za-z0-9._+=-]"},
+        Case{"name_dot", Scenario(kCtl + ", \"name\": \".\""), "", "x.json: name: expected a name"},
+        Case{"name_empty", Scenario(kCtl + ", \"name\": \"\""), "", "which is empty"},
+        Case{"name_slash", Scenario(kCtl + ", \"name\": \"a/b\""), "", "which contains '/'"},
+        Case{"name_tab", Scenario(kCtl + ", \"name\": \"a\\tb\""), "", "contains byte 0x09"},
+        Case{"name_bel", Scenario(kCtl + ", \"name\": \"a\\u0007\""), "", "contains byte 0x07"},
+        Case{"name_leading_dash", Scenario(kCtl + ", \"name\": \"-rf\""), "",
+             "which starts with '-'"},
+        Case{"name_too_long", Scenario(kCtl + ", \"name\": \"" + Repeat("n", 300) + "\""), "",
+             "which has 300 characters (at most 200)"},
+        Case{"name_non_ascii", Scenario(kCtl + ", \"name\": \"caf\u00e9\""), "",
+             "contains byte 0xc3"},
+        Case{"set_name_climbs_out", Scenario(kCtl), "--set name=../../src",
+             "--set name=../../src: name: expected a name"},
+        Case{"variant_name_too_long", WithVariantName("\"" + Repeat("v", 300) + "\""), "",
+             "x.json: variants[0].name: expected a name of 1..100 characters"},
+        Case{"variant_name_dotdot", WithVariantName("\"..\""), "",
+             "x.json: variants[0].name: expected a name"},
+        Case{"variant_name_tab", WithVariantName("\"a\\tb\""), "",
+             "x.json: variants[0].name: expected a name"},
+        Case{"variant_name_not_string", WithVariantName("3"), "",
+             "x.json: variants[0].name: expected a string"},
+        Case{"variant_duplicate_name",
+             Scenario(kCtl + ", \"variants\": [{\"name\": \"a\", \"set\": {}}, {\"name\": "
+                             "\"a\", \"set\": {}}]"),
+             "", "x.json: variants[1].name: duplicate variant name \"a\""},
+        Case{"variant_set_not_object",
+             Scenario(kCtl + ", \"variants\": [{\"name\": \"a\", \"set\": 3}]"), "",
+             "x.json: variants[0].set: expected an object"},
+        Case{"variant_unknown_member",
+             Scenario(kCtl + ", \"variants\": [{\"name\": \"a\", \"set\": {}, \"sett\": 1}]"), "",
+             "x.json: variants[0].sett: unknown field"},
+        Case{"variants_empty", Scenario(kCtl + ", \"variants\": []"), "",
+             "x.json: variants: expected a non-empty array"},
+        Case{"variant_sets_unknown_field",
+             Scenario(kCtl + ", \"variants\": [{\"name\": \"a\", \"set\": {\"controler\": 1}}]"),
+             "", "variants a: controler: unknown field"},
+        Case{"observer_id_slash", WithObserverId("\"a/b\""), "",
+             "x.json: observers[0].id: expected a name"},
+        Case{"observer_id_bel", WithObserverId("\"a\\u0007\""), "",
+             "x.json: observers[0].id: expected a name"},
+        Case{"observer_id_comma", WithObserverId("\"a,b\""), "", "which contains ','"},
+        Case{"axis_name_climbs_out", Scenario(kCtl),
+             "--set 'sweep={\"axes\":[{\"name\":\"../../escaped\",\"paths\":[\"seed\"],"
+             "\"values\":[1]}]}'",
+             "sweep.axes[0].name: expected a name"},
+        Case{"axis_label_slash",
+             WithAxis("\"name\": \"s\", \"paths\": [\"seed\"], \"values\": [1], \"labels\": "
+                      "[\"a/b\"]"),
+             "", "x.json: sweep.axes[0].labels[0]: expected a name"},
+        Case{"axis_labels_wrong_count",
+             WithAxis("\"name\": \"s\", \"paths\": [\"seed\"], \"values\": [1, 2], \"labels\": "
+                      "[\"a\"]"),
+             "", "x.json: sweep.axes[0].labels: expected an array of 2 names"},
+        Case{"axis_duplicate_values",
+             WithAxis("\"name\": \"s\", \"paths\": [\"seed\"], \"values\": [1, 2, 1]"), "",
+             "x.json: sweep.axes[0].values[2]: duplicate value 1"},
+        Case{"axis_duplicate_labels",
+             WithAxis("\"name\": \"s\", \"paths\": [\"seed\"], \"values\": [1, 2], \"labels\": "
+                      "[\"x\", \"x\"]"),
+             "", "x.json: sweep.axes[0].labels[1]: duplicate label \"x\""},
+        Case{"axis_derived_labels_collide",
+             WithAxis("\"name\": \"d\", \"paths\": [\"description\"], \"values\": [\"a b\", "
+                      "\"a/b\"]"),
+             "", "x.json: sweep.axes[0].values[1]: duplicate label \"a_b\""},
+        Case{"axis_value_label_too_long",
+             WithAxis("\"name\": \"d\", \"paths\": [\"description\"], \"values\": [\"" +
+                      Repeat("x", 150) + "\"]"),
+             "", "x.json: sweep.axes[0].values[0] (its label): expected a name"},
+        Case{"axis_duplicate_names",
+             Scenario(kCtl + ", \"sweep\": {\"axes\": [{\"name\": \"s\", \"paths\": [\"seed\"], "
+                             "\"values\": [1]}, {\"name\": \"s\", \"paths\": [\"duration\"], "
+                             "\"values\": [0.1]}]}"),
+             "", "x.json: sweep.axes[1].name: duplicate axis name \"s\""},
+        Case{"sweep_too_many_combinations", Scenario(kCtl),
+             "--set 'sweep.axes=[{\"name\":\"a\",\"paths\":[\"seed\"],\"values\":[" + Range(1000) +
+                 "]},{\"name\":\"b\",\"paths\":[\"seed\"],\"values\":[" + Range(1000) + "]}]'",
+             "sweep.axes[1].values: expected at most 100000 sweep combinations"},
+        Case{"sweep_and_variants",
+             Scenario(kCtl + kVariants +
+                      ", \"sweep\": {\"axes\": [{\"name\": \"s\", \"paths\": [\"seed\"], "
+                      "\"values\": [1]}]}"),
+             "", "x.json: sweep: expected either variants or sweep, not both"},
+        Case{"sweep_unknown_member", Scenario(kCtl + ", \"sweep\": {\"axes\": [], \"axis\": 1}"),
+             "", "x.json: sweep.axis: unknown field"},
+        Case{"set_shadows_sweep_axis",
+             WithAxis("\"name\": \"s\", \"paths\": [\"seed\"], \"values\": [1, 2]"), "--set seed=3",
+             "--set seed=3: sets what sweep axis \"s\" (sweep.axes[0]) varies"},
+        // Zero-step runs, empty windows, integers out of range.
+        Case{"zero_steps", Scenario(kCtl), "--set duration=1e-4",
+             "duration: expected a run of at least 2 steps"},
+        Case{"huge_timestep", Scenario(kCtl + ", \"timestep\": 1e308"), "",
+             "x.json: duration: expected a run of at least 2 steps"},
+        Case{"too_many_steps", Scenario(kCtl), "--set duration=1e12",
+             "duration: expected at most 100000000 steps"},
+        Case{"record_too_large", Scenario(kCtl), "--set duration=1e5",
+             "duration: expected a run whose record fits in 4 GiB"},
+        Case{"number_overflow", Scenario(kCtl + ", \"duration\": 1e999", false), "",
+             "x.json: invalid JSON: number overflow"},
+        Case{"empty_metrics_window", Scenario(kCtl + ", \"metrics\": {\"from\": 0.6}"), "",
+             "x.json: metrics.from: expected the start of the metrics window before the last step"},
+        Case{"metrics_window_beyond_run", Scenario(kCtl + ", \"metrics\": {\"from\": 1e300}"), "",
+             "x.json: metrics.from: expected the start"},
+        Case{"log_every_overflows_int", Scenario(kCtl + ", \"log\": {\"every\": 3e9}"), "",
+             "x.json: log.every: expected an integer in [1, 100000000], got 3000000000"},
+        Case{"control_period_overflows_int", Scenario(kCtl + ", \"control_period_steps\": 3e9"), "",
+             "x.json: control_period_steps: expected an integer in [1, 100000000]"},
+        Case{"seed_beyond_uint64", Scenario(kCtl + ", \"seed\": 18446744073709551616"), "",
+             "x.json: seed: expected an integer in [0, 9007199254740991]"},
+        Case{"seed_max_uint64", Scenario(kCtl + ", \"seed\": 18446744073709551615"), "",
+             "x.json: seed: expected an integer in [0, 9007199254740991]"},
+        Case{"seed_negative", Scenario(kCtl + ", \"seed\": -1"), "", "x.json: seed: expected"},
+        Case{"seed_fraction", Scenario(kCtl + ", \"seed\": 1.5"), "", "x.json: seed: expected"},
+        Case{"set_index_beyond_long", Scenario(kCtl),
+             "--set 'observers[99999999999999999999].k1=1'", "is too large"},
+        Case{"set_index_out_of_range", Scenario(kCtl + ", \"observers\": []"),
+             "--set 'observers[3].k1=1'", "observers[3]: index out of range"},
+        // Malformed JSON and text.
+        Case{"set_invalid_utf8", Scenario(kCtl), "--set \"description=$(printf '\\377\\376')\"",
+             "expected UTF-8 text"},
+        Case{"file_invalid_utf8", Scenario(kCtl + ", \"description\": \"\xff\""), "",
+             "x.json: invalid JSON"},
+        Case{"deep_nesting",
+             Scenario(kCtl + ", \"description\": " + Repeat("{\"a\":", 35000) + "1" +
+                      Repeat("}", 35000)),
+             "", "x.json: invalid JSON: nesting deeper than 64 levels"},
+        Case{"deep_nesting_in_set", Scenario(kCtl),
+             "--set 'description=" + Repeat("[", 100) + Repeat("]", 100) + "'",
+             "nesting deeper than 64 levels"},
+        Case{"duplicate_key", Scenario(kCtl + ", \"duration\": 0.2"), "",
+             "x.json: invalid JSON: duplicate key \"duration\""},
+        Case{"duplicate_nested_key",
+             Scenario("\"controller\": {\"kind\": \"sofpd_s\", \"kind\": \"sopd\"}"), "",
+             "x.json: invalid JSON: duplicate key \"kind\""},
+        Case{"duplicate_key_in_set", Scenario(kCtl),
+             "--set 'controller={\"kind\":\"sopd\",\"kind\":\"sofpd\"}'", "duplicate key \"kind\""},
+        Case{"top_level_array", "[1, 2]", "", "x.json: expected a JSON object at the top level"},
+        Case{"empty_file", " ", "", "x.json: invalid JSON"},
+        Case{"scenario_is_directory", "", "", "x.json: expected a scenario file", 2,
+             [](const ScratchDir& d) { std::filesystem::create_directory(d / "x.json"); }},
+        // Resources and shapes.
+        Case{"too_many_observers",
+             Scenario(kCtl + ", \"observers\": [" + Repeat("{\"kind\": \"stsmo\"},", 32) +
+                      "{\"kind\": \"stsmo\"}]"),
+             "", "x.json: observers: expected at most 32 observers, got 33"},
+        Case{"observers_not_array", Scenario(kCtl + ", \"observers\": {}"), "",
+             "x.json: observers: expected an array"},
+        Case{"provenance_not_object", Scenario(kCtl + ", \"provenance\": \"x\""), "",
+             "x.json: provenance: expected an object"},
+        Case{"model_is_fifo",
+             "{\"model\": \"fifo.xml\", \"duration\": 0.1, \"reference\": {\"kind\": \"setpoint\", "
+             "\"q\": [1, 1, 1]}, " +
+                 kCtl + "}",
+             "", "x.json: model: cannot load model", 2, MakeFifo},
+        Case{"model_is_directory",
+             "{\"model\": \"dir.xml\", \"duration\": 0.1, \"reference\": {\"kind\": \"setpoint\", "
+             "\"q\": [1, 1, 1]}, " +
+                 kCtl + "}",
+             "", "expected a regular file", 2, MakeDirectory},
+        Case{"report_sweep_on_variants", Scenario(kCtl + kVariants), "--set report=sweep",
+             "--set report=sweep: report: sweep needs a sweep (sweep.axes); this scenario has "
+             "variants"},
+        Case{"report_controller_study_single_run", Scenario(kCtl), "--set report=controller_study",
+             "report: controller_study needs variants"},
+        Case{"report_table2_without_observers", Scenario(kCtl), "--set report=observer_table2",
+             "report: observer_table2 needs a linear and an stsmo observer in every run"},
+        Case{"report_controller_study_sinusoid",
+             Scenario(kCtl + kVariants + ", \"report\": \"controller_study\""),
+             "--set 'variants[0].set.reference={\"kind\":\"sinusoid\",\"amplitude\":[[1],[1],[1]],"
+             "\"frequency_hz\":[[1],[1],[1]],\"phase\":[[0],[0],[0]]}'",
+             "report: controller_study needs a setpoint reference in every variant"},
+        Case{"video_size_overflow", Scenario(kCtl + ", \"video\": {\"size\": \"99999999999x2\"}"),
+             "", "x.json: video.size: expected WIDTHxHEIGHT"},
+        Case{"video_size_negative", Scenario(kCtl + ", \"video\": {\"size\": \"-2x2\"}"), "",
+             "x.json: video.size: expected WIDTHxHEIGHT"},
+        Case{"unknown_integrator", Scenario(kCtl + ", \"integrator\": \"rk4\""), "",
+             "x.json: integrator: expected one of"},
+        Case{"unknown_torque_limit", Scenario(kCtl + ", \"plant\": {\"torque_limit\": \"x\"}"), "",
+             "x.json: plant.torque_limit: expected one of: clamp, ignore"}),
     [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.name); });
 
 TEST(BadModel, NotAnArm) {
@@ -120,6 +358,26 @@ TEST(BadModel, NotAnArm) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("x.json: model"));
   EXPECT_THAT(r.err, HasSubstr("hinge"));
+}
+
+// The issue's reports on committed scenarios: a report the scenario's shape cannot feed is one
+// line and exit 2 (was exit 1, and exit 0 printing nothing), before anything runs.
+TEST(CommittedScenarios, ReportMustMatchTheShape) {
+  const std::string dir = std::string(ARMBENCH_SOURCE_DIR) + "/scenarios/";
+  ScratchDir out;
+  for (const auto& [file, set, expected] :
+       std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"arm3_sim2.json", "report=sweep", "report: sweep needs a sweep"},
+           {"er3_table2.json", "report=controller_study",
+            "report: controller_study needs variants"},
+           {"arm3_sim2.json", "duration=1e-4", "duration: expected a run of at least 2 steps"}}) {
+    CliResult r =
+        RunArmbench("run " + dir + file + " --set " + set + " --out " + (out / "o") + " --quiet");
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_THAT(r.err, HasSubstr(expected));
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(out / "o"));
+  }
 }
 
 TEST(Validate, AcceptsEveryCommittedScenario) {

@@ -39,7 +39,8 @@ TEST(CliVideo, RenderingDoesNotChangeResults) {
 TEST(CliVideo, ObserverRunClip) {
   ScratchDir dir;
   CliResult r =
-      RunArmbench("run " + kScenarios + "er3_table2.json --set duration=0.5 --quiet --out " +
+      RunArmbench("run " + kScenarios +
+                  "er3_table2.json --set duration=0.5 --set metrics.from=0 --quiet --out " +
                   (dir / "o") + " --video " + (dir / "er3.mp4") + " --camera front --fps 20");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_GT(fs::file_size(dir / "er3.mp4"), 1000u);

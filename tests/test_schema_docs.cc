@@ -33,6 +33,28 @@ TEST(SchemaDocs, EveryFieldIsDocumented) {
         << (*it)[1].str() << " is documented but not in the schema";
 }
 
+// Each field's row says what the validator enforces: default, type (with its bounds) and
+// meaning, exactly as `armbench list --schema` prints them from the same table.
+TEST(SchemaDocs, EveryRowMatchesTheSchema) {
+  const std::string doc =
+      armbench::testing::ReadFile(std::string(ARMBENCH_SOURCE_DIR) + "/docs/scenario.md");
+  for (const auto& section : ScenarioSchema()) {
+    for (const auto& f : section.fields) {
+      const std::string path = section.path.empty() ? f.name : section.path + "." + f.name;
+      std::string def = f.default_value.is_null() ? (f.optional ? "(derived)" : "(required)")
+                                                  : f.default_value.dump();
+      std::string type = DescribeSpec(f);
+      if (!f.choices.empty()) {
+        type = "one of:";
+        for (const auto& c : f.choices) type += " " + c;
+      }
+      const std::string row =
+          "| `" + path + "` | `" + def + "` | " + type + " | " + f.meaning + " |";
+      EXPECT_NE(doc.find(row), std::string::npos) << "docs/scenario.md lacks the row\n" << row;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace armbench
 

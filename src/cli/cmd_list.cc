@@ -18,7 +18,7 @@ std::string DefaultText(const ParamSpec& p) {
 
 void PrintParams(const std::vector<ParamSpec>& params) {
   for (const auto& p : params) {
-    std::string type = DescribeRule(p.kind, p.rule);
+    std::string type = DescribeSpec(p);
     if (!p.choices.empty()) {
       type = "one of:";
       for (const auto& c : p.choices) type += " " + c;

@@ -1,5 +1,7 @@
 #include "model/arm_model.h"
 
+#include <sys/stat.h>
+
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -11,6 +13,13 @@ namespace armbench {
 
 MjModelPtr LoadMjcf(const std::string& path, const std::string& origin) {
   InstallMujocoHooks();
+  // mj_loadXML would block forever on a FIFO and fail obscurely on a directory.
+  struct stat st;
+  if (stat(path.c_str(), &st) != 0)
+    throw InputError(origin + ": cannot load model '" + path + "': no such file");
+  if (!S_ISREG(st.st_mode))
+    throw InputError(origin + ": cannot load model '" + path +
+                     "': expected a regular file (not a directory, FIFO or device)");
   char err[1024] = "";
   mjModel* m = nullptr;
   try {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "core/error.h"
 
@@ -56,10 +57,19 @@ std::string RuleText(ParamRule rule) {
   return "a number";
 }
 
+std::string RuleText(ParamRule rule, double max) {
+  if (!std::isfinite(max)) return RuleText(rule);
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.17g", max);
+  if (rule == ParamRule::kPositiveInt) return std::string("an integer in [1, ") + buf + "]";
+  if (rule == ParamRule::kNonNegativeInt) return std::string("an integer in [0, ") + buf + "]";
+  return RuleText(rule) + " and <= " + buf;
+}
+
 double CheckNumber(const nlohmann::json& v, ParamRule rule, const std::string& file,
-                   const std::string& path) {
-  if (!v.is_number() || !RuleHolds(rule, v.get<double>()))
-    throw InputError(file, path, "expected " + RuleText(rule) + ", got " + Dump(v));
+                   const std::string& path, double max = HUGE_VAL) {
+  if (!v.is_number() || !RuleHolds(rule, v.get<double>()) || !(v.get<double>() <= max))
+    throw InputError(file, path, "expected " + RuleText(rule, max) + ", got " + Dump(v));
   return v.get<double>();
 }
 
@@ -81,6 +91,11 @@ std::string DescribeRule(ParamKind kind, ParamRule rule) {
       return "per-joint rows (n arrays of equal length), each entry " + RuleText(rule);
   }
   return "";
+}
+
+std::string DescribeSpec(const ParamSpec& spec) {
+  if (spec.kind == ParamKind::kNumber) return RuleText(spec.rule, spec.max);
+  return DescribeRule(spec.kind, spec.rule);
 }
 
 double ParamValues::Number(const std::string& name) const {
@@ -134,7 +149,7 @@ ParamValues ParseParams(const std::vector<ParamSpec>& specs, const nlohmann::jso
     if (v.is_null()) throw InputError(file, p, "required field is missing");
     switch (s.kind) {
       case ParamKind::kNumber:
-        out.numbers_[s.name] = CheckNumber(v, s.rule, file, p);
+        out.numbers_[s.name] = CheckNumber(v, s.rule, file, p, s.max);
         out.resolved_[s.name] = v;
         break;
       case ParamKind::kVector: {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -40,6 +41,8 @@ struct ParamSpec {
   // When true and default_value is null, the parameter may be absent: ParamValues::Has() is
   // false and the plugin derives it (e.g. a2 = (a1 + 1) / 2). `meaning` says how.
   bool optional = false;
+  // Upper bound (inclusive) of a number, checked before any conversion to an integer type.
+  double max = HUGE_VAL;
 };
 
 // Validated parameter values. Built only by ParseParams, so every value present is valid.
@@ -77,5 +80,7 @@ ParamValues ParseParams(const std::vector<ParamSpec>& specs, const nlohmann::jso
 
 // "a number > 0" etc., used in messages and in `armbench list`.
 std::string DescribeRule(ParamKind kind, ParamRule rule);
+// The same with the spec's upper bound: "an integer in [1, 100000000]".
+std::string DescribeSpec(const ParamSpec& spec);
 
 }  // namespace armbench

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <exception>
 #include <mutex>
+#include <set>
 #include <thread>
 
 #include "core/error.h"
@@ -11,21 +12,10 @@
 #include "runner/csv_writer.h"
 #include "runner/metrics.h"
 #include "scenario/json_path.h"
+#include "scenario/names.h"
 
 namespace armbench {
 using nlohmann::json;
-
-namespace {
-
-std::string ValueLabel(const json& v) {
-  if (v.is_string()) return v.get<std::string>();
-  std::string s = v.dump();
-  for (char& c : s)
-    if (c == '/' || c == ' ') c = '_';
-  return s;
-}
-
-}  // namespace
 
 std::vector<ChildSpec> ExpandChildren(const Scenario& s) {
   std::vector<ChildSpec> children;
@@ -43,8 +33,7 @@ std::vector<ChildSpec> ExpandChildren(const Scenario& s) {
           const auto& paths = axis["paths"];
           for (size_t p = 0; p < paths.size(); ++p)
             d.overrides[paths[p].get<std::string>()] = paths.size() > 1 ? value[p] : value;
-          const std::string label =
-              axis.contains("labels") ? axis["labels"][k].get<std::string>() : ValueLabel(value);
+          const std::string label = SweepValueLabel(axis, k);
           d.axis_values[axis["name"].get<std::string>()] = label;
           d.label += (d.label.empty() ? "" : "_") + axis["name"].get<std::string>() + "=" + label;
           next.push_back(d);
@@ -54,6 +43,15 @@ std::vector<ChildSpec> ExpandChildren(const Scenario& s) {
     }
   } else {
     children.push_back({"", json::object(), nullptr});
+  }
+  std::set<std::string> labels;
+  for (const auto& c : children) {
+    if (c.label.empty()) continue;
+    if (!labels.insert(c.label).second)
+      throw InputError(s.file, "sweep",
+                       "two combinations have the same directory name \"" + c.label +
+                           "\"; give the axes distinct labels");
+    CheckName(c.label, s.file, "sweep (combination " + c.label + ")", kMaxScenarioNameLength);
   }
   for (const auto& c : children) ChildScenario(s, c);  // validate every child before running any
   return children;
@@ -68,12 +66,25 @@ Scenario ChildScenario(const Scenario& parent, const ChildSpec& child) {
       parent.file + ": " + (parent.variants.is_null() ? "sweep " : "variants ") + child.label;
   for (auto it = child.overrides.begin(); it != child.overrides.end(); ++it)
     SetJsonPath(doc, it.key(), it.value(), origin + ": " + it.key());
-  if (!doc.contains("name"))
-    doc["name"] = parent.name + "/" + child.label;
-  else
-    doc["name"] = doc["name"].get<std::string>() + "/" + child.label;
+  // A child is one run named "<parent>.<label>" (one path component: rerunning its
+  // scenario.json gets its own default output directory). The parent reports on all children;
+  // a child keeps only a report a single run makes.
+  const std::string base_name = doc.contains("name") && doc["name"].is_string()
+                                    ? doc["name"].get<std::string>()
+                                    : parent.name;
+  doc["name"] = base_name + "." + child.label;
+  if (parent.report == "controller_study" || parent.report == "sweep") doc["report"] = "none";
   try {
-    return ParseScenario(doc, parent.file);
+    if (parent.report == "controller_study" &&
+        !(doc.contains("reference") && doc["reference"].is_object() &&
+          doc["reference"].value("kind", json("")) == "setpoint"))
+      throw InputError(parent.file, "report",
+                       "controller_study needs a setpoint reference in every variant");
+    Scenario s = ParseScenario(doc, parent.file);
+    // metrics.json keeps the name it had before child names became one path component, so
+    // the pinned results (results/golden) stay byte-identical.
+    s.metrics_name = base_name + "/" + child.label;
+    return s;
   } catch (const InputError& e) {
     std::string what = e.what();
     if (what.rfind(parent.file + ": ", 0) == 0) what = what.substr(parent.file.size() + 2);
@@ -176,6 +187,19 @@ BatchResult RunBatch(const Scenario& s, const BatchOptions& opt, OutputDir& out)
   }
   if (!report.is_null()) result.metrics["report"] = report;
   json resolved = ResolvedScenarioJson(s);
+  if (!s.variants.is_null()) {
+    // Each variant's set as recorded: the patch from the resolved base to the resolved run
+    // (null removes a field the other controller kind does not have), so rerunning this
+    // scenario.json repeats every run exactly.
+    auto strip = [](json j) {
+      for (const char* k : {"name", "report", "provenance", "variants", "sweep"}) j.erase(k);
+      return j;
+    };
+    const json base = strip(resolved);
+    for (size_t i = 0; i < result.children.size(); ++i)
+      resolved["variants"][i]["set"] =
+          MergePatch(base, strip(ResolvedScenarioJson(result.children[i].run->scenario)));
+  }
   out.WriteText("scenario.json", resolved.dump(2) + "\n");
   return result;
 }

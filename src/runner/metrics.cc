@@ -97,7 +97,7 @@ json ComputeMetrics(const PreparedRun& run, const Record& r) {
   const int n = r.layout.n;
   long from = std::min<long>(r.rows, std::lround(s.metrics_from / s.timestep));
   json m;
-  m["name"] = s.name;
+  m["name"] = s.metrics_name.empty() ? s.name : s.metrics_name;
   m["steps"] = r.rows;
   m["metrics_from"] = s.metrics_from;
   Eigen::VectorXd mx, rms;

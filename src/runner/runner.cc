@@ -73,7 +73,8 @@ PreparedRun PrepareRun(const Scenario& s) {
     ids.push_back(s.observers[i].id);
   }
   run.record_layout = RecordLayout::Make(s.n, ids, run.controller->SignalNames());
-  run.steps = std::lround(s.duration / s.timestep);
+  CheckRecordFits(s, run.record_layout.cols);  // now with the controller's signals
+  run.steps = s.steps;
   return run;
 }
 

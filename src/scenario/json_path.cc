@@ -3,6 +3,8 @@
 #include <vector>
 
 #include "core/error.h"
+#include "scenario/json_text.h"
+#include "scenario/names.h"
 
 namespace armbench {
 namespace {
@@ -30,6 +32,7 @@ std::vector<Segment> SplitPath(const std::string& path, const std::string& origi
       } else {
         if (inner.empty() || inner.find_first_not_of("0123456789") != std::string::npos)
           bad("index '" + inner + "' is not a non-negative integer");
+        if (inner.size() > 9) bad("index '" + inner + "' is too large (at most 999999999)");
         s.index = std::stol(inner);
       }
       segs.push_back(s);
@@ -55,7 +58,7 @@ std::vector<Segment> SplitPath(const std::string& path, const std::string& origi
 void SetAt(nlohmann::json& node, const std::vector<Segment>& segs, size_t k,
            const nlohmann::json& value, const std::string& done, const std::string& origin) {
   if (k == segs.size()) {
-    node = value;
+    MergeJson(node, value);
     return;
   }
   const Segment& s = segs[k];
@@ -79,21 +82,53 @@ void SetAt(nlohmann::json& node, const std::vector<Segment>& segs, size_t k,
   if (!node.is_object())
     throw InputError(origin + ": " + (done.empty() ? s.key : done) +
                      ": not an object, cannot set field '" + s.key + "'");
+  if (k + 1 == segs.size() && value.is_null()) {  // null removes the field: its default applies
+    node.erase(s.key);
+    return;
+  }
   SetAt(node[s.key], segs, k + 1, value, done.empty() ? s.key : done + "." + s.key, origin);
 }
 
 }  // namespace
 
+void MergeJson(nlohmann::json& target, const nlohmann::json& value) {
+  if (!target.is_object() || !value.is_object()) {
+    target = value;
+    return;
+  }
+  for (auto it = value.begin(); it != value.end(); ++it) {
+    if (it.value().is_null())
+      target.erase(it.key());
+    else
+      MergeJson(target[it.key()], it.value());
+  }
+}
+
+nlohmann::json MergePatch(const nlohmann::json& from, const nlohmann::json& to) {
+  if (!from.is_object() || !to.is_object()) return to;
+  nlohmann::json p = nlohmann::json::object();
+  for (auto it = from.begin(); it != from.end(); ++it)
+    if (!to.contains(it.key())) p[it.key()] = nullptr;
+  for (auto it = to.begin(); it != to.end(); ++it) {
+    if (!from.contains(it.key()))
+      p[it.key()] = it.value();
+    else if (from.at(it.key()) != it.value())
+      p[it.key()] = MergePatch(from.at(it.key()), it.value());
+  }
+  return p;
+}
+
 std::pair<std::string, nlohmann::json> ParseAssignment(const std::string& text,
                                                        const std::string& origin) {
+  if (!IsValidUtf8(text)) throw InputError(origin + ": expected UTF-8 text, got ill-formed bytes");
   size_t eq = text.find('=');
   if (eq == std::string::npos || eq == 0)
     throw InputError(origin + ": expected PATH=JSON (e.g. duration=2), got '" + text + "'");
   std::string path = text.substr(0, eq), raw = text.substr(eq + 1);
   if (raw.empty()) throw InputError(origin + ": expected a JSON value after '=' in '" + text + "'");
-  nlohmann::json value = nlohmann::json::parse(raw, nullptr, /*allow_exceptions=*/false);
-  if (value.is_discarded()) value = raw;  // a bare word: a string
-  return {path, value};
+  std::optional<nlohmann::json> value = TryParseJsonStrict(raw, origin);
+  if (!value) return {path, nlohmann::json(raw)};  // a bare word: a string
+  return {path, *value};
 }
 
 void SetJsonPath(nlohmann::json& doc, const std::string& path, const nlohmann::json& value,

@@ -2,9 +2,14 @@
 
 #include <mujoco/mujoco.h>
 
+#include <sys/stat.h>
+
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <sstream>
 
 #include "build_info.h"
 #include "controllers/registry.h"
@@ -13,6 +18,8 @@
 #include "observers/registry.h"
 #include "references/reference.h"
 #include "scenario/json_path.h"
+#include "scenario/json_text.h"
+#include "scenario/names.h"
 #include "scenario/schema.h"
 
 namespace armbench {
@@ -89,6 +96,10 @@ void CheckVariants(const json& doc, const std::string& file) {
   const json& vs = doc.at("variants");
   if (!vs.is_array() || vs.empty())
     throw InputError(file, "variants", "expected a non-empty array of {name, set}");
+  if (vs.size() > kMaxRuns)
+    throw InputError(file, "variants",
+                     "expected at most " + std::to_string(kMaxRuns) + " variants, got " +
+                         std::to_string(vs.size()));
   std::set<std::string> names;
   for (size_t i = 0; i < vs.size(); ++i) {
     const std::string p = "variants[" + std::to_string(i) + "]";
@@ -98,17 +109,26 @@ void CheckVariants(const json& doc, const std::string& file) {
     for (auto it = v.begin(); it != v.end(); ++it)
       if (it.key() != "name" && it.key() != "set")
         throw InputError(file, p + "." + it.key(), "unknown field; expected one of: name, set");
-    if (!v.contains("name") || !v["name"].is_string() || v["name"].get<std::string>().empty())
-      throw InputError(file, p + ".name", "expected a non-empty string");
+    if (!v.contains("name") || !v["name"].is_string())
+      throw InputError(file, p + ".name", "expected a string (the run's directory name)");
     const std::string name = v["name"];
-    if (name.find_first_of("/\\") != std::string::npos || name == "." || name == "..")
-      throw InputError(file, p + ".name", "expected a plain directory name, got \"" + name + "\"");
+    CheckName(name, file, p + ".name");
     if (!names.insert(name).second)
       throw InputError(file, p + ".name", "duplicate variant name \"" + name + "\"");
     if (!v.contains("set") || !v["set"].is_object())
       throw InputError(file, p + ".set", "expected an object {PATH: JSON value}");
   }
 }
+
+}  // namespace
+
+std::string SweepValueLabel(const json& axis, size_t k) {
+  if (axis.contains("labels")) return axis["labels"][k].get<std::string>();
+  const json& v = axis["values"][k];
+  return SafeName(v.is_string() ? v.get<std::string>() : v.dump());
+}
+
+namespace {
 
 void CheckSweep(const json& doc, const std::string& file) {
   const json& sw = doc.at("sweep");
@@ -118,6 +138,8 @@ void CheckSweep(const json& doc, const std::string& file) {
       throw InputError(file, "sweep." + it.key(), "unknown field; expected one of: axes");
   if (!sw.contains("axes") || !sw["axes"].is_array() || sw["axes"].empty())
     throw InputError(file, "sweep.axes", "expected a non-empty array of {name, paths, values}");
+  std::set<std::string> axis_names;
+  size_t combinations = 1;
   for (size_t i = 0; i < sw["axes"].size(); ++i) {
     const std::string p = "sweep.axes[" + std::to_string(i) + "]";
     const json& a = sw["axes"][i];
@@ -128,6 +150,10 @@ void CheckSweep(const json& doc, const std::string& file) {
                          "unknown field; expected one of: name, paths, values, labels");
     if (!a.contains("name") || !a["name"].is_string())
       throw InputError(file, p + ".name", "expected a string");
+    CheckName(a["name"].get<std::string>(), file, p + ".name");
+    if (!axis_names.insert(a["name"].get<std::string>()).second)
+      throw InputError(file, p + ".name",
+                       "duplicate axis name \"" + a["name"].get<std::string>() + "\"");
     if (!a.contains("paths") || !a["paths"].is_array() || a["paths"].empty())
       throw InputError(file, p + ".paths", "expected a non-empty array of field paths");
     for (const auto& path : a["paths"])
@@ -136,16 +162,35 @@ void CheckSweep(const json& doc, const std::string& file) {
     if (!a.contains("values") || !a["values"].is_array() || a["values"].empty())
       throw InputError(file, p + ".values", "expected a non-empty array");
     const size_t np = a["paths"].size();
+    // Bounded before anything is expanded: the product of the axis sizes.
+    if (a["values"].size() > kMaxRuns / combinations)
+      throw InputError(file, p + ".values",
+                       "expected at most " + std::to_string(kMaxRuns) +
+                           " sweep combinations in all (product of the axis sizes)");
+    combinations *= a["values"].size();
     if (a.contains("labels")) {
       const json& l = a["labels"];
-      bool ok = l.is_array() && l.size() == a["values"].size();
-      for (const auto& x : l)
-        ok = ok && x.is_string() && !x.get<std::string>().empty() &&
-             x.get<std::string>().find('/') == std::string::npos;
-      if (!ok)
+      if (!l.is_array() || l.size() != a["values"].size())
         throw InputError(file, p + ".labels",
                          "expected an array of " + std::to_string(a["values"].size()) +
-                             " non-empty strings without '/' (one per value)");
+                             " names (one per value)");
+      for (size_t k = 0; k < l.size(); ++k) {
+        if (!l[k].is_string())
+          throw InputError(file, p + ".labels[" + std::to_string(k) + "]", "expected a string");
+        CheckName(l[k].get<std::string>(), file, p + ".labels[" + std::to_string(k) + "]");
+      }
+    }
+    std::set<std::string> labels;
+    std::set<json> values;
+    for (size_t k = 0; k < a["values"].size(); ++k) {
+      const std::string pk = p + ".values[" + std::to_string(k) + "]";
+      if (!values.insert(a["values"][k]).second)
+        throw InputError(file, pk, "duplicate value " + a["values"][k].dump() + " on this axis");
+      const std::string label = SweepValueLabel(a, k);
+      if (!a.contains("labels")) CheckName(label, file, pk + " (its label)");
+      if (!labels.insert(label).second)
+        throw InputError(file, a.contains("labels") ? p + ".labels[" + std::to_string(k) + "]" : pk,
+                         "duplicate label \"" + label + "\" on this axis");
     }
     for (size_t k = 0; k < a["values"].size(); ++k)
       if (np > 1 && (!a["values"][k].is_array() || a["values"][k].size() != np))
@@ -157,6 +202,68 @@ void CheckSweep(const json& doc, const std::string& file) {
 
 }  // namespace
 
+namespace {
+
+// A study report needs runs of a certain shape; checked here so a report never meets data it
+// cannot read. A variant or sweep child is a single run whose report is "none" (the parent
+// reports on all of them) or observer_table2.
+void CheckReportShape(const Scenario& s, const std::string& file) {
+  const bool single = s.variants.is_null() && s.sweep.is_null();
+  if (s.report == "controller_study" && s.variants.is_null())
+    throw InputError(file, "report",
+                     "controller_study needs variants (one controller each, setpoint reference); "
+                     "this scenario has " +
+                         std::string(single ? "a single run" : "a sweep") +
+                         "; use report none, or observer_table2 / sweep where they apply");
+  if (s.report == "sweep" && s.sweep.is_null())
+    throw InputError(file, "report",
+                     "sweep needs a sweep (sweep.axes); this scenario has " +
+                         std::string(single ? "a single run" : "variants") +
+                         "; use report none, or controller_study for variants");
+  if (s.report == "observer_table2" && single) {
+    bool linear = false, stsmo = false;
+    for (const auto& o : s.observers) linear |= o.kind == "linear", stsmo |= o.kind == "stsmo";
+    if (!linear || !stsmo)
+      throw InputError(
+          file, "report",
+          "observer_table2 needs a linear and an stsmo observer in every run; this "
+          "run has " +
+              std::string(!linear && !stsmo ? "neither" : (linear ? "no stsmo" : "no linear")));
+  }
+}
+
+bool ParseVideoSize(const std::string& text, int* width, int* height) {
+  // Digits only, at most 5 each: no sign, no overflow (std::sscanf("%d") has undefined
+  // behaviour on overflow).
+  const size_t x = text.find('x');
+  auto number = [](const std::string& d, int* out) {
+    if (d.empty() || d.size() > 5 || d.find_first_not_of("0123456789") != std::string::npos)
+      return false;
+    *out = std::stoi(d);
+    return *out >= 1 && *out <= 16384;
+  };
+  return x != std::string::npos && number(text.substr(0, x), width) &&
+         number(text.substr(x + 1), height);
+}
+
+}  // namespace
+
+long RecordColumnsWithoutSignals(const Scenario& s) {
+  // t, q, qd, q_meas, tau, ref, per observer tau_hat and qd_hat, tau_cmd, e (record.h).
+  return 1 + 7L * s.n + 2L * s.n * static_cast<long>(s.observers.size());
+}
+
+void CheckRecordFits(const Scenario& s, long columns) {
+  const double bytes = static_cast<double>(s.steps) * columns * sizeof(double);
+  if (bytes <= kMaxRecordBytes) return;
+  char buf[200];
+  std::snprintf(buf, sizeof(buf),
+                "expected a run whose record fits in %.0f GiB (steps x columns x 8 bytes), got %ld "
+                "steps x %ld columns = %.1f GiB; shorten the run or raise timestep",
+                kMaxRecordBytes / (1u << 30), s.steps, columns, bytes / (1u << 30));
+  throw InputError(s.file, "duration", buf);
+}
+
 Scenario ParseScenario(const json& doc, const std::string& file) {
   if (!doc.is_object()) throw InputError(file, "", "expected a JSON object at the top level");
   Scenario s;
@@ -167,7 +274,15 @@ Scenario ParseScenario(const json& doc, const std::string& file) {
   subsections.push_back("provenance");  // written by armbench into scenario.json; ignored here
   ParamValues tv = ParseParams(top.fields, doc, 0, file, "", subsections);
   s.name = tv.String("name");
-  if (s.name.empty()) s.name = fs::path(file).stem().string();
+  if (doc.contains("name"))
+    CheckName(s.name, file, "name", kMaxScenarioNameLength);
+  else  // the file name, mapped into the name alphabet
+    s.name = SafeName(fs::path(file).stem().string()).substr(0, kMaxScenarioNameLength);
+  if (doc.contains("provenance") && !doc.at("provenance").is_object())
+    throw InputError(file, "provenance",
+                     "expected an object (written by armbench into scenario.json; its content is "
+                     "informational and ignored on load), got " +
+                         doc.at("provenance").dump().substr(0, 60));
   s.description = tv.String("description");
   s.model = ResolvePath(file, tv.String("model"));
   s.duration = tv.Number("duration");
@@ -176,10 +291,23 @@ Scenario ParseScenario(const json& doc, const std::string& file) {
   s.integrator = tv.String("integrator");
   s.control_period_steps = static_cast<int>(tv.Number("control_period_steps"));
   s.report = tv.String("report");
-  if (s.duration / s.timestep > 1e8)
-    throw InputError(file, "duration",
-                     "expected at most 1e8 steps (duration / timestep), got " +
-                         std::to_string(s.duration / s.timestep));
+  {
+    const double steps = s.duration / s.timestep;  // as the runner rounds it: lround
+    char buf[160];
+    if (!(steps <= kMaxSteps)) {
+      std::snprintf(buf, sizeof(buf), "expected at most %.0f steps (duration / timestep), got %.3g",
+                    kMaxSteps, steps);
+      throw InputError(file, "duration", buf);
+    }
+    if (steps < 1.5) {
+      std::snprintf(buf, sizeof(buf),
+                    "expected a run of at least 2 steps (duration >= 2 x timestep = %.17g s), got "
+                    "%.3g steps",
+                    2 * s.timestep, steps);
+      throw InputError(file, "duration", buf);
+    }
+    s.steps = std::lround(steps);
+  }
 
   MjModelPtr model = LoadMjcf(s.model, file + ": model");
   const ArmLayout layout = ResolveArm(model.get(), file + ": model '" + tv.String("model") + "'");
@@ -237,6 +365,10 @@ Scenario ParseScenario(const json& doc, const std::string& file) {
     const json& obs = doc.at("observers");
     if (!obs.is_array())
       throw InputError(file, "observers", "expected an array of observers, got " + obs.dump());
+    if (obs.size() > kMaxObservers)
+      throw InputError(file, "observers",
+                       "expected at most " + std::to_string(kMaxObservers) + " observers, got " +
+                           std::to_string(obs.size()));
     std::set<std::string> ids;
     for (size_t i = 0; i < obs.size(); ++i) {
       const std::string p = "observers[" + std::to_string(i) + "]";
@@ -252,9 +384,7 @@ Scenario ParseScenario(const json& doc, const std::string& file) {
           ParseParams({SchemaFor("observers[]").fields[1]},
                       json::object({{"id", obs[i].value("id", json(""))}}), n, file, p);
       oc.id = idv.String("id").empty() ? kind : idv.String("id");
-      if (oc.id.find_first_of(",\" \n") != std::string::npos)
-        throw InputError(file, p + ".id",
-                         "expected an id without commas, quotes or spaces, got \"" + oc.id + "\"");
+      CheckName(oc.id, file, p + ".id");
       if (!ids.insert(oc.id).second)
         throw InputError(file, p + ".id",
                          "duplicate observer id \"" + oc.id + "\"; give each observer its own id");
@@ -263,26 +393,34 @@ Scenario ParseScenario(const json& doc, const std::string& file) {
   }
   ParamValues lv =
       ParseParams(SchemaFor("log").fields, Section(doc, "log", file, "log"), n, file, "log");
+  // (log.every, seed and control_period_steps were range-checked as doubles by ParseParams.)
   s.log_every = static_cast<int>(lv.Number("every"));
   ParamValues mv = ParseParams(SchemaFor("metrics").fields,
                                Section(doc, "metrics", file, "metrics"), n, file, "metrics");
   s.metrics_from = mv.Number("from");
+  // The default window (from 0.5 s) starts at 0 in a run too short for it; a window the user
+  // asked for must hold at least two steps. scenario.json records the value used.
+  const bool window_fits = s.metrics_from / s.timestep < static_cast<double>(s.steps) - 1.5;
+  if (!window_fits && !Section(doc, "metrics", file, "metrics").contains("from"))
+    s.metrics_from = 0;
+  if (!(s.metrics_from / s.timestep < static_cast<double>(s.steps) - 1.5)) {  // NaN-safe
+    char buf[160];
+    std::snprintf(buf, sizeof(buf),
+                  "expected the start of the metrics window before the last step (< %.6g s, "
+                  "duration - timestep), got %.6g",
+                  (s.steps - 1) * s.timestep, s.metrics_from);
+    throw InputError(file, "metrics.from", buf);
+  }
   s.settle_tolerance = mv.Number("settle_tolerance");
   s.precision_band = mv.Number("precision_band");
   ParamValues vv = ParseParams(SchemaFor("video").fields, Section(doc, "video", file, "video"), n,
                                file, "video");
   s.video.fps = vv.Number("fps");
   s.video.camera = vv.String("camera");
-  {
-    const std::string size = vv.String("size");
-    int w = 0, h = 0;
-    char tail = 0;
-    if (std::sscanf(size.c_str(), "%dx%d%c", &w, &h, &tail) != 2 || w <= 0 || h <= 0)
-      throw InputError(file, "video.size",
-                       "expected WIDTHxHEIGHT like 640x480, got \"" + size + "\"");
-    s.video.width = w;
-    s.video.height = h;
-  }
+  if (!ParseVideoSize(vv.String("size"), &s.video.width, &s.video.height))
+    throw InputError(file, "video.size",
+                     "expected WIDTHxHEIGHT like 640x480, each 1..16384, got " +
+                         json(vv.String("size")).dump().substr(0, 40));
   if (doc.contains("variants")) {
     CheckVariants(doc, file);
     s.variants = doc.at("variants");
@@ -293,29 +431,138 @@ Scenario ParseScenario(const json& doc, const std::string& file) {
   }
   if (!s.variants.is_null() && !s.sweep.is_null())
     throw InputError(file, "sweep", "expected either variants or sweep, not both");
+  CheckReportShape(s, file);
+  // The record of one run: every step in memory (controller signals are added by PrepareRun,
+  // which checks again with the exact column count).
+  CheckRecordFits(s, RecordColumnsWithoutSignals(s));
   return s;
 }
 
-Scenario LoadScenario(const std::string& file, const std::vector<std::string>& overrides) {
-  std::ifstream in(file);
-  if (!in) throw InputError(file, "", "cannot open scenario file");
-  json doc = json::parse(in, nullptr, /*allow_exceptions=*/false, /*ignore_comments=*/true);
-  if (doc.is_discarded()) {
-    // Re-parse with exceptions for the position of the syntax error.
-    std::ifstream again(file);
-    try {
-      doc = json::parse(again, nullptr, true, true);
-    } catch (const json::parse_error& e) {
-      std::string what = e.what();
-      throw InputError(file, "", "invalid JSON: " + what.substr(what.find(':') + 2));
+namespace {
+
+struct Override {
+  std::string text;  // as given: "controller.kp=[12,6,6]"
+  std::string path;
+  json value;
+};
+
+// An override of the runs' structure itself (variants[1].set..., sweep.axes...), applied to the
+// document only; every other override also applies to every run.
+bool ShapesRuns(const std::string& path) {
+  for (const char* key : {"variants", "sweep"}) {
+    const size_t n = std::strlen(key);
+    if (path.compare(0, n, key) == 0 && (path.size() == n || path[n] == '.' || path[n] == '['))
+      return true;
+  }
+  return false;
+}
+
+// The command line wins: an override also applies after each variant's own `set`. Where that
+// changes what the variant set (it set the same field), the variant's recorded set becomes
+// the effective one (so the parent's scenario.json reruns exactly) and one note per override
+// names the variants. In a sweep such an override would make the axis meaningless: bad input.
+void ApplyOverridesToRuns(json& doc, const std::vector<Override>& wins, const std::string& file) {
+  if (wins.empty()) return;
+  json base = doc;
+  base.erase("variants");
+  base.erase("sweep");
+  std::vector<std::string> shadowed(wins.size());
+  if (doc.contains("variants") && doc["variants"].is_array() &&
+      doc["variants"].size() <= kMaxRuns) {
+    for (size_t i = 0; i < doc["variants"].size(); ++i) {
+      json& v = doc["variants"][i];
+      if (!v.is_object() || !v.contains("set") || !v["set"].is_object() || !v.contains("name") ||
+          !v["name"].is_string())
+        continue;  // ParseScenario reports it
+      const std::string where = "variants[" + std::to_string(i) + "].set";
+      json run = base;
+      for (auto it = v["set"].begin(); it != v["set"].end(); ++it)
+        SetJsonPath(run, it.key(), it.value(), file + ": " + where + "." + it.key());
+      bool changed = false;
+      for (size_t o = 0; o < wins.size(); ++o) {
+        json after = run;
+        SetJsonPath(after, wins[o].path, wins[o].value,
+                    "--set " + wins[o].text + " (in variant " + v["name"].get<std::string>() + ")");
+        if (after == run) continue;
+        shadowed[o] += (shadowed[o].empty() ? "" : ", ") + v["name"].get<std::string>();
+        run = std::move(after);
+        changed = true;
+      }
+      if (changed) v["set"] = MergePatch(base, run);
     }
   }
+  if (doc.contains("sweep") && doc["sweep"].is_object() && doc["sweep"].contains("axes") &&
+      doc["sweep"]["axes"].is_array()) {
+    const json& axes = doc["sweep"]["axes"];
+    for (size_t a = 0; a < axes.size(); ++a) {
+      const json& axis = axes[a];
+      if (!axis.is_object() || !axis.contains("paths") || !axis["paths"].is_array() ||
+          !axis.contains("values") || !axis["values"].is_array() ||
+          axis["values"].size() > kMaxRuns)
+        continue;  // ParseScenario reports it
+      const json& paths = axis["paths"];
+      for (const json& value : axis["values"]) {
+        json run = base;
+        for (size_t p = 0; p < paths.size(); ++p) {
+          if (!paths[p].is_string()) break;
+          const json& x =
+              paths.size() > 1 && value.is_array() && p < value.size() ? value[p] : value;
+          SetJsonPath(run, paths[p].get<std::string>(), x,
+                      file + ": sweep.axes[" + std::to_string(a) + "].paths");
+        }
+        for (const auto& o : wins) {
+          json after = run;
+          SetJsonPath(after, o.path, o.value, "--set " + o.text);
+          if (after != run)
+            throw InputError("--set " + o.text + ": sets what sweep axis " +
+                             axis.value("name", json("")).dump() + " (sweep.axes[" +
+                             std::to_string(a) +
+                             "]) varies, which would make the axis meaningless; change the axis "
+                             "instead, e.g. --set 'sweep.axes[" +
+                             std::to_string(a) + "].values=[...]'");
+        }
+      }
+    }
+  }
+  for (size_t o = 0; o < wins.size(); ++o)
+    if (!shadowed[o].empty())
+      std::fprintf(stderr,
+                   "armbench: note: --set %s also replaces what variant%s %s set%s there (the "
+                   "command line wins over a variant's set; each run's scenario.json records "
+                   "what ran)\n",
+                   wins[o].text.c_str(), shadowed[o].find(',') == std::string::npos ? "" : "s",
+                   shadowed[o].c_str(), shadowed[o].find(',') == std::string::npos ? "s" : "");
+}
+
+json ReadScenarioFile(const std::string& file) {
+  struct stat st;
+  if (stat(file.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
+    throw InputError(file, "", "expected a scenario file, got a directory");
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(file, "", "cannot open scenario file");
+  std::string text;
+  char buf[1 << 16];
+  while (in.read(buf, sizeof(buf)) || in.gcount() > 0) {
+    text.append(buf, static_cast<size_t>(in.gcount()));
+    if (text.size() > kMaxScenarioFileBytes)
+      throw InputError(file, "",
+                       "expected a scenario file of at most " +
+                           std::to_string(kMaxScenarioFileBytes >> 20) + " MiB");
+  }
+  return ParseJsonStrict(text, file);
+}
+
+Scenario LoadScenarioOrThrow(const std::string& file, const std::vector<std::string>& overrides) {
+  json doc = ReadScenarioFile(file);
   if (overrides.empty()) return ParseScenario(doc, file);
   json base = doc;
+  std::vector<Override> wins;
   for (const std::string& o : overrides) {
     auto [path, value] = ParseAssignment(o, "--set " + o);
     SetJsonPath(doc, path, value, "--set " + o);
+    if (!ShapesRuns(path)) wins.push_back({o, path, value});
   }
+  ApplyOverridesToRuns(doc, wins, file);
   try {
     return ParseScenario(doc, file);
   } catch (const InputError& e) {
@@ -330,6 +577,21 @@ Scenario LoadScenario(const std::string& file, const std::vector<std::string>& o
     std::string all;
     for (const auto& o : overrides) all += (all.empty() ? "" : " ") + std::string("--set ") + o;
     throw InputError(all + ": " + what);
+  }
+}
+
+}  // namespace
+
+Scenario LoadScenario(const std::string& file, const std::vector<std::string>& overrides) {
+  try {
+    return LoadScenarioOrThrow(file, overrides);
+  } catch (const json::exception& e) {
+    // A JSON value the validator did not expect (e.g. a string that cannot be written back):
+    // still bad input, never an internal error.
+    std::string what = e.what();
+    for (char& c : what)
+      if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f) c = '?';
+    throw InputError(file, "", "unreadable input: " + what);
   }
 }
 

@@ -41,12 +41,14 @@ struct VideoConfig {
 };
 
 struct Scenario {
-  std::string file;    // scenario file as given (for messages)
-  nlohmann::json raw;  // the document after --set overrides
-  std::string name;
+  std::string file;          // scenario file as given (for messages)
+  nlohmann::json raw;        // the document after --set overrides
+  std::string name;          // scenario `name`; a variant/sweep child's is "<parent>.<label>"
+  std::string metrics_name;  // the `name` metrics.json records; "" = name (see ChildScenario)
   std::string description;
   std::string model;  // resolved path of the plant MJCF
   double duration = 0;
+  long steps = 0;  // lround(duration / timestep), in [2, kMaxSteps]
   std::uint64_t seed = 1;
   double timestep = 1e-3;
   std::string integrator = "euler";
@@ -81,6 +83,15 @@ Scenario LoadScenario(const std::string& file, const std::vector<std::string>& o
 // Same, from an in-memory document; `file` is used for messages and for resolving relative
 // model paths (its directory).
 Scenario ParseScenario(const nlohmann::json& doc, const std::string& file);
+
+// The directory label of value k of a sweep axis: its `labels` entry, else the value (a
+// string as is, anything else as JSON) mapped into the name alphabet (names.h).
+std::string SweepValueLabel(const nlohmann::json& axis, size_t k);
+
+// Columns of the run's record before the controller's signals; and the check that steps x
+// columns x 8 bytes stays within kMaxRecordBytes (InputError naming `duration`).
+long RecordColumnsWithoutSignals(const Scenario& s);
+void CheckRecordFits(const Scenario& s, long columns);
 
 // The fully resolved scenario (every default filled in, model paths absolute): the
 // scenario.json a run writes, which `armbench run` accepts as is.

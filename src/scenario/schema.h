@@ -9,6 +9,14 @@
 
 namespace armbench {
 
+// Bounds checked at load (docs/scenario.md, "Bounds"). Integers are range-checked as doubles,
+// before any conversion.
+constexpr double kMaxSteps = 1e8;                     // steps of one run (duration / timestep)
+constexpr double kMaxSeed = 9007199254740991.0;       // 2^53 - 1: every integer below is exact
+constexpr double kMaxRecordBytes = 4.0 * (1u << 30);  // 4 GiB: the in-memory record of one run
+constexpr size_t kMaxObservers = 32;
+constexpr size_t kMaxRuns = 100000;  // variants, or sweep combinations (product of axis sizes)
+
 struct SchemaSection {
   std::string path;  // "" (top level), "plant", "sensors.position", ...
   std::string meaning;
