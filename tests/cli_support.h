@@ -45,6 +45,26 @@ inline void WriteFile(const std::string& path, const std::string& content) {
   out << content;
 }
 
+// A result file without the record of how it was made (metrics.json's "invocation", the
+// command lines heading report.txt), for comparing the results of two command lines.
+inline std::string ReadResultFile(const std::string& path) {
+  std::string text = ReadFile(path);
+  const std::string name = std::filesystem::path(path).filename().string();
+  if (name == "report.txt" && text.rfind("command:", 0) == 0)
+    return text.substr(text.find("\n\n") + 2);
+  if (name != "metrics.json" || text.empty()) return text;
+  std::string out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);)  // drop the "invocation" object (dump(2))
+    if (line.rfind("  \"invocation\": {", 0) == 0) {
+      while (std::getline(in, line) && line.rfind("  }", 0) != 0) {
+      }
+    } else {
+      out += line + "\n";
+    }
+  return out;
+}
+
 struct CliResult {
   int exit_code = -1;
   std::string out, err;

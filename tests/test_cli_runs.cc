@@ -14,6 +14,7 @@ namespace {
 
 using armbench::testing::CliResult;
 using armbench::testing::ReadFile;
+using armbench::testing::ReadResultFile;
 using armbench::testing::RunArmbench;
 using armbench::testing::ScratchDir;
 using ::testing::HasSubstr;
@@ -75,7 +76,7 @@ TEST(CliRun, ResultsDoNotDependOnJobs) {
   for (const auto& e : fs::recursive_directory_iterator(dir / "j1")) {
     if (!e.is_regular_file()) continue;
     const std::string rel = fs::relative(e.path(), dir / "j1").string();
-    EXPECT_EQ(ReadFile(e.path().string()), ReadFile(dir / ("j2/" + rel))) << rel;
+    EXPECT_EQ(ReadResultFile(e.path().string()), ReadResultFile(dir / ("j2/" + rel))) << rel;
     ++files;
   }
   EXPECT_GE(files, 5 * 2 + 2);  // per variant series + scenario, plus the summary files

@@ -13,6 +13,7 @@ namespace {
 
 using armbench::testing::CliResult;
 using armbench::testing::ReadFile;
+using armbench::testing::ReadResultFile;
 using armbench::testing::RunArmbench;
 using armbench::testing::ScratchDir;
 using ::testing::HasSubstr;
@@ -31,8 +32,8 @@ TEST(CliVideo, RenderingDoesNotChangeResults) {
   EXPECT_GT(fs::file_size(dir / "still.png"), 1000u);
   for (const char* f :
        {"sofpd_s/timeseries.csv", "lopd_s/timeseries.csv", "sofpd_s/metrics.json", "metrics.json"})
-    EXPECT_EQ(ReadFile(dir / (std::string("plain/") + f)),
-              ReadFile(dir / (std::string("video/") + f)))
+    EXPECT_EQ(ReadResultFile(dir / (std::string("plain/") + f)),
+              ReadResultFile(dir / (std::string("video/") + f)))
         << f;
 }
 

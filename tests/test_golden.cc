@@ -71,6 +71,8 @@ json RunForMetrics(const std::vector<std::string>& scenarios) {
                          ".json --out " + out + " --quiet --jobs 2");
     EXPECT_EQ(r.exit_code, 0) << r.err;
     all[name] = json::parse(ReadFile(out + "/metrics.json"));
+    all[name].erase("invocation");  // how the result was made and the units: not figures
+    all[name].erase("units");
   }
   return all;
 }

@@ -5,27 +5,110 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
+#include <filesystem>
+#include <optional>
 
 #include "cli/commands.h"
+#include "cli/help_text.h"
+#include "cli/suggest.h"
 #include "core/error.h"
 #include "core/mujoco_hooks.h"
 
 namespace armbench {
+namespace {
+
+std::vector<std::string> SubcommandNames(const CLI::App& app) {
+  std::vector<std::string> names;
+  for (const CLI::App* sub : app.get_subcommands({})) names.push_back(sub->get_name());
+  return names;
+}
+
+std::vector<std::string> OptionNames(const CLI::App& app) {
+  std::vector<std::string> names;
+  for (const CLI::Option* opt : app.get_options())
+    for (const std::string& l : opt->get_lnames()) names.push_back("--" + l);
+  return names;
+}
+
+CLI::App* FindSubcommand(CLI::App& app, const std::string& name) {
+  for (CLI::App* sub : app.get_subcommands({}))
+    if (sub->get_name() == name) return sub;
+  return nullptr;
+}
+
+std::string SeeHelp(const std::string& command) {
+  return command.empty() ? " (see 'armbench --help')" : " (see 'armbench " + command + " --help')";
+}
+
+std::string UnknownCommand(const CLI::App& app, const std::string& typed) {
+  std::string hint = DidYouMean(typed, SubcommandNames(app));
+  if (hint.empty()) hint = " expected one of: run, compare, validate, list, help";
+  return "unknown command '" + typed + "';" + hint + SeeHelp("");
+}
+
+// The usage error of a misspelled command or long option, with its nearest known spelling; an
+// empty optional when every word is known (CLI11 then checks the rest).
+std::optional<std::string> MisspelledWord(CLI::App& app, const std::vector<std::string>& args) {
+  if (args.empty()) return std::nullopt;
+  const std::string& first = args[0];
+  if (first.rfind("-", 0) == 0) {  // an option before any command
+    const std::string name = first.substr(0, first.find('='));
+    const std::vector<std::string> known = OptionNames(app);
+    if (name == "-h" || std::find(known.begin(), known.end(), name) != known.end())
+      return std::nullopt;
+    return "unknown option '" + name + "';" +
+           (DidYouMean(name, known).empty()
+                ? std::string(" options of a command go after it, e.g. 'armbench run FILE " + name +
+                              "'")
+                : DidYouMean(name, known)) +
+           SeeHelp("");
+  }
+  CLI::App* sub = FindSubcommand(app, first);
+  if (!sub) return UnknownCommand(app, first);
+  const std::vector<std::string> known = OptionNames(*sub);
+  for (size_t i = 1; i < args.size(); ++i) {
+    if (args[i] == "--") break;
+    if (args[i].rfind("--", 0) != 0) continue;
+    const std::string name = args[i].substr(0, args[i].find('='));
+    if (std::find(known.begin(), known.end(), name) != known.end()) continue;
+    return "unknown option '" + name + "' for '" + first + "';" + DidYouMean(name, known) +
+           SeeHelp(first);
+  }
+  if (first == "help" && args.size() > 1 && !FindSubcommand(app, args[1]) && args[1][0] != '-')
+    return UnknownCommand(app, args[1]);
+  return std::nullopt;
+}
+
+int UsageError(const std::string& what) {
+  std::fprintf(stderr, "armbench: command line: %s\n", what.c_str());
+  return kExitBadInput;
+}
+
+}  // namespace
 
 int RunCli(int argc, char** argv) {
   InstallMujocoHooks();
-  CLI::App app{"armbench: joint-torque observer and position-controller benchmarks on MuJoCo"};
+  const std::vector<std::string> args(argv + 1, argv + argc);
+  CLI::App app{"armbench: joint-torque observer and position-controller benchmarks on MuJoCo",
+               "armbench"};
   app.require_subcommand(1);
-  app.set_help_all_flag("--help-all", "help for every subcommand");
+  app.set_help_all_flag("--help-all", "help for every command");
+  app.add_flag("--version", "print the armbench and MuJoCo versions and the build type");
+  app.footer(HelpFooter(""));
 
   RunArgs run_args;
+  run_args.argv.assign(argv, argv + argc);
+  std::error_code ec;
+  run_args.cwd = std::filesystem::current_path(ec).string();
+  RunArgs cmp_args = run_args;
   CLI::App* run = app.add_subcommand("run", "run a scenario and write its results");
   AddRunOptions(run, run_args, /*compare=*/false);
+  run->footer(HelpFooter("run"));
 
-  RunArgs cmp_args;
   CLI::App* compare = app.add_subcommand(
-      "compare", "run several scenarios and render them side by side in one clip");
+      "compare", "render several scenarios side by side (needs --video or --frame)");
   AddRunOptions(compare, cmp_args, /*compare=*/true);
+  compare->footer(HelpFooter("compare"));
 
   std::string validate_file;
   std::vector<std::string> validate_sets;
@@ -33,12 +116,27 @@ int RunCli(int argc, char** argv) {
       app.add_subcommand("validate", "check a scenario and the model it names without running it");
   validate->add_option("scenario", validate_file, "scenario JSON file")->required();
   validate->add_option("--set", validate_sets, "override a field: PATH=JSON (repeatable)");
+  validate->footer(HelpFooter("validate"));
 
   bool list_schema = false;
   CLI::App* list = app.add_subcommand(
       "list", "list controllers, observers and reference kinds with their parameters");
   list->add_flag("--schema", list_schema, "list every scenario field instead");
+  list->footer(HelpFooter("list"));
 
+  std::string help_topic;
+  CLI::App* help = app.add_subcommand("help", "this help, or a command's: armbench help COMMAND");
+  help->add_option("command", help_topic, "run, compare, validate, list");
+  help->footer(HelpFooter("help"));
+  TidyHelp(&app);
+
+  if (args.size() == 1 && args[0] == "--version") {
+    std::fputs(VersionText().c_str(), stdout);
+    return kExitOk;
+  }
+  if (args.empty())
+    return UsageError("a command is required: run, compare, validate, list or help" + SeeHelp(""));
+  if (auto typo = MisspelledWord(app, args)) return UsageError(*typo);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -46,14 +144,19 @@ int RunCli(int argc, char** argv) {
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "armbench: command line: %s (see armbench --help)\n", e.what());
-    return kExitBadInput;
+    const bool known = args[0].rfind("-", 0) != 0 && FindSubcommand(app, args[0]);
+    return UsageError(e.what() + SeeHelp(known ? args[0] : ""));
   }
   try {
     if (*run) return CommandRun(run_args);
     if (*compare) return CommandCompare(cmp_args);
     if (*validate) return CommandValidate(validate_file, validate_sets);
     if (*list) return CommandList(list_schema);
+    if (*help) {
+      CLI::App* topic = help_topic.empty() ? &app : FindSubcommand(app, help_topic);
+      std::fputs(topic->help().c_str(), stdout);
+      return kExitOk;
+    }
   } catch (const InputError& e) {
     std::fprintf(stderr, "armbench: %s\n", e.what());
     return kExitBadInput;

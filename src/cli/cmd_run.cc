@@ -6,8 +6,11 @@
 #include <filesystem>
 
 #include "cli/commands.h"
+#include "cli/invocation.h"
+#include "cli/portable_models.h"
 #include "core/error.h"
 #include "runner/batch.h"
+#include "runner/metric_units.h"
 #include "runner/output_dir.h"
 #include "video/clip.h"
 
@@ -141,8 +144,12 @@ ScenarioRun RunOne(Scenario scenario, const RunArgs& a, const VideoPlan& plan) {
   const bool single = sr.result.children.size() == 1 && sr.result.children[0].spec.label.empty();
   if (single && sr.result.any_failed)
     throw RunFailed(sr.result.children[0].failure + "; no results written");
+  sr.result.metrics["invocation"] = InvocationJson(a);  // how this result was made
+  sr.result.metrics["units"] = MetricUnits();
   sr.out->WriteText("metrics.json", sr.result.metrics.dump(2) + "\n");
-  if (!sr.result.report.empty()) sr.out->WriteText("report.txt", sr.result.report);
+  if (!sr.result.report.empty())
+    sr.out->WriteText("report.txt", InvocationHeader(a) + sr.result.report);
+  MakeModelsPortable(fs::path(sr.out->Path("scenario.json")).parent_path().string());
   return sr;
 }
 

@@ -13,6 +13,7 @@
 #include "observers/registry.h"
 #include "references/reference.h"
 #include "scenario/json_path.h"
+#include "scenario/model_files.h"
 #include "scenario/schema.h"
 
 namespace armbench {
@@ -296,7 +297,8 @@ Scenario ParseScenario(const json& doc, const std::string& file) {
   return s;
 }
 
-Scenario LoadScenario(const std::string& file, const std::vector<std::string>& overrides) {
+namespace {
+Scenario ReadScenario(const std::string& file, const std::vector<std::string>& overrides) {
   std::ifstream in(file);
   if (!in) throw InputError(file, "", "cannot open scenario file");
   json doc = json::parse(in, nullptr, /*allow_exceptions=*/false, /*ignore_comments=*/true);
@@ -331,6 +333,14 @@ Scenario LoadScenario(const std::string& file, const std::vector<std::string>& o
     for (const auto& o : overrides) all += (all.empty() ? "" : " ") + std::string("--set ") + o;
     throw InputError(all + ": " + what);
   }
+}
+
+}  // namespace
+
+Scenario LoadScenario(const std::string& file, const std::vector<std::string>& overrides) {
+  Scenario s = ReadScenario(file, overrides);
+  WarnIfModelsChanged(s);
+  return s;
 }
 
 json ResolvedScenarioJson(const Scenario& s) {
@@ -382,7 +392,8 @@ json ResolvedScenarioJson(const Scenario& s) {
   if (!s.variants.is_null()) j["variants"] = s.variants;
   if (!s.sweep.is_null()) j["sweep"] = s.sweep;
   j["provenance"] = {{"armbench_version", ARMBENCH_VERSION},
-                     {"mujoco_version", mj_versionString()}};
+                     {"mujoco_version", mj_versionString()},
+                     {"model_sha256", ModelHashes(s)}};
   return j;
 }
 

@@ -1,0 +1,111 @@
+#include "cli/help_text.h"
+
+#include <mujoco/mujoco.h>
+
+#include <map>
+
+#include "build_info.h"
+
+namespace armbench {
+
+std::string VersionText() {
+  const std::string build = ARMBENCH_BUILD_TYPE;
+  return std::string("armbench ") + ARMBENCH_VERSION + "\nMuJoCo " + mj_versionString() +
+         " (mj_version() = " + std::to_string(mj_version()) +
+         ")\nbuild type: " + (build.empty() ? "none" : build) + "\n";
+}
+
+namespace {
+
+const char* kExitCodes =
+    "Exit codes: 0 success; 2 bad input (command line, scenario, model: one line on stderr\n"
+    "  naming the file, the field and what was expected; nothing is written); 3 the run failed\n"
+    "  (NaN/Inf state or a MuJoCo warning); 1 internal error.\n";
+
+std::string Docs() {
+  return std::string("Docs: README.md and docs/ in the armbench source tree (") +
+         ARMBENCH_SOURCE_DIR +
+         "):\n"
+         "  docs/scenario.md every scenario field; docs/plugins.md every controller, observer\n"
+         "  and reference; docs/outputs.md every output file and CSV column;\n"
+         "  docs/metrics.schema.json the JSON Schema of metrics.json.\n";
+}
+
+const char* kOutputs =
+    "Outputs: in --out DIR (default results/runs/<scenario name>/, relative to the current\n"
+    "  directory): timeseries.csv, metrics.json, scenario.json (reruns exactly, also after the\n"
+    "  directory is moved: the models it used are copied into DIR/models/), report.txt, and\n"
+    "  one subdirectory per variant or sweep combination. A run that fails or is interrupted\n"
+    "  leaves no result that looks complete.\n";
+
+const char* kRunExamples =
+    "Examples:\n"
+    "  armbench run scenarios/er3_table2.json               # Table 2 + claims\n"
+    "  armbench run scenarios/arm3_sim2.json --out /tmp/sim2\n"
+    "  armbench run scenarios/arm3_sim1.json --set duration=3 --set controller.kp=[12,6,6]\n"
+    "  armbench run scenarios/er3_noise_study.json --jobs 2 # a sweep on two threads\n"
+    "  armbench run scenarios/er3_table2.json --video er3.mp4 --frame 5 er3.png\n"
+    "  armbench run results/runs/er3_table2/scenario.json   # rerun a result exactly\n";
+
+const char* kCompareExamples =
+    "Examples:\n"
+    "  armbench compare scenarios/arm3_all.json --video five.mp4 --size 1280x720\n"
+    "  armbench compare scenarios/arm3_sim1.json scenarios/arm3_sim3.json --frame 0.5 both.png\n";
+
+}  // namespace
+
+std::string HelpFooter(const std::string& command) {
+  if (command == "run")
+    return std::string(kRunExamples) + "\n" + kOutputs + "\n" + kExitCodes + "\n" + Docs();
+  if (command == "compare")
+    return std::string(
+               "compare needs --video FILE or --frame T FILE.png (or both): it exists to render.\n"
+               "Each scenario's results go to --out DIR/<scenario name>/.\n\n") +
+           kCompareExamples + "\n" + kExitCodes + "\n" + Docs();
+  if (command == "validate")
+    return std::string(
+               "Checks the scenario, every --set override, the model and every plugin's\n"
+               "parameters, exactly as run would, and prints one ok line; runs nothing.\n\n"
+               "Example:\n  armbench validate scenarios/arm3_all.json --set duration=3\n\n") +
+           kExitCodes + "\n" + Docs();
+  if (command == "list")
+    return std::string(
+               "Examples:\n  armbench list            # plugins and their parameters\n"
+               "  armbench list --schema   # every scenario field\n\n") +
+           Docs();
+  if (command == "help") return "Example:\n  armbench help run\n";
+  return std::string(
+             "Examples:\n"
+             "  armbench run scenarios/er3_table2.json           # observer study, Table 2\n"
+             "  armbench run scenarios/arm3_all.json             # controller study\n"
+             "  armbench run scenarios/arm3_sim1.json --set controller.kp=[12,6,6]\n"
+             "  armbench validate my_scenario.json               # check without running\n"
+             "  armbench list                                    # what can be plugged in\n"
+             "  armbench compare scenarios/arm3_all.json --video five.mp4\n"
+             "  armbench help run                                # options of one command\n\n") +
+         kOutputs + "\n" + kExitCodes + "\n" + Docs();
+}
+
+void TidyHelp(CLI::App* app) {
+  static const std::map<std::string, std::string> kValueNames = {
+      {"scenario", "FILE.json"}, {"scenarios", "FILE.json ..."},
+      {"--out", "DIR"},          {"--set", "PATH=JSON"},
+      {"--jobs", "N (1-64)"},    {"--video", "FILE.mp4"},
+      {"--fps", "FPS"},          {"--size", "WxH"},
+      {"--camera", "NAME"},      {"--frame", "T FILE.png"},
+      {"command", "COMMAND"},
+  };
+  app->get_formatter()->column_width(30);
+  app->get_formatter()->label("SUBCOMMAND", "COMMAND");
+  for (CLI::Option* opt : app->get_options()) {
+    const auto& long_names = opt->get_lnames();
+    auto it = kValueNames.find(long_names.empty() ? opt->get_name() : "--" + long_names[0]);
+    if (it != kValueNames.end()) opt->option_text(it->second);
+  }
+  for (CLI::App* sub : app->get_subcommands({})) {
+    sub->group("Commands");
+    TidyHelp(sub);
+  }
+}
+
+}  // namespace armbench
