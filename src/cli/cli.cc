@@ -153,8 +153,11 @@ int RunCli(int argc, char** argv) {
     if (*validate) return CommandValidate(validate_file, validate_sets);
     if (*list) return CommandList(list_schema);
     if (*help) {
+      // The formatter directly: App::help() would describe the selected subcommand, "help".
       CLI::App* topic = help_topic.empty() ? &app : FindSubcommand(app, help_topic);
-      std::fputs(topic->help().c_str(), stdout);
+      const std::string name = help_topic.empty() ? "armbench" : "armbench " + help_topic;
+      std::fputs(topic->get_formatter()->make_help(topic, name, CLI::AppFormatMode::Normal).c_str(),
+                 stdout);
       return kExitOk;
     }
   } catch (const InputError& e) {

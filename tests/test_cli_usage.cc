@@ -1,0 +1,113 @@
+// The command line people live in: --version, help with examples/exit codes/outputs/docs,
+// "did you mean" for misspelled commands and options, help text without CLI11 artefacts, and
+// usage errors that are one line, exit 2 and point to the command's help.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "cli/suggest.h"
+#include "cli_support.h"
+
+namespace armbench {
+namespace {
+
+using armbench::testing::CliResult;
+using armbench::testing::RunArmbench;
+using ::testing::HasSubstr;
+using ::testing::Not;
+
+size_t Lines(const std::string& s) { return std::count(s.begin(), s.end(), '\n'); }
+
+TEST(CliUsage, VersionNamesArmbenchMujocoAndBuildType) {
+  CliResult r = RunArmbench("--version");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_THAT(r.out, HasSubstr(std::string("armbench ") + ARMBENCH_VERSION + "\n"));
+  EXPECT_THAT(r.out, HasSubstr("MuJoCo 2.2"));
+  EXPECT_THAT(r.out, HasSubstr("(mj_version() = 22"));
+  EXPECT_THAT(r.out, HasSubstr("build type: "));
+}
+
+TEST(CliUsage, HelpHasExamplesExitCodesOutputsAndDocs) {
+  for (const char* args : {"--help", "help", "-h"}) {
+    CliResult r = RunArmbench(args);
+    EXPECT_EQ(r.exit_code, 0) << args;
+    for (const char* part :
+         {"Examples:", "armbench run scenarios/er3_table2.json", "Exit codes:", "2 bad input",
+          "3 the run failed", "1 internal error", "Outputs:", "results/runs/<scenario name>/",
+          "docs/outputs.md", "validate", "compare"})
+      EXPECT_THAT(r.out, HasSubstr(part)) << args;
+  }
+}
+
+TEST(CliUsage, HelpOfEachCommandIsFreeOfLibraryArtefacts) {
+  for (const char* args : {"run --help", "help run", "compare --help", "validate --help",
+                           "list --help", "--help-all"}) {
+    CliResult r = RunArmbench(args);
+    EXPECT_EQ(r.exit_code, 0) << args;
+    for (const char* artefact : {"TEXT", "INT", "FLOAT", " x 2", "[1 - 64]", "REQUIRED"})
+      EXPECT_THAT(r.out, Not(HasSubstr(artefact))) << args;
+  }
+  CliResult run = RunArmbench("help run");
+  EXPECT_THAT(run.out, HasSubstr("--frame T FILE.png"));
+  EXPECT_THAT(run.out, HasSubstr("--jobs N (1-64)"));
+  EXPECT_THAT(run.out, HasSubstr("--set PATH=JSON"));
+  EXPECT_THAT(run.out, HasSubstr("Exit codes:"));
+}
+
+TEST(CliUsage, CompareHelpSaysVideoOrFrameIsRequired) {
+  CliResult r = RunArmbench("compare --help");
+  EXPECT_THAT(r.out, HasSubstr("compare needs --video FILE or --frame T FILE.png"));
+  CliResult bad = RunArmbench("compare scenarios/arm3_sim1.json");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_THAT(bad.err, HasSubstr("(see 'armbench compare --help')"));
+  EXPECT_EQ(Lines(bad.err), 1u) << bad.err;
+}
+
+struct Typo {
+  const char* args;
+  const char* expected;
+};
+
+TEST(CliUsage, MisspellingsGetDidYouMeanInOneLine) {
+  const Typo cases[] = {
+      {"rnu scenarios/arm3_sim1.json", "unknown command 'rnu'; did you mean 'run'?"},
+      {"valdate x.json", "did you mean 'validate'?"},
+      {"run scenarios/arm3_sim1.json --outt /tmp/x",
+       "unknown option '--outt' for 'run'; did you mean '--out'? (see 'armbench run --help')"},
+      {"run scenarios/arm3_sim1.json --jbos 2", "did you mean '--jobs'?"},
+      {"run scenarios/arm3_sim1.json --sweepseries", "did you mean '--sweep-series'?"},
+      {"compare a.json --vidoe x.mp4", "did you mean '--video'? (see 'armbench compare --help')"},
+      {"list --schemaa", "did you mean '--schema'?"},
+      {"--verison", "did you mean '--version'?"},
+      {"help rnu", "did you mean 'run'?"},
+      {"frobnicate", "unknown command 'frobnicate'; expected one of: run, compare"},
+      {"", "a command is required"},
+      {"run", "scenario is required (see 'armbench run --help')"},
+      {"run scenarios/arm3_sim1.json --jobs 0", "(see 'armbench run --help')"},
+  };
+  for (const Typo& t : cases) {
+    CliResult r = RunArmbench(t.args);
+    EXPECT_EQ(r.exit_code, 2) << t.args;
+    EXPECT_THAT(r.err, HasSubstr(t.expected)) << t.args;
+    EXPECT_EQ(Lines(r.err), 1u) << t.args << ": " << r.err;
+    EXPECT_EQ(r.err.rfind("armbench: command line: ", 0), 0u) << r.err;
+  }
+}
+
+TEST(Suggest, EditDistanceCountsATranspositionOnce) {
+  EXPECT_EQ(EditDistance("run", "run"), 0u);
+  EXPECT_EQ(EditDistance("rnu", "run"), 1u);
+  EXPECT_EQ(EditDistance("outt", "out"), 1u);
+  EXPECT_EQ(EditDistance("", "list"), 4u);
+  EXPECT_EQ(EditDistance("kitten", "sitting"), 3u);
+}
+
+TEST(Suggest, OnlyNearWordsAreSuggested) {
+  const std::vector<std::string> known = {"--out", "--set", "--fps", "--frame", "--jobs"};
+  EXPECT_EQ(DidYouMean("--outt", known), " did you mean '--out'?");
+  EXPECT_EQ(DidYouMean("--fram", known), " did you mean '--frame'?");
+  EXPECT_EQ(DidYouMean("--xyzzy", known), "");
+  EXPECT_EQ(DidYouMean("--sat", known), " did you mean '--set'?");
+}
+
+}  // namespace
+}  // namespace armbench
