@@ -4,11 +4,14 @@
 #include <set>
 
 #include "cli/commands.h"
+#include "cli/invocation.h"
+#include "cli/portable_models.h"
 #include "cli/video_plan.h"
 #include "core/error.h"
 #include "core/temp_registry.h"
 #include "model/arm_model.h"
 #include "runner/batch.h"
+#include "runner/metric_units.h"
 #include "runner/output_dir.h"
 #include "video/clip.h"
 
@@ -99,8 +102,11 @@ ScenarioRun RunOne(Scenario scenario, const RunArgs& a, const VideoPlan& plan, O
   const bool single = sr.result.children.size() == 1 && sr.result.children[0].spec.label.empty();
   if (single && sr.result.any_failed)
     throw RunFailed(out.NameOutputs(sr.result.children[0].failure) + "; no results written");
+  sr.result.metrics["invocation"] = InvocationJson(a);  // how this result was made
+  sr.result.metrics["units"] = MetricUnits();
   out.WriteText("metrics.json", sr.result.metrics.dump(2) + "\n");
-  if (!sr.result.report.empty()) out.WriteText("report.txt", sr.result.report);
+  if (!sr.result.report.empty()) out.WriteText("report.txt", InvocationHeader(a) + sr.result.report);
+  MakeModelsPortable(fs::path(out.Path("scenario.json")).parent_path().string());
   return sr;
 }
 

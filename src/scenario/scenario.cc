@@ -19,6 +19,7 @@
 #include "references/reference.h"
 #include "scenario/json_path.h"
 #include "scenario/json_text.h"
+#include "scenario/model_files.h"
 #include "scenario/names.h"
 #include "scenario/schema.h"
 
@@ -584,7 +585,9 @@ Scenario LoadScenarioOrThrow(const std::string& file, const std::vector<std::str
 
 Scenario LoadScenario(const std::string& file, const std::vector<std::string>& overrides) {
   try {
-    return LoadScenarioOrThrow(file, overrides);
+    Scenario s = LoadScenarioOrThrow(file, overrides);
+    WarnIfModelsChanged(s);
+    return s;
   } catch (const json::exception& e) {
     // A JSON value the validator did not expect (e.g. a string that cannot be written back):
     // still bad input, never an internal error.
@@ -644,7 +647,8 @@ json ResolvedScenarioJson(const Scenario& s) {
   if (!s.variants.is_null()) j["variants"] = s.variants;
   if (!s.sweep.is_null()) j["sweep"] = s.sweep;
   j["provenance"] = {{"armbench_version", ARMBENCH_VERSION},
-                     {"mujoco_version", mj_versionString()}};
+                     {"mujoco_version", mj_versionString()},
+                     {"model_sha256", ModelHashes(s)}};
   return j;
 }
 
