@@ -40,6 +40,9 @@ struct Case {
   void (*setup)(const ScratchDir&) = nullptr;  // extra files (a FIFO, a directory, ...)
 };
 
+// gtest prints a parameter in test listings and failures: by its name, not its bytes.
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
+
 // Every entry under `root` with its size and modification time: "nothing outside the output
 // directory touched" means this is the same before and after a failed run.
 std::map<std::string, std::string> Snapshot(const std::filesystem::path& root) {
