@@ -126,10 +126,8 @@ TEST_P(ReadmeUsingIt, RunsAndDoesWhatItSays) {
       EXPECT_EQ(child["duration"], 3.0) << e.path();
       if (child["controller"]["kp"] != kp) shadowed.push_back(e.path().filename().string());
     }
-    if (!shadowed.empty())
-      GTEST_SKIP() << "depends on the `input` helper's fix of issue 13 item 1 (a variant's set "
-                      "merges into the base): controller.kp override did not reach variant(s) "
-                   << shadowed.size() << " (" << shadowed[0] << ", ...)";
+    EXPECT_TRUE(shadowed.empty()) << "controller.kp override did not reach variant(s) "
+                                  << (shadowed.empty() ? "" : shadowed[0]);
   } else if (has("--out ")) {
     const std::string out = dir / "tmp/sim2";
     for (const char* v : {"sofpd_s", "sopd"})  // SOFPD+S vs SOPD+
