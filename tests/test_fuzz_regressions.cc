@@ -1,7 +1,8 @@
 // Replays inputs through the libFuzzer target bodies (fuzz/fuzz_harness.h) in the normal
-// suite: the committed scenarios (the seed corpus) and every input a fuzzer found, saved in
-// tests/data/fuzz/ (format: scenario document, then "\n--set PATH=JSON" lines). Each saved
-// input has its expected outcome here; none may escape as another exception (exit 1).
+// suite: the committed scenarios (the seed corpus) and every finding, as an inline case (a
+// committed scenario plus --set lines) or a file in tests/data/fuzz/ (format: scenario
+// document, then "\n--set PATH=JSON" lines; tools/fuzz.sh also seeds from there). Each case has
+// its expected outcome; none may escape as another exception (exit 1).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -43,8 +44,8 @@ TEST_F(FuzzRegressions, EverySeedScenarioIsAcceptedByBothTargets) {
   int accepted = 0;
   for (const auto& e : fs::directory_iterator(fs::path(ARMBENCH_SOURCE_DIR) / "scenarios")) {
     const std::string bytes = ReadFile(e.path().string());
-    const Outcome expected = e.path().filename() == "er3_noise_study.json" ? Outcome::kSkipped
-                                                                            : Outcome::kAccepted;
+    const Outcome expected =
+        e.path().filename() == "er3_noise_study.json" ? Outcome::kSkipped : Outcome::kAccepted;
     EXPECT_EQ(ValidateTarget(bytes), expected) << e.path();
     EXPECT_EQ(ShortRunTarget(bytes), expected) << e.path();
     accepted += expected == Outcome::kAccepted;
