@@ -58,43 +58,43 @@ TEST_F(FuzzRegressions, BadInputIsAnOutcomeNotAnException) {
   EXPECT_EQ(ValidateTarget(WithSets("arm3_sim2.json", {"duration=-1"})), Outcome::kBadInput);
 }
 
-// --- Known findings, not yet fixed: each is DISABLED_ until the code it names is hardened (issue
-// 13; those files belong to other changes). Enable it with the fix. Exact input in each case.
+// --- Findings of the first fuzz runs, each fixed by the hardening of issue 13 (exact input in
+// each case); they stay as regressions.
 
 // A run of zero steps passes validation, then the setpoint metrics index an empty record
 // (SIGSEGV). Expected: bad input at load (issue 13, item 5). src/scenario, src/runner/metrics.
-TEST_F(FuzzRegressions, DISABLED_ZeroStepRunIsBadInput) {
+TEST_F(FuzzRegressions, ZeroStepRunIsBadInput) {
   EXPECT_EQ(ShortRunTarget(WithSets("arm3_sim2.json", {"duration=1e-4"})), Outcome::kBadInput);
 }
 
 // log.every = 3e9 passes the positive-integer check and overflows int: the resolved
 // scenario.json says -2147483648 (caught by the target's round-trip property). src/scenario.
-TEST_F(FuzzRegressions, DISABLED_LogEveryBeyondIntIsBadInput) {
+TEST_F(FuzzRegressions, LogEveryBeyondIntIsBadInput) {
   EXPECT_EQ(ValidateTarget(WithSets("arm3_sim1.json", {"log.every=3e9"})), Outcome::kBadInput);
 }
 
 // control_period_steps = 3e9 likewise. src/scenario.
-TEST_F(FuzzRegressions, DISABLED_ControlPeriodBeyondIntIsBadInput) {
+TEST_F(FuzzRegressions, ControlPeriodBeyondIntIsBadInput) {
   EXPECT_EQ(ValidateTarget(WithSets("arm3_sim1.json", {"control_period_steps=3e9"})),
             Outcome::kBadInput);
 }
 
 // Invalid UTF-8 in a --set value is accepted (validate says ok), then writing scenario.json
 // throws nlohmann::json type_error 316 (exit 1). src/scenario/json_path.
-TEST_F(FuzzRegressions, DISABLED_InvalidUtf8InSetValueIsBadInput) {
+TEST_F(FuzzRegressions, InvalidUtf8InSetValueIsBadInput) {
   EXPECT_EQ(ShortRunTarget(WithSets("arm3_sim1.json", {"description=\xff\xfe"})),
             Outcome::kBadInput);
 }
 
 // An array index beyond long: std::stol throws std::out_of_range (exit 1). src/scenario/json_path.
-TEST_F(FuzzRegressions, DISABLED_HugeArrayIndexIsBadInput) {
+TEST_F(FuzzRegressions, HugeArrayIndexIsBadInput) {
   EXPECT_EQ(ValidateTarget(WithSets("er3_table2.json", {"observers[99999999999999999999].k1=1"})),
             Outcome::kBadInput);
 }
 
 // report=sweep on a variants scenario: json type_error inside the sweep report (exit 1).
 // src/reports/sweep_report.cc.
-TEST_F(FuzzRegressions, DISABLED_SweepReportOnVariantsIsBadInputOrWorks) {
+TEST_F(FuzzRegressions, SweepReportOnVariantsIsBadInputOrWorks) {
   const Outcome o = ShortRunTarget(WithSets("arm3_sim2.json", {"report=sweep"}));
   EXPECT_TRUE(o == Outcome::kBadInput || o == Outcome::kAccepted) << OutcomeName(o);
 }
