@@ -14,6 +14,7 @@ find_package(mujoco 2.2 REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(Boost 1.74 REQUIRED)  # header-only Boost.Math: t and normal quantiles (src/stats/)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
@@ -33,7 +34,8 @@ file(GLOB_RECURSE ARMBENCH_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/sr
 list(FILTER ARMBENCH_CORE_SOURCES EXCLUDE REGEX "/src/(cli/|video/|main.cc)")
 add_library(armbench_core STATIC ${ARMBENCH_CORE_SOURCES})
 target_include_directories(armbench_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(armbench_core PUBLIC mujoco::mujoco Eigen3::Eigen nlohmann_json::nlohmann_json)
+target_link_libraries(armbench_core PUBLIC mujoco::mujoco Eigen3::Eigen nlohmann_json::nlohmann_json
+                      Boost::headers)
 # Build facts live in one generated header, not on every compile line, so that a new commit or a
 # second checkout does not change the command line of every translation unit (ccache-friendly).
 file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/generated/build_info.h CONTENT

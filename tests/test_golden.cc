@@ -1,17 +1,19 @@
-// Regression: the committed scenarios' metrics are pinned in results/golden/. A figure that
-// moves beyond its tolerance fails the test with its path, old and new value. Runs are
-// deterministic on one machine, so the tolerance is 1e-9 relative (1e-12 absolute near zero);
-// loosen only with evidence from another machine, stated here.
+// Regression: the runs of results/golden/MANIFEST are pinned in results/golden/. The golden files
+// pin ensemble statistics (the mean of every figure over 16 seeds, tolerance 4 standard errors;
+// verdicts and verdict counts exactly) and, for the noise-free controller runs, every figure with
+// a relative tolerance of 1e-6 and floors at chatter level (src/reports/golden.h). They survive a
+// change of floating-point order (tools/test_fp_variant.sh runs this test on an FMA build) and
+// fail on a real change (the tests below inject one). The comparison is `armbench check`, the
+// same command tools/regen_golden.sh writes the files with.
 //
-// Regenerate on purpose (and say why, with old and new numbers, in the change):
-//   tools/regen_golden.sh        (= ARMBENCH_UPDATE_GOLDEN=1 build/tests/test_golden)
+// Regenerate on purpose only (say why, with old and new numbers): tools/regen_golden.sh
 #include <gtest/gtest.h>
-#include "build_info.h"
 
-#include <cmath>
-#include <cstdlib>
+#include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
+#include "build_info.h"
 #include "cli_support.h"
 
 namespace armbench {
@@ -20,85 +22,77 @@ namespace {
 using armbench::testing::ReadFile;
 using armbench::testing::RunArmbench;
 using armbench::testing::ScratchDir;
-using armbench::testing::WriteFile;
-using nlohmann::json;
 
-constexpr double kRelTol = 1e-9;
-constexpr double kAbsTol = 1e-12;
+struct GoldenRun {
+  std::string golden, scenario, args;
+};
 
-void Compare(const json& old_v, const json& new_v, const std::string& path,
-             std::vector<std::string>& diffs) {
-  if (old_v.is_number() && new_v.is_number()) {
-    const double a = old_v.get<double>(), b = new_v.get<double>();
-    if (std::fabs(a - b) > std::max(kAbsTol, kRelTol * std::max(std::fabs(a), std::fabs(b))))
-      diffs.push_back(path + ": old " + old_v.dump() + ", new " + new_v.dump());
-    return;
+std::vector<GoldenRun> Manifest() {
+  std::ifstream in(std::string(ARMBENCH_SOURCE_DIR) + "/results/golden/MANIFEST");
+  std::vector<GoldenRun> runs;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream ss(line);
+    GoldenRun r;
+    ss >> r.golden >> r.scenario;
+    std::getline(ss, r.args);
+    runs.push_back(r);
   }
-  if (old_v.type() != new_v.type()) {
-    diffs.push_back(path + ": old " + old_v.dump().substr(0, 80) + ", new " +
-                    new_v.dump().substr(0, 80));
-    return;
-  }
-  if (old_v.is_object()) {
-    for (auto it = old_v.begin(); it != old_v.end(); ++it) {
-      if (!new_v.contains(it.key()))
-        diffs.push_back(path + "." + it.key() + ": missing in the new run");
-      else
-        Compare(it.value(), new_v[it.key()], path + "." + it.key(), diffs);
-    }
-    for (auto it = new_v.begin(); it != new_v.end(); ++it)
-      if (!old_v.contains(it.key()))
-        diffs.push_back(path + "." + it.key() + ": new field, not in the golden file");
-  } else if (old_v.is_array()) {
-    if (old_v.size() != new_v.size()) {
-      diffs.push_back(path + ": old length " + std::to_string(old_v.size()) + ", new " +
-                      std::to_string(new_v.size()));
-      return;
-    }
-    for (size_t i = 0; i < old_v.size(); ++i)
-      Compare(old_v[i], new_v[i], path + "[" + std::to_string(i) + "]", diffs);
-  } else if (old_v != new_v) {
-    diffs.push_back(path + ": old " + old_v.dump() + ", new " + new_v.dump());
+  return runs;
+}
+
+// Runs one manifest entry (with extra arguments) and checks it against its golden file.
+armbench::testing::CliResult RunAndCheck(const GoldenRun& g, const std::string& extra,
+                                         const ScratchDir& dir) {
+  const std::string src = ARMBENCH_SOURCE_DIR;
+  const std::string out = dir / "result";
+  auto r = RunArmbench("run " + src + "/" + g.scenario + " " + g.args + " " + extra + " --out " +
+                       out + " --quiet --jobs 2");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return RunArmbench("check " + out + " --against " + src + "/results/golden/" + g.golden);
+}
+
+TEST(Golden, EveryManifestRunMatchesItsGoldenFile) {
+  const auto runs = Manifest();
+  ASSERT_GE(runs.size(), 6u);
+  for (const auto& g : runs) {
+    ScratchDir dir;
+    auto c = RunAndCheck(g, "", dir);
+    EXPECT_EQ(c.exit_code, 0) << g.golden << ":\n" << c.out.substr(0, 4000) << c.err;
   }
 }
 
-json RunForMetrics(const std::vector<std::string>& scenarios) {
+TEST(Golden, AnObserverGainFivePercentOffIsCaught) {
+  // The STSMO's k3 5 % off (1800 -> 1890) is a real change: it must fail with exit 4, naming
+  // the figures with their old and new values and tolerance.
   ScratchDir dir;
-  json all = json::object();
-  for (const auto& name : scenarios) {
-    const std::string out = dir / name;
-    auto r = RunArmbench("run " + std::string(ARMBENCH_SOURCE_DIR) + "/scenarios/" + name +
-                         ".json --out " + out + " --quiet --jobs 2");
-    EXPECT_EQ(r.exit_code, 0) << r.err;
-    all[name] = json::parse(ReadFile(out + "/metrics.json"));
-  }
-  return all;
+  auto c = RunAndCheck(Manifest().front(), "--set observers[1].k3=1890", dir);
+  EXPECT_EQ(c.exit_code, 4) << c.out.substr(0, 2000);
+  EXPECT_NE(c.out.find("figures.observers.stsmo.tau_error_rms[1]: old "), std::string::npos)
+      << c.out.substr(0, 2000);
+  EXPECT_NE(c.out.find(", new "), std::string::npos);
+  EXPECT_NE(c.out.find(", tolerance "), std::string::npos);
+  EXPECT_EQ(c.out.find("figures.observers.linear.tau_error_rms"), std::string::npos)
+      << "the linear observer did not change and must stay within tolerance";
 }
 
-void CheckGolden(const std::string& golden_name, const std::vector<std::string>& scenarios) {
-  const std::string path = std::string(ARMBENCH_SOURCE_DIR) + "/results/golden/" + golden_name;
-  json fresh = RunForMetrics(scenarios);
-  if (std::getenv("ARMBENCH_UPDATE_GOLDEN")) {
-    WriteFile(path, fresh.dump(2) + "\n");
-    std::printf("wrote %s\n", path.c_str());
-    return;
-  }
-  const std::string text = ReadFile(path);
-  ASSERT_FALSE(text.empty()) << path << " is missing; create it with tools/regen_golden.sh";
-  std::vector<std::string> diffs;
-  Compare(json::parse(text), fresh, golden_name, diffs);
-  std::string report;
-  for (size_t i = 0; i < diffs.size() && i < 40; ++i) report += "  " + diffs[i] + "\n";
-  EXPECT_TRUE(diffs.empty()) << diffs.size() << " figures moved beyond " << kRelTol
-                             << " relative:\n"
-                             << report;
+TEST(Golden, AControllerGainChangeIsCaught) {
+  ScratchDir dir;
+  GoldenRun sim1;
+  for (const auto& g : Manifest())
+    if (g.golden == "arm3_sim1.json") sim1 = g;
+  auto c = RunAndCheck(sim1, "--set variants[0].set.controller.kp=[10.5,6,6]", dir);
+  EXPECT_EQ(c.exit_code, 4) << c.out.substr(0, 2000);
+  EXPECT_NE(c.out.find("settling_time"), std::string::npos) << c.out.substr(0, 2000);
 }
 
-TEST(Golden, ObserverStudyTable2) { CheckGolden("er3_table2.json", {"er3_table2"}); }
-
-TEST(Golden, ControllerStudySimulations) {
-  CheckGolden("arm3_sims.json",
-              {"arm3_sim1", "arm3_sim2", "arm3_sim3", "arm3_sim4", "arm3_clamped"});
+TEST(Golden, CheckRejectsBadInput) {
+  ScratchDir dir;
+  auto r = RunArmbench("check " + (dir / "nothing") + " --against x.json");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("metrics.json: cannot open"), std::string::npos) << r.err;
+  auto n = RunArmbench("check " + (dir / "nothing"));
+  EXPECT_EQ(n.exit_code, 2);
 }
 
 }  // namespace

@@ -8,7 +8,8 @@ cd "$(dirname "$0")/.."
 packages=(build-essential cmake pkg-config git
   libmujoco-dev libeigen3-dev libosmesa6-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev libpng-dev libqhull-dev
-  libavcodec-dev libavformat-dev libavutil-dev libswscale-dev)
+  libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
+  libboost-dev)
 
 missing=()
 for p in "${packages[@]}"; do

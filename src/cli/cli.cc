@@ -1,5 +1,6 @@
 // The armbench command line. Every failure ends here as one line on stderr and an exit code:
-// 0 success, 1 internal error, 2 bad input (command line, scenario, model), 3 run failed.
+// 0 success, 1 internal error, 2 bad input (command line, scenario, model), 3 run failed,
+// 4 regression (armbench check: a figure outside its golden tolerance).
 #include "cli/cli.h"
 
 #include <CLI/CLI.hpp>
@@ -39,6 +40,11 @@ int RunCli(int argc, char** argv) {
       "list", "list controllers, observers and reference kinds with their parameters");
   list->add_flag("--schema", list_schema, "list every scenario field instead");
 
+  CheckArgs check_args;
+  CLI::App* check = app.add_subcommand(
+      "check", "compare a result with a golden file (exit 4 when a figure is outside tolerance)");
+  AddCheckOptions(check, check_args);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -54,6 +60,7 @@ int RunCli(int argc, char** argv) {
     if (*compare) return CommandCompare(cmp_args);
     if (*validate) return CommandValidate(validate_file, validate_sets);
     if (*list) return CommandList(list_schema);
+    if (*check) return CommandCheck(check_args);
   } catch (const InputError& e) {
     std::fprintf(stderr, "armbench: %s\n", e.what());
     return kExitBadInput;

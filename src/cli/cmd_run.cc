@@ -28,6 +28,11 @@ void AddRunOptions(CLI::App* app, RunArgs& a, bool compare) {
   app->add_option("--jobs", a.jobs,
                   "runs of a sweep/variants in parallel threads (results do not depend on it)")
       ->check(CLI::Range(1, 64));
+  if (!compare)
+    app->add_option("--seeds", a.seeds,
+                    "run N paired replicates (seeds first_seed..first_seed+N-1): an ensemble with "
+                    "intervals (= --set ensemble.seeds=N)")
+        ->check(CLI::Range(1, 100000));
   app->add_flag("--sweep-series", a.sweep_series,
                 "also write timeseries.csv for every sweep combination");
   app->add_option("--video", a.video, "write an H.264 MP4 of the run(s)");
@@ -158,7 +163,9 @@ void Finish(ScenarioRun& sr, bool quiet) {
 int CommandRun(const RunArgs& a) {
   // Validate everything the run will need before running anything (RunBatch validates every
   // child before the first step).
-  Scenario s = LoadScenario(a.scenarios.at(0), a.sets);
+  std::vector<std::string> sets = a.sets;
+  if (a.seeds > 0) sets.push_back("ensemble.seeds=" + std::to_string(a.seeds));
+  Scenario s = LoadScenario(a.scenarios.at(0), sets);
   const VideoPlan plan = PlanVideo(a, s);
   ScenarioRun sr = RunOne(std::move(s), a, plan);
   if (plan.wanted) {

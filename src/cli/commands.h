@@ -22,6 +22,11 @@ struct RunArgs {
   std::string size;                              // "" = the scenario's video.size
   std::string camera;                            // "" = the scenario's video.camera
   std::vector<std::string> frame;                // {T, out.png}
+  int seeds = 0;                                 // --seeds N: ensemble.seeds (0 = not given)
+};
+
+struct CheckArgs {
+  std::string result_dir, against, write, about;
 };
 
 void AddRunOptions(CLI::App* app, RunArgs& args, bool compare);
@@ -29,5 +34,7 @@ int CommandRun(const RunArgs& args);
 int CommandCompare(const RunArgs& args);
 int CommandValidate(const std::string& file, const std::vector<std::string>& sets);
 int CommandList(bool schema);
+void AddCheckOptions(CLI::App* app, CheckArgs& args);
+int CommandCheck(const CheckArgs& args);
 
 }  // namespace armbench

@@ -1,31 +1,103 @@
-// One entry of a claims ledger: the paper's claim, its number, ours, and the verdict. Both
+// Claims ledgers: each entry is structured data (id, claim, rule, paper value, ours, verdict and,
+// for claims judged over replicates or joints, counts of each verdict), formatted last. Both
 // studies' reports build their ledgers from these and print them the same way.
+//
+// Verdicts of a single run are "reproduced" / "not reproduced" (a point estimate, one seed).
+// Verdicts over replicates are three-valued (stats/verdict.h): "reproduced" when the 95 %
+// interval of the paired difference lies wholly on the paper's side, "contradicted" when it lies
+// wholly on the other side, "undecided" otherwise; a claim over several joints is reproduced when
+// every joint is, contradicted when any joint is, undecided otherwise.
 #pragma once
 
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "stats/verdict.h"
+
 namespace armbench {
 
+struct ClaimRecord {
+  std::string id, claim, rule, paper, ours;
+  std::string verdict;
+  bool has_counts = false;  // judged item by item (joints, draws) with three-valued verdicts
+  stats::VerdictCounts counts;
+  std::string counted;  // what the counts count: "joints", "draws", ...
+
+  nlohmann::json ToJson() const {
+    nlohmann::json j{
+        {"id", id}, {"claim", claim}, {"paper", paper}, {"ours", ours}, {"verdict", verdict}};
+    if (!rule.empty()) j["rule"] = rule;
+    if (has_counts)
+      j["counts"] = {{"reproduced", counts.reproduced},
+                     {"undecided", counts.undecided},
+                     {"contradicted", counts.contradicted},
+                     {"of", counted}};
+    return j;
+  }
+};
+
+// A single-run claim (point estimate).
 inline nlohmann::json Claim(const std::string& id, const std::string& text,
                             const std::string& paper, const std::string& ours, bool holds) {
-  return {{"id", id},
-          {"claim", text},
-          {"paper", paper},
-          {"ours", ours},
-          {"verdict", holds ? "reproduced" : "not reproduced"}};
+  ClaimRecord c;
+  c.id = id, c.claim = text, c.paper = paper, c.ours = ours;
+  c.verdict = holds ? "reproduced" : "not reproduced";
+  return c.ToJson();
 }
 
-// "  T1 [reproduced] claim\n      paper: ...\n      ours:  ...\n" for every entry.
+// A claim judged item by item with three-valued verdicts; the verdict is counts.Overall().
+inline nlohmann::json CountedClaim(const std::string& id, const std::string& text,
+                                   const std::string& rule, const std::string& paper,
+                                   const std::string& ours, const stats::VerdictCounts& counts,
+                                   const std::string& counted) {
+  ClaimRecord c;
+  c.id = id, c.claim = text, c.rule = rule, c.paper = paper, c.ours = ours;
+  c.verdict = stats::VerdictName(counts.Overall());
+  c.has_counts = true;
+  c.counts = counts;
+  c.counted = counted;
+  return c.ToJson();
+}
+
+// "  T1 [reproduced] claim\n      rule: ...\n      paper: ...\n      ours:  ...\n" per entry,
+// and, when any entry carries counts, a closing line with the number of claims per verdict.
 inline std::string FormatClaims(const nlohmann::json& claims) {
   std::string s;
-  for (const auto& c : claims) {
-    s += "  " + c["id"].get<std::string>() + " [" + c["verdict"].get<std::string>() + "] " +
-         c["claim"].get<std::string>() + "\n";
-    s += "      paper: " + c["paper"].get<std::string>() +
-         "\n      ours:  " + c["ours"].get<std::string>() + "\n";
+  bool counted = false;
+  int r = 0, u = 0, c = 0, other = 0;
+  for (const auto& e : claims) {
+    const std::string verdict = e["verdict"].get<std::string>();
+    s += "  " + e["id"].get<std::string>() + " [" + verdict + "] " + e["claim"].get<std::string>() +
+         "\n";
+    if (e.contains("rule")) s += "      rule:  " + e["rule"].get<std::string>() + "\n";
+    s += "      paper: " + e["paper"].get<std::string>() +
+         "\n      ours:  " + e["ours"].get<std::string>() + "\n";
+    if (e.contains("counts")) {
+      counted = true;
+      const auto& k = e["counts"];
+      s += "      " + k["of"].get<std::string>() + ": " +
+           std::to_string(k["reproduced"].get<int>()) + " reproduced, " +
+           std::to_string(k["undecided"].get<int>()) + " undecided, " +
+           std::to_string(k["contradicted"].get<int>()) + " contradicted\n";
+    }
+    r += verdict == "reproduced";
+    u += verdict == "undecided";
+    c += verdict == "contradicted";
+    other += verdict != "reproduced" && verdict != "undecided" && verdict != "contradicted";
   }
+  if (counted)
+    s += "  claims: " + std::to_string(r) + " reproduced, " + std::to_string(u) + " undecided, " +
+         std::to_string(c) + " contradicted" +
+         (other ? ", " + std::to_string(other) + " other" : std::string()) + "\n";
   return s;
+}
+
+// The three-valued rule, printed once above a ledger judged over replicates.
+inline std::string VerdictRuleText() {
+  return "  rule: reproduced = the 95% Student-t interval of the paired difference (same replicate)"
+         "\n        lies wholly on the paper's side; contradicted = wholly on the other side;"
+         "\n        undecided = it contains the boundary. A claim over several joints (draws) is"
+         "\n        reproduced when every one is, contradicted when any one is, else undecided.\n";
 }
 
 }  // namespace armbench

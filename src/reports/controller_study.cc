@@ -45,17 +45,19 @@ std::string FmtVec(const json& v, const char* fmt = "%.3f") {
 
 }  // namespace
 
-std::string ControllerStudyReport(const Scenario& parent, const std::vector<ChildResult>& runs,
-                                  json& report) {
-  const int n = parent.n;
+Eigen::VectorXd PlantGravityBounds(const Scenario& s) {
+  if (s.n > 3) return {};
   // kappa_g of eq. (8) for the plant, over a dense grid (exact for n <= 3 at this density).
+  NominalDynamics plant(LoadMjcf(s.model, s.file + ": model"), FrictionParams::Zero(s.n));
+  return GravityBounds(plant, 73);
+}
+
+std::string ControllerStudyReport(const Scenario& parent, const std::vector<ChildResult>& runs,
+                                  json& report, const Eigen::VectorXd* kappa_given) {
+  const int n = parent.n;
   json kappa = nullptr;
-  Eigen::VectorXd kappa_g;
-  if (n <= 3) {
-    NominalDynamics plant(LoadMjcf(parent.model, parent.file + ": model"), FrictionParams::Zero(n));
-    kappa_g = GravityBounds(plant, 73);
-    kappa = std::vector<double>(kappa_g.data(), kappa_g.data() + n);
-  }
+  const Eigen::VectorXd kappa_g = kappa_given ? *kappa_given : PlantGravityBounds(parent);
+  if (kappa_g.size() == n) kappa = std::vector<double>(kappa_g.data(), kappa_g.data() + n);
   report["kappa_g"] = kappa;
   if (n == 3) report["kappa_g_paper"] = std::vector<double>(paper::kKappaG, paper::kKappaG + 3);
 

@@ -8,6 +8,7 @@
 #include <functional>
 
 #include "reports/claims.h"
+#include "reports/observer_pair.h"
 #include "reports/paper_values.h"
 #include "reports/reports.h"
 #include "runner/metrics.h"
@@ -25,12 +26,6 @@ std::vector<double> Improvement(const std::vector<double>& lin, const std::vecto
 }
 
 std::vector<double> FromArray(const double* a, int n) { return std::vector<double>(a, a + n); }
-
-int FindObserverOfKind(const PreparedRun& run, const std::string& kind) {
-  for (size_t i = 0; i < run.scenario.observers.size(); ++i)
-    if (run.scenario.observers[i].kind == kind) return static_cast<int>(i);
-  return -1;
-}
 
 std::string Join(const std::vector<double>& v, const char* fmt) {
   std::string s;
@@ -123,8 +118,9 @@ void WriteFigureData(const PreparedRun& run, const Record& r, long from, const O
 
 void AnalyzeObserverRun(const PreparedRun& run, const Record& r, json& metrics,
                         const OutputDir* out, const std::string* subdir) {
-  const int lin = FindObserverOfKind(run, "linear"), sl = FindObserverOfKind(run, "stsmo");
-  if (lin < 0 || sl < 0) return;
+  const int lin = FindPairObserver(run.scenario, run.scenario.pair_baseline),
+            sl = FindPairObserver(run.scenario, run.scenario.pair_proposed);
+  if (lin < 0 || sl < 0 || lin == sl) return;
   const int n = r.layout.n;
   const Scenario& s = run.scenario;
   const long from = std::min<long>(r.rows, std::lround(s.metrics_from / s.timestep));
@@ -139,6 +135,15 @@ void AnalyzeObserverRun(const PreparedRun& run, const Record& r, json& metrics,
     t[std::string(stat) + "_error"] = {
         {"linear", a}, {"sliding", b}, {"improvement_percent", Improvement(a, b)}};
   }
+  // Every other observer of the run, for its own rows of the table.
+  json others = json::object();
+  for (size_t i = 0; i < s.observers.size(); ++i)
+    if (static_cast<int>(i) != lin && static_cast<int>(i) != sl)
+      others[s.observers[i].id] = {
+          {"max_error", metrics["observers"][s.observers[i].id]["tau_error_max"]},
+          {"rms_error", metrics["observers"][s.observers[i].id]["tau_error_rms"]}};
+  t["others"] = others;
+  t["interval"] = "none: point estimate from one seed (run with --seeds N for intervals)";
   const bool paper_shape = n == 6;
   if (paper_shape) {
     auto pl = FromArray(paper::kMaxLinear, 6), ps = FromArray(paper::kMaxSliding, 6);
@@ -241,6 +246,8 @@ std::string FormatObserverTable2(const json& t) {
       if (theirs)
         std::snprintf(buf, sizeof(buf), pct ? " %7.2f%% [%6.2f%%]" : " %8.4f [%7.4f]",
                       ours[j].get<double>(), (*theirs)[j].get<double>());
+      else if (paper)  // keep the columns of the rows with the paper's number
+        std::snprintf(buf, sizeof(buf), " %8.4f          ", ours[j].get<double>());
       else
         std::snprintf(buf, sizeof(buf), pct ? " %7.2f%%" : " %8.4f", ours[j].get<double>());
       s += buf;
@@ -256,6 +263,9 @@ std::string FormatObserverTable2(const json& t) {
     row(title + "  linear", t[key]["linear"], pl, false);
     row(title + "  sliding-mode", t[key]["sliding"], ps, false);
     row(title + "  improvement", t[key]["improvement_percent"], pi, true);
+    if (t.contains("others"))
+      for (auto it = t["others"].begin(); it != t["others"].end(); ++it)
+        row(title + "  " + it.key(), it.value()[key], nullptr, false);
     if (paper)
       row(title + "  paper printed [rows]", t["paper"][key]["improvement_percent_printed"],
           &t["paper"][key]["improvement_percent_from_rows"], true);
@@ -265,7 +275,10 @@ std::string FormatObserverTable2(const json& t) {
         "Improvement = (linear - sliding) / linear, computed from the error rows. The paper prints "
         "RMS\n"
         "improvements 57.70% (joint 1) and 6.66% (joint 5); its own rows give 53.81% and 57.88%.\n";
-  s += "\nClaims ledger (observer paper):\n";
+  s +=
+      "Point estimate from one seed: no interval. armbench run ... --seeds 32 gives means with 95% "
+      "intervals\nand three-valued verdicts.\n";
+  s += "\nClaims ledger (observer paper; one seed):\n";
   s += FormatClaims(t["claims"]);
   return s;
 }

@@ -26,8 +26,11 @@ std::string FormatObserverTable2(const nlohmann::json& table2);
 // Controller study over the variants of one scenario (one controller each): the metrics table,
 // the bound of eq. (22) per saturated controller and the claims ledger C1-C6 for the claims
 // whose controllers are present. Returns the text; fills `report`.
+// `kappa_g`, when given, is the plant's max |g_i(q)| (computed once for many calls).
 std::string ControllerStudyReport(const Scenario& parent, const std::vector<ChildResult>& runs,
-                                  nlohmann::json& report);
+                                  nlohmann::json& report, const Eigen::VectorXd* kappa_g = nullptr);
+// The plant's kappa_g of eq. (8) over a dense grid (n <= 3; empty otherwise).
+Eigen::VectorXd PlantGravityBounds(const Scenario& s);
 
 // A sweep: one summary row per combination (also written to out/summary.csv).
 std::string SweepReport(const Scenario& parent, const std::vector<ChildResult>& runs,

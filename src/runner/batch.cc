@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "reports/reports.h"
 #include "runner/csv_writer.h"
+#include "runner/ensemble.h"
 #include "runner/metrics.h"
 #include "scenario/json_path.h"
 
@@ -123,6 +124,7 @@ void RunChild(const Scenario& parent, const BatchOptions& opt, OutputDir& out, C
 }  // namespace
 
 BatchResult RunBatch(const Scenario& s, const BatchOptions& opt, OutputDir& out) {
+  if (s.ensemble) return RunEnsembleBatch(s, opt, out);  // seed/setpoint replicates: ensemble.h
   BatchResult result;
   std::vector<ChildSpec> specs = ExpandChildren(s);
   result.children.resize(specs.size());

@@ -155,6 +155,56 @@ void CheckSweep(const json& doc, const std::string& file) {
   }
 }
 
+// ensemble.* and pair.* (seed/setpoint replicates and the observer pair of Table 2).
+void ParseEnsembleAndPair(const json& doc, const std::string& file, int n, Scenario& s) {
+  s.ensemble = doc.contains("ensemble") && !doc.at("ensemble").is_null();
+  json e = Section(doc, "ensemble", file, "ensemble");
+  ParamValues ev = ParseParams(SchemaFor("ensemble").fields, e, n, file, "ensemble", {"setpoints"});
+  s.seeds = static_cast<int>(ev.Number("seeds"));
+  if (s.seeds > 100000) throw InputError(file, "ensemble.seeds", "expected at most 100000 seeds");
+  s.first_seed =
+      ev.Has("first_seed") ? static_cast<std::uint64_t>(ev.Number("first_seed")) : s.seed;
+  ParamValues dv = ParseParams(SchemaFor("ensemble.setpoints").fields,
+                               Section(e, "setpoints", file, "ensemble.setpoints"), n, file,
+                               "ensemble.setpoints");
+  SetpointDraws& d = s.setpoint_draws;
+  d.draws = static_cast<int>(dv.Number("draws"));
+  if (d.draws > 100000)
+    throw InputError(file, "ensemble.setpoints.draws", "expected at most 100000 draws");
+  d.seed = static_cast<std::uint64_t>(dv.Number("seed"));
+  d.q0_low = dv.Vector("q0_low");
+  d.q0_high = dv.Vector("q0_high");
+  d.qd_low = dv.Vector("qd_low");
+  d.qd_high = dv.Vector("qd_high");
+  for (int j = 0; j < n; ++j) {
+    const std::string idx = "[" + std::to_string(j) + "]";
+    if (d.q0_low[j] > d.q0_high[j])
+      throw InputError(file, "ensemble.setpoints.q0_low" + idx,
+                       "expected a lower bound <= q0_high" + idx);
+    if (d.qd_low[j] > d.qd_high[j])
+      throw InputError(file, "ensemble.setpoints.qd_low" + idx,
+                       "expected a lower bound <= qd_high" + idx);
+  }
+  if (d.draws > 0 && s.reference.kind != "setpoint")
+    throw InputError(file, "ensemble.setpoints.draws",
+                     "expected reference.kind \"setpoint\" for setpoint draws, got \"" +
+                         s.reference.kind + "\"");
+  ParamValues pv =
+      ParseParams(SchemaFor("pair").fields, Section(doc, "pair", file, "pair"), n, file, "pair");
+  s.pair_baseline = pv.String("baseline");
+  s.pair_proposed = pv.String("proposed");
+  const json pair = Section(doc, "pair", file, "pair");
+  for (const char* role : {"baseline", "proposed"}) {  // an explicit id must exist
+    if (!pair.contains(role)) continue;
+    const std::string id = pv.String(role);
+    bool found = false;
+    for (const auto& o : s.observers) found = found || o.id == id;
+    if (!found)
+      throw InputError(file, std::string("pair.") + role,
+                       "expected the id of an observer of this scenario, got \"" + id + "\"");
+  }
+}
+
 }  // namespace
 
 Scenario ParseScenario(const json& doc, const std::string& file) {
@@ -269,6 +319,7 @@ Scenario ParseScenario(const json& doc, const std::string& file) {
   s.metrics_from = mv.Number("from");
   s.settle_tolerance = mv.Number("settle_tolerance");
   s.precision_band = mv.Number("precision_band");
+  ParseEnsembleAndPair(doc, file, n, s);
   ParamValues vv = ParseParams(SchemaFor("video").fields, Section(doc, "video", file, "video"), n,
                                file, "video");
   s.video.fps = vv.Number("fps");
@@ -379,6 +430,20 @@ json ResolvedScenarioJson(const Scenario& s) {
   j["video"] = {{"fps", s.video.fps},
                 {"size", std::to_string(s.video.width) + "x" + std::to_string(s.video.height)},
                 {"camera", s.video.camera}};
+  if (s.ensemble) {
+    auto vec_of = [&](const Eigen::VectorXd& v) { return vec(v); };
+    const SetpointDraws& d = s.setpoint_draws;
+    j["ensemble"] = {{"seeds", s.seeds},
+                     {"first_seed", s.first_seed},
+                     {"setpoints",
+                      {{"draws", d.draws},
+                       {"seed", d.seed},
+                       {"q0_low", vec_of(d.q0_low)},
+                       {"q0_high", vec_of(d.q0_high)},
+                       {"qd_low", vec_of(d.qd_low)},
+                       {"qd_high", vec_of(d.qd_high)}}}};
+  }
+  j["pair"] = {{"baseline", s.pair_baseline}, {"proposed", s.pair_proposed}};
   if (!s.variants.is_null()) j["variants"] = s.variants;
   if (!s.sweep.is_null()) j["sweep"] = s.sweep;
   j["provenance"] = {{"armbench_version", ARMBENCH_VERSION},

@@ -40,6 +40,13 @@ struct VideoConfig {
   std::string camera;  // "" = free camera
 };
 
+// ensemble.setpoints: (q0, q_d) drawn uniformly per joint, from its own seeded generator.
+struct SetpointDraws {
+  int draws = 0;  // 0 = none
+  std::uint64_t seed = 1;
+  Eigen::VectorXd q0_low, q0_high, qd_low, qd_high;
+};
+
 struct Scenario {
   std::string file;    // scenario file as given (for messages)
   nlohmann::json raw;  // the document after --set overrides
@@ -68,6 +75,12 @@ struct Scenario {
   double precision_band = 1e-3;
   std::string report = "none";
   VideoConfig video;
+  // ensemble (runner/ensemble.h): replicate k uses seed first_seed + k - 1
+  bool ensemble = false;  // an `ensemble` section (or --seeds) was given
+  int seeds = 1;
+  std::uint64_t first_seed = 1;
+  SetpointDraws setpoint_draws;
+  std::string pair_baseline = "linear", pair_proposed = "stsmo";  // observer ids (Table 2)
   nlohmann::json variants;  // array or null
   nlohmann::json sweep;     // object or null
   int n = 0;                // joints of the plant model (known after loading it)

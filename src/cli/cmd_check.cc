@@ -1,0 +1,76 @@
+// `armbench check RESULT_DIR --against GOLDEN.json`: every figure of the result outside its
+// golden tolerance, one line each (path, old, new, tolerance); exit 4 (kExitRegression) when
+// any is. `--write GOLDEN.json` writes the golden file from the result instead (what
+// tools/regen_golden.sh does, on purpose only).
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "cli/commands.h"
+#include "core/error.h"
+#include "reports/golden.h"
+
+namespace armbench {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+json ReadJson(const std::string& path, const std::string& what) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open " + what);
+  json j = json::parse(in, nullptr, /*allow_exceptions=*/false);
+  if (j.is_discarded()) throw InputError(path + ": " + what + ": invalid JSON");
+  return j;
+}
+
+}  // namespace
+
+void AddCheckOptions(CLI::App* app, CheckArgs& a) {
+  app->add_option("result", a.result_dir, "results directory of a run (holds metrics.json)")
+      ->required();
+  auto* against = app->add_option("--against", a.against, "golden file to compare with");
+  auto* write = app->add_option("--write", a.write, "write the golden file from the result");
+  against->excludes(write);
+  app->add_option("--about", a.about, "with --write: how the result was produced");
+  app->callback([&a] {
+    if (a.against.empty() && a.write.empty())
+      throw CLI::ValidationError("check", "needs --against GOLDEN.json or --write GOLDEN.json");
+  });
+}
+
+int CommandCheck(const CheckArgs& a) {
+  const std::string metrics_path = (fs::path(a.result_dir) / "metrics.json").string();
+  const json metrics = ReadJson(metrics_path, "result metrics");
+  if (!a.write.empty()) {
+    const std::string tmp = a.write + ".tmp";
+    {
+      std::ofstream out(tmp);
+      if (!out) throw InputError("--write " + a.write + ": cannot write");
+      out << MakeGolden(metrics, a.about).dump(2) << "\n";
+    }
+    fs::rename(tmp, a.write);
+    std::printf("wrote %s\n", a.write.c_str());
+    return kExitOk;
+  }
+  const json golden = ReadJson(a.against, "golden file");
+  std::vector<std::string> notes;
+  std::vector<std::string> diffs;
+  try {
+    diffs = CheckGolden(golden, metrics, &notes);
+  } catch (const InputError& e) {
+    throw InputError(a.against + ": " + e.what());
+  }
+  for (const auto& n : notes) std::printf("note: %s\n", n.c_str());
+  for (const auto& d : diffs) std::printf("%s\n", d.c_str());
+  const size_t pinned = golden["figures"].size() + golden["exact"].size();
+  if (!diffs.empty()) {
+    std::printf("%zu of %zu pinned figures outside their tolerance (%s)\n", diffs.size(), pinned,
+                golden.value("tolerance_rule", std::string()).c_str());
+    return kExitRegression;
+  }
+  std::printf("ok: %zu pinned figures within tolerance of %s\n", pinned, a.against.c_str());
+  return kExitOk;
+}
+
+}  // namespace armbench

@@ -1,0 +1,155 @@
+// The controller study over setpoint draws: the single-run ledger (controller_study.cc) judged
+// on every draw, then each claim as the fraction of draws where it holds with a 95 % Wilson
+// interval, and the failing draws named with their q0 / q_d so that one reruns alone.
+#include <cstdio>
+#include <map>
+
+#include "reports/claims.h"
+#include "reports/ensemble_studies.h"
+#include "reports/reports.h"
+#include "stats/summary.h"
+
+namespace armbench {
+using nlohmann::json;
+
+namespace {
+
+std::string ExactVector(const Eigen::VectorXd& v) {
+  std::string s = "[";
+  char buf[40];
+  for (int j = 0; j < v.size(); ++j) {
+    std::snprintf(buf, sizeof(buf), "%s%.17g", j ? "," : "", v[j]);
+    s += buf;
+  }
+  return s + "]";
+}
+
+std::string ShortVector(const Eigen::VectorXd& v) {
+  std::string s = "[";
+  char buf[40];
+  for (int j = 0; j < v.size(); ++j) {
+    std::snprintf(buf, sizeof(buf), "%s%.3f", j ? " " : "", v[j]);
+    s += buf;
+  }
+  return s + "]";
+}
+
+struct ClaimTally {
+  json first;  // the claim's entry on the first draw (text, paper)
+  int holds = 0, total = 0;
+  std::vector<int> failing;  // replicate indices
+};
+
+}  // namespace
+
+std::string ControllerDrawsReport(const Scenario& parent, const std::vector<EnsembleRun>& runs,
+                                  const std::vector<Replicate>& reps, json& report) {
+  const Eigen::VectorXd kappa = PlantGravityBounds(parent);
+  std::vector<ArmLayout> layouts;
+  for (const auto& r : runs)
+    layouts.push_back(ResolveArm(LoadMjcf(r.scenario.model, r.scenario.file + ": model").get(),
+                                 r.scenario.file + ": model"));
+  std::map<std::string, ClaimTally> tally;
+  std::vector<std::string> order;
+  std::vector<int> failing_per_rep(reps.size(), 0);
+  for (size_t k = 0; k < reps.size(); ++k) {
+    std::vector<ChildResult> cs;
+    for (size_t i = 0; i < runs.size(); ++i) {
+      ChildResult c;
+      c.spec = runs[i].spec;
+      c.run = std::make_unique<PreparedRun>();  // the scenario and layout the ledger reads
+      c.run->scenario = ReplicateScenario(runs[i].scenario, reps[k]);
+      c.run->layout = layouts[i];
+      c.metrics = runs[i].metrics[k];
+      c.failure = runs[i].failures[k];
+      cs.push_back(std::move(c));
+    }
+    json one;
+    ControllerStudyReport(parent, cs, one, &kappa);
+    for (const auto& c : one["claims"]) {
+      const std::string id = c["id"];
+      if (!tally.count(id)) order.push_back(id);
+      ClaimTally& t = tally[id];
+      if (t.first.is_null()) t.first = c;
+      ++t.total;
+      if (c["verdict"] == "reproduced") {
+        ++t.holds;
+      } else {
+        t.failing.push_back(static_cast<int>(k));
+        ++failing_per_rep[k];
+      }
+    }
+  }
+  auto describe = [&](int k) {
+    const Replicate& r = reps[k];
+    json d{{"replicate", k + 1}, {"seed", r.seed}};
+    if (r.draw >= 0) {
+      d["draw"] = r.draw + 1;
+      d["q0"] = std::vector<double>(r.q0.data(), r.q0.data() + r.q0.size());
+      d["q_d"] = std::vector<double>(r.q_d.data(), r.q_d.data() + r.q_d.size());
+      d["rerun"] = "armbench run " + parent.file +
+                   " --set ensemble=null --set initial.q=" + ExactVector(r.q0) +
+                   " --set reference.q=" + ExactVector(r.q_d);
+    }
+    return d;
+  };
+  std::string text;
+  char buf[512];
+  text += "\nController claims over " + std::to_string(reps.size()) +
+          " replicates (setpoint draws): fraction of draws where each holds, 95% Wilson "
+          "interval\n";
+  text +=
+      "  rule: reproduced = holds on every draw; contradicted = the Wilson interval lies wholly "
+      "below 1/2\n        (fails on most draws); undecided = holds on some draws only.\n";
+  json claims = json::array();
+  int nr = 0, nu = 0, nc = 0;
+  for (const auto& id : order) {
+    const ClaimTally& t = tally[id];
+    const stats::Interval w = stats::WilsonInterval(t.holds, t.total);
+    const char* verdict = t.holds == t.total ? "reproduced"
+                          : w.high < 0.5     ? "contradicted"
+                                             : "undecided";
+    nr += std::string(verdict) == "reproduced";
+    nu += std::string(verdict) == "undecided";
+    nc += std::string(verdict) == "contradicted";
+    json c{{"id", id},
+           {"claim", t.first["claim"]},
+           {"paper", t.first["paper"]},
+           {"holds", t.holds},
+           {"draws", t.total},
+           {"fraction", w.estimate},
+           {"wilson95", {w.low, w.high}},
+           {"verdict", verdict}};
+    json failing = json::array();
+    for (int k : t.failing) failing.push_back(k + 1);
+    c["failing_replicates"] = failing;
+    if (!t.failing.empty()) c["first_failing"] = describe(t.failing.front());
+    claims.push_back(c);
+    std::snprintf(buf, sizeof(buf), "  %-3s [%s] holds on %d of %d (%.3f, 95%% [%.3f, %.3f]) %s\n",
+                  id.c_str(), verdict, t.holds, t.total, w.estimate, w.low, w.high,
+                  t.first["claim"].get<std::string>().c_str());
+    text += buf;
+    if (!t.failing.empty()) {
+      const Replicate& r = reps[t.failing.front()];
+      text += "      first failing: replicate " + std::to_string(t.failing.front() + 1) +
+              (r.draw >= 0 ? " q0=" + ShortVector(r.q0) + " q_d=" + ShortVector(r.q_d) : "") + "\n";
+    }
+  }
+  text += "  claims: " + std::to_string(nr) + " reproduced, " + std::to_string(nu) +
+          " undecided, " + std::to_string(nc) + " contradicted\n";
+  report["claims"] = claims;
+  int worst = 0;
+  for (size_t k = 0; k < reps.size(); ++k)
+    if (failing_per_rep[k] > failing_per_rep[worst]) worst = static_cast<int>(k);
+  if (!reps.empty() && failing_per_rep[worst] > 0) {
+    json w = describe(worst);
+    w["claims_failing"] = failing_per_rep[worst];
+    report["worst"] = w;
+    text += "  worst draw: replicate " + std::to_string(worst + 1) + " fails " +
+            std::to_string(failing_per_rep[worst]) + " claim(s); rerun alone:\n    " +
+            w.value("rerun", std::string("--set seed=") + std::to_string(reps[worst].seed)) + "\n";
+  }
+  return text;
+}
+
+}  // namespace armbench

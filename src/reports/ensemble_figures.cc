@@ -1,0 +1,136 @@
+// Figures over replicates and the dispatch of the ensemble's study report.
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+
+#include "reports/ensemble_reports.h"
+#include "reports/ensemble_studies.h"
+#include "stats/summary.h"
+
+namespace armbench {
+using nlohmann::json;
+
+namespace {
+
+void Flatten(const json& v, const std::string& path, size_t k, size_t count, FigureTable& out) {
+  if (v.is_number()) {
+    auto& vals = out[path];
+    if (vals.empty()) vals.assign(count, std::numeric_limits<double>::quiet_NaN());
+    vals[k] = v.get<double>();
+  } else if (v.is_object()) {
+    for (auto it = v.begin(); it != v.end(); ++it) {
+      if (path.empty() && it.key() == "steps") continue;
+      const std::string p = path.empty() ? it.key() : path + "." + it.key();
+      if (p == "table2.paper") continue;  // the paper's numbers, not ours
+      Flatten(it.value(), p, k, count, out);
+    }
+  } else if (v.is_array()) {
+    for (size_t i = 0; i < v.size(); ++i)
+      Flatten(v[i], path + "[" + std::to_string(i) + "]", k, count, out);
+  } else if (v.is_null() && !path.empty()) {
+    auto& vals = out[path];  // a null figure (never settled) counts as missing
+    if (vals.empty()) vals.assign(count, std::numeric_limits<double>::quiet_NaN());
+  }
+}
+
+}  // namespace
+
+FigureTable CollectFigures(const std::vector<json>& metrics) {
+  FigureTable t;
+  for (size_t k = 0; k < metrics.size(); ++k)
+    if (!metrics[k].is_null()) Flatten(metrics[k], "", k, metrics.size(), t);
+  // Figures that are only sometimes present (a figure first seen at replicate k) already hold
+  // NaN for the others: assign() filled them.
+  return t;
+}
+
+json SummarizeFigures(const FigureTable& figures) {
+  json out = json::object();
+  for (const auto& [path, vals] : figures) {
+    std::vector<double> x;
+    for (double v : vals)
+      if (std::isfinite(v)) x.push_back(v);
+    const stats::Interval i = stats::MeanInterval(x);
+    json f{{"mean", i.estimate}, {"sd", stats::SampleSd(x)}, {"se", i.se}, {"n", i.n}};
+    f["ci95"] = i.defined ? json{i.low, i.high} : json(nullptr);
+    if (x.size() != vals.size()) f["missing"] = vals.size() - x.size();
+    out[path] = f;
+  }
+  return out;
+}
+
+void WriteEnsembleCsv(const std::vector<EnsembleRun>& runs, const std::vector<Replicate>& reps,
+                      const std::string& path) {
+  std::ofstream f(path);
+  f << "run,replicate,seed,draw,figure,value\n";
+  char buf[64];
+  for (const auto& r : runs) {
+    const FigureTable t = CollectFigures(r.metrics);
+    for (size_t k = 0; k < reps.size(); ++k) {
+      for (const auto& [fig, vals] : t) {
+        if (!std::isfinite(vals[k])) continue;
+        std::snprintf(buf, sizeof(buf), "%.17g", vals[k]);
+        f << r.spec.label << "," << k + 1 << "," << reps[k].seed << ","
+          << (reps[k].draw >= 0 ? std::to_string(reps[k].draw + 1) : std::string()) << "," << fig
+          << "," << buf << "\n";
+      }
+    }
+  }
+}
+
+std::string EnsembleReport(const Scenario& parent, const std::vector<EnsembleRun>& runs,
+                           const std::vector<Replicate>& reps, json& metrics,
+                           const OutputDir& out) {
+  const SetpointDraws& d = parent.setpoint_draws;
+  metrics["ensemble"] = {{"replicates", reps.size()},
+                         {"seeds", parent.seeds},
+                         {"first_seed", parent.first_seed},
+                         {"setpoint_draws", d.draws},
+                         {"interval", "95% Student-t over replicates"}};
+  if (d.draws > 0) {  // every draw's q0 / q_d, so that any one reruns alone
+    json draws = json::array();
+    for (const auto& r : reps)
+      if (r.index % parent.seeds == 0)
+        draws.push_back({{"draw", r.draw + 1},
+                         {"q0", std::vector<double>(r.q0.data(), r.q0.data() + r.q0.size())},
+                         {"q_d", std::vector<double>(r.q_d.data(), r.q_d.data() + r.q_d.size())}});
+    metrics["ensemble"]["draws"] = draws;
+  }
+  std::string text;
+  char buf[256];
+  std::snprintf(buf, sizeof(buf), "Ensemble %s: %zu run%s x %zu replicate%s (seeds %llu..%llu%s)\n",
+                parent.name.c_str(), runs.size(), runs.size() == 1 ? "" : "s", reps.size(),
+                reps.size() == 1 ? "" : "s", static_cast<unsigned long long>(parent.first_seed),
+                static_cast<unsigned long long>(parent.first_seed + parent.seeds - 1),
+                d.draws > 0 ? (", " + std::to_string(d.draws) + " setpoint draws").c_str() : "");
+  text += buf;
+  if (reps.size() == 1) text += "One replicate: every figure is a point estimate, no interval.\n";
+  const bool single = runs.size() == 1 && runs[0].spec.label.empty();
+  json per_run = json::object();
+  for (const auto& r : runs) {
+    json m;
+    m["figures"] = SummarizeFigures(CollectFigures(r.metrics));
+    if (parent.report == "observer_table2" || !parent.sweep.is_null()) {
+      json t;
+      const std::string tt = ObserverTable2Ensemble(r, t);
+      if (!t.is_null()) m["table2_ensemble"] = t;
+      if (parent.sweep.is_null() && !tt.empty())
+        text += (single ? "" : "== " + r.spec.label + "\n") + tt;
+    }
+    if (single)
+      for (auto it = m.begin(); it != m.end(); ++it) metrics[it.key()] = it.value();
+    else
+      per_run[r.spec.label] = m;
+  }
+  if (!single) metrics["runs"] = per_run;
+  json report;
+  if (parent.report == "controller_study")
+    text += ControllerDrawsReport(parent, runs, reps, report);
+  else if (!parent.sweep.is_null())
+    text += SweepEnsembleReport(parent, runs, metrics["runs"], report, out);
+  if (!report.is_null()) metrics["report"] = report;
+  return text;
+}
+
+}  // namespace armbench

@@ -1,0 +1,213 @@
+// Table 2 over replicates: every cell as mean and 95 % Student-t interval beside the paper's
+// number, the paired difference (observer - baseline, same replicate) per joint with its
+// interval for every other observer, the improvement (baseline - proposed) / baseline per
+// replicate with its interval, and claims T1-T4 judged joint by joint with three-valued verdicts.
+#include <cmath>
+#include <cstdio>
+
+#include "reports/claims.h"
+#include "reports/ensemble_reports.h"
+#include "reports/observer_pair.h"
+#include "reports/paper_values.h"
+#include "stats/summary.h"
+#include "stats/verdict.h"
+
+namespace armbench {
+using nlohmann::json;
+using stats::Interval;
+
+namespace {
+
+// Values of metrics[*] at `get` over the replicates that succeeded.
+template <class Get>
+std::vector<double> Column(const std::vector<json>& ms, const Get& get) {
+  std::vector<double> v;
+  for (const auto& m : ms)
+    if (!m.is_null() && m.contains("table2")) v.push_back(get(m));
+  return v;
+}
+
+json Cell(const Interval& i) {
+  json c{{"mean", i.estimate}, {"se", i.se}, {"n", i.n}};
+  c["ci95"] = i.defined ? json{i.low, i.high} : json(nullptr);
+  return c;
+}
+
+std::string Show(const Interval& i, const char* fmt) {
+  char a[64], b[64];
+  std::snprintf(a, sizeof(a), fmt, i.estimate);
+  if (!i.defined) return std::string(a) + " (no CI)";
+  std::snprintf(b, sizeof(b), fmt, (i.high - i.low) / 2);
+  return std::string(a) + "±" + b;
+}
+
+std::string ShowRange(const Interval& i) {
+  char buf[96];
+  if (!i.defined)
+    std::snprintf(buf, sizeof(buf), "%+.3f", i.estimate);
+  else
+    std::snprintf(buf, sizeof(buf), "%+.3f [%+.3f, %+.3f]", i.estimate, i.low, i.high);
+  return buf;
+}
+
+std::string Pad(const std::string& s, size_t w) {
+  // Width in characters, counting the 2-byte '±' as one.
+  size_t len = 0;
+  for (unsigned char c : s) len += (c & 0xC0) != 0x80;
+  return s + std::string(len < w ? w - len : 1, ' ');
+}
+
+}  // namespace
+
+std::string ObserverTable2Ensemble(const EnsembleRun& run, json& table) {
+  const Scenario& s = run.scenario;
+  const int b = FindPairObserver(s, s.pair_baseline), p = FindPairObserver(s, s.pair_proposed);
+  table = nullptr;
+  if (b < 0 || p < 0 || b == p) return "";
+  const int n = s.n;
+  const std::string bid = s.observers[b].id, pid = s.observers[p].id;
+  const std::vector<json>& ms = run.metrics;
+  const bool paper = n == 6;
+  auto err = [&](const std::string& id, const char* stat, int j) {
+    return Column(ms, [&](const json& m) {
+      return m["observers"][id][std::string("tau_error_") + stat][j].get<double>();
+    });
+  };
+  const size_t reps = Column(ms, [](const json&) { return 0.0; }).size();
+  table = json::object();
+  table["baseline"] = bid;
+  table["proposed"] = pid;
+  table["replicates"] = reps;
+  std::string text;
+  char buf[256];
+  std::snprintf(buf, sizeof(buf),
+                "Table 2 over %zu replicates: torque estimation error (N m), mean ± 95%% CI "
+                "half-width%s;\nbaseline '%s', proposed '%s'; diff = observer - baseline on the "
+                "same replicate [95%% CI]\n",
+                reps, paper ? ", [paper]" : "", bid.c_str(), pid.c_str());
+  text += buf;
+  if (reps < 2) text += "(fewer than 2 replicates: point estimates, no interval)\n";
+
+  stats::VerdictCounts t1, t2, t3, t4;
+  std::string diff_text[2];  // the proposed - baseline interval per joint, max and RMS
+  std::vector<std::string> t3_items;
+  for (const char* stat : {"max", "rms"}) {
+    const bool is_max = std::string(stat) == "max";
+    const double* pb = is_max ? paper::kMaxLinear : paper::kRmsLinear;
+    const double* pp = is_max ? paper::kMaxSliding : paper::kRmsSliding;
+    json block = json::object();
+    text += std::string("\n") + (is_max ? "max error" : "RMS error") + "\njoint  ";
+    for (const auto& o : s.observers)
+      text += Pad(o.id, paper && (o.id == bid || o.id == pid) ? 24 : 15);
+    for (const auto& o : s.observers)
+      if (o.id != bid) text += Pad("diff " + o.id, 32);
+    text += Pad("improvement % [paper]", 26) + "verdict\n";
+    for (int j = 0; j < n; ++j) {
+      std::snprintf(buf, sizeof(buf), "%-7d", j + 1);
+      text += buf;
+      for (const auto& o : s.observers) {
+        const Interval i = stats::MeanInterval(err(o.id, stat, j));
+        block[o.id].push_back(Cell(i));
+        std::string cell = Show(i, "%.3f");
+        if (paper && (o.id == bid || o.id == pid)) {
+          std::snprintf(buf, sizeof(buf), " [%.3f]", (o.id == bid ? pb : pp)[j]);
+          cell += buf;
+          text += Pad(cell, 24);
+        } else {
+          text += Pad(cell, 15);
+        }
+      }
+      Interval d_proposed;
+      for (const auto& o : s.observers) {
+        if (o.id == bid) continue;
+        const Interval d = stats::PairedDifferenceInterval(err(o.id, stat, j), err(bid, stat, j));
+        block["difference"][o.id].push_back(Cell(d));
+        if (o.id == pid) d_proposed = d;
+        text += Pad(ShowRange(d), 32);
+      }
+      // Improvement per replicate: (baseline - proposed) / baseline, in percent.
+      const std::vector<double> eb = err(bid, stat, j), ep = err(pid, stat, j);
+      std::vector<double> imp(eb.size());
+      for (size_t k = 0; k < eb.size(); ++k)
+        imp[k] = eb[k] > 0 ? 100.0 * (eb[k] - ep[k]) / eb[k] : 0.0;
+      const Interval ii = stats::MeanInterval(imp);
+      block["improvement_percent"].push_back(Cell(ii));
+      std::string cell = Show(ii, "%.1f");
+      if (paper) {
+        const double pi = 100.0 * (pb[j] - pp[j]) / pb[j];
+        std::snprintf(buf, sizeof(buf), " [%.1f]", pi);
+        cell += buf;
+        const stats::Verdict v3 = stats::InsideBand(ii, pi - 10, pi + 10);
+        t3.Add(v3);
+      }
+      text += Pad(cell, 26);
+      diff_text[is_max ? 0 : 1] += (j ? "; " : "") + ShowRange(d_proposed);
+      const stats::Verdict v = stats::BelowBoundary(d_proposed);
+      (is_max ? t1 : t2).Add(v);
+      block["verdict"].push_back(stats::VerdictName(v));
+      text += std::string(stats::VerdictName(v)) + "\n";
+    }
+    table[std::string(stat) + "_error"] = block;
+  }
+  // T4: roughness of the STSMO velocity estimate vs the finite difference, paired per replicate.
+  json t4_cells = json::array();
+  std::string t4_text;
+  for (int j = 0; j < n; ++j) {
+    auto rough = [&](const char* key) {
+      return Column(ms,
+                    [&](const json& m) { return m["table2"]["velocity"][key][j].get<double>(); });
+    };
+    const Interval d = stats::PairedDifferenceInterval(rough("stsmo_roughness"),
+                                                       rough("finite_difference_roughness"));
+    t4.Add(stats::BelowBoundary(d));
+    t4_cells.push_back(Cell(d));
+    t4_text += (j ? "; " : "") + ShowRange(d);
+  }
+  table["velocity_roughness_difference"] = t4_cells;
+
+  json claims = json::array();
+  const std::string per_joint = "per joint: 95% CI of (" + pid + " - " + bid + ") below 0";
+  claims.push_back(CountedClaim("T1", "sliding-mode max error below linear on every joint",
+                                per_joint + " (max error)", "6 of 6 joints",
+                                "diff per joint " + diff_text[0] + " N m", t1, "joints"));
+  claims.push_back(CountedClaim("T2", "sliding-mode RMS error below linear on every joint",
+                                per_joint + " (RMS error)", "6 of 6 joints",
+                                "diff per joint " + diff_text[1] + " N m", t2, "joints"));
+  if (paper)
+    claims.push_back(CountedClaim(
+        "T3", "per-joint improvement percentages",
+        "per joint and statistic: 95% CI of our improvement inside the paper's +-10 points "
+        "(reproduced), wholly outside (contradicted)",
+        "improvements from the paper's rows (Table 2 above)",
+        "improvement % with 95% CI: Table 2 above", t3, "joint-statistics (6 joints x max, RMS)"));
+  claims.push_back(CountedClaim(
+      "T4", "STSMO velocity estimate smoother than the finite difference",
+      "per joint: 95% CI of (STSMO roughness - finite-difference roughness) below 0",
+      "smoother (Fig. 4)", "roughness difference per joint " + t4_text + " rad/s", t4, "joints"));
+  // Every other observer against the baseline, judged the same way.
+  for (const auto& o : s.observers) {
+    if (o.id == bid || o.id == pid) continue;
+    for (const char* stat : {"max", "rms"}) {
+      stats::VerdictCounts c;
+      for (const auto& v : table[std::string(stat) + "_error"]["difference"][o.id])
+        c.Add(stats::BelowBoundary([&] {
+          Interval i;
+          i.estimate = v["mean"];
+          i.defined = !v["ci95"].is_null();
+          if (i.defined) i.low = v["ci95"][0], i.high = v["ci95"][1];
+          return i;
+        }()));
+      claims.push_back(CountedClaim(
+          o.id + "." + stat, o.id + " " + stat + " error below " + bid + " on every joint",
+          "per joint: 95% CI of (" + o.id + " - " + bid + ") below 0", "(not in the paper)",
+          "column 'diff " + o.id + "' of Table 2 above", c, "joints"));
+    }
+  }
+  table["claims"] = claims;
+  text += "\nClaims ledger (observer paper, over " + std::to_string(reps) + " replicates):\n";
+  text += VerdictRuleText();
+  text += FormatClaims(claims);
+  return text;
+}
+
+}  // namespace armbench

@@ -1,0 +1,100 @@
+// A sweep run as an ensemble (the noise study): one row per cell with, for each claim judged
+// joint by joint over the cell's replicates (T1, T2, T4), the joints reproduced / undecided /
+// contradicted, and the mean over joints of each observer's torque errors. summary.csv has
+// numeric columns only besides the axis labels.
+#include <cstdio>
+#include <fstream>
+
+#include "reports/ensemble_studies.h"
+
+namespace armbench {
+using nlohmann::json;
+
+namespace {
+
+double MeanOverJoints(const json& cells) {
+  double s = 0;
+  for (const auto& c : cells) s += c["mean"].get<double>();
+  return cells.empty() ? 0 : s / cells.size();
+}
+
+}  // namespace
+
+std::string SweepEnsembleReport(const Scenario& parent, const std::vector<EnsembleRun>& runs,
+                                const json& per_run, json& report, const OutputDir& out) {
+  std::vector<std::string> axes;
+  for (const auto& a : parent.sweep["axes"]) axes.push_back(a["name"]);
+  const char* claims[] = {"T1", "T2", "T4"};
+  std::ofstream csv(out.Path("summary.csv"));
+  for (const auto& a : axes) csv << a << ",";
+  csv << "replicates";
+  std::vector<std::string> ids;
+  for (const auto& o : parent.observers) ids.push_back(o.id);
+  for (const auto& id : ids)
+    csv << "," << id << ".tau_error_max_mean," << id << ".tau_error_rms_mean";
+  for (const char* c : claims)
+    csv << "," << c << "_reproduced," << c << "_undecided," << c << "_contradicted";
+  csv << "\n";
+  std::string text = "\nSweep " + parent.name + " over replicates: per cell and claim, joints " +
+                     "reproduced/undecided/contradicted (r/u/c, of " + std::to_string(parent.n) +
+                     ")\n";
+  char buf[256];
+  for (const auto& a : axes) {
+    std::snprintf(buf, sizeof(buf), "%-11s", a.c_str());
+    text += buf;
+  }
+  for (const auto& id : ids) {
+    std::snprintf(buf, sizeof(buf), " %-19s", (id + " max/rms").c_str());
+    text += buf;
+  }
+  text += "  T1 r/u/c  T2 r/u/c  T4 r/u/c\n";
+  json rows = json::array();
+  for (const auto& r : runs) {
+    const json& m = per_run[r.spec.label];
+    json row{{"axes", r.spec.axis_values}};
+    for (const auto& a : axes) {
+      const std::string v = r.spec.axis_values[a].get<std::string>();
+      std::snprintf(buf, sizeof(buf), "%-11s", v.c_str());
+      text += buf;
+      csv << v << ",";
+    }
+    if (!m.contains("table2_ensemble")) {
+      text += " (no Table 2: the pair is missing or every replicate failed)\n";
+      csv << "0\n";
+      rows.push_back(row);
+      continue;
+    }
+    const json& t = m["table2_ensemble"];
+    csv << t["replicates"].get<size_t>();
+    for (const auto& id : ids) {
+      const double mx = MeanOverJoints(t["max_error"][id]), rm = MeanOverJoints(t["rms_error"][id]);
+      std::snprintf(buf, sizeof(buf), " %8.3f / %-8.3f", mx, rm);
+      text += buf;
+      std::snprintf(buf, sizeof(buf), ",%.17g,%.17g", mx, rm);
+      csv << buf;
+    }
+    text += " ";
+    for (const auto& c : t["claims"]) {
+      const std::string id = c["id"];
+      if (id != "T1" && id != "T2" && id != "T4") continue;
+      const json& k = c["counts"];
+      std::snprintf(buf, sizeof(buf), "  %d/%d/%d   ", k["reproduced"].get<int>(),
+                    k["undecided"].get<int>(), k["contradicted"].get<int>());
+      text += buf;
+      csv << "," << k["reproduced"].get<int>() << "," << k["undecided"].get<int>() << ","
+          << k["contradicted"].get<int>();
+      row[id] = {{"verdict", c["verdict"]}, {"counts", k}};
+    }
+    csv << "\n";
+    text += "\n";
+    rows.push_back(row);
+  }
+  text +=
+      "(T1/T2: sliding-mode max/RMS torque error below the linear one; T4: STSMO velocity "
+      "smoother than\n the finite difference; verdicts from 95% intervals of the paired "
+      "difference over the cell's replicates)\n";
+  report["rows"] = rows;
+  return text;
+}
+
+}  // namespace armbench

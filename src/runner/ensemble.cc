@@ -1,0 +1,148 @@
+#include "runner/ensemble.h"
+
+#include <atomic>
+#include <cstdio>
+#include <exception>
+#include <random>
+#include <thread>
+
+#include "core/error.h"
+#include "reports/ensemble_reports.h"
+#include "reports/reports.h"
+#include "runner/metrics.h"
+
+namespace armbench {
+using nlohmann::json;
+
+namespace {
+
+// Uniform in [0, 1) from the top 53 bits: fully specified, unlike std::uniform_real_distribution.
+double Unit(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+
+Eigen::VectorXd Draw(std::mt19937_64& rng, const Eigen::VectorXd& low,
+                     const Eigen::VectorXd& high) {
+  Eigen::VectorXd v(low.size());
+  for (int j = 0; j < low.size(); ++j) v[j] = low[j] + (high[j] - low[j]) * Unit(rng);
+  return v;
+}
+
+// Runs fn(0..count-1) on `jobs` threads; the first exception by index is rethrown.
+template <class Fn>
+void ParallelFor(size_t count, int jobs, const Fn& fn) {
+  std::atomic<size_t> next{0};
+  std::vector<std::exception_ptr> errors(count);
+  auto worker = [&] {
+    for (size_t i; (i = next.fetch_add(1)) < count;) {
+      try {
+        fn(i);
+      } catch (...) {
+        errors[i] = std::current_exception();
+      }
+    }
+  };
+  jobs = std::max(1, std::min<int>(jobs, static_cast<int>(count)));
+  std::vector<std::thread> pool;
+  for (int j = 1; j < jobs; ++j) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  for (auto& e : errors)
+    if (e) std::rethrow_exception(e);
+}
+
+}  // namespace
+
+std::vector<Replicate> ExpandReplicates(const Scenario& s) {
+  std::vector<Replicate> reps;
+  const SetpointDraws& d = s.setpoint_draws;
+  std::mt19937_64 rng(d.seed);
+  const int draws = std::max(1, d.draws);
+  for (int k = 0; k < draws; ++k) {
+    Eigen::VectorXd q0, q_d;
+    if (d.draws > 0) {
+      q0 = Draw(rng, d.q0_low, d.q0_high);
+      q_d = Draw(rng, d.qd_low, d.qd_high);
+    }
+    for (int i = 0; i < s.seeds; ++i) {
+      Replicate r;
+      r.index = static_cast<int>(reps.size());
+      r.seed = s.first_seed + static_cast<std::uint64_t>(i);
+      r.draw = d.draws > 0 ? k : -1;
+      r.q0 = q0;
+      r.q_d = q_d;
+      reps.push_back(r);
+    }
+  }
+  return reps;
+}
+
+Scenario ReplicateScenario(const Scenario& base, const Replicate& r) {
+  Scenario s = base;
+  s.seed = r.seed;
+  if (r.draw >= 0) {
+    s.q0 = r.q0;
+    s.qd0.setZero(s.n);
+    s.start_on_reference = false;
+    s.reference.params["q"] = std::vector<double>(r.q_d.data(), r.q_d.data() + r.q_d.size());
+  }
+  return s;
+}
+
+BatchResult RunEnsembleBatch(const Scenario& s, const BatchOptions& opt, OutputDir& out) {
+  if (opt.frames)
+    throw InputError(
+        "--video/--frame: an ensemble is not rendered; rerun one replicate alone with --set "
+        "seed=K (and --seeds 1)");
+  std::vector<ChildSpec> specs = ExpandChildren(s);
+  const std::vector<Replicate> reps = ExpandReplicates(s);
+  std::vector<EnsembleRun> runs(specs.size());
+  for (size_t i = 0; i < specs.size(); ++i) {
+    runs[i].spec = specs[i];
+    runs[i].scenario = ChildScenario(s, specs[i]);
+    runs[i].metrics.assign(reps.size(), nullptr);
+    runs[i].failures.assign(reps.size(), "");
+  }
+  const size_t R = reps.size();
+  ParallelFor(runs.size() * R, opt.jobs, [&](size_t task) {
+    EnsembleRun& er = runs[task / R];
+    const size_t k = task % R;
+    PreparedRun run = PrepareRun(ReplicateScenario(er.scenario, reps[k]));
+    try {
+      RunOutput o = ExecuteRun(run);
+      json m = ComputeMetrics(run, o.record);
+      AnalyzeObserverRun(run, o.record, m, nullptr, nullptr);
+      er.metrics[k] = std::move(m);
+    } catch (const RunFailed& e) {
+      er.failures[k] = e.what();
+    }
+  });  // each replicate's record is freed when its task ends
+
+  BatchResult result;
+  for (auto& er : runs) {
+    ChildResult c;
+    c.spec = er.spec;
+    for (size_t k = 0; k < R; ++k) {
+      if (er.failures[k].empty()) continue;
+      char buf[96];
+      std::snprintf(buf, sizeof(buf), "replicate %zu (seed %llu", k + 1,
+                    static_cast<unsigned long long>(reps[k].seed));
+      c.failure = std::string(buf) +
+                  (reps[k].draw >= 0 ? ", draw " + std::to_string(reps[k].draw + 1) : "") +
+                  "): " + er.failures[k];
+      break;
+    }
+    result.any_failed |= !c.failure.empty();
+    result.children.push_back(std::move(c));
+  }
+  WriteEnsembleCsv(runs, reps, out.Path("ensemble.csv"));
+  result.metrics = json::object();
+  result.metrics["name"] = s.name;
+  result.report = EnsembleReport(s, runs, reps, result.metrics, out);
+  if (!opt.quiet)
+    std::fprintf(stderr, "armbench: %s: %zu run%s x %zu replicate%s done\n", s.name.c_str(),
+                 runs.size(), runs.size() == 1 ? "" : "s", R, R == 1 ? "" : "s");
+  json resolved = ResolvedScenarioJson(s);
+  out.WriteText("scenario.json", resolved.dump(2) + "\n");
+  return result;
+}
+
+}  // namespace armbench

@@ -1,0 +1,49 @@
+// Ensembles: paired replicates of every run of a scenario. Replicate k (1-based) of seed
+// ensemble uses seed first_seed + k - 1, so any replicate reruns alone with --set seed=...;
+// setpoint draws replace initial.q and reference.q by values drawn from their own seeded
+// generator (draw d reruns alone with --set initial.q=... --set reference.q=...). Every
+// observer rides on the same replicate, so observer comparisons are paired; with variants
+// (controllers) every variant runs on every draw.
+//
+// Replicates keep only their metrics: the record is dropped as soon as its metrics are
+// computed (memory does not grow with the replicate count), no time series is written, and
+// results are collected by index so they do not depend on --jobs.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "runner/batch.h"
+#include "scenario/scenario.h"
+
+namespace armbench {
+
+struct Replicate {
+  int index = 0;  // 0-based position in the ensemble
+  std::uint64_t seed = 1;
+  int draw = -1;  // setpoint draw (0-based), -1 without setpoint draws
+  Eigen::VectorXd q0, q_d;
+};
+
+// Draws x seeds replicates (draw-major), in a fixed order.
+std::vector<Replicate> ExpandReplicates(const Scenario& s);
+// The scenario of one replicate: `base` with its seed (and setpoint draw) applied, exactly what
+// --set seed=... (and --set initial.q=..., reference.q=...) gives.
+Scenario ReplicateScenario(const Scenario& base, const Replicate& r);
+
+// One run of the batch (a variant, a sweep cell or the single run) over every replicate.
+struct EnsembleRun {
+  ChildSpec spec;
+  Scenario scenario;                    // the base child, before replicates
+  std::vector<nlohmann::json> metrics;  // per replicate; null where it failed
+  std::vector<std::string> failures;    // per replicate; empty on success
+};
+
+// Runs every (child, replicate) pair on opt.jobs threads; writes ensemble.csv, metrics.json's
+// ensemble summaries and the study report. Throws InputError.
+BatchResult RunEnsembleBatch(const Scenario& s, const BatchOptions& opt, OutputDir& out);
+
+}  // namespace armbench

@@ -1,0 +1,38 @@
+// Descriptive statistics and confidence intervals over replicates (free functions, no state).
+// Quantiles come from Boost.Math (Student's t, the normal), never from hand-written tables.
+#pragma once
+
+#include <vector>
+
+namespace armbench::stats {
+
+double Mean(const std::vector<double>& x);
+// Sample standard deviation (divisor n - 1); 0 for fewer than two values.
+double SampleSd(const std::vector<double>& x);
+
+// A two-sided interval around a point estimate. `defined` is false when the data cannot give
+// one (a single replicate): then low = high = estimate and the estimate is a point estimate.
+struct Interval {
+  double estimate = 0;
+  double low = 0, high = 0;
+  double se = 0;  // standard error of the estimate (0 when undefined)
+  int n = 0;
+  bool defined = false;
+};
+
+// Student-t interval for the mean of x at confidence `level` (e.g. 0.95):
+// mean +- t_{1-(1-level)/2, n-1} * sd / sqrt(n).
+Interval MeanInterval(const std::vector<double>& x, double level = 0.95);
+
+// Paired difference a_k - b_k (same replicate k): the Student-t interval of its mean.
+Interval PairedDifferenceInterval(const std::vector<double>& a, const std::vector<double>& b,
+                                  double level = 0.95);
+
+// Wilson score interval for a proportion of `successes` in `trials` at `level`:
+// (p + z^2/2n +- z sqrt(p(1-p)/n + z^2/4n^2)) / (1 + z^2/n), z the normal quantile.
+Interval WilsonInterval(int successes, int trials, double level = 0.95);
+
+// Per-replicate prediction interval for one new replicate: mean +- t sd sqrt(1 + 1/n).
+Interval PredictionInterval(const std::vector<double>& x, double level = 0.95);
+
+}  // namespace armbench::stats
