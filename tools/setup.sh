@@ -14,7 +14,7 @@ packages=(build-essential cmake pkg-config git
   libmujoco-dev libeigen3-dev libosmesa6-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev libpng-dev libqhull-dev
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
-  libssl-dev python3-jsonschema)
+  libssl-dev python3-jsonschema libboost-dev)
 read -r -a extra_packages <<<"${ARMBENCH_EXTRA_PACKAGES:-}"
 packages+=("${extra_packages[@]}")
 build_dir=${ARMBENCH_BUILD_DIR:-build}

@@ -1,5 +1,6 @@
 // The armbench command line. Every failure ends here as one line on stderr and an exit code:
-// 0 success, 1 internal error, 2 bad input (command line, scenario, model), 3 run failed.
+// 0 success, 1 internal error, 2 bad input (command line, scenario, model), 3 run failed,
+// 4 regression (armbench check: a figure outside its golden tolerance).
 #include "cli/cli.h"
 
 #include <CLI/CLI.hpp>
@@ -124,9 +125,15 @@ int RunCli(int argc, char** argv) {
   list->add_flag("--schema", list_schema, "list every scenario field instead");
   list->footer(HelpFooter("list"));
 
+  CheckArgs check_args;
+  CLI::App* check = app.add_subcommand(
+      "check", "compare a result with a golden file (exit 4 when a figure is outside tolerance)");
+  AddCheckOptions(check, check_args);
+  check->footer(HelpFooter("check"));
+
   std::string help_topic;
   CLI::App* help = app.add_subcommand("help", "this help, or a command's: armbench help COMMAND");
-  help->add_option("command", help_topic, "run, compare, validate, list");
+  help->add_option("command", help_topic, "run, compare, validate, list, check");
   help->footer(HelpFooter("help"));
   TidyHelp(&app);
 
@@ -135,7 +142,7 @@ int RunCli(int argc, char** argv) {
     return kExitOk;
   }
   if (args.empty())
-    return UsageError("a command is required: run, compare, validate, list or help" + SeeHelp(""));
+    return UsageError("a command is required: run, compare, validate, list, check or help" + SeeHelp(""));
   if (auto typo = MisspelledWord(app, args)) return UsageError(*typo);
   try {
     app.parse(argc, argv);
@@ -160,6 +167,7 @@ int RunCli(int argc, char** argv) {
                  stdout);
       return kExitOk;
     }
+    if (*check) return CommandCheck(check_args);
   } catch (const InputError& e) {
     std::fprintf(stderr, "armbench: %s\n", e.what());
     return kExitBadInput;

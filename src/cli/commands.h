@@ -24,6 +24,11 @@ struct RunArgs {
   // How the result was made, recorded in metrics.json and report.txt (cli/invocation.h).
   std::vector<std::string> argv;  // the whole command line as the process got it
   std::string cwd;                // the working directory it ran in
+  int seeds = 0;                   // --seeds N: ensemble.seeds (0 = not given)
+};
+
+struct CheckArgs {
+  std::string result_dir, against, write, about;
 };
 
 void AddRunOptions(CLI::App* app, RunArgs& args, bool compare);
@@ -31,5 +36,7 @@ int CommandRun(const RunArgs& args);
 int CommandCompare(const RunArgs& args);
 int CommandValidate(const std::string& file, const std::vector<std::string>& sets);
 int CommandList(bool schema);
+void AddCheckOptions(CLI::App* app, CheckArgs& args);
+int CommandCheck(const CheckArgs& args);
 
 }  // namespace armbench
