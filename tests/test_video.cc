@@ -466,12 +466,15 @@ TEST(Layout, TilesTheFrame) {
   auto four = TileViewports(4, 640, 480);
   EXPECT_EQ((std::vector<int>{four[0].left, four[0].bottom}), (std::vector<int>{0, 240}));
   EXPECT_EQ((std::vector<int>{four[3].left, four[3].bottom}), (std::vector<int>{320, 0}));
-  // 5 tracks in 3 columns x 2 rows of a 100x50 frame: widths 33/33/34, no gap or overlap.
+  // 5 tracks: 3 over 2 in a 100x50 frame, widths 33/33/34, the bottom row centred, no empty
+  // tile and no overlap.
   auto five = TileViewports(5, 100, 50);
-  long area = 0;
-  for (const mjrRect& r : five) area += long(r.width) * r.height;
-  EXPECT_EQ(area, 100L * 50 - 34 * 25);  // the 6th cell (bottom right) is empty
+  ASSERT_EQ(five.size(), 5u);
   EXPECT_EQ(five[2].width, 34);
+  EXPECT_EQ(five[3].bottom, 0);
+  EXPECT_EQ(five[3].left, 16);                  // (3 - 2) * 100 / 6
+  EXPECT_EQ(five[4].left + five[4].width, 82);  // 16 + 2 * 100 / 3
+  EXPECT_EQ(five[3].left + five[3].width, five[4].left);
 }
 
 TEST(Camera, FramingDistanceFitsTheBoxCorners) {

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The main job: set up and build, then run every scenario in scenarios/ (both studies), printing
 # each study's table and claims ledger. Results land in results/runs/<scenario>/ and the
-# five-controller clip in results/clips/arm3_all.mp4. Extra arguments go to every run.
+# five-controller clip in results/clips/arm3_all.mp4; every result directory gets figures/ and
+# report.html, and results/report/index.html links them. Extra arguments go to every run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/setup.sh
@@ -9,11 +10,17 @@ jobs=$(nproc 2>/dev/null || echo 2)
 status=0
 for s in scenarios/*.json; do
   echo "=== $s"
-  build/armbench run "$s" --jobs "$jobs" "$@" || status=$?
+  build/armbench run "$s" --jobs "$jobs" --plots "$@" || status=$?
 done
 mkdir -p results/clips
 echo "=== clip: the five controllers of the controller study side by side"
 build/armbench compare scenarios/arm3_all.json --size 1280x720 --out results/runs/compare \
   --video results/clips/arm3_all.mp4 --quiet "$@" >/dev/null || status=$?
 echo "wrote results/clips/arm3_all.mp4"
+# The five-controller study's page shows the clip; results/report/index.html links every page.
+build/armbench plot results/runs/arm3_all --clip results/clips/arm3_all.mp4 --quiet || status=$?
+dirs=()
+for s in scenarios/*.json; do dirs+=("results/runs/$(basename "$s" .json)"); done
+build/armbench plot "${dirs[@]}" --index results/report --quiet || status=$?
+echo "wrote results/report/index.html"
 exit $status

@@ -5,10 +5,12 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 # libqhull-dev: mujoco-config.cmake names /usr/include/libqhull_r, which only it provides.
+# gnuplot-nox draws the figures (armbench plot / --plots); chromium opens report.html in tests.
 packages=(build-essential cmake pkg-config git
   libmujoco-dev libeigen3-dev libosmesa6-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev libpng-dev libqhull-dev
-  libavcodec-dev libavformat-dev libavutil-dev libswscale-dev)
+  libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
+  gnuplot-nox chromium)
 
 missing=()
 for p in "${packages[@]}"; do

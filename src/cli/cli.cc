@@ -34,6 +34,9 @@ int RunCli(int argc, char** argv) {
   validate->add_option("scenario", validate_file, "scenario JSON file")->required();
   validate->add_option("--set", validate_sets, "override a field: PATH=JSON (repeatable)");
 
+  PlotArgs plot_args;
+  CLI::App* plot = AddPlotCommand(app, plot_args);
+
   bool list_schema = false;
   CLI::App* list = app.add_subcommand(
       "list", "list controllers, observers and reference kinds with their parameters");
@@ -54,6 +57,7 @@ int RunCli(int argc, char** argv) {
     if (*compare) return CommandCompare(cmp_args);
     if (*validate) return CommandValidate(validate_file, validate_sets);
     if (*list) return CommandList(list_schema);
+    if (*plot) return CommandPlot(plot_args);
   } catch (const InputError& e) {
     std::fprintf(stderr, "armbench: %s\n", e.what());
     return kExitBadInput;

@@ -7,6 +7,7 @@
 
 #include "cli/commands.h"
 #include "core/error.h"
+#include "figures/plot_result.h"
 #include "runner/batch.h"
 #include "runner/output_dir.h"
 #include "video/clip.h"
@@ -39,6 +40,11 @@ void AddRunOptions(CLI::App* app, RunArgs& a, bool compare) {
   app->add_option("--frame", a.frame,
                   "write one frame at simulated time T as PNG: --frame T out.png")
       ->expected(2);
+  app->add_flag("--plots", a.plots,
+                "after the run, draw the figures and report.html (as armbench plot DIR)");
+  AddFigureOptions(app, a.figures);
+  app->add_option("--from", a.from, "clip starts at simulated time T [s]");
+  app->add_option("--to", a.to, "clip ends at simulated time T [s]");
   if (compare)
     app->callback([&a] {
       if (a.video.empty() && a.frame.empty())
@@ -88,6 +94,10 @@ VideoPlan PlanVideo(const RunArgs& a, const Scenario& s) {
     throw InputError(std::string("--fps ") + buf + ": expected a number > 0");
   }
   o.progress = !a.quiet && isatty(STDERR_FILENO);
+  if (!std::isnan(a.from)) o.t_from = a.from;
+  if (!std::isnan(a.to)) o.t_to = a.to;
+  if (!(o.t_from >= 0) || !(o.t_to > o.t_from))
+    throw InputError("--from/--to: expected 0 <= from < to in seconds of simulated time");
   if (!a.video.empty()) CheckWritable(a.video, "--video");
   if (!a.frame.empty()) {
     char* end = nullptr;
@@ -110,6 +120,21 @@ void Render(const VideoPlan& plan, const std::vector<video::Track>& tracks, cons
     video::WriteStill(tracks, plan.options, plan.still_t, plan.still_path);
     if (!quiet) std::fprintf(stderr, "armbench: wrote %s\n", plan.still_path.c_str());
   }
+}
+
+// Tile label "<scenario> / <variant>" (the runner's "<scenario>/<variant>" name spaced), subtitle
+// the controller or observers; the torque column turns red beyond the joint's tau_max.
+void LabelTrack(video::Track& t, const ChildResult& c) {
+  const size_t slash = t.label.find('/');
+  if (slash != std::string::npos) t.label.replace(slash, 1, " / ");
+  if (!c.run) return;
+  for (size_t k = 0; k < t.columns.size(); ++k)
+    if (t.columns[k].rfind("tau", 0) == 0) {
+      t.limit_column = static_cast<int>(k);
+      const auto& m = c.run->layout.tau_max;
+      t.limits.assign(m.data(), m.data() + m.size());
+      break;
+    }
 }
 
 struct ScenarioRun {
@@ -158,6 +183,7 @@ void Finish(ScenarioRun& sr, bool quiet) {
 int CommandRun(const RunArgs& a) {
   // Validate everything the run will need before running anything (RunBatch validates every
   // child before the first step).
+  if (a.plots) ToFigureOptions(a.figures);  // bad figure options fail before the run
   Scenario s = LoadScenario(a.scenarios.at(0), a.sets);
   const VideoPlan plan = PlanVideo(a, s);
   ScenarioRun sr = RunOne(std::move(s), a, plan);
@@ -165,16 +191,19 @@ int CommandRun(const RunArgs& a) {
     std::vector<video::Track> tracks;
     for (auto& c : sr.result.children)
       if (c.track) tracks.push_back(*c.track);
-    for (size_t i = 0; i < tracks.size(); ++i)
-      if (!sr.result.children[i].spec.label.empty())
-        tracks[i].label = sr.result.children[i].spec.label;
+    for (size_t i = 0; i < tracks.size(); ++i) LabelTrack(tracks[i], sr.result.children[i]);
     Render(plan, tracks, a, a.quiet);
   }
   Finish(sr, a.quiet);
+  if (a.plots)
+    figures::PlotResult(sr.out->final_dir(), ToFigureOptions(a.figures),
+                        a.video.empty() ? std::vector<std::string>{} : std::vector{a.video},
+                        a.quiet);
   return sr.result.any_failed ? kExitRunFailed : kExitOk;
 }
 
 int CommandCompare(const RunArgs& a) {
+  if (a.plots) ToFigureOptions(a.figures);
   std::vector<Scenario> scenarios;
   for (const auto& f : a.scenarios) scenarios.push_back(LoadScenario(f, a.sets));
   const VideoPlan plan = PlanVideo(a, scenarios.front());
@@ -188,11 +217,16 @@ int CommandCompare(const RunArgs& a) {
       failed |= !c.failure.empty();
       if (!c.track) continue;
       tracks.push_back(*c.track);
-      if (!c.spec.label.empty()) tracks.back().label = c.spec.label;
+      LabelTrack(tracks.back(), c);
     }
   }
   Render(plan, tracks, a, a.quiet);
   for (auto& sr : runs) Finish(sr, a.quiet);
+  if (a.plots)
+    for (auto& sr : runs)
+      figures::PlotResult(sr.out->final_dir(), ToFigureOptions(a.figures),
+                          a.video.empty() ? std::vector<std::string>{} : std::vector{a.video},
+                          a.quiet);
   return failed ? kExitRunFailed : kExitOk;
 }
 

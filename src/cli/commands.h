@@ -7,7 +7,25 @@
 #include <string>
 #include <vector>
 
+#include "figures/figures.h"
+
 namespace armbench {
+
+// Figure options shared by `plot` and `run/compare --plots`.
+struct FigureArgs {
+  int bins = 0;  // 0 = Freedman-Diaconis
+  bool log_density = false;
+  std::vector<double> zoom;  // {T0, T1} or empty
+  int width = 1200;
+};
+
+struct PlotArgs {
+  std::vector<std::string> dirs;
+  FigureArgs figures;
+  std::vector<std::string> clips;
+  std::string index;
+  bool quiet = false;
+};
 
 struct RunArgs {
   std::vector<std::string> scenarios;  // run: exactly one
@@ -22,6 +40,10 @@ struct RunArgs {
   std::string size;                              // "" = the scenario's video.size
   std::string camera;                            // "" = the scenario's video.camera
   std::vector<std::string> frame;                // {T, out.png}
+  bool plots = false;                            // figures + report.html after the run
+  FigureArgs figures;
+  double from = std::numeric_limits<double>::quiet_NaN();  // clip trim [s]; NaN = whole run
+  double to = std::numeric_limits<double>::quiet_NaN();
 };
 
 void AddRunOptions(CLI::App* app, RunArgs& args, bool compare);
@@ -29,5 +51,9 @@ int CommandRun(const RunArgs& args);
 int CommandCompare(const RunArgs& args);
 int CommandValidate(const std::string& file, const std::vector<std::string>& sets);
 int CommandList(bool schema);
+CLI::App* AddPlotCommand(CLI::App& app, PlotArgs& args);
+void AddFigureOptions(CLI::App* app, FigureArgs& args);
+int CommandPlot(const PlotArgs& args);
+figures::FigureOptions ToFigureOptions(const FigureArgs& args);  // throws InputError
 
 }  // namespace armbench

@@ -25,13 +25,20 @@ struct Track {
   std::vector<double> ghost_qpos;    // empty: no ghost; else a translucent arm drawn at this qpos
   std::vector<std::string> columns;  // overlay column headers, e.g. {"e [rad]"} or {"tau", "stsmo"}
   std::vector<Frame> frames;         // in time order, one per 1/fps s of simulated time
+  // Torque-limit marking: the table column holding a joint torque (-1: none) and each joint's
+  // limit; a value beyond it is drawn red (e.g. LOPD+S exceeding tau_max, claim C2).
+  int limit_column = -1;
+  std::vector<double> limits;
 };
 
 struct ClipOptions {
-  int width = 640;        // whole clip width [px], even
-  int height = 480;       // whole clip height [px], even
-  double fps = 30;        // frames per simulated second
-  std::string camera;     // "" = free camera framing the whole arm; else an MJCF camera name
+  int width = 640;     // whole clip width [px], even
+  int height = 480;    // whole clip height [px], even
+  double fps = 30;     // frames per simulated second
+  std::string camera;  // "" = free camera framing the whole arm; else an MJCF camera name
+  double t_from = 0;   // clip covers recorded frames with t_from <= t <= t_to [s]
+  double t_to = 1e300;
+  bool overlays = true;   // caption and table panel under each tile (off: the 3D scene only)
   bool progress = false;  // progress bar with ETA on stderr (the CLI sets it when stderr is a tty)
 };
 

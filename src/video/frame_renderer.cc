@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "core/error.h"
+#include "figures/palette.h"
 #include "video/camera.h"
 #include "video/layout.h"
 
@@ -69,29 +70,42 @@ FrameRenderer::FrameRenderer(const std::vector<Track>& tracks, const ClipOptions
 
   viewports_ = TileViewports(static_cast<int>(tracks.size()), width_, height_);
 
-  // The free camera frames the union of all tracks' motion, so side-by-side views match.
-  Bounds all;
-  if (options.camera.empty()) {
-    for (size_t i = 0; i < tracks.size(); ++i) {
-      const mjModel* m = contexts_[context_of_track_[i]]->model();
-      MjDataPtr d(mj_makeData(m));
-      ARMBENCH_DEMAND(d != nullptr);
-      all.Add(MotionBounds(tracks[i], m, d.get()));
-    }
-  }
+  // The free camera of each tile frames that tile's own motion (and ghost), so every arm fills
+  // its tile; a static arm is not shrunk by another tile's sweep.
   size_t largest_viewport = 0;
   for (size_t i = 0; i < tracks.size(); ++i) {
     const ModelRenderContext* context = contexts_[context_of_track_[i]].get();
     const mjrRect& vp = viewports_[i];
-    const mjvCamera camera = options.camera.empty()
-                                 ? FramingCamera(all, context->model()->vis.global.fovy,
-                                                 static_cast<double>(vp.width) / vp.height)
-                                 : NamedCamera(context->model(), options.camera);
-    views_.push_back(std::make_unique<TrackView>(tracks[i], context, camera));
-    clip_frames_ = std::max(clip_frames_, views_.back()->frame_count());
+    Bounds own;
+    if (options.camera.empty()) {
+      MjDataPtr d(mj_makeData(context->model()));
+      ARMBENCH_DEMAND(d != nullptr);
+      own = MotionBounds(tracks[i], context->model(), d.get());
+    }
+    views_.push_back(std::make_unique<TrackView>(tracks[i], context, mjvCamera{}));
+    views_.back()->set_overlays(options.overlays);
+    const mjrRect scene = views_.back()->SceneRect(vp);  // the camera frames the 3D part
+    views_.back()->set_camera(options.camera.empty()
+                                  ? FramingCamera(own, context->model()->vis.global.fovy,
+                                                  static_cast<double>(scene.width) / scene.height)
+                                  : NamedCamera(context->model(), options.camera));
+    // --from/--to: the frames of this track inside [t_from, t_to].
+    const std::vector<Frame>& f = tracks[i].frames;
+    int first = 0, last = static_cast<int>(f.size()) - 1;
+    while (first < static_cast<int>(f.size()) && f[first].t < options.t_from - 1e-9) ++first;
+    while (last >= first && f[last].t > options.t_to + 1e-9) --last;
+    if (first > last)
+      throw InputError("--from/--to: no recorded frame between the two times (the run lasts " +
+                       std::to_string(f.back().t) + " s)");
+    first_frame_.push_back(first);
+    frame_count_.push_back(last - first + 1);
+    clip_frames_ = std::max(clip_frames_, last - first + 1);
     largest_viewport = std::max(largest_viewport, static_cast<size_t>(vp.width) * vp.height * 3);
   }
   frame_of_track_.assign(tracks.size(), 0);
+  long covered = 0;
+  for (const mjrRect& r : viewports_) covered += static_cast<long>(r.width) * r.height;
+  full_frame_tiled_ = covered == static_cast<long>(width_) * height_;
   if (contexts_.size() > 1) scratch_.resize(largest_viewport);
 }
 
@@ -101,6 +115,13 @@ FrameRenderer::~FrameRenderer() {
 }
 
 void FrameRenderer::Render() {
+  // Whatever no viewport covers (beside a centred last row) is cleared to black here and
+  // painted with the background on readback.
+  if (!full_frame_tiled_)
+    for (const auto& c : contexts_) {
+      c->Select();
+      mjr_rectangle(mjrRect{0, 0, width_, height_}, 0, 0, 0, 1);
+    }
   for (size_t c = 0; c < contexts_.size(); ++c) {
     contexts_[c]->Select();
     for (size_t i = 0; i < views_.size(); ++i)
@@ -109,13 +130,39 @@ void FrameRenderer::Render() {
   }
 }
 
+// MuJoCo clears the 3D view to black where no geom is (the models have no skybox): those
+// pixels, exactly (0, 0, 0) (lit geometry, shadows and the overlay panel never are), get a
+// vertical grey-blue gradient that the dark links and the floor stand out against.
+void FrameRenderer::PaintBackground(unsigned char* rgb) const {
+  const figures::Colour& c = figures::kClipBackground;
+  for (int y = 0; y < height_; ++y) {  // rows bottom-up
+    const float lift = 0.75f + 0.45f * static_cast<float>(y) / height_;
+    const unsigned char r = static_cast<unsigned char>(std::min(255.0f, 255 * c.r * lift));
+    const unsigned char g = static_cast<unsigned char>(std::min(255.0f, 255 * c.g * lift));
+    const unsigned char b = static_cast<unsigned char>(std::min(255.0f, 255 * c.b * lift));
+    unsigned char* p = rgb + static_cast<size_t>(y) * width_ * 3;
+    for (int x = 0; x < width_; ++x, p += 3)
+      if ((p[0] | p[1] | p[2]) == 0) {
+        p[0] = r;
+        p[1] = g;
+        p[2] = b;
+      }
+  }
+}
+
 void FrameRenderer::ReadPixels(unsigned char* rgb) {
+  ReadRaw(rgb);
+  PaintBackground(rgb);
+}
+
+void FrameRenderer::ReadRaw(unsigned char* rgb) {
   if (contexts_.size() == 1) {
     mjr_readPixels(rgb, nullptr, mjrRect{0, 0, width_, height_}, contexts_[0]->con());
     return;
   }
   // Each context drew its tracks into its own framebuffer: read each viewport from the
   // framebuffer that holds it and place its rows (bottom-up, like the full frame).
+  if (!full_frame_tiled_) std::memset(rgb, 0, frame_bytes());  // gaps: background on readback
   for (size_t i = 0; i < views_.size(); ++i) {
     const mjrRect& vp = viewports_[i];
     mjr_readPixels(scratch_.data(), nullptr, vp, contexts_[context_of_track_[i]]->con());
@@ -128,7 +175,7 @@ void FrameRenderer::ReadPixels(unsigned char* rgb) {
 
 void FrameRenderer::RenderOnly(int k) {
   for (size_t i = 0; i < views_.size(); ++i)
-    frame_of_track_[i] = std::min(k, views_[i]->frame_count() - 1);
+    frame_of_track_[i] = first_frame_[i] + std::min(k, frame_count_[i] - 1);
   Render();
 }
 

@@ -40,6 +40,8 @@ class FrameRenderer {
 
  private:
   void Render();  // draws frame_of_track_
+  void ReadRaw(unsigned char* rgb);
+  void PaintBackground(unsigned char* rgb) const;
 
   int width_, height_, clip_frames_ = 0;
   OsMesaContext gl_;
@@ -49,6 +51,8 @@ class FrameRenderer {
   std::vector<int> context_of_track_;
   std::vector<mjrRect> viewports_;
   std::vector<int> frame_of_track_;
+  std::vector<int> first_frame_, frame_count_;  // per track, the frames inside --from/--to
+  bool full_frame_tiled_ = true;
   std::vector<unsigned char> scratch_;  // one viewport, when several contexts share a frame
 };
 

@@ -12,7 +12,10 @@ std::vector<mjrRect> TileViewports(int n, int width, int height) {
   rects.reserve(n);
   for (int i = 0; i < n; ++i) {
     const int col = i % cols, row = i / cols;  // row 0 is the top row
-    const int left = col * width / cols, right = (col + 1) * width / cols;
+    const int in_row = row == rows - 1 ? n - row * cols : cols;
+    // A shorter last row keeps the full rows' tile width and is centred (5 tracks: 3 + 2).
+    const int shift = (cols - in_row) * width / (2 * cols);
+    const int left = shift + col * width / cols, right = shift + (col + 1) * width / cols;
     const int top = row * height / rows, bottom = (row + 1) * height / rows;  // from the top
     rects.push_back(mjrRect{left, height - bottom, right - left, bottom - top});
   }

@@ -1,7 +1,10 @@
 #include "video/overlay.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+
+#include "figures/palette.h"
 
 namespace armbench::video {
 namespace {
@@ -111,7 +114,11 @@ void OverlayTable::Draw(mjrRect box, const std::vector<double>& values,
       const size_t i = r * columns_.size() + c;
       if (i >= values.size()) break;
       FormatValue(values[i], buf, sizeof(buf));
-      mjr_text(mjFONT_NORMAL, buf, con, sx * (x - TextWidth(buf, con)), sy * row_y(r + 1), 1, 1, 1);
+      const bool over = static_cast<int>(c) == limit_column_ &&
+                        r < static_cast<int>(limits_.size()) && std::fabs(values[i]) > limits_[r];
+      const figures::Colour& red = figures::kOverLimitColour;
+      mjr_text(mjFONT_NORMAL, buf, con, sx * (x - TextWidth(buf, con)), sy * row_y(r + 1),
+               over ? red.r : 1, over ? red.g : 1, over ? red.b : 1);
     }
   }
 }

@@ -34,6 +34,11 @@ class OverlayTable {
   OverlayTable(const std::vector<std::string>& columns, const std::vector<Frame>& frames,
                const mjrContext* con);
   bool empty() const { return columns_.empty() || rows_ == 0; }
+  // Values of `column` with |v| > limits[row] are drawn red.
+  void set_limits(int column, const std::vector<double>& limits) {
+    limit_column_ = column;
+    limits_ = limits;
+  }
   int width() const { return width_; }    // [px]
   int height() const { return height_; }  // [px]
   // Draws the values of one frame (values.size() == rows x columns) in `box` (width() x
@@ -45,6 +50,8 @@ class OverlayTable {
   int rows_ = 0;
   int label_width_ = 0;            // width of the "jN" column [px]
   std::vector<int> column_width_;  // [px]
+  int limit_column_ = -1;
+  std::vector<double> limits_;
   int line_ = 0, width_ = 0, height_ = 0;
 };
 

@@ -4,11 +4,10 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "figures/palette.h"
 
 namespace armbench::video {
 namespace {
-
-constexpr float kGhostTint[3] = {0.55f, 0.8f, 1.0f};
 
 // Room for the arm, its ghost and decorations (sites, lights are separate).
 int SceneCapacity(const mjModel* m) { return 2 * (m->ngeom + m->nsite) + 200; }
@@ -29,6 +28,7 @@ TrackView::TrackView(const Track& track, const ModelRenderContext* context, cons
     ARMBENCH_DEMAND(ghost_ != nullptr);
     Pose(m, ghost_.get(), track.ghost_qpos.data());
   }
+  table_.set_limits(track.limit_column, track.limits);
   mjv_defaultOption(&option_);
   mjv_defaultScene(&scene_);
   mjv_makeScene(m, &scene_, SceneCapacity(m));
@@ -39,6 +39,23 @@ TrackView::TrackView(const Track& track, const ModelRenderContext* context, cons
 }
 
 TrackView::~TrackView() { mjv_freeScene(&scene_); }
+
+namespace {
+constexpr int kPanelPad = 5;  // [px]
+}  // namespace
+
+// The overlay panel's height: caption and table side by side when the viewport is wide enough,
+// else stacked (as PlaceTable places them).
+mjrRect TrackView::SceneRect(mjrRect vp) const {
+  if (!overlays_) return vp;
+  const int table_h = table_.empty() ? 0 : table_.height();
+  const bool side = table_.empty() || caption_width_ + table_.width() + 3 * kPanelPad <= vp.width;
+  const int panel =
+      (side ? std::max(caption_height_, table_h) : caption_height_ + kPanelPad + table_h) +
+      2 * kPanelPad;
+  const int h = std::max(vp.height / 3, vp.height - panel);  // the scene keeps >= 1/3 of the tile
+  return mjrRect{vp.left, vp.bottom + vp.height - h, vp.width, h};
+}
 
 void TrackView::Pose(const mjModel* m, mjData* d, const double* qpos) {
   mju_copy(d->qpos, qpos, m->nq);
@@ -59,17 +76,26 @@ void TrackView::Draw(int index, mjrRect viewport) {
     mjv_addGeoms(m, ghost_.get(), &option_, nullptr, mjCAT_DYNAMIC, &scene_);
     for (int g = first; g < scene_.ngeom; ++g) {
       float* rgba = scene_.geoms[g].rgba;
-      for (int i = 0; i < 3; ++i) rgba[i] = 0.5f * (rgba[i] + kGhostTint[i]);
+      rgba[0] = figures::kGhostColour.r;  // one flat colour unlike any link's
+      rgba[1] = figures::kGhostColour.g;
+      rgba[2] = figures::kGhostColour.b;
       rgba[3] = kGhostAlpha;
     }
   }
   const mjrContext* con = context_->con();
-  mjr_render(viewport, &scene_, con);
-  DrawCaption(viewport, track_.label, track_.subtitle, frame.t, con);
-  if (!table_.empty())
-    table_.Draw(
-        PlaceTable(viewport, caption_width_, caption_height_, table_.width(), table_.height()),
-        frame.values, con);
+  const mjrRect scene = SceneRect(viewport);
+  mjr_render(scene, &scene_, con);
+  if (overlays_) {
+    const mjrRect panel{viewport.left, viewport.bottom, viewport.width,
+                        viewport.height - scene.height};
+    mjr_rectangle(panel, figures::kPanelColour.r, figures::kPanelColour.g, figures::kPanelColour.b,
+                  1);
+    DrawCaption(panel, track_.label, track_.subtitle, frame.t, con);
+    if (!table_.empty())
+      table_.Draw(
+          PlaceTable(panel, caption_width_, caption_height_, table_.width(), table_.height()),
+          frame.values, con);
+  }
   if (viewport.left > 0)  // separator from the viewport on the left
     mjr_rectangle(mjrRect{viewport.left, viewport.bottom, 2, viewport.height}, 0.05f, 0.05f, 0.05f,
                   1);

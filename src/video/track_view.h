@@ -12,8 +12,8 @@
 
 namespace armbench::video {
 
-// Ghost look: the real geom colour halfway to a pale blue, at this opacity.
-constexpr float kGhostAlpha = 0.3f;
+// Ghost look: one flat colour (figures::kGhostColour) at this opacity.
+constexpr float kGhostAlpha = 0.45f;
 
 class TrackView {
  public:
@@ -25,9 +25,14 @@ class TrackView {
 
   const Track& track() const { return track_; }
   int frame_count() const { return static_cast<int>(track_.frames.size()); }
-  // Renders frame `index` (3D scene, ghost, caption, table) into `viewport` of the context's
-  // offscreen buffer, which must be selected. No allocation.
+  // Renders frame `index` into `viewport` of the context's offscreen buffer, which must be
+  // selected: the 3D scene (arm, ghost) in SceneRect(viewport) and, when overlays are on, the
+  // caption and table in the panel under it, so they never cover the arm. No allocation.
   void Draw(int index, mjrRect viewport);
+  // The part of a viewport the 3D scene gets (all of it without overlays).
+  mjrRect SceneRect(mjrRect viewport) const;
+  void set_camera(const mjvCamera& camera) { camera_ = camera; }
+  void set_overlays(bool on) { overlays_ = on; }
 
   // Poses d at qpos: mj_kinematics, mj_comPos (for camera/light targets), mj_camlight.
   static void Pose(const mjModel* m, mjData* d, const double* qpos);
@@ -42,6 +47,8 @@ class TrackView {
   mjvScene scene_;
   OverlayTable table_;
   int caption_width_ = 0, caption_height_ = 0;  // [px], for placing the table beside it
+  bool overlays_ = true;
+  int over_limit_column_ = -1;  // table column whose |value| > limit turns red (-1: none)
 };
 
 }  // namespace armbench::video

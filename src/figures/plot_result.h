@@ -1,0 +1,17 @@
+// Figures and report.html for one result directory, from its files (used by `armbench plot DIR`
+// and `armbench run/compare ... --plots`).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "figures/figures.h"
+
+namespace armbench::figures {
+
+// Draws DIR/figures/* and writes DIR/report.html; clips are shown on the page. Prints one line
+// per directory unless quiet. Throws InputError for a missing/malformed result file.
+void PlotResult(const std::string& dir, const FigureOptions& options,
+                const std::vector<std::string>& clips, bool quiet);
+
+}  // namespace armbench::figures

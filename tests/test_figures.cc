@@ -1,0 +1,325 @@
+// Figures and report.html (armbench plot / --plots): every figure is a valid PNG of the asked
+// size and a valid SVG, not blank; the data beside it is the run's (histogram counts sum to the
+// scored samples, series equal timeseries.csv); the report opens in headless Chromium without
+// errors or missing files, shows every figure, and its numbers equal metrics.json.
+#include <gtest/gtest.h>
+#include <png.h>
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "cli_support.h"
+#include "figures/csv_table.h"
+
+namespace armbench {
+namespace {
+namespace fs = std::filesystem;
+using nlohmann::json;
+using testing::ReadFile;
+using testing::RunArmbench;
+using testing::ScratchDir;
+
+struct Png {
+  int width = 0, height = 0;
+  std::vector<unsigned char> rgb;
+};
+
+Png ReadPng(const std::string& path) {
+  Png p;
+  png_image image{};
+  image.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&image, path.c_str())) return p;
+  image.format = PNG_FORMAT_RGB;
+  p.rgb.resize(PNG_IMAGE_SIZE(image));
+  if (!png_image_finish_read(&image, nullptr, p.rgb.data(), 0, nullptr)) return {};
+  p.width = static_cast<int>(image.width);
+  p.height = static_cast<int>(image.height);
+  return p;
+}
+
+// Fraction of pixels that are not the background (the top-left pixel's colour).
+double InkFraction(const Png& p) {
+  if (p.rgb.empty()) return 0;
+  long ink = 0;
+  for (size_t i = 0; i + 2 < p.rgb.size(); i += 3)
+    ink += p.rgb[i] != p.rgb[0] || p.rgb[i + 1] != p.rgb[1] || p.rgb[i + 2] != p.rgb[2];
+  return static_cast<double>(ink) / (p.rgb.size() / 3);
+}
+
+json ReadJsonFile(const std::string& path) { return json::parse(ReadFile(path)); }
+
+// Checks every figure of dir/figures/figures.json; returns their stems.
+std::set<std::string> CheckFigures(const fs::path& dir, int width) {
+  std::set<std::string> stems;
+  const json list = ReadJsonFile((dir / "figures" / "figures.json").string());
+  EXPECT_FALSE(list.empty());
+  for (const auto& f : list) {
+    const std::string stem = f["stem"];
+    stems.insert(stem);
+    const Png png = ReadPng((dir / "figures" / f["png"].get<std::string>()).string());
+    EXPECT_EQ(png.width, width) << stem;
+    EXPECT_GT(png.height, 200) << stem;
+    EXPECT_GT(InkFraction(png), 0.02) << stem << ": blank PNG";
+    const std::string svg = ReadFile((dir / "figures" / f["svg"].get<std::string>()).string());
+    EXPECT_NE(svg.find("<svg"), std::string::npos) << stem;
+    EXPECT_NE(svg.find("</svg>"), std::string::npos) << stem;
+    EXPECT_NE(svg.find("width=\"" + std::to_string(width)), std::string::npos) << stem;
+    EXPECT_GT(std::count(svg.begin(), svg.end(), '\n'), 100) << stem << ": empty SVG";
+    EXPECT_TRUE(fs::exists(dir / "figures" / f["script"].get<std::string>())) << stem;
+    for (const auto& d : f["data"]) EXPECT_TRUE(fs::exists(dir / "figures" / d.get<std::string>()));
+  }
+  return stems;
+}
+
+// Whitespace-separated data file with a "#" header: rows of numbers.
+std::vector<std::vector<double>> ReadDat(const std::string& path) {
+  std::istringstream in(ReadFile(path));
+  std::string line;
+  std::vector<std::vector<double>> rows;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream ls(line);
+    std::vector<double> row;
+    std::string cell;
+    while (ls >> cell) row.push_back(std::strtod(cell.c_str(), nullptr));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+TEST(Figures, ObserverStudyFiguresAndHistogramCounts) {
+  ScratchDir dir;
+  const auto r = RunArmbench(
+      "run scenarios/er3_table2.json --set duration=3 --quiet --plots "
+      "--plot-width 900 --out " +
+      (dir / "er3"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const fs::path out = dir / "er3";
+  const auto stems = CheckFigures(out, 900);
+  for (const char* s :
+       {"fig2_torque", "fig2_torque_zoom", "fig3_error_histograms", "fig4_velocity_zoom"})
+    EXPECT_TRUE(stems.count(s)) << s;
+  // Every scored sample (t >= metrics.from, first row 1: the estimate at row k is scored against
+  // the torque of row k - 1) is in exactly one bin, for each joint and observer.
+  const auto ts = figures::CsvTable::Read((out / "timeseries.csv").string());
+  const json sc = ReadJsonFile((out / "scenario.json").string());
+  const long k0 =
+      std::max(1L, std::lround(sc["metrics"]["from"].get<double>() / sc["timestep"].get<double>()));
+  const double scored = static_cast<double>(ts.rows()) - k0;
+  const auto hist = ReadDat((out / "figures" / "fig3_error_histograms.dat").string());
+  ASSERT_FALSE(hist.empty());
+  const size_t observers = (hist[0].size() - 3) / 2;
+  ASSERT_EQ(observers, 3u);
+  std::map<int, std::vector<double>> sums;
+  for (const auto& row : hist) {
+    auto& s = sums[static_cast<int>(row[0])];
+    s.resize(observers, 0);
+    for (size_t i = 0; i < observers; ++i) s[i] += row[3 + 2 * i];
+  }
+  ASSERT_EQ(sums.size(), 6u);
+  for (const auto& [joint, s] : sums)
+    for (size_t i = 0; i < observers; ++i) EXPECT_EQ(s[i], scored) << "joint " << joint;
+  // The densities of the bins plus the share of the tail rows (density NaN) make 1.
+  double integral = 0;
+  for (const auto& row : hist)
+    if (row[0] == 1) integral += std::isnan(row[4]) ? row[3] / scored : row[4] * (row[2] - row[1]);
+  EXPECT_NEAR(integral, 1.0, 1e-6);
+  // The zoom data are the timeseries' samples (every sample, truth lagged by one row).
+  const auto zoom = ReadDat((out / "figures" / "fig2_torque_zoom.dat").string());
+  ASSERT_FALSE(zoom.empty());
+  const auto& t = ts.Col("t");
+  const size_t k = static_cast<size_t>(std::lround(zoom[0][0] / sc["timestep"].get<double>()));
+  EXPECT_EQ(t[k], zoom[0][0]);
+  EXPECT_NEAR(zoom[0][1], ts.Col("tau1")[k - 1], 1e-9 * (1 + std::fabs(zoom[0][1])));
+  EXPECT_NEAR(zoom[0][2], ts.Col("linear.tau_hat1")[k], 1e-9 * (1 + std::fabs(zoom[0][2])));
+}
+
+TEST(Figures, UserBinsAndLogScale) {
+  ScratchDir dir;
+  ASSERT_EQ(
+      RunArmbench("run scenarios/er3_table2.json --set duration=1 --quiet --out " + (dir / "r"))
+          .exit_code,
+      0);
+  const auto r = RunArmbench("plot " + (dir / "r") + " --bins 40 --log-density --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto hist = ReadDat(dir / "r/figures/fig3_error_histograms.dat");
+  EXPECT_EQ(hist.size(), 6u * (40 + 2));  // 40 bins and the two tail rows per joint
+  EXPECT_NE(ReadFile(dir / "r/figures/fig3_error_histograms.gp").find("set logscale y"),
+            std::string::npos);
+}
+
+TEST(Figures, ControllerStudyPaperLayoutAndComparison) {
+  ScratchDir dir;
+  const auto r =
+      RunArmbench("run scenarios/arm3_sim1.json --set duration=3 --quiet --out " + (dir / "sim1"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto p = RunArmbench("plot " + (dir / "sim1") + " --quiet");
+  ASSERT_EQ(p.exit_code, 0) << p.err;
+  const auto stems = CheckFigures(dir / "sim1", 1200);
+  for (const char* s :
+       {"sofpd_s_errors", "sofpd_s_torques", "lopd_s_errors", "lopd_s_torques", "comparison"})
+    EXPECT_TRUE(stems.count(s)) << s;
+  // tau_max and bound (22) are drawn in the torque figure of SOFPD+S.
+  const std::string gp = ReadFile(dir / "sim1/figures/sofpd_s_torques.gp");
+  EXPECT_NE(gp.find("_{max} = 50"), std::string::npos);
+  EXPECT_NE(gp.find("bound (22) = 38.40"), std::string::npos);
+  // The series beside the figure are the run's: first row e1 and tau_cmd1 of timeseries.csv.
+  const auto ts = figures::CsvTable::Read(dir / "sim1/sofpd_s/timeseries.csv");
+  const auto dat = ReadDat(dir / "sim1/figures/sofpd_s.dat");
+  EXPECT_NEAR(dat[0][1], ts.Col("e1")[0], 1e-9);
+  EXPECT_NEAR(dat[0][7], ts.Col("tau_cmd1")[0], 1e-9 * (1 + std::fabs(dat[0][7])));
+}
+
+TEST(Figures, SweepRegimeMap) {
+  ScratchDir dir;
+  const auto r = RunArmbench(
+      "run scenarios/er3_noise_study.json --set duration=1 --jobs 2 --quiet --plots --out " +
+      (dir / "sweep"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto stems = CheckFigures(dir / "sweep", 1200);
+  EXPECT_TRUE(stems.count("regime_map"));
+  EXPECT_FALSE(stems.count("ensemble_intervals"));  // no ensemble in this result
+  const auto map = ReadDat(dir / "sweep/figures/regime_map.dat");
+  EXPECT_EQ(map.size(), 18u);  // 6 noise levels x 3 mismatches
+}
+
+TEST(Figures, PlotOfANonResultIsBadInput) {
+  ScratchDir dir;
+  const auto r = RunArmbench("plot " + dir.path().string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("metrics.json"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+}
+
+// --- report.html in headless Chromium ------------------------------------------------------
+
+const char* kChromium = "/usr/bin/chromium";
+
+std::string Chromium(const ScratchDir& profile, const std::string& args, const std::string& err) {
+  return std::string(kChromium) +
+         " --headless --no-sandbox --disable-gpu --disable-background-networking "
+         "--disable-component-update --disable-sync --no-first-run --enable-logging=stderr --v=0 "
+         "--user-data-dir=" +
+         profile.path().string() + " " + args + " 2>" + err;
+}
+
+// Value at a path like "table2.max_error.linear[0]" or "report.runs.sofpd_s.iae[2]".
+const json* At(const json& root, const std::string& path) {
+  const json* j = &root;
+  std::regex part(R"re(([^.\[\]]+)|\[(\d+)\])re");
+  for (auto it = std::sregex_iterator(path.begin(), path.end(), part); it != std::sregex_iterator();
+       ++it) {
+    const std::smatch& m = *it;
+    if (m[1].matched) {
+      if (!j->is_object() || !j->contains(m[1].str())) return nullptr;
+      j = &(*j)[m[1].str()];
+    } else {
+      const size_t i = std::stoul(m[2].str());
+      if (!j->is_array() || i >= j->size()) return nullptr;
+      j = &(*j)[i];
+    }
+  }
+  return j;
+}
+
+void CheckReportInChromium(const fs::path& dir) {
+  if (!fs::exists(kChromium))
+    GTEST_SKIP() << "chromium not installed (/usr/bin/chromium): report not opened";
+  const fs::path page = dir / "report.html";
+  ASSERT_TRUE(fs::exists(page));
+  const std::string html = ReadFile(page.string());
+  // Every referenced local file exists; nothing is fetched from the network.
+  std::regex ref(R"re((?:src|href)="([^"#]+)")re");
+  int refs = 0;
+  for (auto it = std::sregex_iterator(html.begin(), html.end(), ref); it != std::sregex_iterator();
+       ++it) {
+    const std::string target = (*it)[1].str();
+    EXPECT_EQ(target.find("://"), std::string::npos) << target;
+    EXPECT_TRUE(fs::exists(dir / target)) << "missing resource " << target;
+    ++refs;
+  }
+  EXPECT_GT(refs, 0);
+  EXPECT_EQ(html.find("<script"), std::string::npos);
+  ScratchDir profile, io;
+  const std::string url = "file://" + fs::absolute(page).string();
+  ASSERT_EQ(std::system(
+                (Chromium(profile, "--dump-dom " + url, io / "err") + " >" + (io / "dom")).c_str()),
+            0);
+  const std::string dom = ReadFile(io / "dom"), err = ReadFile(io / "err");
+  for (const char* bad : {"Uncaught", "ERR_FILE_NOT_FOUND", "Failed to load", "net::ERR"})
+    EXPECT_EQ(err.find(bad), std::string::npos) << bad << " in chromium log:\n" << err;
+  // Every figure is on the page.
+  const json figs = ReadJsonFile((dir / "figures" / "figures.json").string());
+  for (const auto& f : figs)
+    EXPECT_NE(dom.find("src=\"figures/" + f["svg"].get<std::string>() + "\""), std::string::npos)
+        << f["stem"];
+  // Every number shown equals metrics.json (shown with 6 significant digits).
+  const json metrics = ReadJsonFile((dir / "metrics.json").string());
+  std::regex cell(R"re(data-json="([^"]+)">([^<]+)<)re");
+  int numbers = 0;
+  for (auto it = std::sregex_iterator(dom.begin(), dom.end(), cell); it != std::sregex_iterator();
+       ++it) {
+    const std::string path = (*it)[1].str();
+    const json* v = At(metrics, path);
+    ASSERT_NE(v, nullptr) << path;
+    ASSERT_TRUE(v->is_number()) << path;
+    const double shown = std::strtod((*it)[2].str().c_str(), nullptr), value = v->get<double>();
+    // 6 significant digits in single-value cells, 4 where a cell holds one value per joint.
+    EXPECT_NEAR(shown, value, 5e-4 * std::fabs(value) + 1e-300) << path;
+    ++numbers;
+  }
+  EXPECT_GT(numbers, 20);
+  // A screenshot is not blank.
+  ASSERT_EQ(
+      std::system(Chromium(profile,
+                           "--window-size=1280,1600 --screenshot=" + (io / "shot.png") + " " + url,
+                           io / "err2")
+                      .c_str()),
+      0);
+  EXPECT_GT(InkFraction(ReadPng(io / "shot.png")), 0.03);
+}
+
+TEST(Report, ObserverReportOpensInChromium) {
+  ScratchDir dir;
+  ASSERT_EQ(RunArmbench("run scenarios/er3_table2.json --set duration=2 --quiet --plots --out " +
+                        (dir / "r"))
+                .exit_code,
+            0);
+  CheckReportInChromium(dir / "r");
+  const std::string html = ReadFile(dir / "r/report.html");
+  EXPECT_NE(html.find("not reproduced"), std::string::npos);  // the claims ledger
+  EXPECT_NE(html.find("mujoco_version"), std::string::npos);
+}
+
+TEST(Report, ControllerReportOpensInChromium) {
+  ScratchDir dir;
+  ASSERT_EQ(RunArmbench("run scenarios/arm3_sim1.json --set duration=2 --quiet --plots --out " +
+                        (dir / "r"))
+                .exit_code,
+            0);
+  CheckReportInChromium(dir / "r");
+}
+
+TEST(Report, MissingKeysAreOmittedNotFatal) {
+  ScratchDir dir;
+  fs::create_directories(dir / "r");
+  testing::WriteFile(
+      dir / "r/metrics.json",
+      R"({"report": {"claims": [{"id": "X1", "verdict": "undecided", "extra": 3}, {"claim": "only text"}]},
+                         "invocation": {"argv": ["armbench", "run", "x.json"], "sets": ["a=1"]}})");
+  const auto r = RunArmbench("plot " + (dir / "r") + " --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string html = ReadFile(dir / "r/report.html");
+  EXPECT_NE(html.find("X1"), std::string::npos);
+  EXPECT_NE(html.find("undecided"), std::string::npos);
+  EXPECT_NE(html.find("armbench run x.json"), std::string::npos);
+  EXPECT_NE(html.find("a=1"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace armbench
