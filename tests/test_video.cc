@@ -225,15 +225,17 @@ double Greenness(const Image& im, int y0, int y1) {
   return sum / n;
 }
 
-// Upright: the floor (green) fills the bottom quarter, the top quarter is background. A
-// flipped image (rows bottom-up) would swap them. Holds for the free camera looking down at
-// -20 deg: its top edge ray points above the horizon, its bottom edge hits the floor near the
-// arm's base.
+// Upright: the floor (green) is in the lower half of the scene (above the overlay panel at
+// the bottom of the tile), the top rows are the grey-blue background. A flipped image (rows
+// bottom-up) would put the floor in the upper half. Holds for the free camera looking down at
+// -20 deg: its top edge ray points above the horizon.
 void ExpectUpright(const Image& im) {
-  const double bottom = Greenness(im, im.height * 3 / 4, im.height);
-  const double top = Greenness(im, 0, im.height / 4);
-  EXPECT_GT(bottom, 40) << "bottom quarter should show the green floor";
-  EXPECT_LT(top, 10) << "top quarter should show the black background";
+  double lower = -1e9;  // the greenest eighth of the rows below the top quarter
+  for (int k = 2; k < 8; ++k)
+    lower = std::max(lower, Greenness(im, im.height * k / 8, im.height * (k + 1) / 8));
+  const double top = Greenness(im, 0, im.height / 8);
+  EXPECT_GT(lower, top + 20) << "the floor should be below the background";
+  EXPECT_LT(top, 10) << "top rows should show the background, not the floor";
 }
 
 class VideoTest : public ::testing::Test {

@@ -38,7 +38,7 @@ struct ClipOptions {
   std::string camera;  // "" = free camera framing the whole arm; else an MJCF camera name
   double t_from = 0;   // clip covers recorded frames with t_from <= t <= t_to [s]
   double t_to = 1e300;
-  bool overlays = true;   // caption and table panel under each tile (off: the 3D scene only)
+  bool overlays = true;   // caption and table in the panel under each tile (off: panel empty)
   bool progress = false;  // progress bar with ETA on stderr (the CLI sets it when stderr is a tty)
 };
 

@@ -47,7 +47,6 @@ constexpr int kPanelPad = 5;  // [px]
 // The overlay panel's height: caption and table side by side when the viewport is wide enough,
 // else stacked (as PlaceTable places them).
 mjrRect TrackView::SceneRect(mjrRect vp) const {
-  if (!overlays_) return vp;
   const int table_h = table_.empty() ? 0 : table_.height();
   const bool side = table_.empty() || caption_width_ + table_.width() + 3 * kPanelPad <= vp.width;
   const int panel =

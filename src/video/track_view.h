@@ -29,7 +29,8 @@ class TrackView {
   // selected: the 3D scene (arm, ghost) in SceneRect(viewport) and, when overlays are on, the
   // caption and table in the panel under it, so they never cover the arm. No allocation.
   void Draw(int index, mjrRect viewport);
-  // The part of a viewport the 3D scene gets (all of it without overlays).
+  // The part of a viewport the 3D scene gets; the panel under it holds the overlays (left
+  // empty when they are off, so the scene is the same either way).
   mjrRect SceneRect(mjrRect viewport) const;
   void set_camera(const mjvCamera& camera) { camera_ = camera; }
   void set_overlays(bool on) { overlays_ = on; }
