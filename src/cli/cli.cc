@@ -119,6 +119,9 @@ int RunCli(int argc, char** argv) {
   validate->add_option("--set", validate_sets, "override a field: PATH=JSON (repeatable)");
   validate->footer(HelpFooter("validate"));
 
+  PlotArgs plot_args;
+  CLI::App* plot = AddPlotCommand(app, plot_args);
+
   bool list_schema = false;
   CLI::App* list = app.add_subcommand(
       "list", "list controllers, observers and reference kinds with their parameters");
@@ -142,7 +145,8 @@ int RunCli(int argc, char** argv) {
     return kExitOk;
   }
   if (args.empty())
-    return UsageError("a command is required: run, compare, validate, list, check or help" + SeeHelp(""));
+    return UsageError("a command is required: run, compare, validate, list, check or help" +
+                      SeeHelp(""));
   if (auto typo = MisspelledWord(app, args)) return UsageError(*typo);
   try {
     app.parse(argc, argv);
@@ -168,6 +172,7 @@ int RunCli(int argc, char** argv) {
       return kExitOk;
     }
     if (*check) return CommandCheck(check_args);
+    if (*plot) return CommandPlot(plot_args);
   } catch (const InputError& e) {
     std::fprintf(stderr, "armbench: %s\n", e.what());
     return kExitBadInput;

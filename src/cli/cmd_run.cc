@@ -9,6 +9,7 @@
 #include "cli/video_plan.h"
 #include "core/error.h"
 #include "core/temp_registry.h"
+#include "figures/plot_result.h"
 #include "model/arm_model.h"
 #include "runner/batch.h"
 #include "runner/metric_units.h"
@@ -54,6 +55,11 @@ void AddRunOptions(CLI::App* app, RunArgs& a, bool compare) {
   app->add_option("--frame", a.frame,
                   "write one frame at simulated time T as PNG: --frame T out.png")
       ->expected(2);
+  app->add_flag("--plots", a.plots,
+                "after the run, draw the figures and report.html (as armbench plot DIR)");
+  AddFigureOptions(app, a.figures);
+  app->add_option("--from", a.from, "clip starts at simulated time T [s]");
+  app->add_option("--to", a.to, "clip ends at simulated time T [s]");
   if (compare)
     app->callback([&a] {
       if (a.video.empty() && a.frame.empty())
@@ -73,6 +79,21 @@ void Render(const VideoPlan& plan, const std::vector<video::Track>& tracks, cons
     video::WriteStill(tracks, plan.options, plan.still_t, plan.still_path);
     if (!quiet) std::fprintf(stderr, "armbench: wrote %s\n", plan.still_path.c_str());
   }
+}
+
+// Tile label "<scenario> / <variant>" (the runner's "<scenario>/<variant>" name spaced), subtitle
+// the controller or observers; the torque column turns red beyond the joint's tau_max.
+void LabelTrack(video::Track& t, const ChildResult& c) {
+  const size_t slash = t.label.find('/');
+  if (slash != std::string::npos) t.label.replace(slash, 1, " / ");
+  if (!c.run) return;
+  for (size_t k = 0; k < t.columns.size(); ++k)
+    if (t.columns[k].rfind("tau", 0) == 0) {
+      t.limit_column = static_cast<int>(k);
+      const auto& m = c.run->layout.tau_max;
+      t.limits.assign(m.data(), m.data() + m.size());
+      break;
+    }
 }
 
 struct ScenarioRun {
@@ -110,7 +131,8 @@ ScenarioRun RunOne(Scenario scenario, const RunArgs& a, const VideoPlan& plan, O
   sr.result.metrics["invocation"] = InvocationJson(a);  // how this result was made
   sr.result.metrics["units"] = MetricUnits();
   out.WriteText("metrics.json", sr.result.metrics.dump(2) + "\n");
-  if (!sr.result.report.empty()) out.WriteText("report.txt", InvocationHeader(a) + sr.result.report);
+  if (!sr.result.report.empty())
+    out.WriteText("report.txt", InvocationHeader(a) + sr.result.report);
   MakeModelsPortable(fs::path(out.Path("scenario.json")).parent_path().string());
   return sr;
 }
@@ -135,7 +157,8 @@ std::vector<video::Track> TracksOf(const std::vector<ScenarioRun>& runs) {
     for (const auto& c : sr.result.children) {
       if (!c.track) continue;
       tracks.push_back(*c.track);
-      if (!c.spec.label.empty()) tracks.back().label = c.spec.label;
+      if (!c.spec.label.empty()) tracks.back().label = sr.scenario.name + " / " + c.spec.label;
+      LabelTrack(tracks.back(), c);
     }
   return tracks;
 }
@@ -165,9 +188,18 @@ std::string DefaultCompareDir(const std::vector<Scenario>& all) {
   return "results/compare/" + joined;
 }
 
+// Figures and report.html of committed results (--plots), with the clip when one was made.
+void PlotRuns(const std::vector<std::string>& dirs, const RunArgs& a) {
+  const figures::FigureOptions options = ToFigureOptions(a.figures);
+  for (const std::string& dir : dirs)
+    figures::PlotResult(
+        dir, options, a.video.empty() ? std::vector<std::string>{} : std::vector{a.video}, a.quiet);
+}
+
 int RunOrFail(const RunArgs& a) {
   // Validate everything the run will need before running anything (RunBatch validates every
   // child before the first step).
+  if (a.plots) ToFigureOptions(a.figures);  // bad figure options fail before the run
   std::vector<std::string> sets = a.sets;
   if (a.seeds > 0) sets.push_back("ensemble.seeds=" + std::to_string(a.seeds));
   Scenario s = LoadScenario(a.scenarios.at(0), sets);
@@ -188,10 +220,12 @@ int RunOrFail(const RunArgs& a) {
   out.Commit();
   if (!a.quiet) std::fprintf(stderr, "armbench: results in %s\n", out.final_dir().c_str());
   PrintReport(runs.front());
+  if (a.plots) PlotRuns({out.final_dir()}, a);
   return runs.front().result.any_failed ? kExitRunFailed : kExitOk;
 }
 
 int CompareOrFail(const RunArgs& a) {
+  if (a.plots) ToFigureOptions(a.figures);
   std::vector<Scenario> scenarios;
   for (const auto& f : a.scenarios) scenarios.push_back(LoadScenario(f, a.sets));
   std::vector<const Scenario*> pointers;
@@ -218,6 +252,12 @@ int CompareOrFail(const RunArgs& a) {
   out.Commit();
   if (!a.quiet) std::fprintf(stderr, "armbench: results in %s\n", out.final_dir().c_str());
   for (const auto& sr : runs) PrintReport(sr);
+  if (a.plots) {
+    std::vector<std::string> dirs;
+    for (const std::string& sub : subdirs)
+      dirs.push_back((fs::path(out.final_dir()) / sub).string());
+    PlotRuns(dirs, a);
+  }
   return failed ? kExitRunFailed : kExitOk;
 }
 

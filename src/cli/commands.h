@@ -3,10 +3,29 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <limits>
 #include <string>
 #include <vector>
 
+#include "figures/figures.h"
+
 namespace armbench {
+
+// Figure options shared by `plot` and `run/compare --plots`.
+struct FigureArgs {
+  int bins = 0;  // 0 = Freedman-Diaconis
+  bool log_density = false;
+  std::vector<double> zoom;  // {T0, T1} or empty
+  int width = 1200;
+};
+
+struct PlotArgs {
+  std::vector<std::string> dirs;
+  FigureArgs figures;
+  std::vector<std::string> clips;
+  std::string index;
+  bool quiet = false;
+};
 
 struct RunArgs {
   std::vector<std::string> scenarios;  // run: exactly one
@@ -24,7 +43,11 @@ struct RunArgs {
   // How the result was made, recorded in metrics.json and report.txt (cli/invocation.h).
   std::vector<std::string> argv;  // the whole command line as the process got it
   std::string cwd;                // the working directory it ran in
-  int seeds = 0;                   // --seeds N: ensemble.seeds (0 = not given)
+  int seeds = 0;                  // --seeds N: ensemble.seeds (0 = not given)
+  bool plots = false;             // figures + report.html after the run
+  FigureArgs figures;
+  double from = std::numeric_limits<double>::quiet_NaN();  // clip trim [s]; NaN = whole run
+  double to = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct CheckArgs {

@@ -68,6 +68,10 @@ VideoPlan PlanVideo(const RunArgs& a, const std::vector<const Scenario*>& scenar
   o.camera = a.camera.empty() ? s.video.camera : a.camera;
   if (!a.size.empty()) ParseSize(a.size, o);
   o.progress = !a.quiet && isatty(STDERR_FILENO);
+  if (!std::isnan(a.from)) o.t_from = a.from;
+  if (!std::isnan(a.to)) o.t_to = a.to;
+  if (!(o.t_from >= 0) || !(o.t_to > o.t_from))
+    throw InputError("--from/--to: expected 0 <= from < to in seconds of simulated time");
   // Sizes, fps and the GL limit now (the camera needs the models: RunOne checks it).
   const std::string origin = !a.size.empty()  ? "--size " + a.size
                              : !a.fps.empty() ? "--fps " + a.fps
