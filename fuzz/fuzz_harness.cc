@@ -147,6 +147,8 @@ Outcome ShortRunTarget(const std::string& bytes) {
     if (!WithinHarnessBounds(s)) return Outcome::kSkipped;
     if (s.duration > kMaxDuration) {  // cap, keeping any shorter duration the input asks for
       in.sets.push_back("duration=" + std::to_string(kMaxDuration));
+      // The metrics window must lie inside the capped run (a window past the end is bad input).
+      if (s.metrics_from >= kMaxDuration - s.timestep) in.sets.push_back("metrics.from=0");
       s = LoadScenario(file, in.sets);
     }
     const std::vector<ChildSpec> children = ExpandChildren(s);

@@ -116,7 +116,7 @@ TEST(CsvWriter, AFailingWriteIsReportedNamingTheFile) {
       WriteTimeseriesCsv(r, 1, "/dev/full");
       ADD_FAILURE() << "no error writing to /dev/full";
     } catch (const std::runtime_error& e) {
-      EXPECT_NE(std::string(e.what()).find("/dev/full: write failed"), std::string::npos)
+      EXPECT_NE(std::string(e.what()).find("/dev/full: cannot write"), std::string::npos)
           << e.what();
     }
   }

@@ -65,7 +65,13 @@ TEST(Ensemble, ResultsDoNotDependOnJobs) {
   ASSERT_EQ(a.exit_code, 0) << a.err;
   ASSERT_EQ(b.exit_code, 0) << b.err;
   EXPECT_EQ(ReadFile(dir / "a/ensemble.csv"), ReadFile(dir / "b/ensemble.csv"));
-  EXPECT_EQ(ReadFile(dir / "a/metrics.json"), ReadFile(dir / "b/metrics.json"));
+  // Identical but for the recorded command line (which names --jobs and --out).
+  auto figures = [](const std::string& path) {
+    nlohmann::json m = nlohmann::json::parse(ReadFile(path));
+    m.erase("invocation");
+    return m;
+  };
+  EXPECT_EQ(figures(dir / "a/metrics.json"), figures(dir / "b/metrics.json"));
   EXPECT_EQ(a.out, b.out);
 }
 

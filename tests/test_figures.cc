@@ -178,14 +178,18 @@ TEST(Figures, ControllerStudyPaperLayoutAndComparison) {
 TEST(Figures, SweepRegimeMap) {
   ScratchDir dir;
   const auto r = RunArmbench(
-      "run scenarios/er3_noise_study.json --set duration=1 --jobs 2 --quiet --plots --out " +
+      "run scenarios/er3_noise_study.json --set duration=1 --set ensemble.seeds=2 --jobs 2 "
+      "--quiet --plots --out " +
       (dir / "sweep"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto stems = CheckFigures(dir / "sweep", 1200);
   EXPECT_TRUE(stems.count("regime_map"));
-  EXPECT_FALSE(stems.count("ensemble_intervals"));  // no ensemble in this result
   const auto map = ReadDat(dir / "sweep/figures/regime_map.dat");
   EXPECT_EQ(map.size(), 18u);  // 6 noise levels x 3 mismatches
+  // A sweep of ensembles: every cell has a three-valued verdict (1, 0.5 or 0) per claim.
+  for (const auto& row : map)
+    for (size_t c = 2; c < row.size(); c += 2)
+      EXPECT_TRUE(row[c] == 1 || row[c] == 0.5 || row[c] == 0) << row[c];
 }
 
 TEST(Figures, PlotOfANonResultIsBadInput) {

@@ -175,8 +175,8 @@ TEST(NominalDynamics, EveryControllerEvaluatesItsModelOncePerTick) {
 // the two third-order observers each evaluate at their own estimate. Three placements of the
 // arm per tick (and one factorisation per third-order observer), for four plugins.
 TEST(NominalDynamics, Er3Table2PlacesTheArmThreeTimesPerTick) {
-  PreparedRun run =
-      PrepareRun(LoadScenario(kRoot + "/scenarios/er3_table2.json", {"duration=0.2"}));
+  PreparedRun run = PrepareRun(
+      LoadScenario(kRoot + "/scenarios/er3_table2.json", {"duration=0.2", "metrics.from=0"}));
   ASSERT_EQ(run.evaluators.size(), 1u);  // every plugin uses the plant's model unscaled
   const EvaluationCounts before = run.evaluators[0]->counts();
   ExecuteRun(run);

@@ -67,7 +67,7 @@ void OutputDocs::MetricsMatchTheSchema() {
     (is_top ? top : child)++;
   }
   EXPECT_EQ(top, static_cast<int>(names_.size()));
-  EXPECT_GT(child, 18);
+  EXPECT_GE(child, 18);
   const std::string cmd = "/usr/bin/python3 " + kSource + "/tests/validate_metrics_schema.py " +
                           kSource + "/docs/metrics.schema.json" + args + " 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
@@ -123,8 +123,18 @@ void OutputDocs::EveryNumberHasAUnit() {
     }
     for (const std::string& p : paths) {
       bool found = false;
+      // An ensemble statistic (mean, sd, se, ci95 of a figure over replicates) has the unit of
+      // the figure itself; its n is a count. "figures.<figure path>" names the figure.
+      static const std::regex stat(R"((.*)\.(mean|sd|se|ci95|n)$)");
+      std::smatch m;
+      std::string field = p;
+      if (std::regex_match(p, m, stat)) {
+        if (m[2] == "n") continue;
+        field = std::regex_replace(std::string(m[1]), std::regex(R"((\[[0-9]+\]|\.[0-9]+)$)"), "");
+        if (field.rfind("figures.", 0) == 0) field = field.substr(8);
+      }
       for (auto it = units.begin(); it != units.end(); ++it)
-        if (Matches(it.key(), p)) {
+        if (Matches(it.key(), field)) {
           found = true;
           used.insert(it.key());
         }

@@ -202,7 +202,8 @@ class OutputSignals : public ::testing::TestWithParam<int> {};
 TEST_P(OutputSignals, InterruptLeavesTheOldResultAndNoTemporary) {
   const int sig = GetParam();
   ScratchDir dir;
-  const std::string base = "run " + kScenarios + "er3_table2.json --quiet --out " + (dir / "r");
+  const std::string base =
+      "run " + kScenarios + "er3_table2.json --quiet --set metrics.from=0 --out " + (dir / "r");
   ASSERT_EQ(RunArmbench(base + " --set duration=0.2").exit_code, 0);
   const auto before = Snapshot(dir / "r");
   const pid_t pid = Spawn(base + " --set duration=60", dir / "err.txt");

@@ -98,7 +98,9 @@ TEST_P(ReadmeUsingIt, RunsAndDoesWhatItSays) {
     ASSERT_TRUE(fs::exists(clip)) << clip;
     EXPECT_GT(fs::file_size(clip), 10000u);
     for (const char* v : {"lopd_s", "sofpd", "sofpd_s", "sopd", "sopd_s"})  // five controllers
-      EXPECT_TRUE(fs::exists(runs + "arm3_all/" + v + "/timeseries.csv")) << v;
+      EXPECT_TRUE(fs::exists(
+          dir / ("results/compare/arm3_all/arm3_all/" + std::string(v) + "/timeseries.csv")))
+          << v << ": compare writes under results/compare/, never over run's results/runs/";
   } else if (has("--video") && has("--frame")) {
     for (const char* f : {"er3.mp4", "er3.png"}) {
       ASSERT_TRUE(fs::exists(dir / f)) << f;

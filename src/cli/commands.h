@@ -61,5 +61,9 @@ int CommandValidate(const std::string& file, const std::vector<std::string>& set
 int CommandList(bool schema);
 void AddCheckOptions(CLI::App* app, CheckArgs& args);
 int CommandCheck(const CheckArgs& args);
+CLI::App* AddPlotCommand(CLI::App& app, PlotArgs& args);
+void AddFigureOptions(CLI::App* app, FigureArgs& args);
+int CommandPlot(const PlotArgs& args);
+figures::FigureOptions ToFigureOptions(const FigureArgs& args);  // throws InputError
 
 }  // namespace armbench

@@ -88,12 +88,30 @@ std::string HelpFooter(const std::string& command) {
 
 void TidyHelp(CLI::App* app) {
   static const std::map<std::string, std::string> kValueNames = {
-      {"scenario", "FILE.json"}, {"scenarios", "FILE.json ..."},
-      {"--out", "DIR"},          {"--set", "PATH=JSON"},
-      {"--jobs", "N (1-64)"},    {"--video", "FILE.mp4"},
-      {"--fps", "FPS"},          {"--size", "WxH"},
-      {"--camera", "NAME"},      {"--frame", "T FILE.png"},
+      {"scenario", "FILE.json"},
+      {"scenarios", "FILE.json ..."},
+      {"--out", "DIR"},
+      {"--set", "PATH=JSON"},
+      {"--jobs", "N (1-64)"},
+      {"--video", "FILE.mp4"},
+      {"--fps", "FPS"},
+      {"--size", "WxH"},
+      {"--camera", "NAME"},
+      {"--frame", "T FILE.png"},
       {"command", "COMMAND"},
+      {"--seeds", "N (1-100000)"},
+      {"--from", "T"},
+      {"--to", "T"},
+      {"--bins", "N (1-100000)"},
+      {"--zoom", "T0 T1"},
+      {"--plot-width", "PIXELS (300-8000)"},
+      {"dirs", "DIR ..."},
+      {"--clip", "FILE.mp4"},
+      {"--index", "OUT_DIR"},
+      {"result", "DIR"},
+      {"--against", "GOLDEN.json"},
+      {"--write", "GOLDEN.json"},
+      {"--about", "WORDS"},
   };
   app->get_formatter()->column_width(30);
   app->get_formatter()->label("SUBCOMMAND", "COMMAND");

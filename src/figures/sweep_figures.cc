@@ -105,9 +105,12 @@ void AddSweepFigures(const std::string& dir, const FigureOptions& o, FigureSet& 
           values[a].push_back(v);
       }
   }
+  // A claim of a row is a boolean (one seed per cell) or, for a sweep of ensembles, an object
+  // with a three-valued verdict and the counts of joints reproduced / undecided / contradicted.
   std::vector<std::string> claims;
   for (const auto& [k, v] : rows[0].items())
-    if (v.is_boolean()) claims.push_back(k);
+    if (v.is_boolean() || (v.is_object() && v.contains("verdict"))) claims.push_back(k);
+  const bool three_valued = !claims.empty() && rows[0][claims[0]].is_object();
   if (claims.empty()) return;
   // Joint counts per cell from summary.csv (<claim>_joints), when present.
   std::map<std::pair<std::string, std::string>, std::vector<double>> counts;
@@ -131,8 +134,21 @@ void AddSweepFigures(const std::string& dir, const FigureOptions& o, FigureSet& 
     cols[0].push_back(std::find(values[0].begin(), values[0].end(), x) - values[0].begin());
     cols[1].push_back(std::find(values[1].begin(), values[1].end(), y) - values[1].begin());
     for (size_t c = 0; c < claims.size(); ++c) {
-      const bool ok = !r.contains("failed") && r.contains(claims[c]) && r[claims[c]].is_boolean();
-      cols[2 + 2 * c].push_back(ok ? (r[claims[c]].get<bool>() ? 1 : 0) : NAN);
+      const nlohmann::json v =
+          r.contains("failed") ? nlohmann::json() : r.value(claims[c], nlohmann::json());
+      if (v.is_object()) {  // reproduced 1, undecided 0.5, contradicted 0; joints reproduced
+        const std::string verdict = v.value("verdict", "");
+        cols[2 + 2 * c].push_back(verdict == "reproduced"     ? 1
+                                  : verdict == "undecided"    ? 0.5
+                                  : verdict == "contradicted" ? 0
+                                                              : NAN);
+        const nlohmann::json k = v.value("counts", nlohmann::json::object());
+        cols[3 + 2 * c].push_back(k.contains("reproduced") && k["reproduced"].is_number()
+                                      ? k["reproduced"].get<double>()
+                                      : NAN);
+        continue;
+      }
+      cols[2 + 2 * c].push_back(v.is_boolean() ? (v.get<bool>() ? 1 : 0) : NAN);
       auto it = counts.find({x, y});
       cols[3 + 2 * c].push_back(it == counts.end() ? NAN : it->second[c]);
     }
@@ -149,9 +165,11 @@ void AddSweepFigures(const std::string& dir, const FigureOptions& o, FigureSet& 
   for (size_t i = 0; i < values[1].size(); ++i)
     yt += (i ? ", " : "") + TicLabel(values[1][i]) + " " + std::to_string(i);
   std::string gp = "set multiplot layout " + std::to_string(claims.size()) +
-                   ",1 title \"Where the claims hold (green: on every joint)\"\n" + xt + ")\n" +
-                   yt + ")\nset xlabel " + Esc(axes[0]) + "\nset ylabel " + Esc(axes[1]) +
-                   "\nset palette defined (0 \"#F4A582\", 1 \"#A6DBA0\")\nset cbrange [0:1]\n"
+                   ",1 title \"Where the claims hold (green: reproduced on every joint" +
+                   (three_valued ? ", grey: undecided, red: contradicted" : "") + ")\"\n" + xt +
+                   ")\n" + yt + ")\nset xlabel " + Esc(axes[0]) + "\nset ylabel " + Esc(axes[1]) +
+                   "\nset palette defined (0 \"#F4A582\", 0.5 \"#D9D9D9\", 1 \"#A6DBA0\")\n"
+                   "set cbrange [0:1]\n"
                    "unset colorbox\nunset grid\nunset key\nset xrange [-0.5:" +
                    std::to_string(values[0].size() - 0.5) +
                    "]\nset yrange [-0.5:" + std::to_string(values[1].size() - 0.5) + "]\n";
@@ -160,13 +178,17 @@ void AddSweepFigures(const std::string& dir, const FigureOptions& o, FigureSet& 
     gp += "set title " + Esc(ClaimText(metrics, claims[c])) + "\n";
     gp += "plot \"regime_map.dat\" using 1:2:" + v + " with image notitle, \"\" using 1:2:(valid(" +
           k + ") ? sprintf(\"%d of " + std::to_string(n) + "\", int($" + k + ")) : ($" + v +
-          "==1 ? \"holds\" : \"no\")) with labels notitle\n";
+          "==1 ? \"holds\" : ($" + v + "==0.5 ? \"undecided\" : \"no\"))) with labels notitle\n";
   }
   set.Add({"regime_map",
            "Regime map: where each claim holds",
            "Verdict of each claim in every cell of the sweep (" + axes[0] + " x " + axes[1] +
                "): green where it holds on every joint, red where not, with the number of joints "
-               "on which it holds (summary.csv). Each cell is one seed: a point estimate.",
+               "on which it holds" +
+               (three_valued
+                    ? " (reproduced); each cell is an ensemble of seeds and its verdict comes from "
+                      "the 95 % intervals of the paired differences (grey: undecided)."
+                    : " (summary.csv). Each cell is one seed: a point estimate."),
            {"regime_map.dat"}},
           gp, o.width, 300 * static_cast<int>(claims.size()) + 60);
 }

@@ -60,8 +60,37 @@ const nlohmann::json& MetricUnits() {
       {"report.runs.*.sync_error_max", "rad"},
       {"report.runs.*.bound_eq22", "N m"},
       // Sweep (reports/sweep_report.cc).
-      {"report.rows.*.*.tau_error_max", "N m"},
-      {"report.rows.*.*.tau_error_rms", "N m"},
+      // Sweeps of ensembles (reports/sweep_ensemble.cc): joints per three-valued verdict.
+      {"report.rows.*.*.counts.*", "count"},
+      // Setpoint draws (reports/controller_draws.cc): claims as fractions of draws.
+      {"report.claims.*.draws", "count"},
+      {"report.claims.*.holds", "count"},
+      {"report.claims.*.failing_replicates", "index"},
+      {"report.claims.*.fraction", "1"},
+      {"report.claims.*.wilson95", "1"},
+      {"report.claims.*.first_failing.draw", "index"},
+      {"report.claims.*.first_failing.replicate", "index"},
+      {"report.claims.*.first_failing.seed", "seed"},
+      {"report.claims.*.first_failing.q0", "rad"},
+      {"report.claims.*.first_failing.q_d", "rad"},
+      {"report.worst.claims_failing", "count"},
+      {"report.worst.draw", "index"},
+      {"report.worst.replicate", "index"},
+      {"report.worst.seed", "seed"},
+      {"report.worst.q0", "rad"},
+      {"report.worst.q_d", "rad"},
+      // Observer study, further observers and the seed ensemble (reports/observer_table2*.cc).
+      {"table2.others.*.max_error", "N m"},
+      {"table2.others.*.rms_error", "N m"},
+      {"table2_ensemble.replicates", "count"},
+      {"table2_ensemble.claims.*.counts.*", "count"},
+      {"table2_ensemble.max_error.*", "N m"},
+      {"table2_ensemble.rms_error.*", "N m"},
+      {"table2_ensemble.max_error.difference.*", "N m"},
+      {"table2_ensemble.rms_error.difference.*", "N m"},
+      {"table2_ensemble.max_error.improvement_percent", "%"},
+      {"table2_ensemble.rms_error.improvement_percent", "%"},
+      {"table2_ensemble.velocity_roughness_difference", "rad/s"},
   };
   return units;
 }

@@ -4,6 +4,7 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -612,7 +613,12 @@ Scenario LoadScenarioOrThrow(const std::string& file, const std::vector<std::str
   for (const std::string& o : overrides) {
     auto [path, value] = ParseAssignment(o, "--set " + o);
     SetJsonPath(doc, path, value, "--set " + o);
-    if (!ShapesRuns(path)) wins.push_back({o, path, value});
+    if (ShapesRuns(path)) continue;
+    // A later --set of the same path supersedes an earlier one (it is not a variant's doing).
+    wins.erase(std::remove_if(wins.begin(), wins.end(),
+                              [&path = path](const Override& w) { return w.path == path; }),
+               wins.end());
+    wins.push_back({o, path, value});
   }
   ApplyOverridesToRuns(doc, wins, file);
   try {
@@ -708,7 +714,15 @@ json ResolvedScenarioJson(const Scenario& s) {
                        {"qd_low", vec_of(d.qd_low)},
                        {"qd_high", vec_of(d.qd_high)}}}};
   }
-  j["pair"] = {{"baseline", s.pair_baseline}, {"proposed", s.pair_proposed}};
+  // The pair is written only where it names observers of this run (a rerun validates it): a
+  // controller scenario keeps no default pair of observer ids it does not have.
+  auto has_observer = [&s](const std::string& id) {
+    for (const auto& o : s.observers)
+      if (o.id == id) return true;
+    return false;
+  };
+  if (has_observer(s.pair_baseline) && has_observer(s.pair_proposed))
+    j["pair"] = {{"baseline", s.pair_baseline}, {"proposed", s.pair_proposed}};
   if (!s.variants.is_null()) j["variants"] = s.variants;
   if (!s.sweep.is_null()) j["sweep"] = s.sweep;
   j["provenance"] = {{"armbench_version", ARMBENCH_VERSION},
