@@ -84,7 +84,18 @@ TEST_P(ReadmeUsingIt, RunsAndDoesWhatItSays) {
   ASSERT_EQ(r.exit_code, 0) << cmd << "\n" << r.err;
   auto has = [&](const char* text) { return cmd.find(text) != std::string::npos; };
   const std::string runs = dir / "results/runs/";
-  if (has(" validate ")) {
+  if (has("--seeds ")) {
+    const int seeds = std::stoi(std::regex_replace(cmd, std::regex(".*--seeds (\\d+).*"), "$1"));
+    const json m = ReadJson(runs + "er3_table2/metrics.json");
+    EXPECT_EQ(m["ensemble"]["replicates"], seeds) << "one replicate per seed";
+    EXPECT_TRUE(fs::exists(runs + "er3_table2/ensemble.csv"));
+    EXPECT_THAT(r.out, HasSubstr("mean ± 95% CI")) << "Table 2 with intervals";
+  } else if (has("--plots")) {
+    EXPECT_TRUE(fs::exists(runs + "arm3_all/report.html"));
+    EXPECT_TRUE(fs::exists(runs + "arm3_all/figures/comparison.png") ||
+                !fs::is_empty(runs + "arm3_all/figures"))
+        << "figures drawn";
+  } else if (has(" validate ")) {
     EXPECT_THAT(r.out, HasSubstr(": ok (")) << "validate prints ok";
   } else if (has(" list --schema")) {
     EXPECT_THAT(r.out, HasSubstr("sensors.position")) << "list --schema shows every field";
@@ -108,7 +119,8 @@ TEST_P(ReadmeUsingIt, RunsAndDoesWhatItSays) {
     }
   } else if (has("er3_noise_study")) {
     const std::string summary = ReadFile(runs + "er3_noise_study/summary.csv");
-    EXPECT_EQ(std::count(summary.begin(), summary.end(), '\n'), 1 + 18) << "18-run sweep";
+    EXPECT_EQ(std::count(summary.begin(), summary.end(), '\n'), 1 + 18)
+        << "one row per cell of the 18-cell sweep";
   } else if (has("noise_std=") && has("mass_scale=")) {
     const json s = ReadJson(runs + "er3_table2/scenario.json");
     EXPECT_EQ(s["sensors"]["position"]["noise_std"], 1e-3) << "the noise override is applied";
