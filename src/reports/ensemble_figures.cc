@@ -1,8 +1,12 @@
 // Figures over replicates and the dispatch of the ensemble's study report.
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <limits>
+#include <sstream>
+#include "core/error.h"
 
 #include "reports/ensemble_reports.h"
 #include "reports/ensemble_studies.h"
@@ -63,6 +67,7 @@ json SummarizeFigures(const FigureTable& figures) {
 void WriteEnsembleCsv(const std::vector<EnsembleRun>& runs, const std::vector<Replicate>& reps,
                       const std::string& path) {
   std::ofstream f(path);
+  if (!f) throw WriteFailed(path + ": cannot write: " + std::strerror(errno));
   f << "run,replicate,seed,draw,figure,value\n";
   char buf[64];
   for (const auto& r : runs) {
@@ -77,6 +82,8 @@ void WriteEnsembleCsv(const std::vector<EnsembleRun>& runs, const std::vector<Re
       }
     }
   }
+  f.close();
+  if (!f) throw WriteFailed(path + ": cannot write: " + std::strerror(errno));
 }
 
 std::string EnsembleReport(const Scenario& parent, const std::vector<EnsembleRun>& runs,

@@ -7,6 +7,8 @@
 #include <fstream>
 #include <functional>
 
+#include <sstream>
+
 #include "reports/claims.h"
 #include "reports/observer_pair.h"
 #include "reports/paper_values.h"
@@ -65,7 +67,7 @@ void WriteFigureData(const PreparedRun& run, const Record& r, long from, const O
   const size_t n_obs = r.layout.observer_ids.size();
   // Fig. 3: histogram of tau_hat - tau per joint and observer; common bins per joint.
   {
-    std::ofstream f(out.Path(prefix + "fig3_error_histograms.csv"));
+    std::ostringstream f;  // written through OutputDir: every write checked
     f << "joint,observer,bin_low,bin_high,count,density\n";
     const int bins = 60;
     for (int j = 0; j < n; ++j) {
@@ -92,10 +94,11 @@ void WriteFigureData(const PreparedRun& run, const Record& r, long from, const O
         }
       }
     }
+    out.WriteText(prefix + "fig3_error_histograms.csv", f.str());
   }
   // Fig. 4: STSMO velocity estimate against the finite difference of the measured angle.
   {
-    std::ofstream f(out.Path(prefix + "fig4_velocity.csv"));
+    std::ostringstream f;
     f << "t";
     for (int j = 1; j <= n; ++j) f << ",qd" << j << ",stsmo.qd_hat" << j << ",fd" << j;
     f << "\n";
@@ -111,6 +114,7 @@ void WriteFigureData(const PreparedRun& run, const Record& r, long from, const O
       }
       f << "\n";
     }
+    out.WriteText(prefix + "fig4_velocity.csv", f.str());
   }
 }
 

@@ -4,6 +4,7 @@
 // numeric columns only besides the axis labels.
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 
 #include "reports/ensemble_studies.h"
 
@@ -25,7 +26,7 @@ std::string SweepEnsembleReport(const Scenario& parent, const std::vector<Ensemb
   std::vector<std::string> axes;
   for (const auto& a : parent.sweep["axes"]) axes.push_back(a["name"]);
   const char* claims[] = {"T1", "T2", "T4"};
-  std::ofstream csv(out.Path("summary.csv"));
+  std::ostringstream csv;  // written through OutputDir: every write checked
   for (const auto& a : axes) csv << a << ",";
   csv << "replicates";
   std::vector<std::string> ids;
@@ -94,6 +95,7 @@ std::string SweepEnsembleReport(const Scenario& parent, const std::vector<Ensemb
       "smoother than\n the finite difference; verdicts from 95% intervals of the paired "
       "difference over the cell's replicates)\n";
   report["rows"] = rows;
+  out.WriteText("summary.csv", csv.str());
   return text;
 }
 

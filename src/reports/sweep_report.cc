@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 
 #include "reports/reports.h"
 
@@ -27,7 +28,7 @@ std::string SweepReport(const Scenario& parent, const std::vector<ChildResult>& 
   std::string text =
       "Sweep " + parent.name + ": " + std::to_string(runs.size()) + " combinations\n";
   char buf[256];
-  std::ofstream csv(out.Path("summary.csv"));
+  std::ostringstream csv;  // written through OutputDir: every write checked
   // CSV header: axes, then per observer and joint tau_error_max / tau_error_rms, then T1, T2.
   std::vector<std::string> obs_ids;
   for (const auto& o : runs.front().run->scenario.observers) obs_ids.push_back(o.id);
@@ -99,6 +100,7 @@ std::string SweepReport(const Scenario& parent, const std::vector<ChildResult>& 
       " where the STSMO velocity estimate is smoother than the finite difference; * = every "
       "joint)\n";
   report["rows"] = rows;
+  out.WriteText("summary.csv", csv.str());
   return text;
 }
 
