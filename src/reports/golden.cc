@@ -17,6 +17,9 @@ bool ExactKey(const std::string& key) {
 
 // Floors for figures that a change of floating-point order moves at chatter level.
 double AbsoluteFloor(const std::string& path) {
+  // The same chatter as a percentage of the initial error: 1e-5 rad of a >= 1 rad step, with a
+  // margin (an FMA build moved SOFPD+S's 8.9e-5 % overshoot to 7.2e-5 %).
+  if (path.find("overshoot_percent") != std::string::npos) return 1e-3;  // %
   if (path.find("final_error") != std::string::npos ||
       path.find("overshoot") != std::string::npos || path.find("sync_error") != std::string::npos)
     return 1e-5;  // rad: the finite-time laws chatter at ~2e-6 rad near zero
