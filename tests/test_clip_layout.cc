@@ -52,7 +52,8 @@ class ClipLayout : public ::testing::Test {
     o.width = kW;
     o.height = kH;
     o.overlays = overlays;
-    FrameRenderer r({t}, o, RenderQuality::kFast);
+    const std::vector<Track> tracks{t};  // the renderer keeps a view of them: must outlive it
+    FrameRenderer r(tracks, o, RenderQuality::kFast);
     std::vector<unsigned char> rgb(r.frame_bytes());
     r.RenderClipFrame(2, rgb.data());
     return rgb;
