@@ -44,8 +44,11 @@ TEST_F(FuzzRegressions, EverySeedScenarioIsAcceptedByBothTargets) {
   int accepted = 0;
   for (const auto& e : fs::directory_iterator(fs::path(ARMBENCH_SOURCE_DIR) / "scenarios")) {
     const std::string bytes = ReadFile(e.path().string());
-    const Outcome expected =
-        e.path().filename() == "er3_noise_study.json" ? Outcome::kSkipped : Outcome::kAccepted;
+    // Beyond the harness bounds, skipped after loading: the 18-cell x 8-seed noise study and the
+    // 100-draw setpoint ensemble.
+    const bool too_big = e.path().filename() == "er3_noise_study.json" ||
+                         e.path().filename() == "arm3_random_setpoints.json";
+    const Outcome expected = too_big ? Outcome::kSkipped : Outcome::kAccepted;
     EXPECT_EQ(ValidateTarget(bytes), expected) << e.path();
     EXPECT_EQ(ShortRunTarget(bytes), expected) << e.path();
     accepted += expected == Outcome::kAccepted;
