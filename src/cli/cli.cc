@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <optional>
 
+#include "cli/cmd_calibrate.h"
 #include "cli/commands.h"
 #include "cli/help_text.h"
 #include "cli/suggest.h"
@@ -134,6 +135,18 @@ int RunCli(int argc, char** argv) {
   AddCheckOptions(check, check_args);
   check->footer(HelpFooter("check"));
 
+  CalibrateArgs calibrate_args;
+  calibrate_args.common.argv = run_args.argv;
+  calibrate_args.common.cwd = run_args.cwd;
+  CLI::App* calibrate = app.add_subcommand(
+      "calibrate", "fit one nuisance parameter (e.g. the angle noise) to the paper's Table 2");
+  AddCalibrateOptions(calibrate, calibrate_args);
+  RobustnessArgs robustness_args;
+  robustness_args.common = calibrate_args.common;
+  CLI::App* robustness = app.add_subcommand(
+      "robustness", "which observer verdicts survive every scoring choice the paper leaves open");
+  AddRobustnessOptions(robustness, robustness_args);
+
   std::string help_topic;
   CLI::App* help = app.add_subcommand("help", "this help, or a command's: armbench help COMMAND");
   help->add_option("command", help_topic, "run, compare, validate, list, check");
@@ -172,6 +185,8 @@ int RunCli(int argc, char** argv) {
       return kExitOk;
     }
     if (*check) return CommandCheck(check_args);
+    if (*calibrate) return CommandCalibrate(calibrate_args);
+    if (*robustness) return CommandRobustness(robustness_args);
     if (*plot) return CommandPlot(plot_args);
   } catch (const InputError& e) {
     std::fprintf(stderr, "armbench: %s\n", e.what());

@@ -1,15 +1,13 @@
 #include "runner/ensemble.h"
 
-#include <atomic>
 #include <cstdio>
-#include <exception>
 #include <random>
-#include <thread>
 
 #include "core/error.h"
 #include "reports/ensemble_reports.h"
 #include "reports/reports.h"
 #include "runner/metrics.h"
+#include "runner/parallel_for.h"
 
 namespace armbench {
 using nlohmann::json;
@@ -24,29 +22,6 @@ Eigen::VectorXd Draw(std::mt19937_64& rng, const Eigen::VectorXd& low,
   Eigen::VectorXd v(low.size());
   for (int j = 0; j < low.size(); ++j) v[j] = low[j] + (high[j] - low[j]) * Unit(rng);
   return v;
-}
-
-// Runs fn(0..count-1) on `jobs` threads; the first exception by index is rethrown.
-template <class Fn>
-void ParallelFor(size_t count, int jobs, const Fn& fn) {
-  std::atomic<size_t> next{0};
-  std::vector<std::exception_ptr> errors(count);
-  auto worker = [&] {
-    for (size_t i; (i = next.fetch_add(1)) < count;) {
-      try {
-        fn(i);
-      } catch (...) {
-        errors[i] = std::current_exception();
-      }
-    }
-  };
-  jobs = std::max(1, std::min<int>(jobs, static_cast<int>(count)));
-  std::vector<std::thread> pool;
-  for (int j = 1; j < jobs; ++j) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
-  for (auto& e : errors)
-    if (e) std::rethrow_exception(e);
 }
 
 }  // namespace

@@ -13,14 +13,16 @@ using nlohmann::json;
 std::vector<double> Vec(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
 
 // max |x| and RMS of column block [col, col+n) of row k minus [ref, ref+n) of row k - lag, over
-// rows [from, rows).
+// rows [from, rows), leaving out the rows where `skip` (when given) is set.
 void ErrorStats(const Record& r, int col, int ref, long from, Eigen::VectorXd& max_abs,
-                Eigen::VectorXd& rms, int lag = 0) {
+                Eigen::VectorXd& rms, int lag = 0, const std::vector<char>* skip = nullptr) {
   const int n = r.layout.n;
   max_abs.setZero(n);
   rms.setZero(n);
   long count = 0;
-  for (long k = std::max<long>(from, lag); k < r.rows; ++k, ++count) {
+  for (long k = std::max<long>(from, lag); k < r.rows; ++k) {
+    if (skip && (*skip)[k]) continue;
+    ++count;
     for (int j = 0; j < n; ++j) {
       const double e = r.At(k, col + j) - r.At(k - lag, ref + j);
       max_abs[j] = std::max(max_abs[j], std::fabs(e));
@@ -28,6 +30,28 @@ void ErrorStats(const Record& r, int col, int ref, long from, Eigen::VectorXd& m
     }
   }
   if (count > 0) rms = (rms / static_cast<double>(count)).cwiseSqrt();
+}
+
+// metrics.exclude_after_torque_steps: the rows within `window` seconds after a friction torque
+// step, i.e. after a sign change of any joint's reference velocity (PD+ feedforward switches
+// its Coulomb term with sgn of the reference velocity, issue 8), taken as the sign of the
+// reference's step-to-step difference. Empty when window is 0 (off).
+std::vector<char> RowsAfterTorqueSteps(const Record& r, double window, double timestep) {
+  if (!(window > 0)) return {};
+  std::vector<char> skip(r.rows, 0);
+  const long width = std::max<long>(1, std::lround(window / timestep));
+  for (int j = 0; j < r.layout.n; ++j) {
+    int last_sign = 0;
+    for (long k = 1; k < r.rows; ++k) {
+      const double d = r.At(k, r.layout.ref + j) - r.At(k - 1, r.layout.ref + j);
+      const int sign = (d > 0) - (d < 0);
+      if (sign == 0) continue;
+      if (last_sign != 0 && sign != last_sign)
+        for (long m = k; m < std::min(r.rows, k + width); ++m) skip[m] = 1;
+      last_sign = sign;
+    }
+  }
+  return skip;
 }
 
 // First time after which |e| stays <= band for the rest of the run; null when it never does.
@@ -100,6 +124,9 @@ json ComputeMetrics(const PreparedRun& run, const Record& r) {
   m["name"] = s.metrics_name.empty() ? s.name : s.metrics_name;
   m["steps"] = r.rows;
   m["metrics_from"] = s.metrics_from;
+  if (s.torque_lag != kObserverTorqueLag) m["torque_lag"] = s.torque_lag;  // only when not default
+  if (s.exclude_after_torque_steps > 0)
+    m["exclude_after_torque_steps"] = s.exclude_after_torque_steps;
   Eigen::VectorXd mx, rms;
   ErrorStats(r, r.layout.q, r.layout.ref, from, mx, rms);
   m["tracking"] = {{"max_abs_error", Vec(mx)}, {"rms_error", Vec(rms)}};
@@ -129,11 +156,14 @@ json ComputeMetrics(const PreparedRun& run, const Record& r) {
                  {"fraction_cmd_above_limit", Vec(above / std::max<double>(1.0, r.rows))}};
 
   json obs = json::object();
+  const std::vector<char> skip = RowsAfterTorqueSteps(r, s.exclude_after_torque_steps, s.timestep);
   for (size_t i = 0; i < r.layout.observer_ids.size(); ++i) {
     Eigen::VectorXd tmax, trms, vmax, vrms;
     // tau_hat of row k has consumed q(t_k); the last torque that q(t_k) can reveal is the one
-    // applied over [t_{k-1}, t_k], i.e. tau of row k - 1 (kObserverTorqueLag).
-    ErrorStats(r, r.layout.tau_hat[i], r.layout.tau, from, tmax, trms, kObserverTorqueLag);
+    // applied over [t_{k-1}, t_k], i.e. tau of row k - 1 (kObserverTorqueLag, the default of
+    // metrics.torque_lag).
+    ErrorStats(r, r.layout.tau_hat[i], r.layout.tau, from, tmax, trms, s.torque_lag,
+               skip.empty() ? nullptr : &skip);
     ErrorStats(r, r.layout.qd_hat[i], r.layout.qd, from, vmax, vrms);
     obs[r.layout.observer_ids[i]] = {{"kind", s.observers[i].kind},
                                      {"tau_error_max", Vec(tmax)},

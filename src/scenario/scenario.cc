@@ -465,6 +465,8 @@ Scenario ParseScenario(const json& doc, const std::string& file) {
   }
   s.settle_tolerance = mv.Number("settle_tolerance");
   s.precision_band = mv.Number("precision_band");
+  s.torque_lag = static_cast<int>(mv.Number("torque_lag"));
+  s.exclude_after_torque_steps = mv.Number("exclude_after_torque_steps");
   ParseEnsembleAndPair(doc, file, n, s);
   ParamValues vv = ParseParams(SchemaFor("video").fields, Section(doc, "video", file, "video"), n,
                                file, "video");
@@ -698,6 +700,10 @@ json ResolvedScenarioJson(const Scenario& s) {
   j["metrics"] = {{"from", s.metrics_from},
                   {"settle_tolerance", s.settle_tolerance},
                   {"precision_band", s.precision_band}};
+  // Written only when not the default, so the scenario.json of earlier results is unchanged.
+  if (s.torque_lag != 1) j["metrics"]["torque_lag"] = s.torque_lag;
+  if (s.exclude_after_torque_steps != 0)
+    j["metrics"]["exclude_after_torque_steps"] = s.exclude_after_torque_steps;
   j["video"] = {{"fps", s.video.fps},
                 {"size", std::to_string(s.video.width) + "x" + std::to_string(s.video.height)},
                 {"camera", s.video.camera}};

@@ -75,6 +75,8 @@ struct Scenario {
   double metrics_from = 0.5;
   double settle_tolerance = 0.02;
   double precision_band = 1e-3;
+  int torque_lag = 1;                       // observer scoring lag [steps] (runner/metrics.h)
+  double exclude_after_torque_steps = 0;    // [s] after each reference-velocity reversal; 0 = off
   std::string report = "none";
   VideoConfig video;
   // ensemble (runner/ensemble.h): replicate k uses seed first_seed + k - 1

@@ -1,0 +1,63 @@
+// `armbench robustness SCENARIO`: which observer verdicts survive every scoring choice the
+// paper does not fix (robustness/observer_robustness.h). Writes metrics.json and report.txt
+// into --out (default results/robustness/<scenario name>/).
+#include <cstdio>
+
+#include "cli/cmd_calibrate.h"
+#include "cli/invocation.h"
+#include "core/error.h"
+#include "robustness/observer_robustness.h"
+#include "runner/output_dir.h"
+
+namespace armbench {
+using nlohmann::json;
+
+void AddRobustnessOptions(CLI::App* app, RobustnessArgs& a) {
+  app->add_option("scenario", a.common.scenarios,
+                  "observer-study scenario JSON file (a single run)")
+      ->required()
+      ->expected(1);
+  app->add_option("--seeds", a.seeds, "replicates (default 32)")->check(CLI::Range(2, 10000));
+  app->add_option("--set", a.common.sets, "override a field: PATH=JSON (repeatable)");
+  app->add_option("--out", a.common.out,
+                  "results directory (default results/robustness/<scenario name>)");
+  app->add_option("--jobs", a.common.jobs, "replicates in parallel threads")
+      ->check(CLI::Range(1, 64));
+  app->add_flag("--quiet", a.common.quiet, "no progress messages");
+  app->add_flag("--force", a.common.force, "replace an existing --out that is not a result");
+  app->footer(
+      "Example:\n"
+      "  armbench robustness scenarios/er3_table2.json --seeds 32 --jobs 2\n\n"
+      "Exit codes: 0 ok, 2 bad input (nothing written), 3 a run failed.\n");
+}
+
+int CommandRobustness(const RobustnessArgs& a) {
+  Scenario s = LoadScenario(a.common.scenarios.at(0), a.common.sets);
+  std::string dir = a.common.out;
+  if (dir.empty()) {
+    CheckPathComponent(s.name, s.file + ": name");
+    dir = "results/robustness/" + s.name;
+  }
+  OutputPolicy policy;
+  policy.force = a.common.force;
+  policy.inputs = {s.file, s.model};
+  OutputDir out(dir, policy);
+  robustness::RobustnessSpec spec;
+  spec.seeds = a.seeds;
+  spec.first_seed = s.first_seed;
+  spec.jobs = a.common.jobs;
+  if (!a.common.quiet)
+    std::fprintf(stderr, "armbench: robustness: %d replicates x 12 scoring choices...\n", a.seeds);
+  json metrics;
+  metrics["name"] = s.name;
+  const std::string text = robustness::ObserverRobustness(s, spec, metrics["robustness"]);
+  metrics["invocation"] = InvocationJson(a.common);
+  out.WriteText("metrics.json", metrics.dump(2) + "\n");
+  out.WriteText("report.txt", InvocationHeader(a.common) + text);
+  out.Commit();
+  if (!a.common.quiet) std::fprintf(stderr, "armbench: results in %s\n", out.final_dir().c_str());
+  std::fputs(text.c_str(), stdout);
+  return kExitOk;
+}
+
+}  // namespace armbench

@@ -1,0 +1,171 @@
+#include "robustness/observer_robustness.h"
+
+#include <cstdio>
+#include <map>
+#include <vector>
+
+#include "core/error.h"
+#include "reports/ensemble_reports.h"
+#include "reports/reports.h"
+#include "runner/metrics.h"
+#include "runner/parallel_for.h"
+#include "runner/runner.h"
+#include "stats/verdict.h"
+
+namespace armbench::robustness {
+using nlohmann::json;
+
+namespace {
+
+struct Choice {
+  double from;
+  int lag;
+  double exclude;  // [s]; 0 = off
+};
+
+// The committed study's choice is the first: from 0.5 s, lag 1, nothing excluded.
+std::vector<Choice> Choices() {
+  std::vector<Choice> c;
+  for (double from : {0.5, 2.0})
+    for (int lag : {1, 0, 2})
+      for (double exclude : {0.0, 0.05}) c.push_back({from, lag, exclude});
+  return c;
+}
+
+std::string Label(const Choice& c) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "from=%gs lag=%d exclude=%s", c.from, c.lag,
+                c.exclude > 0 ? "50ms" : "off");
+  return buf;
+}
+
+void Apply(const Choice& c, Scenario& s) {
+  s.metrics_from = c.from;
+  s.torque_lag = c.lag;
+  s.exclude_after_torque_steps = c.exclude;
+}
+
+Scenario SingleRun(const Scenario& base, std::uint64_t seed) {
+  json doc = base.raw;
+  doc.erase("ensemble");
+  doc["seed"] = seed;
+  return ParseScenario(doc, base.file);
+}
+
+// Per-item verdicts of one choice's ledger: "T1 joint 3" -> "reproduced", and each claim's
+// overall verdict ("T1" -> ...).
+std::vector<std::pair<std::string, std::string>> Items(const json& table, int n) {
+  std::vector<std::pair<std::string, std::string>> items;
+  for (const json& c : table["claims"]) items.emplace_back(c["id"], c["verdict"]);
+  for (int j = 0; j < n; ++j) {
+    items.emplace_back("T1 joint " + std::to_string(j + 1), table["max_error"]["verdict"][j]);
+    items.emplace_back("T2 joint " + std::to_string(j + 1), table["rms_error"]["verdict"][j]);
+    const json& d = table["velocity_roughness_difference"][j];
+    stats::Interval i;
+    i.estimate = d["mean"];
+    i.defined = !d["ci95"].is_null();
+    if (i.defined) i.low = d["ci95"][0], i.high = d["ci95"][1];
+    items.emplace_back("T4 joint " + std::to_string(j + 1),
+                       stats::VerdictName(stats::BelowBoundary(i)));
+  }
+  return items;
+}
+
+}  // namespace
+
+std::string ObserverRobustness(const Scenario& base, const RobustnessSpec& spec, json& result) {
+  if (!base.variants.is_null() || !base.sweep.is_null())
+    throw InputError(base.file + ": robustness needs a single run (no variants or sweep)");
+  const std::vector<Choice> choices = Choices();
+  // metrics[choice][replicate]
+  std::vector<std::vector<json>> metrics(choices.size(), std::vector<json>(spec.seeds));
+  const Scenario probe = SingleRun(base, spec.first_seed);  // validates before any run
+  ParallelFor(static_cast<size_t>(spec.seeds), spec.jobs, [&](size_t k) {
+    PreparedRun run = PrepareRun(SingleRun(base, spec.first_seed + k));
+    const RunOutput o = ExecuteRun(run);
+    for (size_t c = 0; c < choices.size(); ++c) {
+      Apply(choices[c], run.scenario);  // scoring only: the record is the same run
+      json m = ComputeMetrics(run, o.record);
+      AnalyzeObserverRun(run, o.record, m, nullptr, nullptr);
+      metrics[c][k] = std::move(m);
+    }
+  });
+
+  result = json::object();
+  result["replicates"] = spec.seeds;
+  result["first_seed"] = spec.first_seed;
+  result["rule"] =
+      "each choice scored on the same replicates; per choice the ensemble's three-valued verdicts "
+      "(95% CI of the paired difference); an item survives when its verdict is the same under "
+      "every choice";
+  std::vector<std::string> order;
+  std::map<std::string, std::vector<std::string>> by_item;
+  json per_choice = json::array();
+  for (size_t c = 0; c < choices.size(); ++c) {
+    EnsembleRun er;
+    er.scenario = probe;
+    Apply(choices[c], er.scenario);
+    er.metrics = metrics[c];
+    json table;
+    ObserverTable2Ensemble(er, table);
+    if (table.is_null())
+      throw InputError(base.file + ": pair: robustness needs the observers pair.baseline '" +
+                       base.pair_baseline + "' and pair.proposed '" + base.pair_proposed + "'");
+    json verdicts = json::object();
+    for (const auto& [item, verdict] : Items(table, probe.n)) {
+      if (!by_item.count(item)) order.push_back(item);
+      by_item[item].push_back(verdict);
+      verdicts[item] = verdict;
+    }
+    per_choice.push_back({{"metrics_from", choices[c].from},
+                          {"torque_lag", choices[c].lag},
+                          {"exclude_after_torque_steps", choices[c].exclude},
+                          {"label", Label(choices[c])},
+                          {"verdicts", verdicts}});
+  }
+  result["choices"] = per_choice;
+
+  std::string text;
+  char buf[512];
+  std::snprintf(buf, sizeof(buf),
+                "Robustness of the observer verdicts over %d replicates (seeds %llu..%llu) to %zu "
+                "scoring choices:\nwindow start {0.5, 2} s x torque scoring lag {1, 0, 2} steps x "
+                "50 ms after each friction torque step {scored, excluded}\n(committed choice: "
+                "from 0.5 s, lag 1, scored). Verdict counts over the %zu choices.\n\n",
+                spec.seeds, static_cast<unsigned long long>(spec.first_seed),
+                static_cast<unsigned long long>(spec.first_seed + spec.seeds - 1), choices.size(),
+                choices.size());
+  text += buf;
+  std::snprintf(buf, sizeof(buf), "%-18s %-14s %-24s %s\n", "item", "committed",
+                "r/u/c over choices", "survives every choice");
+  text += buf;
+  json items = json::array();
+  int survived = 0;
+  for (const std::string& item : order) {
+    const std::vector<std::string>& v = by_item[item];
+    int r = 0, u = 0, x = 0;
+    for (const std::string& s : v) (s == "reproduced" ? r : s == "undecided" ? u : x) += 1;
+    const bool survives = (r == static_cast<int>(v.size()) || u == static_cast<int>(v.size()) ||
+                           x == static_cast<int>(v.size()));
+    survived += survives;
+    std::string where;  // the choices that change the committed verdict
+    for (size_t c = 0; c < v.size(); ++c)
+      if (v[c] != v[0]) where += (where.empty() ? "" : "; ") + Label(choices[c]) + ": " + v[c];
+    items.push_back({{"item", item},
+                     {"committed", v[0]},
+                     {"counts", {{"reproduced", r}, {"undecided", u}, {"contradicted", x}}},
+                     {"survives", survives},
+                     {"changed_under", where}});
+    std::snprintf(buf, sizeof(buf), "%-18s %-14s %2d/%2d/%-18d %s\n", item.c_str(), v[0].c_str(), r,
+                  u, x, survives ? ("yes (" + v[0] + ")").c_str() : "no");
+    text += buf;
+  }
+  result["items"] = items;
+  result["surviving"] = survived;
+  std::snprintf(buf, sizeof(buf), "\n%d of %zu verdicts survive every choice.\n", survived,
+                order.size());
+  text += buf;
+  return text;
+}
+
+}  // namespace armbench::robustness
