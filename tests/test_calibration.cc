@@ -1,0 +1,123 @@
+// armbench calibrate (calibration/fit.h): the fit finds a noise level it was generated from,
+// and bad input (unknown parameter or statistic, a bracket that misses the target) is one line,
+// exit 2, nothing written. Also metrics.exclude_after_torque_steps / metrics.torque_lag.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "calibration/fit.h"
+#include "calibration/probe.h"
+#include "cli_support.h"
+#include "core/error.h"
+#include "scenario/scenario.h"
+
+namespace armbench {
+namespace {
+
+const std::string kTable2 = std::string(ARMBENCH_SOURCE_DIR) + "/scenarios/er3_table2.json";
+const std::vector<std::string> kShort = {"duration=1.5"};  // a small case: 1.5 s, 1 s scored
+const char* kNoise = "sensors.position.noise_std";
+const char* kRms = "observers.linear.tau_error_rms";
+
+double RmsAt(const Scenario& s, double noise, std::uint64_t seed) {
+  return calibration::Statistic(
+      calibration::ProbeMetrics(calibration::ProbeScenario(s, kNoise, noise, seed)), kRms, "test");
+}
+
+TEST(Calibration, FindsTheNoiseLevelTheTargetWasGeneratedFrom) {
+  const Scenario s = LoadScenario(kTable2, kShort);
+  const double known = 3e-4;
+  calibration::FitSpec spec;
+  spec.parameter = kNoise;
+  spec.statistic = kRms;
+  spec.target = RmsAt(s, known, 1);  // the target: a run at the known noise, seed 1
+  spec.low = 1e-5;
+  spec.high = 3e-3;
+  spec.seeds = 1;
+  spec.first_seed = 1;
+  const calibration::FitResult fit = calibration::FitParameter(s, spec);
+  ASSERT_EQ(fit.seeds.size(), 1u);
+  // Same seed, same run: the root is the known value, to the search's tolerance (1e-3 in log).
+  EXPECT_NEAR(std::log(fit.value), std::log(known), 2e-3) << fit.value;
+  EXPECT_NEAR(fit.seeds[0].statistic, spec.target, 1e-2 * spec.target);
+  EXPECT_LT(fit.seeds[0].runs, 20);
+}
+
+TEST(Calibration, OtherSeedsFitNearbyAndTheIntervalCoversTheKnownValue) {
+  const Scenario s = LoadScenario(kTable2, kShort);
+  const double known = 3e-4;
+  calibration::FitSpec spec;
+  spec.parameter = kNoise;
+  spec.statistic = kRms;
+  // Target: the mean over seeds 1..3 at the known noise; fitted on the same seeds one by one.
+  spec.target = (RmsAt(s, known, 1) + RmsAt(s, known, 2) + RmsAt(s, known, 3)) / 3;
+  spec.low = 1e-5;
+  spec.high = 3e-3;
+  spec.seeds = 3;
+  spec.jobs = 2;
+  const calibration::FitResult fit = calibration::FitParameter(s, spec);
+  ASSERT_TRUE(fit.log_prediction.defined);
+  EXPECT_LE(std::exp(fit.log_prediction.low), known);
+  EXPECT_GE(std::exp(fit.log_prediction.high), known);
+  EXPECT_NEAR(fit.value / known, 1.0, 0.05);
+}
+
+TEST(Calibration, ABracketThatMissesTheTargetIsBadInput) {
+  const Scenario s = LoadScenario(kTable2, kShort);
+  calibration::FitSpec spec;
+  spec.parameter = kNoise;
+  spec.statistic = kRms;
+  spec.target = RmsAt(s, 1e-3, 1);
+  spec.low = 1e-6;
+  spec.high = 1e-5;  // far below the noise that gives the target
+  spec.seeds = 1;
+  try {
+    calibration::FitParameter(s, spec);
+    FAIL() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("does not contain the target"), std::string::npos)
+        << e.what();
+  }
+  spec.low = 1e-5;
+  spec.parameter = "sensors.position.noise";
+  EXPECT_THROW(calibration::FitParameter(s, spec), InputError);
+}
+
+TEST(CalibrationCli, BadInputIsOneLineExit2AndWritesNothing) {
+  testing::ScratchDir dir;
+  const std::string out = dir / "cal";
+  for (const char* args :
+       {"--parameter sensors.position.nois", "--bracket 1e-3,1e-6",
+        "--statistic observers.nobody.tau_error_rms --target 1",
+        "--bracket 1e-6,1e-5 --seeds 1 --table-seeds 0", "--target lots"}) {
+    const auto r = testing::RunArmbench("calibrate " + kTable2 + " --set duration=1 --quiet " +
+                                        args + " --out " + out);
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << "\n" << r.err;
+    EXPECT_FALSE(std::filesystem::exists(out)) << args;
+    EXPECT_TRUE(std::filesystem::is_empty(dir.path())) << args;  // no temporaries left
+  }
+}
+
+TEST(MetricsOptions, ExcludingTorqueStepsAndTheLagChangeTheScoreOnly) {
+  const Scenario s = LoadScenario(kTable2, {"duration=3"});
+  const auto base = calibration::ProbeMetrics(s);
+  const auto excluded = calibration::ProbeMetrics(
+      LoadScenario(kTable2, {"duration=3", "metrics.exclude_after_torque_steps=0.05"}));
+  const auto lag0 =
+      calibration::ProbeMetrics(LoadScenario(kTable2, {"duration=3", "metrics.torque_lag=0"}));
+  EXPECT_FALSE(base.contains("torque_lag"));  // defaults leave metrics.json as it was
+  EXPECT_FALSE(base.contains("exclude_after_torque_steps"));
+  EXPECT_EQ(lag0["torque_lag"], 0);
+  EXPECT_EQ(excluded["tracking"], base["tracking"]);  // the same run
+  const double max_all = base["observers"]["linear"]["tau_error_max"][0];
+  const double max_excl = excluded["observers"]["linear"]["tau_error_max"][0];
+  EXPECT_LT(max_excl, max_all);  // the max sits right after a friction torque step
+  EXPECT_NE(lag0["observers"]["linear"]["tau_error_rms"],
+            base["observers"]["linear"]["tau_error_rms"]);
+}
+
+}  // namespace
+}  // namespace armbench
