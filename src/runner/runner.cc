@@ -20,10 +20,12 @@ std::unique_ptr<NominalDynamics> BuildNominal(const NominalConfig& c, const Scen
 std::unique_ptr<NominalDynamics> BuildNominal(const NominalConfig& c, const Scenario& s,
                                               EvaluatorCache& cache) {
   const std::string path = c.model.empty() ? s.model : c.model;
-  std::shared_ptr<RigidBodyEvaluator>& rigid_body = cache[{path, c.mass_scale}];
+  std::shared_ptr<RigidBodyEvaluator>& rigid_body = cache[{path, c.mass_scale, c.armature_scale}];
   if (!rigid_body) {
     MjModelPtr m = LoadMjcf(path, s.file + ": nominal model");
     if (c.mass_scale != 1.0) ScaleLinkMasses(m.get(), c.mass_scale);
+    if (c.armature_scale != 1.0)
+      for (int i = 0; i < m->nv; ++i) m->dof_armature[i] *= c.armature_scale;
     rigid_body = std::make_shared<RigidBodyEvaluator>(std::move(m));
   }
   FrictionParams f = (c.friction ? *c.friction : s.friction).Scaled(c.friction_scale);

@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -43,9 +44,10 @@ PreparedRun PrepareRun(const Scenario& s);
 // private rigid-body evaluator.
 std::unique_ptr<NominalDynamics> BuildNominal(const NominalConfig& c, const Scenario& s);
 
-// Rigid-body evaluators by (MJCF path, mass scale), shared by the plugins of one run.
+// Rigid-body evaluators by (MJCF path, mass scale, armature scale), shared by the plugins of one
+// run.
 using EvaluatorCache =
-    std::map<std::pair<std::string, double>, std::shared_ptr<RigidBodyEvaluator>>;
+    std::map<std::tuple<std::string, double, double>, std::shared_ptr<RigidBodyEvaluator>>;
 // As above, reusing (or adding to `cache`) the evaluator of the same rigid body.
 std::unique_ptr<NominalDynamics> BuildNominal(const NominalConfig& c, const Scenario& s,
                                               EvaluatorCache& cache);

@@ -60,6 +60,7 @@ NominalConfig ParseNominal(const json& owner, int n, const std::string& file,
   const std::string model = v.String("model");
   c.model = model.empty() ? "" : ResolvePath(file, model);
   c.mass_scale = v.Number("mass_scale");
+  c.armature_scale = v.Number("armature_scale");
   c.friction_scale = v.Number("friction_scale");
   if (obj.contains("friction"))
     c.friction = ParseFriction(Section(obj, "friction", file, path + ".nominal.friction"), n, file,
@@ -667,6 +668,7 @@ json ResolvedScenarioJson(const Scenario& s) {
   };
   auto nominal = [&](const NominalConfig& c) {
     json j{{"model", c.model}, {"mass_scale", c.mass_scale}, {"friction_scale", c.friction_scale}};
+    if (c.armature_scale != 1.0) j["armature_scale"] = c.armature_scale;  // only when set
     if (c.friction) j["friction"] = friction(*c.friction);
     return j;
   };

@@ -18,6 +18,7 @@ namespace armbench {
 struct NominalConfig {
   std::string model;                       // MJCF path; "" = the plant's model
   double mass_scale = 1.0;                 // link masses and inertias x this
+  double armature_scale = 1.0;             // joint armature x this (issue 8: honest mismatch)
   double friction_scale = 1.0;             // friction parameters x this
   std::optional<FrictionParams> friction;  // eq. (2) parameters; unset = the plant's
 };
@@ -75,8 +76,8 @@ struct Scenario {
   double metrics_from = 0.5;
   double settle_tolerance = 0.02;
   double precision_band = 1e-3;
-  int torque_lag = 1;                       // observer scoring lag [steps] (runner/metrics.h)
-  double exclude_after_torque_steps = 0;    // [s] after each reference-velocity reversal; 0 = off
+  int torque_lag = 1;                     // observer scoring lag [steps] (runner/metrics.h)
+  double exclude_after_torque_steps = 0;  // [s] after each reference-velocity reversal; 0 = off
   std::string report = "none";
   VideoConfig video;
   // ensemble (runner/ensemble.h): replicate k uses seed first_seed + k - 1

@@ -109,6 +109,9 @@ const std::vector<SchemaSection>& ScenarioSchema() {
            {"model", K::kString, "", R::kAny,
             "MJCF path relative to the scenario; default: the plant's"},
            {"mass_scale", K::kNumber, 1.0, R::kPositive, "link masses and inertias x this"},
+           {"armature_scale", K::kNumber, 1.0, R::kPositive,
+            "joint armature (reflected rotor inertia) x this; equal to mass_scale, the whole M(q) "
+            "scales"},
            {"friction_scale", K::kNumber, 1.0, R::kNonNegative, "friction parameters x this"},
        },
        {"friction"}},
