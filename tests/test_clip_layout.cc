@@ -1,15 +1,22 @@
-// Clip layout on the real ER3: the overlays live in a panel of their own (the 3D scene's pixels
-// are identical with and without them), the arm fills at least a third of the tile's height,
-// and the ghost target is drawn in a colour unlike the arm's.
+// Clip layout: the overlays live in a panel of their own (the 3D scene's pixels are identical
+// with and without them), the ghost target is drawn in a colour unlike the arm's, and each tile's
+// camera frames that tile's own motion so the arm covers at least a third of the tile's height — on
+// a synthetic ER3 track and on the real runs of the five-controller clip (arm3_all) and the
+// observer study clip (er3_table2).
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <deque>
 #include <vector>
 
 #include "build_info.h"
 #include "figures/palette.h"
 #include "model/arm_model.h"
+#include "runner/batch.h"
+#include "runner/runner.h"
+#include "scenario/scenario.h"
 #include "video/clip.h"
 #include "video/frame_renderer.h"
 
@@ -47,13 +54,17 @@ class ClipLayout : public ::testing::Test {
     }
     return t;
   }
-  std::vector<unsigned char> Render(const Track& t, bool overlays) const {
+  std::vector<unsigned char> Render(const Track& t, bool overlays, mjrRect* scene = nullptr,
+                                    std::vector<unsigned char>* arm = nullptr) const {
     ClipOptions o;
     o.width = kW;
     o.height = kH;
     o.overlays = overlays;
+    o.camera = "front";  // the same view with and without the ghost (the free one frames it)
     const std::vector<Track> tracks{t};  // the renderer keeps a view of them: must outlive it
     FrameRenderer r(tracks, o, RenderQuality::kFast);
+    if (scene) *scene = r.scene_rect(0);
+    if (arm) *arm = r.ArmMask(2);
     std::vector<unsigned char> rgb(r.frame_bytes());
     r.RenderClipFrame(2, rgb.data());
     return rgb;
@@ -61,63 +72,165 @@ class ClipLayout : public ::testing::Test {
   MjModelPtr model_;
 };
 
+bool SamePixel(const std::vector<unsigned char>& a, const std::vector<unsigned char>& b, size_t i) {
+  return a[i] == b[i] && a[i + 1] == b[i + 1] && a[i + 2] == b[i + 2];
+}
+
 // Rows of the frame (bottom-up) whose pixels differ between a and b.
 std::vector<int> ChangedRows(const std::vector<unsigned char>& a,
                              const std::vector<unsigned char>& b) {
   std::vector<int> rows;
   for (int y = 0; y < kH; ++y)
-    for (int x = 0; x < kW; ++x) {
-      const size_t i = (static_cast<size_t>(y) * kW + x) * 3;
-      if (a[i] != b[i] || a[i + 1] != b[i + 1] || a[i + 2] != b[i + 2]) {
+    for (int x = 0; x < kW; ++x)
+      if (!SamePixel(a, b, (static_cast<size_t>(y) * kW + x) * 3)) {
         rows.push_back(y);
         break;
       }
-    }
   return rows;
 }
 
-// DISABLED: fails (scene rows differ with and without overlays, cause not found yet).
-TEST_F(ClipLayout, DISABLED_OverlaysNeverTouchTheScene) {
+TEST_F(ClipLayout, OverlaysNeverTouchTheScene) {
   const Track t = MakeTrack(true);
-  const auto with = Render(t, true), without = Render(t, false);
+  mjrRect scene;
+  const auto with = Render(t, true, &scene), without = Render(t, false);
   const std::vector<int> rows = ChangedRows(with, without);
   ASSERT_FALSE(rows.empty()) << "the overlay drew nothing";
-  // Every changed row is in the panel at the bottom; the scene above it is byte-identical.
+  // Every changed row is in the panel under the scene; the scene is byte-identical.
   const int panel_top = *std::max_element(rows.begin(), rows.end());
-  EXPECT_LT(panel_top, kH / 3) << "overlay panel reaches row " << panel_top;
+  EXPECT_LT(panel_top, scene.bottom)
+      << "overlay reaches row " << panel_top << ", scene from " << scene.bottom;
+  EXPECT_GE(scene.height, 2 * kH / 3) << "the panel takes more than a third of the tile";
   // The arm is in the scene: the scene is not a flat background.
   long distinct = 0;
-  for (size_t i = static_cast<size_t>(panel_top + 1) * kW * 3; i + 5 < with.size(); i += 3)
+  for (size_t i = static_cast<size_t>(scene.bottom) * kW * 3; i + 5 < with.size(); i += 3)
     distinct += with[i] != with[i + 3];
   EXPECT_GT(distinct, 1000);
 }
 
-// DISABLED: the changed pixels include the ghost's shadow, so the mean colour test fails.
-TEST_F(ClipLayout, DISABLED_GhostIsYellowAndTheArmFillsAThirdOfTheTile) {
-  const auto with = Render(MakeTrack(true), false), without = Render(MakeTrack(false), false);
-  // Ghost pixels: where the two renders differ. Their colour leans to the ghost's yellow
-  // (red and green well above blue), unlike the ER3's white, grey and orange links' blend.
+TEST_F(ClipLayout, GhostIsYellowUnlikeTheArm) {
+  std::vector<unsigned char> arm;
+  const auto with = Render(MakeTrack(true), false, nullptr, &arm),
+             without = Render(MakeTrack(false), false);
+  // Ghost pixels: where the two renders differ (the same fixed camera for both: the free one
+  // would frame the ghost too and move everything). Their colour
+  // leans to the ghost's yellow (red and green well above blue), unlike the ER3's white, grey and
+  // orange links' blend.
   double r = 0, g = 0, b = 0;
   long n = 0;
-  int lo = kH, hi = -1;
-  for (int y = 0; y < kH; ++y)
-    for (int x = 0; x < kW; ++x) {
-      const size_t i = (static_cast<size_t>(y) * kW + x) * 3;
-      if (with[i] == without[i] && with[i + 1] == without[i + 1] && with[i + 2] == without[i + 2])
-        continue;
-      r += with[i];
-      g += with[i + 1];
-      b += with[i + 2];
-      ++n;
-      lo = std::min(lo, y);
-      hi = std::max(hi, y);
-    }
-  ASSERT_GT(n, 500) << "ghost not visible at 640x480";
+  for (size_t i = 0; i + 2 < with.size(); i += 3) {
+    if (SamePixel(with, without, i)) continue;
+    r += with[i];
+    g += with[i + 1];
+    b += with[i + 2];
+    ++n;
+  }
+  ASSERT_GT(n, 2000) << "ghost not visible at 640x480";
   EXPECT_GT(g / n, b / n + 30) << "ghost not yellow: mean rgb " << r / n << " " << g / n << " "
                                << b / n;
   EXPECT_GT(r / n, b / n + 30);
-  // The ghost is the arm in another pose: its extent is the arm's. At least a third of the tile.
-  EXPECT_GE(hi - lo + 1, kH / 3) << "arm spans " << hi - lo + 1 << " px of " << kH;
+  // And unlike the arm's own mean colour (its pixels in the render without the ghost).
+  double ar = 0, ag = 0, ab = 0;
+  long an = 0;
+  for (size_t i = 0; i + 2 < without.size(); i += 3)
+    if (arm[i / 3]) {
+      ar += without[i];
+      ag += without[i + 1];
+      ab += without[i + 2];
+      ++an;
+    }
+  ASSERT_GT(an, 2000);
+  const double dr = r / n - ar / an, dg = g / n - ag / an, db = b / n - ab / an;
+  EXPECT_GT(std::sqrt(dr * dr + dg * dg + db * db), 40)
+      << "arm mean rgb " << ar / an << " " << ag / an << " " << ab / an;
+}
+
+// Height [px] of the rows of tile i (in its scene) where the mask has an arm pixel.
+int ArmHeight(const std::vector<unsigned char>& mask, const mjrRect& vp) {
+  int lo = vp.bottom + vp.height, hi = -1;
+  for (int y = vp.bottom; y < vp.bottom + vp.height; ++y)
+    for (int x = vp.left; x < vp.left + vp.width; ++x)
+      if (mask[static_cast<size_t>(y) * kW + x]) {
+        lo = std::min(lo, y);
+        hi = std::max(hi, y);
+        break;
+      }
+  return hi < lo ? 0 : hi - lo + 1;
+}
+
+TEST_F(ClipLayout, TheArmFillsAThirdOfTheTile) {
+  const std::vector<Track> tracks{MakeTrack(true)};
+  ClipOptions o;
+  FrameRenderer r(tracks, o, RenderQuality::kFast);
+  for (int k = 0; k < r.clip_frames(); ++k)
+    EXPECT_GE(ArmHeight(r.ArmMask(k), r.viewport(0)), kH / 3) << "frame " << k;
+}
+
+// The recorded tracks of every run of a scenario, as the runner hands them to the clip; the
+// runs own the models the tracks point to.
+struct Recorded {
+  std::deque<PreparedRun> runs;
+  std::vector<Track> tracks;
+};
+
+void Record(const std::string& name, double fps, Recorded* out) {
+  const Scenario parent = LoadScenario(std::string(ARMBENCH_SOURCE_DIR) + "/scenarios/" + name);
+  for (const ChildSpec& c : ExpandChildren(parent)) {
+    PreparedRun& run =
+        out->runs.emplace_back(PrepareRun(c.label.empty() ? parent : ChildScenario(parent, c)));
+    const FrameRequest request{fps};
+    RunOutput result = ExecuteRun(run, &request);
+    ASSERT_TRUE(result.track.has_value());
+    out->tracks.push_back(std::move(*result.track));
+    if (!c.label.empty()) out->tracks.back().label = parent.name + " / " + c.label;  // as compare
+  }
+}
+
+// Over the clip, the arm's extent in each tile (its bounding box over every frame the tile
+// shows) is at least a third of the tile's height.
+void ExpectArmsFillTheirTiles(const std::vector<Track>& tracks) {
+  ClipOptions o;
+  FrameRenderer r(tracks, o, RenderQuality::kFast);
+  const int n = static_cast<int>(tracks.size());
+  std::vector<int> lo(n, kH), hi(n, -1);
+  std::vector<std::vector<int>> heights(n);
+  for (int k = 0; k < r.clip_frames(); ++k) {
+    const std::vector<unsigned char> mask = r.ArmMask(k);
+    for (int i = 0; i < n; ++i) {
+      const mjrRect& vp = r.viewport(i);
+      heights[i].push_back(ArmHeight(mask, vp));
+      for (int y = vp.bottom; y < vp.bottom + vp.height; ++y)
+        for (int x = vp.left; x < vp.left + vp.width; ++x)
+          if (mask[static_cast<size_t>(y) * kW + x]) {
+            lo[i] = std::min(lo[i], y);
+            hi[i] = std::max(hi[i], y);
+          }
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    const int tile = r.viewport(i).height;
+    EXPECT_GE(3 * (hi[i] - lo[i] + 1), tile)
+        << tracks[i].label << ": the arm spans " << hi[i] - lo[i] + 1 << " of " << tile << " px";
+    std::vector<int> h = heights[i];
+    std::sort(h.begin(), h.end());
+    std::printf("%s: arm over the clip %d of %d px (%.0f %%), median frame %d px (%.0f %%)\n",
+                tracks[i].label.c_str(), hi[i] - lo[i] + 1, tile,
+                100.0 * (hi[i] - lo[i] + 1) / tile, h[h.size() / 2],
+                100.0 * h[h.size() / 2] / tile);
+  }
+}
+
+TEST(ClipLayoutRuns, FiveControllerTilesFrameTheirOwnArm) {
+  Recorded r;
+  Record("arm3_all.json", 10, &r);
+  ASSERT_EQ(r.tracks.size(), 5u);
+  ExpectArmsFillTheirTiles(r.tracks);
+}
+
+TEST(ClipLayoutRuns, ObserverStudyArmFillsItsTile) {
+  Recorded r;
+  Record("er3_table2.json", 2, &r);
+  ASSERT_EQ(r.tracks.size(), 1u);
+  ExpectArmsFillTheirTiles(r.tracks);
 }
 
 TEST_F(ClipLayout, BackgroundIsNotBlack) {

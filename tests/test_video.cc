@@ -226,16 +226,15 @@ double Greenness(const Image& im, int y0, int y1) {
 }
 
 // Upright: the floor (green) is in the lower half of the scene (above the overlay panel at
-// the bottom of the tile), the top rows are the grey-blue background. A flipped image (rows
-// bottom-up) would put the floor in the upper half. Holds for the free camera looking down at
-// -20 deg: its top edge ray points above the horizon.
+// the bottom of the tile), the top rows show more of the grey-blue background. A flipped image
+// (rows bottom-up) would put the floor in the upper half. Holds for the free camera looking
+// down at -20 to -40 deg (the framing may fill the top rows with floor too, but less of it).
 void ExpectUpright(const Image& im) {
   double lower = -1e9;  // the greenest eighth of the rows below the top quarter
   for (int k = 2; k < 8; ++k)
     lower = std::max(lower, Greenness(im, im.height * k / 8, im.height * (k + 1) / 8));
   const double top = Greenness(im, 0, im.height / 8);
   EXPECT_GT(lower, top + 20) << "the floor should be below the background";
-  EXPECT_LT(top, 10) << "top rows should show the background, not the floor";
 }
 
 class VideoTest : public ::testing::Test {
@@ -482,19 +481,25 @@ TEST(Layout, TilesTheFrame) {
 }
 
 TEST(Camera, FramingDistanceFitsTheBoxCorners) {
-  // Cube of half-side 1 at the origin seen head-on (azimuth 0, elevation 0) with a 90 deg
-  // field of view and aspect 1: the near corners (depth D - 1) need D - 1 >= 1, so D = 2,
-  // times the 10 % margin.
-  Bounds box;
-  const double lo[3] = {-1, -1, -1}, hi[3] = {1, 1, 1};
-  box.Add(lo, 0);
-  box.Add(hi, 0);
-  const mjvCamera cam = FramingCamera(box, 90, 1, 0, 0);
+  // Corners of a cube of half-side 1 at the origin seen head-on (azimuth 0, elevation 0) with a
+  // 90 deg field of view, filled to kFramingFill: the near corners (depth D - 1) need
+  // 1 <= kFramingFill (D - 1), so D = 1 + 1 / kFramingFill, looking at the centre.
+  std::vector<Sphere> corners;
+  for (int c = 0; c < 8; ++c)
+    corners.push_back(Sphere{{c & 1 ? 1.0 : -1.0, c & 2 ? 1.0 : -1.0, c & 4 ? 1.0 : -1.0}, 0});
+  const mjvCamera cam = FramingCamera(corners, 90, 1, 0, 0);
   EXPECT_EQ(cam.type, mjCAMERA_FREE);
-  EXPECT_NEAR(cam.distance, 2.2, 1e-12);
-  EXPECT_NEAR(cam.lookat[2], 0, 1e-12);
-  // A viewport half as wide: horizontal tan = 0.5, so D - 1 >= 1 / 0.5 and D = 3.
-  EXPECT_NEAR(FramingCamera(box, 90, 0.5, 0, 0).distance, 3.3, 1e-12);
+  EXPECT_NEAR(cam.distance, 1 + 1 / kFramingFill, 1e-12);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(cam.lookat[i], 0, 1e-12);
+  // A viewport half as wide: horizontal tan halves, D = 1 + 1 / (kFramingFill / 2).
+  EXPECT_NEAR(FramingCamera(corners, 90, 0.5, 0, 0).distance, 1 + 2 / kFramingFill, 1e-12);
+  // Shifted by 3 m sideways and with a ball of radius 0.5 added on top: still centred sideways,
+  // and the camera moves back so the ball fits.
+  for (auto& c : corners) c.centre[1] += 3;
+  const mjvCamera shifted = FramingCamera(corners, 90, 1, 0, 0);
+  EXPECT_NEAR(shifted.lookat[1], 3, 1e-12);
+  corners.push_back(Sphere{{0, 3, 2}, 0.5});
+  EXPECT_GT(FramingCamera(corners, 90, 1, 0, 0).distance, shifted.distance);
 }
 
 TEST(Progress, LineShowsPercentCountsAndEta) {

@@ -40,6 +40,7 @@ struct RunArgs {
   std::string size;                // "" = the scenario's video.size
   std::string camera;              // "" = the scenario's video.camera
   std::vector<std::string> frame;  // {T, out.png}
+  std::string strip;               // --strip error|torque: plot strip under each tile
   // How the result was made, recorded in metrics.json and report.txt (cli/invocation.h).
   std::vector<std::string> argv;  // the whole command line as the process got it
   std::string cwd;                // the working directory it ran in

@@ -59,6 +59,8 @@ double ParseFps(const std::string& text) {
 VideoPlan PlanVideo(const RunArgs& a, const std::vector<const Scenario*>& scenarios) {
   VideoPlan plan;
   plan.wanted = !a.video.empty() || !a.frame.empty();
+  if (!plan.wanted && !a.strip.empty())
+    throw InputError("--strip " + a.strip + ": draws into a clip: needs --video or --frame");
   if (!plan.wanted) return plan;
   const Scenario& s = *scenarios.front();
   video::ClipOptions& o = plan.options;
@@ -68,6 +70,12 @@ VideoPlan PlanVideo(const RunArgs& a, const std::vector<const Scenario*>& scenar
   o.camera = a.camera.empty() ? s.video.camera : a.camera;
   if (!a.size.empty()) ParseSize(a.size, o);
   o.progress = !a.quiet && isatty(STDERR_FILENO);
+  if (a.strip == "error")
+    o.strip = video::StripKind::kError;
+  else if (a.strip == "torque")
+    o.strip = video::StripKind::kTorque;
+  else if (!a.strip.empty())
+    throw InputError("--strip " + a.strip + ": expected error or torque");
   if (!std::isnan(a.from)) o.t_from = a.from;
   if (!std::isnan(a.to)) o.t_to = a.to;
   if (!(o.t_from >= 0) || !(o.t_to > o.t_from))

@@ -121,7 +121,8 @@ void AddRunFigures(const ControllerRun& r, double shown, const FigureOptions& o,
   std::string gp = "set multiplot layout 2,1 title " +
                    GpLabel(scenario + " / " + r.label +
                            ": position and synchronization errors of " + name + cf_e) +
-                   " textcolor rgb \"" + hex + "\"\nset xlabel \"t [s]\"\n" + Range(shown);
+                   " textcolor rgb \"" + hex + "\"\nset xlabel \"t [s]\"\n" + Range(shown) +
+                   "set key outside right top font \",9\"\n";  // never over a curve
   for (int panel = 0; panel < 2; ++panel) {
     gp += panel == 0 ? "set ylabel \"position error e_i = q_i - q_{d,i} [rad]\"\nset title "
                        "\"position errors\"\n"
@@ -184,9 +185,13 @@ void AddRunFigures(const ControllerRun& r, double shown, const FigureOptions& o,
 void AddComparison(const std::vector<ControllerRun>& runs, double shown, const FigureOptions& o,
                    FigureSet& set, const std::string& scenario) {
   const int n = runs.front().n;
-  std::string gp = "set multiplot layout " + std::to_string(n) + ",2 title " +
+  // One key for all panels, in two rows above them (controllers, then tau_max), so no key
+  // covers a curve: the panels span 7 %..86 % of the height.
+  std::string gp = "set multiplot layout " + std::to_string(n) +
+                   ",2 margins 0.08,0.98,0.06,0.86 spacing 0.09,0.09 title " +
                    GpLabel(scenario + ": every controller, position errors and input torques") +
-                   "\nset xlabel \"t [s]\"\n" + Range(shown) + "set key top right font \",9\"\n";
+                   "\nset xlabel \"t [s]\"\n" + Range(shown) +
+                   "set key horizontal width 1 center top noopaque nobox font \",10\"\n";
   std::vector<std::string> data;
   for (const auto& r : runs) data.push_back(r.label + ".dat");
   for (int j = 0; j < n; ++j) {
@@ -195,20 +200,24 @@ void AddComparison(const std::vector<ControllerRun>& runs, double shown, const F
                              ": position error\"\n"
                        : "set ylabel \"{/Symbol t}_{cmd," + J(j) + "} [N m]\"\nset title \"joint " +
                              J(j) + ": input torque\"\n";
+      if (j == 0)  // the first row's keys: controllers in row 1, tau_max in row 2
+        gp += panel == 0 ? "set key at screen 0.5, screen 0.955\n"
+                         : "set key at screen 0.5, screen 0.915\n";
       gp += "plot ";
       for (size_t i = 0; i < runs.size(); ++i) {
         const int col = panel == 0 ? 2 + j : 2 + 2 * n + j;
         gp += std::string(i ? ", " : "") + "\"" + data[i] + "\" using 1:" + std::to_string(col) +
-              " with lines lw 2 lc rgb \"" + ColourOf(runs[i].kind).hex + "\" title " +
-              GpLabel(PaperName(runs[i].kind));
+              " with lines lw 2 lc rgb \"" + ColourOf(runs[i].kind).hex + "\" " +
+              (j == 0 && panel == 0 ? "title " + GpLabel(PaperName(runs[i].kind)) : "notitle");
       }
       if (panel == 1 && j < static_cast<int>(runs.front().tau_max.size())) {
         char buf[200];
         const double m = runs.front().tau_max[j];
         std::snprintf(buf, sizeof(buf),
-                      ", %.10g with lines dt 2 lc rgb \"%s\" title \"{/Symbol t}_{max}\", -%.10g "
+                      ", %.10g with lines dt 2 lc rgb \"%s\" %s, -%.10g "
                       "with lines dt 2 lc rgb \"%s\" notitle",
-                      m, kLimitColour.hex, m, kLimitColour.hex);
+                      m, kLimitColour.hex, j == 0 ? "title \"{/Symbol t}_{max}\"" : "notitle", m,
+                      kLimitColour.hex);
         gp += buf;
       }
       gp += "\n";

@@ -31,6 +31,9 @@ struct Track {
   std::vector<double> limits;
 };
 
+// Plot strip under each tile (plot_strip.h): none, tracking/estimation error, or torque.
+enum class StripKind { kNone, kError, kTorque };
+
 struct ClipOptions {
   int width = 640;     // whole clip width [px], even
   int height = 480;    // whole clip height [px], even
@@ -38,7 +41,8 @@ struct ClipOptions {
   std::string camera;  // "" = free camera framing the whole arm; else an MJCF camera name
   double t_from = 0;   // clip covers recorded frames with t_from <= t <= t_to [s]
   double t_to = 1e300;
-  bool overlays = true;   // caption and table in the panel under each tile (off: panel empty)
+  bool overlays = true;  // caption and table in the panel under each tile (off: panel empty)
+  StripKind strip = StripKind::kNone;  // --strip error|torque
   bool progress = false;  // progress bar with ETA on stderr (the CLI sets it when stderr is a tty)
 };
 

@@ -12,23 +12,27 @@
 namespace armbench::video {
 namespace {
 
-// At most this many frames per track are posed to find the arm's extent for the free camera.
-constexpr int kFramingSamples = 64;
+// At most this many frames per track are posed to find the arm's extent for the free camera
+// (a 12 s clip at 30 fps has 361: all of them).
+constexpr int kFramingSamples = 512;
 
-Bounds MotionBounds(const Track& track, const mjModel* m, mjData* d) {
-  Bounds box;
-  const int n = static_cast<int>(track.frames.size());
+// Balls covering the arm in each of the frames [first, last] of the track (those the clip
+// shows) and in its ghost: the tile's own motion, which its camera frames.
+std::vector<std::vector<Sphere>> MotionPoses(const Track& track, int first, int last,
+                                             const mjModel* m, mjData* d) {
+  std::vector<std::vector<Sphere>> poses;
+  const int n = last - first + 1;
   const int samples = std::min(n, kFramingSamples);
   for (int s = 0; s < samples; ++s) {
     const int i = samples == 1 ? 0 : static_cast<int>(std::lround(s * (n - 1.0) / (samples - 1)));
-    TrackView::Pose(m, d, track.frames[i].qpos.data());
-    box.Add(ArmBounds(m, d));
+    TrackView::Pose(m, d, track.frames[first + i].qpos.data());
+    AddArmSpheres(m, d, &poses.emplace_back());
   }
   if (!track.ghost_qpos.empty()) {
     TrackView::Pose(m, d, track.ghost_qpos.data());
-    box.Add(ArmBounds(m, d));
+    AddArmSpheres(m, d, &poses.emplace_back());
   }
-  return box;
+  return poses;
 }
 
 }  // namespace
@@ -76,19 +80,6 @@ FrameRenderer::FrameRenderer(const std::vector<Track>& tracks, const ClipOptions
   for (size_t i = 0; i < tracks.size(); ++i) {
     const ModelRenderContext* context = contexts_[context_of_track_[i]].get();
     const mjrRect& vp = viewports_[i];
-    Bounds own;
-    if (options.camera.empty()) {
-      MjDataPtr d(mj_makeData(context->model()));
-      ARMBENCH_DEMAND(d != nullptr);
-      own = MotionBounds(tracks[i], context->model(), d.get());
-    }
-    views_.push_back(std::make_unique<TrackView>(tracks[i], context, mjvCamera{}));
-    views_.back()->set_overlays(options.overlays);
-    const mjrRect scene = views_.back()->SceneRect(vp);  // the camera frames the 3D part
-    views_.back()->set_camera(options.camera.empty()
-                                  ? FramingCamera(own, context->model()->vis.global.fovy,
-                                                  static_cast<double>(scene.width) / scene.height)
-                                  : NamedCamera(context->model(), options.camera));
     // --from/--to: the frames of this track inside [t_from, t_to].
     const std::vector<Frame>& f = tracks[i].frames;
     int first = 0, last = static_cast<int>(f.size()) - 1;
@@ -97,6 +88,19 @@ FrameRenderer::FrameRenderer(const std::vector<Track>& tracks, const ClipOptions
     if (first > last)
       throw InputError("--from/--to: no recorded frame between the two times (the run lasts " +
                        std::to_string(f.back().t) + " s)");
+    views_.push_back(std::make_unique<TrackView>(tracks[i], context, mjvCamera{}));
+    views_.back()->set_overlays(options.overlays);
+    views_.back()->set_strip(options.strip, first, last);
+    const mjrRect scene = views_.back()->SceneRect(vp);  // the camera frames the 3D part
+    if (options.camera.empty()) {
+      MjDataPtr d(mj_makeData(context->model()));
+      ARMBENCH_DEMAND(d != nullptr);
+      views_.back()->set_camera(MotionCamera(
+          MotionPoses(tracks[i], first, last, context->model(), d.get()),
+          context->model()->vis.global.fovy, static_cast<double>(scene.width) / scene.height));
+    } else {
+      views_.back()->set_camera(NamedCamera(context->model(), options.camera));
+    }
     first_frame_.push_back(first);
     frame_count_.push_back(last - first + 1);
     clip_frames_ = std::max(clip_frames_, last - first + 1);
@@ -177,6 +181,23 @@ void FrameRenderer::RenderOnly(int k) {
   for (size_t i = 0; i < views_.size(); ++i)
     frame_of_track_[i] = first_frame_[i] + std::min(k, frame_count_[i] - 1);
   Render();
+}
+
+std::vector<unsigned char> FrameRenderer::ArmMask(int k) {
+  for (size_t i = 0; i < views_.size(); ++i)
+    frame_of_track_[i] = first_frame_[i] + std::min(k, frame_count_[i] - 1);
+  for (size_t c = 0; c < contexts_.size(); ++c) {
+    contexts_[c]->Select();
+    for (size_t i = 0; i < views_.size(); ++i)
+      if (context_of_track_[i] == static_cast<int>(c))
+        views_[i]->DrawArmMask(frame_of_track_[i], viewports_[i]);
+  }
+  std::vector<unsigned char> rgb(frame_bytes());
+  ReadRaw(rgb.data());
+  std::vector<unsigned char> mask(static_cast<size_t>(width_) * height_);
+  for (size_t p = 0; p < mask.size(); ++p)
+    mask[p] = (rgb[3 * p] | rgb[3 * p + 1] | rgb[3 * p + 2]) != 0;
+  return mask;
 }
 
 void FrameRenderer::RenderClipFrame(int k, unsigned char* rgb) {

@@ -34,6 +34,12 @@ class FrameRenderer {
   void RenderClipFrame(int k, unsigned char* rgb);
   // Same for the frame of each track nearest to simulated time t.
   void RenderNearest(double t, unsigned char* rgb);
+  // Which pixels of clip frame k show an arm (1) or not (0), rows bottom-up: the arms alone
+  // in every tile, no floor, ghost or overlays. For tests and diagnostics (allocates).
+  std::vector<unsigned char> ArmMask(int k);
+  // Viewport of track i and the part of it the 3D scene gets (the rest is its panel).
+  const mjrRect& viewport(int i) const { return viewports_[i]; }
+  mjrRect scene_rect(int i) const { return views_[i]->SceneRect(viewports_[i]); }
   // Renders only (no readback), for benchmarks; then ReadPixels reads it back.
   void RenderOnly(int k);
   void ReadPixels(unsigned char* rgb);

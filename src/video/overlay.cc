@@ -9,15 +9,16 @@
 namespace armbench::video {
 namespace {
 
-constexpr int kPad = 5;         // box padding and distance from the viewport edge [px]
-constexpr int kLineGap = 3;     // extra space between rows [px]
+constexpr int kPad = 4;         // box padding [px]
+constexpr int kLineGap = 2;     // extra space between rows [px]
 constexpr int kColumnGap = 12;  // space between table columns [px]
 constexpr float kHeaderGray = 0.7f;
 
 }  // namespace
 
 const char* FormatValue(double v, char* buf, int size) {
-  std::snprintf(buf, size, "%+.3f", v + 0.0);  // + 0.0 turns -0 into +0
+  // What rounds to zero is printed as +0.000: no "-0.000" for a value of -1e-7.
+  std::snprintf(buf, size, "%+.3f", std::fabs(v) < 0.0005 ? 0.0 : v);
   return buf;
 }
 
@@ -27,15 +28,23 @@ int TextWidth(const char* text, const mjrContext* con) {
   return width;
 }
 
-void DrawCaption(mjrRect viewport, const std::string& label, const std::string& subtitle, double t,
+void DrawCaption(mjrRect box, const std::string& label, const std::string& subtitle, double t,
                  const mjrContext* con) {
-  char text[mjMAXOVERLAY];
-  if (subtitle.empty())
-    std::snprintf(text, sizeof(text), "%.200s\nt = %.3f s", label.c_str(), t);
-  else
-    std::snprintf(text, sizeof(text), "%.200s\n%.200s\nt = %.3f s", label.c_str(), subtitle.c_str(),
-                  t);
-  mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, text, nullptr, con);
+  char time[64];
+  std::snprintf(time, sizeof(time), "t = %.3f s", t);
+  const char* lines[3] = {label.c_str(), subtitle.c_str(), time};
+  // mjr_rectangle leaves glViewport at `box` (mjr_text places text relative to it).
+  const figures::Colour& panel = figures::kPanelColour;
+  mjr_rectangle(box, panel.r, panel.g, panel.b, 1);
+  const float sx = 1.0f / box.width, sy = 1.0f / box.height;
+  int row = 0;
+  for (const char* line : lines) {
+    if (!line[0]) continue;
+    const int y = box.height - kPad - (row + 1) * con->charHeight - row * kLineGap;
+    const float grey = row == 0 ? 1.0f : kHeaderGray;  // the label stands out
+    mjr_text(mjFONT_NORMAL, line, con, sx * kPad, sy * y, grey, grey, grey);
+    ++row;
+  }
 }
 
 void CaptionSize(const std::string& label, const std::string& subtitle, double t_max,
@@ -48,18 +57,21 @@ void CaptionSize(const std::string& label, const std::string& subtitle, double t
     widest = std::max(widest, TextWidth(subtitle.c_str(), con));
     lines = 3;
   }
-  *width = kPad + widest + 8;
-  *height = kPad + lines * con->charHeight + (lines - 1) * kPad;
+  *width = 2 * kPad + widest;
+  *height = 2 * kPad + lines * con->charHeight + (lines - 1) * kLineGap;
 }
 
-mjrRect PlaceTable(mjrRect viewport, int caption_width, int caption_height, int table_width,
+bool TableBesideCaption(int width, int caption_width, int table_width) {
+  return caption_width + table_width <= width;
+}
+
+mjrRect PlaceTable(mjrRect panel, int caption_width, int caption_height, int table_width,
                    int table_height) {
-  const int top = viewport.bottom + viewport.height - kPad;
-  if (caption_width + table_width + 3 * kPad <= viewport.width)
-    return mjrRect{viewport.left + viewport.width - kPad - table_width, top - table_height,
-                   table_width, table_height};
-  return mjrRect{viewport.left + kPad, top - caption_height - kPad - table_height, table_width,
-                 table_height};
+  const int top = panel.bottom + panel.height;
+  if (TableBesideCaption(panel.width, caption_width, table_width))
+    return mjrRect{panel.left + panel.width - table_width, top - table_height, table_width,
+                   table_height};
+  return mjrRect{panel.left, top - caption_height - table_height, table_width, table_height};
 }
 
 OverlayTable::OverlayTable(const std::vector<std::string>& columns,

@@ -1,7 +1,6 @@
-// 2D overlays drawn with MuJoCo's own text functions after mjr_render: a caption box
-// (label, subtitle, simulated time) at the top left and a numeric table (one row per joint,
-// one column per Track::columns entry) at the top right, where the free camera shows sky
-// rather than the arm; under the caption if the viewport is too narrow for both side by side.
+// 2D overlays drawn with MuJoCo's own text functions in the panel under each tile's 3D view: a
+// caption (label, subtitle, simulated time) at the top left and a numeric table (one row per
+// joint, one column per Track::columns entry) beside it, or under it if the tile is too narrow.
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -13,20 +12,21 @@
 
 namespace armbench::video {
 
-// Top-left box: "label\nsubtitle\nt = 1.234 s" (mjr_overlay). No allocation.
-void DrawCaption(mjrRect viewport, const std::string& label, const std::string& subtitle, double t,
+// The caption "label / subtitle / t = 1.234 s" (an empty subtitle is left out), one line each,
+// in `box` (CaptionSize, top left of the panel). No allocation.
+void DrawCaption(mjrRect box, const std::string& label, const std::string& subtitle, double t,
                  const mjrContext* con);
-// Size [px] of the caption box mjr_overlay draws for these texts, the time line measured at
-// t_max (the widest). As mjr_overlay computes it: 5 + widest line + 8 by 5 + lines x char
-// height + 5 between lines.
+// Size [px] of the caption box for these texts, the time line measured at t_max (the widest).
 void CaptionSize(const std::string& label, const std::string& subtitle, double t_max,
                  const mjrContext* con, int* width, int* height);
-// Where a table_width x table_height table goes in `viewport` next to (or under) a caption of
-// caption_width x caption_height at the top left.
-mjrRect PlaceTable(mjrRect viewport, int caption_width, int caption_height, int table_width,
+// Whether a table fits beside the caption in a panel this wide (else it goes under it).
+bool TableBesideCaption(int width, int caption_width, int table_width);
+// Where a table_width x table_height table goes in `panel`: at the top right beside a caption
+// of caption_width x caption_height at the top left, or under it.
+mjrRect PlaceTable(mjrRect panel, int caption_width, int caption_height, int table_width,
                    int table_height);
 
-// Bottom-left table "   <col 1> <col 2> ... / j1 +0.123 ...". Column widths are fixed over
+// The table "   <col 1> <col 2> ... / j1 +0.123 ...". Column widths are fixed over
 // the whole clip (measured over all frames at construction), so the table does not jitter.
 class OverlayTable {
  public:

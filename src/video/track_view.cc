@@ -12,6 +12,34 @@ namespace {
 // Room for the arm, its ghost and decorations (sites, lights are separate).
 int SceneCapacity(const mjModel* m) { return 2 * (m->ngeom + m->nsite) + 200; }
 
+// The subtitle says what the label does not: "controller sofpd_s" under "arm3_all / sofpd_s"
+// repeats the variant's name, and costs the 3D view a line of the tile.
+std::string CaptionSubtitle(const std::string& label, const std::string& subtitle) {
+  const size_t space = subtitle.rfind(' ');
+  const std::string last = space == std::string::npos ? subtitle : subtitle.substr(space + 1);
+  const bool repeats =
+      !last.empty() && label.size() >= last.size() &&
+      label.compare(label.size() - last.size(), last.size(), last) == 0 &&
+      (label.size() == last.size() || label[label.size() - last.size() - 1] == ' ');
+  return repeats ? std::string() : subtitle;
+}
+
+// A ghost geom that occupies the same space as the arm's own (a link column the ghost only
+// turns about its axis): drawing both flickers (z-fighting), and the arm is already there.
+bool CoincidesWithArm(const mjModel* m, const mjvGeom& ghost, const mjData* d) {
+  if (ghost.objtype != mjOBJ_GEOM || ghost.objid < 0 || ghost.objid >= m->ngeom) return false;
+  const int type = m->geom_type[ghost.objid];
+  if (type != mjGEOM_CYLINDER && type != mjGEOM_CAPSULE && type != mjGEOM_SPHERE) return false;
+  const double* pos = d->geom_xpos + 3 * ghost.objid;
+  const double* mat = d->geom_xmat + 9 * ghost.objid;
+  double offset = 0, axis = 0;  // distance of the centres, cosine between the z axes
+  for (int i = 0; i < 3; ++i) {
+    offset += (pos[i] - ghost.pos[i]) * (pos[i] - ghost.pos[i]);
+    axis += mat[3 * i + 2] * ghost.mat[3 * i + 2];
+  }
+  return offset < 1e-6 && (type == mjGEOM_SPHERE || std::fabs(axis) > 1 - 1e-6);
+}
+
 }  // namespace
 
 TrackView::TrackView(const Track& track, const ModelRenderContext* context, const mjvCamera& camera)
@@ -19,6 +47,7 @@ TrackView::TrackView(const Track& track, const ModelRenderContext* context, cons
       context_(context),
       data_(mj_makeData(context->model())),
       camera_(camera),
+      subtitle_(CaptionSubtitle(track.label, track.subtitle)),
       table_(track.columns, track.frames, context->con()) {
   const mjModel* m = context->model();
   ARMBENCH_DEMAND(data_ != nullptr);
@@ -34,26 +63,41 @@ TrackView::TrackView(const Track& track, const ModelRenderContext* context, cons
   mjv_makeScene(m, &scene_, SceneCapacity(m));
   double t_max = 0;
   for (const Frame& f : track.frames) t_max = std::max(t_max, std::fabs(f.t));
-  CaptionSize(track.label, track.subtitle, t_max, context->con(), &caption_width_,
-              &caption_height_);
+  CaptionSize(track.label, subtitle_, t_max, context->con(), &caption_width_, &caption_height_);
 }
 
 TrackView::~TrackView() { mjv_freeScene(&scene_); }
-
-namespace {
-constexpr int kPanelPad = 5;  // [px]
-}  // namespace
 
 // The overlay panel's height: caption and table side by side when the viewport is wide enough,
 // else stacked (as PlaceTable places them).
 mjrRect TrackView::SceneRect(mjrRect vp) const {
   const int table_h = table_.empty() ? 0 : table_.height();
-  const bool side = table_.empty() || caption_width_ + table_.width() + 3 * kPanelPad <= vp.width;
-  const int panel =
-      (side ? std::max(caption_height_, table_h) : caption_height_ + kPanelPad + table_h) +
-      2 * kPanelPad;
+  const bool side = table_.empty() || TableBesideCaption(vp.width, caption_width_, table_.width());
+  const int panel = (side ? std::max(caption_height_, table_h) : caption_height_ + table_h) +
+                    (strip_ ? StripHeight(vp.height) : 0);
   const int h = std::max(vp.height / 3, vp.height - panel);  // the scene keeps >= 1/3 of the tile
   return mjrRect{vp.left, vp.bottom + vp.height - h, vp.width, h};
+}
+
+void TrackView::set_strip(StripKind kind, int first, int last) {
+  strip_.reset();
+  if (kind != StripKind::kNone && !track_.columns.empty())
+    strip_ = std::make_unique<PlotStrip>(track_, kind, first, last);
+}
+
+void TrackView::DrawArmMask(int index, mjrRect viewport) {
+  const mjModel* m = context_->model();
+  const Frame& frame = track_.frames[std::clamp(index, 0, frame_count() - 1)];
+  Pose(m, data_.get(), frame.qpos.data());
+  mjv_updateScene(m, data_.get(), &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
+  for (int g = 0; g < scene_.ngeom; ++g) {  // the floor is not the arm: not drawn
+    const int type = scene_.geoms[g].type;
+    if (type == mjGEOM_PLANE || type == mjGEOM_HFIELD) scene_.geoms[g].segid = -1;
+  }
+  mjr_rectangle(viewport, 0, 0, 0, 1);
+  scene_.flags[mjRND_SEGMENT] = scene_.flags[mjRND_IDCOLOR] = 1;
+  mjr_render(SceneRect(viewport), &scene_, context_->con());
+  scene_.flags[mjRND_SEGMENT] = scene_.flags[mjRND_IDCOLOR] = 0;
 }
 
 void TrackView::Pose(const mjModel* m, mjData* d, const double* qpos) {
@@ -73,13 +117,22 @@ void TrackView::Draw(int index, mjrRect viewport) {
     // Only the moving bodies: the static world (floor, base) is already in the scene.
     const int first = scene_.ngeom;
     mjv_addGeoms(m, ghost_.get(), &option_, nullptr, mjCAT_DYNAMIC, &scene_);
+    int kept = first;
     for (int g = first; g < scene_.ngeom; ++g) {
-      float* rgba = scene_.geoms[g].rgba;
-      rgba[0] = figures::kGhostColour.r;  // one flat colour unlike any link's
-      rgba[1] = figures::kGhostColour.g;
-      rgba[2] = figures::kGhostColour.b;
-      rgba[3] = kGhostAlpha;
+      if (CoincidesWithArm(m, scene_.geoms[g], data_.get())) continue;
+      mjvGeom& geom = scene_.geoms[kept++] = scene_.geoms[g];
+      geom.rgba[0] = figures::kGhostColour.r;  // one flat colour unlike any link's
+      geom.rgba[1] = figures::kGhostColour.g;
+      geom.rgba[2] = figures::kGhostColour.b;
+      geom.rgba[3] = kGhostAlpha;
+      geom.emission = kGhostEmission;  // bright whatever the light: it reads as a marker
+      geom.transparent = 1;
+      geom.reflectance = 0;
+      // Decor casts no shadow (mjr_render): a ghost's shadow on the floor would read as a
+      // second, dark arm.
+      geom.category = mjCAT_DECOR;
     }
+    scene_.ngeom = kept;
   }
   const mjrContext* con = context_->con();
   const mjrRect scene = SceneRect(viewport);
@@ -89,10 +142,18 @@ void TrackView::Draw(int index, mjrRect viewport) {
                         viewport.height - scene.height};
     mjr_rectangle(panel, figures::kPanelColour.r, figures::kPanelColour.g, figures::kPanelColour.b,
                   1);
-    DrawCaption(panel, track_.label, track_.subtitle, frame.t, con);
+    int top = panel.bottom + panel.height;
+    if (strip_) {
+      const int h = std::min(StripHeight(viewport.height), panel.height);
+      strip_->Draw(mjrRect{viewport.left, top - h, viewport.width, h}, frame.t, con);
+      top -= h;
+    }
+    const mjrRect text{panel.left, panel.bottom, panel.width, top - panel.bottom};
+    DrawCaption(mjrRect{text.left, top - caption_height_, caption_width_, caption_height_},
+                track_.label, subtitle_, frame.t, con);
     if (!table_.empty())
       table_.Draw(
-          PlaceTable(panel, caption_width_, caption_height_, table_.width(), table_.height()),
+          PlaceTable(text, caption_width_, caption_height_, table_.width(), table_.height()),
           frame.values, con);
   }
   if (viewport.left > 0)  // separator from the viewport on the left

@@ -5,15 +5,20 @@
 
 #include <mujoco/mujoco.h>
 
+#include <memory>
+#include <string>
+
 #include "model/arm_model.h"
 #include "video/clip.h"
 #include "video/overlay.h"
+#include "video/plot_strip.h"
 #include "video/render_context.h"
 
 namespace armbench::video {
 
 // Ghost look: one flat colour (figures::kGhostColour) at this opacity.
-constexpr float kGhostAlpha = 0.45f;
+constexpr float kGhostAlpha = 0.55f;
+constexpr float kGhostEmission = 0.35f;
 
 class TrackView {
  public:
@@ -29,11 +34,16 @@ class TrackView {
   // selected: the 3D scene (arm, ghost) in SceneRect(viewport) and, when overlays are on, the
   // caption and table in the panel under it, so they never cover the arm. No allocation.
   void Draw(int index, mjrRect viewport);
+  // The arm alone (no floor, ghost or overlays), each geom in a flat non-black colour on black,
+  // for tests that measure where the arm is.
+  void DrawArmMask(int index, mjrRect viewport);
   // The part of a viewport the 3D scene gets; the panel under it holds the overlays (left
   // empty when they are off, so the scene is the same either way).
   mjrRect SceneRect(mjrRect viewport) const;
   void set_camera(const mjvCamera& camera) { camera_ = camera; }
   void set_overlays(bool on) { overlays_ = on; }
+  // A plot strip of frames [first, last] between the scene and the panel (kNone: none).
+  void set_strip(StripKind kind, int first, int last);
 
   // Poses d at qpos: mj_kinematics, mj_comPos (for camera/light targets), mj_camlight.
   static void Pose(const mjModel* m, mjData* d, const double* qpos);
@@ -46,8 +56,10 @@ class TrackView {
   mjvOption option_;
   mjvCamera camera_;
   mjvScene scene_;
+  std::string subtitle_;  // the caption's second line: Track::subtitle unless the label has it
   OverlayTable table_;
   int caption_width_ = 0, caption_height_ = 0;  // [px], for placing the table beside it
+  std::unique_ptr<PlotStrip> strip_;            // null: no strip
   bool overlays_ = true;
   int over_limit_column_ = -1;  // table column whose |value| > limit turns red (-1: none)
 };
