@@ -191,7 +191,7 @@ void AddComparison(const std::vector<ControllerRun>& runs, double shown, const F
                    ",2 margins 0.08,0.98,0.06,0.86 spacing 0.09,0.09 title " +
                    GpLabel(scenario + ": every controller, position errors and input torques") +
                    "\nset xlabel \"t [s]\"\n" + Range(shown) +
-                   "set key horizontal width 1 center top noopaque nobox font \",10\"\n";
+                   "set key horizontal maxcols 8 width 1 center top noopaque nobox font \",10\"\n";
   std::vector<std::string> data;
   for (const auto& r : runs) data.push_back(r.label + ".dat");
   for (int j = 0; j < n; ++j) {
@@ -200,6 +200,8 @@ void AddComparison(const std::vector<ControllerRun>& runs, double shown, const F
                              ": position error\"\n"
                        : "set ylabel \"{/Symbol t}_{cmd," + J(j) + "} [N m]\"\nset title \"joint " +
                              J(j) + ": input torque\"\n";
+      // Only the bottom row names the time axis: no label runs into the title under it.
+      gp += j == n - 1 ? "set xlabel \"t [s]\"\n" : "unset xlabel\n";
       if (j == 0)  // the first row's keys: controllers in row 1, tau_max in row 2
         gp += panel == 0 ? "set key at screen 0.5, screen 0.955\n"
                          : "set key at screen 0.5, screen 0.915\n";
