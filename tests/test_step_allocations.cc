@@ -55,6 +55,23 @@ TEST(StepAllocations, EveryObserverOnEr3) {
   EXPECT_EQ(MallocsDuringSteps(doc), 0);
 }
 
+// Every disturbance kind on the ER3: joint torques, a wrench at a site (mj_applyFT), random
+// impacts and an obstacle the flange runs into (the contact part of the ground truth).
+TEST(StepAllocations, EveryDisturbanceKindOnEr3) {
+  json doc = json::parse(R"({"model": "../models/er3.xml", "duration": 0.3, "initial": {"on_reference": true},
+    "reference": {"kind": "sinusoid", "offset": 0.2, "amplitude": [[0.2], [0.2], [0.2], [0.2], [0.2], [0.2]],
+      "frequency_hz": [[0.5], [0.5], [0.5], [0.5], [0.5], [0.5]], "phase": [[0], [1], [2], [3], [4], [5]]},
+    "controller": {"kind": "pd_gravity", "kp": [800, 800, 400, 100, 100, 40], "kd": [40, 40, 20, 5, 5, 2]},
+    "observers": [{"kind": "linear"}, {"kind": "momentum", "use_tau_cmd": true}],
+    "disturbances": [
+      {"kind": "joint_torque", "shape": "half_sine", "joint": "j2", "start": 0.05, "duration": 0.1, "amplitude": 5},
+      {"kind": "joint_torque", "shape": "sinusoid", "joint": "j4", "start": 0.0, "amplitude": 1, "frequency": 3},
+      {"kind": "wrench", "site": "flange", "shape": "pulse", "start": 0.1, "duration": 0.1, "force": [5, 0, 0], "amplitude": 1},
+      {"kind": "impacts", "count": 2, "duration": 0.02, "amplitude": 3, "from": 0.0},
+      {"kind": "obstacle", "geom": "sphere", "pos": [0.45, -0.02, 0.64], "size": [0.05]}]})");
+  EXPECT_EQ(MallocsDuringSteps(doc), 0);
+}
+
 TEST(StepAllocations, CounterSeesAllocations) {  // the test above is not vacuous
   std::vector<double>* volatile escaped;  // volatile: clang may elide an unobserved new/delete
   g_mallocs = 0;

@@ -14,6 +14,7 @@
 #include "runner/batch.h"
 #include "runner/metric_units.h"
 #include "runner/output_dir.h"
+#include "studies/collision/collision_units.h"
 #include "video/clip.h"
 
 namespace armbench {
@@ -130,6 +131,7 @@ ScenarioRun RunOne(Scenario scenario, const RunArgs& a, const VideoPlan& plan, O
     throw RunFailed(out.NameOutputs(sr.result.children[0].failure) + "; no results written");
   sr.result.metrics["invocation"] = InvocationJson(a);  // how this result was made
   sr.result.metrics["units"] = MetricUnits();
+  if (HasCollisionMetrics(sr.result.metrics)) AddCollisionUnits(sr.result.metrics["units"]);
   out.WriteText("metrics.json", sr.result.metrics.dump(2) + "\n");
   if (!sr.result.report.empty())
     out.WriteText("report.txt", InvocationHeader(a) + sr.result.report);

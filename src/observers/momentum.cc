@@ -96,6 +96,11 @@ class MomentumObserver final : public Observer {
 
   const Eigen::VectorXd& TauHat() const override { return tau_hat_; }
   const Eigen::VectorXd& QdHat() const override { return velocity_.velocity(); }
+  // Told tau_cmd, r is the collision-detection residual (r' = K_O (tau_ext - r)); without it r
+  // estimates the whole joint torque and the observer is a total-torque one.
+  const Eigen::VectorXd* ExternalTorqueResidual() const override {
+    return use_tau_cmd_ ? &r_ : nullptr;
+  }
 
  private:
   std::unique_ptr<NominalDynamics> nominal_;

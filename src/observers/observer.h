@@ -29,6 +29,11 @@ class Observer {
   // Current estimates (size n): joint torque tau_hat [N m] and joint velocity qd_hat [rad/s].
   virtual const Eigen::VectorXd& TauHat() const = 0;
   virtual const Eigen::VectorXd& QdHat() const = 0;
+  // What kind of external-torque estimate the observer produces (collision studies):
+  // nullptr (the default) = a total-torque observer, whose external-torque estimate is TauHat()
+  // minus the torque the drive applied over the last period (what ObserverInput::tau_cmd
+  // carries); otherwise its own residual (size n), e.g. the momentum observer told tau_cmd.
+  virtual const Eigen::VectorXd* ExternalTorqueResidual() const { return nullptr; }
 };
 
 struct ObserverInfo {

@@ -11,6 +11,7 @@
 #include "reports/ensemble_reports.h"
 #include "reports/ensemble_studies.h"
 #include "stats/summary.h"
+#include "studies/collision/collision_report.h"
 
 namespace armbench {
 using nlohmann::json;
@@ -124,6 +125,14 @@ std::string EnsembleReport(const Scenario& parent, const std::vector<EnsembleRun
       if (!t.is_null()) m["table2_ensemble"] = t;
       if (parent.sweep.is_null() && !tt.empty())
         text += (single ? "" : "== " + r.spec.label + "\n") + tt;
+    }
+    if (parent.report == "collision") {  // studies/collision/
+      const json* first = nullptr;
+      for (const auto& x : r.metrics)
+        if (!first && x.is_object() && x.contains("collision")) first = &x;
+      if (first)
+        text += (single ? "" : "== " + r.spec.label + "\n") +
+                CollisionEnsembleTable(m["figures"], *first, reps.size());
     }
     if (single)
       for (auto it = m.begin(); it != m.end(); ++it) metrics[it.key()] = it.value();

@@ -14,6 +14,8 @@
 #include "runner/metrics.h"
 #include "scenario/json_path.h"
 #include "scenario/names.h"
+#include "studies/collision/collision_clip.h"
+#include "studies/collision/collision_report.h"
 
 namespace armbench {
 using nlohmann::json;
@@ -108,6 +110,8 @@ void RunChild(const Scenario& parent, const BatchOptions& opt, OutputDir& out, C
     if (!sweep_child || opt.sweep_series)
       WriteTimeseriesCsv(o.record, s.log_every, out.Path(prefix + "timeseries.csv"));
     r.track = std::move(o.track);
+    if (r.track && r.metrics.contains("collision"))
+      MarkDetections(r.metrics["collision"], *r.track);
   } catch (const RunFailed& e) {
     r.failure = e.what();
     r.metrics = nullptr;
@@ -170,6 +174,8 @@ BatchResult RunBatch(const Scenario& s, const BatchOptions& opt, OutputDir& out)
     if (result.metrics.is_null()) result.metrics = json{{"failed", result.children[0].failure}};
     if (s.report == "observer_table2" && result.metrics.contains("table2"))
       result.report = FormatObserverTable2(result.metrics["table2"]);
+    if (s.report == "collision" && result.metrics.contains("collision"))
+      result.report = FormatCollisionTable(result.metrics["collision"], s.name);
     return result;
   }
   json runs = json::object();
@@ -186,6 +192,11 @@ BatchResult RunBatch(const Scenario& s, const BatchOptions& opt, OutputDir& out)
     for (const auto& c : result.children)
       if (c.failure.empty() && c.metrics.contains("table2"))
         result.report += "== " + c.spec.label + "\n" + FormatObserverTable2(c.metrics["table2"]);
+  } else if (s.report == "collision") {
+    for (const auto& c : result.children)
+      if (c.failure.empty() && c.metrics.contains("collision"))
+        result.report += "== " + c.spec.label + "\n" +
+                         FormatCollisionTable(c.metrics["collision"], c.spec.label);
   }
   if (!report.is_null()) result.metrics["report"] = report;
   json resolved = ResolvedScenarioJson(s);

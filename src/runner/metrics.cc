@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "math/synchronization.h"
+#include "studies/collision/collision_metrics.h"
 
 namespace armbench {
 namespace {
@@ -143,6 +144,7 @@ json ComputeMetrics(const PreparedRun& run, const Record& r) {
   }
   m["observers"] = obs;
   if (run.reference->IsSetpoint()) m["setpoint"] = SetpointMetrics(run, r);
+  if (r.layout.tau_ext >= 0) m["collision"] = CollisionMetrics(run, r);  // disturbances only
   return m;
 }
 

@@ -3,7 +3,8 @@
 namespace armbench {
 
 RecordLayout RecordLayout::Make(int n, const std::vector<std::string>& observer_ids,
-                                const std::vector<std::string>& signal_names) {
+                                const std::vector<std::string>& signal_names,
+                                bool external_torque) {
   RecordLayout L;
   L.n = n;
   L.observer_ids = observer_ids;
@@ -27,6 +28,12 @@ RecordLayout RecordLayout::Make(int n, const std::vector<std::string>& observer_
   L.tau_cmd = block("tau_cmd");
   L.e = block("e");
   for (const auto& s : signal_names) L.signal.push_back(block("ctrl." + s));
+  if (external_torque) {
+    L.tau_ext = block("tau_ext");
+    L.contact = static_cast<int>(L.names.size());
+    L.names.push_back("contact");
+    for (const auto& id : observer_ids) L.tau_ext_hat.push_back(block(id + ".tau_ext_hat"));
+  }
   L.cols = static_cast<int>(L.names.size());
   return L;
 }

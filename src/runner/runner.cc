@@ -5,6 +5,7 @@
 
 #include "controllers/registry.h"
 #include "core/error.h"
+#include "disturbances/obstacle_model.h"
 #include "model/friction.h"
 #include "observers/registry.h"
 #include "runner/control_trampoline.h"
@@ -59,7 +60,7 @@ auto MakePlugin(const Info* info, PluginSetup setup, const PluginConfig& c, cons
 PreparedRun PrepareRun(const Scenario& s) {
   PreparedRun run;
   run.scenario = s;
-  run.model = LoadMjcf(s.model, s.file + ": model");
+  run.model = LoadPlantModel(s);  // LoadMjcf(s.model) unless there are obstacles
   run.layout = ResolveArm(run.model.get(), s.file + ": model");
   mjModel* m = run.model.get();
   m->opt.timestep = s.timestep;
@@ -71,6 +72,12 @@ PreparedRun PrepareRun(const Scenario& s) {
   ARMBENCH_DEMAND(rinfo);
   run.reference =
       rinfo->make(s.n, ParseParams(rinfo->params(), s.reference.params, s.n, s.file, "reference"));
+  if (!s.disturbances.empty()) {
+    run.disturbances = DisturbanceSet::Build(s, m);
+    Eigen::VectorXd q0 = s.q0, qd(s.n), qdd(s.n);
+    if (s.start_on_reference) run.reference->Evaluate(0, q0, qd, qdd);
+    CheckObstaclesClear(s, m, q0);
+  }
   EvaluatorCache evaluators;
   const ControllerInfo* cinfo = FindController(s.controller.kind);
   ARMBENCH_DEMAND(cinfo);
@@ -85,7 +92,8 @@ PreparedRun PrepareRun(const Scenario& s) {
     ids.push_back(s.observers[i].id);
   }
   for (auto& [key, evaluator] : evaluators) run.evaluators.push_back(evaluator);
-  run.record_layout = RecordLayout::Make(s.n, ids, run.controller->SignalNames());
+  run.record_layout =
+      RecordLayout::Make(s.n, ids, run.controller->SignalNames(), !s.disturbances.empty());
   CheckRecordFits(s, run.record_layout.cols);  // now with the controller's signals
   run.steps = s.steps;
   return run;
@@ -112,6 +120,8 @@ class RunContext final : public ControlHook {
     tau_applied_.setZero(n_);
     friction_.setZero(n_);
     qd_.setZero(n_);
+    ext_applied_.setZero(n_);
+    ext_.setZero(n_);
     for (int w = 0; w < mjNWARNING; ++w) warnings_[w] = d->warning[w].number;
   }
 
@@ -124,7 +134,7 @@ class RunContext final : public ControlHook {
   void BeginStep(long k) { step_ = k; }
 
   // Called by MuJoCo inside every mj_forward; ticks once per control period, counted in steps.
-  void OnControl(const mjModel*, mjData* d) override {
+  void OnControl(const mjModel* m, mjData* d) override {
     if (step_ != last_seen_step_) {
       last_seen_step_ = step_;
       double* row = record_.Row(step_);
@@ -141,12 +151,14 @@ class RunContext final : public ControlHook {
     for (int j = 0; j < n_; ++j) qd_[j] = d->qvel[j];
     FrictionTorque(s_.friction, qd_, friction_);
     for (int j = 0; j < n_; ++j) d->qfrc_applied[j] = -friction_[j];
+    if (external_) run_.disturbances.Apply(step_ * s_.timestep, m, d, ext_applied_.data());
   }
 
   // After mj_step: record the torque actually applied over the step and check for divergence.
   // Returns false (with `why`) when the run failed.
   bool EndStep(std::string* why) {
     double* row = record_.Row(step_);
+    if (external_) RecordExternalTorque(row);  // before tau_applied_ moves on to this step
     for (int j = 0; j < n_; ++j) tau_applied_[j] = d_->qfrc_actuator[j];
     std::memcpy(row + L_.q_meas, q_meas_.data(), n_ * sizeof(double));
     std::memcpy(row + L_.tau, tau_applied_.data(), n_ * sizeof(double));
@@ -183,6 +195,24 @@ class RunContext final : public ControlHook {
   }
 
  private:
+  // Ground truth tau_ext over this step (applied part + contact part of qfrc_constraint) and
+  // each observer's external-torque estimate: its residual, or tau_hat minus the torque applied
+  // over the last period (tau_applied_ still holds it), the same lag as the Table 2 scoring.
+  void RecordExternalTorque(double* row) {
+    ext_ = ext_applied_;
+    const bool contact = run_.disturbances.AddContactTorque(run_.model.get(), d_, ext_.data());
+    std::memcpy(row + L_.tau_ext, ext_.data(), n_ * sizeof(double));
+    row[L_.contact] = contact ? 1.0 : 0.0;
+    for (size_t i = 0; i < run_.observers.size(); ++i) {
+      const Observer& o = *run_.observers[i];
+      double* out = row + L_.tau_ext_hat[i];
+      if (const Eigen::VectorXd* r = o.ExternalTorqueResidual())
+        std::memcpy(out, r->data(), n_ * sizeof(double));
+      else
+        for (int j = 0; j < n_; ++j) out[j] = o.TauHat()[j] - tau_applied_[j];
+    }
+  }
+
   void Tick(double t) {
     encoder_.Measure(d_->qpos, q_meas_);
     run_.reference->Evaluate(t, q_ref_, qd_ref_, qdd_ref_);
@@ -209,6 +239,8 @@ class RunContext final : public ControlHook {
   EncoderModel encoder_;
   long step_ = 0, last_seen_step_ = -1;
   Eigen::VectorXd q_meas_, q_ref_, qd_ref_, qdd_ref_, tau_cmd_, tau_applied_, friction_, qd_;
+  const bool external_ = L_.tau_ext >= 0;  // the run has disturbances
+  Eigen::VectorXd ext_applied_, ext_;      // applied part / total of the ground truth tau_ext
   int warnings_[mjNWARNING];
 };
 
@@ -223,7 +255,10 @@ void PrepareTrack(const PreparedRun& run, const FrameRequest& req, video::Track&
     run.reference->Evaluate(0, q, qd, qdd);
     track.ghost_qpos.assign(q.data(), q.data() + s.n);
   }
-  if (run.observers.empty()) {
+  if (run.record_layout.tau_ext >= 0 && !run.observers.empty()) {  // external torque
+    track.columns = {"tau_ext [N m]"};
+    for (const auto& o : s.observers) track.columns.push_back(o.id);
+  } else if (run.observers.empty()) {
     track.columns = {"e [rad]", "tau [N m]"};
   } else {
     track.columns = {"tau [N m]"};
@@ -245,7 +280,10 @@ void CaptureFrame(const PreparedRun& run, const double* row, const RecordLayout&
   const size_t cols = f.values.size() / n;
   for (int j = 0; j < n; ++j) {
     double* v = f.values.data() + j * cols;
-    if (run.observers.empty()) {
+    if (L.tau_ext >= 0 && !run.observers.empty()) {
+      v[0] = row[L.tau_ext + j];
+      for (size_t i = 0; i < run.observers.size(); ++i) v[1 + i] = row[L.tau_ext_hat[i] + j];
+    } else if (run.observers.empty()) {
       v[0] = row[L.e + j];
       v[1] = row[L.tau + j];
     } else {

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "controllers/controller.h"
+#include "disturbances/disturbance_set.h"
 #include "model/arm_model.h"
 #include "observers/observer.h"
 #include "references/reference.h"
@@ -34,6 +35,7 @@ struct PreparedRun {
   // The rigid-body evaluators of the plugins' nominal models, one per distinct rigid body
   // (MJCF path, mass scale): plugins with the same one share it (model/nominal_dynamics.h).
   std::vector<std::shared_ptr<RigidBodyEvaluator>> evaluators;
+  DisturbanceSet disturbances;  // resolved and drawn for this run's seed; empty = none
 };
 
 // Throws InputError.

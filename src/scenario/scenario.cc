@@ -272,6 +272,10 @@ void CheckReportShape(const Scenario& s, const std::string& file) {
                      "sweep needs a sweep (sweep.axes); this scenario has " +
                          std::string(single ? "a single run" : "variants") +
                          "; use report none, or controller_study for variants");
+  if (s.report == "collision" && (s.disturbances.empty() || s.observers.empty()))
+    throw InputError(file, "report",
+                     "collision needs disturbances and at least one observer; this scenario has " +
+                         std::string(s.disturbances.empty() ? "no disturbances" : "no observer"));
   if (s.report == "observer_table2" && single) {
     bool linear = false, stsmo = false;
     for (const auto& o : s.observers) linear |= o.kind == "linear", stsmo |= o.kind == "stsmo";
@@ -302,7 +306,10 @@ bool ParseVideoSize(const std::string& text, int* width, int* height) {
 
 long RecordColumnsWithoutSignals(const Scenario& s) {
   // t, q, qd, q_meas, tau, ref, per observer tau_hat and qd_hat, tau_cmd, e (record.h).
-  return 1 + 7L * s.n + 2L * s.n * static_cast<long>(s.observers.size());
+  const long observers = static_cast<long>(s.observers.size());
+  // With disturbances: tau_ext, contact and per observer tau_ext_hat (record.h).
+  const long external = s.disturbances.empty() ? 0 : s.n + 1 + s.n * observers;
+  return 1 + 7L * s.n + 2L * s.n * observers + external;
 }
 
 void CheckRecordFits(const Scenario& s, long columns) {
@@ -466,6 +473,11 @@ Scenario ParseScenario(const json& doc, const std::string& file) {
   s.settle_tolerance = mv.Number("settle_tolerance");
   s.precision_band = mv.Number("precision_band");
   ParseEnsembleAndPair(doc, file, n, s);
+  s.disturbances = ParseDisturbances(doc, file, model.get(), s.steps * s.timestep, s.metrics_from,
+                                     &s.disturbances_resolved);
+  s.detection = ParseDetection(doc, file, n, &s.detection_resolved);
+  if (s.disturbances.empty() && doc.contains("detection"))
+    throw InputError(file, "detection", "expected disturbances to detect; this scenario has none");
   ParamValues vv = ParseParams(SchemaFor("video").fields, Section(doc, "video", file, "video"), n,
                                file, "video");
   s.video.fps = vv.Number("fps");
@@ -698,6 +710,10 @@ json ResolvedScenarioJson(const Scenario& s) {
   j["metrics"] = {{"from", s.metrics_from},
                   {"settle_tolerance", s.settle_tolerance},
                   {"precision_band", s.precision_band}};
+  if (!s.disturbances.empty()) {
+    j["disturbances"] = s.disturbances_resolved;
+    j["detection"] = s.detection_resolved;
+  }
   j["video"] = {{"fps", s.video.fps},
                 {"size", std::to_string(s.video.width) + "x" + std::to_string(s.video.height)},
                 {"camera", s.video.camera}};

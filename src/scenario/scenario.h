@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "disturbances/disturbance_config.h"
 #include "model/friction.h"
 
 namespace armbench {
@@ -83,6 +84,10 @@ struct Scenario {
   std::uint64_t first_seed = 1;
   SetpointDraws setpoint_draws;
   std::string pair_baseline = "linear", pair_proposed = "stsmo";  // observer ids (Table 2)
+  // disturbances / detection (disturbances/disturbance_config.h); empty = a contact-free run
+  std::vector<DisturbanceConfig> disturbances;
+  nlohmann::json disturbances_resolved, detection_resolved;  // as scenario.json records them
+  DetectionConfig detection;
   nlohmann::json variants;  // array or null
   nlohmann::json sweep;     // object or null
   int n = 0;                // joints of the plant model (known after loading it)

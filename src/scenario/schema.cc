@@ -1,6 +1,7 @@
 #include "scenario/schema.h"
 
 #include "core/error.h"
+#include "disturbances/disturbance_schema.h"
 
 namespace armbench {
 
@@ -46,11 +47,12 @@ const std::vector<SchemaSection>& ScenarioSchema() {
             K::kString,
             "none",
             R::kAny,
-            "study report printed after the run: none | observer_table2 | controller_study | sweep",
-            {"none", "observer_table2", "controller_study", "sweep"}},
+            "study report printed after the run: none | observer_table2 | controller_study | sweep "
+            "| collision",
+            {"none", "observer_table2", "controller_study", "sweep", "collision"}},
        },
        {"initial", "plant", "sensors", "reference", "controller", "observers", "log", "metrics",
-        "video", "variants", "sweep", "ensemble", "pair"}},
+        "video", "variants", "sweep", "ensemble", "pair", "disturbances", "detection"}},
       {"initial",
        "initial state of the plant",
        {
@@ -209,6 +211,8 @@ const std::vector<SchemaSection>& ScenarioSchema() {
          {},
          true}},
        {}},
+      DisturbancesSchema(),
+      DetectionSchema(),
   };
   return schema;
 }

@@ -1,0 +1,133 @@
+#include "studies/collision/collision_report.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace armbench {
+namespace {
+
+using json = nlohmann::json;
+
+double Get(const json& j, const char* key) {
+  return j.contains(key) && j.at(key).is_number() ? j.at(key).get<double>() : NAN;
+}
+
+// Largest per-joint maximum and the RMS over joints of the per-joint RMS.
+void ErrorSummary(const json& o, double* mx, double* rms) {
+  *mx = 0;
+  double sq = 0;
+  int n = 0;
+  for (const auto& v : o.at("ext_error_max"))
+    if (v.is_number()) *mx = std::fmax(*mx, v.get<double>());
+  for (const auto& v : o.at("ext_error_rms"))
+    if (v.is_number()) sq += v.get<double>() * v.get<double>(), ++n;
+  *rms = n ? std::sqrt(sq / n) : NAN;
+}
+
+std::string Cell(double v, const char* fmt) {
+  if (!std::isfinite(v)) return "-";
+  char b[48];
+  std::snprintf(b, sizeof(b), fmt, v);
+  return b;
+}
+
+const char* kHeader =
+    "observer        estimate               detected   delay mean/max [ms]   false alarms/min"
+    "   AUC      TPR@FPR=1e-3  isolation   ext err max/RMS [N m]\n";
+
+}  // namespace
+
+std::string FormatCollisionTable(const json& c, const std::string& name) {
+  std::string t;
+  char b[512];
+  std::snprintf(b, sizeof(b),
+                "Collision detection, %s: %d events, %.1f s event-free time (guard %.2g s); one "
+                "seed: a point estimate\n",
+                name.c_str(), c.value("events", 0), Get(c, "event_free_s"), Get(c, "guard_s"));
+  t += b;
+  t += kHeader;
+  for (auto it = c.at("observers").begin(); it != c.at("observers").end(); ++it) {
+    const json& o = it.value();
+    double mx, rms;
+    ErrorSummary(o, &mx, &rms);
+    double tpr = NAN;
+    const json& roc = o.at("roc");
+    for (size_t k = 0; k < roc.at("fpr").size(); ++k)
+      if (roc.at("fpr")[k].get<double>() == 1e-3) tpr = roc.at("tpr")[k].get<double>();
+    std::snprintf(
+        b, sizeof(b), "%-15s %-22s %3d / %-3d  %8s / %-8s   %-18s %-8s %-13s %-11s %s / %s\n",
+        it.key().c_str(), o.at("estimate").get<std::string>().c_str(), o.value("detected", 0),
+        o.value("events_scored", 0), Cell(1e3 * Get(o, "delay_mean_s"), "%.1f").c_str(),
+        Cell(1e3 * Get(o, "delay_max_s"), "%.1f").c_str(),
+        Cell(Get(o, "false_alarms_per_min"), "%.2f").c_str(), Cell(Get(o, "auc"), "%.4f").c_str(),
+        Cell(tpr, "%.3f").c_str(), Cell(Get(o, "isolation_rate"), "%.3f").c_str(),
+        Cell(mx, "%.2f").c_str(), Cell(rms, "%.3f").c_str());
+    t += b;
+  }
+  if (c.at("observers").begin()->value("threshold_from", "") == "quantile")
+    t += "(thresholds from a quantile of each observer's event-free estimate, in-sample: the "
+         "false-alarm rates are equal by construction; compare delay, detection and AUC)\n";
+  t += "thresholds per joint [N m] (" +
+       std::string(c.at("observers").begin()->value("threshold_from", "")) + "):\n";
+  for (auto it = c.at("observers").begin(); it != c.at("observers").end(); ++it) {
+    std::snprintf(b, sizeof(b), "  %-13s", it.key().c_str());
+    t += b;
+    for (const auto& v : it.value().at("threshold"))
+      t += " " + Cell(v.is_number() ? v.get<double>() : NAN, "%.3g");
+    t += "\n";
+  }
+  return t;
+}
+
+std::string CollisionEnsembleTable(const json& figures, const json& first, size_t replicates) {
+  std::string t;
+  char b[512];
+  std::snprintf(b, sizeof(b),
+                "Collision detection over %zu replicates (each its own random impacts): mean "
+                "+- 95 %% half-width over replicates\n",
+                replicates);
+  t += b;
+  t += "observer        detection rate     delay mean [ms]    false alarms/min   AUC"
+       "                isolation          ext err RMS j1..n mean [N m]\n";
+  auto fig = [&](const std::string& path) -> std::string {
+    if (!figures.contains(path)) return "-";
+    const json& f = figures.at(path);
+    const double m = Get(f, "mean");
+    if (!std::isfinite(m)) return "-";
+    const bool ci = f.contains("ci95") && f.at("ci95").is_array();
+    const double half =
+        ci ? 0.5 * (f.at("ci95")[1].get<double>() - f.at("ci95")[0].get<double>()) : NAN;
+    char c[64];
+    if (ci)
+      std::snprintf(c, sizeof(c), "%.4g+-%.2g", m, half);
+    else
+      std::snprintf(c, sizeof(c), "%.4g", m);
+    return c;
+  };
+  auto scaled = [&](const std::string& path, double k) -> std::string {
+    if (!figures.contains(path) || !figures.at(path).at("mean").is_number()) return "-";
+    const json& f = figures.at(path);
+    char c[64];
+    if (f.contains("ci95") && f.at("ci95").is_array())
+      std::snprintf(c, sizeof(c), "%.4g+-%.2g", k * f.at("mean").get<double>(),
+                    k * 0.5 * (f.at("ci95")[1].get<double>() - f.at("ci95")[0].get<double>()));
+    else
+      std::snprintf(c, sizeof(c), "%.4g", k * f.at("mean").get<double>());
+    return c;
+  };
+  const json& obs = first.at("collision").at("observers");
+  for (auto it = obs.begin(); it != obs.end(); ++it) {
+    const std::string p = "collision.observers." + it.key() + ".";
+    std::string err;
+    for (size_t j = 0; j < it.value().at("ext_error_rms").size(); ++j)
+      err += (j ? " " : "") + fig(p + "ext_error_rms[" + std::to_string(j) + "]");
+    std::snprintf(b, sizeof(b), "%-15s %-18s %-18s %-18s %-18s %-18s %s\n", it.key().c_str(),
+                  fig(p + "detection_rate").c_str(), scaled(p + "delay_mean_s", 1e3).c_str(),
+                  fig(p + "false_alarms_per_min").c_str(), fig(p + "auc").c_str(),
+                  fig(p + "isolation_rate").c_str(), err.c_str());
+    t += b;
+  }
+  return t;
+}
+
+}  // namespace armbench

@@ -1,0 +1,16 @@
+// Units of the collision figures (metrics.json "units", runner/metric_units.h). Added to a
+// result only when it holds collision figures, so every other result keeps its units map.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+namespace armbench {
+
+// True when `metrics` (a single run, a batch with runs.*, or an ensemble with figures) holds
+// collision figures.
+bool HasCollisionMetrics(const nlohmann::json& metrics);
+
+// Merges the collision units into `units`.
+void AddCollisionUnits(nlohmann::json& units);
+
+}  // namespace armbench
