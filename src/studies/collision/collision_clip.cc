@@ -29,10 +29,9 @@ void MarkDetections(const nlohmann::json& collision, video::Track& track) {
       first = std::fmin(first, e.at("onset").get<double>() + e.at("delay").get<double>());
   char b[160];
   if (std::isfinite(first))
-    std::snprintf(b, sizeof(b), "; red: %s above threshold (first alarm %.3f s)",
-                  chosen.key().c_str(), first);
+    std::snprintf(b, sizeof(b), "; %s: first alarm at %.3f s", chosen.key().c_str(), first);
   else
-    std::snprintf(b, sizeof(b), "; red: %s above threshold (no alarm)", chosen.key().c_str());
+    std::snprintf(b, sizeof(b), "; %s: no alarm", chosen.key().c_str());
   track.subtitle += b;
 }
 

@@ -1,7 +1,9 @@
 // The clip of a run with disturbances: the overlay table shows tau_ext and each observer's
-// external-torque estimate (runner.cc), and here one observer's column is marked: its values
-// turn red while above its alarm threshold (the video's limit marking), and the subtitle names
-// the first detection instant. The obstacle is part of the model, so it is drawn anyway.
+// external-torque estimate (runner.cc), and here the subtitle names one observer's first alarm
+// instant, and its column gets its alarm thresholds as the track's limit marking (Track::
+// limit_column / limits: drawn red above the threshold where the renderer implements the
+// marking; on this branch src/video/ does not draw it yet). The obstacle is part of the model,
+// so it is drawn anyway.
 #pragma once
 
 #include <nlohmann/json.hpp>

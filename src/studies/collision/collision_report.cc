@@ -82,10 +82,11 @@ std::string FormatCollisionTable(const json& c, const std::string& name) {
 std::string CollisionEnsembleTable(const json& figures, const json& first, size_t replicates) {
   std::string t;
   char b[512];
-  std::snprintf(b, sizeof(b),
-                "Collision detection over %zu replicates (each its own random impacts): mean "
-                "+- 95 %% half-width over replicates\n",
-                replicates);
+  std::snprintf(
+      b, sizeof(b),
+      "Collision detection over %zu replicates (each its own seed: noise and random impacts): mean "
+      "+- 95 %% half-width over replicates\n",
+      replicates);
   t += b;
   t += "observer        detection rate     delay mean [ms]    false alarms/min   AUC"
        "                isolation          ext err RMS j1..n mean [N m]\n";
