@@ -33,10 +33,10 @@ void AddCalibrateOptions(CLI::App* app, CalibrateArgs& a) {
       ->expected(2)
       ->delimiter(',');
   app->add_option("--seeds", a.seeds, "seeds fitted one by one (default 8)")
-      ->check(CLI::Range(1, 10000));
+      ->check(CLI::Range(1, 100000));
   app->add_option("--table-seeds", a.table_seeds,
                   "seeds of Table 2 at the fitted value (default 32; 0 = no table)")
-      ->check(CLI::Range(0, 10000));
+      ->check(CLI::Range(0, 100000));
   app->add_option("--set", a.common.sets, "override a field: PATH=JSON (repeatable)");
   app->add_option("--out", a.common.out,
                   "results directory (default results/calibration/<scenario name>)");

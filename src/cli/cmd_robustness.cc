@@ -17,7 +17,7 @@ void AddRobustnessOptions(CLI::App* app, RobustnessArgs& a) {
                   "observer-study scenario JSON file (a single run)")
       ->required()
       ->expected(1);
-  app->add_option("--seeds", a.seeds, "replicates (default 32)")->check(CLI::Range(2, 10000));
+  app->add_option("--seeds", a.seeds, "replicates (default 32)")->check(CLI::Range(1, 100000));
   app->add_option("--set", a.common.sets, "override a field: PATH=JSON (repeatable)");
   app->add_option("--out", a.common.out,
                   "results directory (default results/robustness/<scenario name>)");

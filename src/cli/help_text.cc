@@ -112,6 +112,11 @@ void TidyHelp(CLI::App* app) {
       {"--against", "GOLDEN.json"},
       {"--write", "GOLDEN.json"},
       {"--about", "WORDS"},
+      {"--parameter", "PATH"},
+      {"--statistic", "rms|max|PATH"},
+      {"--target", "paper|NUMBER"},
+      {"--bracket", "LOW,HIGH"},
+      {"--table-seeds", "N (0-100000)"},
   };
   app->get_formatter()->column_width(30);
   app->get_formatter()->label("SUBCOMMAND", "COMMAND");
