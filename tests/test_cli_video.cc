@@ -124,7 +124,10 @@ INSTANTIATE_TEST_SUITE_P(
                  "--fps 1e-300: expected a frame rate in [0.01, 1000]"},
         BadVideo{"huge_fps", "--video DIR/a.mp4 --fps 1e400", "--fps 1e400: expected a number"},
         BadVideo{"nan_fps", "--video DIR/a.mp4 --fps nan", "--fps nan: expected a number"},
-        BadVideo{"still_on_device", "--frame 0.1 /dev/full", "exists and is not a regular file"}),
+        BadVideo{"still_on_device", "--frame 0.1 /dev/full", "exists and is not a regular file"},
+        BadVideo{"unknown_strip", "--video DIR/a.mp4 --strip speed",
+                 "--strip speed: expected error or torque"},
+        BadVideo{"strip_without_clip", "--strip error", "needs --video or --frame"}),
     [](const ::testing::TestParamInfo<BadVideo>& info) { return std::string(info.param.name); });
 
 }  // namespace

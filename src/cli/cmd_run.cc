@@ -56,7 +56,8 @@ void AddRunOptions(CLI::App* app, RunArgs& a, bool compare) {
                   "write one frame at simulated time T as PNG: --frame T out.png")
       ->expected(2);
   app->add_option("--strip", a.strip,
-                  "clip: plot strip under each tile, error or torque over time with a cursor");
+                  "clip: plot strip under each tile, error or torque over time with a cursor")
+      ->type_name("error|torque");
   app->add_flag("--plots", a.plots,
                 "after the run, draw the figures and report.html (as armbench plot DIR)");
   AddFigureOptions(app, a.figures);
