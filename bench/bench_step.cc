@@ -122,7 +122,7 @@ void BM_ObserverUpdate(benchmark::State& state, const std::string& kind) {
   obs->Reset(q);
   ObserverInput in;
   in.q_meas = &q;
-  in.tau_cmd = &tau;
+  in.tau_applied = &tau;
   long k = 0;
   const double t0 = CpuNs();
   for (auto _ : state) {

@@ -38,9 +38,9 @@ class CountingController final : public Controller {
  public:
   explicit CountingController(std::unique_ptr<Controller> inner) : inner_(std::move(inner)) {}
   void Reset(const Eigen::VectorXd& q0) override { inner_->Reset(q0); }
-  void Update(const ControlInput& in, Eigen::Ref<Eigen::VectorXd> tau) override {
+  UpdateStatus Update(const ControlInput& in, Eigen::Ref<Eigen::VectorXd> tau) override {
     times.push_back(in.t);
-    inner_->Update(in, tau);
+    return inner_->Update(in, tau);
   }
   std::vector<std::string> SignalNames() const override { return inner_->SignalNames(); }
   const Eigen::VectorXd& Signal(int k) const override { return inner_->Signal(k); }
@@ -72,6 +72,47 @@ TEST(Runner, UpdatesOncePerControlTickCountedInSteps) {
     for (int j = 0; j < 3; ++j)
       EXPECT_EQ(out.record.At(k, L.tau_cmd + j), out.record.At(k - 1, L.tau_cmd + j));
   }
+}
+
+// A plugin that cannot go on stops the run at the step where it says so, named in the message.
+class FailingController final : public Controller {
+ public:
+  explicit FailingController(std::unique_ptr<Controller> inner, int fail_at_tick)
+      : inner_(std::move(inner)), fail_at_tick_(fail_at_tick) {}
+  void Reset(const Eigen::VectorXd& q0) override { inner_->Reset(q0); }
+  UpdateStatus Update(const ControlInput& in, Eigen::Ref<Eigen::VectorXd> tau) override {
+    const UpdateStatus inner = inner_->Update(in, tau);
+    return ticks_++ == fail_at_tick_ ? UpdateStatus::Failed("filter state left its range") : inner;
+  }
+  std::vector<std::string> SignalNames() const override { return inner_->SignalNames(); }
+  const Eigen::VectorXd& Signal(int k) const override { return inner_->Signal(k); }
+
+ private:
+  std::unique_ptr<Controller> inner_;
+  int fail_at_tick_, ticks_ = 0;
+};
+
+TEST(Runner, PluginFailureStopsTheRunAtThatStepNamingThePlugin) {
+  PreparedRun run = PrepareRun(ParseScenario(Arm3Setpoint(), kScenarioFile));
+  run.controller = std::make_unique<FailingController>(std::move(run.controller), 7);
+  try {
+    ExecuteRun(run);
+    FAIL() << "expected RunFailed";
+  } catch (const RunFailed& e) {
+    EXPECT_EQ(std::string(e.what()), std::string(kScenarioFile) +
+                                         ": run failed at t = 0.007 s: controller sofpd_s: filter "
+                                         "state left its range");
+  }
+}
+
+// Model and data apart: the plant and the nominal models of every run of one scenario are
+// compiled once and shared; each run steps its own mjData, with the same numbers.
+TEST(Runner, RunsOfOneScenarioShareOneCompiledModel) {
+  const Scenario s = ParseScenario(Arm3Setpoint(), kScenarioFile);
+  PreparedRun a = PrepareRun(s), b = PrepareRun(s);
+  EXPECT_EQ(a.model.get(), b.model.get());
+  EXPECT_EQ(s.models->Compilations(), 1);  // arm3.xml, for the plant and the controller's model
+  EXPECT_EQ(ExecuteRun(a).record.data, ExecuteRun(b).record.data);
 }
 
 TEST(Runner, ExtraForwardCallsDoNotChangeResults) {

@@ -85,7 +85,6 @@ TEST(NominalDynamics, RepeatedQueriesAtOneStateComputeOnce) {
   dyn.FreeAcceleration(q, qd, out, &M);
   dyn.MassMatrix(q, M);
   dyn.Bias(q, qd, out);
-  dyn.SolveM(qd, out);
   dyn.FreeAcceleration(q, qd, out, &M);
   const EvaluationCounts& c = dyn.counts();
   EXPECT_EQ(c.positions, 1);
@@ -128,7 +127,7 @@ TEST(NominalDynamics, EveryObserverEvaluatesItsModelOncePerTick) {
       const EvaluationCounts before = nominal->counts();
       ObserverInput in;
       in.q_meas = &q;
-      in.tau_cmd = &tau;
+      in.tau_applied = &tau;
       const long ticks = 50;
       for (long k = 1; k <= ticks; ++k) {
         in.t = k * 1e-3;

@@ -4,7 +4,7 @@
 //
 // Simulation and one-sample alignment. Sample k: d->ctrl = tau(t_k) is held over the step
 // t_k -> t_{k+1} (mj_step, Euler, Ts = 1 ms); the observer then gets q_meas = d->qpos = q(t_{k+1})
-// and tau_cmd = tau(t_k) (the torque "commanded over the last period"), and its outputs are
+// and tau_applied = tau(t_k) (the torque applied over the last period), and its outputs are
 // compared with tau(t_k) and with the true velocity d->qvel = v(t_{k+1}). MuJoCo's Euler is
 // semi-implicit (v_{k+1} = v_k + Ts a_k, q_{k+1} = q_k + Ts v_{k+1}) while the observers are
 // explicit Euler, so a tracking estimate sits up to one or two samples ahead or behind; this
@@ -138,7 +138,7 @@ Trace Simulate(const std::string& xml, const std::string& kind, const nlohmann::
     ObserverInput in;
     in.t = (k + 1) * kTs;
     in.q_meas = &q;
-    in.tau_cmd = &tau;
+    in.tau_applied = &tau;
     obs->Update(in);
     truth.MassMatrix(q, M);
     truth.Bias(q, vel, bias_f);

@@ -354,7 +354,7 @@ TEST(MomentumObserver, StepsMatchHandComputed) {
       tau_cmd[0] = cmds[k];
       ObserverInput in;
       in.q_meas = &q;
-      in.tau_cmd = &tau_cmd;
+      in.tau_applied = &tau_cmd;
       obs->Update(in);
       v += beta * ((meas[k] - q_prev) / kTs - v);
       q_prev = meas[k];
@@ -459,7 +459,7 @@ TEST(MomentumObserver, TwoDofStepsMatchCoupledReference) {
       tau_cmd << 1.0 + s, -0.5 * s;
       ObserverInput in;
       in.q_meas = &q;
-      in.tau_cmd = &tau_cmd;
+      in.tau_applied = &tau_cmd;
       obs->Update(in);
       v += beta * ((q - q_prev) / kTs - v);
       q_prev = q;
@@ -495,7 +495,7 @@ TEST(Observers, UpdateDoesNotAllocate) {
       obs->Reset(q);
       ObserverInput in;
       in.q_meas = &q;
-      in.tau_cmd = &tau_cmd;
+      in.tau_applied = &tau_cmd;
       obs->Update(in);  // warm-up outside the counted region
       g_mallocs = 0;
       g_count_mallocs = true;

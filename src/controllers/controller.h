@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "plugins/plugin_setup.h"
+#include "plugins/update_status.h"
 
 namespace armbench {
 
@@ -26,8 +27,9 @@ class Controller {
   // Called once before the first tick with the first measurement. May allocate.
   virtual void Reset(const Eigen::VectorXd& q_meas0) = 0;
   // One control tick: write the commanded joint torque. Real-time safe: no allocation, no
-  // throw, no I/O. tau has size n.
-  virtual void Update(const ControlInput& in, Eigen::Ref<Eigen::VectorXd> tau) = 0;
+  // throw, no I/O. tau has size n. A Failed status stops the run after this step (the torque
+  // written is still applied for it).
+  virtual UpdateStatus Update(const ControlInput& in, Eigen::Ref<Eigen::VectorXd> tau) = 0;
   // Extra per-joint signals logged as columns "<name><j>" (e.g. "v", "eps", "E"). Fixed at
   // construction; Signal(k) returns the current value of signal k (size n).
   virtual std::vector<std::string> SignalNames() const { return {}; }

@@ -57,7 +57,7 @@ void OutputFeedbackPd::SetFilterState(const Eigen::VectorXd& qc) {
   qc_ = qc;
 }
 
-void OutputFeedbackPd::Update(const ControlInput& in, Eigen::Ref<Eigen::VectorXd> tau) {
+UpdateStatus OutputFeedbackPd::Update(const ControlInput& in, Eigen::Ref<Eigen::VectorXd> tau) {
   const Eigen::VectorXd& q = *in.q_meas;
   const Eigen::VectorXd& q_d = *in.q_ref;  // constant set-point: regulation, not tracking
   const Eigen::Index n = q.size();
@@ -79,6 +79,7 @@ void OutputFeedbackPd::Update(const ControlInput& in, Eigen::Ref<Eigen::VectorXd
   // Explicit Euler step of eq. (18) (or (38)/(41)/(43)) with the v of this tick:
   // q_c,k+1 = q_c,k - dt A Phi(q_c,k + B q_k).
   for (Eigen::Index i = 0; i < n; ++i) qc_[i] -= dt_ * law_.A[i] * Phi(v_[i]);
+  return UpdateStatus::Ok();
 }
 
 std::vector<std::string> OutputFeedbackPd::SignalNames() const { return signal_names_; }

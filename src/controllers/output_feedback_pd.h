@@ -66,7 +66,7 @@ class OutputFeedbackPd final : public Controller {
   OutputFeedbackPd(PluginSetup setup, OutputFeedbackPdLaw law);
 
   void Reset(const Eigen::VectorXd& q_meas0) override;
-  void Update(const ControlInput& in, Eigen::Ref<Eigen::VectorXd> tau) override;
+  UpdateStatus Update(const ControlInput& in, Eigen::Ref<Eigen::VectorXd> tau) override;
   // "v" always; "eps" if synchronized; "E" whenever n >= 2 (the paper plots the
   // synchronization error of the unsynchronized laws too, Fig. 5 and 9).
   std::vector<std::string> SignalNames() const override;

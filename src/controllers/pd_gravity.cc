@@ -28,7 +28,7 @@ class PdGravity final : public Controller {
 
   void Reset(const Eigen::VectorXd& q0) override { velocity_.Reset(q0); }
 
-  void Update(const ControlInput& in, Eigen::Ref<Eigen::VectorXd> tau) override {
+  UpdateStatus Update(const ControlInput& in, Eigen::Ref<Eigen::VectorXd> tau) override {
     const Eigen::VectorXd& q = *in.q_meas;
     const Eigen::VectorXd& v = velocity_.Update(q);
     if (feedforward_) {
@@ -41,6 +41,7 @@ class PdGravity final : public Controller {
       nominal_->Gravity(q, model_tau_);
     }
     tau = model_tau_ - kp_.cwiseProduct(q - *in.q_ref) - kd_.cwiseProduct(v - *in.qd_ref);
+    return UpdateStatus::Ok();
   }
 
   std::vector<std::string> SignalNames() const override { return {"v"}; }

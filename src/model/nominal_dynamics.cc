@@ -17,13 +17,10 @@ NominalDynamics::NominalDynamics(std::shared_ptr<RigidBodyEvaluator> rigid_body,
                   friction_.offset.size() == n_);
   zero_.setZero(n_);
   work_.setZero(n_);
-  work2_.setZero(n_);
-  last_q_.setZero(n_);
 }
 
 void NominalDynamics::AtPosition(const Eigen::Ref<const Eigen::VectorXd>& q) {
   ARMBENCH_DEMAND(q.size() == n_);
-  if (q.data() != last_q_.data()) last_q_ = q;
   if (rigid_body_->AtPosition(q.data())) ++counts_.positions;
 }
 
@@ -93,17 +90,6 @@ void NominalDynamics::FreeAcceleration(const Eigen::Ref<const Eigen::VectorXd>& 
     ARMBENCH_DEMAND(M_out->rows() == n_ && M_out->cols() == n_);
     mj_fullM(model(), M_out->data(), d->qM);
   }
-}
-
-void NominalDynamics::SolveM(const Eigen::Ref<const Eigen::VectorXd>& y,
-                             Eigen::Ref<Eigen::VectorXd> out) {
-  ARMBENCH_DEMAND(y.size() == n_ && out.size() == n_);
-  // Another plugin sharing the evaluator may have moved it since: back to this one's q
-  // (free when it did not).
-  AtPosition(last_q_);
-  EnsureFactor();
-  work2_ = y;
-  rigid_body_->SolveM(work2_.data(), out.data());
 }
 
 }  // namespace armbench

@@ -51,10 +51,6 @@ class NominalDynamics {
   void FreeAcceleration(const Eigen::Ref<const Eigen::VectorXd>& q,
                         const Eigen::Ref<const Eigen::VectorXd>& qd,
                         Eigen::Ref<Eigen::VectorXd> acc, Eigen::MatrixXd* M_out = nullptr);
-  // out = M(q)^-1 y using MuJoCo's sparse factorisation, at the q of the last call to
-  // MassMatrix / FreeAcceleration (factorised on first use at that q).
-  void SolveM(const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Ref<Eigen::VectorXd> out);
-
   // The rigid-body stages this object's queries actually computed (a stage served by the
   // evaluator's cache, e.g. one another plugin computed at the same state, is not counted).
   // Tests divide by the number of ticks: at most one evaluation per state and tick.
@@ -70,7 +66,7 @@ class NominalDynamics {
   std::shared_ptr<RigidBodyEvaluator> rigid_body_;
   FrictionParams friction_;
   int n_;
-  Eigen::VectorXd zero_, work_, work2_, last_q_;  // last_q_: the q SolveM factorises at
+  Eigen::VectorXd zero_, work_;
   EvaluationCounts counts_;
 };
 

@@ -3,17 +3,15 @@
 #include <cstring>
 
 #include "core/error.h"
+#include "model/model_cache.h"
 
 namespace armbench {
 namespace {
 
-MjModelPtr DynamicsOnly(MjModelPtr m) {
+std::shared_ptr<const mjModel> DynamicsOnly(MjModelPtr m) {
   ARMBENCH_DEMAND(m);
-  // Sizes only: mj_makeData below allocates no geom/site arrays; mj_deleteModel frees the
-  // model's one buffer whatever the counts say.
-  m->ngeom = 0;
-  m->nsite = 0;
-  return m;
+  StripToDynamics(m.get());
+  return std::shared_ptr<const mjModel>(std::move(m));
 }
 
 bool SameState(const double* a, const double* b, int n) {
@@ -23,7 +21,12 @@ bool SameState(const double* a, const double* b, int n) {
 }  // namespace
 
 RigidBodyEvaluator::RigidBodyEvaluator(MjModelPtr model)
-    : model_(DynamicsOnly(std::move(model))), data_(mj_makeData(model_.get())) {
+    : RigidBodyEvaluator(DynamicsOnly(std::move(model))) {}
+
+RigidBodyEvaluator::RigidBodyEvaluator(std::shared_ptr<const mjModel> dynamics_only_model)
+    : model_(std::move(dynamics_only_model)) {
+  ARMBENCH_DEMAND(model_ && model_->ngeom == 0 && model_->nsite == 0);
+  data_.reset(mj_makeData(model_.get()));
   ARMBENCH_DEMAND(data_);
   n_ = model_->nv;
   ARMBENCH_DEMAND(model_->nq == n_);

@@ -12,7 +12,7 @@
 // one it was computed at, so a cached answer is the very same number the computation would
 // give: results do not depend on the caching. Never mj_forward (it would run mjcb_control).
 //
-// The scratch model is a dynamics-only copy: its geoms and sites are dropped (ngeom = nsite =
+// The model is a dynamics-only copy: its geoms and sites are dropped (ngeom = nsite =
 // 0) because none of the stages above reads them while mj_kinematics would place each one in
 // the world frame at every call. Body masses and inertias were fixed by the compiler, so
 // dropping geoms afterwards changes no number (tests/test_nominal_dynamics.cc compares M and
@@ -22,6 +22,8 @@
 #pragma once
 
 #include <mujoco/mujoco.h>
+
+#include <memory>
 
 #include "model/arm_model.h"
 
@@ -39,6 +41,9 @@ class RigidBodyEvaluator {
  public:
   // Takes a model nobody else uses (it is stripped of geoms and sites). nq == nv required.
   explicit RigidBodyEvaluator(MjModelPtr model);
+  // Shares a dynamics-only model (ModelCache, variant dynamics_only): only the scratch mjData
+  // is this evaluator's own.
+  explicit RigidBodyEvaluator(std::shared_ptr<const mjModel> dynamics_only_model);
   RigidBodyEvaluator(const RigidBodyEvaluator&) = delete;
   RigidBodyEvaluator& operator=(const RigidBodyEvaluator&) = delete;
 
@@ -59,7 +64,7 @@ class RigidBodyEvaluator {
   const EvaluationCounts& counts() const { return counts_; }
 
  private:
-  MjModelPtr model_;
+  std::shared_ptr<const mjModel> model_;
   MjDataPtr data_;
   int n_;
   bool position_ = false, inertia_ = false, factor_ = false, velocity_ = false, bias_ = false;

@@ -6,9 +6,10 @@
 // with time constant 1/K_O.
 //   use_tau_cmd = false: tau_known = 0, r estimates the whole joint torque, tau_hat = r (the
 //     fair comparison with stsmo/linear, which see the angles only).
-//   use_tau_cmd = true: tau_known = tau_cmd (ObserverInput::tau_cmd, the torque commanded over
-//     the last period), r estimates tau - tau_cmd (the collision-detection residual),
-//     tau_hat = tau_cmd + r.
+//   use_tau_cmd = true: tau_known = ObserverInput::tau_applied (the actuator torque applied over
+//     the last period, after clamping: what the drive's current loop knows; the parameter keeps
+//     its historical name), r estimates the rest (friction, contact: the collision-detection
+//     residual), tau_hat = tau_applied + r.
 // Velocity: the observer has no tachometer. qd is the finite difference of the measured angle
 // through a first-order low-pass (as in controllers/pd_gravity.cc, backward Euler):
 //   v_k = v_{k-1} + beta ((q_k - q_{k-1}) / Ts - v_{k-1}),  beta = Ts w / (1 + Ts w),
@@ -74,10 +75,10 @@ class MomentumObserver final : public Observer {
     tau_hat_.setZero();
   }
 
-  void Update(const ObserverInput& in) override {
+  UpdateStatus Update(const ObserverInput& in) override {
     const Eigen::VectorXd& q = *in.q_meas;
     ARMBENCH_DEMAND(q.size() == p0_.size());
-    ARMBENCH_DEMAND(!use_tau_cmd_ || (in.tau_cmd && in.tau_cmd->size() == q.size()));
+    ARMBENCH_DEMAND(!use_tau_cmd_ || (in.tau_applied && in.tau_applied->size() == q.size()));
     const Eigen::VectorXd& v_ = velocity_.Update(q);
     nominal_->MassMatrix(q, M_);
     p_.noalias() = M_ * v_;
@@ -87,11 +88,12 @@ class MomentumObserver final : public Observer {
     nominal_->Bias(q, v_, bias_);
     nominal_->Friction(v_, friction_);
     integral_ += dt_ * (mdot_v_ - bias_ - friction_ + r_);
-    if (use_tau_cmd_) integral_ += dt_ * (*in.tau_cmd);
+    if (use_tau_cmd_) integral_ += dt_ * (*in.tau_applied);
     r_ = k_o_.cwiseProduct(p_ - p0_ - integral_);
     M_prev_ = M_;
     tau_hat_ = r_;
-    if (use_tau_cmd_) tau_hat_ += *in.tau_cmd;
+    if (use_tau_cmd_) tau_hat_ += *in.tau_applied;
+    return UpdateStatus::Ok();
   }
 
   const Eigen::VectorXd& TauHat() const override { return tau_hat_; }
@@ -114,8 +116,8 @@ std::vector<ParamSpec> Params() {
       {"velocity_cutoff_hz", ParamKind::kNumber, 50.0, ParamRule::kPositive,
        "cut-off of the low-pass on the finite-difference velocity [Hz]"},
       {"use_tau_cmd", ParamKind::kBool, false, ParamRule::kAny,
-       "false: estimate the whole joint torque from angles only; true: estimate tau - tau_cmd "
-       "and report tau_cmd + r"},
+       "false: estimate the whole joint torque from angles only; true: also read the actuator "
+       "torque applied (after clamping), estimate the rest and report applied + r"},
   };
 }
 

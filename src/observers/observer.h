@@ -1,6 +1,7 @@
 // The torque-observer plugin interface. An observer sees the measured joint angles and the
-// torque commanded over the last control period (as a real drive knows from its current loop),
-// never the true velocity or the true torque. Called exactly once per control tick.
+// torque the actuators applied over the last control period, after clamping at their limits
+// (as a real drive knows from its current loop), never the true velocity or the true joint
+// torque (which includes friction and contact). Called exactly once per control tick.
 #pragma once
 
 #include <Eigen/Core>
@@ -9,13 +10,15 @@
 #include <vector>
 
 #include "plugins/plugin_setup.h"
+#include "plugins/update_status.h"
 
 namespace armbench {
 
 struct ObserverInput {
-  double t = 0;                              // time of this tick [s]
-  const Eigen::VectorXd* q_meas = nullptr;   // measured joint angles [rad]
-  const Eigen::VectorXd* tau_cmd = nullptr;  // torque commanded over the last period [N m]
+  double t = 0;                             // time of this tick [s]
+  const Eigen::VectorXd* q_meas = nullptr;  // measured joint angles [rad]
+  // Actuator torque applied over the last period, after clamping at the limits [N m].
+  const Eigen::VectorXd* tau_applied = nullptr;
 };
 
 class Observer {
@@ -24,8 +27,8 @@ class Observer {
   // Called once before the first tick with the first measurement. May allocate.
   virtual void Reset(const Eigen::VectorXd& q_meas0) = 0;
   // One sample: advance the observer by one control period. Real-time safe: no allocation,
-  // no throw, no I/O.
-  virtual void Update(const ObserverInput& in) = 0;
+  // no throw, no I/O. A Failed status stops the run after this step.
+  virtual UpdateStatus Update(const ObserverInput& in) = 0;
   // Current estimates (size n): joint torque tau_hat [N m] and joint velocity qd_hat [rad/s].
   virtual const Eigen::VectorXd& TauHat() const = 0;
   virtual const Eigen::VectorXd& QdHat() const = 0;

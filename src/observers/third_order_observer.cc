@@ -48,7 +48,7 @@ void ThirdOrderObserver::Reset(const Eigen::VectorXd& q_meas0) {
   tau_hat_.setZero();
 }
 
-void ThirdOrderObserver::Update(const ObserverInput& in) {
+UpdateStatus ThirdOrderObserver::Update(const ObserverInput& in) {
   const Eigen::VectorXd& q = *in.q_meas;  // theta1 of eq. (3)
   ARMBENCH_DEMAND(q.size() == theta1_.size());
   const double N = gains_.n_sat;
@@ -71,6 +71,7 @@ void ThirdOrderObserver::Update(const ObserverInput& in) {
     theta3_[i] += dt_ * (gains_.k3[i] * phi3);
   }
   tau_hat_.noalias() = M_ * theta3_;  // tau = M(theta1) theta3, M at sat_N(th1~_k)
+  return UpdateStatus::Ok();
 }
 
 }  // namespace armbench

@@ -62,7 +62,7 @@ class ThirdOrderObserver final : public Observer {
   ThirdOrderObserver(PluginSetup setup, Injection injection, ThirdOrderGains gains);
 
   void Reset(const Eigen::VectorXd& q_meas0) override;
-  void Update(const ObserverInput& in) override;
+  UpdateStatus Update(const ObserverInput& in) override;
   const Eigen::VectorXd& TauHat() const override { return tau_hat_; }
   const Eigen::VectorXd& QdHat() const override { return theta2_; }
 

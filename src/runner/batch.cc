@@ -22,9 +22,9 @@ std::vector<ChildSpec> ExpandChildren(const Scenario& s) {
   std::vector<ChildSpec> children;
   if (!s.variants.is_null()) {
     for (const auto& v : s.variants)
-      children.push_back({v["name"].get<std::string>(), v["set"], nullptr});
+      children.push_back({v["name"].get<std::string>(), v["set"], nullptr, nullptr});
   } else if (!s.sweep.is_null()) {
-    children.push_back({"", json::object(), json::object()});
+    children.push_back({"", json::object(), json::object(), nullptr});
     for (const auto& axis : s.sweep["axes"]) {
       std::vector<ChildSpec> next;
       for (const auto& c : children) {
@@ -43,7 +43,7 @@ std::vector<ChildSpec> ExpandChildren(const Scenario& s) {
       children = std::move(next);
     }
   } else {
-    children.push_back({"", json::object(), nullptr});
+    children.push_back({"", json::object(), nullptr, nullptr});
   }
   std::set<std::string> labels;
   for (const auto& c : children) {
@@ -54,12 +54,14 @@ std::vector<ChildSpec> ExpandChildren(const Scenario& s) {
                            "\"; give the axes distinct labels");
     CheckName(c.label, s.file, "sweep (combination " + c.label + ")", kMaxScenarioNameLength);
   }
-  for (const auto& c : children) ChildScenario(s, c);  // validate every child before running any
+  for (auto& c : children)  // validate every child before running any
+    if (!c.label.empty()) c.scenario = std::make_shared<const Scenario>(ChildScenario(s, c));
   return children;
 }
 
 Scenario ChildScenario(const Scenario& parent, const ChildSpec& child) {
   if (child.label.empty()) return parent;
+  if (child.scenario) return *child.scenario;
   json doc = parent.raw;
   doc.erase("variants");
   doc.erase("sweep");
@@ -81,7 +83,7 @@ Scenario ChildScenario(const Scenario& parent, const ChildSpec& child) {
           doc["reference"].value("kind", json("")) == "setpoint"))
       throw InputError(parent.file, "report",
                        "controller_study needs a setpoint reference in every variant");
-    Scenario s = ParseScenario(doc, parent.file);
+    Scenario s = ParseScenario(doc, parent.file, parent.models);
     // metrics.json keeps the name it had before child names became one path component, so
     // the pinned results (results/golden) stay byte-identical.
     s.metrics_name = base_name + "/" + child.label;

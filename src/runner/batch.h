@@ -21,11 +21,14 @@ struct ChildSpec {
   std::string label;           // output subdirectory; "" for a single run
   nlohmann::json overrides;    // {PATH: value}
   nlohmann::json axis_values;  // sweep: {axis name: label}; variants: null
+  // The child scenario, parsed once by ExpandChildren (null for the single run: the parent).
+  std::shared_ptr<const Scenario> scenario;
 };
 
-// Expands variants/sweep (one empty-label child when neither is present) and validates each
-// child scenario. Throws InputError naming the variant or combination.
+// Expands variants/sweep (one empty-label child when neither is present) and parses and
+// validates each child scenario once. Throws InputError naming the variant or combination.
 std::vector<ChildSpec> ExpandChildren(const Scenario& s);
+// The child's scenario: the one ExpandChildren parsed, else parsed now.
 Scenario ChildScenario(const Scenario& parent, const ChildSpec& child);
 
 struct ChildResult {

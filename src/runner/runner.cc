@@ -11,6 +11,14 @@
 #include "runner/encoder_model.h"
 
 namespace armbench {
+namespace {
+
+// The scenario's model cache; a Scenario built by hand (tests) gets one of its own.
+std::shared_ptr<ModelCache> ModelsOf(const Scenario& s) {
+  return s.models ? s.models : std::make_shared<ModelCache>();
+}
+
+}  // namespace
 
 std::unique_ptr<NominalDynamics> BuildNominal(const NominalConfig& c, const Scenario& s) {
   EvaluatorCache private_cache;
@@ -22,9 +30,11 @@ std::unique_ptr<NominalDynamics> BuildNominal(const NominalConfig& c, const Scen
   const std::string path = c.model.empty() ? s.model : c.model;
   std::shared_ptr<RigidBodyEvaluator>& rigid_body = cache[{path, c.mass_scale}];
   if (!rigid_body) {
-    MjModelPtr m = LoadMjcf(path, s.file + ": nominal model");
-    if (c.mass_scale != 1.0) ScaleLinkMasses(m.get(), c.mass_scale);
-    rigid_body = std::make_shared<RigidBodyEvaluator>(std::move(m));
+    ModelVariant variant;
+    variant.mass_scale = c.mass_scale;
+    variant.dynamics_only = true;
+    rigid_body = std::make_shared<RigidBodyEvaluator>(
+        ModelsOf(s)->Get(path, s.file + ": nominal model", variant));
   }
   FrictionParams f = (c.friction ? *c.friction : s.friction).Scaled(c.friction_scale);
   return std::make_unique<NominalDynamics>(rigid_body, std::move(f));
@@ -59,14 +69,15 @@ auto MakePlugin(const Info* info, PluginSetup setup, const PluginConfig& c, cons
 PreparedRun PrepareRun(const Scenario& s) {
   PreparedRun run;
   run.scenario = s;
-  run.model = LoadMjcf(s.model, s.file + ": model");
-  run.layout = ResolveArm(run.model.get(), s.file + ": model");
-  mjModel* m = run.model.get();
-  m->opt.timestep = s.timestep;
-  m->opt.integrator = s.integrator == "implicit" ? mjINT_IMPLICIT : mjINT_EULER;
-  if (s.torque_limit == "ignore") {
-    for (int a = 0; a < m->nu; ++a) m->actuator_ctrllimited[a] = m->actuator_forcelimited[a] = 0;
-  }
+  run.scenario.models = ModelsOf(s);
+  ModelCache& models = *run.scenario.models;
+  // The layout as the MJCF declares it (tau_max even when the limits are ignored).
+  run.layout = ResolveArm(models.Get(s.model, s.file + ": model").get(), s.file + ": model");
+  ModelVariant plant;
+  plant.timestep = s.timestep;
+  plant.integrator = s.integrator == "implicit" ? mjINT_IMPLICIT : mjINT_EULER;
+  plant.ignore_limits = s.torque_limit == "ignore";
+  run.model = models.Get(s.model, s.file + ": model", plant);
   const ReferenceInfo* rinfo = FindReference(s.reference.kind);
   ARMBENCH_DEMAND(rinfo);
   run.reference =
@@ -146,6 +157,10 @@ class RunContext final : public ControlHook {
   // After mj_step: record the torque actually applied over the step and check for divergence.
   // Returns false (with `why`) when the run failed.
   bool EndStep(std::string* why) {
+    if (failure_) {  // a plugin's Update() said it cannot go on: stop at this step
+      *why = FailedPlugin() + ": " + failure_;
+      return false;
+    }
     double* row = record_.Row(step_);
     for (int j = 0; j < n_; ++j) tau_applied_[j] = d_->qfrc_actuator[j];
     std::memcpy(row + L_.q_meas, q_meas_.data(), n_ * sizeof(double));
@@ -195,9 +210,20 @@ class RunContext final : public ControlHook {
     ObserverInput oin;
     oin.t = t;
     oin.q_meas = &q_meas_;
-    oin.tau_cmd = &tau_applied_;  // what the drive delivered over the last period
-    for (auto& o : run_.observers) o->Update(oin);
-    run_.controller->Update(cin, tau_cmd_);
+    oin.tau_applied = &tau_applied_;  // what the drive delivered over the last period
+    for (size_t i = 0; i < run_.observers.size(); ++i) {
+      const UpdateStatus status = run_.observers[i]->Update(oin);
+      if (!status.ok() && !failure_) failure_ = status.why(), failed_observer_ = static_cast<int>(i);
+    }
+    const UpdateStatus status = run_.controller->Update(cin, tau_cmd_);
+    if (!status.ok() && !failure_) failure_ = status.why(), failed_observer_ = -1;
+  }
+
+  // The plugin that failed this step, as the message names it ("controller sofpd_s",
+  // "observer stsmo"); only called on the failure path.
+  std::string FailedPlugin() const {
+    if (failed_observer_ < 0) return "controller " + s_.controller.kind;
+    return "observer " + s_.observers[failed_observer_].id;
   }
 
   PreparedRun& run_;
@@ -210,6 +236,8 @@ class RunContext final : public ControlHook {
   long step_ = 0, last_seen_step_ = -1;
   Eigen::VectorXd q_meas_, q_ref_, qd_ref_, qdd_ref_, tau_cmd_, tau_applied_, friction_, qd_;
   int warnings_[mjNWARNING];
+  const char* failure_ = nullptr;  // UpdateStatus::why() of the first plugin that failed
+  int failed_observer_ = -1;       // its observer index; -1 = the controller
 };
 
 void PrepareTrack(const PreparedRun& run, const FrameRequest& req, video::Track& track,

@@ -24,7 +24,9 @@ namespace armbench {
 
 struct PreparedRun {
   Scenario scenario;
-  MjModelPtr model;  // the plant, with the scenario's timestep, integrator and limits applied
+  // The plant, with the scenario's timestep, integrator and limits applied; shared read-only
+  // with every run of the same plant (Scenario::models). The run's mjData is ExecuteRun's.
+  std::shared_ptr<const mjModel> model;
   ArmLayout layout;  // as the MJCF declares it (tau_max even when limits are ignored)
   std::unique_ptr<Reference> reference;
   std::unique_ptr<Controller> controller;

@@ -18,6 +18,7 @@
 #include "model/arm_model.h"
 #include "observers/registry.h"
 #include "references/reference.h"
+#include "scenario/field_archives.h"
 #include "scenario/json_path.h"
 #include "scenario/json_text.h"
 #include "scenario/model_files.h"
@@ -45,28 +46,28 @@ std::string ResolvePath(const std::string& file, const std::string& rel) {
   return fs::absolute(p).lexically_normal().string();
 }
 
-FrictionParams ParseFriction(const json& obj, int n, const std::string& file,
-                             const std::string& path, const std::string& section) {
-  ParamValues v = ParseParams(SchemaFor(section).fields, obj, n, file, path);
-  return {v.Vector("coulomb"), v.Vector("viscous"), v.Vector("offset")};
+// Validates the object of schema section `section` (at document path `path`) and copies its
+// fields into `object` (a struct with a Serialize list).
+template <class T>
+void ParseSection(T* object, const std::string& section, const json& obj, int n,
+                  const std::string& file, const std::string& path,
+                  const std::vector<std::string>& ignore_keys = {}) {
+  ReadSection(object, section,
+              ParseParams(SchemaFor(section).fields, obj, n, file, path, ignore_keys));
 }
 
 NominalConfig ParseNominal(const json& owner, int n, const std::string& file,
-                           const std::string& path) {
+                           const std::string& path, ModelCache& models) {
   NominalConfig c;
   json obj = Section(owner, "nominal", file, path + ".nominal");
-  ParamValues v =
-      ParseParams(SchemaFor("nominal").fields, obj, n, file, path + ".nominal", {"friction"});
-  const std::string model = v.String("model");
-  c.model = model.empty() ? "" : ResolvePath(file, model);
-  c.mass_scale = v.Number("mass_scale");
-  c.friction_scale = v.Number("friction_scale");
+  ParseSection(&c, "nominal", obj, n, file, path + ".nominal", {"friction"});
+  if (!c.model.empty()) c.model = ResolvePath(file, c.model);
   if (obj.contains("friction"))
-    c.friction = ParseFriction(Section(obj, "friction", file, path + ".nominal.friction"), n, file,
-                               path + ".nominal.friction", "nominal.friction");
+    ParseSection(&c, "nominal.friction", Section(obj, "friction", file, path + ".nominal.friction"),
+                 n, file, path + ".nominal.friction");
   if (!c.model.empty()) {  // the nominal model must be loadable and the same shape as the plant
-    MjModelPtr m = LoadMjcf(c.model, file + ": " + path + ".nominal.model");
-    ArmLayout L = ResolveArm(m.get(), file + ": " + path + ".nominal.model");
+    const std::string origin = file + ": " + path + ".nominal.model";
+    ArmLayout L = ResolveArm(models.Get(c.model, origin).get(), origin);
     if (L.n != n)
       throw InputError(file, path + ".nominal.model",
                        "expected a model with " + std::to_string(n) +
@@ -78,12 +79,13 @@ NominalConfig ParseNominal(const json& owner, int n, const std::string& file,
 // Validates the plugin's own parameters (all fields but the ones the engine owns).
 template <class Info>
 PluginConfig ParsePlugin(const json& obj, const Info* info, int n, const std::string& file,
-                         const std::string& path, const std::vector<std::string>& engine_keys) {
+                         const std::string& path, const std::vector<std::string>& engine_keys,
+                         ModelCache& models) {
   PluginConfig c;
   c.kind = info->name;
   ParamValues v = ParseParams(info->params(), obj, n, file, path, engine_keys);
   c.params = v.Resolved();
-  c.nominal = ParseNominal(obj, n, file, path);
+  c.nominal = ParseNominal(obj, n, file, path, models);
   return c;
 }
 
@@ -206,23 +208,16 @@ void CheckSweep(const json& doc, const std::string& file) {
 void ParseEnsembleAndPair(const json& doc, const std::string& file, int n, Scenario& s) {
   s.ensemble = doc.contains("ensemble") && !doc.at("ensemble").is_null();
   json e = Section(doc, "ensemble", file, "ensemble");
-  ParamValues ev = ParseParams(SchemaFor("ensemble").fields, e, n, file, "ensemble", {"setpoints"});
-  s.seeds = static_cast<int>(ev.Number("seeds"));
+  const ParamValues ev =
+      ParseParams(SchemaFor("ensemble").fields, e, n, file, "ensemble", {"setpoints"});
+  ReadSection(&s, "ensemble", ev);
   if (s.seeds > 100000) throw InputError(file, "ensemble.seeds", "expected at most 100000 seeds");
-  s.first_seed =
-      ev.Has("first_seed") ? static_cast<std::uint64_t>(ev.Number("first_seed")) : s.seed;
-  ParamValues dv = ParseParams(SchemaFor("ensemble.setpoints").fields,
-                               Section(e, "setpoints", file, "ensemble.setpoints"), n, file,
-                               "ensemble.setpoints");
-  SetpointDraws& d = s.setpoint_draws;
-  d.draws = static_cast<int>(dv.Number("draws"));
+  if (!ev.Has("first_seed")) s.first_seed = s.seed;
+  ParseSection(&s, "ensemble.setpoints", Section(e, "setpoints", file, "ensemble.setpoints"), n,
+               file, "ensemble.setpoints");
+  const SetpointDraws& d = s.setpoint_draws;
   if (d.draws > 100000)
     throw InputError(file, "ensemble.setpoints.draws", "expected at most 100000 draws");
-  d.seed = static_cast<std::uint64_t>(dv.Number("seed"));
-  d.q0_low = dv.Vector("q0_low");
-  d.q0_high = dv.Vector("q0_high");
-  d.qd_low = dv.Vector("qd_low");
-  d.qd_high = dv.Vector("qd_high");
   for (int j = 0; j < n; ++j) {
     const std::string idx = "[" + std::to_string(j) + "]";
     if (d.q0_low[j] > d.q0_high[j])
@@ -236,14 +231,11 @@ void ParseEnsembleAndPair(const json& doc, const std::string& file, int n, Scena
     throw InputError(file, "ensemble.setpoints.draws",
                      "expected reference.kind \"setpoint\" for setpoint draws, got \"" +
                          s.reference.kind + "\"");
-  ParamValues pv =
-      ParseParams(SchemaFor("pair").fields, Section(doc, "pair", file, "pair"), n, file, "pair");
-  s.pair_baseline = pv.String("baseline");
-  s.pair_proposed = pv.String("proposed");
   const json pair = Section(doc, "pair", file, "pair");
+  ParseSection(&s, "pair", pair, n, file, "pair");
   for (const char* role : {"baseline", "proposed"}) {  // an explicit id must exist
     if (!pair.contains(role)) continue;
-    const std::string id = pv.String(role);
+    const std::string id = std::string(role) == "baseline" ? s.pair_baseline : s.pair_proposed;
     bool found = false;
     for (const auto& o : s.observers) found = found || o.id == id;
     if (!found)
@@ -316,16 +308,18 @@ void CheckRecordFits(const Scenario& s, long columns) {
   throw InputError(s.file, "duration", buf);
 }
 
-Scenario ParseScenario(const json& doc, const std::string& file) {
+Scenario ParseScenario(const json& doc, const std::string& file,
+                       std::shared_ptr<ModelCache> models) {
   if (!doc.is_object()) throw InputError(file, "", "expected a JSON object at the top level");
   Scenario s;
+  s.models = models ? std::move(models) : std::make_shared<ModelCache>();
   s.file = file;
   s.raw = doc;
   const SchemaSection& top = SchemaFor("");
   std::vector<std::string> subsections = top.subsections;
   subsections.push_back("provenance");  // written by armbench into scenario.json; ignored here
   ParamValues tv = ParseParams(top.fields, doc, 0, file, "", subsections);
-  s.name = tv.String("name");
+  ReadSection(&s, "", tv);
   if (doc.contains("name"))
     CheckName(s.name, file, "name", kMaxScenarioNameLength);
   else  // the file name, mapped into the name alphabet
@@ -335,14 +329,7 @@ Scenario ParseScenario(const json& doc, const std::string& file) {
                      "expected an object (written by armbench into scenario.json; its content is "
                      "informational and ignored on load), got " +
                          doc.at("provenance").dump().substr(0, 60));
-  s.description = tv.String("description");
-  s.model = ResolvePath(file, tv.String("model"));
-  s.duration = tv.Number("duration");
-  s.seed = static_cast<std::uint64_t>(tv.Number("seed"));
-  s.timestep = tv.Number("timestep");
-  s.integrator = tv.String("integrator");
-  s.control_period_steps = static_cast<int>(tv.Number("control_period_steps"));
-  s.report = tv.String("report");
+  s.model = ResolvePath(file, s.model);
   {
     const double steps = s.duration / s.timestep;  // as the runner rounds it: lround
     char buf[160];
@@ -361,29 +348,19 @@ Scenario ParseScenario(const json& doc, const std::string& file) {
     s.steps = std::lround(steps);
   }
 
-  MjModelPtr model = LoadMjcf(s.model, file + ": model");
-  const ArmLayout layout = ResolveArm(model.get(), file + ": model '" + tv.String("model") + "'");
+  const ArmLayout layout = ResolveArm(s.models->Get(s.model, file + ": model").get(),
+                                      file + ": model '" + tv.String("model") + "'");
   const int n = s.n = layout.n;
 
-  ParamValues iv = ParseParams(SchemaFor("initial").fields,
-                               Section(doc, "initial", file, "initial"), n, file, "initial");
-  s.q0 = iv.Vector("q");
-  s.qd0 = iv.Vector("qd");
-  s.start_on_reference = iv.Bool("on_reference");
-
+  ParseSection(&s, "initial", Section(doc, "initial", file, "initial"), n, file, "initial");
   json plant = Section(doc, "plant", file, "plant");
-  ParamValues pv = ParseParams(SchemaFor("plant").fields, plant, n, file, "plant", {"friction"});
-  s.torque_limit = pv.String("torque_limit");
-  s.friction = ParseFriction(Section(plant, "friction", file, "plant.friction"), n, file,
-                             "plant.friction", "plant.friction");
-
+  ParseSection(&s, "plant", plant, n, file, "plant", {"friction"});
+  ParseSection(&s, "plant.friction", Section(plant, "friction", file, "plant.friction"), n, file,
+               "plant.friction");
   json sensors = Section(doc, "sensors", file, "sensors");
-  ParseParams({}, sensors, n, file, "sensors", {"position"});
-  ParamValues sv = ParseParams(SchemaFor("sensors.position").fields,
-                               Section(sensors, "position", file, "sensors.position"), n, file,
-                               "sensors.position");
-  s.noise_std = sv.Number("noise_std");
-  s.resolution = sv.Number("resolution");
+  ParseSection(&s, "sensors", sensors, n, file, "sensors", {"position"});
+  ParseSection(&s, "sensors.position", Section(sensors, "position", file, "sensors.position"), n,
+               file, "sensors.position");
 
   // reference
   {
@@ -409,7 +386,7 @@ Scenario ParseScenario(const json& doc, const std::string& file) {
     if (!info)
       throw InputError(file, "controller.kind",
                        "unknown controller '" + kind + "'; expected one of: " + ControllerNames());
-    s.controller = ParsePlugin(c, info, n, file, "controller", {"kind", "nominal"});
+    s.controller = ParsePlugin(c, info, n, file, "controller", {"kind", "nominal"}, *s.models);
     s.controller.id = kind;
   }
   // observers
@@ -431,7 +408,7 @@ Scenario ParseScenario(const json& doc, const std::string& file) {
       if (!info)
         throw InputError(file, p + ".kind",
                          "unknown observer '" + kind + "'; expected one of: " + ObserverNames());
-      PluginConfig oc = ParsePlugin(obs[i], info, n, file, p, {"kind", "id", "nominal"});
+      PluginConfig oc = ParsePlugin(obs[i], info, n, file, p, {"kind", "id", "nominal"}, *s.models);
       ParamValues idv =
           ParseParams({SchemaFor("observers[]").fields[1]},
                       json::object({{"id", obs[i].value("id", json(""))}}), n, file, p);
@@ -443,13 +420,9 @@ Scenario ParseScenario(const json& doc, const std::string& file) {
       s.observers.push_back(std::move(oc));
     }
   }
-  ParamValues lv =
-      ParseParams(SchemaFor("log").fields, Section(doc, "log", file, "log"), n, file, "log");
   // (log.every, seed and control_period_steps were range-checked as doubles by ParseParams.)
-  s.log_every = static_cast<int>(lv.Number("every"));
-  ParamValues mv = ParseParams(SchemaFor("metrics").fields,
-                               Section(doc, "metrics", file, "metrics"), n, file, "metrics");
-  s.metrics_from = mv.Number("from");
+  ParseSection(&s, "log", Section(doc, "log", file, "log"), n, file, "log");
+  ParseSection(&s, "metrics", Section(doc, "metrics", file, "metrics"), n, file, "metrics");
   // The default window (from 0.5 s) starts at 0 in a run too short for it; a window the user
   // asked for must hold at least two steps. scenario.json records the value used.
   const bool window_fits = s.metrics_from / s.timestep < static_cast<double>(s.steps) - 1.5;
@@ -463,17 +436,13 @@ Scenario ParseScenario(const json& doc, const std::string& file) {
                   (s.steps - 1) * s.timestep, s.metrics_from);
     throw InputError(file, "metrics.from", buf);
   }
-  s.settle_tolerance = mv.Number("settle_tolerance");
-  s.precision_band = mv.Number("precision_band");
   ParseEnsembleAndPair(doc, file, n, s);
-  ParamValues vv = ParseParams(SchemaFor("video").fields, Section(doc, "video", file, "video"), n,
-                               file, "video");
-  s.video.fps = vv.Number("fps");
-  s.video.camera = vv.String("camera");
-  if (!ParseVideoSize(vv.String("size"), &s.video.width, &s.video.height))
+  ParseSection(&s, "video", Section(doc, "video", file, "video"), n, file, "video");
+  if (!ParseVideoSize(s.video.size, &s.video.width, &s.video.height))
     throw InputError(file, "video.size",
                      "expected WIDTHxHEIGHT like 640x480, each 1..16384, got " +
-                         json(vv.String("size")).dump().substr(0, 40));
+                         json(s.video.size).dump().substr(0, 40));
+  s.video.size = std::to_string(s.video.width) + "x" + std::to_string(s.video.height);
   if (doc.contains("variants")) {
     CheckVariants(doc, file);
     s.variants = doc.at("variants");
@@ -656,31 +625,15 @@ Scenario LoadScenario(const std::string& file, const std::vector<std::string>& o
 }
 
 json ResolvedScenarioJson(const Scenario& s) {
-  auto vec = [](const Eigen::VectorXd& v) {
-    return std::vector<double>(v.data(), v.data() + v.size());
+  json j = json::object();
+  Scenario fields = s;  // the archives visit members through non-const pointers
+  WriteFields(&fields, &j);
+  auto nominal = [](NominalConfig c) {
+    json n = json::object();
+    WriteFields(&c, &n, "nominal");
+    return n;
   };
-  auto friction = [&](const FrictionParams& f) {
-    return json{
-        {"coulomb", vec(f.coulomb)}, {"viscous", vec(f.viscous)}, {"offset", vec(f.offset)}};
-  };
-  auto nominal = [&](const NominalConfig& c) {
-    json j{{"model", c.model}, {"mass_scale", c.mass_scale}, {"friction_scale", c.friction_scale}};
-    if (c.friction) j["friction"] = friction(*c.friction);
-    return j;
-  };
-  json j;
-  j["name"] = s.name;
-  j["description"] = s.description;
-  j["model"] = s.model;
-  j["duration"] = s.duration;
-  j["seed"] = s.seed;
-  j["timestep"] = s.timestep;
-  j["integrator"] = s.integrator;
-  j["control_period_steps"] = s.control_period_steps;
-  j["report"] = s.report;
-  j["initial"] = {{"q", vec(s.q0)}, {"qd", vec(s.qd0)}, {"on_reference", s.start_on_reference}};
-  j["plant"] = {{"torque_limit", s.torque_limit}, {"friction", friction(s.friction)}};
-  j["sensors"] = {{"position", {{"noise_std", s.noise_std}, {"resolution", s.resolution}}}};
+  // The plugin sections: the plugin's resolved parameters plus the engine's fields.
   j["reference"] = s.reference.params;
   j["reference"]["kind"] = s.reference.kind;
   j["controller"] = s.controller.params;
@@ -694,26 +647,7 @@ json ResolvedScenarioJson(const Scenario& s) {
     oj["nominal"] = nominal(o.nominal);
     j["observers"].push_back(oj);
   }
-  j["log"] = {{"every", s.log_every}};
-  j["metrics"] = {{"from", s.metrics_from},
-                  {"settle_tolerance", s.settle_tolerance},
-                  {"precision_band", s.precision_band}};
-  j["video"] = {{"fps", s.video.fps},
-                {"size", std::to_string(s.video.width) + "x" + std::to_string(s.video.height)},
-                {"camera", s.video.camera}};
-  if (s.ensemble) {
-    auto vec_of = [&](const Eigen::VectorXd& v) { return vec(v); };
-    const SetpointDraws& d = s.setpoint_draws;
-    j["ensemble"] = {{"seeds", s.seeds},
-                     {"first_seed", s.first_seed},
-                     {"setpoints",
-                      {{"draws", d.draws},
-                       {"seed", d.seed},
-                       {"q0_low", vec_of(d.q0_low)},
-                       {"q0_high", vec_of(d.q0_high)},
-                       {"qd_low", vec_of(d.qd_low)},
-                       {"qd_high", vec_of(d.qd_high)}}}};
-  }
+  if (!s.ensemble) j.erase("ensemble");  // written only where the document asked for one
   // The pair is written only where it names observers of this run (a rerun validates it): a
   // controller scenario keeps no default pair of observer ids it does not have.
   auto has_observer = [&s](const std::string& id) {
@@ -721,8 +655,7 @@ json ResolvedScenarioJson(const Scenario& s) {
       if (o.id == id) return true;
     return false;
   };
-  if (has_observer(s.pair_baseline) && has_observer(s.pair_proposed))
-    j["pair"] = {{"baseline", s.pair_baseline}, {"proposed", s.pair_proposed}};
+  if (!has_observer(s.pair_baseline) || !has_observer(s.pair_proposed)) j.erase("pair");
   if (!s.variants.is_null()) j["variants"] = s.variants;
   if (!s.sweep.is_null()) j["sweep"] = s.sweep;
   j["provenance"] = {{"armbench_version", ARMBENCH_VERSION},

@@ -1,6 +1,8 @@
 // A scenario, parsed and validated once (Drake-style plain config structs with defaults).
-// Every field, its type, default and meaning is declared in schema.cc; docs/scenario.md
-// documents the same list (a test checks they agree).
+// Every field is declared once, in its struct's Serialize(Archive*) (scenario/field.h): name,
+// member (whose initialiser is the default), rule and meaning. The validator, the resolved
+// scenario.json, `armbench list --schema` and docs/scenario.md (checked by a test) all come
+// from these lists.
 #pragma once
 
 #include <Eigen/Core>
@@ -11,15 +13,44 @@
 #include <vector>
 
 #include "model/friction.h"
+#include "model/model_cache.h"
+#include "scenario/field.h"
+#include "scenario/schema.h"
 
 namespace armbench {
 
+// Eq. (2) parameters, in plant.friction and nominal.friction.
+template <class Archive>
+void SerializeFriction(Archive* a, FrictionParams* f) {
+  using R = ParamRule;
+  a->Visit("coulomb", &f->coulomb, Rule(R::kNonNegative), "f_c, Coulomb friction [N m]");
+  a->Visit("viscous", &f->viscous, Rule(R::kNonNegative), "f_v, viscous friction [N m s/rad]");
+  a->Visit("offset", &f->offset, Rule(), "f_b, friction offset [N m]");
+}
+
 // The model an observer or controller believes in (observer paper, Remark 1).
 struct NominalConfig {
-  std::string model;                       // MJCF path; "" = the plant's model
+  std::string model;                       // MJCF path (resolved); "" = the plant's model
   double mass_scale = 1.0;                 // link masses and inertias x this
   double friction_scale = 1.0;             // friction parameters x this
   std::optional<FrictionParams> friction;  // eq. (2) parameters; unset = the plant's
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    using R = ParamRule;
+    a->Section("nominal",
+               "controller.nominal / observers[].nominal: the plugin's own model of the arm "
+               "(Remark 1)",
+               {"controller", "observers[]"});
+    a->Visit("model", &model, Rule(), "MJCF path relative to the scenario; default: the plant's");
+    a->Visit("mass_scale", &mass_scale, Rule(R::kPositive), "link masses and inertias x this");
+    a->Visit("friction_scale", &friction_scale, Rule(R::kNonNegative),
+             "friction parameters x this");
+    a->VisitOptional("nominal.friction",
+                     "eq. (2) parameters of the nominal model; default: the plant's (then x "
+                     "friction_scale)",
+                     &friction, [a](FrictionParams* f) { SerializeFriction(a, f); });
+  }
 };
 
 struct PluginConfig {
@@ -36,6 +67,7 @@ struct ReferenceConfig {
 
 struct VideoConfig {
   double fps = 30;
+  std::string size = "640x480";  // as written; width and height are parsed from it
   int width = 640, height = 480;
   std::string camera;  // "" = free camera
 };
@@ -83,9 +115,127 @@ struct Scenario {
   std::uint64_t first_seed = 1;
   SetpointDraws setpoint_draws;
   std::string pair_baseline = "linear", pair_proposed = "stsmo";  // observer ids (Table 2)
-  nlohmann::json variants;  // array or null
-  nlohmann::json sweep;     // object or null
-  int n = 0;                // joints of the plant model (known after loading it)
+  nlohmann::json variants;                                        // array or null
+  nlohmann::json sweep;                                           // object or null
+  int n = 0;  // joints of the plant model (known after loading it)
+  // Every MJCF this scenario names, compiled once and shared with its children and runs.
+  std::shared_ptr<ModelCache> models;
+
+  // Every field of the document, once. Sections are declared in document order; a section's
+  // fields are parsed (ParseParams) and copied in (ReadArchive) by ParseScenario, which adds
+  // what no single field can say (paths resolved, cross-field checks, derived defaults).
+  template <class Archive>
+  void Serialize(Archive* a) {
+    using R = ParamRule;
+    using K = ParamKind;
+    a->Section("", "top level");
+    a->Visit("name", &name, Rule(),
+             "run name, a name (see Names) of up to 200 characters; default output directory "
+             "results/runs/<name>; default: the file name without .json, mapped into the name "
+             "alphabet");
+    a->Visit("description", &description, Rule(), "free text");
+    a->Visit("model", &model, Required(),
+             "plant MJCF path, relative to the scenario file (required)");
+    a->Visit("duration", &duration, Rule(R::kPositive).Required(), "simulated time [s] (required)");
+    a->Visit("seed", &seed, Rule(R::kNonNegativeInt).Max(kMaxSeed),
+             "seed of the sensor-noise generator (an integer a double holds exactly)");
+    a->Visit("timestep", &timestep, Rule(R::kPositive), "physics step [s]; the studies use 1 ms");
+    a->Visit("integrator", &integrator, OneOf({"euler", "implicit"}),
+             "euler | implicit (RK4 is rejected: it calls mjcb_control 4x per step)");
+    a->Visit("control_period_steps", &control_period_steps, Rule(R::kPositiveInt).Max(kMaxSteps),
+             "physics steps per control tick (sample-and-hold in between)");
+    a->Visit("report", &report, OneOf({"none", "observer_table2", "controller_study", "sweep"}),
+             "study report printed after the run: none | observer_table2 | controller_study | "
+             "sweep");
+    a->Section("initial", "initial state of the plant");
+    a->Visit("q", &q0, Rule(), "initial joint angles [rad]");
+    a->Visit("qd", &qd0, Rule(), "initial joint velocities [rad/s]");
+    a->Visit("on_reference", &start_on_reference, Rule(),
+             "start on the reference (q = q_ref(0), qd = qd_ref(0)); overrides q and qd");
+    a->Section("plant", "the simulated arm beyond its MJCF");
+    a->Visit("torque_limit", &torque_limit, OneOf({"clamp", "ignore"}),
+             "clamp: actuators saturate at the MJCF ctrlrange; ignore: limits are only recorded");
+    a->Section("plant.friction",
+               "joint friction of observer paper eq. (2), added to the MJCF's own passive forces");
+    SerializeFriction(a, &friction);
+    a->Section("sensors", "what the controller and observers measure");
+    a->Section("sensors.position", "joint encoders: q_meas = quantise(q + noise)");
+    a->Visit("noise_std", &noise_std, Rule(R::kNonNegative), "Gaussian angle noise std [rad]");
+    a->Visit("resolution", &resolution, Rule(R::kNonNegative),
+             "encoder quantisation step [rad]; 0 = none");
+    // Plugin sections: `kind` (and an observer's `id`) are the engine's; every other field is
+    // the plugin's own, declared in its ParamSpec list (plugins/params.h).
+    a->Section("reference",
+               "the reference trajectory; other fields are the kind's parameters (armbench list)");
+    a->Visit("kind", DocOnly{K::kString}, Required(),
+             "reference kind (required): see armbench list");
+    a->Section("controller", "the controller; other fields are its parameters (armbench list)");
+    a->Visit("kind", DocOnly{K::kString}, Required(),
+             "controller kind (required): see armbench list");
+    a->Section("observers[]",
+               "each torque observer riding on the run; other fields are its parameters");
+    a->Visit("kind", DocOnly{K::kString}, Required(),
+             "observer kind (required): see armbench list");
+    a->Visit("id", DocOnly{K::kString}, Rule(),
+             "label and CSV column prefix, a name (see Names); default: the kind (ids must be "
+             "unique)");
+    a->template Include<NominalConfig>();
+    a->Section("log", "the time series");
+    a->Visit("every", &log_every, Rule(R::kPositiveInt).Max(kMaxSteps),
+             "write every k-th step to timeseries.csv");
+    a->Section("metrics", "scoring");
+    a->Visit("from", &metrics_from, Rule(R::kNonNegative), "start of the metrics window [s]");
+    a->Visit("settle_tolerance", &settle_tolerance, Rule(R::kOpenUnit),
+             "settling band as a fraction of |e_i(0)| (setpoint runs)");
+    a->Visit("precision_band", &precision_band, Rule(R::kPositive),
+             "absolute error band [rad] of the 'reaches and stays' stability check (setpoint "
+             "runs)");
+    a->Section("video", "defaults for --video / --frame");
+    a->Visit("fps", &video.fps, Rule(R::kPositive), "frames per simulated second");
+    a->Visit("size", &video.size, Rule(), "WIDTHxHEIGHT in pixels, both even");
+    a->Visit("camera", &video.camera, Rule(),
+             "MJCF camera name; default: a free camera framing the arm");
+    // variants and sweep are checked by their own code (scenario.cc) and kept as JSON.
+    a->Section("variants[]", "named runs of this scenario, each with overrides; one run per entry");
+    a->Visit("name", DocOnly{K::kString}, Required(),
+             "run label and output subdirectory, a name (see Names) (required)");
+    a->Visit("set", DocOnly{K::kJson}, Required(),
+             "object {PATH: JSON value} of overrides, as --set (required)");
+    a->Section("sweep", "every combination of the axes' values is run; one summary row each");
+    a->Section("sweep.axes[]", "one axis of the sweep");
+    a->Visit("name", DocOnly{K::kString}, Required(),
+             "axis label, a name (see Names), unique among the axes (required)");
+    a->Visit("paths", DocOnly{K::kJson}, Required(),
+             "array of field paths this axis sets (required)");
+    a->Visit("values", DocOnly{K::kJson}, Required(),
+             "array of values; each a JSON value for every path, or an array with one value per "
+             "path (required)");
+    a->Visit("labels", DocOnly{K::kJson}, Rule().Derived(),
+             "array of names (see Names), one per value, for reports and directory names; "
+             "default: each value (a string as is, else its JSON) mapped into the name alphabet");
+    a->Section("ensemble",
+               "paired replicates of the run: replicate k uses seed first_seed + k - 1; every "
+               "observer rides on the same replicate");
+    a->Visit("seeds", &seeds, Rule(R::kPositiveInt), "number of seeds (replicates); --seeds N");
+    a->Visit("first_seed", &first_seed, Rule(R::kNonNegativeInt).Derived(),
+             "seed of replicate 1; default: the scenario's seed");
+    a->Section("ensemble.setpoints",
+               "setpoint draws (controller study): q0 and q_d drawn uniformly per joint in the "
+               "ranges");
+    SetpointDraws& d = setpoint_draws;
+    a->Visit("draws", &d.draws, Rule(R::kNonNegativeInt), "number of (q0, q_d) draws; 0 = none");
+    a->Visit("seed", &d.seed, Rule(R::kNonNegativeInt), "seed of the draws' generator");
+    a->Visit("q0_low", &d.q0_low, Rule().Fill(-kPiRad), "lower bound of q0 [rad]");
+    a->Visit("q0_high", &d.q0_high, Rule().Fill(kPiRad), "upper bound of q0 [rad]");
+    a->Visit("qd_low", &d.qd_low, Rule().Fill(-kPiRad), "lower bound of q_d [rad]");
+    a->Visit("qd_high", &d.qd_high, Rule().Fill(kPiRad), "upper bound of q_d [rad]");
+    a->Section("pair",
+               "the observer pair compared with the paper (Table 2, T1-T4), by observer id");
+    a->Visit("baseline", &pair_baseline, Rule(),
+             "observer id of the paper's baseline (linear observer)");
+    a->Visit("proposed", &pair_proposed, Rule(),
+             "observer id of the paper's proposed observer (STSMO)");
+  }
 };
 
 // Reads `file`, applies `overrides` (PATH=JSON strings, as given to --set), validates
@@ -94,8 +244,10 @@ struct Scenario {
 Scenario LoadScenario(const std::string& file, const std::vector<std::string>& overrides = {});
 
 // Same, from an in-memory document; `file` is used for messages and for resolving relative
-// model paths (its directory).
-Scenario ParseScenario(const nlohmann::json& doc, const std::string& file);
+// model paths (its directory). Models are compiled into `models` (a new cache when null):
+// children of one scenario pass the parent's, so each file is compiled once.
+Scenario ParseScenario(const nlohmann::json& doc, const std::string& file,
+                       std::shared_ptr<ModelCache> models = nullptr);
 
 // The directory label of value k of a sweep axis: its `labels` entry, else the value (a
 // string as is, anything else as JSON) mapped into the name alphabet (names.h).

@@ -1,5 +1,6 @@
-// The scenario schema: every section's fields as ParamSpec lists. Used by the validator,
-// by `armbench list` and checked against docs/scenario.md by a test.
+// The scenario schema: every section's fields as ParamSpec lists, derived from the config
+// structs' field lists (Scenario::Serialize, scenario/field.h). Used by the validator, by
+// `armbench list --schema` and checked against docs/scenario.md by a test.
 #pragma once
 
 #include <string>

@@ -1,0 +1,49 @@
+#include "model/model_cache.h"
+
+#include "core/error.h"
+
+namespace armbench {
+
+MjModelPtr CopyModel(const mjModel* m) {
+  MjModelPtr copy(mj_copyModel(nullptr, m));
+  ARMBENCH_DEMAND(copy);
+  return copy;
+}
+
+void StripToDynamics(mjModel* m) {
+  // Sizes only: mj_makeData allocates no geom/site arrays; mj_deleteModel frees the model's
+  // one buffer whatever the counts say. Body masses and inertias were fixed by the compiler.
+  m->ngeom = 0;
+  m->nsite = 0;
+}
+
+std::shared_ptr<const mjModel> ModelCache::Get(const std::string& path, const std::string& origin,
+                                               const ModelVariant& variant) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const Key key{path, variant.Key()};
+  auto found = models_.find(key);
+  if (found != models_.end()) return found->second;
+  const Key compiled_key{path, ModelVariant{}.Key()};
+  auto compiled = models_.find(compiled_key);
+  if (compiled == models_.end()) {
+    MjModelPtr m = LoadMjcf(path, origin);  // throws before anything is cached
+    ++compilations_;
+    compiled = models_.emplace(compiled_key, std::shared_ptr<const mjModel>(std::move(m))).first;
+  }
+  if (compiled_key == key) return compiled->second;
+  MjModelPtr m = CopyModel(compiled->second.get());
+  if (variant.mass_scale != 1.0) ScaleLinkMasses(m.get(), variant.mass_scale);
+  if (variant.timestep > 0) m->opt.timestep = variant.timestep;
+  if (variant.integrator >= 0) m->opt.integrator = variant.integrator;
+  if (variant.ignore_limits)
+    for (int a = 0; a < m->nu; ++a) m->actuator_ctrllimited[a] = m->actuator_forcelimited[a] = 0;
+  if (variant.dynamics_only) StripToDynamics(m.get());
+  return models_.emplace(key, std::shared_ptr<const mjModel>(std::move(m))).first->second;
+}
+
+long ModelCache::Compilations() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return compilations_;
+}
+
+}  // namespace armbench

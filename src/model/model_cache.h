@@ -1,0 +1,61 @@
+// Model and data apart (Pinocchio's Model/Data split): every MJCF a scenario names is
+// compiled once and shared read-only as `const mjModel*`; each run and each plugin owns only
+// its mjData. A model the engine needs in another form (the plant with the scenario's
+// timestep, integrator and limits; a nominal model with scaled masses; the dynamics-only
+// copy a RigidBodyEvaluator steps) is derived once from the compiled one with mj_copyModel
+// and cached under (path, variant) as well.
+//
+// One cache belongs to one loaded scenario and is shared by its variant, sweep and replicate
+// children (Scenario::models), so a batch of 144 runs compiles each file once. Lookups take a
+// mutex (runs are prepared on several threads); the models handed out are immutable, so what
+// a run computes does not depend on which thread compiled or derived them, or in what order.
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <tuple>
+
+#include "model/arm_model.h"
+
+namespace armbench {
+
+// How a cached model differs from the MJCF as compiled. The default is the MJCF itself.
+struct ModelVariant {
+  double mass_scale = 1.0;     // ScaleLinkMasses (a nominal model's mismatch)
+  bool dynamics_only = false;  // geoms and sites dropped (RigidBodyEvaluator)
+  double timestep = 0;         // opt.timestep; 0 = as compiled
+  int integrator = -1;         // opt.integrator (mjtIntegrator); -1 = as compiled
+  bool ignore_limits = false;  // actuator ctrl/force limits switched off
+
+  auto Key() const {
+    return std::make_tuple(mass_scale, dynamics_only, timestep, integrator, ignore_limits);
+  }
+};
+
+class ModelCache {
+ public:
+  // The model at `path` in `variant`, compiled on first use. Errors (InputError) name `origin`
+  // (the scenario file and field that named the model), as LoadMjcf's do.
+  std::shared_ptr<const mjModel> Get(const std::string& path, const std::string& origin,
+                                     const ModelVariant& variant = {});
+
+  // How many times an MJCF file was compiled (tests: once per distinct path).
+  long Compilations() const;
+
+ private:
+  using Key = std::pair<std::string, decltype(ModelVariant{}.Key())>;
+  mutable std::mutex mutex_;
+  std::map<Key, std::shared_ptr<const mjModel>> models_;
+  long compilations_ = 0;
+};
+
+// A copy of `m` the caller owns (mj_copyModel). Throws nothing; ARMBENCH_DEMAND on failure.
+MjModelPtr CopyModel(const mjModel* m);
+// Drops geoms and sites (sizes only): the stages a RigidBodyEvaluator runs never read them.
+void StripToDynamics(mjModel* m);
+
+}  // namespace armbench

@@ -1,0 +1,75 @@
+// One list per field (Drake's Serialize(Archive*) pattern). Each config struct declares its
+// scenario fields once, in a member template
+//
+//   template <class Archive> void Serialize(Archive* a) {
+//     a->Section("metrics", "scoring");
+//     a->Visit("from", &metrics_from, Rule(kNonNegative), "start of the metrics window [s]");
+//   }
+//
+// naming the field, the member it fills (whose initialiser is the default), its rule and its
+// meaning. The archives in scenario/field_archives.h walk that list to build the schema (the
+// validator's ParamSpec lists, `armbench list --schema`, docs/scenario.md), to copy validated
+// values into the struct, and to write the resolved scenario.json.
+#pragma once
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "plugins/params.h"
+
+namespace armbench {
+
+constexpr double kPiRad = 3.141592653589793;  // pi, for angle defaults
+
+// The rule of one field beyond its type (which comes from the member's C++ type).
+struct FieldRule {
+  ParamRule rule = ParamRule::kAny;
+  double max = HUGE_VAL;             // inclusive upper bound of a number
+  std::vector<std::string> choices;  // a string's allowed values (empty = any)
+  bool required = false;             // no default: the field must be given
+  bool derived = false;              // may be absent; the parser derives it (meaning says how)
+  double fill = 0;                   // a per-joint vector's default, one value for every joint
+  ParamKind json_kind = ParamKind::kJson;  // documentation-only fields (variants, sweep)
+
+  FieldRule Max(double m) const {
+    FieldRule r = *this;
+    r.max = m;
+    return r;
+  }
+  FieldRule Required() const {
+    FieldRule r = *this;
+    r.required = true;
+    return r;
+  }
+  FieldRule Derived() const {
+    FieldRule r = *this;
+    r.derived = true;
+    return r;
+  }
+  FieldRule Fill(double x) const {
+    FieldRule r = *this;
+    r.fill = x;
+    return r;
+  }
+};
+
+inline FieldRule Rule(ParamRule rule = ParamRule::kAny) {
+  FieldRule r;
+  r.rule = rule;
+  return r;
+}
+inline FieldRule OneOf(std::vector<std::string> choices) {
+  FieldRule r;
+  r.choices = std::move(choices);
+  return r;
+}
+inline FieldRule Required() { return Rule().Required(); }
+
+// A field that is documented and validated by its owner's own code, with no struct member
+// (variants[].set, sweep.axes[].values ...): the archives other than the schema skip it.
+struct DocOnly {
+  ParamKind kind;
+};
+
+}  // namespace armbench

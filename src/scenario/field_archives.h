@@ -1,0 +1,241 @@
+// The archives that walk a config struct's field list (scenario/field.h):
+//   SchemaArchive  the ParamSpec list of every section (defaults from a default-constructed
+//                  struct), for the validator, `armbench list --schema` and docs/scenario.md;
+//   ReadArchive    copies one section's validated values (ParamValues) into the struct;
+//   WriteArchive   writes every field into the resolved scenario.json.
+// Parsing a section is ParseParams(schema section) followed by ReadArchive, so every field's
+// messages are the validator's one-line InputErrors.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "core/error.h"
+#include "scenario/field.h"
+#include "scenario/schema.h"
+
+namespace armbench {
+namespace field_detail {
+
+template <class T>
+ParamKind KindOf() {
+  if constexpr (std::is_same_v<T, bool>) return ParamKind::kBool;
+  if constexpr (std::is_same_v<T, std::string>) return ParamKind::kString;
+  if constexpr (std::is_same_v<T, Eigen::VectorXd>) return ParamKind::kVector;
+  if constexpr (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>) return ParamKind::kNumber;
+  return ParamKind::kJson;
+}
+
+inline std::vector<std::string> Split(const std::string& path) {
+  std::vector<std::string> parts;
+  size_t start = 0;
+  while (start <= path.size() && !path.empty()) {
+    const size_t dot = path.find('.', start);
+    parts.push_back(path.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  return parts;
+}
+
+}  // namespace field_detail
+
+class SchemaArchive {
+ public:
+  // Starts a section. Its parents (default: the path without its last component) list it
+  // among their subsections, e.g. "plant.friction" is subsection "friction" of "plant".
+  void Section(const std::string& path, const std::string& meaning,
+               const std::vector<std::string>& parents = {{"\x01"}}) {
+    current_ = Find(path);
+    if (!current_) {
+      sections_.push_back({path, meaning, {}, {}});
+      current_ = &sections_.back();
+    }
+    current_index_ = static_cast<size_t>(current_ - sections_.data());
+    std::vector<std::string> owners = parents;
+    std::string leaf = path;
+    if (owners.size() == 1 && owners[0] == "\x01") {
+      const size_t dot = path.rfind('.');
+      owners = {dot == std::string::npos ? "" : path.substr(0, dot)};
+    }
+    const size_t dot = path.rfind('.');
+    if (dot != std::string::npos) leaf = path.substr(dot + 1);
+    if (leaf.size() > 2 && leaf.compare(leaf.size() - 2, 2, "[]") == 0)
+      leaf.resize(leaf.size() - 2);
+    if (path.empty()) return;
+    for (const std::string& owner : owners) {
+      SchemaSection* o = Find(owner);
+      ARMBENCH_DEMAND(o && "a section's parent is declared before it");
+      o->subsections.push_back(leaf);
+    }
+    current_ = &sections_[current_index_];
+  }
+
+  template <class T>
+  void Visit(const char* name, T* member, const FieldRule& r, const char* meaning) {
+    ParamSpec spec = Spec(name, field_detail::KindOf<T>(), r, meaning);
+    if (!r.required && !r.derived) {
+      if constexpr (std::is_same_v<T, Eigen::VectorXd>)
+        spec.default_value = r.fill;
+      else
+        spec.default_value = *member;
+    }
+    Add(std::move(spec));
+  }
+  void Visit(const char* name, DocOnly doc, const FieldRule& r, const char* meaning) {
+    ParamSpec spec = Spec(name, doc.kind, r, meaning);
+    if (!r.required && !r.derived) spec.default_value = "";
+    Add(std::move(spec));
+  }
+  // An optional sub-struct in a section of its own (a nominal model's own friction): `visit`
+  // declares its fields. Documented with the sub-struct's defaults.
+  template <class T, class F>
+  void VisitOptional(const std::string& path, const std::string& meaning, std::optional<T>*,
+                     F&& visit) {
+    Section(path, meaning);
+    T scratch{};
+    visit(&scratch);
+  }
+  // Another struct's list, declared where it appears in the document.
+  template <class T>
+  void Include() {
+    T scratch{};
+    scratch.Serialize(this);
+  }
+
+  std::vector<SchemaSection> Take() { return std::move(sections_); }
+
+ private:
+  SchemaSection* Find(const std::string& path) {
+    for (auto& s : sections_)
+      if (s.path == path) return &s;
+    return nullptr;
+  }
+  static ParamSpec Spec(const char* name, ParamKind kind, const FieldRule& r, const char* meaning) {
+    ParamSpec spec;
+    spec.name = name;
+    spec.kind = kind;
+    spec.rule = r.rule;
+    spec.meaning = meaning;
+    spec.choices = r.choices;
+    spec.optional = r.derived;
+    spec.max = r.max;
+    return spec;
+  }
+  void Add(ParamSpec spec) { sections_[current_index_].fields.push_back(std::move(spec)); }
+
+  std::vector<SchemaSection> sections_;
+  SchemaSection* current_ = nullptr;
+  size_t current_index_ = 0;
+};
+
+// Copies the validated values of section `path` into the struct's members.
+class ReadArchive {
+ public:
+  ReadArchive(const std::string& path, const ParamValues& values) : path_(path), v_(values) {}
+
+  void Section(const std::string& path, const std::string&, const std::vector<std::string>& = {}) {
+    active_ = path == path_;
+  }
+  template <class T>
+  void Visit(const char* name, T* member, const FieldRule&, const char*) {
+    if (!active_ || !v_.Has(name)) return;
+    if constexpr (std::is_same_v<T, bool>)
+      *member = v_.Bool(name);
+    else if constexpr (std::is_same_v<T, std::string>)
+      *member = v_.String(name);
+    else if constexpr (std::is_same_v<T, Eigen::VectorXd>)
+      *member = v_.Vector(name);
+    else
+      *member = static_cast<T>(v_.Number(name));
+  }
+  void Visit(const char*, DocOnly, const FieldRule&, const char*) {}
+  template <class T, class F>
+  void VisitOptional(const std::string& path, const std::string& meaning, std::optional<T>* member,
+                     F&& visit) {
+    if (path != path_) return;  // only reading its own section creates the sub-struct
+    Section(path, meaning);
+    if (!member->has_value()) member->emplace();
+    visit(&**member);
+  }
+  template <class T>
+  void Include() {}
+
+ private:
+  std::string path_;
+  const ParamValues& v_;
+  bool active_ = false;
+};
+
+// Writes every member into `root` at its section's path relative to `base` ("" for the
+// Scenario, "nominal" for a NominalConfig written into its plugin's "nominal" object).
+class WriteArchive {
+ public:
+  explicit WriteArchive(nlohmann::json* root, std::string base = "")
+      : root_(root), base_(std::move(base)) {}
+
+  void Section(const std::string& path, const std::string&, const std::vector<std::string>& = {}) {
+    active_ = false;
+    if (path.find("[]") != std::string::npos) return;  // arrays: written by their owner
+    std::string rel = path;
+    if (!base_.empty()) {
+      if (rel.compare(0, base_.size(), base_) != 0) return;
+      rel = rel.substr(base_.size());
+      if (!rel.empty() && rel[0] == '.') rel = rel.substr(1);
+    }
+    keys_ = field_detail::Split(rel);
+    active_ = true;
+  }
+  template <class T>
+  void Visit(const char* name, T* member, const FieldRule&, const char*) {
+    if (!active_) return;
+    nlohmann::json* target = root_;  // created on the first field: no empty sections
+    for (const std::string& key : keys_) target = &(*target)[key];
+    if constexpr (std::is_same_v<T, Eigen::VectorXd>)
+      (*target)[name] = std::vector<double>(member->data(), member->data() + member->size());
+    else
+      (*target)[name] = *member;
+  }
+  void Visit(const char*, DocOnly, const FieldRule&, const char*) {}
+  template <class T, class F>
+  void VisitOptional(const std::string& path, const std::string& meaning, std::optional<T>* member,
+                     F&& visit) {
+    if (!member->has_value()) return;
+    Section(path, meaning);
+    visit(&**member);
+  }
+  template <class T>
+  void Include() {}
+
+ private:
+  nlohmann::json* root_;
+  std::string base_;
+  std::vector<std::string> keys_;
+  bool active_ = false;
+};
+
+// Helpers over a struct with a Serialize(Archive*) member.
+template <class T>
+std::vector<SchemaSection> SchemaOf() {
+  SchemaArchive a;
+  T scratch{};
+  scratch.Serialize(&a);
+  return a.Take();
+}
+template <class T>
+void ReadSection(T* object, const std::string& path, const ParamValues& values) {
+  ReadArchive a(path, values);
+  object->Serialize(&a);
+}
+template <class T>
+void WriteFields(T* object, nlohmann::json* root, const std::string& base = "") {
+  WriteArchive a(root, base);
+  object->Serialize(&a);
+}
+
+}  // namespace armbench
