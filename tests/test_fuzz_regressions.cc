@@ -96,7 +96,7 @@ TEST_F(FuzzRegressions, HugeArrayIndexIsBadInput) {
 }
 
 // report=sweep on a variants scenario: json type_error inside the sweep report (exit 1).
-// src/reports/sweep_report.cc.
+// src/studies/sweep_summary.cc.
 TEST_F(FuzzRegressions, SweepReportOnVariantsIsBadInputOrWorks) {
   const Outcome o = ShortRunTarget(WithSets("arm3_sim2.json", {"report=sweep"}));
   EXPECT_TRUE(o == Outcome::kBadInput || o == Outcome::kAccepted) << OutcomeName(o);

@@ -1,7 +1,7 @@
 // Regression: the runs of results/golden/MANIFEST are pinned in results/golden/. The golden files
 // pin ensemble statistics (the mean of every figure over 16 seeds, tolerance 4 standard errors;
 // verdicts and verdict counts exactly) and, for the noise-free controller runs, every figure with
-// a relative tolerance of 1e-6 and floors at chatter level (src/reports/golden.h). They survive a
+// a relative tolerance of 1e-6 and floors at chatter level (src/studies/golden.h). They survive a
 // change of floating-point order (tools/test_fp_variant.sh runs this test on an FMA build) and
 // fail on a real change (the tests below inject one). The comparison is `armbench check`, the
 // same command tools/regen_golden.sh writes the files with.

@@ -8,7 +8,7 @@
 
 #include "cli/commands.h"
 #include "core/error.h"
-#include "reports/golden.h"
+#include "studies/golden.h"
 
 namespace armbench {
 namespace fs = std::filesystem;

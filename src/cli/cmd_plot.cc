@@ -3,7 +3,7 @@
 
 #include "cli/commands.h"
 #include "core/error.h"
-#include "figures/plot_result.h"
+#include "studies/plot_result.h"
 #include "figures/report_page.h"
 
 namespace armbench {

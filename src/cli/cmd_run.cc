@@ -9,7 +9,7 @@
 #include "cli/video_plan.h"
 #include "core/error.h"
 #include "core/temp_registry.h"
-#include "figures/plot_result.h"
+#include "studies/plot_result.h"
 #include "model/arm_model.h"
 #include "runner/batch.h"
 #include "runner/metric_units.h"

@@ -8,7 +8,7 @@
 #include <thread>
 
 #include "core/error.h"
-#include "reports/reports.h"
+#include "studies/reports.h"
 #include "runner/csv_writer.h"
 #include "runner/ensemble.h"
 #include "runner/metrics.h"

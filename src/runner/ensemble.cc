@@ -7,8 +7,8 @@
 #include <thread>
 
 #include "core/error.h"
-#include "reports/ensemble_reports.h"
-#include "reports/reports.h"
+#include "studies/ensemble_summary.h"
+#include "studies/reports.h"
 #include "runner/metrics.h"
 
 namespace armbench {

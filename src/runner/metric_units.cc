@@ -29,7 +29,7 @@ const nlohmann::json& MetricUnits() {
       {"setpoint.iae", "rad s"},
       {"setpoint.final_error", "rad"},
       {"setpoint.sync_error_max", "rad"},
-      // Observer study (reports/observer_table2.cc).
+      // Observer study (studies/observer/table2.cc).
       {"table2.max_error.linear", "N m"},
       {"table2.max_error.sliding", "N m"},
       {"table2.max_error.improvement_percent", "%"},
@@ -45,7 +45,7 @@ const nlohmann::json& MetricUnits() {
       {"table2.velocity.stsmo_roughness", "rad/s"},
       {"table2.velocity.finite_difference_roughness", "rad/s"},
       {"table2.joints_holding.*", "count"},
-      // Controller study (reports/controller_study.cc).
+      // Controller study (studies/controller/study.cc).
       {"report.kappa_g", "N m"},
       {"report.kappa_g_paper", "N m"},
       {"report.runs.*.settling_time", "s"},
@@ -59,10 +59,10 @@ const nlohmann::json& MetricUnits() {
       {"report.runs.*.fraction_cmd_above_limit", "1"},
       {"report.runs.*.sync_error_max", "rad"},
       {"report.runs.*.bound_eq22", "N m"},
-      // Sweep (reports/sweep_report.cc).
-      // Sweeps of ensembles (reports/sweep_ensemble.cc): joints per three-valued verdict.
+      // Sweep (studies/sweep_summary.cc).
+      // Sweeps of ensembles (studies/observer/noise_study.cc): joints per three-valued verdict.
       {"report.rows.*.*.counts.*", "count"},
-      // Setpoint draws (reports/controller_draws.cc): claims as fractions of draws.
+      // Setpoint draws (studies/controller/draws.cc): claims as fractions of draws.
       {"report.claims.*.draws", "count"},
       {"report.claims.*.holds", "count"},
       {"report.claims.*.failing_replicates", "index"},
@@ -79,7 +79,7 @@ const nlohmann::json& MetricUnits() {
       {"report.worst.seed", "seed"},
       {"report.worst.q0", "rad"},
       {"report.worst.q_d", "rad"},
-      // Observer study, further observers and the seed ensemble (reports/observer_table2*.cc).
+      // Observer study, further observers and the seed ensemble (studies/observer/table2*.cc).
       {"table2.others.*.max_error", "N m"},
       {"table2.others.*.rms_error", "N m"},
       {"table2_ensemble.replicates", "count"},

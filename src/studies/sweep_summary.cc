@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "reports/reports.h"
+#include "studies/reports.h"
 
 namespace armbench {
 using nlohmann::json;

@@ -10,9 +10,9 @@
 
 #include "math/synchronization.h"
 #include "model/gravity_bound.h"
-#include "reports/claims.h"
-#include "reports/paper_values.h"
-#include "reports/reports.h"
+#include "studies/claims.h"
+#include "studies/observer/paper_values.h"
+#include "studies/reports.h"
 
 namespace armbench {
 using nlohmann::json;

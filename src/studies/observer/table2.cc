@@ -9,10 +9,10 @@
 
 #include <sstream>
 
-#include "reports/claims.h"
-#include "reports/observer_pair.h"
-#include "reports/paper_values.h"
-#include "reports/reports.h"
+#include "studies/claims.h"
+#include "studies/observer/observer_pair.h"
+#include "studies/observer/paper_values.h"
+#include "studies/reports.h"
 #include "runner/metrics.h"
 
 namespace armbench {

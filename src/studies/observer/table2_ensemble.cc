@@ -5,10 +5,10 @@
 #include <cmath>
 #include <cstdio>
 
-#include "reports/claims.h"
-#include "reports/ensemble_reports.h"
-#include "reports/observer_pair.h"
-#include "reports/paper_values.h"
+#include "studies/claims.h"
+#include "studies/ensemble_summary.h"
+#include "studies/observer/observer_pair.h"
+#include "studies/observer/paper_values.h"
 #include "stats/summary.h"
 #include "stats/verdict.h"
 

@@ -8,8 +8,8 @@
 #include <sstream>
 #include "core/error.h"
 
-#include "reports/ensemble_reports.h"
-#include "reports/ensemble_studies.h"
+#include "studies/ensemble_summary.h"
+#include "studies/ensemble_studies.h"
 #include "stats/summary.h"
 
 namespace armbench {

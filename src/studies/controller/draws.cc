@@ -4,9 +4,9 @@
 #include <cstdio>
 #include <map>
 
-#include "reports/claims.h"
-#include "reports/ensemble_studies.h"
-#include "reports/reports.h"
+#include "studies/claims.h"
+#include "studies/ensemble_studies.h"
+#include "studies/reports.h"
 #include "stats/summary.h"
 
 namespace armbench {

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "reports/ensemble_studies.h"
+#include "studies/ensemble_studies.h"
 
 namespace armbench {
 using nlohmann::json;

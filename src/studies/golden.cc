@@ -1,4 +1,4 @@
-#include "reports/golden.h"
+#include "studies/golden.h"
 
 #include <cmath>
 #include <cstdio>

@@ -1,4 +1,4 @@
-#include "figures/plot_result.h"
+#include "studies/plot_result.h"
 
 #include <chrono>
 #include <cstdio>
