@@ -12,6 +12,7 @@
 #include "build_info.h"
 #include "core/error.h"
 #include "runner/batch.h"
+#include "studies/run_study.h"
 
 namespace armbench::fuzz {
 namespace fs = std::filesystem;
@@ -160,7 +161,7 @@ Outcome ShortRunTarget(const std::string& bytes) {
     OutputDir out(Sandbox::Get().root() + "/out/run");  // removed when it goes out of scope
     BatchOptions options;
     options.quiet = true;
-    RunBatch(s, options, out);
+    RunStudy(s, options, out);
     return Outcome::kAccepted;
   });
 }

@@ -57,7 +57,7 @@ TEST(Runner, UpdatesOncePerControlTickCountedInSteps) {
   auto* counter = new CountingController(std::move(run.controller));
   run.controller.reset(counter);
   // Extra mj_forward calls between steps must not add ticks (they do call mjcb_control).
-  RunOutput out = ExecuteRun(run, nullptr, [](const mjModel* m, mjData* d) {
+  RunOutput out = ExecuteRun(run, [](const mjModel* m, mjData* d) {
     mj_forward(m, d);
     mj_forward(m, d);
   });
@@ -78,7 +78,7 @@ TEST(Runner, ExtraForwardCallsDoNotChangeResults) {
   PreparedRun a = PrepareRun(ParseScenario(Arm3Setpoint(), kScenarioFile));
   PreparedRun b = PrepareRun(ParseScenario(Arm3Setpoint(), kScenarioFile));
   RunOutput ra = ExecuteRun(a);
-  RunOutput rb = ExecuteRun(b, nullptr, [](const mjModel* m, mjData* d) { mj_forward(m, d); });
+  RunOutput rb = ExecuteRun(b, [](const mjModel* m, mjData* d) { mj_forward(m, d); });
   ASSERT_EQ(ra.record.data.size(), rb.record.data.size());
   EXPECT_EQ(0, std::memcmp(ra.record.data.data(), rb.record.data.data(),
                            ra.record.data.size() * sizeof(double)));

@@ -1,6 +1,8 @@
 // `armbench run`, `armbench compare` and `armbench validate`.
 #include <cstdio>
 #include <filesystem>
+#include <map>
+#include <mutex>
 #include <set>
 
 #include "cli/commands.h"
@@ -9,12 +11,14 @@
 #include "cli/video_plan.h"
 #include "core/error.h"
 #include "core/temp_registry.h"
-#include "studies/plot_result.h"
 #include "model/arm_model.h"
 #include "runner/batch.h"
 #include "runner/metric_units.h"
 #include "runner/output_dir.h"
+#include "studies/plot_result.h"
+#include "studies/run_study.h"
 #include "video/clip.h"
+#include "video/run_track.h"
 
 namespace armbench {
 namespace fs = std::filesystem;
@@ -81,24 +85,36 @@ void Render(const VideoPlan& plan, const std::vector<video::Track>& tracks, cons
   }
 }
 
-// Tile label "<scenario> / <variant>" (the runner's "<scenario>/<variant>" name spaced), subtitle
-// the controller or observers; the torque column turns red beyond the joint's tau_max.
-void LabelTrack(video::Track& t, const ChildResult& c) {
-  const size_t slash = t.label.find('/');
-  if (slash != std::string::npos) t.label.replace(slash, 1, " / ");
-  if (!c.run) return;
-  for (size_t k = 0; k < t.columns.size(); ++k)
-    if (t.columns[k].rfind("tau", 0) == 0) {
-      t.limit_column = static_cast<int>(k);
-      const auto& m = c.run->layout.tau_max;
-      t.limits.assign(m.data(), m.data() + m.size());
-      break;
-    }
-}
-
 struct ScenarioRun {
   Scenario scenario;
-  BatchResult result;
+  StudyResult result;
+  std::vector<video::Track> tracks;  // the runs that finished, in batch order (when wanted)
+};
+
+// A post-run hook collecting each finished run's clip track (video/run_track.h), by index so
+// the order does not depend on --jobs.
+class TrackCollector {
+ public:
+  TrackCollector(std::string scenario_name, double fps)
+      : scenario_name_(std::move(scenario_name)), fps_(fps) {}
+  PostRunHook Hook() {
+    return [this](const RunView& run, RunAnalysis&) {
+      video::Track t = video::TrackOfRun(run, scenario_name_, fps_);
+      std::lock_guard<std::mutex> lock(mutex_);
+      tracks_.emplace(run.index, std::move(t));
+    };
+  }
+  std::vector<video::Track> Take() {
+    std::vector<video::Track> v;
+    for (auto& [index, t] : tracks_) v.push_back(std::move(t));
+    return v;
+  }
+
+ private:
+  std::string scenario_name_;
+  double fps_;
+  std::mutex mutex_;
+  std::map<size_t, video::Track> tracks_;
 };
 
 // The files a run reads: the results must never be written over them.
@@ -119,9 +135,14 @@ ScenarioRun RunOne(Scenario scenario, const RunArgs& a, const VideoPlan& plan, O
   opt.jobs = a.jobs;
   opt.quiet = a.quiet;
   opt.sweep_series = a.sweep_series;
-  if (plan.wanted) opt.frames = FrameRequest{plan.options.fps};
+  if (plan.wanted && s.ensemble)
+    throw InputError(
+        "--video/--frame: an ensemble is not rendered; rerun one replicate alone with --set "
+        "seed=K (and --seeds 1)");
+  TrackCollector tracks(s.name, plan.options.fps);
+  if (plan.wanted) opt.post_run.push_back(tracks.Hook());
   try {
-    sr.result = RunBatch(s, opt, out);
+    sr.result = RunStudy(s, opt, out);
   } catch (const WriteFailed& e) {
     throw RunFailed(out.NameOutputs(e.what()));  // the file as the user will look for it
   }
@@ -134,6 +155,7 @@ ScenarioRun RunOne(Scenario scenario, const RunArgs& a, const VideoPlan& plan, O
   if (!sr.result.report.empty())
     out.WriteText("report.txt", InvocationHeader(a) + sr.result.report);
   MakeModelsPortable(fs::path(out.Path("scenario.json")).parent_path().string());
+  sr.tracks = tracks.Take();
   return sr;
 }
 
@@ -151,15 +173,11 @@ void PrintReport(const ScenarioRun& sr) {
   std::fflush(stdout);
 }
 
-std::vector<video::Track> TracksOf(const std::vector<ScenarioRun>& runs) {
+// Every scenario's tracks, in order (run: one scenario; compare: several).
+std::vector<video::Track> TracksOf(std::vector<ScenarioRun>& runs) {
   std::vector<video::Track> tracks;
-  for (const auto& sr : runs)
-    for (const auto& c : sr.result.children) {
-      if (!c.track) continue;
-      tracks.push_back(*c.track);
-      if (!c.spec.label.empty()) tracks.back().label = sr.scenario.name + " / " + c.spec.label;
-      LabelTrack(tracks.back(), c);
-    }
+  for (auto& sr : runs)
+    for (auto& t : sr.tracks) tracks.push_back(std::move(t));
   return tracks;
 }
 

@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,12 @@ class Controller {
   // construction; Signal(k) returns the current value of signal k (size n).
   virtual std::vector<std::string> SignalNames() const { return {}; }
   virtual const Eigen::VectorXd& Signal(int k) const;
+  // The bound on |tau_i| the law guarantees a priori, whatever the state, given the plant's
+  // gravity bounds kappa_g (eq. (8)); nullopt when it has none (e.g. a linear law).
+  virtual std::optional<Eigen::VectorXd> TorqueBound(const Eigen::VectorXd& kappa_g) const {
+    (void)kappa_g;
+    return std::nullopt;
+  }
 };
 
 struct ControllerInfo {

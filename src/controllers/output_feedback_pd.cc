@@ -138,6 +138,12 @@ ParamSpec Filter() {
 
 }  // namespace ofpd_params
 
+std::optional<Eigen::VectorXd> OutputFeedbackPd::TorqueBound(const Eigen::VectorXd& kappa_g) const {
+  if (law_.feedback.kind != Shape::kSat && law_.feedback.kind != Shape::kTanh) return std::nullopt;
+  // ke = 0 and lambda = 0 for the laws without the synchronization term (GainsFromParams).
+  return armbench::TorqueBound(kappa_g, law_.kp, law_.kd, law_.ke, law_.lambda);
+}
+
 OutputFeedbackPdLaw GainsFromParams(const ParamValues& p, bool synchronized) {
   OutputFeedbackPdLaw law;
   law.kp = p.Vector("kp");

@@ -71,6 +71,8 @@ class OutputFeedbackPd final : public Controller {
   // synchronization error of the unsynchronized laws too, Fig. 5 and 9).
   std::vector<std::string> SignalNames() const override;
   const Eigen::VectorXd& Signal(int k) const override;
+  // Eq. (22) when F is bounded by 1 (Sat^a1, Tanh): the saturated laws; none for LOPD+S.
+  std::optional<Eigen::VectorXd> TorqueBound(const Eigen::VectorXd& kappa_g) const override;
 
   // Filter state q_c (the value the next Update starts from). SetFilterState overrides it,
   // e.g. to start from a non-zero controller state in tests.

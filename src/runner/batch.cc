@@ -8,12 +8,12 @@
 #include <thread>
 
 #include "core/error.h"
-#include "studies/reports.h"
 #include "runner/csv_writer.h"
 #include "runner/ensemble.h"
 #include "runner/metrics.h"
 #include "scenario/json_path.h"
 #include "scenario/names.h"
+#include "scenario/study_choices.h"
 
 namespace armbench {
 using nlohmann::json;
@@ -74,13 +74,8 @@ Scenario ChildScenario(const Scenario& parent, const ChildSpec& child) {
                                     ? doc["name"].get<std::string>()
                                     : parent.name;
   doc["name"] = base_name + "." + child.label;
-  if (parent.report == "controller_study" || parent.report == "sweep") doc["report"] = "none";
+  doc["report"] = ChildReport(parent.report);
   try {
-    if (parent.report == "controller_study" &&
-        !(doc.contains("reference") && doc["reference"].is_object() &&
-          doc["reference"].value("kind", json("")) == "setpoint"))
-      throw InputError(parent.file, "report",
-                       "controller_study needs a setpoint reference in every variant");
     Scenario s = ParseScenario(doc, parent.file);
     // metrics.json keeps the name it had before child names became one path component, so
     // the pinned results (results/golden) stay byte-identical.
@@ -93,21 +88,61 @@ Scenario ChildScenario(const Scenario& parent, const ChildSpec& child) {
   }
 }
 
+void MergeInto(json& target, const json& addition) {
+  if (!target.is_object() || !addition.is_object()) {
+    target = addition;
+    return;
+  }
+  for (auto it = addition.begin(); it != addition.end(); ++it)
+    MergeInto(target[it.key()], it.value());
+}
+
+RunView MakeRunView(const PreparedRun& run, size_t index, const std::string& label,
+                    bool keeps_files, const Record& record, const json& metrics) {
+  std::optional<Eigen::VectorXd> setpoint;
+  if (run.reference->IsSetpoint()) {
+    const int n = run.scenario.n;
+    Eigen::VectorXd q(n), qd(n), qdd(n);
+    run.reference->Evaluate(0, q, qd, qdd);
+    setpoint = q;
+  }
+  return RunView{index,          label,   keeps_files,        run.scenario, run.layout,
+                 record,         metrics, kObserverTorqueLag, run.model,    std::move(setpoint),
+                 *run.controller};
+}
+
+void RunPostRunHooks(const std::vector<PostRunHook>& hooks, const RunView& view, json& metrics,
+                     json& study, std::map<std::string, std::string>& files) {
+  for (const PostRunHook& hook : hooks) {
+    RunAnalysis a;
+    hook(view, a);
+    if (!a.metrics.is_null()) MergeInto(metrics, a.metrics);
+    if (!a.study.is_null()) MergeInto(study, a.study);
+    for (auto& [name, content] : a.files) files[name] = std::move(content);
+  }
+}
+
 namespace {
 
-void RunChild(const Scenario& parent, const BatchOptions& opt, OutputDir& out, ChildResult& r) {
-  Scenario s = ChildScenario(parent, r.spec);
-  r.run = std::make_unique<PreparedRun>(PrepareRun(s));
+void RunChild(const Scenario& parent, const BatchOptions& opt, OutputDir& out, size_t index,
+              ChildResult& r) {
+  r.scenario = ChildScenario(parent, r.spec);
+  const Scenario& s = r.scenario;
+  PreparedRun run = PrepareRun(s);
+  r.layout = run.layout;
   const std::string prefix = r.spec.label.empty() ? "" : r.spec.label + "/";
   const bool sweep_child = !parent.sweep.is_null();
   try {
-    RunOutput o = ExecuteRun(*r.run, opt.frames ? &*opt.frames : nullptr);
-    r.metrics = ComputeMetrics(*r.run, o.record);
-    AnalyzeObserverRun(*r.run, o.record, r.metrics, sweep_child ? nullptr : &out,
-                       sweep_child ? nullptr : &prefix);
+    RunOutput o = ExecuteRun(run);
+    r.metrics = ComputeMetrics(run, o.record);
+    std::map<std::string, std::string> files;
+    RunPostRunHooks(opt.post_run,
+                    MakeRunView(run, index, r.spec.label, !sweep_child, o.record, r.metrics),
+                    r.metrics, r.study, files);
+    if (!sweep_child)
+      for (const auto& [name, content] : files) out.WriteText(prefix + name, content);
     if (!sweep_child || opt.sweep_series)
       WriteTimeseriesCsv(o.record, s.log_every, out.Path(prefix + "timeseries.csv"));
-    r.track = std::move(o.track);
   } catch (const RunFailed& e) {
     r.failure = e.what();
     r.metrics = nullptr;
@@ -135,7 +170,7 @@ void RunChild(const Scenario& parent, const BatchOptions& opt, OutputDir& out, C
 }  // namespace
 
 BatchResult RunBatch(const Scenario& s, const BatchOptions& opt, OutputDir& out) {
-  if (s.ensemble) return RunEnsembleBatch(s, opt, out);  // seed/setpoint replicates: ensemble.h
+  ARMBENCH_DEMAND(!s.ensemble);  // replicates: RunEnsembleBatch (runner/ensemble.h)
   BatchResult result;
   std::vector<ChildSpec> specs = ExpandChildren(s);
   result.children.resize(specs.size());
@@ -146,7 +181,7 @@ BatchResult RunBatch(const Scenario& s, const BatchOptions& opt, OutputDir& out)
   auto worker = [&] {
     for (size_t i; (i = next.fetch_add(1)) < specs.size();) {
       try {
-        RunChild(s, opt, out, result.children[i]);
+        RunChild(s, opt, out, i, result.children[i]);
       } catch (...) {
         errors[i] = std::current_exception();
       }
@@ -168,8 +203,6 @@ BatchResult RunBatch(const Scenario& s, const BatchOptions& opt, OutputDir& out)
   if (specs.size() == 1 && specs[0].label.empty()) {
     result.metrics = result.children[0].metrics;
     if (result.metrics.is_null()) result.metrics = json{{"failed", result.children[0].failure}};
-    if (s.report == "observer_table2" && result.metrics.contains("table2"))
-      result.report = FormatObserverTable2(result.metrics["table2"]);
     return result;
   }
   json runs = json::object();
@@ -177,17 +210,6 @@ BatchResult RunBatch(const Scenario& s, const BatchOptions& opt, OutputDir& out)
     runs[c.spec.label] = c.failure.empty() ? c.metrics : json{{"failed", c.failure}};
   result.metrics["name"] = s.name;
   result.metrics["runs"] = runs;
-  json report;
-  if (s.report == "controller_study") {
-    result.report = ControllerStudyReport(s, result.children, report);
-  } else if (s.report == "sweep" || !s.sweep.is_null()) {
-    result.report = SweepReport(s, result.children, report, out);
-  } else if (s.report == "observer_table2") {
-    for (const auto& c : result.children)
-      if (c.failure.empty() && c.metrics.contains("table2"))
-        result.report += "== " + c.spec.label + "\n" + FormatObserverTable2(c.metrics["table2"]);
-  }
-  if (!report.is_null()) result.metrics["report"] = report;
   json resolved = ResolvedScenarioJson(s);
   if (!s.variants.is_null()) {
     // Each variant's set as recorded: the patch from the resolved base to the resolved run
@@ -200,7 +222,7 @@ BatchResult RunBatch(const Scenario& s, const BatchOptions& opt, OutputDir& out)
     const json base = strip(resolved);
     for (size_t i = 0; i < result.children.size(); ++i)
       resolved["variants"][i]["set"] =
-          MergePatch(base, strip(ResolvedScenarioJson(result.children[i].run->scenario)));
+          MergePatch(base, strip(ResolvedScenarioJson(result.children[i].scenario)));
   }
   out.WriteText("scenario.json", resolved.dump(2) + "\n");
   return result;

@@ -5,6 +5,7 @@
 // thread count.
 #pragma once
 
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -12,6 +13,7 @@
 #include <vector>
 
 #include "runner/output_dir.h"
+#include "runner/run_view.h"
 #include "runner/runner.h"
 #include "scenario/scenario.h"
 
@@ -28,30 +30,48 @@ struct ChildSpec {
 std::vector<ChildSpec> ExpandChildren(const Scenario& s);
 Scenario ChildScenario(const Scenario& parent, const ChildSpec& child);
 
+// One finished child, as values: nothing of the run's plugins or models is kept.
 struct ChildResult {
   ChildSpec spec;
-  std::unique_ptr<PreparedRun> run;  // kept for the models a recorded track refers to
-  nlohmann::json metrics;            // null when the run failed
-  std::string failure;               // RunFailed message, empty on success
-  std::optional<video::Track> track;
+  Scenario scenario;       // the child's resolved scenario
+  ArmLayout layout;        // as the MJCF declares it
+  nlohmann::json metrics;  // null when the run failed
+  nlohmann::json study;    // what the post-run hooks kept for the batch's report
+  std::string failure;     // RunFailed message, empty on success
 };
 
 struct BatchOptions {
   int jobs = 1;
   bool quiet = false;
-  std::optional<FrameRequest> frames;
   // Write timeseries.csv of sweep children (single runs and variants always write theirs).
   bool sweep_series = false;
+  // Called in order after each run, with its record still in memory (a study's analysis, a
+  // clip's frames); not called for a run that failed.
+  std::vector<PostRunHook> post_run;
 };
 
 struct BatchResult {
   std::vector<ChildResult> children;
-  nlohmann::json metrics;  // what metrics.json at the top of the output holds
-  std::string report;      // the study's table and claims ledger, printed by the CLI
+  // What metrics.json at the top of the output holds before a study adds its report: the
+  // single run's metrics, or {name, runs: {label: metrics}}.
+  nlohmann::json metrics;
   bool any_failed = false;
 };
 
-// Runs everything and writes into `out` (not committed here). Throws InputError.
+// Runs every child (not an ensemble: runner/ensemble.h) and writes its files into `out` (not
+// committed here). Throws InputError.
 BatchResult RunBatch(const Scenario& s, const BatchOptions& options, OutputDir& out);
+
+// The view of a finished run handed to post-run hooks (runner/run_view.h).
+RunView MakeRunView(const PreparedRun& run, size_t index, const std::string& label,
+                    bool keeps_files, const Record& record, const nlohmann::json& metrics);
+// Calls each hook in order and merges what it adds into metrics, study and files.
+void RunPostRunHooks(const std::vector<PostRunHook>& hooks, const RunView& view,
+                     nlohmann::json& metrics, nlohmann::json& study,
+                     std::map<std::string, std::string>& files);
+
+// Adds `addition` into `target`: objects merge key by key (recursively), anything else
+// replaces (null included, unlike a JSON merge patch).
+void MergeInto(nlohmann::json& target, const nlohmann::json& addition);
 
 }  // namespace armbench

@@ -7,8 +7,6 @@
 #include <thread>
 
 #include "core/error.h"
-#include "studies/ensemble_summary.h"
-#include "studies/reports.h"
 #include "runner/metrics.h"
 
 namespace armbench {
@@ -87,18 +85,18 @@ Scenario ReplicateScenario(const Scenario& base, const Replicate& r) {
   return s;
 }
 
-BatchResult RunEnsembleBatch(const Scenario& s, const BatchOptions& opt, OutputDir& out) {
-  if (opt.frames)
-    throw InputError(
-        "--video/--frame: an ensemble is not rendered; rerun one replicate alone with --set "
-        "seed=K (and --seeds 1)");
+EnsembleResult RunEnsembleBatch(const Scenario& s, const BatchOptions& opt, OutputDir& out) {
   std::vector<ChildSpec> specs = ExpandChildren(s);
-  const std::vector<Replicate> reps = ExpandReplicates(s);
-  std::vector<EnsembleRun> runs(specs.size());
+  EnsembleResult result;
+  result.replicates = ExpandReplicates(s);
+  const std::vector<Replicate>& reps = result.replicates;
+  std::vector<EnsembleRun>& runs = result.runs;
+  runs.resize(specs.size());
   for (size_t i = 0; i < specs.size(); ++i) {
     runs[i].spec = specs[i];
     runs[i].scenario = ChildScenario(s, specs[i]);
     runs[i].metrics.assign(reps.size(), nullptr);
+    runs[i].study.assign(reps.size(), nullptr);
     runs[i].failures.assign(reps.size(), "");
   }
   const size_t R = reps.size();
@@ -106,17 +104,19 @@ BatchResult RunEnsembleBatch(const Scenario& s, const BatchOptions& opt, OutputD
     EnsembleRun& er = runs[task / R];
     const size_t k = task % R;
     PreparedRun run = PrepareRun(ReplicateScenario(er.scenario, reps[k]));
+    if (k == 0) er.layout = run.layout;
     try {
       RunOutput o = ExecuteRun(run);
       json m = ComputeMetrics(run, o.record);
-      AnalyzeObserverRun(run, o.record, m, nullptr, nullptr);
+      std::map<std::string, std::string> files;  // replicates write no files
+      RunPostRunHooks(opt.post_run, MakeRunView(run, task / R, er.spec.label, false, o.record, m),
+                      m, er.study[k], files);
       er.metrics[k] = std::move(m);
     } catch (const RunFailed& e) {
       er.failures[k] = e.what();
     }
   });  // each replicate's record is freed when its task ends
 
-  BatchResult result;
   for (auto& er : runs) {
     ChildResult c;
     c.spec = er.spec;
@@ -131,12 +131,10 @@ BatchResult RunEnsembleBatch(const Scenario& s, const BatchOptions& opt, OutputD
       break;
     }
     result.any_failed |= !c.failure.empty();
+    c.scenario = er.scenario;
+    c.layout = er.layout;
     result.children.push_back(std::move(c));
   }
-  WriteEnsembleCsv(runs, reps, out.Path("ensemble.csv"));
-  result.metrics = json::object();
-  result.metrics["name"] = s.name;
-  result.report = EnsembleReport(s, runs, reps, result.metrics, out);
   if (!opt.quiet)
     std::fprintf(stderr, "armbench: %s: %zu run%s x %zu replicate%s done\n", s.name.c_str(),
                  runs.size(), runs.size() == 1 ? "" : "s", R, R == 1 ? "" : "s");

@@ -38,12 +38,23 @@ Scenario ReplicateScenario(const Scenario& base, const Replicate& r);
 struct EnsembleRun {
   ChildSpec spec;
   Scenario scenario;                    // the base child, before replicates
+  ArmLayout layout;                     // as the MJCF declares it
   std::vector<nlohmann::json> metrics;  // per replicate; null where it failed
+  std::vector<nlohmann::json> study;    // per replicate: what the post-run hooks kept
   std::vector<std::string> failures;    // per replicate; empty on success
 };
 
-// Runs every (child, replicate) pair on opt.jobs threads; writes ensemble.csv, metrics.json's
-// ensemble summaries and the study report. Throws InputError.
-BatchResult RunEnsembleBatch(const Scenario& s, const BatchOptions& opt, OutputDir& out);
+struct EnsembleResult {
+  std::vector<EnsembleRun> runs;
+  std::vector<Replicate> replicates;
+  // One per run; failure names the first failing replicate.
+  std::vector<ChildResult> children;
+  bool any_failed = false;
+};
+
+// Runs every (child, replicate) pair on opt.jobs threads (post-run hooks on each replicate)
+// and writes the top scenario.json; the summaries over replicates are the caller's (a study).
+// Throws InputError.
+EnsembleResult RunEnsembleBatch(const Scenario& s, const BatchOptions& opt, OutputDir& out);
 
 }  // namespace armbench

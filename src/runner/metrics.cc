@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "math/synchronization.h"
-
 namespace armbench {
 namespace {
 
@@ -77,16 +75,6 @@ json SetpointMetrics(const PreparedRun& run, const Record& r) {
   m["overshoot_percent"] = Vec(overshoot_pct);
   m["iae"] = Vec(iae);
   m["final_error"] = Vec(final_err);
-  if (n >= 2) {  // synchronization error E = T e, eq. (11)
-    const Eigen::MatrixXd T = SynchronizationMatrix(n);
-    Eigen::VectorXd e(n), E(n), emax = Eigen::VectorXd::Zero(n);
-    for (long k = 0; k < r.rows; ++k) {
-      for (int j = 0; j < n; ++j) e[j] = r.At(k, r.layout.e + j);
-      E.noalias() = T * e;
-      emax = emax.cwiseMax(E.cwiseAbs());
-    }
-    m["sync_error_max"] = Vec(emax);
-  }
   return m;
 }
 

@@ -16,7 +16,8 @@ inline constexpr int kObserverTorqueLag = 1;
 
 // Tracking error, torque peaks and limit use, each observer's torque/velocity error over the
 // metrics window, and for setpoint runs the regulation figures (settling, overshoot, IAE,
-// final error, synchronization error). Layout documented in the README.
+// final error). A study adds its own figures (e.g. the controller study's synchronization
+// error) through a post-run hook. Layout documented in the README.
 nlohmann::json ComputeMetrics(const PreparedRun& run, const Record& record);
 
 }  // namespace armbench

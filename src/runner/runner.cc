@@ -59,7 +59,7 @@ auto MakePlugin(const Info* info, PluginSetup setup, const PluginConfig& c, cons
 PreparedRun PrepareRun(const Scenario& s) {
   PreparedRun run;
   run.scenario = s;
-  run.model = LoadMjcf(s.model, s.file + ": model");
+  run.model = std::shared_ptr<mjModel>(LoadMjcf(s.model, s.file + ": model"));
   run.layout = ResolveArm(run.model.get(), s.file + ": model");
   mjModel* m = run.model.get();
   m->opt.timestep = s.timestep;
@@ -212,53 +212,9 @@ class RunContext final : public ControlHook {
   int warnings_[mjNWARNING];
 };
 
-void PrepareTrack(const PreparedRun& run, const FrameRequest& req, video::Track& track,
-                  long* frames) {
-  const Scenario& s = run.scenario;
-  track.model = run.model.get();
-  track.label = s.name;
-  track.subtitle = "controller " + s.controller.kind;
-  if (run.reference->IsSetpoint()) {
-    Eigen::VectorXd q(s.n), qd(s.n), qdd(s.n);
-    run.reference->Evaluate(0, q, qd, qdd);
-    track.ghost_qpos.assign(q.data(), q.data() + s.n);
-  }
-  if (run.observers.empty()) {
-    track.columns = {"e [rad]", "tau [N m]"};
-  } else {
-    track.columns = {"tau [N m]"};
-    for (const auto& o : s.observers) track.columns.push_back(o.id);
-  }
-  *frames = static_cast<long>(std::floor(s.duration * req.fps + 1e-9)) + 1;
-  track.frames.resize(*frames);
-  for (auto& f : track.frames) {
-    f.qpos.assign(run.model->nq, 0.0);
-    f.values.assign(s.n * track.columns.size(), 0.0);
-  }
-}
-
-void CaptureFrame(const PreparedRun& run, const double* row, const RecordLayout& L,
-                  video::Frame& f) {
-  const int n = L.n;
-  f.t = row[L.t];
-  std::copy(row + L.q, row + L.q + n, f.qpos.begin());
-  const size_t cols = f.values.size() / n;
-  for (int j = 0; j < n; ++j) {
-    double* v = f.values.data() + j * cols;
-    if (run.observers.empty()) {
-      v[0] = row[L.e + j];
-      v[1] = row[L.tau + j];
-    } else {
-      v[0] = row[L.tau + j];
-      for (size_t i = 0; i < run.observers.size(); ++i) v[1 + i] = row[L.tau_hat[i] + j];
-    }
-  }
-}
-
 }  // namespace
 
-RunOutput ExecuteRun(PreparedRun& run, const FrameRequest* frames,
-                     const BetweenSteps& between_steps) {
+RunOutput ExecuteRun(PreparedRun& run, const BetweenSteps& between_steps) {
   const Scenario& s = run.scenario;
   const mjModel* m = run.model.get();
   MjDataPtr data(mj_makeData(m));
@@ -275,11 +231,6 @@ RunOutput ExecuteRun(PreparedRun& run, const FrameRequest* frames,
   out.record.rows = run.steps;
   out.record.data.assign(static_cast<size_t>(run.steps) * run.record_layout.cols, 0.0);
 
-  long n_frames = 0, next_frame = 0;
-  if (frames) {
-    out.track.emplace();
-    PrepareTrack(run, *frames, *out.track, &n_frames);
-  }
   RunContext ctx(run, d, out.record);
   ActiveControlScope scope(&ctx);
   ctx.Start();
@@ -293,13 +244,7 @@ RunOutput ExecuteRun(PreparedRun& run, const FrameRequest* frames,
       throw RunFailed(s.file + ": run failed at t = " + t + " s: " + why);
     }
     if (between_steps) between_steps(m, d);
-    if (frames && next_frame < n_frames &&
-        k == std::lround(next_frame / frames->fps / s.timestep)) {
-      CaptureFrame(run, out.record.Row(k), out.record.layout, out.track->frames[next_frame]);
-      ++next_frame;
-    }
   }
-  if (frames) out.track->frames.resize(next_frame);
   return out;
 }
 

@@ -18,13 +18,14 @@
 #include "references/reference.h"
 #include "runner/record.h"
 #include "scenario/scenario.h"
-#include "video/clip.h"
 
 namespace armbench {
 
 struct PreparedRun {
   Scenario scenario;
-  MjModelPtr model;  // the plant, with the scenario's timestep, integrator and limits applied
+  // The plant, with the scenario's timestep, integrator and limits applied; shared read-only
+  // with what outlives the run (a clip renders it).
+  std::shared_ptr<mjModel> model;
   ArmLayout layout;  // as the MJCF declares it (tau_max even when limits are ignored)
   std::unique_ptr<Reference> reference;
   std::unique_ptr<Controller> controller;
@@ -50,22 +51,16 @@ using EvaluatorCache =
 std::unique_ptr<NominalDynamics> BuildNominal(const NominalConfig& c, const Scenario& s,
                                               EvaluatorCache& cache);
 
-struct FrameRequest {
-  double fps = 30;
-};
-
 // Called between two physics steps with the plant's model and data (tests use it to call
 // mj_forward between steps and prove the results do not change).
 using BetweenSteps = std::function<void(const mjModel*, mjData*)>;
 
 struct RunOutput {
   Record record;
-  std::optional<video::Track> track;  // recorded frames when a FrameRequest was given
 };
 
 // Steps the run to the end. Throws RunFailed on NaN/Inf state or any MuJoCo warning, naming
 // the time and the cause. A PreparedRun is executed at most once.
-RunOutput ExecuteRun(PreparedRun& run, const FrameRequest* frames = nullptr,
-                     const BetweenSteps& between_steps = nullptr);
+RunOutput ExecuteRun(PreparedRun& run, const BetweenSteps& between_steps = nullptr);
 
 }  // namespace armbench

@@ -1,4 +1,5 @@
 #include "scenario/scenario.h"
+#include "scenario/study_choices.h"
 
 #include <mujoco/mujoco.h>
 
@@ -256,34 +257,6 @@ void ParseEnsembleAndPair(const json& doc, const std::string& file, int n, Scena
 
 namespace {
 
-// A study report needs runs of a certain shape; checked here so a report never meets data it
-// cannot read. A variant or sweep child is a single run whose report is "none" (the parent
-// reports on all of them) or observer_table2.
-void CheckReportShape(const Scenario& s, const std::string& file) {
-  const bool single = s.variants.is_null() && s.sweep.is_null();
-  if (s.report == "controller_study" && s.variants.is_null())
-    throw InputError(file, "report",
-                     "controller_study needs variants (one controller each, setpoint reference); "
-                     "this scenario has " +
-                         std::string(single ? "a single run" : "a sweep") +
-                         "; use report none, or observer_table2 / sweep where they apply");
-  if (s.report == "sweep" && s.sweep.is_null())
-    throw InputError(file, "report",
-                     "sweep needs a sweep (sweep.axes); this scenario has " +
-                         std::string(single ? "a single run" : "variants") +
-                         "; use report none, or controller_study for variants");
-  if (s.report == "observer_table2" && single) {
-    bool linear = false, stsmo = false;
-    for (const auto& o : s.observers) linear |= o.kind == "linear", stsmo |= o.kind == "stsmo";
-    if (!linear || !stsmo)
-      throw InputError(
-          file, "report",
-          "observer_table2 needs a linear and an stsmo observer in every run; this "
-          "run has " +
-              std::string(!linear && !stsmo ? "neither" : (linear ? "no stsmo" : "no linear")));
-  }
-}
-
 bool ParseVideoSize(const std::string& text, int* width, int* height) {
   // Digits only, at most 5 each: no sign, no overflow (std::sscanf("%d") has undefined
   // behaviour on overflow).
@@ -484,7 +457,7 @@ Scenario ParseScenario(const json& doc, const std::string& file) {
   }
   if (!s.variants.is_null() && !s.sweep.is_null())
     throw InputError(file, "sweep", "expected either variants or sweep, not both");
-  CheckReportShape(s, file);
+  CheckStudyAccepts(s, file);  // the study's own rule (src/studies/)
   // The record of one run: every step in memory (controller signals are added by PrepareRun,
   // which checks again with the exact column count).
   CheckRecordFits(s, RecordColumnsWithoutSignals(s));

@@ -1,4 +1,5 @@
 #include "scenario/schema.h"
+#include "scenario/study_choices.h"
 
 #include "core/error.h"
 
@@ -47,7 +48,7 @@ const std::vector<SchemaSection>& ScenarioSchema() {
             "none",
             R::kAny,
             "study report printed after the run: none | observer_table2 | controller_study | sweep",
-            {"none", "observer_table2", "controller_study", "sweep"}},
+            StudyNames()},  // the study table (src/studies/registry.cc)
        },
        {"initial", "plant", "sensors", "reference", "controller", "observers", "log", "metrics",
         "video", "variants", "sweep", "ensemble", "pair"}},

@@ -1,8 +1,9 @@
-#include "figures/figures.h"
+#include "studies/draw_figures.h"
 
 #include <filesystem>
 
 #include "figures/series.h"
+#include "studies/study.h"
 
 namespace armbench::figures {
 namespace fs = std::filesystem;
@@ -10,10 +11,8 @@ namespace fs = std::filesystem;
 std::vector<Figure> DrawFigures(const std::string& dir, const FigureOptions& options) {
   const nlohmann::json metrics = ReadJson((fs::path(dir) / "metrics.json").string());
   FigureSet set(dir);
-  if (metrics.contains("table2")) AddObserverFigures(dir, options, set);
-  const nlohmann::json report = metrics.value("report", nlohmann::json::object());
-  if (report.contains("runs")) AddControllerFigures(dir, options, set);
-  if (report.contains("rows")) AddSweepFigures(dir, options, set);
+  for (const StudyInfo& study : StudyRegistry())
+    if (study.figures) study.figures(dir, metrics, options, set);
   AddEnsembleFigures(dir, options, set);
   set.DrawAll();
   return set.figures();

@@ -1,15 +1,11 @@
-// Figures over replicates and the dispatch of the ensemble's study report.
-#include <cerrno>
+// Figures over replicates, ensemble.csv, and the study's tables over replicates.
+#include "studies/ensemble_summary.h"
+
 #include <cmath>
 #include <cstdio>
-#include <cstring>
-#include <fstream>
 #include <limits>
 #include <sstream>
-#include "core/error.h"
 
-#include "studies/ensemble_summary.h"
-#include "studies/ensemble_studies.h"
 #include "stats/summary.h"
 
 namespace armbench {
@@ -64,10 +60,8 @@ json SummarizeFigures(const FigureTable& figures) {
   return out;
 }
 
-void WriteEnsembleCsv(const std::vector<EnsembleRun>& runs, const std::vector<Replicate>& reps,
-                      const std::string& path) {
-  std::ofstream f(path);
-  if (!f) throw WriteFailed(path + ": cannot write: " + std::strerror(errno));
+std::string EnsembleCsv(const std::vector<EnsembleRun>& runs, const std::vector<Replicate>& reps) {
+  std::ostringstream f;  // written through OutputDir: every write checked
   f << "run,replicate,seed,draw,figure,value\n";
   char buf[64];
   for (const auto& r : runs) {
@@ -82,13 +76,14 @@ void WriteEnsembleCsv(const std::vector<EnsembleRun>& runs, const std::vector<Re
       }
     }
   }
-  f.close();
-  if (!f) throw WriteFailed(path + ": cannot write: " + std::strerror(errno));
+  return f.str();
 }
 
-std::string EnsembleReport(const Scenario& parent, const std::vector<EnsembleRun>& runs,
-                           const std::vector<Replicate>& reps, json& metrics,
-                           const OutputDir& out) {
+std::string EnsembleReport(const Scenario& parent, const EnsembleResult& e, const StudyInfo& study,
+                           json& metrics, const OutputDir& out) {
+  const std::vector<EnsembleRun>& runs = e.runs;
+  const std::vector<Replicate>& reps = e.replicates;
+  out.WriteText("ensemble.csv", EnsembleCsv(runs, reps));
   const SetpointDraws& d = parent.setpoint_draws;
   metrics["ensemble"] = {{"replicates", reps.size()},
                          {"seeds", parent.seeds},
@@ -118,11 +113,9 @@ std::string EnsembleReport(const Scenario& parent, const std::vector<EnsembleRun
   for (const auto& r : runs) {
     json m;
     m["figures"] = SummarizeFigures(CollectFigures(r.metrics));
-    if (parent.report == "observer_table2" || !parent.sweep.is_null()) {
-      json t;
-      const std::string tt = ObserverTable2Ensemble(r, t);
-      if (!t.is_null()) m["table2_ensemble"] = t;
-      if (parent.sweep.is_null() && !tt.empty())
+    if (study.ensemble_run) {
+      const std::string tt = study.ensemble_run(r, m);
+      if (parent.sweep.is_null() && !tt.empty())  // a sweep's cells: the study's summary below
         text += (single ? "" : "== " + r.spec.label + "\n") + tt;
     }
     if (single)
@@ -131,12 +124,7 @@ std::string EnsembleReport(const Scenario& parent, const std::vector<EnsembleRun
       per_run[r.spec.label] = m;
   }
   if (!single) metrics["runs"] = per_run;
-  json report;
-  if (parent.report == "controller_study")
-    text += ControllerDrawsReport(parent, runs, reps, report);
-  else if (!parent.sweep.is_null())
-    text += SweepEnsembleReport(parent, runs, metrics["runs"], report, out);
-  if (!report.is_null()) metrics["report"] = report;
+  if (study.ensemble_report) text += study.ensemble_report(parent, e, metrics, out);
   return text;
 }
 

@@ -1,8 +1,7 @@
-// Reports over replicates (runner/ensemble.h): every figure of metrics.json summarised over
-// the replicates (mean, sd, standard error, 95 % Student-t interval), ensemble.csv (one row
-// per replicate and figure), Table 2 with intervals and three-valued claims, the controller
-// claims as fractions of setpoint draws with Wilson intervals, and the noise study's verdict
-// counts per sweep cell.
+// What every ensemble gets, whatever its study (runner/ensemble.h): every figure of
+// metrics.json summarised over the replicates (mean, sd, standard error, 95 % Student-t
+// interval) and ensemble.csv (one row per replicate and figure); then the study's own tables
+// over replicates (StudyInfo::ensemble_run, ensemble_report).
 #pragma once
 
 #include <map>
@@ -12,6 +11,7 @@
 
 #include "runner/ensemble.h"
 #include "runner/output_dir.h"
+#include "studies/study.h"
 
 namespace armbench {
 
@@ -25,18 +25,11 @@ FigureTable CollectFigures(const std::vector<nlohmann::json>& metrics);
 nlohmann::json SummarizeFigures(const FigureTable& figures);
 
 // run,replicate,seed,draw,figure,value: one row per replicate and figure.
-void WriteEnsembleCsv(const std::vector<EnsembleRun>& runs, const std::vector<Replicate>& reps,
-                      const std::string& path);
+std::string EnsembleCsv(const std::vector<EnsembleRun>& runs, const std::vector<Replicate>& reps);
 
-// Fills metrics (ensemble description, per-run figure summaries and study tables) and returns
-// the printed report.
-std::string EnsembleReport(const Scenario& parent, const std::vector<EnsembleRun>& runs,
-                           const std::vector<Replicate>& reps, nlohmann::json& metrics,
-                           const OutputDir& out);
-
-// Table 2 over the replicates of one run: per cell mean and 95 % interval beside the paper,
-// paired differences against the baseline for every other observer, improvements with
-// intervals, claims T1-T4 with per-joint verdict counts. Null table when the pair is absent.
-std::string ObserverTable2Ensemble(const EnsembleRun& run, nlohmann::json& table);
+// Writes ensemble.csv, fills metrics (ensemble description, per-run figure summaries and the
+// study's tables) and returns the printed report.
+std::string EnsembleReport(const Scenario& parent, const EnsembleResult& e, const StudyInfo& study,
+                           nlohmann::json& metrics, const OutputDir& out);
 
 }  // namespace armbench

@@ -1,11 +1,11 @@
-// Figures and report.html for one result directory, from its files (used by `armbench plot DIR`
-// and `armbench run/compare ... --plots`).
+// Figures (every study's, studies/draw_figures.h) and report.html for one result directory,
+// from its files (used by `armbench plot DIR` and `armbench run/compare ... --plots`).
 #pragma once
 
 #include <string>
 #include <vector>
 
-#include "figures/figures.h"
+#include "studies/draw_figures.h"
 
 namespace armbench::figures {
 

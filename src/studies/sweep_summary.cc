@@ -1,12 +1,8 @@
-// A sweep's summary: one row per combination of the axes, with each observer's torque error
-// (per joint in summary.csv, mean over joints in the printed table) and, when the runs carry
-// the observer study's Table 2, whether claims T1 and T2 hold there.
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <sstream>
 
-#include "studies/reports.h"
+#include "studies/sweep_summary.h"
 
 namespace armbench {
 using nlohmann::json;
@@ -21,8 +17,9 @@ double Mean(const json& v) {
 
 }  // namespace
 
-std::string SweepReport(const Scenario& parent, const std::vector<ChildResult>& runs, json& report,
-                        const OutputDir& out) {
+std::string SweepSummary(const Scenario& parent, const std::vector<ChildResult>& runs,
+                         json& metrics, const OutputDir& out) {
+  json report;
   std::vector<std::string> axes;
   for (const auto& a : parent.sweep["axes"]) axes.push_back(a["name"]);
   std::string text =
@@ -31,7 +28,7 @@ std::string SweepReport(const Scenario& parent, const std::vector<ChildResult>& 
   std::ostringstream csv;  // written through OutputDir: every write checked
   // CSV header: axes, then per observer and joint tau_error_max / tau_error_rms, then T1, T2.
   std::vector<std::string> obs_ids;
-  for (const auto& o : runs.front().run->scenario.observers) obs_ids.push_back(o.id);
+  for (const auto& o : runs.front().scenario.observers) obs_ids.push_back(o.id);
   const int n = parent.n;
   for (const auto& a : axes) csv << a << ",";
   csv << "status";
@@ -100,6 +97,7 @@ std::string SweepReport(const Scenario& parent, const std::vector<ChildResult>& 
       " where the STSMO velocity estimate is smoother than the finite difference; * = every "
       "joint)\n";
   report["rows"] = rows;
+  metrics["report"] = report;
   out.WriteText("summary.csv", csv.str());
   return text;
 }

@@ -1,12 +1,13 @@
-// Headless clips of recorded runs. The runner records, during the run, one Frame every 1/fps
-// s of simulated time (joint angles and the numbers for the overlay, no strings, no GL); after
-// the run, this module renders the recorded frames offscreen (OSMesa) with its own mjData,
+// Headless clips of finished runs. A track takes, from the run's record, one Frame every 1/fps
+// s of simulated time (joint angles and the numbers for the overlay; video/run_track.h); this
+// module renders those frames offscreen (OSMesa) with its own mjData,
 // posing the arm with mj_kinematics (never mj_forward, which would call the controller), and
 // encodes them to H.264 MP4. Rendering therefore cannot change the run's results.
 #pragma once
 
 #include <mujoco/mujoco.h>
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -19,7 +20,8 @@ struct Frame {
 };
 
 struct Track {
-  const mjModel* model = nullptr;    // not owned, read-only; must outlive the call
+  const mjModel* model = nullptr;  // read-only; must outlive the call (or be held below)
+  std::shared_ptr<const mjModel> model_holder;  // keeps `model` alive when the track owns it
   std::string label;                 // viewport label, e.g. "sofpd_s" or the scenario name
   std::string subtitle;              // second line, e.g. "controller sofpd_s" / "observers ..."
   std::vector<double> ghost_qpos;    // empty: no ghost; else a translucent arm drawn at this qpos

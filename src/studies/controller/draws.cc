@@ -4,10 +4,9 @@
 #include <cstdio>
 #include <map>
 
-#include "studies/claims.h"
-#include "studies/ensemble_studies.h"
-#include "studies/reports.h"
 #include "stats/summary.h"
+#include "studies/claims.h"
+#include "studies/controller/controller_study.h"
 
 namespace armbench {
 using nlohmann::json;
@@ -42,30 +41,28 @@ struct ClaimTally {
 
 }  // namespace
 
-std::string ControllerDrawsReport(const Scenario& parent, const std::vector<EnsembleRun>& runs,
-                                  const std::vector<Replicate>& reps, json& report) {
-  const Eigen::VectorXd kappa = PlantGravityBounds(parent);
-  std::vector<ArmLayout> layouts;
-  for (const auto& r : runs)
-    layouts.push_back(ResolveArm(LoadMjcf(r.scenario.model, r.scenario.file + ": model").get(),
-                                 r.scenario.file + ": model"));
+std::string ControllerDrawsReport(const Scenario& parent, const EnsembleResult& e, json& metrics,
+                                  const OutputDir&) {
+  const std::vector<EnsembleRun>& runs = e.runs;
+  const std::vector<Replicate>& reps = e.replicates;
+  json report;
   std::map<std::string, ClaimTally> tally;
   std::vector<std::string> order;
   std::vector<int> failing_per_rep(reps.size(), 0);
   for (size_t k = 0; k < reps.size(); ++k) {
     std::vector<ChildResult> cs;
     for (size_t i = 0; i < runs.size(); ++i) {
-      ChildResult c;
+      ChildResult c;  // the replicate as the ledger reads a variant
       c.spec = runs[i].spec;
-      c.run = std::make_unique<PreparedRun>();  // the scenario and layout the ledger reads
-      c.run->scenario = ReplicateScenario(runs[i].scenario, reps[k]);
-      c.run->layout = layouts[i];
+      c.scenario = ReplicateScenario(runs[i].scenario, reps[k]);
+      c.layout = runs[i].layout;
       c.metrics = runs[i].metrics[k];
+      c.study = runs[i].study[k];
       c.failure = runs[i].failures[k];
       cs.push_back(std::move(c));
     }
     json one;
-    ControllerStudyReport(parent, cs, one, &kappa);
+    ControllerStudyReport(parent, cs, one);
     for (const auto& c : one["claims"]) {
       const std::string id = c["id"];
       if (!tally.count(id)) order.push_back(id);
@@ -149,6 +146,7 @@ std::string ControllerDrawsReport(const Scenario& parent, const std::vector<Ense
             std::to_string(failing_per_rep[worst]) + " claim(s); rerun alone:\n    " +
             w.value("rerun", std::string("--set seed=") + std::to_string(reps[worst].seed)) + "\n";
   }
+  metrics["report"] = report;
   return text;
 }
 

@@ -14,6 +14,7 @@
 #include "figures/figures.h"
 #include "figures/palette.h"
 #include "figures/series.h"
+#include "studies/controller/controller_study.h"
 
 namespace armbench::figures {
 namespace fs = std::filesystem;

@@ -1,34 +1,27 @@
-// The controller study's report over the variants of one scenario (one controller each):
-// the regulation metrics table, the explicit torque bound of eq. (22) for the saturated laws
-// and whether it held, and the claims ledger C1-C6 plus the stability check (S).
+// The controller study over the variants of one scenario (one controller each): the regulation
+// metrics table, the a-priori torque bound of eq. (22) each controller states (and whether it
+// held), and the claims ledger C1-C6 plus the stability check (S).
 // Absolute settling times depend on the arm's inertia, which the paper does not give; the
 // ordering claims are judged on ordering, and the paper's seconds are shown beside ours.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <mutex>
 
+#include "core/error.h"
 #include "math/synchronization.h"
 #include "model/gravity_bound.h"
+#include "scenario/json_path.h"
 #include "studies/claims.h"
-#include "studies/observer/paper_values.h"
-#include "studies/reports.h"
+#include "studies/controller/controller_study.h"
+#include "studies/controller/paper_values.h"
+#include "studies/study.h"
 
 namespace armbench {
 using nlohmann::json;
 
 namespace {
-
-bool Saturated(const std::string& kind) {
-  return kind == "sofpd_s" || kind == "sofpd" || kind == "sopd" || kind == "sopd_s";
-}
-
-Eigen::VectorXd VecOr(const json& params, const char* key, int n, double fallback) {
-  Eigen::VectorXd v = Eigen::VectorXd::Constant(n, fallback);
-  if (params.contains(key))
-    for (int j = 0; j < n; ++j) v[j] = params[key][j].get<double>();
-  return v;
-}
 
 std::string Fmt(const json& v, const char* fmt = "%.3f") {
   if (v.is_null()) return "never";
@@ -43,26 +36,311 @@ std::string FmtVec(const json& v, const char* fmt = "%.3f") {
   return s;
 }
 
-}  // namespace
+json Vec(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
 
-Eigen::VectorXd PlantGravityBounds(const Scenario& s) {
-  if (s.n > 3) return {};
-  // kappa_g of eq. (8) for the plant, over a dense grid (exact for n <= 3 at this density).
-  NominalDynamics plant(LoadMjcf(s.model, s.file + ": model"), FrictionParams::Zero(s.n));
-  return GravityBounds(plant, 73);
+// ---- load-time shape --------------------------------------------------------------------
+
+void Accepts(const Scenario& s, const std::string& file) {
+  const bool single = s.variants.is_null() && s.sweep.is_null();
+  if (s.variants.is_null())
+    throw InputError(file, "report",
+                     "controller_study needs variants (one controller each, setpoint reference); "
+                     "this scenario has " +
+                         std::string(single ? "a single run" : "a sweep") +
+                         "; use report none, or observer_table2 / sweep where they apply");
+  // Every variant, with its set applied as the batch applies it, regulates to a set-point.
+  // (An override that does not apply is the batch's error to report, with its own message.)
+  for (const auto& v : s.variants) {
+    if (!v.is_object() || !v.contains("name") || !v["name"].is_string()) continue;
+    json doc = s.raw;
+    try {
+      if (v.contains("set") && v["set"].is_object())
+        for (auto it = v["set"].begin(); it != v["set"].end(); ++it)
+          SetJsonPath(doc, it.key(), it.value(), file);
+    } catch (const InputError&) {
+      continue;
+    }
+    if (!(doc.contains("reference") && doc["reference"].is_object() &&
+          doc["reference"].value("kind", json("")) == "setpoint"))
+      throw InputError(file + ": variants " + v["name"].get<std::string>(), "report",
+                       "controller_study needs a setpoint reference in every variant");
+  }
 }
 
+// ---- per run ----------------------------------------------------------------------------
+
+// max_t |E_i(t)| of the synchronization error E = T e, eq. (11).
+json SyncErrorMax(const Record& r) {
+  const int n = r.layout.n;
+  const Eigen::MatrixXd T = SynchronizationMatrix(n);
+  Eigen::VectorXd e(n), E(n), emax = Eigen::VectorXd::Zero(n);
+  for (long k = 0; k < r.rows; ++k) {
+    for (int j = 0; j < n; ++j) e[j] = r.At(k, r.layout.e + j);
+    E.noalias() = T * e;
+    emax = emax.cwiseMax(E.cwiseAbs());
+  }
+  return Vec(emax);
+}
+
+// kappa_g of eq. (8) of each plant of the batch, computed once (n <= 3: a dense grid, exact at
+// this density; empty otherwise) on a copy of the run's plant model.
+class GravityBoundsOnce {
+ public:
+  Eigen::VectorXd Get(const RunView& run) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto it = done_.find(run.scenario.model);
+    if (it != done_.end()) return it->second;
+    Eigen::VectorXd kappa;
+    if (run.scenario.n <= 3) {
+      NominalDynamics plant(MjModelPtr(mj_copyModel(nullptr, run.plant.get())),
+                            FrictionParams::Zero(run.scenario.n));
+      kappa = GravityBounds(plant, 73);
+    }
+    return done_[run.scenario.model] = kappa;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::map<std::string, Eigen::VectorXd> done_;
+};
+
+PostRunHook Analysis(const Scenario&) {
+  auto bounds = std::make_shared<GravityBoundsOnce>();
+  return [bounds](const RunView& run, RunAnalysis& out) {
+    const int n = run.scenario.n;
+    if (run.setpoint && n >= 2)
+      out.metrics["setpoint"]["sync_error_max"] = SyncErrorMax(run.record);
+    const Eigen::VectorXd kappa = bounds->Get(run);
+    out.study["kappa_g"] = kappa.size() == n ? Vec(kappa) : json(nullptr);
+    std::optional<Eigen::VectorXd> bound;
+    if (kappa.size() == n && n >= 2) bound = run.controller.TorqueBound(kappa);
+    out.study["bound_eq22"] = bound ? Vec(*bound) : json(nullptr);
+  };
+}
+
+// ---- the table ---------------------------------------------------------------------------
+
+// One run's row of the table (report.runs.<label>) and its printed line.
+json TableRow(const ChildResult& c, std::string& text) {
+  const int n = c.scenario.n;
+  const json& sp = c.metrics["setpoint"];
+  const json& tq = c.metrics["torque"];
+  json row;
+  row["controller"] = c.scenario.controller.kind;
+  row["settling_time"] = sp["settling_time"];
+  row["settling_spread"] = sp["settling_spread"];
+  row["settling_time_all"] = sp["settling_time_all"];
+  row["precision_time"] = sp["precision_time"];
+  row["overshoot_percent"] = sp["overshoot_percent"];
+  row["iae"] = sp["iae"];
+  row["final_error"] = sp["final_error"];
+  row["peak_abs_tau_cmd"] = tq["peak_abs_cmd"];
+  row["fraction_cmd_above_limit"] = tq["fraction_cmd_above_limit"];
+  row["sync_error_max"] = sp.value("sync_error_max", json(nullptr));
+  double iae = 0, fin = 0, frac = 0;
+  for (const auto& x : sp["iae"]) iae += x.get<double>();
+  for (const auto& x : sp["final_error"]) fin = std::max(fin, std::fabs(x.get<double>()));
+  for (const auto& x : tq["fraction_cmd_above_limit"]) frac = std::max(frac, x.get<double>());
+  std::string bound_text = "-", held_text = "-";
+  const json bound = c.study.value("bound_eq22", json(nullptr));
+  if (!bound.is_null()) {
+    bool held = true;
+    for (int j = 0; j < n; ++j)
+      held = held && tq["peak_abs_cmd"][j].get<double>() <= bound[j].get<double>() + 1e-9;
+    row["bound_eq22"] = bound;
+    row["bound_eq22_held"] = held;
+    bound_text = FmtVec(row["bound_eq22"], "%.2f");
+    held_text = held ? "yes" : "NO";
+  }
+  char buf[512];
+  std::snprintf(buf, sizeof(buf), "%-10s %-23s %-7s %-19s %-9.4f %-9.2e %-23s %-8.3f %-23s %-5s\n",
+                c.spec.label.c_str(), FmtVec(sp["settling_time"], "%.3f").c_str(),
+                Fmt(sp["settling_spread"]).c_str(), FmtVec(sp["overshoot_percent"], "%.1f").c_str(),
+                iae, fin, FmtVec(tq["peak_abs_cmd"], "%.2f").c_str(), frac, bound_text.c_str(),
+                held_text.c_str());
+  text += buf;
+  return row;
+}
+
+// ---- the claims (data; formatted last) ----------------------------------------------------
+
+struct Ledger {
+  int n;
+  std::map<std::string, const ChildResult*> by_kind;  // successful runs by controller
+  const json& table;
+  const ChildResult* Kind(const char* kind) const {
+    auto it = by_kind.find(kind);
+    return it == by_kind.end() ? nullptr : it->second;
+  }
+};
+
+json SettleAll(const ChildResult* c) { return c->metrics["setpoint"]["settling_time_all"]; }
+json Spread(const ChildResult* c) { return c->metrics["setpoint"]["settling_spread"]; }
+json SettleEach(const ChildResult* c) { return c->metrics["setpoint"]["settling_time"]; }
+// a slower than b (never settling is slowest)
+bool Slower(const json& a, const json& b) {
+  if (a.is_null()) return !b.is_null();
+  return !b.is_null() && a.get<double>() > b.get<double>();
+}
+std::string Seconds(double t) { return Fmt(json(t), "%g"); }
+std::string PaperTauMax() {
+  std::string s;
+  for (double t : paper::kTauMax) s += (s.empty() ? "" : " ") + Seconds(t);
+  return "[" + s + "]";
+}
+
+json C1(const Ledger& l, const ChildResult* sofpd_s) {
+  const json& row = l.table[sofpd_s->spec.label];
+  bool in_limits = true;
+  for (int j = 0; j < l.n; ++j)
+    in_limits = in_limits && row["peak_abs_tau_cmd"][j].get<double>() <= sofpd_s->layout.tau_max[j];
+  const bool held = row.value("bound_eq22_held", false);
+  return Claim(
+      "C1", "SOFPD+S keeps |tau_i| <= tau_max_i and within bound (22) at all times",
+      "inside tau_max = " + PaperTauMax() + " N m",
+      "peak |tau| " + FmtVec(row["peak_abs_tau_cmd"], "%.2f") + " N m; bound (22) " +
+          (row.contains("bound_eq22") ? FmtVec(row["bound_eq22"], "%.2f") : std::string("n/a")),
+      in_limits && held);
+}
+
+json C3(const ChildResult* sofpd_s) {
+  const json ts = SettleAll(sofpd_s), sp = Spread(sofpd_s);
+  const bool together =
+      !ts.is_null() && !sp.is_null() && sp.get<double>() <= 0.25 * ts.get<double>();
+  return Claim("C3",
+               "SOFPD+S brings all joints to q_d together (rule: spread <= 25% of the "
+               "slowest joint's settling time)",
+               "all three at about " + Seconds(paper::kSofpdSSettle) + " s",
+               "settling " + FmtVec(SettleEach(sofpd_s)) + " s, spread " + Fmt(sp) + " s",
+               together);
+}
+
+json C2(const Ledger& l, const ChildResult* lopd_s, const ChildResult* sofpd_s) {
+  std::string ratios;
+  bool twice = true, exceeds = false;
+  char buf[64];
+  for (int j = 0; j < l.n; ++j) {
+    const double a = lopd_s->metrics["torque"]["peak_abs_cmd"][j],
+                 b = sofpd_s->metrics["torque"]["peak_abs_cmd"][j];
+    const double ratio = b > 0 ? a / b : INFINITY;
+    twice = twice && ratio >= 2.0;
+    exceeds = exceeds || a > lopd_s->layout.tau_max[j];
+    std::snprintf(buf, sizeof(buf), "%s%.2f", ratios.empty() ? "" : " ", ratio);
+    ratios += buf;
+  }
+  return Claim("C2",
+               "LOPD+S needs more than about twice the SOFPD+S torque and exceeds "
+               "tau_max (rule: peak ratio >= 2 on every joint, tau_max exceeded)",
+               "more than 2x, far above tau_max",
+               "peak ratio LOPD+S/SOFPD+S per joint " + ratios + "; LOPD+S peak " +
+                   FmtVec(lopd_s->metrics["torque"]["peak_abs_cmd"], "%.1f") + " N m",
+               twice && exceeds);
+}
+
+json C4(const ChildResult* sopd, const ChildResult* sofpd_s) {
+  std::string paper;
+  for (double t : paper::kSopdSettle) paper += (paper.empty() ? "" : ", ") + Seconds(t);
+  return Claim(
+      "C4", "SOPD+ is slower and less synchronized than SOFPD+S",
+      "SOPD+ joints at about " + paper + " s vs " + Seconds(paper::kSofpdSSettle) + " s",
+      "SOPD+ settling " + FmtVec(SettleEach(sopd)) + " s (spread " + Fmt(Spread(sopd)) +
+          ") vs SOFPD+S " + FmtVec(SettleEach(sofpd_s)) + " s (spread " + Fmt(Spread(sofpd_s)) +
+          ")",
+      Slower(SettleAll(sopd), SettleAll(sofpd_s)) && Slower(Spread(sopd), Spread(sofpd_s)));
+}
+
+json C5(const ChildResult* sopd_s, const ChildResult* sofpd_s) {
+  return Claim(
+      "C5", "SOPD+S reaches q_d later than SOFPD+S",
+      "about " + Seconds(paper::kSopdSSettle) + " s vs " + Seconds(paper::kSofpdSSettle) + " s",
+      "SOPD+S all joints by " + Fmt(SettleAll(sopd_s)) + " s vs SOFPD+S " +
+          Fmt(SettleAll(sofpd_s)) + " s",
+      Slower(SettleAll(sopd_s), SettleAll(sofpd_s)));
+}
+
+json C6(const ChildResult* sofpd, const ChildResult* sofpd_s) {
+  return Claim(
+      "C6", "SOFPD+ is slower or less synchronized than SOFPD+S with the same gains",
+      "faster response and better synchronization with the sync term",
+      "SOFPD+ all by " + Fmt(SettleAll(sofpd)) + " s (spread " + Fmt(Spread(sofpd)) +
+          ") vs SOFPD+S " + Fmt(SettleAll(sofpd_s)) + " s (spread " + Fmt(Spread(sofpd_s)) + ")",
+      Slower(SettleAll(sofpd), SettleAll(sofpd_s)) || Slower(Spread(sofpd), Spread(sofpd_s)));
+}
+
+// S: every run within the precision band on every joint by 10 s, and staying there.
+json Stability(const Scenario& parent, const std::vector<ChildResult>& runs) {
+  std::string ours;
+  bool all = true;
+  for (const auto& c : runs) {
+    if (!c.failure.empty()) {
+      all = false;
+      ours += (ours.empty() ? "" : "; ") + c.spec.label + " failed";
+      continue;
+    }
+    double worst = 0;
+    bool ok = true;
+    for (const auto& t : c.metrics["setpoint"]["precision_time"]) {
+      if (t.is_null())
+        ok = false;
+      else
+        worst = std::max(worst, t.get<double>());
+    }
+    ok = ok && worst <= 10.0;
+    all = all && ok;
+    ours += (ours.empty() ? "" : "; ") + c.spec.label + " " +
+            (ok ? Fmt(json(worst)) + " s" : std::string("not within 10 s"));
+  }
+  return Claim("S",
+               "every controller reaches |e| < " + Fmt(json(parent.precision_band), "%g") +
+                   " rad on every joint within 10 s and stays there",
+               "all stable (Theorem 1 / LaSalle)", ours, all);
+}
+
+json Claims(const Scenario& parent, const std::vector<ChildResult>& runs, const Ledger& l) {
+  json claims = json::array();
+  const ChildResult* sofpd_s = l.Kind("sofpd_s");
+  if (sofpd_s) {
+    claims.push_back(C1(l, sofpd_s));
+    claims.push_back(C3(sofpd_s));
+    if (const ChildResult* c = l.Kind("lopd_s")) claims.push_back(C2(l, c, sofpd_s));
+    if (const ChildResult* c = l.Kind("sopd")) claims.push_back(C4(c, sofpd_s));
+    if (const ChildResult* c = l.Kind("sopd_s")) claims.push_back(C5(c, sofpd_s));
+    if (const ChildResult* c = l.Kind("sofpd")) claims.push_back(C6(c, sofpd_s));
+  }
+  claims.push_back(Stability(parent, runs));
+  return claims;
+}
+
+// The plant's kappa_g as the runs' analysis found it (null when none succeeded or n > 3).
+json KappaOf(const std::vector<ChildResult>& runs) {
+  for (const auto& c : runs)
+    if (c.failure.empty() && c.study.contains("kappa_g")) return c.study["kappa_g"];
+  return nullptr;
+}
+
+std::string Report(const Scenario& parent, const std::vector<ChildResult>& runs, json& metrics,
+                   const OutputDir&) {
+  json report;
+  const std::string text = ControllerStudyReport(parent, runs, report);
+  metrics["report"] = report;
+  return text;
+}
+
+void Figures(const std::string& dir, const json& metrics, const figures::FigureOptions& o,
+             figures::FigureSet& set) {
+  const json report = metrics.value("report", json::object());
+  if (report.contains("runs")) figures::AddControllerFigures(dir, o, set);
+}
+
+}  // namespace
+
 std::string ControllerStudyReport(const Scenario& parent, const std::vector<ChildResult>& runs,
-                                  json& report, const Eigen::VectorXd* kappa_given) {
+                                  json& report) {
   const int n = parent.n;
-  json kappa = nullptr;
-  const Eigen::VectorXd kappa_g = kappa_given ? *kappa_given : PlantGravityBounds(parent);
-  if (kappa_g.size() == n) kappa = std::vector<double>(kappa_g.data(), kappa_g.data() + n);
+  const json kappa = KappaOf(runs);
   report["kappa_g"] = kappa;
   if (n == 3) report["kappa_g_paper"] = std::vector<double>(paper::kKappaG, paper::kKappaG + 3);
 
-  std::map<std::string, const ChildResult*> by_kind;
-  json table = json::object();
   std::string text;
   char buf[512];
   text += "Controller study: " + parent.name + " (torque limits: " + parent.torque_limit + ")\n";
@@ -74,179 +352,44 @@ std::string ControllerStudyReport(const Scenario& parent, const std::vector<Chil
                 "settling j1..n [s]", "spread", "overshoot j1..n [%]", "IAE sum", "|e(T)|max",
                 "peak |tau_cmd| j1..n", "t>max", "bound (22) j1..n", "held");
   text += buf;
+  json table = json::object();
+  std::map<std::string, const ChildResult*> by_kind;
   for (const auto& c : runs) {
-    const std::string& label = c.spec.label;
     if (!c.failure.empty()) {
-      text += label + ": FAILED: " + c.failure + "\n";
-      table[label] = {{"failed", c.failure}};
+      text += c.spec.label + ": FAILED: " + c.failure + "\n";
+      table[c.spec.label] = {{"failed", c.failure}};
       continue;
     }
-    const Scenario& s = c.run->scenario;
-    by_kind.emplace(s.controller.kind, &c);
-    const json& sp = c.metrics["setpoint"];
-    const json& tq = c.metrics["torque"];
-    json row;
-    row["controller"] = s.controller.kind;
-    row["settling_time"] = sp["settling_time"];
-    row["settling_spread"] = sp["settling_spread"];
-    row["settling_time_all"] = sp["settling_time_all"];
-    row["precision_time"] = sp["precision_time"];
-    row["overshoot_percent"] = sp["overshoot_percent"];
-    row["iae"] = sp["iae"];
-    row["final_error"] = sp["final_error"];
-    row["peak_abs_tau_cmd"] = tq["peak_abs_cmd"];
-    row["fraction_cmd_above_limit"] = tq["fraction_cmd_above_limit"];
-    row["sync_error_max"] = sp.value("sync_error_max", json(nullptr));
-    double iae = 0, fin = 0, frac = 0;
-    for (const auto& x : sp["iae"]) iae += x.get<double>();
-    for (const auto& x : sp["final_error"]) fin = std::max(fin, std::fabs(x.get<double>()));
-    for (const auto& x : tq["fraction_cmd_above_limit"]) frac = std::max(frac, x.get<double>());
-    std::string bound_text = "-", held_text = "-";
-    if (Saturated(s.controller.kind) && kappa_g.size() == n && n >= 2) {
-      const json& p = s.controller.params;
-      const Eigen::VectorXd kp = VecOr(p, "kp", n, 0), kd = VecOr(p, "kd", n, 0),
-                            ke = VecOr(p, "ke", n, 0);
-      const double lambda = p.value("lambda", 0.0);
-      const Eigen::VectorXd bound = TorqueBound(kappa_g, kp, kd, ke, lambda);
-      bool held = true;
-      for (int j = 0; j < n; ++j)
-        held = held && tq["peak_abs_cmd"][j].get<double>() <= bound[j] + 1e-9;
-      row["bound_eq22"] = std::vector<double>(bound.data(), bound.data() + n);
-      row["bound_eq22_held"] = held;
-      bound_text = FmtVec(row["bound_eq22"], "%.2f");
-      held_text = held ? "yes" : "NO";
-    }
-    table[label] = row;
-    std::snprintf(buf, sizeof(buf),
-                  "%-10s %-23s %-7s %-19s %-9.4f %-9.2e %-23s %-8.3f %-23s %-5s\n", label.c_str(),
-                  FmtVec(sp["settling_time"], "%.3f").c_str(), Fmt(sp["settling_spread"]).c_str(),
-                  FmtVec(sp["overshoot_percent"], "%.1f").c_str(), iae, fin,
-                  FmtVec(tq["peak_abs_cmd"], "%.2f").c_str(), frac, bound_text.c_str(),
-                  held_text.c_str());
-    text += buf;
+    by_kind.emplace(c.scenario.controller.kind, &c);
+    table[c.spec.label] = TableRow(c, text);
   }
   report["runs"] = table;
-
-  // Claims ledger.
-  json claims = json::array();
-  auto settle_all = [&](const ChildResult* c) {
-    return c->metrics["setpoint"]["settling_time_all"];
-  };
-  auto spread = [&](const ChildResult* c) { return c->metrics["setpoint"]["settling_spread"]; };
-  auto slower = [](const json& a, const json& b) {  // a slower than b (never settling is slowest)
-    if (a.is_null()) return !b.is_null();
-    return !b.is_null() && a.get<double>() > b.get<double>();
-  };
-  const ChildResult* sofpd_s = by_kind.count("sofpd_s") ? by_kind["sofpd_s"] : nullptr;
-  if (sofpd_s) {
-    const json& row = table[sofpd_s->spec.label];
-    bool in_limits = true;
-    for (int j = 0; j < n; ++j)
-      in_limits =
-          in_limits && row["peak_abs_tau_cmd"][j].get<double>() <= sofpd_s->run->layout.tau_max[j];
-    const bool held = row.value("bound_eq22_held", false);
-    claims.push_back(Claim(
-        "C1", "SOFPD+S keeps |tau_i| <= tau_max_i and within bound (22) at all times",
-        "inside tau_max = [50 30 30] N m",
-        "peak |tau| " + FmtVec(row["peak_abs_tau_cmd"], "%.2f") + " N m; bound (22) " +
-            (row.contains("bound_eq22") ? FmtVec(row["bound_eq22"], "%.2f") : std::string("n/a")),
-        in_limits && held));
-    const json ts = settle_all(sofpd_s), sp = spread(sofpd_s);
-    const bool together =
-        !ts.is_null() && !sp.is_null() && sp.get<double>() <= 0.25 * ts.get<double>();
-    claims.push_back(Claim("C3",
-                           "SOFPD+S brings all joints to q_d together (rule: spread <= 25% of the "
-                           "slowest joint's settling time)",
-                           "all three at about 0.8 s",
-                           "settling " + FmtVec(sofpd_s->metrics["setpoint"]["settling_time"]) +
-                               " s, spread " + Fmt(sp) + " s",
-                           together));
-  }
-  if (sofpd_s && by_kind.count("lopd_s")) {
-    const ChildResult* l = by_kind["lopd_s"];
-    std::string ratios;
-    bool twice = true, exceeds = false;
-    for (int j = 0; j < n; ++j) {
-      const double a = l->metrics["torque"]["peak_abs_cmd"][j],
-                   b = sofpd_s->metrics["torque"]["peak_abs_cmd"][j];
-      const double ratio = b > 0 ? a / b : INFINITY;
-      twice = twice && ratio >= 2.0;
-      exceeds = exceeds || a > l->run->layout.tau_max[j];
-      std::snprintf(buf, sizeof(buf), "%s%.2f", ratios.empty() ? "" : " ", ratio);
-      ratios += buf;
-    }
-    claims.push_back(Claim("C2",
-                           "LOPD+S needs more than about twice the SOFPD+S torque and exceeds "
-                           "tau_max (rule: peak ratio >= 2 on every joint, tau_max exceeded)",
-                           "more than 2x, far above tau_max",
-                           "peak ratio LOPD+S/SOFPD+S per joint " + ratios + "; LOPD+S peak " +
-                               FmtVec(l->metrics["torque"]["peak_abs_cmd"], "%.1f") + " N m",
-                           twice && exceeds));
-  }
-  if (sofpd_s && by_kind.count("sopd")) {
-    const ChildResult* c = by_kind["sopd"];
-    const bool ok =
-        slower(settle_all(c), settle_all(sofpd_s)) && slower(spread(c), spread(sofpd_s));
-    claims.push_back(Claim("C4", "SOPD+ is slower and less synchronized than SOFPD+S",
-                           "SOPD+ joints at about 2, 2.4, 3 s vs 0.8 s",
-                           "SOPD+ settling " + FmtVec(c->metrics["setpoint"]["settling_time"]) +
-                               " s (spread " + Fmt(spread(c)) + ") vs SOFPD+S " +
-                               FmtVec(sofpd_s->metrics["setpoint"]["settling_time"]) +
-                               " s (spread " + Fmt(spread(sofpd_s)) + ")",
-                           ok));
-  }
-  if (sofpd_s && by_kind.count("sopd_s")) {
-    const ChildResult* c = by_kind["sopd_s"];
-    claims.push_back(Claim("C5", "SOPD+S reaches q_d later than SOFPD+S", "about 1 s vs 0.8 s",
-                           "SOPD+S all joints by " + Fmt(settle_all(c)) + " s vs SOFPD+S " +
-                               Fmt(settle_all(sofpd_s)) + " s",
-                           slower(settle_all(c), settle_all(sofpd_s))));
-  }
-  if (sofpd_s && by_kind.count("sofpd")) {
-    const ChildResult* c = by_kind["sofpd"];
-    const bool ok =
-        slower(settle_all(c), settle_all(sofpd_s)) || slower(spread(c), spread(sofpd_s));
-    claims.push_back(Claim(
-        "C6", "SOFPD+ is slower or less synchronized than SOFPD+S with the same gains",
-        "faster response and better synchronization with the sync term",
-        "SOFPD+ all by " + Fmt(settle_all(c)) + " s (spread " + Fmt(spread(c)) + ") vs SOFPD+S " +
-            Fmt(settle_all(sofpd_s)) + " s (spread " + Fmt(spread(sofpd_s)) + ")",
-        ok));
-  }
-  {
-    std::string ours;
-    bool all = true;
-    for (const auto& c : runs) {
-      if (!c.failure.empty()) {
-        all = false;
-        ours += (ours.empty() ? "" : "; ") + c.spec.label + " failed";
-        continue;
-      }
-      double worst = 0;
-      bool ok = true;
-      for (const auto& t : c.metrics["setpoint"]["precision_time"]) {
-        if (t.is_null())
-          ok = false;
-        else
-          worst = std::max(worst, t.get<double>());
-      }
-      ok = ok && worst <= 10.0;
-      all = all && ok;
-      ours += (ours.empty() ? "" : "; ") + c.spec.label + " " +
-              (ok ? Fmt(json(worst)) + " s" : std::string("not within 10 s"));
-    }
-    claims.push_back(Claim("S",
-                           "every controller reaches |e| < " +
-                               Fmt(json(parent.precision_band), "%g") +
-                               " rad on every joint within 10 s and stays there",
-                           "all stable (Theorem 1 / LaSalle)", ours, all));
-  }
+  const json claims = Claims(parent, runs, Ledger{n, by_kind, table});
   report["claims"] = claims;
   text +=
       "\nClaims ledger (controller paper; times depend on the unpublished inertia, ordering is "
       "judged):\n";
   text += FormatClaims(claims);
   return text;
+}
+
+const StudyInfo& ControllerStudyInfo() {
+  static const StudyInfo info{
+      "controller_study",
+      "controller study: one variant per controller, set-point regulation, claims C1-C6 and S",
+      &Accepts,
+      "none",
+      &Analysis,
+      &Report,
+      nullptr,
+      &ControllerDrawsReport,
+      &Figures,
+      {"scenarios/arm3_sim1.json", "scenarios/arm3_sim2.json", "scenarios/arm3_sim3.json",
+       "scenarios/arm3_sim4.json", "scenarios/arm3_all.json", "scenarios/arm3_clamped.json",
+       "scenarios/arm3_random_setpoints.json"},
+      {"arm3_sim1.json", "arm3_sim2.json", "arm3_sim3.json", "arm3_sim4.json",
+       "arm3_clamped.json"}};
+  return info;
 }
 
 }  // namespace armbench

@@ -11,6 +11,7 @@
 #include "core/error.h"
 #include "figures/csv_table.h"
 #include "figures/figures.h"
+#include "studies/observer/observer_study.h"
 #include "figures/palette.h"
 #include "figures/series.h"
 

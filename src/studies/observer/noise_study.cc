@@ -3,10 +3,12 @@
 // contradicted, and the mean over joints of each observer's torque errors. summary.csv has
 // numeric columns only besides the axis labels.
 #include <cstdio>
-#include <fstream>
 #include <sstream>
 
-#include "studies/ensemble_studies.h"
+#include "core/error.h"
+#include "studies/observer/observer_study.h"
+#include "studies/study.h"
+#include "studies/sweep_summary.h"
 
 namespace armbench {
 using nlohmann::json;
@@ -21,8 +23,12 @@ double MeanOverJoints(const json& cells) {
 
 }  // namespace
 
-std::string SweepEnsembleReport(const Scenario& parent, const std::vector<EnsembleRun>& runs,
-                                const json& per_run, json& report, const OutputDir& out) {
+std::string NoiseStudyEnsembleReport(const Scenario& parent, const EnsembleResult& e, json& metrics,
+                                     const OutputDir& out) {
+  if (parent.sweep.is_null()) return "";
+  const std::vector<EnsembleRun>& runs = e.runs;
+  const json& per_run = metrics["runs"];
+  json report;
   std::vector<std::string> axes;
   for (const auto& a : parent.sweep["axes"]) axes.push_back(a["name"]);
   const char* claims[] = {"T1", "T2", "T4"};
@@ -95,8 +101,48 @@ std::string SweepEnsembleReport(const Scenario& parent, const std::vector<Ensemb
       "smoother than\n the finite difference; verdicts from 95% intervals of the paired "
       "difference over the cell's replicates)\n";
   report["rows"] = rows;
+  metrics["report"] = report;
   out.WriteText("summary.csv", csv.str());
   return text;
+}
+
+namespace {
+
+// report "sweep" reads a sweep (each cell one run, or an ensemble of replicates).
+void AcceptsSweep(const Scenario& s, const std::string& file) {
+  const bool single = s.variants.is_null() && s.sweep.is_null();
+  if (s.sweep.is_null())
+    throw InputError(file, "report",
+                     "sweep needs a sweep (sweep.axes); this scenario has " +
+                         std::string(single ? "a single run" : "variants") +
+                         "; use report none, or controller_study for variants");
+}
+
+PostRunHook Table2Analysis(const Scenario&) { return &AnalyzeTable2Run; }
+
+void RegimeMap(const std::string& dir, const json& metrics, const figures::FigureOptions& o,
+               figures::FigureSet& set) {
+  const json report = metrics.value("report", json::object());
+  if (report.contains("rows")) figures::AddSweepFigures(dir, o, set);
+}
+
+}  // namespace
+
+const StudyInfo& NoiseStudyInfo() {
+  static const StudyInfo info{
+      "sweep",
+      "observer study over a sweep (the noise study): per cell the torque errors and claims "
+      "T1, T2, T4",
+      &AcceptsSweep,
+      "none",
+      &Table2Analysis,
+      &SweepSummary,
+      &Table2EnsembleRun,
+      &NoiseStudyEnsembleReport,
+      &RegimeMap,
+      {"scenarios/er3_noise_study.json"},
+      {}};
+  return info;
 }
 
 }  // namespace armbench

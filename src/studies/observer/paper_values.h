@@ -1,4 +1,5 @@
-// Published numbers the reports print beside ours. Never used in any computation of a run.
+// The observer paper's published numbers, printed beside ours and read by the claims
+// (studies/observer/). Never used in any computation of a run.
 #pragma once
 
 namespace armbench::paper {
@@ -10,12 +11,5 @@ inline constexpr double kMaxImprovementPrinted[6] = {68.75, 37.53, 2.36, 3.30, 3
 inline constexpr double kRmsLinear[6] = {5.9239, 10.8568, 1.4951, 0.7629, 1.9525, 0.7924};
 inline constexpr double kRmsSliding[6] = {2.7364, 9.1417, 1.4407, 0.6511, 0.8224, 0.3857};
 inline constexpr double kRmsImprovementPrinted[6] = {57.70, 15.80, 3.64, 14.66, 6.66, 51.33};
-
-// Controller paper (Wang, Ji, Zhai 2023), section 4.
-inline constexpr double kSofpdSSettle = 0.8;               // s, all three joints
-inline constexpr double kSopdSettle[3] = {2.0, 2.4, 3.0};  // s, joints 1-3
-inline constexpr double kSopdSSettle = 1.0;                // s
-inline constexpr double kKappaG[3] = {0.0, 3.085, 0.990};  // N m
-inline constexpr double kTauMax[3] = {50.0, 30.0, 30.0};   // N m
 
 }  // namespace armbench::paper

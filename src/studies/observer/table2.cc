@@ -4,16 +4,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <functional>
-
 #include <sstream>
 
 #include "studies/claims.h"
 #include "studies/observer/observer_pair.h"
+#include "studies/observer/observer_study.h"
 #include "studies/observer/paper_values.h"
-#include "studies/reports.h"
-#include "runner/metrics.h"
 
 namespace armbench {
 using nlohmann::json;
@@ -60,8 +57,11 @@ void VelocityStats(const Record& r, long from, int n, const std::function<double
   }
 }
 
-void WriteFigureData(const PreparedRun& run, const Record& r, long from, const OutputDir& out,
-                     const std::string& prefix, int sliding) {
+// The data behind Fig. 3 and Fig. 4, as files of the run's directory.
+void FigureData(const RunView& run, long from, int sliding,
+                std::map<std::string, std::string>& files) {
+  const Record& r = run.record;
+  const int lag = run.observer_torque_lag;
   const int n = r.layout.n;
   const double dt = run.scenario.timestep;
   const size_t n_obs = r.layout.observer_ids.size();
@@ -72,9 +72,9 @@ void WriteFigureData(const PreparedRun& run, const Record& r, long from, const O
     const int bins = 60;
     for (int j = 0; j < n; ++j) {
       double span = 0;
-      const long k0 = std::max<long>(from, kObserverTorqueLag);
-      auto err = [&](size_t i, long k) {  // aligned as in metrics.json (runner/metrics.h)
-        return r.At(k, r.layout.tau_hat[i] + j) - r.At(k - kObserverTorqueLag, r.layout.tau + j);
+      const long k0 = std::max<long>(from, lag);
+      auto err = [&](size_t i, long k) {  // aligned as in metrics.json
+        return r.At(k, r.layout.tau_hat[i] + j) - r.At(k - lag, r.layout.tau + j);
       };
       for (size_t i = 0; i < n_obs; ++i)
         for (long k = k0; k < r.rows; ++k) span = std::max(span, std::fabs(err(i, k)));
@@ -94,7 +94,7 @@ void WriteFigureData(const PreparedRun& run, const Record& r, long from, const O
         }
       }
     }
-    out.WriteText(prefix + "fig3_error_histograms.csv", f.str());
+    files["fig3_error_histograms.csv"] = f.str();
   }
   // Fig. 4: STSMO velocity estimate against the finite difference of the measured angle.
   {
@@ -114,14 +114,15 @@ void WriteFigureData(const PreparedRun& run, const Record& r, long from, const O
       }
       f << "\n";
     }
-    out.WriteText(prefix + "fig4_velocity.csv", f.str());
+    files["fig4_velocity.csv"] = f.str();
   }
 }
 
 }  // namespace
 
-void AnalyzeObserverRun(const PreparedRun& run, const Record& r, json& metrics,
-                        const OutputDir* out, const std::string* subdir) {
+void AnalyzeTable2Run(const RunView& run, RunAnalysis& out) {
+  const Record& r = run.record;
+  const json& metrics = run.metrics;
   const int lin = FindPairObserver(run.scenario, run.scenario.pair_baseline),
             sl = FindPairObserver(run.scenario, run.scenario.pair_proposed);
   if (lin < 0 || sl < 0 || lin == sl) return;
@@ -225,8 +226,8 @@ void AnalyzeObserverRun(const PreparedRun& run, const Record& r, json& metrics,
                          smoother == n));
   t["claims"] = claims;
   t["joints_holding"] = {{"T1", t1}, {"T2", t2}, {"T4", smoother}};
-  metrics["table2"] = t;
-  if (out && subdir) WriteFigureData(run, r, from, *out, *subdir, sl);
+  out.metrics["table2"] = t;
+  if (run.keeps_files) FigureData(run, from, sl, out.files);
 }
 
 std::string FormatObserverTable2(const json& t) {

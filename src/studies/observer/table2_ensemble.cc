@@ -5,12 +5,12 @@
 #include <cmath>
 #include <cstdio>
 
-#include "studies/claims.h"
-#include "studies/ensemble_summary.h"
-#include "studies/observer/observer_pair.h"
-#include "studies/observer/paper_values.h"
 #include "stats/summary.h"
 #include "stats/verdict.h"
+#include "studies/claims.h"
+#include "studies/observer/observer_pair.h"
+#include "studies/observer/observer_study.h"
+#include "studies/observer/paper_values.h"
 
 namespace armbench {
 using nlohmann::json;
@@ -207,6 +207,13 @@ std::string ObserverTable2Ensemble(const EnsembleRun& run, json& table) {
   text += "\nClaims ledger (observer paper, over " + std::to_string(reps) + " replicates):\n";
   text += VerdictRuleText();
   text += FormatClaims(claims);
+  return text;
+}
+
+std::string Table2EnsembleRun(const EnsembleRun& run, json& m) {
+  json t;
+  const std::string text = ObserverTable2Ensemble(run, t);
+  if (!t.is_null()) m["table2_ensemble"] = t;
   return text;
 }
 

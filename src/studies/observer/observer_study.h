@@ -1,0 +1,42 @@
+// The observer study (Cong, Cheng, Hu 2022): Table 2 of one run, Table 2 over seed replicates,
+// and the noise study (a sweep of noise x model mismatch, claims per cell), with Figs. 2-4.
+// Two entries of the study table: report "observer_table2" and report "sweep".
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "figures/figure_set.h"
+#include "figures/figures.h"
+#include "runner/ensemble.h"
+#include "runner/output_dir.h"
+#include "runner/run_view.h"
+
+namespace armbench {
+
+// Per run, when the run has the pair (pair.baseline / pair.proposed): metrics["table2"]
+// (Table 2 in the paper's layout with the paper's numbers, improvements, claims T1-T4) and,
+// when the run keeps files, the data behind Fig. 3 (fig3_error_histograms.csv) and Fig. 4
+// (fig4_velocity.csv).
+void AnalyzeTable2Run(const RunView& run, RunAnalysis& out);
+// Table 2 and the claims ledger as printed text, from metrics["table2"].
+std::string FormatObserverTable2(const nlohmann::json& table2);
+
+// Table 2 over the replicates of one run: per cell mean and 95 % interval beside the paper,
+// paired differences against the baseline for every other observer, improvements with
+// intervals, claims T1-T4 with per-joint verdict counts. Null table when the pair is absent.
+std::string ObserverTable2Ensemble(const EnsembleRun& run, nlohmann::json& table);
+// The same as a study's per-run ensemble table: m["table2_ensemble"].
+std::string Table2EnsembleRun(const EnsembleRun& run, nlohmann::json& m);
+
+// The noise study over replicates: one row per sweep cell with, per claim (T1, T2, T4), the
+// joints reproduced / undecided / contradicted; metrics["report"]["rows"] and summary.csv.
+std::string NoiseStudyEnsembleReport(const Scenario& parent, const EnsembleResult& e,
+                                     nlohmann::json& metrics, const OutputDir& out);
+
+namespace figures {
+// Fig. 2, 3, 4 of a run with metrics["table2"] (studies/observer/figures.cc).
+void AddObserverFigures(const std::string& dir, const FigureOptions& options, FigureSet& set);
+}  // namespace figures
+
+}  // namespace armbench

@@ -1,0 +1,65 @@
+// The observer study's entry in the study table (report "observer_table2"): Table 2 of each
+// run, or of each run over seed replicates, beside the paper's numbers, with claims T1-T4.
+#include "studies/study.h"
+#include "core/error.h"
+#include "studies/observer/observer_study.h"
+#include "studies/sweep_summary.h"
+
+namespace armbench {
+using nlohmann::json;
+
+namespace {
+
+// Every single run needs the paper's pair of observer kinds (pair.* choose among them).
+void Accepts(const Scenario& s, const std::string& file) {
+  const bool single = s.variants.is_null() && s.sweep.is_null();
+  if (!single) return;  // each child is checked as the single run it is
+  bool linear = false, stsmo = false;
+  for (const auto& o : s.observers) linear |= o.kind == "linear", stsmo |= o.kind == "stsmo";
+  if (!linear || !stsmo)
+    throw InputError(
+        file, "report",
+        "observer_table2 needs a linear and an stsmo observer in every run; this "
+        "run has " +
+            std::string(!linear && !stsmo ? "neither" : (linear ? "no stsmo" : "no linear")));
+}
+
+PostRunHook Analysis(const Scenario&) { return &AnalyzeTable2Run; }
+
+// One run: its Table 2; variants: one Table 2 per run; a sweep: the sweep's summary.
+std::string Report(const Scenario& parent, const std::vector<ChildResult>& runs, json& metrics,
+                   const OutputDir& out) {
+  if (!parent.sweep.is_null()) return SweepSummary(parent, runs, metrics, out);
+  if (runs.size() == 1 && runs[0].spec.label.empty())
+    return metrics.contains("table2") ? FormatObserverTable2(metrics["table2"]) : "";
+  std::string text;
+  for (const auto& c : runs)
+    if (c.failure.empty() && c.metrics.contains("table2"))
+      text += "== " + c.spec.label + "\n" + FormatObserverTable2(c.metrics["table2"]);
+  return text;
+}
+
+void Figures(const std::string& dir, const json& metrics, const figures::FigureOptions& o,
+             figures::FigureSet& set) {
+  if (metrics.contains("table2")) figures::AddObserverFigures(dir, o, set);
+}
+
+}  // namespace
+
+const StudyInfo& ObserverTable2StudyInfo() {
+  static const StudyInfo info{
+      "observer_table2",
+      "observer study: Table 2 (linear vs sliding-mode torque error), Figs. 2-4, claims T1-T4",
+      &Accepts,
+      "observer_table2",
+      &Analysis,
+      &Report,
+      &Table2EnsembleRun,
+      &NoiseStudyEnsembleReport,  // a sweep of replicates: its cells' claims
+      &Figures,
+      {"scenarios/er3_table2.json"},
+      {"er3_table2.json"}};
+  return info;
+}
+
+}  // namespace armbench

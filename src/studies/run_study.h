@@ -1,0 +1,27 @@
+// Running a scenario as its study asks: the engine runs the batch (or the ensemble) with the
+// study's per-run analysis as a post-run hook, then the study reports over the results.
+// This is what `armbench run` / `compare` and the fuzz harness call.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "runner/batch.h"
+#include "runner/output_dir.h"
+#include "scenario/scenario.h"
+
+namespace armbench {
+
+struct StudyResult {
+  std::vector<ChildResult> children;  // one per run (an ensemble: per run, first failure)
+  nlohmann::json metrics;             // what metrics.json at the top of the output holds
+  std::string report;                 // the study's tables and claims ledger, as printed
+  bool any_failed = false;
+};
+
+// `options.post_run` hooks run after the study's own analysis. Writes into `out` (not
+// committed). Throws InputError.
+StudyResult RunStudy(const Scenario& s, BatchOptions options, OutputDir& out);
+
+}  // namespace armbench

@@ -1,0 +1,60 @@
+// A study: what one paper's reproduction adds on top of the engine. Each study lives in one
+// folder (src/studies/<name>/) holding its paper values, per-run analysis, report, claims,
+// figures and the list of its scenarios and golden files, and is one line of the study table
+// (src/studies/registry.cc), which gives the scenario field `report` its choices and checks at
+// load that a scenario has the shape its study reads.
+//
+// The engine (src/runner/) knows nothing of studies: a study sees each finished run through a
+// post-run hook (runner/run_view.h) and the batch's results as values (runner/batch.h).
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "figures/figures.h"
+#include "runner/batch.h"
+#include "runner/ensemble.h"
+#include "runner/output_dir.h"
+#include "scenario/scenario.h"
+
+namespace armbench {
+
+// Every member but name and summary may be null: the study does not do that.
+struct StudyInfo {
+  const char* name;     // the scenario's `report` value
+  const char* summary;  // one line for `armbench list --schema` and the docs
+
+  // Load-time check of the scenario's shape; throws InputError (one line, field `report`).
+  void (*accepts)(const Scenario& s, const std::string& file);
+  // The `report` each variant / sweep child records in its scenario.json.
+  const char* child_report;
+  // The per-run analysis of one batch (its hook may keep state over the batch's runs, e.g. a
+  // plant property computed once). Called once per batch, before the runs.
+  PostRunHook (*analysis)(const Scenario& parent);
+
+  // The report over the runs of a batch (single run, variants or sweep): adds to `metrics`
+  // (what metrics.json at the top holds), may write files into `out`, returns the printed text.
+  std::string (*report)(const Scenario& parent, const std::vector<ChildResult>& runs,
+                        nlohmann::json& metrics, const OutputDir& out);
+  // Over replicates: per run of the ensemble (adds to that run's summary `m`, returns the
+  // text printed for it), then over the whole ensemble (adds to `metrics`, returns text).
+  std::string (*ensemble_run)(const EnsembleRun& run, nlohmann::json& m);
+  std::string (*ensemble_report)(const Scenario& parent, const EnsembleResult& e,
+                                 nlohmann::json& metrics, const OutputDir& out);
+
+  // Adds the figures of a result directory (its metrics.json given) when it holds this
+  // study's results; every study is asked, in table order.
+  void (*figures)(const std::string& dir, const nlohmann::json& metrics,
+                  const figures::FigureOptions& options, figures::FigureSet& set);
+
+  std::vector<std::string> scenarios;  // committed scenarios/*.json of this study
+  std::vector<std::string> golden;     // its golden files in results/golden/
+};
+
+// In table order (the order of `report` choices and of the figures of a directory).
+const std::vector<StudyInfo>& StudyRegistry();
+// nullptr when unknown.
+const StudyInfo* FindStudy(const std::string& name);
+
+}  // namespace armbench

@@ -1,0 +1,146 @@
+// The study table (src/studies/registry.cc): it is the one list of studies the schema, the
+// loader and the committed scenarios and golden files agree with; each study's load-time rule
+// rejects a scenario it cannot read with one line; a study's analysis runs because the study
+// asks, not because of the observers a run has; controllers state their own torque bound.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "build_info.h"
+#include "controllers/registry.h"
+#include "core/error.h"
+#include "runner/batch.h"
+#include "runner/runner.h"
+#include "scenario/schema.h"
+#include "scenario/study_choices.h"
+#include "studies/run_study.h"
+#include "studies/study.h"
+
+namespace armbench {
+namespace {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+const std::string kRoot = ARMBENCH_SOURCE_DIR;
+
+TEST(Studies, TableGivesTheSchemaItsReportChoices) {
+  std::vector<std::string> names;
+  for (const StudyInfo& s : StudyRegistry()) names.push_back(s.name);
+  EXPECT_EQ(names, StudyNames());
+  for (const ParamSpec& p : SchemaFor("").fields)
+    if (p.name == "report") EXPECT_EQ(p.choices, names);
+  EXPECT_EQ(FindStudy("none")->name, std::string("none"));
+  EXPECT_EQ(FindStudy("pid"), nullptr);
+}
+
+TEST(Studies, EveryCommittedScenarioIsListedByItsStudy) {
+  std::set<std::string> listed;
+  for (const StudyInfo& study : StudyRegistry())
+    for (const std::string& f : study.scenarios) {
+      EXPECT_TRUE(fs::exists(kRoot + "/" + f)) << study.name << " lists " << f;
+      EXPECT_TRUE(listed.insert(f).second) << f << " listed twice";
+      EXPECT_EQ(LoadScenario(kRoot + "/" + f, {}).report, study.name) << f;
+    }
+  for (const auto& e : fs::directory_iterator(kRoot + "/scenarios"))
+    if (e.path().extension() == ".json")
+      EXPECT_TRUE(listed.count("scenarios/" + e.path().filename().string()))
+          << e.path() << " belongs to no study";
+}
+
+TEST(Studies, EveryGoldenFileIsListedByTheStudyOfItsScenario) {
+  std::ifstream manifest(kRoot + "/results/golden/MANIFEST");
+  std::string line;
+  int lines = 0;
+  while (std::getline(manifest, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream words(line);
+    std::string golden, scenario;
+    words >> golden >> scenario;
+    const StudyInfo* study = FindStudy(LoadScenario(kRoot + "/" + scenario, {}).report);
+    ASSERT_NE(study, nullptr) << line;
+    EXPECT_NE(std::find(study->golden.begin(), study->golden.end(), golden), study->golden.end())
+        << study->name << " does not list " << golden;
+    ++lines;
+  }
+  EXPECT_GT(lines, 0);
+}
+
+// The study's rule, at load, one line (the two failures of issue 9).
+TEST(Studies, AStudyRejectsAScenarioItCannotRead) {
+  struct Case {
+    const char* scenario;
+    const char* set;
+    const char* message;
+  };
+  for (const Case& c :
+       {Case{"arm3_sim2.json", "report=sweep",
+             "report: sweep needs a sweep (sweep.axes); this scenario has variants"},
+        Case{"er3_table2.json", "report=controller_study",
+             "report: controller_study needs variants (one controller each, setpoint "
+             "reference); this scenario has a single run"},
+        Case{"arm3_sim2.json", "variants[1].set.reference.kind=sinusoid",
+             "variants sopd: report: controller_study needs a setpoint reference in every "
+             "variant"}}) {
+    try {
+      LoadScenario(kRoot + "/scenarios/" + c.scenario, {c.set});
+      ADD_FAILURE() << c.scenario << " --set " << c.set << " was accepted";
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(c.message), std::string::npos) << what;
+      EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+    }
+  }
+}
+
+// A run's observer analysis (Table 2) and the controller study's synchronization error come
+// from the study the scenario names, not from the run's observer kinds or reference.
+TEST(Studies, AnalysisRunsBecauseTheStudyAsks) {
+  const std::vector<std::string> short_run = {"duration=0.3", "metrics.from=0.1"};
+  auto run = [&](const std::string& file, std::vector<std::string> sets) {
+    for (const auto& s : short_run) sets.push_back(s);
+    const Scenario s = LoadScenario(kRoot + "/scenarios/" + file, sets);
+    OutputDir out(testing::TempDir() + "/studies_" + file + std::to_string(sets.size()));
+    BatchOptions o;
+    o.quiet = true;
+    return RunStudy(s, o, out).metrics;
+  };
+  EXPECT_TRUE(run("er3_table2.json", {}).contains("table2"));
+  EXPECT_FALSE(run("er3_table2.json", {"report=none"}).contains("table2"));
+  const json study = run("arm3_all.json", {});
+  const json none = run("arm3_all.json", {"report=none"});
+  for (const char* label : {"sofpd_s", "lopd_s"}) {
+    EXPECT_TRUE(study["runs"][label]["setpoint"].contains("sync_error_max")) << label;
+    EXPECT_TRUE(none["runs"][label].contains("setpoint")) << label;
+    EXPECT_FALSE(none["runs"][label]["setpoint"].contains("sync_error_max")) << label;
+  }
+  EXPECT_TRUE(study["report"]["runs"]["sofpd_s"].contains("bound_eq22"));
+  EXPECT_FALSE(study["report"]["runs"]["lopd_s"].contains("bound_eq22"));
+}
+
+// The bound of eq. (22) comes from the controller: the saturated laws state it, LOPD+S (linear)
+// and PD+ do not; no study lists controller names for it.
+TEST(Studies, ControllersStateTheirOwnTorqueBound) {
+  const Scenario all = LoadScenario(kRoot + "/scenarios/arm3_all.json", {});
+  const Eigen::Vector3d kappa(0.0, 3.085, 0.99);
+  int bounded = 0;
+  for (const ChildSpec& c : ExpandChildren(all)) {
+    PreparedRun run = PrepareRun(ChildScenario(all, c));
+    const auto bound = run.controller->TorqueBound(kappa);
+    const bool linear = run.scenario.controller.kind == "lopd_s";
+    EXPECT_EQ(bound.has_value(), !linear) << run.scenario.controller.kind;
+    if (bound) {
+      ++bounded;
+      ASSERT_EQ(bound->size(), 3);
+      for (int j = 0; j < 3; ++j) EXPECT_GT((*bound)[j], kappa[j]);
+    }
+  }
+  EXPECT_EQ(bounded, 4);
+  Scenario pd = LoadScenario(kRoot + "/scenarios/er3_table2.json", {});
+  EXPECT_FALSE(PrepareRun(pd).controller->TorqueBound(Eigen::VectorXd::Zero(6)).has_value());
+}
+
+}  // namespace
+}  // namespace armbench
