@@ -2,6 +2,13 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # One executable per tests/test_*.cc, each discovered by ctest.
+# Per-test timeout: 60 s in a plain build; a sanitizer build (ASan + UBSan at -O1) runs the same
+# tests 3-5x slower, so it gets 5x the budget rather than a list of exclusions.
+if(ARMBENCH_SANITIZE)
+  set(ARMBENCH_TEST_TIMEOUT 300)
+else()
+  set(ARMBENCH_TEST_TIMEOUT 60)
+endif()
 file(GLOB ARMBENCH_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cc)
 foreach(src ${ARMBENCH_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
@@ -12,6 +19,8 @@ foreach(src ${ARMBENCH_TEST_SOURCES})
     target_link_libraries(${name} PRIVATE armbench_fuzz_harness)  # replays through fuzz/
   endif()
   add_dependencies(${name} armbench)
+  # NO_PRETTY_VALUES: a parameterised case is named by its generator's label, never by a
+  # byte dump of its parameter (which holds heap pointers and changes from run to run).
   gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60
-                       PROPERTIES TIMEOUT 600)
+                       NO_PRETTY_VALUES PROPERTIES TIMEOUT ${ARMBENCH_TEST_TIMEOUT})
 endforeach()

@@ -10,6 +10,7 @@
 #include "controllers/registry.h"
 #include "model/nominal_dynamics.h"
 #include "observers/registry.h"
+#include "registry_cases.h"
 #include "runner/runner.h"
 #include "scenario/scenario.h"
 
@@ -110,8 +111,7 @@ void ExpectAtMostOneEvaluationPerTick(const EvaluationCounts& before, const Eval
 
 TEST(NominalDynamics, EveryObserverEvaluatesItsModelOncePerTick) {
   for (const auto& info : ObserverRegistry()) {
-    for (bool use_tau_cmd : {false, true}) {
-      if (use_tau_cmd && std::string(info.name) != "momentum") continue;
+    for (const nlohmann::json& params : armbench::testing::ModeVariants(info.params())) {
       PluginSetup setup;
       setup.n = 6;
       setup.dt = 1e-3;
@@ -119,8 +119,6 @@ TEST(NominalDynamics, EveryObserverEvaluatesItsModelOncePerTick) {
       setup.layout = ResolveArm(m.get(), "test");
       setup.nominal = std::make_unique<NominalDynamics>(std::move(m), FrictionParams::Zero(6));
       const NominalDynamics* nominal = setup.nominal.get();
-      nlohmann::json params = nlohmann::json::object();
-      if (use_tau_cmd) params["use_tau_cmd"] = true;
       auto obs = info.make(std::move(setup), ParseParams(info.params(), params, 6, "t", "o"));
       Eigen::VectorXd q = StateAt(6, 0, 0.0), tau = StateAt(6, 0, 2.0);
       obs->Reset(q);
@@ -134,7 +132,8 @@ TEST(NominalDynamics, EveryObserverEvaluatesItsModelOncePerTick) {
         q = StateAt(6, static_cast<int>(k), 0.0) * 0.01 + StateAt(6, 0, 0.0);
         obs->Update(in);
       }
-      ExpectAtMostOneEvaluationPerTick(before, nominal->counts(), ticks, info.name);
+      ExpectAtMostOneEvaluationPerTick(before, nominal->counts(), ticks,
+                                       armbench::testing::CaseName(info.name, params));
     }
   }
 }

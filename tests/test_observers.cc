@@ -22,6 +22,7 @@
 #include "observers/registry.h"
 
 #include "malloc_counter.h"
+#include "registry_cases.h"
 
 namespace armbench {
 namespace {
@@ -158,7 +159,6 @@ TEST(ObserverRegistry, SortedUniqueAndFindable) {
     EXPECT_NE(reg[i].make, nullptr);
   }
   EXPECT_EQ(names.size(), reg.size());
-  for (const char* n : {"linear", "momentum", "stsmo"}) EXPECT_TRUE(names.count(n)) << n;
   EXPECT_EQ(FindObserver("nope"), nullptr);
   EXPECT_EQ(FindObserver(""), nullptr);
 }
@@ -482,13 +482,10 @@ TEST(MomentumObserver, TwoDofStepsMatchCoupledReference) {
 // ---------------------------------------------------------------- real-time safety
 
 TEST(Observers, UpdateDoesNotAllocate) {
-  for (const char* kind : {"stsmo", "linear", "momentum"}) {
-    for (bool use_cmd : {false, true}) {
-      if (use_cmd && std::string(kind) != "momentum") continue;
-      SCOPED_TRACE(kind);
-      nlohmann::json params = nlohmann::json::object();
-      if (use_cmd) params["use_tau_cmd"] = true;
-      auto obs = MakeObserver(kind, kDoubleXml, DoubleFriction(), params);
+  for (const ObserverInfo& info : ObserverRegistry()) {
+    for (const nlohmann::json& params : armbench::testing::ModeVariants(info.params())) {
+      SCOPED_TRACE(armbench::testing::CaseName(info.name, params));
+      auto obs = MakeObserver(info.name, kDoubleXml, DoubleFriction(), params);
       Eigen::VectorXd q(2), tau_cmd(2);
       q << 0.1, 0.2;
       tau_cmd << 0.5, -0.3;

@@ -109,8 +109,8 @@ void ValidateScenarioVideo(const Scenario& s) {
   o.width = s.video.width;
   o.height = s.video.height;
   o.camera = s.video.camera;
-  MjModelPtr m = LoadMjcf(s.model, s.file + ": model");
-  video::ValidateClipOptions(o, {m.get()}, s.file + ": video");
+  video::ValidateClipOptions(o, {s.models->Get(s.model, s.file + ": model").get()},
+                            s.file + ": video");
 }
 
 }  // namespace armbench

@@ -16,6 +16,7 @@
 #include "model/model_cache.h"
 #include "scenario/field.h"
 #include "scenario/schema.h"
+#include "scenario/study_choices.h"
 
 namespace armbench {
 
@@ -144,7 +145,7 @@ struct Scenario {
              "euler | implicit (RK4 is rejected: it calls mjcb_control 4x per step)");
     a->Visit("control_period_steps", &control_period_steps, Rule(R::kPositiveInt).Max(kMaxSteps),
              "physics steps per control tick (sample-and-hold in between)");
-    a->Visit("report", &report, OneOf({"none", "observer_table2", "controller_study", "sweep"}),
+    a->Visit("report", &report, OneOf(StudyNames()),  // the study table (src/studies/)
              "study report printed after the run: none | observer_table2 | controller_study | "
              "sweep");
     a->Section("initial", "initial state of the plant");
