@@ -30,8 +30,9 @@ TEST(Studies, TableGivesTheSchemaItsReportChoices) {
   std::vector<std::string> names;
   for (const StudyInfo& s : StudyRegistry()) names.push_back(s.name);
   EXPECT_EQ(names, StudyNames());
-  for (const ParamSpec& p : SchemaFor("").fields)
+  for (const ParamSpec& p : SchemaFor("").fields) {
     if (p.name == "report") EXPECT_EQ(p.choices, names);
+  }
   EXPECT_EQ(FindStudy("none")->name, std::string("none"));
   EXPECT_EQ(FindStudy("pid"), nullptr);
 }
@@ -44,10 +45,12 @@ TEST(Studies, EveryCommittedScenarioIsListedByItsStudy) {
       EXPECT_TRUE(listed.insert(f).second) << f << " listed twice";
       EXPECT_EQ(LoadScenario(kRoot + "/" + f, {}).report, study.name) << f;
     }
-  for (const auto& e : fs::directory_iterator(kRoot + "/scenarios"))
-    if (e.path().extension() == ".json")
+  for (const auto& e : fs::directory_iterator(kRoot + "/scenarios")) {
+    if (e.path().extension() == ".json") {
       EXPECT_TRUE(listed.count("scenarios/" + e.path().filename().string()))
           << e.path() << " belongs to no study";
+    }
+  }
 }
 
 TEST(Studies, EveryGoldenFileIsListedByTheStudyOfItsScenario) {
