@@ -161,7 +161,9 @@ Outcome ShortRunTarget(const std::string& bytes) {
     OutputDir out(Sandbox::Get().root() + "/out/run");  // removed when it goes out of scope
     BatchOptions options;
     options.quiet = true;
-    RunStudy(s, options, out);
+    ResultTree files;
+    RunStudy(s, options, files);
+    WriteResultTree(files, out);
     return Outcome::kAccepted;
   });
 }

@@ -105,7 +105,7 @@ TEST(Studies, AnalysisRunsBecauseTheStudyAsks) {
   auto run = [&](const std::string& file, std::vector<std::string> sets) {
     for (const auto& s : short_run) sets.push_back(s);
     const Scenario s = LoadScenario(kRoot + "/scenarios/" + file, sets);
-    OutputDir out(testing::TempDir() + "/studies_" + file + std::to_string(sets.size()));
+    ResultTree out;
     BatchOptions o;
     o.quiet = true;
     return RunStudy(s, o, out).metrics;

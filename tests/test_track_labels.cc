@@ -29,7 +29,7 @@ TEST(TrackLabels, AStillAfterAFailedChildIsCaptionedWithItsOwnController) {
     std::lock_guard<std::mutex> lock(mutex);
     tracks.emplace(run.index, std::move(t));
   });
-  OutputDir out(testing::TempDir() + "/track_labels");
+  ResultTree out;
   const BatchResult b = RunBatch(s, o, out);
   ASSERT_EQ(b.children.size(), 2u);
   EXPECT_FALSE(b.children[0].failure.empty()) << "the first child was meant to fail";

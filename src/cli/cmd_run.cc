@@ -15,6 +15,7 @@
 #include "runner/batch.h"
 #include "runner/metric_units.h"
 #include "runner/output_dir.h"
+#include "runner/result_tree.h"
 #include "studies/plot_result.h"
 #include "studies/run_study.h"
 #include "video/clip.h"
@@ -141,20 +142,21 @@ ScenarioRun RunOne(Scenario scenario, const RunArgs& a, const VideoPlan& plan, O
         "seed=K (and --seeds 1)");
   TrackCollector tracks(s.name, plan.options.fps);
   if (plan.wanted) opt.post_run.push_back(tracks.Hook());
-  try {
-    sr.result = RunStudy(s, opt, out);
-  } catch (const WriteFailed& e) {
-    throw RunFailed(out.NameOutputs(e.what()));  // the file as the user will look for it
-  }
+  ResultTree files;  // the whole result directory, written at once below
+  sr.result = RunStudy(s, opt, files);
   const bool single = sr.result.children.size() == 1 && sr.result.children[0].spec.label.empty();
   if (single && sr.result.any_failed)
     throw RunFailed(out.NameOutputs(sr.result.children[0].failure) + "; no results written");
   sr.result.metrics["invocation"] = InvocationJson(a);  // how this result was made
   sr.result.metrics["units"] = MetricUnits();
-  out.WriteText("metrics.json", sr.result.metrics.dump(2) + "\n");
-  if (!sr.result.report.empty())
-    out.WriteText("report.txt", InvocationHeader(a) + sr.result.report);
-  MakeModelsPortable(fs::path(out.Path("scenario.json")).parent_path().string());
+  files.Add("metrics.json", sr.result.metrics.dump(2) + "\n");
+  if (!sr.result.report.empty()) files.Add("report.txt", InvocationHeader(a) + sr.result.report);
+  MakeModelsPortable(files);
+  try {
+    WriteResultTree(files, out);
+  } catch (const WriteFailed& e) {
+    throw RunFailed(out.NameOutputs(e.what()));  // the file as the user will look for it
+  }
   sr.tracks = tracks.Take();
   return sr;
 }

@@ -40,7 +40,7 @@ std::string OtherFileReference(const std::string& xml) {
 
 class ModelCopier {
  public:
-  explicit ModelCopier(const fs::path& root) : dir_(root / "models") {}
+  explicit ModelCopier(ResultTree& tree) : tree_(tree), dir_("models") {}
 
   // The copy of `source` under root/models ("" when it is not copied), made at first use.
   std::string CopyOf(const std::string& source) {
@@ -61,17 +61,14 @@ class ModelCopier {
     if (names_.count(name) && names_[name] != hash)  // same name, other content
       name = fs::path(name).stem().string() + "-" + hash.substr(0, 12) + ".xml";
     if (!names_.count(name)) {
-      std::error_code ec;
-      fs::create_directories(dir_, ec);
-      fs::copy_file(source, dir_ / name, fs::copy_options::overwrite_existing, ec);
-      if (ec)
-        throw std::runtime_error((dir_ / name).string() + ": cannot copy model: " + ec.message());
+      tree_.Add((dir_ / name).string(), ReadText(source));
       names_[name] = hash;
     }
     return copy = (dir_ / name).string();
   }
 
  private:
+  ResultTree& tree_;
   fs::path dir_;
   std::map<std::string, std::string> copies_;  // source path -> copy ("" = not copied)
   std::map<std::string, std::string> names_;   // file name under models/ -> its SHA-256
@@ -79,27 +76,28 @@ class ModelCopier {
 
 }  // namespace
 
-void MakeModelsPortable(const std::string& root) {
+void MakeModelsPortable(ResultTree& tree) {
   std::vector<fs::path> files;
-  for (const auto& e : fs::recursive_directory_iterator(root))
-    if (e.is_regular_file() && e.path().filename() == "scenario.json") files.push_back(e.path());
-  std::sort(files.begin(), files.end());  // copy names do not depend on directory order
-  ModelCopier copier(root);
+  for (const std::string& name : tree.Names())
+    if (fs::path(name).filename() == "scenario.json" && tree.Text(name)) files.push_back(name);
+  std::sort(files.begin(), files.end());  // in path order, as a directory walk sorted
+  ModelCopier copier(tree);
   for (const fs::path& file : files) {
-    json doc = json::parse(ReadText(file.string()));
+    std::string& text = *tree.Text(file.string());
+    json doc = json::parse(text);
     bool changed = false;
     for (const ModelField& f : ModelFields(doc)) {
       const std::string source = doc.at(f.pointer).get<std::string>();
       if (!fs::path(source).is_absolute()) continue;  // already relative to this file
       const std::string copy = copier.CopyOf(source);
       if (copy.empty()) continue;
-      doc[f.pointer] = fs::path(copy).lexically_relative(file.parent_path()).generic_string();
+      doc[f.pointer] = file.has_parent_path()
+                           ? fs::path(copy).lexically_relative(file.parent_path()).generic_string()
+                           : fs::path(copy).generic_string();
       changed = true;
     }
     if (!changed) continue;
-    std::ofstream out(file, std::ios::binary | std::ios::trunc);
-    out << doc.dump(2) << "\n";
-    if (!out) throw std::runtime_error(file.string() + ": write failed");
+    text = doc.dump(2) + "\n";
   }
 }
 

@@ -5,14 +5,16 @@
 
 #include <string>
 
+#include "runner/result_tree.h"
+
 namespace armbench {
 
-// Copies each model named by a scenario.json anywhere under `root` (the result directory
-// being written) into root/models/<file name> and rewrites the scenario.json files to refer to
-// the copies. A model that refers to other files (include, meshes, textures, asset
+// Adds a copy of each model named by a scenario.json anywhere in `tree` (one result
+// directory) as models/<file name> and rewrites those scenario.json files to refer to the
+// copies. A model that refers to other files (include, meshes, textures, asset
 // directories) is not copied: its scenario.json keeps the absolute path and a note on stderr
 // says that the result reruns only where that path exists. Throws InputError when a model
-// cannot be read, std::runtime_error when the copy cannot be written.
-void MakeModelsPortable(const std::string& root);
+// cannot be read.
+void MakeModelsPortable(ResultTree& tree);
 
 }  // namespace armbench

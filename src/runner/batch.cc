@@ -8,7 +8,6 @@
 #include <thread>
 
 #include "core/error.h"
-#include "runner/csv_writer.h"
 #include "runner/ensemble.h"
 #include "runner/metrics.h"
 #include "scenario/json_path.h"
@@ -124,7 +123,7 @@ void RunPostRunHooks(const std::vector<PostRunHook>& hooks, const RunView& view,
 
 namespace {
 
-void RunChild(const Scenario& parent, const BatchOptions& opt, OutputDir& out, size_t index,
+void RunChild(const Scenario& parent, const BatchOptions& opt, ResultTree& out, size_t index,
               ChildResult& r) {
   r.scenario = ChildScenario(parent, r.spec);
   const Scenario& s = r.scenario;
@@ -140,9 +139,10 @@ void RunChild(const Scenario& parent, const BatchOptions& opt, OutputDir& out, s
                     MakeRunView(run, index, r.spec.label, !sweep_child, o.record, r.metrics),
                     r.metrics, r.study, files);
     if (!sweep_child)
-      for (const auto& [name, content] : files) out.WriteText(prefix + name, content);
+      for (auto& [name, content] : files) out.Add(prefix + name, std::move(content));
     if (!sweep_child || opt.sweep_series)
-      WriteTimeseriesCsv(o.record, s.log_every, out.Path(prefix + "timeseries.csv"));
+      out.AddTimeseries(prefix + "timeseries.csv",
+                        std::make_shared<const Record>(std::move(o.record)), s.log_every);
   } catch (const RunFailed& e) {
     r.failure = e.what();
     r.metrics = nullptr;
@@ -150,14 +150,14 @@ void RunChild(const Scenario& parent, const BatchOptions& opt, OutputDir& out, s
   json resolved = ResolvedScenarioJson(s);
   resolved.erase("variants");
   resolved.erase("sweep");
-  out.WriteText(prefix + "scenario.json", resolved.dump(2) + "\n");
+  out.Add(prefix + "scenario.json", resolved.dump(2) + "\n");
   // A labelled child's files are complete here; a single run's metrics.json is written by the
   // caller, after the study report has been added to it.
   if (!prefix.empty()) {
     if (!r.failure.empty())
-      out.WriteText(prefix + "FAILED.txt", r.failure + "\n");
+      out.Add(prefix + "FAILED.txt", r.failure + "\n");
     else
-      out.WriteText(prefix + "metrics.json", r.metrics.dump(2) + "\n");
+      out.Add(prefix + "metrics.json", r.metrics.dump(2) + "\n");
   }
   if (!opt.quiet && !prefix.empty()) {  // progress of a batch; a single run reports at the end
     static std::mutex print_mutex;
@@ -169,7 +169,7 @@ void RunChild(const Scenario& parent, const BatchOptions& opt, OutputDir& out, s
 
 }  // namespace
 
-BatchResult RunBatch(const Scenario& s, const BatchOptions& opt, OutputDir& out) {
+BatchResult RunBatch(const Scenario& s, const BatchOptions& opt, ResultTree& out) {
   ARMBENCH_DEMAND(!s.ensemble);  // replicates: RunEnsembleBatch (runner/ensemble.h)
   BatchResult result;
   std::vector<ChildSpec> specs = ExpandChildren(s);
@@ -224,7 +224,7 @@ BatchResult RunBatch(const Scenario& s, const BatchOptions& opt, OutputDir& out)
       resolved["variants"][i]["set"] =
           MergePatch(base, strip(ResolvedScenarioJson(result.children[i].scenario)));
   }
-  out.WriteText("scenario.json", resolved.dump(2) + "\n");
+  out.Add("scenario.json", resolved.dump(2) + "\n");
   return result;
 }
 

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "runner/output_dir.h"
+#include "runner/result_tree.h"
 #include "runner/run_view.h"
 #include "runner/runner.h"
 #include "scenario/scenario.h"
@@ -58,9 +58,9 @@ struct BatchResult {
   bool any_failed = false;
 };
 
-// Runs every child (not an ensemble: runner/ensemble.h) and writes its files into `out` (not
-// committed here). Throws InputError.
-BatchResult RunBatch(const Scenario& s, const BatchOptions& options, OutputDir& out);
+// Runs every child (not an ensemble: runner/ensemble.h) and adds its files to `out`. Throws
+// InputError.
+BatchResult RunBatch(const Scenario& s, const BatchOptions& options, ResultTree& out);
 
 // The view of a finished run handed to post-run hooks (runner/run_view.h).
 RunView MakeRunView(const PreparedRun& run, size_t index, const std::string& label,

@@ -85,7 +85,7 @@ Scenario ReplicateScenario(const Scenario& base, const Replicate& r) {
   return s;
 }
 
-EnsembleResult RunEnsembleBatch(const Scenario& s, const BatchOptions& opt, OutputDir& out) {
+EnsembleResult RunEnsembleBatch(const Scenario& s, const BatchOptions& opt, ResultTree& out) {
   std::vector<ChildSpec> specs = ExpandChildren(s);
   EnsembleResult result;
   result.replicates = ExpandReplicates(s);
@@ -139,7 +139,7 @@ EnsembleResult RunEnsembleBatch(const Scenario& s, const BatchOptions& opt, Outp
     std::fprintf(stderr, "armbench: %s: %zu run%s x %zu replicate%s done\n", s.name.c_str(),
                  runs.size(), runs.size() == 1 ? "" : "s", R, R == 1 ? "" : "s");
   json resolved = ResolvedScenarioJson(s);
-  out.WriteText("scenario.json", resolved.dump(2) + "\n");
+  out.Add("scenario.json", resolved.dump(2) + "\n");
   return result;
 }
 

@@ -53,8 +53,8 @@ struct EnsembleResult {
 };
 
 // Runs every (child, replicate) pair on opt.jobs threads (post-run hooks on each replicate)
-// and writes the top scenario.json; the summaries over replicates are the caller's (a study).
-// Throws InputError.
-EnsembleResult RunEnsembleBatch(const Scenario& s, const BatchOptions& opt, OutputDir& out);
+// and adds the top scenario.json to `out`; the summaries over replicates are the caller's (a
+// study). Throws InputError.
+EnsembleResult RunEnsembleBatch(const Scenario& s, const BatchOptions& opt, ResultTree& out);
 
 }  // namespace armbench

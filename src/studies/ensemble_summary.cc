@@ -61,7 +61,7 @@ json SummarizeFigures(const FigureTable& figures) {
 }
 
 std::string EnsembleCsv(const std::vector<EnsembleRun>& runs, const std::vector<Replicate>& reps) {
-  std::ostringstream f;  // written through OutputDir: every write checked
+  std::ostringstream f;  // a file of the result tree (runner/result_tree.h)
   f << "run,replicate,seed,draw,figure,value\n";
   char buf[64];
   for (const auto& r : runs) {
@@ -80,10 +80,10 @@ std::string EnsembleCsv(const std::vector<EnsembleRun>& runs, const std::vector<
 }
 
 std::string EnsembleReport(const Scenario& parent, const EnsembleResult& e, const StudyInfo& study,
-                           json& metrics, const OutputDir& out) {
+                           json& metrics, ResultTree& out) {
   const std::vector<EnsembleRun>& runs = e.runs;
   const std::vector<Replicate>& reps = e.replicates;
-  out.WriteText("ensemble.csv", EnsembleCsv(runs, reps));
+  out.Add("ensemble.csv", EnsembleCsv(runs, reps));
   const SetpointDraws& d = parent.setpoint_draws;
   metrics["ensemble"] = {{"replicates", reps.size()},
                          {"seeds", parent.seeds},

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "runner/ensemble.h"
-#include "runner/output_dir.h"
+#include "runner/result_tree.h"
 #include "studies/study.h"
 
 namespace armbench {
@@ -30,6 +30,6 @@ std::string EnsembleCsv(const std::vector<EnsembleRun>& runs, const std::vector<
 // Writes ensemble.csv, fills metrics (ensemble description, per-run figure summaries and the
 // study's tables) and returns the printed report.
 std::string EnsembleReport(const Scenario& parent, const EnsembleResult& e, const StudyInfo& study,
-                           nlohmann::json& metrics, const OutputDir& out);
+                           nlohmann::json& metrics, ResultTree& out);
 
 }  // namespace armbench

@@ -7,7 +7,7 @@ namespace armbench {
 namespace {
 
 std::string Report(const Scenario& parent, const std::vector<ChildResult>& runs,
-                   nlohmann::json& metrics, const OutputDir& out) {
+                   nlohmann::json& metrics, ResultTree& out) {
   if (parent.sweep.is_null()) return "";
   return SweepSummary(parent, runs, metrics, out);
 }

@@ -7,7 +7,7 @@
 
 namespace armbench {
 
-StudyResult RunStudy(const Scenario& s, BatchOptions options, OutputDir& out) {
+StudyResult RunStudy(const Scenario& s, BatchOptions options, ResultTree& out) {
   const StudyInfo* study = FindStudy(s.report);
   ARMBENCH_DEMAND(study);  // the schema checked the choice
   if (study->analysis) options.post_run.insert(options.post_run.begin(), study->analysis(s));

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "runner/batch.h"
-#include "runner/output_dir.h"
+#include "runner/result_tree.h"
 #include "scenario/scenario.h"
 
 namespace armbench {
@@ -20,8 +20,8 @@ struct StudyResult {
   bool any_failed = false;
 };
 
-// `options.post_run` hooks run after the study's own analysis. Writes into `out` (not
-// committed). Throws InputError.
-StudyResult RunStudy(const Scenario& s, BatchOptions options, OutputDir& out);
+// `options.post_run` hooks run after the study's own analysis. Adds every file to `out`
+// (the result tree of the scenario). Throws InputError.
+StudyResult RunStudy(const Scenario& s, BatchOptions options, ResultTree& out);
 
 }  // namespace armbench

@@ -15,7 +15,7 @@
 #include "figures/figures.h"
 #include "runner/batch.h"
 #include "runner/ensemble.h"
-#include "runner/output_dir.h"
+#include "runner/result_tree.h"
 #include "scenario/scenario.h"
 
 namespace armbench {
@@ -34,14 +34,14 @@ struct StudyInfo {
   PostRunHook (*analysis)(const Scenario& parent);
 
   // The report over the runs of a batch (single run, variants or sweep): adds to `metrics`
-  // (what metrics.json at the top holds), may write files into `out`, returns the printed text.
+  // (what metrics.json at the top holds), may add files to `out`, returns the printed text.
   std::string (*report)(const Scenario& parent, const std::vector<ChildResult>& runs,
-                        nlohmann::json& metrics, const OutputDir& out);
+                        nlohmann::json& metrics, ResultTree& out);
   // Over replicates: per run of the ensemble (adds to that run's summary `m`, returns the
   // text printed for it), then over the whole ensemble (adds to `metrics`, returns text).
   std::string (*ensemble_run)(const EnsembleRun& run, nlohmann::json& m);
   std::string (*ensemble_report)(const Scenario& parent, const EnsembleResult& e,
-                                 nlohmann::json& metrics, const OutputDir& out);
+                                 nlohmann::json& metrics, ResultTree& out);
 
   // Adds the figures of a result directory (its metrics.json given) when it holds this
   // study's results; every study is asked, in table order.

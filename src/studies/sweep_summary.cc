@@ -18,14 +18,14 @@ double Mean(const json& v) {
 }  // namespace
 
 std::string SweepSummary(const Scenario& parent, const std::vector<ChildResult>& runs,
-                         json& metrics, const OutputDir& out) {
+                         json& metrics, ResultTree& out) {
   json report;
   std::vector<std::string> axes;
   for (const auto& a : parent.sweep["axes"]) axes.push_back(a["name"]);
   std::string text =
       "Sweep " + parent.name + ": " + std::to_string(runs.size()) + " combinations\n";
   char buf[256];
-  std::ostringstream csv;  // written through OutputDir: every write checked
+  std::ostringstream csv;  // a file of the result tree (runner/result_tree.h)
   // CSV header: axes, then per observer and joint tau_error_max / tau_error_rms, then T1, T2.
   std::vector<std::string> obs_ids;
   for (const auto& o : runs.front().scenario.observers) obs_ids.push_back(o.id);
@@ -98,7 +98,7 @@ std::string SweepSummary(const Scenario& parent, const std::vector<ChildResult>&
       "joint)\n";
   report["rows"] = rows;
   metrics["report"] = report;
-  out.WriteText("summary.csv", csv.str());
+  out.Add("summary.csv", csv.str());
   return text;
 }
 

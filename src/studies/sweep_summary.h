@@ -10,12 +10,12 @@
 #include <vector>
 
 #include "runner/batch.h"
-#include "runner/output_dir.h"
+#include "runner/result_tree.h"
 
 namespace armbench {
 
 // Adds metrics["report"]["rows"], writes out/summary.csv, returns the printed table.
 std::string SweepSummary(const Scenario& parent, const std::vector<ChildResult>& runs,
-                         nlohmann::json& metrics, const OutputDir& out);
+                         nlohmann::json& metrics, ResultTree& out);
 
 }  // namespace armbench

@@ -11,7 +11,7 @@
 #include "figures/figures.h"
 #include "runner/batch.h"
 #include "runner/ensemble.h"
-#include "runner/output_dir.h"
+#include "runner/result_tree.h"
 
 namespace armbench {
 
@@ -24,7 +24,7 @@ std::string ControllerStudyReport(const Scenario& parent, const std::vector<Chil
 // holds with a 95 % Wilson interval, and the failing draws named with their q0 / q_d; fills
 // metrics["report"].
 std::string ControllerDrawsReport(const Scenario& parent, const EnsembleResult& e,
-                                  nlohmann::json& metrics, const OutputDir& out);
+                                  nlohmann::json& metrics, ResultTree& out);
 
 namespace figures {
 // Fig. 1-10 per controller and a comparison of all (studies/controller/figures.cc).

@@ -42,7 +42,7 @@ struct ClaimTally {
 }  // namespace
 
 std::string ControllerDrawsReport(const Scenario& parent, const EnsembleResult& e, json& metrics,
-                                  const OutputDir&) {
+                                  ResultTree&) {
   const std::vector<EnsembleRun>& runs = e.runs;
   const std::vector<Replicate>& reps = e.replicates;
   json report;

@@ -319,7 +319,7 @@ json KappaOf(const std::vector<ChildResult>& runs) {
 }
 
 std::string Report(const Scenario& parent, const std::vector<ChildResult>& runs, json& metrics,
-                   const OutputDir&) {
+                   ResultTree&) {
   json report;
   const std::string text = ControllerStudyReport(parent, runs, report);
   metrics["report"] = report;

@@ -11,9 +11,9 @@
 #include "core/error.h"
 #include "figures/csv_table.h"
 #include "figures/figures.h"
-#include "studies/observer/observer_study.h"
 #include "figures/palette.h"
 #include "figures/series.h"
+#include "studies/observer/observer_study.h"
 
 namespace armbench::figures {
 namespace fs = std::filesystem;

@@ -24,7 +24,7 @@ double MeanOverJoints(const json& cells) {
 }  // namespace
 
 std::string NoiseStudyEnsembleReport(const Scenario& parent, const EnsembleResult& e, json& metrics,
-                                     const OutputDir& out) {
+                                     ResultTree& out) {
   if (parent.sweep.is_null()) return "";
   const std::vector<EnsembleRun>& runs = e.runs;
   const json& per_run = metrics["runs"];
@@ -32,7 +32,7 @@ std::string NoiseStudyEnsembleReport(const Scenario& parent, const EnsembleResul
   std::vector<std::string> axes;
   for (const auto& a : parent.sweep["axes"]) axes.push_back(a["name"]);
   const char* claims[] = {"T1", "T2", "T4"};
-  std::ostringstream csv;  // written through OutputDir: every write checked
+  std::ostringstream csv;  // a file of the result tree (runner/result_tree.h)
   for (const auto& a : axes) csv << a << ",";
   csv << "replicates";
   std::vector<std::string> ids;
@@ -102,7 +102,7 @@ std::string NoiseStudyEnsembleReport(const Scenario& parent, const EnsembleResul
       "difference over the cell's replicates)\n";
   report["rows"] = rows;
   metrics["report"] = report;
-  out.WriteText("summary.csv", csv.str());
+  out.Add("summary.csv", csv.str());
   return text;
 }
 

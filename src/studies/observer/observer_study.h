@@ -9,7 +9,7 @@
 #include "figures/figure_set.h"
 #include "figures/figures.h"
 #include "runner/ensemble.h"
-#include "runner/output_dir.h"
+#include "runner/result_tree.h"
 #include "runner/run_view.h"
 
 namespace armbench {
@@ -32,7 +32,7 @@ std::string Table2EnsembleRun(const EnsembleRun& run, nlohmann::json& m);
 // The noise study over replicates: one row per sweep cell with, per claim (T1, T2, T4), the
 // joints reproduced / undecided / contradicted; metrics["report"]["rows"] and summary.csv.
 std::string NoiseStudyEnsembleReport(const Scenario& parent, const EnsembleResult& e,
-                                     nlohmann::json& metrics, const OutputDir& out);
+                                     nlohmann::json& metrics, ResultTree& out);
 
 namespace figures {
 // Fig. 2, 3, 4 of a run with metrics["table2"] (studies/observer/figures.cc).

@@ -28,7 +28,7 @@ PostRunHook Analysis(const Scenario&) { return &AnalyzeTable2Run; }
 
 // One run: its Table 2; variants: one Table 2 per run; a sweep: the sweep's summary.
 std::string Report(const Scenario& parent, const std::vector<ChildResult>& runs, json& metrics,
-                   const OutputDir& out) {
+                   ResultTree& out) {
   if (!parent.sweep.is_null()) return SweepSummary(parent, runs, metrics, out);
   if (runs.size() == 1 && runs[0].spec.label.empty())
     return metrics.contains("table2") ? FormatObserverTable2(metrics["table2"]) : "";

@@ -67,7 +67,7 @@ void FigureData(const RunView& run, long from, int sliding,
   const size_t n_obs = r.layout.observer_ids.size();
   // Fig. 3: histogram of tau_hat - tau per joint and observer; common bins per joint.
   {
-    std::ostringstream f;  // written through OutputDir: every write checked
+    std::ostringstream f;  // a file of the result tree (runner/result_tree.h)
     f << "joint,observer,bin_low,bin_high,count,density\n";
     const int bins = 60;
     for (int j = 0; j < n; ++j) {
