@@ -400,7 +400,8 @@ TEST(List, ShowsEveryFamilyWithDefaults) {
   CliResult r = RunArmbench("list");
   EXPECT_EQ(r.exit_code, 0);
   auto expect_listed = [&r](const auto& table) {
-    for (const auto& info : table) EXPECT_THAT(r.out, HasSubstr(std::string("  ") + info.name + ": "));
+    for (const auto& info : table)
+      EXPECT_THAT(r.out, HasSubstr(std::string("  ") + info.name + ": "));
   };
   expect_listed(ControllerRegistry());
   expect_listed(ObserverRegistry());

@@ -12,7 +12,6 @@
 #include "controllers/output_feedback_pd.h"
 #include "controllers/registry.h"
 #include "core/error.h"
-#include "math/nonlinear.h"
 #include "model/arm_model.h"
 #include "model/nominal_dynamics.h"
 
@@ -78,31 +77,6 @@ void ExpectNear(const Eigen::VectorXd& got, const Eigen::VectorXd& want, double 
   ASSERT_EQ(got.size(), want.size()) << what;
   for (Eigen::Index i = 0; i < got.size(); ++i)
     EXPECT_NEAR(got[i], want[i], tol) << what << " [" << i << "]";
-}
-
-// ---- Sig / Sat, eq. (13)-(15) -------------------------------------------------------------
-
-TEST(Nonlinear, SigPowHandValues) {
-  EXPECT_EQ(SigPow(0.0, 0.5), 0.0);
-  EXPECT_DOUBLE_EQ(SigPow(1.0, 0.5), 1.0);
-  EXPECT_DOUBLE_EQ(SigPow(-1.0, 0.5), -1.0);
-  EXPECT_NEAR(SigPow(1e-6, 0.5), 1e-3, 1e-15);  // small errors are amplified
-  EXPECT_NEAR(SigPow(-1e-6, 0.75), -3.1622776601683795e-05, 1e-18);
-  EXPECT_DOUBLE_EQ(SigPow(100.0, 0.5), 10.0);  // not saturated
-  EXPECT_DOUBLE_EQ(SigPow(-4.0, 0.5), -2.0);
-  EXPECT_DOUBLE_EQ(SigPow(-8.0, 0.75), -std::pow(8.0, 0.75));
-}
-
-TEST(Nonlinear, SatPowHandValues) {
-  EXPECT_EQ(SatPow(0.0, 0.5), 0.0);
-  EXPECT_DOUBLE_EQ(SatPow(1.0, 0.5), 1.0);  // |x| >= 1 branch: sgn(x)
-  EXPECT_DOUBLE_EQ(SatPow(-1.0, 0.5), -1.0);
-  EXPECT_DOUBLE_EQ(SatPow(0.25, 0.5), 0.5);
-  EXPECT_DOUBLE_EQ(SatPow(-0.25, 0.5), -0.5);
-  EXPECT_NEAR(SatPow(1e-6, 0.5), 1e-3, 1e-15);
-  EXPECT_DOUBLE_EQ(SatPow(100.0, 0.5), 1.0);  // large errors saturate
-  EXPECT_DOUBLE_EQ(SatPow(-1e9, 0.75), -1.0);
-  EXPECT_NEAR(SatPow(1.0 - 1e-9, 0.5), 1.0, 1e-9);  // continuous at |x| = 1
 }
 
 // ---- each law at a hand-computed state ------------------------------------------------------

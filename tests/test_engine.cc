@@ -11,6 +11,7 @@
 #include <Eigen/Cholesky>
 
 #include "core/error.h"
+#include "runner/batch.h"
 #include "runner/encoder_model.h"
 #include "runner/runner.h"
 #include "scenario/scenario.h"
@@ -113,6 +114,19 @@ TEST(Runner, RunsOfOneScenarioShareOneCompiledModel) {
   EXPECT_EQ(a.model.get(), b.model.get());
   EXPECT_EQ(s.models->Compilations(), 1);  // arm3.xml, for the plant and the controller's model
   EXPECT_EQ(ExecuteRun(a).record.data, ExecuteRun(b).record.data);
+}
+
+// Issue 9 measured 127 opens of er3.xml for the 18-run noise study; now every child of the
+// scenario and every run prepared from it share the one compilation of each file.
+TEST(Runner, NoiseStudyCompilesEachModelOnce) {
+  const Scenario s =
+      LoadScenario(std::string(ARMBENCH_SOURCE_DIR) + "/scenarios/er3_noise_study.json");
+  const std::vector<ChildSpec> children = ExpandChildren(s);
+  ASSERT_EQ(children.size(), 18u);
+  std::vector<PreparedRun> runs;
+  for (const ChildSpec& c : children) runs.push_back(PrepareRun(ChildScenario(s, c)));
+  EXPECT_EQ(s.models->Compilations(), 1);  // er3.xml: plant and every nominal model
+  EXPECT_EQ(runs.front().model.get(), runs.back().model.get());
 }
 
 TEST(Runner, ExtraForwardCallsDoNotChangeResults) {

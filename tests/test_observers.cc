@@ -119,31 +119,6 @@ void ExpectRel(double actual, double expected, const char* what, int step) {
       << what << " at step " << step;
 }
 
-// ---------------------------------------------------------------- nonlinear functions
-
-TEST(ObserverMath, SigAndSatAtEdges) {
-  EXPECT_EQ(Sgn(0.0), 0.0);
-  EXPECT_EQ(Sgn(-0.0), 0.0);
-  EXPECT_EQ(Sgn(-3.0), -1.0);
-  EXPECT_EQ(Sgn(1e-300), 1.0);
-  EXPECT_EQ(SigPow(0.0, 2.0 / 3.0), 0.0);
-  EXPECT_EQ(SigPow(0.0, 1.0 / 3.0), 0.0);
-  EXPECT_NEAR(SigPow(-8.0, 1.0 / 3.0), -2.0, 1e-15);
-  EXPECT_NEAR(SigPow(-8.0, 2.0 / 3.0), -4.0, 1e-14);
-  EXPECT_NEAR(SigPow(27.0, 2.0 / 3.0), 9.0, 1e-14);
-  EXPECT_EQ(SigPow(-2.5, 1.0), -2.5);
-  // sig^a is odd and keeps the sign for tiny arguments (the regime of the discrete sliding mode).
-  EXPECT_NEAR(SigPow(-1e-9, 1.0 / 3.0), -1e-3, 1e-15);
-  const double N = 10;
-  EXPECT_EQ(SatN(0.0, N), 0.0);
-  EXPECT_EQ(SatN(N, N), N);
-  EXPECT_EQ(SatN(-N, N), -N);
-  EXPECT_EQ(SatN(N + 1e-9, N), N);
-  EXPECT_EQ(SatN(-N - 5.0, N), -N);
-  EXPECT_EQ(SatN(-3.0, N), -3.0);
-  EXPECT_EQ(SatN(9.999, N), 9.999);
-}
-
 // ---------------------------------------------------------------- registry and parameters
 
 TEST(ObserverRegistry, SortedUniqueAndFindable) {

@@ -110,7 +110,7 @@ void ValidateScenarioVideo(const Scenario& s) {
   o.height = s.video.height;
   o.camera = s.video.camera;
   video::ValidateClipOptions(o, {s.models->Get(s.model, s.file + ": model").get()},
-                            s.file + ": video");
+                             s.file + ": video");
 }
 
 }  // namespace armbench

@@ -14,8 +14,9 @@ struct PluginSetup {
   int n = 0;         // number of joints
   double dt = 1e-3;  // control period [s] (control_period_steps x timestep)
   ArmLayout layout;  // joint names, torque limits tau_max of the plant
-  // The plugin's own model of the arm (by default a copy of the plant's model with the
-  // plant's friction; see the scenario's "nominal" block). Owned by the plugin after Make.
+  // The plugin's own model of the arm (by default the plant's MJCF with the plant's friction;
+  // see the scenario's "nominal" block): its own scratch mjData over a compiled model shared
+  // read-only (model/model_cache.h). Owned by the plugin after Make.
   std::unique_ptr<NominalDynamics> nominal;
 };
 

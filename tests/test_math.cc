@@ -1,13 +1,66 @@
-// Synchronization matrix T (controller paper eq. (11)) and the SOFPD+S torque bound and gain
-// condition (eq. (21)-(23)).
+// The stateless math of src/math/: sgn, sig^a, sat_N, Sat^a (both papers' nonlinear functions)
+// and the synchronization matrix T (controller paper eq. (11)) with the SOFPD+S torque bound
+// and gain condition (eq. (21)-(23)).
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <cmath>
 
+#include "math/nonlinear.h"
 #include "math/synchronization.h"
 
 namespace armbench {
 namespace {
+
+// ---- Sig / Sat, eq. (13)-(15) -------------------------------------------------------------
+
+TEST(Nonlinear, SigPowHandValues) {
+  EXPECT_EQ(SigPow(0.0, 0.5), 0.0);
+  EXPECT_DOUBLE_EQ(SigPow(1.0, 0.5), 1.0);
+  EXPECT_DOUBLE_EQ(SigPow(-1.0, 0.5), -1.0);
+  EXPECT_NEAR(SigPow(1e-6, 0.5), 1e-3, 1e-15);  // small errors are amplified
+  EXPECT_NEAR(SigPow(-1e-6, 0.75), -3.1622776601683795e-05, 1e-18);
+  EXPECT_DOUBLE_EQ(SigPow(100.0, 0.5), 10.0);  // not saturated
+  EXPECT_DOUBLE_EQ(SigPow(-4.0, 0.5), -2.0);
+  EXPECT_DOUBLE_EQ(SigPow(-8.0, 0.75), -std::pow(8.0, 0.75));
+}
+
+TEST(Nonlinear, SatPowHandValues) {
+  EXPECT_EQ(SatPow(0.0, 0.5), 0.0);
+  EXPECT_DOUBLE_EQ(SatPow(1.0, 0.5), 1.0);  // |x| >= 1 branch: sgn(x)
+  EXPECT_DOUBLE_EQ(SatPow(-1.0, 0.5), -1.0);
+  EXPECT_DOUBLE_EQ(SatPow(0.25, 0.5), 0.5);
+  EXPECT_DOUBLE_EQ(SatPow(-0.25, 0.5), -0.5);
+  EXPECT_NEAR(SatPow(1e-6, 0.5), 1e-3, 1e-15);
+  EXPECT_DOUBLE_EQ(SatPow(100.0, 0.5), 1.0);  // large errors saturate
+  EXPECT_DOUBLE_EQ(SatPow(-1e9, 0.75), -1.0);
+  EXPECT_NEAR(SatPow(1.0 - 1e-9, 0.5), 1.0, 1e-9);  // continuous at |x| = 1
+}
+
+TEST(Nonlinear, SgnSigAndSatNAtEdges) {
+  EXPECT_EQ(Sgn(0.0), 0.0);
+  EXPECT_EQ(Sgn(-0.0), 0.0);
+  EXPECT_EQ(Sgn(-3.0), -1.0);
+  EXPECT_EQ(Sgn(1e-300), 1.0);
+  EXPECT_EQ(SigPow(0.0, 2.0 / 3.0), 0.0);
+  EXPECT_EQ(SigPow(0.0, 1.0 / 3.0), 0.0);
+  EXPECT_NEAR(SigPow(-8.0, 1.0 / 3.0), -2.0, 1e-15);
+  EXPECT_NEAR(SigPow(-8.0, 2.0 / 3.0), -4.0, 1e-14);
+  EXPECT_NEAR(SigPow(27.0, 2.0 / 3.0), 9.0, 1e-14);
+  EXPECT_EQ(SigPow(-2.5, 1.0), -2.5);
+  // sig^a is odd and keeps the sign for tiny arguments (the regime of the discrete sliding mode).
+  EXPECT_NEAR(SigPow(-1e-9, 1.0 / 3.0), -1e-3, 1e-15);
+  const double N = 10;
+  EXPECT_EQ(SatN(0.0, N), 0.0);
+  EXPECT_EQ(SatN(N, N), N);
+  EXPECT_EQ(SatN(-N, N), -N);
+  EXPECT_EQ(SatN(N + 1e-9, N), N);
+  EXPECT_EQ(SatN(-N - 5.0, N), -N);
+  EXPECT_EQ(SatN(-3.0, N), -3.0);
+  EXPECT_EQ(SatN(9.999, N), 9.999);
+}
+
+// ---- synchronization matrix and torque bound -----------------------------------------------
 
 TEST(SynchronizationMatrix, ExactEntriesForThreeAxes) {
   Eigen::Matrix3d want;
