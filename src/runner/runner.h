@@ -24,8 +24,8 @@ namespace armbench {
 struct PreparedRun {
   Scenario scenario;
   // The plant, with the scenario's timestep, integrator and limits applied; shared read-only
-  // with what outlives the run (a clip renders it).
-  std::shared_ptr<mjModel> model;
+  // with every run of the same plant (Scenario::models). The run's mjData is ExecuteRun's.
+  std::shared_ptr<const mjModel> model;
   ArmLayout layout;  // as the MJCF declares it (tau_max even when limits are ignored)
   std::unique_ptr<Reference> reference;
   std::unique_ptr<Controller> controller;
