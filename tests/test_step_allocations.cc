@@ -19,7 +19,7 @@ const std::string kFile = std::string(ARMBENCH_SOURCE_DIR) + "/scenarios/inline_
 long MallocsDuringSteps(const json& doc) {
   PreparedRun run = PrepareRun(ParseScenario(doc, kFile));
   long step = 0, total = 0;
-  ExecuteRun(run, nullptr, [&](const mjModel*, mjData*) {
+  ExecuteRun(run, [&](const mjModel*, mjData*) {
     g_count_mallocs = false;
     if (step >= 3) total += g_mallocs.load();
     g_mallocs = 0;
