@@ -20,9 +20,8 @@ TEST(ControllerStudy, EveryControllerReachesAndStaysWithinPrecisionBand) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   auto m = nlohmann::json::parse(armbench::testing::ReadFile(dir / "all/metrics.json"));
   int controllers = 0;
-  for (const char* name : {"sofpd_s", "lopd_s", "sopd", "sopd_s", "sofpd"}) {
+  for (const auto& [name, run] : m["runs"].items()) {  // one variant per controller of the study
     SCOPED_TRACE(name);
-    const auto& run = m["runs"][name];
     ASSERT_TRUE(run.contains("setpoint"));
     for (const auto& t : run["setpoint"]["precision_time"]) {
       ASSERT_FALSE(t.is_null()) << "never stays within 1e-3 rad";

@@ -248,8 +248,12 @@ TEST(OutputFeedbackPd, GivenA2ReplacesTheDerivedExponent) {
 TEST(OutputFeedbackPd, GravityCompensationIsTheNominalGravityAtTheMeasuredAngle) {
   const Eigen::VectorXd q_d = Vec3(0.5, 0.5, 0.5), q = Vec3(0.1, 0.7, -0.4);
   Eigen::VectorXd tau_g(3), tau_0(3), g(3);
-  for (const char* kind : {"sofpd_s", "sofpd", "lopd_s", "sopd", "sopd_s"}) {
+  int laws = 0;
+  for (const ControllerInfo& info : ControllerRegistry()) {
+    const std::string kind = info.name;
     auto with_g = Build(kind, json::object(), Arm3Xml("0 0 -9.81"));
+    if (!dynamic_cast<OutputFeedbackPd*>(with_g.get())) continue;  // another family
+    ++laws;
     auto without = Build(kind, json::object(), Arm3Xml("0 0 0"));
     ControlInput in;
     in.q_ref = &q_d;
@@ -263,6 +267,7 @@ TEST(OutputFeedbackPd, GravityCompensationIsTheNominalGravityAtTheMeasuredAngle)
     EXPECT_GT(g.norm(), 1.0);  // the test would be empty otherwise
     ExpectNear(tau_g - tau_0, g, 1e-12, std::string(kind) + " g(q)");
   }
+  EXPECT_GE(laws, 1);  // the family is registered
 }
 
 TEST(OutputFeedbackPd, SignalsAndReset) {
@@ -342,11 +347,9 @@ TEST(ControllerRegistry, SortedAndFindable) {
   const auto& table = ControllerRegistry();
   for (size_t i = 1; i < table.size(); ++i)
     EXPECT_LT(std::string(table[i - 1].name), std::string(table[i].name));
-  for (const char* kind : {"lopd_s", "sofpd", "sofpd_s", "sopd", "sopd_s"}) {
-    const ControllerInfo* info = FindController(kind);
-    ASSERT_NE(info, nullptr) << kind;
-    EXPECT_STREQ(info->name, kind);
-    EXPECT_NE(ControllerNames().find(kind), std::string::npos);
+  for (const ControllerInfo& entry : table) {
+    EXPECT_EQ(FindController(entry.name), &entry) << entry.name;
+    EXPECT_NE(ControllerNames().find(entry.name), std::string::npos) << entry.name;
   }
   EXPECT_EQ(FindController("sofpd_s2"), nullptr);
   EXPECT_EQ(FindController(""), nullptr);

@@ -165,8 +165,8 @@ ScenarioRun RunOne(Scenario scenario, const RunArgs& a, const VideoPlan& plan, O
 void CheckCamera(const VideoPlan& plan, const RunArgs& a, const std::vector<Scenario>& all) {
   if (!plan.wanted) return;
   for (const Scenario& s : all) {
-    MjModelPtr m = LoadMjcf(s.model, s.file + ": model");
-    video::ValidateClipOptions(plan.options, {m.get()}, a.video.empty() ? "--frame" : "--video");
+    video::ValidateClipOptions(plan.options, {s.models->Get(s.model, s.file + ": model").get()},
+                               a.video.empty() ? "--frame" : "--video");
   }
 }
 
