@@ -18,6 +18,8 @@
 #include "runner/result_tree.h"
 #include "studies/plot_result.h"
 #include "studies/run_study.h"
+#include "studies/collision/collision_clip.h"
+#include "studies/collision/collision_units.h"
 #include "video/clip.h"
 #include "video/run_track.h"
 
@@ -60,6 +62,9 @@ void AddRunOptions(CLI::App* app, RunArgs& a, bool compare) {
   app->add_option("--frame", a.frame,
                   "write one frame at simulated time T as PNG: --frame T out.png")
       ->expected(2);
+  app->add_option("--strip", a.strip,
+                  "clip: plot strip under each tile, error or torque over time with a cursor")
+      ->type_name("error|torque");
   app->add_flag("--plots", a.plots,
                 "after the run, draw the figures and report.html (as armbench plot DIR)");
   AddFigureOptions(app, a.figures);
@@ -101,6 +106,8 @@ class TrackCollector {
   PostRunHook Hook() {
     return [this](const RunView& run, RunAnalysis&) {
       video::Track t = video::TrackOfRun(run, scenario_name_, fps_);
+      if (run.metrics.contains("collision"))  // the collision study's alarm (studies/collision/)
+        MarkDetections(run.metrics["collision"], t);
       std::lock_guard<std::mutex> lock(mutex_);
       tracks_.emplace(run.index, std::move(t));
     };
@@ -149,6 +156,7 @@ ScenarioRun RunOne(Scenario scenario, const RunArgs& a, const VideoPlan& plan, O
     throw RunFailed(out.NameOutputs(sr.result.children[0].failure) + "; no results written");
   sr.result.metrics["invocation"] = InvocationJson(a);  // how this result was made
   sr.result.metrics["units"] = MetricUnits();
+  if (HasCollisionMetrics(sr.result.metrics)) AddCollisionUnits(sr.result.metrics["units"]);
   files.Add("metrics.json", sr.result.metrics.dump(2) + "\n");
   if (!sr.result.report.empty()) files.Add("report.txt", InvocationHeader(a) + sr.result.report);
   MakeModelsPortable(files);

@@ -5,6 +5,7 @@
 
 #include "controllers/registry.h"
 #include "core/error.h"
+#include "disturbances/obstacle_model.h"
 #include "model/friction.h"
 #include "observers/registry.h"
 #include "runner/control_trampoline.h"
@@ -28,10 +29,11 @@ std::unique_ptr<NominalDynamics> BuildNominal(const NominalConfig& c, const Scen
 std::unique_ptr<NominalDynamics> BuildNominal(const NominalConfig& c, const Scenario& s,
                                               EvaluatorCache& cache) {
   const std::string path = c.model.empty() ? s.model : c.model;
-  std::shared_ptr<RigidBodyEvaluator>& rigid_body = cache[{path, c.mass_scale}];
+  std::shared_ptr<RigidBodyEvaluator>& rigid_body = cache[{path, c.mass_scale, c.armature_scale}];
   if (!rigid_body) {
     ModelVariant variant;
     variant.mass_scale = c.mass_scale;
+    variant.armature_scale = c.armature_scale;
     variant.dynamics_only = true;
     rigid_body = std::make_shared<RigidBodyEvaluator>(
         ModelsOf(s)->Get(path, s.file + ": nominal model", variant));
@@ -66,22 +68,48 @@ auto MakePlugin(const Info* info, PluginSetup setup, const PluginConfig& c, cons
 
 }  // namespace
 
+namespace {
+
+bool HasObstacles(const Scenario& s) {
+  for (const auto& d : s.disturbances)
+    if (d.kind == DisturbanceKind::kObstacle) return true;
+  return false;
+}
+
+}  // namespace
+
 PreparedRun PrepareRun(const Scenario& s) {
   PreparedRun run;
   run.scenario = s;
   run.scenario.models = ModelsOf(s);
   ModelCache& models = *run.scenario.models;
-  // The layout as the MJCF declares it (tau_max even when the limits are ignored).
-  run.layout = ResolveArm(models.Get(s.model, s.file + ": model").get(), s.file + ": model");
-  ModelVariant plant;
-  plant.timestep = s.timestep;
-  plant.integrator = s.integrator == "implicit" ? mjINT_IMPLICIT : mjINT_EULER;
-  plant.ignore_limits = s.torque_limit == "ignore";
-  run.model = models.Get(s.model, s.file + ": model", plant);
+  if (HasObstacles(s)) {  // the MJCF with the obstacles' geoms, compiled for this run
+    MjModelPtr m = LoadPlantModel(s);
+    run.layout = ResolveArm(m.get(), s.file + ": model");
+    m->opt.timestep = s.timestep;
+    m->opt.integrator = s.integrator == "implicit" ? mjINT_IMPLICIT : mjINT_EULER;
+    if (s.torque_limit == "ignore")
+      for (int a = 0; a < m->nu; ++a) m->actuator_ctrllimited[a] = m->actuator_forcelimited[a] = 0;
+    run.model = std::shared_ptr<const mjModel>(std::move(m));
+  } else {
+    // The layout as the MJCF declares it (tau_max even when the limits are ignored).
+    run.layout = ResolveArm(models.Get(s.model, s.file + ": model").get(), s.file + ": model");
+    ModelVariant plant;
+    plant.timestep = s.timestep;
+    plant.integrator = s.integrator == "implicit" ? mjINT_IMPLICIT : mjINT_EULER;
+    plant.ignore_limits = s.torque_limit == "ignore";
+    run.model = models.Get(s.model, s.file + ": model", plant);
+  }
   const ReferenceInfo* rinfo = FindReference(s.reference.kind);
   ARMBENCH_DEMAND(rinfo);
   run.reference =
       rinfo->make(s.n, ParseParams(rinfo->params(), s.reference.params, s.n, s.file, "reference"));
+  if (!s.disturbances.empty()) {
+    run.disturbances = DisturbanceSet::Build(s, run.model.get());
+    Eigen::VectorXd q0 = s.q0, qd(s.n), qdd(s.n);
+    if (s.start_on_reference) run.reference->Evaluate(0, q0, qd, qdd);
+    CheckObstaclesClear(s, run.model.get(), q0);
+  }
   EvaluatorCache evaluators;
   const ControllerInfo* cinfo = FindController(s.controller.kind);
   ARMBENCH_DEMAND(cinfo);
@@ -96,7 +124,8 @@ PreparedRun PrepareRun(const Scenario& s) {
     ids.push_back(s.observers[i].id);
   }
   for (auto& [key, evaluator] : evaluators) run.evaluators.push_back(evaluator);
-  run.record_layout = RecordLayout::Make(s.n, ids, run.controller->SignalNames());
+  run.record_layout =
+      RecordLayout::Make(s.n, ids, run.controller->SignalNames(), !s.disturbances.empty());
   CheckRecordFits(s, run.record_layout.cols);  // now with the controller's signals
   run.steps = s.steps;
   return run;
@@ -123,6 +152,8 @@ class RunContext final : public ControlHook {
     tau_applied_.setZero(n_);
     friction_.setZero(n_);
     qd_.setZero(n_);
+    ext_applied_.setZero(n_);
+    ext_.setZero(n_);
     for (int w = 0; w < mjNWARNING; ++w) warnings_[w] = d->warning[w].number;
   }
 
@@ -135,7 +166,7 @@ class RunContext final : public ControlHook {
   void BeginStep(long k) { step_ = k; }
 
   // Called by MuJoCo inside every mj_forward; ticks once per control period, counted in steps.
-  void OnControl(const mjModel*, mjData* d) override {
+  void OnControl(const mjModel* m, mjData* d) override {
     if (step_ != last_seen_step_) {
       last_seen_step_ = step_;
       double* row = record_.Row(step_);
@@ -152,6 +183,7 @@ class RunContext final : public ControlHook {
     for (int j = 0; j < n_; ++j) qd_[j] = d->qvel[j];
     FrictionTorque(s_.friction, qd_, friction_);
     for (int j = 0; j < n_; ++j) d->qfrc_applied[j] = -friction_[j];
+    if (external_) run_.disturbances.Apply(step_ * s_.timestep, m, d, ext_applied_.data());
   }
 
   // After mj_step: record the torque actually applied over the step and check for divergence.
@@ -162,6 +194,7 @@ class RunContext final : public ControlHook {
       return false;
     }
     double* row = record_.Row(step_);
+    if (external_) RecordExternalTorque(row);  // before tau_applied_ moves on to this step
     for (int j = 0; j < n_; ++j) tau_applied_[j] = d_->qfrc_actuator[j];
     std::memcpy(row + L_.q_meas, q_meas_.data(), n_ * sizeof(double));
     std::memcpy(row + L_.tau, tau_applied_.data(), n_ * sizeof(double));
@@ -198,6 +231,24 @@ class RunContext final : public ControlHook {
   }
 
  private:
+  // Ground truth tau_ext over this step (applied part + contact part of qfrc_constraint) and
+  // each observer's external-torque estimate: its residual, or tau_hat minus the torque applied
+  // over the last period (tau_applied_ still holds it), the same lag as the Table 2 scoring.
+  void RecordExternalTorque(double* row) {
+    ext_ = ext_applied_;
+    const bool contact = run_.disturbances.AddContactTorque(run_.model.get(), d_, ext_.data());
+    std::memcpy(row + L_.tau_ext, ext_.data(), n_ * sizeof(double));
+    row[L_.contact] = contact ? 1.0 : 0.0;
+    for (size_t i = 0; i < run_.observers.size(); ++i) {
+      const Observer& o = *run_.observers[i];
+      double* out = row + L_.tau_ext_hat[i];
+      if (const Eigen::VectorXd* r = o.ExternalTorqueResidual())
+        std::memcpy(out, r->data(), n_ * sizeof(double));
+      else
+        for (int j = 0; j < n_; ++j) out[j] = o.TauHat()[j] - tau_applied_[j];
+    }
+  }
+
   void Tick(double t) {
     encoder_.Measure(d_->qpos, q_meas_);
     run_.reference->Evaluate(t, q_ref_, qd_ref_, qdd_ref_);
@@ -235,6 +286,8 @@ class RunContext final : public ControlHook {
   EncoderModel encoder_;
   long step_ = 0, last_seen_step_ = -1;
   Eigen::VectorXd q_meas_, q_ref_, qd_ref_, qdd_ref_, tau_cmd_, tau_applied_, friction_, qd_;
+  const bool external_ = L_.tau_ext >= 0;  // the run has disturbances
+  Eigen::VectorXd ext_applied_, ext_;      // applied part / total of the ground truth tau_ext
   int warnings_[mjNWARNING];
   const char* failure_ = nullptr;  // UpdateStatus::why() of the first plugin that failed
   int failed_observer_ = -1;       // its observer index; -1 = the controller

@@ -267,7 +267,10 @@ bool ParseVideoSize(const std::string& text, int* width, int* height) {
 
 long RecordColumnsWithoutSignals(const Scenario& s) {
   // t, q, qd, q_meas, tau, ref, per observer tau_hat and qd_hat, tau_cmd, e (record.h).
-  return 1 + 7L * s.n + 2L * s.n * static_cast<long>(s.observers.size());
+  const long observers = static_cast<long>(s.observers.size());
+  // With disturbances: tau_ext, contact and per observer tau_ext_hat (record.h).
+  const long external = s.disturbances.empty() ? 0 : s.n + 1 + s.n * observers;
+  return 1 + 7L * s.n + 2L * s.n * observers + external;
 }
 
 void CheckRecordFits(const Scenario& s, long columns) {
@@ -410,6 +413,12 @@ Scenario ParseScenario(const json& doc, const std::string& file,
     throw InputError(file, "metrics.from", buf);
   }
   ParseEnsembleAndPair(doc, file, n, s);
+  const mjModel* plant_model = s.models->Get(s.model, file + ": model").get();
+  s.disturbances = ParseDisturbances(doc, file, plant_model, s.steps * s.timestep, s.metrics_from,
+                                     &s.disturbances_resolved);
+  s.detection = ParseDetection(doc, file, n, &s.detection_resolved);
+  if (s.disturbances.empty() && doc.contains("detection"))
+    throw InputError(file, "detection", "expected disturbances to detect; this scenario has none");
   ParseSection(&s, "video", Section(doc, "video", file, "video"), n, file, "video");
   if (!ParseVideoSize(s.video.size, &s.video.width, &s.video.height))
     throw InputError(file, "video.size",
@@ -604,6 +613,7 @@ json ResolvedScenarioJson(const Scenario& s) {
   auto nominal = [](NominalConfig c) {
     json n = json::object();
     WriteFields(&c, &n, "nominal");
+    if (c.armature_scale == 1.0) n.erase("armature_scale");  // only when set (earlier results)
     return n;
   };
   // The plugin sections: the plugin's resolved parameters plus the engine's fields.
@@ -621,6 +631,13 @@ json ResolvedScenarioJson(const Scenario& s) {
     j["observers"].push_back(oj);
   }
   if (!s.ensemble) j.erase("ensemble");  // written only where the document asked for one
+  // Written only when not the default, so the scenario.json of earlier results is unchanged.
+  if (s.torque_lag == 1) j["metrics"].erase("torque_lag");
+  if (s.exclude_after_torque_steps == 0) j["metrics"].erase("exclude_after_torque_steps");
+  if (!s.disturbances.empty()) {
+    j["disturbances"] = s.disturbances_resolved;
+    j["detection"] = s.detection_resolved;
+  }
   // The pair is written only where it names observers of this run (a rerun validates it): a
   // controller scenario keeps no default pair of observer ids it does not have.
   auto has_observer = [&s](const std::string& id) {

@@ -8,7 +8,10 @@ namespace {
 void Label(const RunView& run, const std::string& scenario_name, Track& t) {
   t.label = run.label.empty() ? scenario_name : scenario_name + " / " + run.label;
   t.subtitle = "controller " + run.scenario.controller.kind;
-  if (run.scenario.observers.empty()) {
+  if (run.record.layout.tau_ext >= 0 && !run.scenario.observers.empty()) {  // disturbances
+    t.columns = {"tau_ext [N m]"};
+    for (const auto& o : run.scenario.observers) t.columns.push_back(o.id);
+  } else if (run.scenario.observers.empty()) {
     t.columns = {"e [rad]", "tau [N m]"};
   } else {
     t.columns = {"tau [N m]"};
@@ -32,7 +35,10 @@ void Capture(const Record& r, long k, bool observers, Frame& f) {
   const size_t cols = f.values.size() / n;
   for (int j = 0; j < n; ++j) {
     double* v = f.values.data() + j * cols;
-    if (!observers) {
+    if (L.tau_ext >= 0 && observers) {  // the true external torque and each estimate of it
+      v[0] = row[L.tau_ext + j];
+      for (size_t i = 0; i < L.tau_ext_hat.size(); ++i) v[1 + i] = row[L.tau_ext_hat[i] + j];
+    } else if (!observers) {
       v[0] = row[L.e + j];
       v[1] = row[L.tau + j];
     } else {
