@@ -33,6 +33,8 @@ std::shared_ptr<const mjModel> ModelCache::Get(const std::string& path, const st
   if (compiled_key == key) return compiled->second;
   MjModelPtr m = CopyModel(compiled->second.get());
   if (variant.mass_scale != 1.0) ScaleLinkMasses(m.get(), variant.mass_scale);
+  if (variant.armature_scale != 1.0)
+    for (int i = 0; i < m->nv; ++i) m->dof_armature[i] *= variant.armature_scale;
   if (variant.timestep > 0) m->opt.timestep = variant.timestep;
   if (variant.integrator >= 0) m->opt.integrator = variant.integrator;
   if (variant.ignore_limits)

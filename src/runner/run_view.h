@@ -13,9 +13,12 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "controllers/controller.h"
+#include "disturbances/disturbance_set.h"
 #include "model/arm_model.h"
+#include "observers/observer.h"
 #include "runner/record.h"
 #include "scenario/scenario.h"
 
@@ -35,8 +38,11 @@ struct RunView {
   int observer_torque_lag;
   std::shared_ptr<const mjModel> plant;     // read-only, shared: may be kept past the hook
   std::optional<Eigen::VectorXd> setpoint;  // q_d when the reference is a set-point
-  // A-priori properties of the run's controller only (e.g. TorqueBound); never stepped here.
+  // A-priori properties of the run's plugins only (e.g. TorqueBound, ExternalTorqueResidual
+  // present or not); never stepped here.
   const Controller& controller;
+  const std::vector<std::unique_ptr<Observer>>& observers;
+  const DisturbanceSet& disturbances;  // the run's scheduled disturbances (empty: none)
 };
 
 // What a hook adds to the run.

@@ -9,10 +9,12 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
 #include "controllers/controller.h"
+#include "disturbances/disturbance_set.h"
 #include "model/arm_model.h"
 #include "observers/observer.h"
 #include "references/reference.h"
@@ -35,6 +37,7 @@ struct PreparedRun {
   // The rigid-body evaluators of the plugins' nominal models, one per distinct rigid body
   // (MJCF path, mass scale): plugins with the same one share it (model/nominal_dynamics.h).
   std::vector<std::shared_ptr<RigidBodyEvaluator>> evaluators;
+  DisturbanceSet disturbances;  // resolved and drawn for this run's seed; empty = none
 };
 
 // Throws InputError.
@@ -44,9 +47,10 @@ PreparedRun PrepareRun(const Scenario& s);
 // private rigid-body evaluator.
 std::unique_ptr<NominalDynamics> BuildNominal(const NominalConfig& c, const Scenario& s);
 
-// Rigid-body evaluators by (MJCF path, mass scale), shared by the plugins of one run.
+// Rigid-body evaluators by (MJCF path, mass scale, armature scale), shared by the plugins of one
+// run.
 using EvaluatorCache =
-    std::map<std::pair<std::string, double>, std::shared_ptr<RigidBodyEvaluator>>;
+    std::map<std::tuple<std::string, double, double>, std::shared_ptr<RigidBodyEvaluator>>;
 // As above, reusing (or adding to `cache`) the evaluator of the same rigid body.
 std::unique_ptr<NominalDynamics> BuildNominal(const NominalConfig& c, const Scenario& s,
                                               EvaluatorCache& cache);

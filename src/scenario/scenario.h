@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "disturbances/disturbance_config.h"
 #include "model/friction.h"
 #include "model/model_cache.h"
 #include "scenario/field.h"
@@ -33,6 +34,7 @@ void SerializeFriction(Archive* a, FrictionParams* f) {
 struct NominalConfig {
   std::string model;                       // MJCF path (resolved); "" = the plant's model
   double mass_scale = 1.0;                 // link masses and inertias x this
+  double armature_scale = 1.0;             // joint armature x this (issue 8: honest mismatch)
   double friction_scale = 1.0;             // friction parameters x this
   std::optional<FrictionParams> friction;  // eq. (2) parameters; unset = the plant's
 
@@ -45,6 +47,9 @@ struct NominalConfig {
                {"controller", "observers[]"});
     a->Visit("model", &model, Rule(), "MJCF path relative to the scenario; default: the plant's");
     a->Visit("mass_scale", &mass_scale, Rule(R::kPositive), "link masses and inertias x this");
+    a->Visit("armature_scale", &armature_scale, Rule(R::kPositive),
+             "joint armature (reflected rotor inertia) x this; equal to mass_scale, the whole M(q) "
+             "scales");
     a->Visit("friction_scale", &friction_scale, Rule(R::kNonNegative),
              "friction parameters x this");
     a->VisitOptional("nominal.friction",
@@ -108,6 +113,8 @@ struct Scenario {
   double metrics_from = 0.5;
   double settle_tolerance = 0.02;
   double precision_band = 1e-3;
+  int torque_lag = 1;                     // observer scoring lag [steps] (runner/metrics.h)
+  double exclude_after_torque_steps = 0;  // [s] after each reference-velocity reversal; 0 = off
   std::string report = "none";
   VideoConfig video;
   // ensemble (runner/ensemble.h): replicate k uses seed first_seed + k - 1
@@ -116,6 +123,10 @@ struct Scenario {
   std::uint64_t first_seed = 1;
   SetpointDraws setpoint_draws;
   std::string pair_baseline = "linear", pair_proposed = "stsmo";  // observer ids (Table 2)
+  // disturbances / detection (disturbances/disturbance_config.h); empty = a contact-free run
+  std::vector<DisturbanceConfig> disturbances;
+  nlohmann::json disturbances_resolved, detection_resolved;  // as scenario.json records them
+  DetectionConfig detection;
   nlohmann::json variants;                                        // array or null
   nlohmann::json sweep;                                           // object or null
   int n = 0;  // joints of the plant model (known after loading it)
@@ -145,9 +156,9 @@ struct Scenario {
              "euler | implicit (RK4 is rejected: it calls mjcb_control 4x per step)");
     a->Visit("control_period_steps", &control_period_steps, Rule(R::kPositiveInt).Max(kMaxSteps),
              "physics steps per control tick (sample-and-hold in between)");
-    a->Visit("report", &report, OneOf(StudyNames()),  // the study table (src/studies/)
+    a->Visit("report", &report, OneOf(StudyNames()),  // the study table (src/studies/registry.cc)
              "study report printed after the run: none | observer_table2 | controller_study | "
-             "sweep");
+             "sweep | collision");
     a->Section("initial", "initial state of the plant");
     a->Visit("q", &q0, Rule(), "initial joint angles [rad]");
     a->Visit("qd", &qd0, Rule(), "initial joint velocities [rad/s]");
@@ -191,6 +202,11 @@ struct Scenario {
     a->Visit("precision_band", &precision_band, Rule(R::kPositive),
              "absolute error band [rad] of the 'reaches and stays' stability check (setpoint "
              "runs)");
+    a->Visit("torque_lag", &torque_lag, Rule(R::kNonNegativeInt).Max(100),
+             "observer scoring lag [steps]: tau_hat of row k against tau of row k - lag");
+    a->Visit("exclude_after_torque_steps", &exclude_after_torque_steps, Rule(R::kNonNegative),
+             "observer errors skip this long [s] after each friction torque step (a sign change "
+             "of any joint's reference velocity); 0 = off");
     a->Section("video", "defaults for --video / --frame");
     a->Visit("fps", &video.fps, Rule(R::kPositive), "frames per simulated second");
     a->Visit("size", &video.size, Rule(), "WIDTHxHEIGHT in pixels, both even");

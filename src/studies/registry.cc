@@ -13,6 +13,7 @@ const StudyInfo& NoStudyInfo();              // studies/no_study.cc
 const StudyInfo& ObserverTable2StudyInfo();  // studies/observer/
 const StudyInfo& ControllerStudyInfo();      // studies/controller/
 const StudyInfo& NoiseStudyInfo();           // studies/observer/ (report "sweep")
+const StudyInfo& CollisionStudyInfo();       // studies/collision/
 
 const std::vector<StudyInfo>& StudyRegistry() {
   static const std::vector<StudyInfo> table = {
@@ -20,6 +21,7 @@ const std::vector<StudyInfo>& StudyRegistry() {
       ObserverTable2StudyInfo(),
       ControllerStudyInfo(),
       NoiseStudyInfo(),
+      CollisionStudyInfo(),
   };
   return table;
 }
