@@ -30,7 +30,9 @@ struct FieldRule {
   bool required = false;             // no default: the field must be given
   bool derived = false;              // may be absent; the parser derives it (meaning says how)
   double fill = 0;                   // a per-joint vector's default, one value for every joint
-  ParamKind json_kind = ParamKind::kJson;  // documentation-only fields (variants, sweep)
+  // Left out of the resolved scenario.json while it has its default value (a field added after
+  // results were published: their scenario.json stays byte-identical).
+  bool omit_default = false;
 
   FieldRule Max(double m) const {
     FieldRule r = *this;
@@ -50,6 +52,11 @@ struct FieldRule {
   FieldRule Fill(double x) const {
     FieldRule r = *this;
     r.fill = x;
+    return r;
+  }
+  FieldRule OmitDefault() const {
+    FieldRule r = *this;
+    r.omit_default = true;
     return r;
   }
 };

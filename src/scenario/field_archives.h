@@ -189,11 +189,18 @@ class WriteArchive {
       if (!rel.empty() && rel[0] == '.') rel = rel.substr(1);
     }
     keys_ = field_detail::Split(rel);
+    section_ = path;
     active_ = true;
   }
   template <class T>
-  void Visit(const char* name, T* member, const FieldRule&, const char*) {
+  void Visit(const char* name, T* member, const FieldRule& r, const char*) {
     if (!active_) return;
+    if (r.omit_default) {
+      if constexpr (!std::is_same_v<T, Eigen::VectorXd>) {
+        for (const ParamSpec& spec : SchemaFor(section_).fields)
+          if (spec.name == name && nlohmann::json(*member) == spec.default_value) return;
+      }
+    }
     nlohmann::json* target = root_;  // created on the first field: no empty sections
     for (const std::string& key : keys_) target = &(*target)[key];
     if constexpr (std::is_same_v<T, Eigen::VectorXd>)
@@ -216,6 +223,7 @@ class WriteArchive {
   nlohmann::json* root_;
   std::string base_;
   std::vector<std::string> keys_;
+  std::string section_;
   bool active_ = false;
 };
 

@@ -613,7 +613,6 @@ json ResolvedScenarioJson(const Scenario& s) {
   auto nominal = [](NominalConfig c) {
     json n = json::object();
     WriteFields(&c, &n, "nominal");
-    if (c.armature_scale == 1.0) n.erase("armature_scale");  // only when set (earlier results)
     return n;
   };
   // The plugin sections: the plugin's resolved parameters plus the engine's fields.
@@ -631,9 +630,6 @@ json ResolvedScenarioJson(const Scenario& s) {
     j["observers"].push_back(oj);
   }
   if (!s.ensemble) j.erase("ensemble");  // written only where the document asked for one
-  // Written only when not the default, so the scenario.json of earlier results is unchanged.
-  if (s.torque_lag == 1) j["metrics"].erase("torque_lag");
-  if (s.exclude_after_torque_steps == 0) j["metrics"].erase("exclude_after_torque_steps");
   if (!s.disturbances.empty()) {
     j["disturbances"] = s.disturbances_resolved;
     j["detection"] = s.detection_resolved;

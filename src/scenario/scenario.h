@@ -47,7 +47,7 @@ struct NominalConfig {
                {"controller", "observers[]"});
     a->Visit("model", &model, Rule(), "MJCF path relative to the scenario; default: the plant's");
     a->Visit("mass_scale", &mass_scale, Rule(R::kPositive), "link masses and inertias x this");
-    a->Visit("armature_scale", &armature_scale, Rule(R::kPositive),
+    a->Visit("armature_scale", &armature_scale, Rule(R::kPositive).OmitDefault(),
              "joint armature (reflected rotor inertia) x this; equal to mass_scale, the whole M(q) "
              "scales");
     a->Visit("friction_scale", &friction_scale, Rule(R::kNonNegative),
@@ -127,9 +127,9 @@ struct Scenario {
   std::vector<DisturbanceConfig> disturbances;
   nlohmann::json disturbances_resolved, detection_resolved;  // as scenario.json records them
   DetectionConfig detection;
-  nlohmann::json variants;                                        // array or null
-  nlohmann::json sweep;                                           // object or null
-  int n = 0;  // joints of the plant model (known after loading it)
+  nlohmann::json variants;  // array or null
+  nlohmann::json sweep;     // object or null
+  int n = 0;                // joints of the plant model (known after loading it)
   // Every MJCF this scenario names, compiled once and shared with its children and runs.
   std::shared_ptr<ModelCache> models;
 
@@ -202,9 +202,10 @@ struct Scenario {
     a->Visit("precision_band", &precision_band, Rule(R::kPositive),
              "absolute error band [rad] of the 'reaches and stays' stability check (setpoint "
              "runs)");
-    a->Visit("torque_lag", &torque_lag, Rule(R::kNonNegativeInt).Max(100),
+    a->Visit("torque_lag", &torque_lag, Rule(R::kNonNegativeInt).Max(100).OmitDefault(),
              "observer scoring lag [steps]: tau_hat of row k against tau of row k - lag");
-    a->Visit("exclude_after_torque_steps", &exclude_after_torque_steps, Rule(R::kNonNegative),
+    a->Visit("exclude_after_torque_steps", &exclude_after_torque_steps,
+             Rule(R::kNonNegative).OmitDefault(),
              "observer errors skip this long [s] after each friction torque step (a sign change "
              "of any joint's reference velocity); 0 = off");
     a->Section("video", "defaults for --video / --frame");

@@ -38,7 +38,7 @@ std::string Report(const Scenario& parent, const std::vector<ChildResult>& runs,
 }
 
 // Over replicates: the table from the figures' summaries (mean, 95 % interval).
-std::string EnsembleRun(const armbench::EnsembleRun& r, json& m) {
+std::string EnsembleReport(const armbench::EnsembleRun& r, json& m) {
   const json* first = nullptr;
   for (const auto& x : r.metrics)
     if (!first && x.is_object() && x.contains("collision")) first = &x;
@@ -56,7 +56,7 @@ const StudyInfo& CollisionStudyInfo() {
       "collision",
       &Analysis,
       &Report,
-      &EnsembleRun,
+      &EnsembleReport,
       nullptr,
       nullptr,
       {"scenarios/er3_collision.json", "scenarios/er3_external_steps.json"},
