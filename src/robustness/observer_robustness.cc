@@ -7,11 +7,11 @@
 #include "core/error.h"
 #include "runner/batch.h"
 #include "runner/ensemble.h"
-#include "studies/observer/observer_study.h"
 #include "runner/metrics.h"
 #include "runner/parallel_for.h"
 #include "runner/runner.h"
 #include "stats/verdict.h"
+#include "studies/observer/observer_study.h"
 
 namespace armbench::robustness {
 using nlohmann::json;

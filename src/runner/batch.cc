@@ -107,18 +107,12 @@ RunView MakeRunView(const PreparedRun& run, size_t index, const std::string& lab
     run.reference->Evaluate(0, q, qd, qdd);
     setpoint = q;
   }
-  return RunView{index,
-                 label,
-                 keeps_files,
-                 run.scenario,
-                 run.layout,
-                 record,
-                 metrics,
-                 run.scenario.torque_lag,
-                 run.model,
-                 std::move(setpoint),
-                 *run.controller,
-                 run.observers,
+  return RunView{index,           label,
+                 keeps_files,     run.scenario,
+                 run.layout,      record,
+                 metrics,         run.scenario.torque_lag,
+                 run.model,       std::move(setpoint),
+                 *run.controller, run.observers,
                  run.disturbances};
 }
 

@@ -264,7 +264,8 @@ class RunContext final : public ControlHook {
     oin.tau_applied = &tau_applied_;  // what the drive delivered over the last period
     for (size_t i = 0; i < run_.observers.size(); ++i) {
       const UpdateStatus status = run_.observers[i]->Update(oin);
-      if (!status.ok() && !failure_) failure_ = status.why(), failed_observer_ = static_cast<int>(i);
+      if (!status.ok() && !failure_)
+        failure_ = status.why(), failed_observer_ = static_cast<int>(i);
     }
     const UpdateStatus status = run_.controller->Update(cin, tau_cmd_);
     if (!status.ok() && !failure_) failure_ = status.why(), failed_observer_ = -1;

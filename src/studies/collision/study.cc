@@ -1,10 +1,10 @@
 // The collision study's entry in the study table (report "collision", issue 12): per run with
 // disturbances, the collision-detection and external-torque figures of every observer
 // (collision_metrics.h); the printed table per run, or over replicates (collision_report.h).
+#include "studies/study.h"
 #include "core/error.h"
 #include "studies/collision/collision_metrics.h"
 #include "studies/collision/collision_report.h"
-#include "studies/study.h"
 
 namespace armbench {
 using nlohmann::json;
@@ -20,7 +20,8 @@ void Accepts(const Scenario& s, const std::string& file) {
 
 PostRunHook Analysis(const Scenario&) {
   return [](const RunView& run, RunAnalysis& out) {
-    if (run.record.layout.tau_ext >= 0) out.metrics["collision"] = CollisionMetrics(run, run.record);
+    if (run.record.layout.tau_ext >= 0)
+      out.metrics["collision"] = CollisionMetrics(run, run.record);
   };
 }
 
@@ -32,13 +33,13 @@ std::string Report(const Scenario& parent, const std::vector<ChildResult>& runs,
   std::string text;
   for (const auto& c : runs)
     if (c.failure.empty() && c.metrics.contains("collision"))
-      text += "== " + c.spec.label + "\n" +
-              FormatCollisionTable(c.metrics["collision"], c.spec.label);
+      text +=
+          "== " + c.spec.label + "\n" + FormatCollisionTable(c.metrics["collision"], c.spec.label);
   return text;
 }
 
 // Over replicates: the table from the figures' summaries (mean, 95 % interval).
-std::string EnsembleRun(const armbench::EnsembleRun& r, json& m) {
+std::string CollisionEnsembleRun(const armbench::EnsembleRun& r, json& m) {
   const json* first = nullptr;
   for (const auto& x : r.metrics)
     if (!first && x.is_object() && x.contains("collision")) first = &x;
@@ -56,7 +57,7 @@ const StudyInfo& CollisionStudyInfo() {
       "collision",
       &Analysis,
       &Report,
-      &EnsembleRun,
+      &CollisionEnsembleRun,
       nullptr,
       nullptr,
       {"scenarios/er3_collision.json", "scenarios/er3_external_steps.json"},
