@@ -6,9 +6,14 @@ include(GoogleTest)
 # tests 3-5x slower, so it gets 5x the budget rather than a list of exclusions.
 if(ARMBENCH_SANITIZE)
   set(ARMBENCH_TEST_TIMEOUT 300)
+  set(ARMBENCH_STUDY_TEST_TIMEOUT 1800)
 else()
   set(ARMBENCH_TEST_TIMEOUT 60)
+  set(ARMBENCH_STUDY_TEST_TIMEOUT 600)
 endif()
+# These executables run whole committed studies (the 144-run noise study among them): on the
+# loaded 2-core machine they exceed 60 s. They keep the old budget until they are split.
+set(ARMBENCH_STUDY_TESTS test_readme_examples test_output_docs test_golden test_controller_stability)
 file(GLOB ARMBENCH_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cc)
 foreach(src ${ARMBENCH_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
@@ -21,6 +26,10 @@ foreach(src ${ARMBENCH_TEST_SOURCES})
   add_dependencies(${name} armbench)
   # NO_PRETTY_VALUES: a parameterised case is named by its generator's label, never by a
   # byte dump of its parameter (which holds heap pointers and changes from run to run).
+  set(timeout ${ARMBENCH_TEST_TIMEOUT})
+  if(name IN_LIST ARMBENCH_STUDY_TESTS)
+    set(timeout ${ARMBENCH_STUDY_TEST_TIMEOUT})
+  endif()
   gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60
-                       NO_PRETTY_VALUES PROPERTIES TIMEOUT ${ARMBENCH_TEST_TIMEOUT})
+                       NO_PRETTY_VALUES PROPERTIES TIMEOUT ${timeout})
 endforeach()
