@@ -12,6 +12,7 @@
 #include "build_info.h"
 #include "core/error.h"
 #include "runner/batch.h"
+#include "studies/run_study.h"
 
 namespace armbench::fuzz {
 namespace fs = std::filesystem;
@@ -163,7 +164,9 @@ Outcome ShortRunTarget(const std::string& bytes) {
     OutputDir out(Sandbox::Get().root() + "/out/run");  // removed when it goes out of scope
     BatchOptions options;
     options.quiet = true;
-    RunBatch(s, options, out);
+    ResultTree files;
+    RunStudy(s, options, files);
+    WriteResultTree(files, out);
     return Outcome::kAccepted;
   });
 }

@@ -12,6 +12,9 @@
 #include <vector>
 
 #include "cli_support.h"
+#include "controllers/registry.h"
+#include "observers/registry.h"
+#include "references/reference.h"
 
 namespace armbench {
 namespace {
@@ -396,9 +399,13 @@ TEST(Validate, AcceptsEveryCommittedScenario) {
 TEST(List, ShowsEveryFamilyWithDefaults) {
   CliResult r = RunArmbench("list");
   EXPECT_EQ(r.exit_code, 0);
-  for (const char* name : {"sofpd_s", "lopd_s", "sopd", "sopd_s", "sofpd", "pd_gravity", "stsmo",
-                           "linear", "momentum", "setpoint", "sinusoid"})
-    EXPECT_THAT(r.out, HasSubstr(std::string("  ") + name + ": "));
+  auto expect_listed = [&r](const auto& table) {
+    for (const auto& info : table)
+      EXPECT_THAT(r.out, HasSubstr(std::string("  ") + info.name + ": "));
+  };
+  expect_listed(ControllerRegistry());
+  expect_listed(ObserverRegistry());
+  expect_listed(ReferenceRegistry());
   EXPECT_THAT(r.out, HasSubstr("1800"));  // stsmo k3 default
   CliResult s = RunArmbench("list --schema");
   EXPECT_EQ(s.exit_code, 0);

@@ -15,10 +15,12 @@
 #include "figures/palette.h"
 #include "model/arm_model.h"
 #include "runner/batch.h"
+#include "runner/metrics.h"
 #include "runner/runner.h"
 #include "scenario/scenario.h"
 #include "video/clip.h"
 #include "video/frame_renderer.h"
+#include "video/run_track.h"
 
 namespace armbench::video {
 namespace {
@@ -177,11 +179,11 @@ void Record(const std::string& name, double fps, Recorded* out) {
   for (const ChildSpec& c : ExpandChildren(parent)) {
     PreparedRun& run =
         out->runs.emplace_back(PrepareRun(c.label.empty() ? parent : ChildScenario(parent, c)));
-    const FrameRequest request{fps};
-    RunOutput result = ExecuteRun(run, &request);
-    ASSERT_TRUE(result.track.has_value());
-    out->tracks.push_back(std::move(*result.track));
-    if (!c.label.empty()) out->tracks.back().label = parent.name + " / " + c.label;  // as compare
+    RunOutput result = ExecuteRun(run);
+    const nlohmann::json metrics = ComputeMetrics(run, result.record);
+    // The track as run and compare build it (video/run_track.h).
+    out->tracks.push_back(
+        TrackOfRun(MakeRunView(run, 0, c.label, false, result.record, metrics), parent.name, fps));
   }
 }
 

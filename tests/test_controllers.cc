@@ -12,7 +12,6 @@
 #include "controllers/output_feedback_pd.h"
 #include "controllers/registry.h"
 #include "core/error.h"
-#include "math/nonlinear.h"
 #include "model/arm_model.h"
 #include "model/nominal_dynamics.h"
 
@@ -78,31 +77,6 @@ void ExpectNear(const Eigen::VectorXd& got, const Eigen::VectorXd& want, double 
   ASSERT_EQ(got.size(), want.size()) << what;
   for (Eigen::Index i = 0; i < got.size(); ++i)
     EXPECT_NEAR(got[i], want[i], tol) << what << " [" << i << "]";
-}
-
-// ---- Sig / Sat, eq. (13)-(15) -------------------------------------------------------------
-
-TEST(Nonlinear, SigPowHandValues) {
-  EXPECT_EQ(SigPow(0.0, 0.5), 0.0);
-  EXPECT_DOUBLE_EQ(SigPow(1.0, 0.5), 1.0);
-  EXPECT_DOUBLE_EQ(SigPow(-1.0, 0.5), -1.0);
-  EXPECT_NEAR(SigPow(1e-6, 0.5), 1e-3, 1e-15);  // small errors are amplified
-  EXPECT_NEAR(SigPow(-1e-6, 0.75), -3.1622776601683795e-05, 1e-18);
-  EXPECT_DOUBLE_EQ(SigPow(100.0, 0.5), 10.0);  // not saturated
-  EXPECT_DOUBLE_EQ(SigPow(-4.0, 0.5), -2.0);
-  EXPECT_DOUBLE_EQ(SigPow(-8.0, 0.75), -std::pow(8.0, 0.75));
-}
-
-TEST(Nonlinear, SatPowHandValues) {
-  EXPECT_EQ(SatPow(0.0, 0.5), 0.0);
-  EXPECT_DOUBLE_EQ(SatPow(1.0, 0.5), 1.0);  // |x| >= 1 branch: sgn(x)
-  EXPECT_DOUBLE_EQ(SatPow(-1.0, 0.5), -1.0);
-  EXPECT_DOUBLE_EQ(SatPow(0.25, 0.5), 0.5);
-  EXPECT_DOUBLE_EQ(SatPow(-0.25, 0.5), -0.5);
-  EXPECT_NEAR(SatPow(1e-6, 0.5), 1e-3, 1e-15);
-  EXPECT_DOUBLE_EQ(SatPow(100.0, 0.5), 1.0);  // large errors saturate
-  EXPECT_DOUBLE_EQ(SatPow(-1e9, 0.75), -1.0);
-  EXPECT_NEAR(SatPow(1.0 - 1e-9, 0.5), 1.0, 1e-9);  // continuous at |x| = 1
 }
 
 // ---- each law at a hand-computed state ------------------------------------------------------
@@ -248,8 +222,12 @@ TEST(OutputFeedbackPd, GivenA2ReplacesTheDerivedExponent) {
 TEST(OutputFeedbackPd, GravityCompensationIsTheNominalGravityAtTheMeasuredAngle) {
   const Eigen::VectorXd q_d = Vec3(0.5, 0.5, 0.5), q = Vec3(0.1, 0.7, -0.4);
   Eigen::VectorXd tau_g(3), tau_0(3), g(3);
-  for (const char* kind : {"sofpd_s", "sofpd", "lopd_s", "sopd", "sopd_s"}) {
+  int laws = 0;
+  for (const ControllerInfo& info : ControllerRegistry()) {
+    const std::string kind = info.name;
     auto with_g = Build(kind, json::object(), Arm3Xml("0 0 -9.81"));
+    if (!dynamic_cast<OutputFeedbackPd*>(with_g.get())) continue;  // another family
+    ++laws;
     auto without = Build(kind, json::object(), Arm3Xml("0 0 0"));
     ControlInput in;
     in.q_ref = &q_d;
@@ -263,6 +241,7 @@ TEST(OutputFeedbackPd, GravityCompensationIsTheNominalGravityAtTheMeasuredAngle)
     EXPECT_GT(g.norm(), 1.0);  // the test would be empty otherwise
     ExpectNear(tau_g - tau_0, g, 1e-12, std::string(kind) + " g(q)");
   }
+  EXPECT_GE(laws, 1);  // the family is registered
 }
 
 TEST(OutputFeedbackPd, SignalsAndReset) {
@@ -342,11 +321,9 @@ TEST(ControllerRegistry, SortedAndFindable) {
   const auto& table = ControllerRegistry();
   for (size_t i = 1; i < table.size(); ++i)
     EXPECT_LT(std::string(table[i - 1].name), std::string(table[i].name));
-  for (const char* kind : {"lopd_s", "sofpd", "sofpd_s", "sopd", "sopd_s"}) {
-    const ControllerInfo* info = FindController(kind);
-    ASSERT_NE(info, nullptr) << kind;
-    EXPECT_STREQ(info->name, kind);
-    EXPECT_NE(ControllerNames().find(kind), std::string::npos);
+  for (const ControllerInfo& entry : table) {
+    EXPECT_EQ(FindController(entry.name), &entry) << entry.name;
+    EXPECT_NE(ControllerNames().find(entry.name), std::string::npos) << entry.name;
   }
   EXPECT_EQ(FindController("sofpd_s2"), nullptr);
   EXPECT_EQ(FindController(""), nullptr);

@@ -68,7 +68,7 @@ struct Ran {
 };
 Ran RunScenario(const json& doc, const std::string& file, const BetweenSteps& between = nullptr) {
   Ran r{PrepareRun(ParseScenario(doc, file)), {}, {}};
-  r.record = ExecuteRun(r.run, nullptr, between).record;
+  r.record = ExecuteRun(r.run, between).record;
   r.metrics = ComputeMetrics(r.run, r.record);
   return r;
 }

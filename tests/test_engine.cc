@@ -11,6 +11,7 @@
 #include <Eigen/Cholesky>
 
 #include "core/error.h"
+#include "runner/batch.h"
 #include "runner/encoder_model.h"
 #include "runner/runner.h"
 #include "scenario/scenario.h"
@@ -38,9 +39,9 @@ class CountingController final : public Controller {
  public:
   explicit CountingController(std::unique_ptr<Controller> inner) : inner_(std::move(inner)) {}
   void Reset(const Eigen::VectorXd& q0) override { inner_->Reset(q0); }
-  void Update(const ControlInput& in, Eigen::Ref<Eigen::VectorXd> tau) override {
+  UpdateStatus Update(const ControlInput& in, Eigen::Ref<Eigen::VectorXd> tau) override {
     times.push_back(in.t);
-    inner_->Update(in, tau);
+    return inner_->Update(in, tau);
   }
   std::vector<std::string> SignalNames() const override { return inner_->SignalNames(); }
   const Eigen::VectorXd& Signal(int k) const override { return inner_->Signal(k); }
@@ -57,7 +58,7 @@ TEST(Runner, UpdatesOncePerControlTickCountedInSteps) {
   auto* counter = new CountingController(std::move(run.controller));
   run.controller.reset(counter);
   // Extra mj_forward calls between steps must not add ticks (they do call mjcb_control).
-  RunOutput out = ExecuteRun(run, nullptr, [](const mjModel* m, mjData* d) {
+  RunOutput out = ExecuteRun(run, [](const mjModel* m, mjData* d) {
     mj_forward(m, d);
     mj_forward(m, d);
   });
@@ -74,11 +75,65 @@ TEST(Runner, UpdatesOncePerControlTickCountedInSteps) {
   }
 }
 
+// A plugin that cannot go on stops the run at the step where it says so, named in the message.
+class FailingController final : public Controller {
+ public:
+  explicit FailingController(std::unique_ptr<Controller> inner, int fail_at_tick)
+      : inner_(std::move(inner)), fail_at_tick_(fail_at_tick) {}
+  void Reset(const Eigen::VectorXd& q0) override { inner_->Reset(q0); }
+  UpdateStatus Update(const ControlInput& in, Eigen::Ref<Eigen::VectorXd> tau) override {
+    const UpdateStatus inner = inner_->Update(in, tau);
+    return ticks_++ == fail_at_tick_ ? UpdateStatus::Failed("filter state left its range") : inner;
+  }
+  std::vector<std::string> SignalNames() const override { return inner_->SignalNames(); }
+  const Eigen::VectorXd& Signal(int k) const override { return inner_->Signal(k); }
+
+ private:
+  std::unique_ptr<Controller> inner_;
+  int fail_at_tick_, ticks_ = 0;
+};
+
+TEST(Runner, PluginFailureStopsTheRunAtThatStepNamingThePlugin) {
+  PreparedRun run = PrepareRun(ParseScenario(Arm3Setpoint(), kScenarioFile));
+  run.controller = std::make_unique<FailingController>(std::move(run.controller), 7);
+  try {
+    ExecuteRun(run);
+    FAIL() << "expected RunFailed";
+  } catch (const RunFailed& e) {
+    EXPECT_EQ(std::string(e.what()), std::string(kScenarioFile) +
+                                         ": run failed at t = 0.007 s: controller sofpd_s: filter "
+                                         "state left its range");
+  }
+}
+
+// Model and data apart: the plant and the nominal models of every run of one scenario are
+// compiled once and shared; each run steps its own mjData, with the same numbers.
+TEST(Runner, RunsOfOneScenarioShareOneCompiledModel) {
+  const Scenario s = ParseScenario(Arm3Setpoint(), kScenarioFile);
+  PreparedRun a = PrepareRun(s), b = PrepareRun(s);
+  EXPECT_EQ(a.model.get(), b.model.get());
+  EXPECT_EQ(s.models->Compilations(), 1);  // arm3.xml, for the plant and the controller's model
+  EXPECT_EQ(ExecuteRun(a).record.data, ExecuteRun(b).record.data);
+}
+
+// Issue 9 measured 127 opens of er3.xml for the 18-run noise study; now every child of the
+// scenario and every run prepared from it share the one compilation of each file.
+TEST(Runner, NoiseStudyCompilesEachModelOnce) {
+  const Scenario s =
+      LoadScenario(std::string(ARMBENCH_SOURCE_DIR) + "/scenarios/er3_noise_study.json");
+  const std::vector<ChildSpec> children = ExpandChildren(s);
+  ASSERT_EQ(children.size(), 18u);
+  std::vector<PreparedRun> runs;
+  for (const ChildSpec& c : children) runs.push_back(PrepareRun(ChildScenario(s, c)));
+  EXPECT_EQ(s.models->Compilations(), 1);  // er3.xml: plant and every nominal model
+  EXPECT_EQ(runs.front().model.get(), runs.back().model.get());
+}
+
 TEST(Runner, ExtraForwardCallsDoNotChangeResults) {
   PreparedRun a = PrepareRun(ParseScenario(Arm3Setpoint(), kScenarioFile));
   PreparedRun b = PrepareRun(ParseScenario(Arm3Setpoint(), kScenarioFile));
   RunOutput ra = ExecuteRun(a);
-  RunOutput rb = ExecuteRun(b, nullptr, [](const mjModel* m, mjData* d) { mj_forward(m, d); });
+  RunOutput rb = ExecuteRun(b, [](const mjModel* m, mjData* d) { mj_forward(m, d); });
   ASSERT_EQ(ra.record.data.size(), rb.record.data.size());
   EXPECT_EQ(0, std::memcmp(ra.record.data.data(), rb.record.data.data(),
                            ra.record.data.size() * sizeof(double)));

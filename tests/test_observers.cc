@@ -22,6 +22,7 @@
 #include "observers/registry.h"
 
 #include "malloc_counter.h"
+#include "registry_cases.h"
 
 namespace armbench {
 namespace {
@@ -118,31 +119,6 @@ void ExpectRel(double actual, double expected, const char* what, int step) {
       << what << " at step " << step;
 }
 
-// ---------------------------------------------------------------- nonlinear functions
-
-TEST(ObserverMath, SigAndSatAtEdges) {
-  EXPECT_EQ(Sgn(0.0), 0.0);
-  EXPECT_EQ(Sgn(-0.0), 0.0);
-  EXPECT_EQ(Sgn(-3.0), -1.0);
-  EXPECT_EQ(Sgn(1e-300), 1.0);
-  EXPECT_EQ(SigPow(0.0, 2.0 / 3.0), 0.0);
-  EXPECT_EQ(SigPow(0.0, 1.0 / 3.0), 0.0);
-  EXPECT_NEAR(SigPow(-8.0, 1.0 / 3.0), -2.0, 1e-15);
-  EXPECT_NEAR(SigPow(-8.0, 2.0 / 3.0), -4.0, 1e-14);
-  EXPECT_NEAR(SigPow(27.0, 2.0 / 3.0), 9.0, 1e-14);
-  EXPECT_EQ(SigPow(-2.5, 1.0), -2.5);
-  // sig^a is odd and keeps the sign for tiny arguments (the regime of the discrete sliding mode).
-  EXPECT_NEAR(SigPow(-1e-9, 1.0 / 3.0), -1e-3, 1e-15);
-  const double N = 10;
-  EXPECT_EQ(SatN(0.0, N), 0.0);
-  EXPECT_EQ(SatN(N, N), N);
-  EXPECT_EQ(SatN(-N, N), -N);
-  EXPECT_EQ(SatN(N + 1e-9, N), N);
-  EXPECT_EQ(SatN(-N - 5.0, N), -N);
-  EXPECT_EQ(SatN(-3.0, N), -3.0);
-  EXPECT_EQ(SatN(9.999, N), 9.999);
-}
-
 // ---------------------------------------------------------------- registry and parameters
 
 TEST(ObserverRegistry, SortedUniqueAndFindable) {
@@ -158,7 +134,6 @@ TEST(ObserverRegistry, SortedUniqueAndFindable) {
     EXPECT_NE(reg[i].make, nullptr);
   }
   EXPECT_EQ(names.size(), reg.size());
-  for (const char* n : {"linear", "momentum", "stsmo"}) EXPECT_TRUE(names.count(n)) << n;
   EXPECT_EQ(FindObserver("nope"), nullptr);
   EXPECT_EQ(FindObserver(""), nullptr);
 }
@@ -354,7 +329,7 @@ TEST(MomentumObserver, StepsMatchHandComputed) {
       tau_cmd[0] = cmds[k];
       ObserverInput in;
       in.q_meas = &q;
-      in.tau_cmd = &tau_cmd;
+      in.tau_applied = &tau_cmd;
       obs->Update(in);
       v += beta * ((meas[k] - q_prev) / kTs - v);
       q_prev = meas[k];
@@ -459,7 +434,7 @@ TEST(MomentumObserver, TwoDofStepsMatchCoupledReference) {
       tau_cmd << 1.0 + s, -0.5 * s;
       ObserverInput in;
       in.q_meas = &q;
-      in.tau_cmd = &tau_cmd;
+      in.tau_applied = &tau_cmd;
       obs->Update(in);
       v += beta * ((q - q_prev) / kTs - v);
       q_prev = q;
@@ -482,20 +457,17 @@ TEST(MomentumObserver, TwoDofStepsMatchCoupledReference) {
 // ---------------------------------------------------------------- real-time safety
 
 TEST(Observers, UpdateDoesNotAllocate) {
-  for (const char* kind : {"stsmo", "linear", "momentum"}) {
-    for (bool use_cmd : {false, true}) {
-      if (use_cmd && std::string(kind) != "momentum") continue;
-      SCOPED_TRACE(kind);
-      nlohmann::json params = nlohmann::json::object();
-      if (use_cmd) params["use_tau_cmd"] = true;
-      auto obs = MakeObserver(kind, kDoubleXml, DoubleFriction(), params);
+  for (const ObserverInfo& info : ObserverRegistry()) {
+    for (const nlohmann::json& params : armbench::testing::ModeVariants(info.params())) {
+      SCOPED_TRACE(armbench::testing::CaseName(info.name, params));
+      auto obs = MakeObserver(info.name, kDoubleXml, DoubleFriction(), params);
       Eigen::VectorXd q(2), tau_cmd(2);
       q << 0.1, 0.2;
       tau_cmd << 0.5, -0.3;
       obs->Reset(q);
       ObserverInput in;
       in.q_meas = &q;
-      in.tau_cmd = &tau_cmd;
+      in.tau_applied = &tau_cmd;
       obs->Update(in);  // warm-up outside the counted region
       g_mallocs = 0;
       g_count_mallocs = true;

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "calibration/probe.h"
-#include "reports/paper_values.h"
+#include "studies/observer/paper_values.h"
 #include "runner/parallel_for.h"
 #include "stats/summary.h"
 

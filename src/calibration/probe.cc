@@ -3,10 +3,11 @@
 #include <cctype>
 
 #include "core/error.h"
-#include "reports/reports.h"
+#include "runner/batch.h"
 #include "runner/metrics.h"
 #include "runner/runner.h"
 #include "scenario/json_path.h"
+#include "studies/observer/observer_study.h"
 
 namespace armbench::calibration {
 using nlohmann::json;
@@ -69,7 +70,9 @@ json ProbeMetrics(const Scenario& probe) {
   PreparedRun run = PrepareRun(probe);
   RunOutput o = ExecuteRun(run);
   json m = ComputeMetrics(run, o.record);
-  AnalyzeObserverRun(run, o.record, m, nullptr, nullptr);
+  RunAnalysis table2;  // the observer study's Table 2 (studies/observer/)
+  AnalyzeTable2Run(MakeRunView(run, 0, "", false, o.record, m), table2);
+  MergeInto(m, table2.metrics);
   return m;
 }
 

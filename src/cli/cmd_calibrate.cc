@@ -10,7 +10,7 @@
 #include "cli/cmd_calibrate.h"
 #include "cli/invocation.h"
 #include "core/error.h"
-#include "reports/paper_values.h"
+#include "studies/observer/paper_values.h"
 #include "runner/output_dir.h"
 
 namespace armbench {

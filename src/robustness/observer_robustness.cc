@@ -5,12 +5,13 @@
 #include <vector>
 
 #include "core/error.h"
-#include "reports/ensemble_reports.h"
-#include "reports/reports.h"
+#include "runner/batch.h"
+#include "runner/ensemble.h"
 #include "runner/metrics.h"
 #include "runner/parallel_for.h"
 #include "runner/runner.h"
 #include "stats/verdict.h"
+#include "studies/observer/observer_study.h"
 
 namespace armbench::robustness {
 using nlohmann::json;
@@ -86,7 +87,9 @@ std::string ObserverRobustness(const Scenario& base, const RobustnessSpec& spec,
     for (size_t c = 0; c < choices.size(); ++c) {
       Apply(choices[c], run.scenario);  // scoring only: the record is the same run
       json m = ComputeMetrics(run, o.record);
-      AnalyzeObserverRun(run, o.record, m, nullptr, nullptr);
+      RunAnalysis table2;  // the observer study's Table 2 of this choice (studies/observer/)
+      AnalyzeTable2Run(MakeRunView(run, 0, "", false, o.record, m), table2);
+      MergeInto(m, table2.metrics);
       metrics[c][k] = std::move(m);
     }
   });

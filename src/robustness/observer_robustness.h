@@ -3,7 +3,7 @@
 // torque estimate (0, 1, 2 steps) and whether the 50 ms after each friction torque step are
 // scored (metrics.exclude_after_torque_steps). Every replicate is simulated once; its record
 // is scored under each of the 12 choices (the metrics are pure functions of the record), and
-// each choice gets the ensemble's three-valued verdicts (reports: ObserverTable2Ensemble).
+// each choice gets the ensemble's three-valued verdicts (studies/observer: ObserverTable2Ensemble).
 // A verdict survives when it is the same under every choice.
 #pragma once
 

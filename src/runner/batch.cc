@@ -8,14 +8,11 @@
 #include <thread>
 
 #include "core/error.h"
-#include "reports/reports.h"
-#include "runner/csv_writer.h"
 #include "runner/ensemble.h"
 #include "runner/metrics.h"
 #include "scenario/json_path.h"
 #include "scenario/names.h"
-#include "studies/collision/collision_clip.h"
-#include "studies/collision/collision_report.h"
+#include "scenario/study_choices.h"
 
 namespace armbench {
 using nlohmann::json;
@@ -24,9 +21,9 @@ std::vector<ChildSpec> ExpandChildren(const Scenario& s) {
   std::vector<ChildSpec> children;
   if (!s.variants.is_null()) {
     for (const auto& v : s.variants)
-      children.push_back({v["name"].get<std::string>(), v["set"], nullptr});
+      children.push_back({v["name"].get<std::string>(), v["set"], nullptr, nullptr});
   } else if (!s.sweep.is_null()) {
-    children.push_back({"", json::object(), json::object()});
+    children.push_back({"", json::object(), json::object(), nullptr});
     for (const auto& axis : s.sweep["axes"]) {
       std::vector<ChildSpec> next;
       for (const auto& c : children) {
@@ -45,7 +42,7 @@ std::vector<ChildSpec> ExpandChildren(const Scenario& s) {
       children = std::move(next);
     }
   } else {
-    children.push_back({"", json::object(), nullptr});
+    children.push_back({"", json::object(), nullptr, nullptr});
   }
   std::set<std::string> labels;
   for (const auto& c : children) {
@@ -56,12 +53,14 @@ std::vector<ChildSpec> ExpandChildren(const Scenario& s) {
                            "\"; give the axes distinct labels");
     CheckName(c.label, s.file, "sweep (combination " + c.label + ")", kMaxScenarioNameLength);
   }
-  for (const auto& c : children) ChildScenario(s, c);  // validate every child before running any
+  for (auto& c : children)  // validate every child before running any
+    if (!c.label.empty()) c.scenario = std::make_shared<const Scenario>(ChildScenario(s, c));
   return children;
 }
 
 Scenario ChildScenario(const Scenario& parent, const ChildSpec& child) {
   if (child.label.empty()) return parent;
+  if (child.scenario) return *child.scenario;
   json doc = parent.raw;
   doc.erase("variants");
   doc.erase("sweep");
@@ -76,14 +75,9 @@ Scenario ChildScenario(const Scenario& parent, const ChildSpec& child) {
                                     ? doc["name"].get<std::string>()
                                     : parent.name;
   doc["name"] = base_name + "." + child.label;
-  if (parent.report == "controller_study" || parent.report == "sweep") doc["report"] = "none";
+  doc["report"] = ChildReport(parent.report);
   try {
-    if (parent.report == "controller_study" &&
-        !(doc.contains("reference") && doc["reference"].is_object() &&
-          doc["reference"].value("kind", json("")) == "setpoint"))
-      throw InputError(parent.file, "report",
-                       "controller_study needs a setpoint reference in every variant");
-    Scenario s = ParseScenario(doc, parent.file);
+    Scenario s = ParseScenario(doc, parent.file, parent.models);
     // metrics.json keeps the name it had before child names became one path component, so
     // the pinned results (results/golden) stay byte-identical.
     s.metrics_name = base_name + "/" + child.label;
@@ -95,23 +89,66 @@ Scenario ChildScenario(const Scenario& parent, const ChildSpec& child) {
   }
 }
 
+void MergeInto(json& target, const json& addition) {
+  if (!target.is_object() || !addition.is_object()) {
+    target = addition;
+    return;
+  }
+  for (auto it = addition.begin(); it != addition.end(); ++it)
+    MergeInto(target[it.key()], it.value());
+}
+
+RunView MakeRunView(const PreparedRun& run, size_t index, const std::string& label,
+                    bool keeps_files, const Record& record, const json& metrics) {
+  std::optional<Eigen::VectorXd> setpoint;
+  if (run.reference->IsSetpoint()) {
+    const int n = run.scenario.n;
+    Eigen::VectorXd q(n), qd(n), qdd(n);
+    run.reference->Evaluate(0, q, qd, qdd);
+    setpoint = q;
+  }
+  return RunView{index,           label,
+                 keeps_files,     run.scenario,
+                 run.layout,      record,
+                 metrics,         run.scenario.torque_lag,
+                 run.model,       std::move(setpoint),
+                 *run.controller, run.observers,
+                 run.disturbances};
+}
+
+void RunPostRunHooks(const std::vector<PostRunHook>& hooks, const RunView& view, json& metrics,
+                     json& study, std::map<std::string, std::string>& files) {
+  for (const PostRunHook& hook : hooks) {
+    RunAnalysis a;
+    hook(view, a);
+    if (!a.metrics.is_null()) MergeInto(metrics, a.metrics);
+    if (!a.study.is_null()) MergeInto(study, a.study);
+    for (auto& [name, content] : a.files) files[name] = std::move(content);
+  }
+}
+
 namespace {
 
-void RunChild(const Scenario& parent, const BatchOptions& opt, OutputDir& out, ChildResult& r) {
-  Scenario s = ChildScenario(parent, r.spec);
-  r.run = std::make_unique<PreparedRun>(PrepareRun(s));
+void RunChild(const Scenario& parent, const BatchOptions& opt, ResultTree& out, size_t index,
+              ChildResult& r) {
+  r.scenario = ChildScenario(parent, r.spec);
+  const Scenario& s = r.scenario;
+  PreparedRun run = PrepareRun(s);
+  r.layout = run.layout;
   const std::string prefix = r.spec.label.empty() ? "" : r.spec.label + "/";
   const bool sweep_child = !parent.sweep.is_null();
   try {
-    RunOutput o = ExecuteRun(*r.run, opt.frames ? &*opt.frames : nullptr);
-    r.metrics = ComputeMetrics(*r.run, o.record);
-    AnalyzeObserverRun(*r.run, o.record, r.metrics, sweep_child ? nullptr : &out,
-                       sweep_child ? nullptr : &prefix);
+    RunOutput o = ExecuteRun(run);
+    r.metrics = ComputeMetrics(run, o.record);
+    std::map<std::string, std::string> files;
+    RunPostRunHooks(opt.post_run,
+                    MakeRunView(run, index, r.spec.label, !sweep_child, o.record, r.metrics),
+                    r.metrics, r.study, files);
+    if (!sweep_child)
+      for (auto& [name, content] : files) out.Add(prefix + name, std::move(content));
     if (!sweep_child || opt.sweep_series)
-      WriteTimeseriesCsv(o.record, s.log_every, out.Path(prefix + "timeseries.csv"));
-    r.track = std::move(o.track);
-    if (r.track && r.metrics.contains("collision"))
-      MarkDetections(r.metrics["collision"], *r.track);
+      out.AddTimeseries(prefix + "timeseries.csv",
+                        std::make_shared<const Record>(std::move(o.record)), s.log_every);
   } catch (const RunFailed& e) {
     r.failure = e.what();
     r.metrics = nullptr;
@@ -119,14 +156,14 @@ void RunChild(const Scenario& parent, const BatchOptions& opt, OutputDir& out, C
   json resolved = ResolvedScenarioJson(s);
   resolved.erase("variants");
   resolved.erase("sweep");
-  out.WriteText(prefix + "scenario.json", resolved.dump(2) + "\n");
+  out.Add(prefix + "scenario.json", resolved.dump(2) + "\n");
   // A labelled child's files are complete here; a single run's metrics.json is written by the
   // caller, after the study report has been added to it.
   if (!prefix.empty()) {
     if (!r.failure.empty())
-      out.WriteText(prefix + "FAILED.txt", r.failure + "\n");
+      out.Add(prefix + "FAILED.txt", r.failure + "\n");
     else
-      out.WriteText(prefix + "metrics.json", r.metrics.dump(2) + "\n");
+      out.Add(prefix + "metrics.json", r.metrics.dump(2) + "\n");
   }
   if (!opt.quiet && !prefix.empty()) {  // progress of a batch; a single run reports at the end
     static std::mutex print_mutex;
@@ -138,8 +175,8 @@ void RunChild(const Scenario& parent, const BatchOptions& opt, OutputDir& out, C
 
 }  // namespace
 
-BatchResult RunBatch(const Scenario& s, const BatchOptions& opt, OutputDir& out) {
-  if (s.ensemble) return RunEnsembleBatch(s, opt, out);  // seed/setpoint replicates: ensemble.h
+BatchResult RunBatch(const Scenario& s, const BatchOptions& opt, ResultTree& out) {
+  ARMBENCH_DEMAND(!s.ensemble);  // replicates: RunEnsembleBatch (runner/ensemble.h)
   BatchResult result;
   std::vector<ChildSpec> specs = ExpandChildren(s);
   result.children.resize(specs.size());
@@ -150,7 +187,7 @@ BatchResult RunBatch(const Scenario& s, const BatchOptions& opt, OutputDir& out)
   auto worker = [&] {
     for (size_t i; (i = next.fetch_add(1)) < specs.size();) {
       try {
-        RunChild(s, opt, out, result.children[i]);
+        RunChild(s, opt, out, i, result.children[i]);
       } catch (...) {
         errors[i] = std::current_exception();
       }
@@ -172,10 +209,6 @@ BatchResult RunBatch(const Scenario& s, const BatchOptions& opt, OutputDir& out)
   if (specs.size() == 1 && specs[0].label.empty()) {
     result.metrics = result.children[0].metrics;
     if (result.metrics.is_null()) result.metrics = json{{"failed", result.children[0].failure}};
-    if (s.report == "observer_table2" && result.metrics.contains("table2"))
-      result.report = FormatObserverTable2(result.metrics["table2"]);
-    if (s.report == "collision" && result.metrics.contains("collision"))
-      result.report = FormatCollisionTable(result.metrics["collision"], s.name);
     return result;
   }
   json runs = json::object();
@@ -183,22 +216,6 @@ BatchResult RunBatch(const Scenario& s, const BatchOptions& opt, OutputDir& out)
     runs[c.spec.label] = c.failure.empty() ? c.metrics : json{{"failed", c.failure}};
   result.metrics["name"] = s.name;
   result.metrics["runs"] = runs;
-  json report;
-  if (s.report == "controller_study") {
-    result.report = ControllerStudyReport(s, result.children, report);
-  } else if (s.report == "sweep" || !s.sweep.is_null()) {
-    result.report = SweepReport(s, result.children, report, out);
-  } else if (s.report == "observer_table2") {
-    for (const auto& c : result.children)
-      if (c.failure.empty() && c.metrics.contains("table2"))
-        result.report += "== " + c.spec.label + "\n" + FormatObserverTable2(c.metrics["table2"]);
-  } else if (s.report == "collision") {
-    for (const auto& c : result.children)
-      if (c.failure.empty() && c.metrics.contains("collision"))
-        result.report += "== " + c.spec.label + "\n" +
-                         FormatCollisionTable(c.metrics["collision"], c.spec.label);
-  }
-  if (!report.is_null()) result.metrics["report"] = report;
   json resolved = ResolvedScenarioJson(s);
   if (!s.variants.is_null()) {
     // Each variant's set as recorded: the patch from the resolved base to the resolved run
@@ -211,9 +228,9 @@ BatchResult RunBatch(const Scenario& s, const BatchOptions& opt, OutputDir& out)
     const json base = strip(resolved);
     for (size_t i = 0; i < result.children.size(); ++i)
       resolved["variants"][i]["set"] =
-          MergePatch(base, strip(ResolvedScenarioJson(result.children[i].run->scenario)));
+          MergePatch(base, strip(ResolvedScenarioJson(result.children[i].scenario)));
   }
-  out.WriteText("scenario.json", resolved.dump(2) + "\n");
+  out.Add("scenario.json", resolved.dump(2) + "\n");
   return result;
 }
 

@@ -3,9 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "math/synchronization.h"
-#include "studies/collision/collision_metrics.h"
-
 namespace armbench {
 namespace {
 
@@ -102,16 +99,6 @@ json SetpointMetrics(const PreparedRun& run, const Record& r) {
   m["overshoot_percent"] = Vec(overshoot_pct);
   m["iae"] = Vec(iae);
   m["final_error"] = Vec(final_err);
-  if (n >= 2) {  // synchronization error E = T e, eq. (11)
-    const Eigen::MatrixXd T = SynchronizationMatrix(n);
-    Eigen::VectorXd e(n), E(n), emax = Eigen::VectorXd::Zero(n);
-    for (long k = 0; k < r.rows; ++k) {
-      for (int j = 0; j < n; ++j) e[j] = r.At(k, r.layout.e + j);
-      E.noalias() = T * e;
-      emax = emax.cwiseMax(E.cwiseAbs());
-    }
-    m["sync_error_max"] = Vec(emax);
-  }
   return m;
 }
 
@@ -174,7 +161,6 @@ json ComputeMetrics(const PreparedRun& run, const Record& r) {
   }
   m["observers"] = obs;
   if (run.reference->IsSetpoint()) m["setpoint"] = SetpointMetrics(run, r);
-  if (r.layout.tau_ext >= 0) m["collision"] = CollisionMetrics(run, r);  // disturbances only
   return m;
 }
 

@@ -12,6 +12,14 @@
 #include "runner/encoder_model.h"
 
 namespace armbench {
+namespace {
+
+// The scenario's model cache; a Scenario built by hand (tests) gets one of its own.
+std::shared_ptr<ModelCache> ModelsOf(const Scenario& s) {
+  return s.models ? s.models : std::make_shared<ModelCache>();
+}
+
+}  // namespace
 
 std::unique_ptr<NominalDynamics> BuildNominal(const NominalConfig& c, const Scenario& s) {
   EvaluatorCache private_cache;
@@ -23,11 +31,12 @@ std::unique_ptr<NominalDynamics> BuildNominal(const NominalConfig& c, const Scen
   const std::string path = c.model.empty() ? s.model : c.model;
   std::shared_ptr<RigidBodyEvaluator>& rigid_body = cache[{path, c.mass_scale, c.armature_scale}];
   if (!rigid_body) {
-    MjModelPtr m = LoadMjcf(path, s.file + ": nominal model");
-    if (c.mass_scale != 1.0) ScaleLinkMasses(m.get(), c.mass_scale);
-    if (c.armature_scale != 1.0)
-      for (int i = 0; i < m->nv; ++i) m->dof_armature[i] *= c.armature_scale;
-    rigid_body = std::make_shared<RigidBodyEvaluator>(std::move(m));
+    ModelVariant variant;
+    variant.mass_scale = c.mass_scale;
+    variant.armature_scale = c.armature_scale;
+    variant.dynamics_only = true;
+    rigid_body = std::make_shared<RigidBodyEvaluator>(
+        ModelsOf(s)->Get(path, s.file + ": nominal model", variant));
   }
   FrictionParams f = (c.friction ? *c.friction : s.friction).Scaled(c.friction_scale);
   return std::make_unique<NominalDynamics>(rigid_body, std::move(f));
@@ -59,26 +68,47 @@ auto MakePlugin(const Info* info, PluginSetup setup, const PluginConfig& c, cons
 
 }  // namespace
 
+namespace {
+
+bool HasObstacles(const Scenario& s) {
+  for (const auto& d : s.disturbances)
+    if (d.kind == DisturbanceKind::kObstacle) return true;
+  return false;
+}
+
+}  // namespace
+
 PreparedRun PrepareRun(const Scenario& s) {
   PreparedRun run;
   run.scenario = s;
-  run.model = LoadPlantModel(s);  // LoadMjcf(s.model) unless there are obstacles
-  run.layout = ResolveArm(run.model.get(), s.file + ": model");
-  mjModel* m = run.model.get();
-  m->opt.timestep = s.timestep;
-  m->opt.integrator = s.integrator == "implicit" ? mjINT_IMPLICIT : mjINT_EULER;
-  if (s.torque_limit == "ignore") {
-    for (int a = 0; a < m->nu; ++a) m->actuator_ctrllimited[a] = m->actuator_forcelimited[a] = 0;
+  run.scenario.models = ModelsOf(s);
+  ModelCache& models = *run.scenario.models;
+  if (HasObstacles(s)) {  // the MJCF with the obstacles' geoms, compiled for this run
+    MjModelPtr m = LoadPlantModel(s);
+    run.layout = ResolveArm(m.get(), s.file + ": model");
+    m->opt.timestep = s.timestep;
+    m->opt.integrator = s.integrator == "implicit" ? mjINT_IMPLICIT : mjINT_EULER;
+    if (s.torque_limit == "ignore")
+      for (int a = 0; a < m->nu; ++a) m->actuator_ctrllimited[a] = m->actuator_forcelimited[a] = 0;
+    run.model = std::shared_ptr<const mjModel>(std::move(m));
+  } else {
+    // The layout as the MJCF declares it (tau_max even when the limits are ignored).
+    run.layout = ResolveArm(models.Get(s.model, s.file + ": model").get(), s.file + ": model");
+    ModelVariant plant;
+    plant.timestep = s.timestep;
+    plant.integrator = s.integrator == "implicit" ? mjINT_IMPLICIT : mjINT_EULER;
+    plant.ignore_limits = s.torque_limit == "ignore";
+    run.model = models.Get(s.model, s.file + ": model", plant);
   }
   const ReferenceInfo* rinfo = FindReference(s.reference.kind);
   ARMBENCH_DEMAND(rinfo);
   run.reference =
       rinfo->make(s.n, ParseParams(rinfo->params(), s.reference.params, s.n, s.file, "reference"));
   if (!s.disturbances.empty()) {
-    run.disturbances = DisturbanceSet::Build(s, m);
+    run.disturbances = DisturbanceSet::Build(s, run.model.get());
     Eigen::VectorXd q0 = s.q0, qd(s.n), qdd(s.n);
     if (s.start_on_reference) run.reference->Evaluate(0, q0, qd, qdd);
-    CheckObstaclesClear(s, m, q0);
+    CheckObstaclesClear(s, run.model.get(), q0);
   }
   EvaluatorCache evaluators;
   const ControllerInfo* cinfo = FindController(s.controller.kind);
@@ -159,6 +189,10 @@ class RunContext final : public ControlHook {
   // After mj_step: record the torque actually applied over the step and check for divergence.
   // Returns false (with `why`) when the run failed.
   bool EndStep(std::string* why) {
+    if (failure_) {  // a plugin's Update() said it cannot go on: stop at this step
+      *why = FailedPlugin() + ": " + failure_;
+      return false;
+    }
     double* row = record_.Row(step_);
     if (external_) RecordExternalTorque(row);  // before tau_applied_ moves on to this step
     for (int j = 0; j < n_; ++j) tau_applied_[j] = d_->qfrc_actuator[j];
@@ -227,9 +261,21 @@ class RunContext final : public ControlHook {
     ObserverInput oin;
     oin.t = t;
     oin.q_meas = &q_meas_;
-    oin.tau_cmd = &tau_applied_;  // what the drive delivered over the last period
-    for (auto& o : run_.observers) o->Update(oin);
-    run_.controller->Update(cin, tau_cmd_);
+    oin.tau_applied = &tau_applied_;  // what the drive delivered over the last period
+    for (size_t i = 0; i < run_.observers.size(); ++i) {
+      const UpdateStatus status = run_.observers[i]->Update(oin);
+      if (!status.ok() && !failure_)
+        failure_ = status.why(), failed_observer_ = static_cast<int>(i);
+    }
+    const UpdateStatus status = run_.controller->Update(cin, tau_cmd_);
+    if (!status.ok() && !failure_) failure_ = status.why(), failed_observer_ = -1;
+  }
+
+  // The plugin that failed this step, as the message names it ("controller sofpd_s",
+  // "observer stsmo"); only called on the failure path.
+  std::string FailedPlugin() const {
+    if (failed_observer_ < 0) return "controller " + s_.controller.kind;
+    return "observer " + s_.observers[failed_observer_].id;
   }
 
   PreparedRun& run_;
@@ -244,61 +290,13 @@ class RunContext final : public ControlHook {
   const bool external_ = L_.tau_ext >= 0;  // the run has disturbances
   Eigen::VectorXd ext_applied_, ext_;      // applied part / total of the ground truth tau_ext
   int warnings_[mjNWARNING];
+  const char* failure_ = nullptr;  // UpdateStatus::why() of the first plugin that failed
+  int failed_observer_ = -1;       // its observer index; -1 = the controller
 };
-
-void PrepareTrack(const PreparedRun& run, const FrameRequest& req, video::Track& track,
-                  long* frames) {
-  const Scenario& s = run.scenario;
-  track.model = run.model.get();
-  track.label = s.name;
-  track.subtitle = "controller " + s.controller.kind;
-  if (run.reference->IsSetpoint()) {
-    Eigen::VectorXd q(s.n), qd(s.n), qdd(s.n);
-    run.reference->Evaluate(0, q, qd, qdd);
-    track.ghost_qpos.assign(q.data(), q.data() + s.n);
-  }
-  if (run.record_layout.tau_ext >= 0 && !run.observers.empty()) {  // external torque
-    track.columns = {"tau_ext [N m]"};
-    for (const auto& o : s.observers) track.columns.push_back(o.id);
-  } else if (run.observers.empty()) {
-    track.columns = {"e [rad]", "tau [N m]"};
-  } else {
-    track.columns = {"tau [N m]"};
-    for (const auto& o : s.observers) track.columns.push_back(o.id);
-  }
-  *frames = static_cast<long>(std::floor(s.duration * req.fps + 1e-9)) + 1;
-  track.frames.resize(*frames);
-  for (auto& f : track.frames) {
-    f.qpos.assign(run.model->nq, 0.0);
-    f.values.assign(s.n * track.columns.size(), 0.0);
-  }
-}
-
-void CaptureFrame(const PreparedRun& run, const double* row, const RecordLayout& L,
-                  video::Frame& f) {
-  const int n = L.n;
-  f.t = row[L.t];
-  std::copy(row + L.q, row + L.q + n, f.qpos.begin());
-  const size_t cols = f.values.size() / n;
-  for (int j = 0; j < n; ++j) {
-    double* v = f.values.data() + j * cols;
-    if (L.tau_ext >= 0 && !run.observers.empty()) {
-      v[0] = row[L.tau_ext + j];
-      for (size_t i = 0; i < run.observers.size(); ++i) v[1 + i] = row[L.tau_ext_hat[i] + j];
-    } else if (run.observers.empty()) {
-      v[0] = row[L.e + j];
-      v[1] = row[L.tau + j];
-    } else {
-      v[0] = row[L.tau + j];
-      for (size_t i = 0; i < run.observers.size(); ++i) v[1 + i] = row[L.tau_hat[i] + j];
-    }
-  }
-}
 
 }  // namespace
 
-RunOutput ExecuteRun(PreparedRun& run, const FrameRequest* frames,
-                     const BetweenSteps& between_steps) {
+RunOutput ExecuteRun(PreparedRun& run, const BetweenSteps& between_steps) {
   const Scenario& s = run.scenario;
   const mjModel* m = run.model.get();
   MjDataPtr data(mj_makeData(m));
@@ -315,11 +313,6 @@ RunOutput ExecuteRun(PreparedRun& run, const FrameRequest* frames,
   out.record.rows = run.steps;
   out.record.data.assign(static_cast<size_t>(run.steps) * run.record_layout.cols, 0.0);
 
-  long n_frames = 0, next_frame = 0;
-  if (frames) {
-    out.track.emplace();
-    PrepareTrack(run, *frames, *out.track, &n_frames);
-  }
   RunContext ctx(run, d, out.record);
   ActiveControlScope scope(&ctx);
   ctx.Start();
@@ -333,13 +326,7 @@ RunOutput ExecuteRun(PreparedRun& run, const FrameRequest* frames,
       throw RunFailed(s.file + ": run failed at t = " + t + " s: " + why);
     }
     if (between_steps) between_steps(m, d);
-    if (frames && next_frame < n_frames &&
-        k == std::lround(next_frame / frames->fps / s.timestep)) {
-      CaptureFrame(run, out.record.Row(k), out.record.layout, out.track->frames[next_frame]);
-      ++next_frame;
-    }
   }
-  if (frames) out.track->frames.resize(next_frame);
   return out;
 }
 

@@ -22,7 +22,7 @@ struct Event {
 };
 
 // Scheduled windows, then contact stretches (row k has contact in column `contact`).
-std::vector<Event> Events(const PreparedRun& run, const Record& r) {
+std::vector<Event> Events(const RunView& run, const Record& r) {
   std::vector<Event> ev;
   for (const EventWindow& w : run.disturbances.windows())
     ev.push_back({w.onset, w.end, w.joint, w.source});
@@ -57,7 +57,7 @@ double Quantile(std::vector<double> v, double q) {
 
 }  // namespace
 
-json CollisionMetrics(const PreparedRun& run, const Record& r) {
+json CollisionMetrics(const RunView& run, const Record& r) {
   const Scenario& s = run.scenario;
   const RecordLayout& L = r.layout;
   const int n = L.n;

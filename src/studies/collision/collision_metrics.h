@@ -24,10 +24,10 @@
 #include <nlohmann/json.hpp>
 
 #include "runner/record.h"
-#include "runner/runner.h"
+#include "runner/run_view.h"
 
 namespace armbench {
 
-nlohmann::json CollisionMetrics(const PreparedRun& run, const Record& record);
+nlohmann::json CollisionMetrics(const RunView& run, const Record& record);
 
 }  // namespace armbench

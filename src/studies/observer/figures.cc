@@ -13,6 +13,7 @@
 #include "figures/figures.h"
 #include "figures/palette.h"
 #include "figures/series.h"
+#include "studies/observer/observer_study.h"
 
 namespace armbench::figures {
 namespace fs = std::filesystem;
