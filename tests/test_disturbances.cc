@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "cli_support.h"
-#include "disturbances/time_profile.h"
+#include "scenario/time_profile.h"
 #include "runner/metrics.h"
 #include "runner/runner.h"
 #include "scenario/scenario.h"

@@ -31,7 +31,9 @@ TEST(Studies, TableGivesTheSchemaItsReportChoices) {
   for (const StudyInfo& s : StudyRegistry()) names.push_back(s.name);
   EXPECT_EQ(names, StudyNames());
   for (const ParamSpec& p : SchemaFor("").fields) {
-    if (p.name == "report") EXPECT_EQ(p.choices, names);
+    if (p.name == "report") {
+      EXPECT_EQ(p.choices, names);
+    }
   }
   EXPECT_EQ(FindStudy("none")->name, std::string("none"));
   EXPECT_EQ(FindStudy("pid"), nullptr);

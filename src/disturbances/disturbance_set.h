@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "disturbances/disturbance_config.h"
+#include "scenario/disturbance_config.h"
 
 namespace armbench {
 

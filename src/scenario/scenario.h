@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "disturbances/disturbance_config.h"
+#include "scenario/disturbance_config.h"
 #include "model/friction.h"
 #include "model/model_cache.h"
 #include "scenario/field.h"
@@ -123,7 +123,7 @@ struct Scenario {
   std::uint64_t first_seed = 1;
   SetpointDraws setpoint_draws;
   std::string pair_baseline = "linear", pair_proposed = "stsmo";  // observer ids (Table 2)
-  // disturbances / detection (disturbances/disturbance_config.h); empty = a contact-free run
+  // disturbances / detection (scenario/disturbance_config.h); empty = a contact-free run
   std::vector<DisturbanceConfig> disturbances;
   nlohmann::json disturbances_resolved, detection_resolved;  // as scenario.json records them
   DetectionConfig detection;

@@ -1,7 +1,7 @@
 #include "scenario/schema.h"
 
 #include "core/error.h"
-#include "disturbances/disturbance_schema.h"
+#include "scenario/disturbance_schema.h"
 #include "scenario/field_archives.h"
 #include "scenario/scenario.h"
 
@@ -10,8 +10,8 @@ namespace armbench {
 const std::vector<SchemaSection>& ScenarioSchema() {
   static const std::vector<SchemaSection> schema = [] {
     std::vector<SchemaSection> s = SchemaOf<Scenario>();
-    // disturbances / detection are parsed by their own code (disturbances/), with their own
-    // ParamSpec lists.
+    // disturbances / detection are parsed by their own code (scenario/disturbance_config.h), with
+    // their own ParamSpec lists.
     s.front().subsections.push_back("disturbances");
     s.front().subsections.push_back("detection");
     s.push_back(DisturbancesSchema());

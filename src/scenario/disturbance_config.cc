@@ -1,12 +1,12 @@
-#include "disturbances/disturbance_config.h"
+#include "scenario/disturbance_config.h"
 
 #include <mujoco/mujoco.h>
 
 #include <cstdio>
 
 #include "core/error.h"
-#include "disturbances/disturbance_schema.h"
 #include "plugins/params.h"
+#include "scenario/disturbance_schema.h"
 
 namespace armbench {
 namespace {

@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "disturbances/time_profile.h"
+#include "scenario/time_profile.h"
 
 struct mjModel_;
 

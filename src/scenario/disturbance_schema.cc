@@ -1,4 +1,4 @@
-#include "disturbances/disturbance_schema.h"
+#include "scenario/disturbance_schema.h"
 
 namespace armbench {
 
