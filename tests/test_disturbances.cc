@@ -11,9 +11,11 @@
 
 #include "cli_support.h"
 #include "disturbances/time_profile.h"
+#include "runner/batch.h"
 #include "runner/metrics.h"
 #include "runner/runner.h"
 #include "scenario/scenario.h"
+#include "studies/collision/collision_metrics.h"
 
 namespace armbench {
 namespace {
@@ -70,6 +72,9 @@ Ran RunScenario(const json& doc, const std::string& file, const BetweenSteps& be
   Ran r{PrepareRun(ParseScenario(doc, file)), {}, {}};
   r.record = ExecuteRun(r.run, between).record;
   r.metrics = ComputeMetrics(r.run, r.record);
+  if (r.record.layout.tau_ext >= 0)  // what the collision study's post-run hook adds
+    r.metrics["collision"] =
+        CollisionMetrics(MakeRunView(r.run, 0, "", false, r.record, r.metrics), r.record);
   return r;
 }
 
