@@ -19,7 +19,7 @@ double Uniform(std::mt19937_64& g) { return static_cast<double>(g() >> 11) * 0x1
 void DrawImpacts(const DisturbanceConfig& c, size_t index, std::uint64_t scenario_seed,
                  std::vector<std::pair<int, TimeProfile>>* out) {
   const std::uint64_t seed =
-      c.has_seed ? c.seed : (scenario_seed * 0x9E3779B97F4A7C15ull) ^ (0xC011151011ull + index);
+      c.seed ? *c.seed : (scenario_seed * 0x9E3779B97F4A7C15ull) ^ (0xC011151011ull + index);
   std::mt19937_64 g(seed);
   const double slot = (c.to - c.from) / c.count;
   for (int k = 0; k < c.count; ++k) {
@@ -59,8 +59,9 @@ DisturbanceSet DisturbanceSet::Build(const Scenario& s, const mjModel* m) {
         w.site = c.site.empty() ? -1 : mj_name2id(m, mjOBJ_SITE, c.site.c_str());
         w.body = w.site >= 0 ? m->site_bodyid[w.site] : mj_name2id(m, mjOBJ_BODY, c.body.c_str());
         ARMBENCH_DEMAND(w.body > 0);
-        w.force = c.force;
-        w.torque = c.torque;
+        w.force = {}, w.torque = {};  // not given: 0
+        std::copy(c.force.begin(), c.force.end(), w.force.begin());
+        std::copy(c.torque.begin(), c.torque.end(), w.torque.begin());
         w.p = c.profile;
         set.wrenches_.push_back(w);
         if (std::find(set.wrench_bodies_.begin(), set.wrench_bodies_.end(), w.body) ==

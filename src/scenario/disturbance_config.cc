@@ -2,11 +2,12 @@
 
 #include <mujoco/mujoco.h>
 
+#include <algorithm>
 #include <cstdio>
 
 #include "core/error.h"
 #include "plugins/params.h"
-#include "scenario/disturbance_schema.h"
+#include "scenario/field_archives.h"
 
 namespace armbench {
 namespace {
@@ -57,53 +58,20 @@ int JointIndex(const mjModel* m, const std::string& name, const std::string& fil
   return m->jnt_dofadr[id];
 }
 
-// Fields each kind uses; any other field given is an error (never dropped silently).
-const std::vector<std::string>& FieldsOf(DisturbanceKind k) {
-  static const std::vector<std::string> joint = {"kind",     "shape",     "joint",    "start",
-                                                 "duration", "amplitude", "frequency"};
-  static const std::vector<std::string> wrench = {"kind",  "shape",    "body",      "site",
-                                                  "start", "duration", "amplitude", "frequency",
-                                                  "force", "torque"};
-  static const std::vector<std::string> impacts = {
-      "kind", "count", "seed", "joints", "amplitude", "duration", "from", "to", "amplitude_min"};
-  static const std::vector<std::string> obstacle = {"kind", "name",   "geom",  "pos",
-                                                    "size", "solref", "solimp"};
-  switch (k) {
-    case DisturbanceKind::kJointTorque:
-      return joint;
-    case DisturbanceKind::kWrench:
-      return wrench;
-    case DisturbanceKind::kImpacts:
-      return impacts;
-    case DisturbanceKind::kObstacle:
-      return obstacle;
-  }
-  return joint;
-}
-
-DisturbanceKind KindOf(const std::string& s) {
-  if (s == "wrench") return DisturbanceKind::kWrench;
-  if (s == "impacts") return DisturbanceKind::kImpacts;
-  if (s == "obstacle") return DisturbanceKind::kObstacle;
-  return DisturbanceKind::kJointTorque;
-}
-
-PulseShape ShapeOf(const std::string& s) {
-  if (s == "ramp") return PulseShape::kRamp;
-  if (s == "pulse") return PulseShape::kPulse;
-  if (s == "half_sine") return PulseShape::kHalfSine;
-  if (s == "sinusoid") return PulseShape::kSinusoid;
-  return PulseShape::kStep;
+// The kind's name as the document spells it (the `kind` choices, in enum order).
+std::string KindName(DisturbanceKind k) {
+  for (const ParamSpec& f : SchemaFor("disturbances[]").fields)
+    if (f.name == "kind") return f.choices.at(static_cast<size_t>(k));
+  return "";
 }
 
 DisturbanceConfig ParseOne(const json& e, const std::string& file, const std::string& path,
-                           const mjModel* m, double duration, double metrics_from, json* out) {
-  const SchemaSection section = DisturbancesSchema();
-  ParamValues v = ParseParams(section.fields, e, m->nv, file, path);
+                           const mjModel* m, double duration, double metrics_from) {
+  ParamValues v = ParseParams(SchemaFor("disturbances[]").fields, e, m->nv, file, path);
   DisturbanceConfig c;
+  ReadSection(&c, "disturbances[]", v);
   c.path = path;
-  c.kind = KindOf(v.String("kind"));
-  const std::vector<std::string>& allowed = FieldsOf(c.kind);
+  const std::vector<std::string> allowed = FieldNamesOfKind<DisturbanceConfig>(KindName(c.kind));
   for (auto it = e.begin(); it != e.end(); ++it)
     if (std::find(allowed.begin(), allowed.end(), it.key()) == allowed.end()) {
       std::string list;
@@ -111,14 +79,6 @@ DisturbanceConfig ParseOne(const json& e, const std::string& file, const std::st
       throw InputError(file, path + "." + it.key(),
                        "not a field of kind " + v.String("kind") + "; expected one of: " + list);
     }
-  c.profile.shape = ShapeOf(v.String("shape"));
-  c.profile.start = v.Number("start");
-  c.profile.duration = v.Number("duration");
-  c.profile.amplitude = v.Number("amplitude");
-  c.profile.frequency = v.Number("frequency");
-  json r = json::object();
-  for (const auto& a : allowed)
-    if (v.Resolved().contains(a)) r[a] = v.Resolved()[a];
   const bool scheduled =
       c.kind == DisturbanceKind::kJointTorque || c.kind == DisturbanceKind::kWrench;
   if (scheduled) {
@@ -135,12 +95,9 @@ DisturbanceConfig ParseOne(const json& e, const std::string& file, const std::st
   }
   switch (c.kind) {
     case DisturbanceKind::kJointTorque:
-      c.joint = v.String("joint");
       JointIndex(m, c.joint, file, path + ".joint");
       break;
     case DisturbanceKind::kWrench: {
-      c.body = v.String("body");
-      c.site = v.String("site");
       if (c.body.empty() == c.site.empty())
         throw InputError(file, path, "expected exactly one of body or site for a wrench");
       if (!c.body.empty() && mj_name2id(m, mjOBJ_BODY, c.body.c_str()) <= 0)
@@ -148,19 +105,12 @@ DisturbanceConfig ParseOne(const json& e, const std::string& file, const std::st
                          "unknown body '" + c.body + "' (a moving body of the plant model)");
       if (!c.site.empty() && mj_name2id(m, mjOBJ_SITE, c.site.c_str()) < 0)
         throw InputError(file, path + ".site", "unknown site '" + c.site + "' in the plant model");
-      for (const char* key : {"force", "torque"}) {
-        if (!e.contains(key)) continue;
-        std::vector<double> x = Numbers(e.at(key), 3, 3, false, file, path + "." + key);
-        std::copy(x.begin(), x.end(),
-                  std::string(key) == "force" ? c.force.begin() : c.torque.begin());
-      }
+      if (e.contains("force")) c.force = Numbers(e.at("force"), 3, 3, false, file, path + ".force");
+      if (e.contains("torque"))
+        c.torque = Numbers(e.at("torque"), 3, 3, false, file, path + ".torque");
       break;
     }
     case DisturbanceKind::kImpacts: {
-      c.count = static_cast<int>(v.Number("count"));
-      c.has_seed = v.Has("seed");
-      if (c.has_seed) c.seed = static_cast<std::uint64_t>(v.Number("seed"));
-      c.amplitude_min = v.Number("amplitude_min");
       if (!(c.profile.amplitude >= c.amplitude_min))
         throw InputError(file, path + ".amplitude",
                          "expected the largest |peak| >= amplitude_min (" + Fmt(c.amplitude_min) +
@@ -169,10 +119,8 @@ DisturbanceConfig ParseOne(const json& e, const std::string& file, const std::st
         throw InputError(
             file, path + ".duration",
             "expected the width of each impact, a number > 0, got " + Fmt(c.profile.duration));
-      c.from = v.Has("from") ? v.Number("from") : metrics_from;
-      c.to = v.Has("to") ? v.Number("to") : duration;
-      r["from"] = c.from;
-      r["to"] = c.to;
+      if (!v.Has("from")) c.from = metrics_from;
+      if (!v.Has("to")) c.to = duration;
       if (!(c.to <= duration))
         throw InputError(file, path + ".to",
                          "expected the end of the impacts' window within the run (<= " +
@@ -183,8 +131,8 @@ DisturbanceConfig ParseOne(const json& e, const std::string& file, const std::st
                          "= " +
                              Fmt((c.to - c.from) / c.count) + " s must exceed duration " +
                              Fmt(c.profile.duration) + " s");
-      if (e.contains("joints")) {
-        const json& js = e.at("joints");
+      if (!c.joint_names.is_null()) {
+        const json& js = c.joint_names;
         if (!js.is_array() || js.empty())
           throw InputError(file, path + ".joints",
                            "expected a non-empty array of joint names, got " + js.dump());
@@ -201,8 +149,6 @@ DisturbanceConfig ParseOne(const json& e, const std::string& file, const std::st
     }
     case DisturbanceKind::kObstacle: {
       ObstacleConfig& o = c.obstacle;
-      o.name = v.String("name");
-      o.geom = v.String("geom");
       if (o.name.empty() || o.name.find_first_of("\"<>&' ") != std::string::npos)
         throw InputError(file, path + ".name",
                          "expected a geom name without quotes, <, >, & or spaces");
@@ -220,14 +166,9 @@ DisturbanceConfig ParseOne(const json& e, const std::string& file, const std::st
                                       : std::vector<double>{0.02, 1};
       o.solimp = e.contains("solimp") ? Numbers(e.at("solimp"), 5, 5, false, file, path + ".solimp")
                                       : std::vector<double>{0.9, 0.95, 0.001, 0.5, 2};
-      r["pos"] = o.pos;
-      r["size"] = o.size;
-      r["solref"] = o.solref;
-      r["solimp"] = o.solimp;
       break;
     }
   }
-  *out = r;
   return c;
 }
 
@@ -235,8 +176,7 @@ DisturbanceConfig ParseOne(const json& e, const std::string& file, const std::st
 
 std::vector<DisturbanceConfig> ParseDisturbances(const json& doc, const std::string& file,
                                                  const mjModel_* m, double duration,
-                                                 double metrics_from, json* resolved) {
-  *resolved = json::array();
+                                                 double metrics_from) {
   std::vector<DisturbanceConfig> out;
   if (!doc.contains("disturbances") || doc.at("disturbances").is_null()) return out;
   const json& list = doc.at("disturbances");
@@ -249,14 +189,12 @@ std::vector<DisturbanceConfig> ParseDisturbances(const json& doc, const std::str
     const std::string path = "disturbances[" + std::to_string(i) + "]";
     if (!list[i].is_object())
       throw InputError(file, path, "expected an object, got " + list[i].dump().substr(0, 60));
-    json r;
-    out.push_back(ParseOne(list[i], file, path, m, duration, metrics_from, &r));
-    resolved->push_back(r);
+    out.push_back(ParseOne(list[i], file, path, m, duration, metrics_from));
   }
   return out;
 }
 
-DetectionConfig ParseDetection(const json& doc, const std::string& file, int n, json* resolved) {
+DetectionConfig ParseDetection(const json& doc, const std::string& file, int n) {
   DetectionConfig c;
   json section = json::object();
   if (doc.contains("detection") && !doc.at("detection").is_null()) {
@@ -265,12 +203,26 @@ DetectionConfig ParseDetection(const json& doc, const std::string& file, int n, 
       throw InputError(file, "detection",
                        "expected an object, got " + section.dump().substr(0, 60));
   }
-  ParamValues v = ParseParams(DetectionSchema().fields, section, n, file, "detection");
-  if (v.Has("threshold")) c.threshold = v.Vector("threshold");
-  c.quantile = v.Number("quantile");
-  c.guard = v.Number("guard");
-  *resolved = v.Resolved();
+  ReadSection(&c, "detection",
+              ParseParams(SchemaFor("detection").fields, section, n, file, "detection"));
   return c;
+}
+
+json DisturbancesJson(const std::vector<DisturbanceConfig>& list) {
+  json out = json::array();
+  for (DisturbanceConfig c : list) {  // the archives visit members through non-const pointers
+    json entry = json::object();
+    WriteFields(&c, &entry, "disturbances[]", KindName(c.kind));
+    out.push_back(entry);
+  }
+  return out;
+}
+
+json DetectionJson(const DetectionConfig& c) {
+  DetectionConfig copy = c;
+  json root = json::object();
+  WriteFields(&copy, &root);
+  return root.at("detection");
 }
 
 }  // namespace armbench

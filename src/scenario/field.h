@@ -7,9 +7,13 @@
 //   }
 //
 // naming the field, the member it fills (whose initialiser is the default), its rule and its
-// meaning. The archives in scenario/field_archives.h walk that list to build the schema (the
-// validator's ParamSpec lists, `armbench list --schema`, docs/scenario.md), to copy validated
-// values into the struct, and to write the resolved scenario.json.
+// meaning. Member types: bool, numbers, std::string, Eigen::VectorXd (per joint), an enum
+// (its name is choices[value]: OneOf lists the names in enum order), std::optional<T> (absent
+// unless given; rule Derived()), and std::vector<double> / nlohmann::json (a structured value
+// the owner checks after reading, e.g. a length that depends on another field; written back
+// when non-empty / non-null). The archives in scenario/field_archives.h walk that list to build the
+// schema (the validator's ParamSpec lists, `armbench list --schema`, docs/scenario.md), to copy
+// validated values into the struct, and to write the resolved scenario.json.
 #pragma once
 
 #include <cmath>
@@ -33,6 +37,9 @@ struct FieldRule {
   // Left out of the resolved scenario.json while it has its default value (a field added after
   // results were published: their scenario.json stays byte-identical).
   bool omit_default = false;
+  // The kinds of a list entry this field belongs to (disturbances[].kind); empty = every kind.
+  // A field of another kind is an error in the document and is not written back.
+  std::vector<std::string> kinds;
 
   FieldRule Max(double m) const {
     FieldRule r = *this;
@@ -57,6 +64,11 @@ struct FieldRule {
   FieldRule OmitDefault() const {
     FieldRule r = *this;
     r.omit_default = true;
+    return r;
+  }
+  FieldRule For(std::vector<std::string> k) const {
+    FieldRule r = *this;
+    r.kinds = std::move(k);
     return r;
   }
 };

@@ -2,13 +2,16 @@
 //   SchemaArchive  the ParamSpec list of every section (defaults from a default-constructed
 //                  struct), for the validator, `armbench list --schema` and docs/scenario.md;
 //   ReadArchive    copies one section's validated values (ParamValues) into the struct;
-//   WriteArchive   writes every field into the resolved scenario.json.
+//   WriteArchive   writes every field into the resolved scenario.json;
+//   FieldNamesArchive  the fields of one kind of a list entry (disturbances[]).
 // Parsing a section is ParseParams(schema section) followed by ReadArchive, so every field's
 // messages are the validator's one-line InputErrors.
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cstdint>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -23,12 +26,58 @@ namespace armbench {
 namespace field_detail {
 
 template <class T>
+struct IsOptional : std::false_type {};
+template <class T>
+struct IsOptional<std::optional<T>> : std::true_type {};
+
+// A structured value its owner checks after reading (no ParamValues accessor of its own).
+template <class T>
+constexpr bool kOwnerChecked =
+    std::is_same_v<T, std::vector<double>> || std::is_same_v<T, nlohmann::json>;
+
+template <class T>
 ParamKind KindOf() {
-  if constexpr (std::is_same_v<T, bool>) return ParamKind::kBool;
-  if constexpr (std::is_same_v<T, std::string>) return ParamKind::kString;
-  if constexpr (std::is_same_v<T, Eigen::VectorXd>) return ParamKind::kVector;
-  if constexpr (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>) return ParamKind::kNumber;
-  return ParamKind::kJson;
+  if constexpr (IsOptional<T>::value) {
+    return KindOf<typename T::value_type>();
+  } else {
+    if constexpr (std::is_enum_v<T>) return ParamKind::kString;
+    if constexpr (std::is_same_v<T, bool>) return ParamKind::kBool;
+    if constexpr (std::is_same_v<T, std::string>) return ParamKind::kString;
+    if constexpr (std::is_same_v<T, Eigen::VectorXd>) return ParamKind::kVector;
+    if constexpr (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>) return ParamKind::kNumber;
+    return ParamKind::kJson;
+  }
+}
+
+// One validated value of ParamValues as a member of type T (not an owner-checked type).
+template <class T>
+T ValueOf(const ParamValues& v, const char* name, const FieldRule& r) {
+  if constexpr (std::is_same_v<T, bool>) {
+    return v.Bool(name);
+  } else if constexpr (std::is_same_v<T, std::string>) {
+    return v.String(name);
+  } else if constexpr (std::is_same_v<T, Eigen::VectorXd>) {
+    return v.Vector(name);
+  } else if constexpr (std::is_enum_v<T>) {
+    const std::string& s = v.String(name);
+    size_t i = 0;
+    while (i < r.choices.size() && r.choices[i] != s) ++i;
+    ARMBENCH_DEMAND(i < r.choices.size() && "an enum field lists its names in OneOf");
+    return static_cast<T>(i);
+  } else {
+    return static_cast<T>(v.Number(name));
+  }
+}
+
+// A member's value as scenario.json records it.
+template <class T>
+nlohmann::json JsonOf(const T& member, const FieldRule& r) {
+  if constexpr (std::is_same_v<T, Eigen::VectorXd>)
+    return std::vector<double>(member.data(), member.data() + member.size());
+  else if constexpr (std::is_enum_v<T>)
+    return r.choices.at(static_cast<size_t>(member));
+  else
+    return member;
 }
 
 inline std::vector<std::string> Split(const std::string& path) {
@@ -79,11 +128,13 @@ class SchemaArchive {
   template <class T>
   void Visit(const char* name, T* member, const FieldRule& r, const char* meaning) {
     ParamSpec spec = Spec(name, field_detail::KindOf<T>(), r, meaning);
-    if (!r.required && !r.derived) {
+    if constexpr (field_detail::IsOptional<T>::value || field_detail::kOwnerChecked<T>) {
+      spec.optional = true;  // absent unless given (an owner-checked value: the owner says)
+    } else if (!r.required && !r.derived) {
       if constexpr (std::is_same_v<T, Eigen::VectorXd>)
         spec.default_value = r.fill;
       else
-        spec.default_value = *member;
+        spec.default_value = field_detail::JsonOf(*member, r);
     }
     Add(std::move(spec));
   }
@@ -143,16 +194,15 @@ class ReadArchive {
     active_ = path == path_;
   }
   template <class T>
-  void Visit(const char* name, T* member, const FieldRule&, const char*) {
+  void Visit(const char* name, T* member, const FieldRule& r, const char*) {
     if (!active_ || !v_.Has(name)) return;
-    if constexpr (std::is_same_v<T, bool>)
-      *member = v_.Bool(name);
-    else if constexpr (std::is_same_v<T, std::string>)
-      *member = v_.String(name);
-    else if constexpr (std::is_same_v<T, Eigen::VectorXd>)
-      *member = v_.Vector(name);
-    else
-      *member = static_cast<T>(v_.Number(name));
+    if constexpr (field_detail::IsOptional<T>::value)
+      *member = field_detail::ValueOf<typename T::value_type>(v_, name, r);
+    else if constexpr (std::is_same_v<T, nlohmann::json>)
+      *member = v_.Resolved().at(name);
+    else if constexpr (!field_detail::kOwnerChecked<T>)
+      *member = field_detail::ValueOf<T>(v_, name, r);
+    // std::vector<double>: read and checked by the owner (its length depends on other fields)
   }
   void Visit(const char*, DocOnly, const FieldRule&, const char*) {}
   template <class T, class F>
@@ -176,12 +226,16 @@ class ReadArchive {
 // Scenario, "nominal" for a NominalConfig written into its plugin's "nominal" object).
 class WriteArchive {
  public:
-  explicit WriteArchive(nlohmann::json* root, std::string base = "")
-      : root_(root), base_(std::move(base)) {}
+  // `kind`: an entry of a list of kinds (disturbances[]) writes only the fields of its kind.
+  explicit WriteArchive(nlohmann::json* root, std::string base = "", std::string kind = "")
+      : root_(root), base_(std::move(base)), kind_(std::move(kind)) {}
 
   void Section(const std::string& path, const std::string&, const std::vector<std::string>& = {}) {
     active_ = false;
-    if (path.find("[]") != std::string::npos) return;  // arrays: written by their owner
+    // arrays: written entry by entry by their owner (base = the array's section)
+    if (path.find("[]") != std::string::npos &&
+        (base_.empty() || path.compare(0, base_.size(), base_) != 0))
+      return;
     std::string rel = path;
     if (!base_.empty()) {
       if (rel.compare(0, base_.size(), base_) != 0) return;
@@ -195,18 +249,27 @@ class WriteArchive {
   template <class T>
   void Visit(const char* name, T* member, const FieldRule& r, const char*) {
     if (!active_) return;
-    if (r.omit_default) {
-      if constexpr (!std::is_same_v<T, Eigen::VectorXd>) {
-        for (const ParamSpec& spec : SchemaFor(section_).fields)
-          if (spec.name == name && nlohmann::json(*member) == spec.default_value) return;
-      }
+    if (!kind_.empty() && !r.kinds.empty() &&
+        std::find(r.kinds.begin(), r.kinds.end(), kind_) == r.kinds.end())
+      return;              // a field of another kind
+    nlohmann::json value;  // null = not written (absent optional, empty owner-checked value)
+    if constexpr (field_detail::IsOptional<T>::value) {
+      if (member->has_value()) value = field_detail::JsonOf(**member, r);
+    } else if constexpr (std::is_same_v<T, std::vector<double>>) {
+      if (!member->empty()) value = *member;
+    } else if constexpr (std::is_same_v<T, Eigen::VectorXd>) {
+      if (!r.derived || member->size() > 0) value = field_detail::JsonOf(*member, r);
+    } else {
+      value = field_detail::JsonOf(*member, r);
+    }
+    if (value.is_null()) return;
+    if (r.omit_default && !std::is_same_v<T, Eigen::VectorXd>) {
+      for (const ParamSpec& spec : SchemaFor(section_).fields)
+        if (spec.name == name && value == spec.default_value) return;
     }
     nlohmann::json* target = root_;  // created on the first field: no empty sections
     for (const std::string& key : keys_) target = &(*target)[key];
-    if constexpr (std::is_same_v<T, Eigen::VectorXd>)
-      (*target)[name] = std::vector<double>(member->data(), member->data() + member->size());
-    else
-      (*target)[name] = *member;
+    (*target)[name] = std::move(value);
   }
   void Visit(const char*, DocOnly, const FieldRule&, const char*) {}
   template <class T, class F>
@@ -222,17 +285,40 @@ class WriteArchive {
  private:
   nlohmann::json* root_;
   std::string base_;
+  std::string kind_;
   std::vector<std::string> keys_;
   std::string section_;
   bool active_ = false;
+};
+
+// The names of the fields an entry of kind `kind` may have (FieldRule::kinds).
+class FieldNamesArchive {
+ public:
+  explicit FieldNamesArchive(std::string kind) : kind_(std::move(kind)) {}
+  void Section(const std::string&, const std::string&, const std::vector<std::string>& = {}) {}
+  template <class T>
+  void Visit(const char* name, T*, const FieldRule& r, const char*) {
+    if (r.kinds.empty() || std::find(r.kinds.begin(), r.kinds.end(), kind_) != r.kinds.end())
+      names_.push_back(name);
+  }
+  void Visit(const char* name, DocOnly, const FieldRule& r, const char* m) {
+    Visit(name, static_cast<int*>(nullptr), r, m);
+  }
+  template <class T>
+  void Include() {}
+  std::vector<std::string> Take() { return std::move(names_); }
+
+ private:
+  std::string kind_;
+  std::vector<std::string> names_;
 };
 
 // Helpers over a struct with a Serialize(Archive*) member.
 template <class T>
 std::vector<SchemaSection> SchemaOf() {
   SchemaArchive a;
-  T scratch{};
-  scratch.Serialize(&a);
+  auto scratch = std::make_unique<T>();  // on the heap: a Scenario is large
+  scratch->Serialize(&a);
   return a.Take();
 }
 template <class T>
@@ -241,9 +327,17 @@ void ReadSection(T* object, const std::string& path, const ParamValues& values) 
   object->Serialize(&a);
 }
 template <class T>
-void WriteFields(T* object, nlohmann::json* root, const std::string& base = "") {
-  WriteArchive a(root, base);
+void WriteFields(T* object, nlohmann::json* root, const std::string& base = "",
+                 const std::string& kind = "") {
+  WriteArchive a(root, base, kind);
   object->Serialize(&a);
+}
+template <class T>
+std::vector<std::string> FieldNamesOfKind(const std::string& kind) {
+  FieldNamesArchive a(kind);
+  T scratch{};
+  scratch.Serialize(&a);
+  return a.Take();
 }
 
 }  // namespace armbench

@@ -414,9 +414,8 @@ Scenario ParseScenario(const json& doc, const std::string& file,
   }
   ParseEnsembleAndPair(doc, file, n, s);
   const mjModel* plant_model = s.models->Get(s.model, file + ": model").get();
-  s.disturbances = ParseDisturbances(doc, file, plant_model, s.steps * s.timestep, s.metrics_from,
-                                     &s.disturbances_resolved);
-  s.detection = ParseDetection(doc, file, n, &s.detection_resolved);
+  s.disturbances = ParseDisturbances(doc, file, plant_model, s.steps * s.timestep, s.metrics_from);
+  s.detection = ParseDetection(doc, file, n);
   if (s.disturbances.empty() && doc.contains("detection"))
     throw InputError(file, "detection", "expected disturbances to detect; this scenario has none");
   ParseSection(&s, "video", Section(doc, "video", file, "video"), n, file, "video");
@@ -631,8 +630,8 @@ json ResolvedScenarioJson(const Scenario& s) {
   }
   if (!s.ensemble) j.erase("ensemble");  // written only where the document asked for one
   if (!s.disturbances.empty()) {
-    j["disturbances"] = s.disturbances_resolved;
-    j["detection"] = s.detection_resolved;
+    j["disturbances"] = DisturbancesJson(s.disturbances);
+    j["detection"] = DetectionJson(s.detection);
   }
   // The pair is written only where it names observers of this run (a rerun validates it): a
   // controller scenario keeps no default pair of observer ids it does not have.

@@ -125,7 +125,6 @@ struct Scenario {
   std::string pair_baseline = "linear", pair_proposed = "stsmo";  // observer ids (Table 2)
   // disturbances / detection (scenario/disturbance_config.h); empty = a contact-free run
   std::vector<DisturbanceConfig> disturbances;
-  nlohmann::json disturbances_resolved, detection_resolved;  // as scenario.json records them
   DetectionConfig detection;
   nlohmann::json variants;  // array or null
   nlohmann::json sweep;     // object or null
@@ -253,6 +252,8 @@ struct Scenario {
              "observer id of the paper's baseline (linear observer)");
     a->Visit("proposed", &pair_proposed, Rule(),
              "observer id of the paper's proposed observer (STSMO)");
+    a->template Include<DisturbanceConfig>();  // parsed per entry (scenario/disturbance_config.h)
+    a->template Include<DetectionConfig>();
   }
 };
 
