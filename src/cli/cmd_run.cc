@@ -13,13 +13,12 @@
 #include "core/temp_registry.h"
 #include "model/arm_model.h"
 #include "runner/batch.h"
-#include "runner/metric_units.h"
 #include "runner/output_dir.h"
 #include "runner/result_tree.h"
 #include "studies/plot_result.h"
 #include "studies/run_study.h"
 #include "studies/collision/collision_clip.h"
-#include "studies/collision/collision_units.h"
+#include "studies/study.h"
 #include "video/clip.h"
 #include "video/run_track.h"
 
@@ -155,8 +154,7 @@ ScenarioRun RunOne(Scenario scenario, const RunArgs& a, const VideoPlan& plan, O
   if (single && sr.result.any_failed)
     throw RunFailed(out.NameOutputs(sr.result.children[0].failure) + "; no results written");
   sr.result.metrics["invocation"] = InvocationJson(a);  // how this result was made
-  sr.result.metrics["units"] = MetricUnits();
-  if (HasCollisionMetrics(sr.result.metrics)) AddCollisionUnits(sr.result.metrics["units"]);
+  sr.result.metrics["units"] = ResultUnits(sr.result.metrics);
   files.Add("metrics.json", sr.result.metrics.dump(2) + "\n");
   if (!sr.result.report.empty()) files.Add("report.txt", InvocationHeader(a) + sr.result.report);
   MakeModelsPortable(files);

@@ -1,8 +1,8 @@
-// The unit of every number in metrics.json, written into it as a top-level "units" map so that
-// a reader needs nothing else. Keys are field paths inside one run's metrics ("tracking.rms_error")
-// or inside the study report ("table2.max_error.linear", "report.kappa_g"); "*" stands for an
-// observer id, a run label or a row index. In a variants or sweep result, the run keys apply to
-// every runs.<label>.
+// The unit of every number the engine writes into one run's metrics.json (runner/metrics.cc),
+// part of the top-level "units" map so that a reader needs nothing else; each study adds the
+// units of its own figures (StudyInfo::units, studies/study.h). Keys are field paths inside
+// one run's metrics ("tracking.rms_error"); "*" stands for an observer id, a run label or a
+// row index. In a variants or sweep result, the run keys apply to every runs.<label>.
 #pragma once
 
 #include <nlohmann/json.hpp>

@@ -19,8 +19,8 @@ const StudyInfo& NoStudyInfo() {
                               nullptr, "none",
                               nullptr, &Report,
                               nullptr, nullptr,
-                              nullptr, {},
-                              {}};
+                              nullptr, nullptr,
+                              {},      {}};
   return info;
 }
 

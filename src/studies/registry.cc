@@ -3,6 +3,7 @@
 // Add a study: one folder src/studies/<name>/ defining its StudyInfo, one line here.
 #include "core/error.h"
 #include "plugins/registry_table.h"
+#include "runner/metric_units.h"
 #include "scenario/study_choices.h"
 #include "studies/study.h"
 
@@ -27,6 +28,13 @@ const std::vector<StudyInfo>& StudyRegistry() {
 }
 
 const StudyInfo* FindStudy(const std::string& name) { return FindByName(StudyRegistry(), name); }
+
+nlohmann::json ResultUnits(const nlohmann::json& metrics) {
+  nlohmann::json units = MetricUnits();
+  for (const StudyInfo& s : StudyRegistry())
+    if (s.units) s.units(metrics, units);
+  return units;
+}
 
 const std::vector<std::string>& StudyNames() {
   static const std::vector<std::string> names = [] {

@@ -47,6 +47,9 @@ struct StudyInfo {
   // study's results; every study is asked, in table order.
   void (*figures)(const std::string& dir, const nlohmann::json& metrics,
                   const figures::FigureOptions& options, figures::FigureSet& set);
+  // Adds the units of this study's figures to metrics.json's "units" map (the engine's own
+  // come from runner/metric_units.h); every study is asked, given the result's metrics.
+  void (*units)(const nlohmann::json& metrics, nlohmann::json& units);
 
   std::vector<std::string> scenarios;  // committed scenarios/*.json of this study
   std::vector<std::string> golden;     // its golden files in results/golden/
@@ -56,5 +59,7 @@ struct StudyInfo {
 const std::vector<StudyInfo>& StudyRegistry();
 // nullptr when unknown.
 const StudyInfo* FindStudy(const std::string& name);
+// The "units" map of a result's metrics.json: the engine's units and every study's.
+nlohmann::json ResultUnits(const nlohmann::json& metrics);
 
 }  // namespace armbench

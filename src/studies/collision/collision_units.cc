@@ -14,7 +14,8 @@ bool HasCollisionMetrics(const nlohmann::json& m) {
   return false;
 }
 
-void AddCollisionUnits(nlohmann::json& units) {
+void CollisionUnits(const nlohmann::json& metrics, nlohmann::json& units) {
+  if (!HasCollisionMetrics(metrics)) return;
   static const nlohmann::json collision = {
       {"collision.events", "count"},
       {"collision.event_free_s", "s"},

@@ -1,4 +1,4 @@
-// Units of the collision figures (metrics.json "units", runner/metric_units.h). Added to a
+// Units of the collision figures (metrics.json "units", StudyInfo::units). Added to a
 // result only when it holds collision figures, so every other result keeps its units map.
 #pragma once
 
@@ -10,7 +10,8 @@ namespace armbench {
 // collision figures.
 bool HasCollisionMetrics(const nlohmann::json& metrics);
 
-// Merges the collision units into `units`.
-void AddCollisionUnits(nlohmann::json& units);
+// Merges the collision units into `units` when `metrics` holds collision figures
+// (StudyInfo::units).
+void CollisionUnits(const nlohmann::json& metrics, nlohmann::json& units);
 
 }  // namespace armbench

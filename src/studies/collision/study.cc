@@ -5,6 +5,7 @@
 #include "core/error.h"
 #include "studies/collision/collision_metrics.h"
 #include "studies/collision/collision_report.h"
+#include "studies/collision/collision_units.h"
 
 namespace armbench {
 using nlohmann::json;
@@ -60,6 +61,7 @@ const StudyInfo& CollisionStudyInfo() {
       &CollisionEnsembleRun,
       nullptr,
       nullptr,
+      &CollisionUnits,
       {"scenarios/er3_collision.json", "scenarios/er3_external_steps.json"},
       {}};
   return info;

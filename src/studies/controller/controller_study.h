@@ -26,6 +26,9 @@ std::string ControllerStudyReport(const Scenario& parent, const std::vector<Chil
 std::string ControllerDrawsReport(const Scenario& parent, const EnsembleResult& e,
                                   nlohmann::json& metrics, ResultTree& out);
 
+// Adds the units of the study's figures (report.*) to `units`.
+void ControllerStudyUnits(const nlohmann::json& metrics, nlohmann::json& units);
+
 namespace figures {
 // Fig. 1-10 per controller and a comparison of all (studies/controller/figures.cc).
 void AddControllerFigures(const std::string& dir, const FigureOptions& options, FigureSet& set);

@@ -384,6 +384,7 @@ const StudyInfo& ControllerStudyInfo() {
       nullptr,
       &ControllerDrawsReport,
       &Figures,
+      &ControllerStudyUnits,
       {"scenarios/arm3_sim1.json", "scenarios/arm3_sim2.json", "scenarios/arm3_sim3.json",
        "scenarios/arm3_sim4.json", "scenarios/arm3_all.json", "scenarios/arm3_clamped.json",
        "scenarios/arm3_random_setpoints.json"},

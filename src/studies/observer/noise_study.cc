@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "studies/observer/mismatch_note.h"
 #include "studies/observer/observer_study.h"
 #include "studies/study.h"
 #include "studies/sweep_summary.h"
@@ -100,6 +101,7 @@ std::string NoiseStudyEnsembleReport(const Scenario& parent, const EnsembleResul
       "(T1/T2: sliding-mode max/RMS torque error below the linear one; T4: STSMO velocity "
       "smoother than\n the finite difference; verdicts from 95% intervals of the paired "
       "difference over the cell's replicates)\n";
+  text += RealisedMismatchNote(runs);
   report["rows"] = rows;
   metrics["report"] = report;
   out.Add("summary.csv", csv.str());
@@ -140,6 +142,7 @@ const StudyInfo& NoiseStudyInfo() {
       &Table2EnsembleRun,
       &NoiseStudyEnsembleReport,
       &RegimeMap,
+      &ObserverStudyUnits,
       {"scenarios/er3_noise_study.json"},
       {}};
   return info;

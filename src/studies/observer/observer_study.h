@@ -34,6 +34,9 @@ std::string Table2EnsembleRun(const EnsembleRun& run, nlohmann::json& m);
 std::string NoiseStudyEnsembleReport(const Scenario& parent, const EnsembleResult& e,
                                      nlohmann::json& metrics, ResultTree& out);
 
+// Adds the units of the study's figures (table2*, the sweep's rows) to `units`.
+void ObserverStudyUnits(const nlohmann::json& metrics, nlohmann::json& units);
+
 namespace figures {
 // Fig. 2, 3, 4 of a run with metrics["table2"] (studies/observer/figures.cc).
 void AddObserverFigures(const std::string& dir, const FigureOptions& options, FigureSet& set);

@@ -57,6 +57,7 @@ const StudyInfo& ObserverTable2StudyInfo() {
       &Table2EnsembleRun,
       &NoiseStudyEnsembleReport,  // a sweep of replicates: its cells' claims
       &Figures,
+      &ObserverStudyUnits,
       {"scenarios/er3_table2.json", "scenarios/er3_table2_paper_regime.json"},
       {"er3_table2.json"}};
   return info;
