@@ -7,8 +7,8 @@
 #include <cmath>
 #include <filesystem>
 
-#include "calibration/fit.h"
-#include "calibration/probe.h"
+#include "studies/observer/calibration/fit.h"
+#include "studies/observer/calibration/probe.h"
 #include "cli_support.h"
 #include "core/error.h"
 #include "scenario/scenario.h"

@@ -25,6 +25,16 @@ std::vector<std::string> SubcommandNames(const CLI::App& app) {
   return names;
 }
 
+// "run, compare, ..., calibrate, robustness or help": every command, from the app itself (a
+// command added later is listed without editing a hint).
+std::string CommandNames(const CLI::App& app, const std::string& last_separator) {
+  const std::vector<std::string> names = SubcommandNames(app);
+  std::string out;
+  for (size_t i = 0; i < names.size(); ++i)
+    out += (i == 0 ? "" : i + 1 == names.size() ? " " + last_separator + " " : ", ") + names[i];
+  return out;
+}
+
 std::vector<std::string> OptionNames(const CLI::App& app) {
   std::vector<std::string> names;
   for (const CLI::Option* opt : app.get_options())
@@ -44,7 +54,7 @@ std::string SeeHelp(const std::string& command) {
 
 std::string UnknownCommand(const CLI::App& app, const std::string& typed) {
   std::string hint = DidYouMean(typed, SubcommandNames(app));
-  if (hint.empty()) hint = " expected one of: run, compare, validate, list, help";
+  if (hint.empty()) hint = " expected one of: " + CommandNames(app, "or");
   return "unknown command '" + typed + "';" + hint + SeeHelp("");
 }
 
@@ -149,7 +159,7 @@ int RunCli(int argc, char** argv) {
 
   std::string help_topic;
   CLI::App* help = app.add_subcommand("help", "this help, or a command's: armbench help COMMAND");
-  help->add_option("command", help_topic, "run, compare, validate, list, check");
+  help->add_option("command", help_topic, CommandNames(app, "or"));
   help->footer(HelpFooter("help"));
   TidyHelp(&app);
 
@@ -158,8 +168,7 @@ int RunCli(int argc, char** argv) {
     return kExitOk;
   }
   if (args.empty())
-    return UsageError("a command is required: run, compare, validate, list, check or help" +
-                      SeeHelp(""));
+    return UsageError("a command is required: " + CommandNames(app, "or") + SeeHelp(""));
   if (auto typo = MisspelledWord(app, args)) return UsageError(*typo);
   try {
     app.parse(argc, argv);

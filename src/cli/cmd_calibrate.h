@@ -1,5 +1,5 @@
-// `armbench calibrate SCENARIO` (calibration/fit.h) and `armbench robustness SCENARIO`
-// (robustness/observer_robustness.h).
+// `armbench calibrate SCENARIO` (studies/observer/calibration/calibrate.h) and `armbench
+// robustness SCENARIO` (studies/observer/robustness/observer_robustness.h): options only.
 #pragma once
 
 #include <CLI/CLI.hpp>

@@ -1,13 +1,12 @@
 // `armbench robustness SCENARIO`: which observer verdicts survive every scoring choice the
-// paper does not fix (robustness/observer_robustness.h). Writes metrics.json and report.txt
-// into --out (default results/robustness/<scenario name>/).
+// paper does not fix (studies/observer/robustness/observer_robustness.h). Writes metrics.json and
+// report.txt into --out (default results/robustness/<scenario name>/).
 #include <cstdio>
 
 #include "cli/cmd_calibrate.h"
-#include "cli/invocation.h"
+#include "cli/study_output.h"
 #include "core/error.h"
-#include "robustness/observer_robustness.h"
-#include "runner/output_dir.h"
+#include "studies/observer/robustness/observer_robustness.h"
 
 namespace armbench {
 using nlohmann::json;
@@ -33,15 +32,7 @@ void AddRobustnessOptions(CLI::App* app, RobustnessArgs& a) {
 
 int CommandRobustness(const RobustnessArgs& a) {
   Scenario s = LoadScenario(a.common.scenarios.at(0), a.common.sets);
-  std::string dir = a.common.out;
-  if (dir.empty()) {
-    CheckPathComponent(s.name, s.file + ": name");
-    dir = "results/robustness/" + s.name;
-  }
-  OutputPolicy policy;
-  policy.force = a.common.force;
-  policy.inputs = {s.file, s.model};
-  OutputDir out(dir, policy);
+  std::unique_ptr<OutputDir> out = OpenStudyOutput(a.common, s, "robustness");
   robustness::RobustnessSpec spec;
   spec.seeds = a.seeds;
   spec.first_seed = s.first_seed;
@@ -51,13 +42,7 @@ int CommandRobustness(const RobustnessArgs& a) {
   json metrics;
   metrics["name"] = s.name;
   const std::string text = robustness::ObserverRobustness(s, spec, metrics["robustness"]);
-  metrics["invocation"] = InvocationJson(a.common);
-  out.WriteText("metrics.json", metrics.dump(2) + "\n");
-  out.WriteText("report.txt", InvocationHeader(a.common) + text);
-  out.Commit();
-  if (!a.common.quiet) std::fprintf(stderr, "armbench: results in %s\n", out.final_dir().c_str());
-  std::fputs(text.c_str(), stdout);
-  return kExitOk;
+  return FinishStudyOutput(*out, a.common, "metrics.json", metrics, text);
 }
 
 }  // namespace armbench

@@ -1,10 +1,10 @@
-#include "calibration/fit.h"
+#include "studies/observer/calibration/fit.h"
 
 #include <boost/math/tools/toms748_solve.hpp>
 #include <cmath>
 #include <cstdio>
 
-#include "calibration/probe.h"
+#include "studies/observer/calibration/probe.h"
 #include "core/error.h"
 #include "runner/parallel_for.h"
 

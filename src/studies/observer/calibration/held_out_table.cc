@@ -1,9 +1,9 @@
-#include "calibration/held_out_table.h"
+#include "studies/observer/calibration/held_out_table.h"
 
 #include <cstdio>
 #include <vector>
 
-#include "calibration/probe.h"
+#include "studies/observer/calibration/probe.h"
 #include "studies/observer/paper_values.h"
 #include "runner/parallel_for.h"
 #include "stats/summary.h"

@@ -1,4 +1,4 @@
-#include "calibration/probe.h"
+#include "studies/observer/calibration/probe.h"
 
 #include <cctype>
 

@@ -1,4 +1,4 @@
-#include "robustness/observer_robustness.h"
+#include "studies/observer/robustness/observer_robustness.h"
 
 #include <cstdio>
 #include <map>
