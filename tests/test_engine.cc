@@ -4,13 +4,19 @@
 #include <gtest/gtest.h>
 #include "build_info.h"
 
+#include <unistd.h>
 #include <cmath>
+
+#include <chrono>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <thread>
 
 #include <Eigen/Cholesky>
 
 #include "core/error.h"
+#include "model/model_cache.h"
 #include "runner/batch.h"
 #include "runner/encoder_model.h"
 #include "runner/runner.h"
@@ -112,12 +118,13 @@ TEST(Runner, RunsOfOneScenarioShareOneCompiledModel) {
   const Scenario s = ParseScenario(Arm3Setpoint(), kScenarioFile);
   PreparedRun a = PrepareRun(s), b = PrepareRun(s);
   EXPECT_EQ(a.model.get(), b.model.get());
-  EXPECT_EQ(s.models->Compilations(), 1);  // arm3.xml, for the plant and the controller's model
+  EXPECT_EQ(s.models->Compilations(s.model), 1);  // arm3.xml: the plant and the controller's model
   EXPECT_EQ(ExecuteRun(a).record.data, ExecuteRun(b).record.data);
 }
 
 // Issue 9 measured 127 opens of er3.xml for the 18-run noise study; now every child of the
-// scenario and every run prepared from it share the one compilation of each file.
+// scenario, every run prepared from it and any other scenario the process loads share the one
+// compilation of each file (ProcessModelCache).
 TEST(Runner, NoiseStudyCompilesEachModelOnce) {
   const Scenario s =
       LoadScenario(std::string(ARMBENCH_SOURCE_DIR) + "/scenarios/er3_noise_study.json");
@@ -125,8 +132,31 @@ TEST(Runner, NoiseStudyCompilesEachModelOnce) {
   ASSERT_EQ(children.size(), 18u);
   std::vector<PreparedRun> runs;
   for (const ChildSpec& c : children) runs.push_back(PrepareRun(ChildScenario(s, c)));
-  EXPECT_EQ(s.models->Compilations(), 1);  // er3.xml: plant and every nominal model
+  EXPECT_EQ(s.models->Compilations(s.model), 1);  // er3.xml: plant and every nominal model
   EXPECT_EQ(runs.front().model.get(), runs.back().model.get());
+  const Scenario other =
+      LoadScenario(std::string(ARMBENCH_SOURCE_DIR) + "/scenarios/er3_table2.json");
+  EXPECT_EQ(other.models.get(), s.models.get());  // one cache per process
+  EXPECT_EQ(PrepareRun(other).model.get(), runs.front().model.get());
+  EXPECT_EQ(s.models->Compilations(s.model), 1);
+}
+
+// The per-process cache never serves a model file that changed on disk since it was compiled.
+TEST(Runner, ModelCacheRecompilesAFileChangedOnDisk) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("armbench_cache_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string path = (dir / "arm.xml").string();
+  fs::copy_file(std::string(ARMBENCH_SOURCE_DIR) + "/models/arm3.xml", path,
+                fs::copy_options::overwrite_existing);
+  ModelCache cache;
+  const auto first = cache.Get(path, "test");
+  EXPECT_EQ(cache.Get(path, "test").get(), first.get());
+  std::ofstream(path, std::ios::app) << "<!-- changed -->\n";
+  fs::last_write_time(path, fs::last_write_time(path) + std::chrono::seconds(2));
+  EXPECT_NE(cache.Get(path, "test").get(), first.get());
+  EXPECT_EQ(cache.Compilations(path), 2);
+  fs::remove_all(dir);
 }
 
 TEST(Runner, ExtraForwardCallsDoNotChangeResults) {

@@ -1,5 +1,7 @@
 #include "model/model_cache.h"
 
+#include <filesystem>
+
 #include "core/error.h"
 
 namespace armbench {
@@ -17,17 +19,37 @@ void StripToDynamics(mjModel* m) {
   m->nsite = 0;
 }
 
+namespace {
+
+// Size and modification time of the file ("" when it cannot be read: LoadMjcf then says why).
+std::string FileStamp(const std::string& path) {
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  if (ec) return "";
+  const auto time = std::filesystem::last_write_time(path, ec);
+  if (ec) return "";
+  return std::to_string(size) + "@" + std::to_string(time.time_since_epoch().count());
+}
+
+}  // namespace
+
+std::shared_ptr<ModelCache> ProcessModelCache() {
+  static const std::shared_ptr<ModelCache> cache = std::make_shared<ModelCache>();
+  return cache;
+}
+
 std::shared_ptr<const mjModel> ModelCache::Get(const std::string& path, const std::string& origin,
                                                const ModelVariant& variant) {
+  const std::string stamp = FileStamp(path);
   std::lock_guard<std::mutex> lock(mutex_);
-  const Key key{path, variant.Key()};
+  const Key key{path, stamp, variant.Key()};
   auto found = models_.find(key);
   if (found != models_.end()) return found->second;
-  const Key compiled_key{path, ModelVariant{}.Key()};
+  const Key compiled_key{path, stamp, ModelVariant{}.Key()};
   auto compiled = models_.find(compiled_key);
   if (compiled == models_.end()) {
     MjModelPtr m = LoadMjcf(path, origin);  // throws before anything is cached
-    ++compilations_;
+    ++compilations_[path];
     compiled = models_.emplace(compiled_key, std::shared_ptr<const mjModel>(std::move(m))).first;
   }
   if (compiled_key == key) return compiled->second;
@@ -43,9 +65,10 @@ std::shared_ptr<const mjModel> ModelCache::Get(const std::string& path, const st
   return models_.emplace(key, std::shared_ptr<const mjModel>(std::move(m))).first->second;
 }
 
-long ModelCache::Compilations() const {
+long ModelCache::Compilations(const std::string& path) const {
   std::lock_guard<std::mutex> lock(mutex_);
-  return compilations_;
+  const auto it = compilations_.find(path);
+  return it == compilations_.end() ? 0 : it->second;
 }
 
 }  // namespace armbench

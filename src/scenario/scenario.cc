@@ -288,7 +288,7 @@ Scenario ParseScenario(const json& doc, const std::string& file,
                        std::shared_ptr<ModelCache> models) {
   if (!doc.is_object()) throw InputError(file, "", "expected a JSON object at the top level");
   Scenario s;
-  s.models = models ? std::move(models) : std::make_shared<ModelCache>();
+  s.models = models ? std::move(models) : ProcessModelCache();
   s.file = file;
   s.raw = doc;
   const SchemaSection& top = SchemaFor("");

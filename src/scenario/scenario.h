@@ -129,7 +129,7 @@ struct Scenario {
   nlohmann::json variants;  // array or null
   nlohmann::json sweep;     // object or null
   int n = 0;                // joints of the plant model (known after loading it)
-  // Every MJCF this scenario names, compiled once and shared with its children and runs.
+  // Every MJCF this scenario names, compiled once per process and shared (model/model_cache.h).
   std::shared_ptr<ModelCache> models;
 
   // Every field of the document, once. Sections are declared in document order; a section's
@@ -263,8 +263,8 @@ struct Scenario {
 Scenario LoadScenario(const std::string& file, const std::vector<std::string>& overrides = {});
 
 // Same, from an in-memory document; `file` is used for messages and for resolving relative
-// model paths (its directory). Models are compiled into `models` (a new cache when null):
-// children of one scenario pass the parent's, so each file is compiled once.
+// model paths (its directory). Models are compiled into `models` (the process's cache,
+// ProcessModelCache, when null), so each file is compiled once per process.
 Scenario ParseScenario(const nlohmann::json& doc, const std::string& file,
                        std::shared_ptr<ModelCache> models = nullptr);
 
