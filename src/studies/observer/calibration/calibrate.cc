@@ -12,11 +12,7 @@ using nlohmann::json;
 
 namespace {
 
-std::string Num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof(buf), "%.4g", v);
-  return buf;
-}
+std::string Num(double v) { return Significant(v, 4); }
 
 double MeanOf(const double* row, int n) {
   double sum = 0;

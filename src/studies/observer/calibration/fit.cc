@@ -4,20 +4,22 @@
 #include <cmath>
 #include <cstdio>
 
-#include "studies/observer/calibration/probe.h"
 #include "core/error.h"
 #include "runner/parallel_for.h"
+#include "studies/observer/calibration/probe.h"
 
 namespace armbench::calibration {
 using nlohmann::json;
 
-namespace {
-
-std::string Num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof(buf), "%.6g", v);
+std::string Significant(double v, int digits) {
+  char buf[40];
+  std::snprintf(buf, sizeof(buf), "%.*g", digits, v);
   return buf;
 }
+
+namespace {
+
+std::string Num(double v) { return Significant(v, 6); }
 
 SeedFit FitOneSeed(const Scenario& base, const FitSpec& spec, std::uint64_t seed) {
   SeedFit fit;

@@ -52,6 +52,9 @@ struct FitResult {
 // the statistic at both ends); RunFailed when a run diverges. Writes nothing.
 FitResult FitParameter(const Scenario& base, const FitSpec& spec);
 
+// `v` with `digits` significant digits (%g), for messages and reports.
+std::string Significant(double v, int digits);
+
 // Throws InputError unless `parameter` names a number of the resolved scenario.
 void CheckParameter(const Scenario& base, const std::string& parameter);
 

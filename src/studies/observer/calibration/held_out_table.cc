@@ -3,10 +3,10 @@
 #include <cstdio>
 #include <vector>
 
-#include "studies/observer/calibration/probe.h"
-#include "studies/observer/paper_values.h"
 #include "runner/parallel_for.h"
 #include "stats/summary.h"
+#include "studies/observer/calibration/probe.h"
+#include "studies/observer/paper_values.h"
 
 namespace armbench::calibration {
 using nlohmann::json;

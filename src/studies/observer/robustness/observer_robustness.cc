@@ -74,9 +74,21 @@ std::vector<std::pair<std::string, std::string>> Items(const json& table, int n)
 
 }  // namespace
 
-std::string ObserverRobustness(const Scenario& base, const RobustnessSpec& spec, json& result) {
+void CheckRobustnessScenario(const Scenario& base) {
   if (!base.variants.is_null() || !base.sweep.is_null())
     throw InputError(base.file + ": robustness needs a single run (no variants or sweep)");
+  auto has = [&base](const std::string& id) {
+    for (const auto& o : base.observers)
+      if (o.id == id) return true;
+    return false;
+  };
+  if (!has(base.pair_baseline) || !has(base.pair_proposed))
+    throw InputError(base.file + ": pair: robustness needs the observers pair.baseline '" +
+                     base.pair_baseline + "' and pair.proposed '" + base.pair_proposed + "'");
+}
+
+std::string ObserverRobustness(const Scenario& base, const RobustnessSpec& spec, json& result) {
+  CheckRobustnessScenario(base);
   const std::vector<Choice> choices = Choices();
   // metrics[choice][replicate]
   std::vector<std::vector<json>> metrics(choices.size(), std::vector<json>(spec.seeds));
@@ -94,13 +106,12 @@ std::string ObserverRobustness(const Scenario& base, const RobustnessSpec& spec,
     }
   });
 
-  result = json::object();
-  result["replicates"] = spec.seeds;
-  result["first_seed"] = spec.first_seed;
-  result["rule"] =
-      "each choice scored on the same replicates; per choice the ensemble's three-valued verdicts "
-      "(95% CI of the paired difference); an item survives when its verdict is the same under "
-      "every choice";
+  result = {{"replicates", spec.seeds},
+            {"first_seed", spec.first_seed},
+            {"rule",
+             "each choice scored on the same replicates; per choice the ensemble's three-valued "
+             "verdicts (95% CI of the paired difference); an item survives when its verdict is "
+             "the same under every choice"}};
   std::vector<std::string> order;
   std::map<std::string, std::vector<std::string>> by_item;
   json per_choice = json::array();

@@ -21,6 +21,10 @@ struct RobustnessSpec {
   int jobs = 1;
 };
 
+// Throws InputError (one line) unless the scenario is a single run with both observers of its
+// pair: checked before anything runs or is written.
+void CheckRobustnessScenario(const Scenario& base);
+
 // Fills `result` (choices, per-choice ledgers, per-item verdicts across choices) and returns
 // the printed table. Needs the observer study (pair.baseline and pair.proposed present).
 // Throws InputError, RunFailed.
