@@ -125,12 +125,11 @@ struct Scenario {
   std::string pair_baseline = "linear", pair_proposed = "stsmo";  // observer ids (Table 2)
   // disturbances / detection (scenario/disturbance_config.h); empty = a contact-free run
   std::vector<DisturbanceConfig> disturbances;
-  nlohmann::json disturbances_resolved, detection_resolved;  // as scenario.json records them
   DetectionConfig detection;
   nlohmann::json variants;  // array or null
   nlohmann::json sweep;     // object or null
   int n = 0;                // joints of the plant model (known after loading it)
-  // Every MJCF this scenario names, compiled once and shared with its children and runs.
+  // Every MJCF this scenario names, compiled once per process and shared (model/model_cache.h).
   std::shared_ptr<ModelCache> models;
 
   // Every field of the document, once. Sections are declared in document order; a section's
@@ -253,6 +252,8 @@ struct Scenario {
              "observer id of the paper's baseline (linear observer)");
     a->Visit("proposed", &pair_proposed, Rule(),
              "observer id of the paper's proposed observer (STSMO)");
+    a->template Include<DisturbanceConfig>();  // parsed per entry (scenario/disturbance_config.h)
+    a->template Include<DetectionConfig>();
   }
 };
 
@@ -262,8 +263,8 @@ struct Scenario {
 Scenario LoadScenario(const std::string& file, const std::vector<std::string>& overrides = {});
 
 // Same, from an in-memory document; `file` is used for messages and for resolving relative
-// model paths (its directory). Models are compiled into `models` (a new cache when null):
-// children of one scenario pass the parent's, so each file is compiled once.
+// model paths (its directory). Models are compiled into `models` (the process's cache,
+// ProcessModelCache, when null), so each file is compiled once per process.
 Scenario ParseScenario(const nlohmann::json& doc, const std::string& file,
                        std::shared_ptr<ModelCache> models = nullptr);
 
