@@ -95,11 +95,13 @@ void BM_RunnerStep(benchmark::State& state, const std::string& scenario, const s
   state.counters["ratio_vs_bare"] = total_ns / steps / bare;
 }
 // er3_table2 without its variants (one run, 2 s), arm3: the SOFPD+S run of simulation 1.
+// PD+ alone drops the observers, so it also sets report to "none": the observer_table2 study
+// rejects a run without its linear and stsmo observers at load time.
 BENCHMARK_CAPTURE(BM_RunnerStep, er3_table2, std::string("er3_table2"), std::string("er3"),
                   std::vector<std::string>{"duration=2"})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_RunnerStep, er3_pd_only, std::string("er3_table2"), std::string("er3"),
-                  std::vector<std::string>{"duration=2", "observers=[]"})
+                  std::vector<std::string>{"duration=2", "observers=[]", "report=none"})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_RunnerStep, arm3_sofpd_s, std::string("arm3_sim1"), std::string("arm3"),
                   std::vector<std::string>{"duration=2", "variants=[{\"name\":\"x\",\"set\":{}}]"})

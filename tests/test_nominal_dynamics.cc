@@ -33,7 +33,8 @@ Eigen::VectorXd StateAt(int n, int k, double phase) {
 
 // M and the bias straight from MuJoCo on the full (unstripped) model, one fresh pass each.
 struct PlainMujoco {
-  MjModelPtr m = LoadMjcf(kEr3, "test");
+  explicit PlainMujoco(const std::string& path = kEr3) : m(LoadMjcf(path, "test")) {}
+  MjModelPtr m;
   MjDataPtr d{mj_makeData(m.get())};
   void Eval(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, Eigen::MatrixXd& M,
             Eigen::VectorXd& bias) {
@@ -76,6 +77,28 @@ TEST(NominalDynamics, CachedAndSharedEvaluationIsBitwiseMujocos) {
   EXPECT_EQ(a.counts().positions + b.counts().positions, 40);
   EXPECT_EQ(shared->counts().inertias, 40);
   EXPECT_EQ(shared->counts().factorisations, 0);  // nobody solved with M
+}
+
+// G(q) skips mj_comVel (the velocities at rest are zeros, written directly): still bitwise
+// MuJoCo's full bias at zero velocity, on both arms, for +0 and -0 velocities alike.
+TEST(NominalDynamics, GravityAtRestIsBitwiseMujocosBiasAtZeroVelocity) {
+  for (const std::string& path : {kEr3, kArm3}) {
+    PlainMujoco plain(path);
+    const int n = plain.m->nv;
+    NominalDynamics dyn(LoadMjcf(path, "test"), FrictionParams::Zero(n));
+    Eigen::MatrixXd M(n, n);
+    Eigen::VectorXd bias_ref(n), g(n), qd(n);
+    for (int k = 0; k < 200; ++k) {
+      const Eigen::VectorXd q = StateAt(n, k, 0.5) * (k % 3 == 0 ? 0.0 : 2.0);
+      plain.Eval(q, Eigen::VectorXd::Zero(n), M, bias_ref);
+      dyn.Gravity(q, g);
+      ASSERT_TRUE(BitwiseEqual(g.data(), bias_ref.data(), n)) << path << " " << k;
+      qd.setConstant(-0.0);
+      dyn.Bias(q, StateAt(n, k, 1.0), g);  // a moving state in between
+      dyn.Bias(q, qd, g);
+      ASSERT_TRUE(BitwiseEqual(g.data(), bias_ref.data(), n)) << path << " -0 " << k;
+    }
+  }
 }
 
 TEST(NominalDynamics, RepeatedQueriesAtOneStateComputeOnce) {

@@ -23,5 +23,5 @@ measure() {  # name model scenario sets...
           name, bare / steps, runner / steps, runner / bare }'
 }
 measure er3_table2 er3 er3_table2 duration=2
-measure er3_pd_only er3 er3_table2 duration=2 'observers=[]'
+measure er3_pd_only er3 er3_table2 duration=2 'observers=[]' report=none
 measure arm3_sofpd_s arm3 arm3_sim1 duration=2 'variants=[{"name":"x","set":{}}]'

@@ -18,6 +18,12 @@ bool SameState(const double* a, const double* b, int n) {
   return std::memcmp(a, b, sizeof(double) * n) == 0;
 }
 
+bool AllZero(const double* v, int n) {
+  for (int i = 0; i < n; ++i)
+    if (v[i] != 0.0) return false;
+  return true;
+}
+
 }  // namespace
 
 RigidBodyEvaluator::RigidBodyEvaluator(MjModelPtr model)
@@ -67,7 +73,16 @@ bool RigidBodyEvaluator::AtVelocity(const double* qd) {
   mjData* d = data_.get();
   if (velocity_ && SameState(qd, d->qvel, n_)) return false;
   std::memcpy(d->qvel, qd, sizeof(double) * n_);
-  mj_comVel(model_.get(), d);
+  if (AllZero(qd, n_)) {
+    // At rest (G(q) = the bias at zero velocity) every body's spatial velocity is zero and so
+    // is cdof_dot = cvel x cdof: mj_comVel would compute exactly these zeros (its products with
+    // a zero velocity change no later sum in mj_rne; tests/test_nominal_dynamics.cc compares
+    // the bias bitwise), so they are written instead of computed.
+    mju_zero(d->cvel, 6 * model_->nbody);
+    mju_zero(d->cdof_dot, 6 * model_->nv);
+  } else {
+    mj_comVel(model_.get(), d);
+  }
   ++counts_.velocities;
   velocity_ = true;
   bias_ = false;

@@ -5,7 +5,7 @@
 //   position stage   mj_kinematics + mj_comPos      depends on q only
 //   inertia stage    mj_crb  -> qM = M(q)           depends on q only
 //   factor stage     mj_factorM -> qLD              depends on q only
-//   velocity stage   mj_comVel                      depends on q and qd
+//   velocity stage   mj_comVel                      depends on q and qd (at qd = 0: zeros)
 //   bias stage       mj_rne(flg_acc = 0)            qfrc_bias = C(q, qd) qd + G(q)
 //
 // A stage is reused only when the state is bitwise identical (memcmp of the doubles) to the
