@@ -4,9 +4,6 @@
 //         - Kp (q - q_ref) - Kd (v - qd_ref)                        (feedforward = true)
 // q is the measured angle. The velocity v is the low-passed finite difference of the measured
 // angle (math/filtered_difference.h), as a real drive without a tachometer computes it.
-// The feedforward M(q) qdd_ref + C(q, qd_ref) qd_ref + G(q) is the nominal model's inverse
-// dynamics, computed in one Newton-Euler pass (NominalDynamics::InverseDynamics): no M is
-// formed, so PD+ needs no CRB pass of its own.
 #include <cmath>
 
 #include "controllers/controller.h"
@@ -25,6 +22,7 @@ class PdGravity final : public Controller {
         velocity_(setup.n, setup.dt, p.Number("velocity_cutoff_hz")) {
     const int n = setup.n;
     model_tau_.setZero(n);
+    M_.setZero(n, n);
     work_.setZero(n);
   }
 
@@ -34,7 +32,9 @@ class PdGravity final : public Controller {
     const Eigen::VectorXd& q = *in.q_meas;
     const Eigen::VectorXd& v = velocity_.Update(q);
     if (feedforward_) {
-      nominal_->InverseDynamics(q, *in.qd_ref, *in.qdd_ref, model_tau_);
+      nominal_->Bias(q, *in.qd_ref, model_tau_);
+      nominal_->MassMatrix(q, M_);
+      model_tau_.noalias() += M_ * (*in.qdd_ref);
       nominal_->Friction(*in.qd_ref, work_);
       model_tau_ += work_;
     } else {
@@ -53,6 +53,7 @@ class PdGravity final : public Controller {
   bool feedforward_;
   FilteredDifference velocity_;
   Eigen::VectorXd model_tau_, work_;
+  Eigen::MatrixXd M_;
 };
 
 std::vector<ParamSpec> Params() {

@@ -51,18 +51,6 @@ void NominalDynamics::MassMatrix(const Eigen::Ref<const Eigen::VectorXd>& q,
   mj_fullM(model(), M.data(), rigid_body_->data()->qM);
 }
 
-void NominalDynamics::InverseDynamics(const Eigen::Ref<const Eigen::VectorXd>& q,
-                                      const Eigen::Ref<const Eigen::VectorXd>& qd,
-                                      const Eigen::Ref<const Eigen::VectorXd>& qdd,
-                                      Eigen::Ref<Eigen::VectorXd> tau) {
-  ARMBENCH_DEMAND(qdd.size() == n_ && tau.size() == n_);
-  AtPosition(q);
-  AtVelocity(qd);
-  if (rigid_body_->AtAcceleration(qdd.data())) ++counts_.inverses;
-  const double* r = rigid_body_->inverse();
-  for (int i = 0; i < n_; ++i) tau[i] = r[i];
-}
-
 void NominalDynamics::Bias(const Eigen::Ref<const Eigen::VectorXd>& q,
                            const Eigen::Ref<const Eigen::VectorXd>& qd,
                            Eigen::Ref<Eigen::VectorXd> bias) {

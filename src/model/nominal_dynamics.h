@@ -38,13 +38,6 @@ class NominalDynamics {
 
   // M(q), dense n x n, including armature. M must be n x n.
   void MassMatrix(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Ref<Eigen::MatrixXd> M);
-  // Inverse dynamics of the rigid body, M(q) qdd + C(q, qd) qd + G(q), in one Newton-Euler pass
-  // (mj_rne with the acceleration) instead of M, the bias and a product: equal to
-  // M qdd + Bias(q, qd) up to rounding. No M is formed, so no CRB pass is needed.
-  void InverseDynamics(const Eigen::Ref<const Eigen::VectorXd>& q,
-                       const Eigen::Ref<const Eigen::VectorXd>& qd,
-                       const Eigen::Ref<const Eigen::VectorXd>& qdd,
-                       Eigen::Ref<Eigen::VectorXd> tau);
   // G(q): gravity torque (the bias at zero velocity).
   void Gravity(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Ref<Eigen::VectorXd> g);
   // C(q, qd) qd + G(q): MuJoCo's qfrc_bias.

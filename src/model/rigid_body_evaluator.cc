@@ -36,7 +36,6 @@ RigidBodyEvaluator::RigidBodyEvaluator(std::shared_ptr<const mjModel> dynamics_o
   ARMBENCH_DEMAND(data_);
   n_ = model_->nv;
   ARMBENCH_DEMAND(model_->nq == n_);
-  inverse_ = data_->qfrc_inverse;
 }
 
 bool RigidBodyEvaluator::AtPosition(const double* q) {
@@ -47,7 +46,7 @@ bool RigidBodyEvaluator::AtPosition(const double* q) {
   mj_comPos(model_.get(), d);
   ++counts_.positions;
   position_ = true;
-  inertia_ = factor_ = velocity_ = bias_ = inverse_valid_ = false;
+  inertia_ = factor_ = velocity_ = bias_ = false;
   return true;
 }
 
@@ -86,7 +85,7 @@ bool RigidBodyEvaluator::AtVelocity(const double* qd) {
   }
   ++counts_.velocities;
   velocity_ = true;
-  bias_ = inverse_valid_ = false;
+  bias_ = false;
   return true;
 }
 
@@ -96,20 +95,6 @@ bool RigidBodyEvaluator::EnsureBias() {
   mj_rne(model_.get(), data_.get(), 0, data_->qfrc_bias);
   ++counts_.biases;
   bias_ = true;
-  return true;
-}
-
-bool RigidBodyEvaluator::AtAcceleration(const double* qdd) {
-  ARMBENCH_DEMAND(velocity_);
-  mjData* d = data_.get();
-  if (inverse_valid_ && SameState(qdd, d->qacc, n_)) return false;
-  std::memcpy(d->qacc, qdd, sizeof(double) * n_);
-  // mj_rne's acceleration term is the bodies' inertia only; the rotor inertia (armature) that
-  // mj_crb adds to M's diagonal is added here, as mj_inverse does.
-  mj_rne(model_.get(), d, 1, inverse_);
-  for (int i = 0; i < n_; ++i) inverse_[i] += model_->dof_armature[i] * qdd[i];
-  ++counts_.inverses;
-  inverse_valid_ = true;
   return true;
 }
 

@@ -7,8 +7,6 @@
 //   factor stage     mj_factorM -> qLD              depends on q only
 //   velocity stage   mj_comVel                      depends on q and qd (at qd = 0: zeros)
 //   bias stage       mj_rne(flg_acc = 0)            qfrc_bias = C(q, qd) qd + G(q)
-//   inverse stage    mj_rne(flg_acc = 1)            M_rb(q) qdd + C(q, qd) qd + G(q), plus
-//                                                   armature .* qdd: M(q) qdd + bias, one pass
 //
 // A stage is reused only when the state is bitwise identical (memcmp of the doubles) to the
 // one it was computed at, so a cached answer is the very same number the computation would
@@ -36,8 +34,7 @@ struct EvaluationCounts {
   long inertias = 0;        // mj_crb
   long factorisations = 0;  // mj_factorM
   long velocities = 0;      // mj_comVel
-  long biases = 0;          // mj_rne(flg_acc = 0)
-  long inverses = 0;        // mj_rne(flg_acc = 1)
+  long biases = 0;          // mj_rne
 };
 
 class RigidBodyEvaluator {
@@ -61,10 +58,6 @@ class RigidBodyEvaluator {
   bool EnsureFactor();
   bool AtVelocity(const double* qd);
   bool EnsureBias();
-  // Inverse dynamics at the current position and velocity and acceleration qdd: writes
-  // M(q) qdd + C(q, qd) qd + G(q) (M including armature, as mj_crb's) to inverse().
-  bool AtAcceleration(const double* qdd);
-  const double* inverse() const { return inverse_; }
   // x = M^-1 y with the factorisation of the current position (EnsureFactor first).
   void SolveM(const double* y, double* x);
 
@@ -74,9 +67,7 @@ class RigidBodyEvaluator {
   std::shared_ptr<const mjModel> model_;
   MjDataPtr data_;
   int n_;
-  bool position_ = false, inertia_ = false, factor_ = false, velocity_ = false, bias_ = false,
-       inverse_valid_ = false;
-  double* inverse_ = nullptr;  // in data_'s qfrc_inverse
+  bool position_ = false, inertia_ = false, factor_ = false, velocity_ = false, bias_ = false;
   EvaluationCounts counts_;
 };
 
