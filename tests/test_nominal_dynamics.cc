@@ -172,15 +172,14 @@ TEST(NominalDynamics, EveryControllerEvaluatesItsModelOncePerTick) {
     const NominalDynamics* nominal = setup.nominal.get();
     auto ctl = info.make(std::move(setup),
                          ParseParams(info.params(), nlohmann::json::object(), 3, "t", "c"));
-    Eigen::VectorXd q = StateAt(3, 0, 0.0), ref = StateAt(3, 0, 1.0),
-                    zero = Eigen::VectorXd::Zero(3);
+    Eigen::VectorXd q = StateAt(3, 0, 0.0), ref = StateAt(3, 0, 1.0), acc = StateAt(3, 0, 2.0);
     ctl->Reset(q);
     const EvaluationCounts before = nominal->counts();
     ControlInput in;
     in.q_meas = &q;
     in.q_ref = &ref;
     in.qd_ref = &ref;  // a moving reference for PD+'s feedforward
-    in.qdd_ref = &zero;
+    in.qdd_ref = &acc;
     Eigen::VectorXd tau(3);
     const long ticks = 50;
     for (long k = 1; k <= ticks; ++k) {
