@@ -53,6 +53,9 @@ void AddRunOptions(CLI::App* app, RunArgs& a, bool compare) {
         ->check(CLI::Range(1, 100000));
   app->add_flag("--sweep-series", a.sweep_series,
                 "also write timeseries.csv for every sweep combination");
+  app->add_flag("--no-series", a.no_series,
+                "metrics only: no timeseries.csv (nor Fig. 3/4 data); memory does not grow with "
+                "the duration");
   app->add_option("--video", a.video, "write an H.264 clip of the run(s): .mp4, .mkv or .mov");
   app->add_option("--fps", a.fps,
                   "video frames per simulated second (default: video.fps of the scenario, 30)");
@@ -143,6 +146,7 @@ ScenarioRun RunOne(Scenario scenario, const RunArgs& a, const VideoPlan& plan, O
   opt.jobs = a.jobs;
   opt.quiet = a.quiet;
   opt.sweep_series = a.sweep_series;
+  opt.series = !a.no_series;
   if (plan.wanted && s.ensemble)
     throw InputError(
         "--video/--frame: an ensemble is not rendered; rerun one replicate alone with --set "

@@ -34,6 +34,7 @@ struct RunArgs {
   bool quiet = false;
   int jobs = 1;
   bool sweep_series = false;
+  bool no_series = false;  // --no-series: metrics only (runner/batch.h BatchOptions::series)
   bool force = false;  // --force: replace an existing --out that is not an armbench result
   std::string video;
   std::string fps;                 // "" = the scenario's video.fps

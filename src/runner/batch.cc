@@ -1,15 +1,12 @@
 #include "runner/batch.h"
 
-#include <atomic>
-#include <cstdio>
-#include <exception>
-#include <mutex>
 #include <set>
-#include <thread>
 
 #include "core/error.h"
 #include "runner/ensemble.h"
 #include "runner/metrics.h"
+#include "runner/parallel_for.h"
+#include "runner/progress.h"
 #include "scenario/json_path.h"
 #include "scenario/names.h"
 #include "scenario/study_choices.h"
@@ -117,20 +114,44 @@ RunView MakeRunView(const PreparedRun& run, size_t index, const std::string& lab
 }
 
 void RunPostRunHooks(const std::vector<PostRunHook>& hooks, const RunView& view, json& metrics,
-                     json& study, std::map<std::string, std::string>& files) {
-  for (const PostRunHook& hook : hooks) {
+                     json& study, std::map<std::string, std::string>& files,
+                     const std::vector<std::unique_ptr<RowAccumulator>>& streams) {
+  for (size_t i = 0; i < hooks.size(); ++i) {
     RunAnalysis a;
-    hook(view, a);
+    RunView v = view;
+    v.stream = i < streams.size() ? streams[i].get() : nullptr;
+    hooks[i](v, a);
     if (!a.metrics.is_null()) MergeInto(metrics, a.metrics);
     if (!a.study.is_null()) MergeInto(study, a.study);
     for (auto& [name, content] : a.files) files[name] = std::move(content);
   }
 }
 
+AnalyzedRun ExecuteAndAnalyze(PreparedRun& run, const std::vector<PostRunHook>& hooks, size_t index,
+                              const std::string& label, bool keeps_files, bool write_series) {
+  ExecuteOptions eo;
+  eo.keep_record = write_series;
+  MetricsAccumulator metrics(run);
+  eo.accumulators.push_back(&metrics);
+  std::vector<std::unique_ptr<RowAccumulator>> streams;
+  for (const PostRunHook& h : hooks) {
+    eo.keep_record |= h.needs_record;
+    streams.push_back(h.stream ? h.stream(run) : nullptr);
+    if (streams.back()) eo.accumulators.push_back(streams.back().get());
+  }
+  RunOutput o = ExecuteRun(run, eo);
+  AnalyzedRun a;
+  a.metrics = metrics.Finish();
+  RunPostRunHooks(hooks, MakeRunView(run, index, label, keeps_files, o.record, a.metrics),
+                  a.metrics, a.study, a.files, streams);
+  if (write_series) a.record = std::make_shared<const Record>(std::move(o.record));
+  return a;
+}
+
 namespace {
 
 void RunChild(const Scenario& parent, const BatchOptions& opt, ResultTree& out, size_t index,
-              ChildResult& r) {
+              ChildResult& r, Progress& progress) {
   r.scenario = ChildScenario(parent, r.spec);
   const Scenario& s = r.scenario;
   PreparedRun run = PrepareRun(s);
@@ -138,17 +159,13 @@ void RunChild(const Scenario& parent, const BatchOptions& opt, ResultTree& out, 
   const std::string prefix = r.spec.label.empty() ? "" : r.spec.label + "/";
   const bool sweep_child = !parent.sweep.is_null();
   try {
-    RunOutput o = ExecuteRun(run);
-    r.metrics = ComputeMetrics(run, o.record);
-    std::map<std::string, std::string> files;
-    RunPostRunHooks(opt.post_run,
-                    MakeRunView(run, index, r.spec.label, !sweep_child, o.record, r.metrics),
-                    r.metrics, r.study, files);
+    const bool series = sweep_child ? opt.sweep_series : opt.series;
+    AnalyzedRun a = ExecuteAndAnalyze(run, opt.post_run, index, r.spec.label, !sweep_child, series);
+    r.metrics = std::move(a.metrics);
+    r.study = std::move(a.study);
     if (!sweep_child)
-      for (auto& [name, content] : files) out.Add(prefix + name, std::move(content));
-    if (!sweep_child || opt.sweep_series)
-      out.AddTimeseries(prefix + "timeseries.csv",
-                        std::make_shared<const Record>(std::move(o.record)), s.log_every);
+      for (auto& [name, content] : a.files) out.Add(prefix + name, std::move(content));
+    if (series) out.AddTimeseries(prefix + "timeseries.csv", std::move(a.record), s.log_every);
   } catch (const RunFailed& e) {
     r.failure = e.what();
     r.metrics = nullptr;
@@ -165,12 +182,8 @@ void RunChild(const Scenario& parent, const BatchOptions& opt, ResultTree& out, 
     else
       out.Add(prefix + "metrics.json", r.metrics.dump(2) + "\n");
   }
-  if (!opt.quiet && !prefix.empty()) {  // progress of a batch; a single run reports at the end
-    static std::mutex print_mutex;
-    std::lock_guard<std::mutex> lock(print_mutex);
-    std::fprintf(stderr, "armbench: %s %s\n", s.name.c_str(),
-                 r.failure.empty() ? "done" : "FAILED");
-  }
+  if (!r.failure.empty()) progress.Note("armbench: " + s.name + " FAILED");
+  progress.Done();
 }
 
 }  // namespace
@@ -182,28 +195,12 @@ BatchResult RunBatch(const Scenario& s, const BatchOptions& opt, ResultTree& out
   result.children.resize(specs.size());
   for (size_t i = 0; i < specs.size(); ++i) result.children[i].spec = specs[i];
 
-  std::atomic<size_t> next{0};
-  std::vector<std::exception_ptr> errors(specs.size());
-  auto worker = [&] {
-    for (size_t i; (i = next.fetch_add(1)) < specs.size();) {
-      try {
-        RunChild(s, opt, out, i, result.children[i]);
-      } catch (...) {
-        errors[i] = std::current_exception();
-      }
-    }
-  };
-  const int jobs = std::max(1, std::min<int>(opt.jobs, static_cast<int>(specs.size())));
-  if (jobs == 1) {
-    worker();
-  } else {
-    std::vector<std::thread> pool;
-    for (int j = 0; j < jobs; ++j) pool.emplace_back(worker);
-    for (auto& t : pool) t.join();
-  }
-  for (auto& e : errors)
-    if (e)
-      std::rethrow_exception(e);  // the first failing child, by index: thread-count independent
+  // A single run reports at the end; a batch shows its progress.
+  Progress progress(s.name, specs.size(), !opt.quiet && !specs[0].label.empty());
+  // Dynamic work split (parallel_for.h); a child's failure to load is rethrown by index.
+  ParallelFor(specs.size(), opt.jobs,
+              [&](size_t i) { RunChild(s, opt, out, i, result.children[i], progress); });
+  progress.Finish();
 
   for (const auto& c : result.children) result.any_failed |= !c.failure.empty();
   if (specs.size() == 1 && specs[0].label.empty()) {

@@ -46,8 +46,12 @@ struct ChildResult {
 struct BatchOptions {
   int jobs = 1;
   bool quiet = false;
-  // Write timeseries.csv of sweep children (single runs and variants always write theirs).
+  // Write timeseries.csv of sweep children (single runs and variants write theirs unless
+  // `series` is false).
   bool sweep_series = false;
+  // false (--no-series): no timeseries.csv for single runs and variants either; their metrics
+  // stream and figures that need the series (Fig. 3/4 data) are not written.
+  bool series = true;
   // Called in order after each run, with its record still in memory (a study's analysis, a
   // clip's frames); not called for a run that failed.
   std::vector<PostRunHook> post_run;
@@ -68,10 +72,25 @@ BatchResult RunBatch(const Scenario& s, const BatchOptions& options, ResultTree&
 // The view of a finished run handed to post-run hooks (runner/run_view.h).
 RunView MakeRunView(const PreparedRun& run, size_t index, const std::string& label,
                     bool keeps_files, const Record& record, const nlohmann::json& metrics);
-// Calls each hook in order and merges what it adds into metrics, study and files.
+// Calls each hook in order and merges what it adds into metrics, study and files; hook i sees
+// streams[i] (when given) as RunView::stream.
 void RunPostRunHooks(const std::vector<PostRunHook>& hooks, const RunView& view,
                      nlohmann::json& metrics, nlohmann::json& study,
-                     std::map<std::string, std::string>& files);
+                     std::map<std::string, std::string>& files,
+                     const std::vector<std::unique_ptr<RowAccumulator>>& streams = {});
+
+// One run of a batch, analysed: the generic metrics and each hook's stream fed while it steps,
+// then the hooks. The record is kept only when `write_series` or a hook needs it; `record` is
+// non-null only with write_series.
+struct AnalyzedRun {
+  nlohmann::json metrics;
+  nlohmann::json study;
+  std::map<std::string, std::string> files;
+  std::shared_ptr<const Record> record;
+};
+// Throws RunFailed.
+AnalyzedRun ExecuteAndAnalyze(PreparedRun& run, const std::vector<PostRunHook>& hooks, size_t index,
+                              const std::string& label, bool keeps_files, bool write_series);
 
 // Adds `addition` into `target`: objects merge key by key (recursively), anything else
 // replaces (null included, unlike a JSON merge patch).

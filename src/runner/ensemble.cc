@@ -4,8 +4,8 @@
 #include <random>
 
 #include "core/error.h"
-#include "runner/metrics.h"
 #include "runner/parallel_for.h"
+#include "runner/progress.h"
 
 namespace armbench {
 using nlohmann::json;
@@ -75,22 +75,22 @@ EnsembleResult RunEnsembleBatch(const Scenario& s, const BatchOptions& opt, Resu
     runs[i].failures.assign(reps.size(), "");
   }
   const size_t R = reps.size();
+  Progress progress(s.name, runs.size() * R, !opt.quiet);
   ParallelFor(runs.size() * R, opt.jobs, [&](size_t task) {
     EnsembleRun& er = runs[task / R];
     const size_t k = task % R;
     PreparedRun run = PrepareRun(ReplicateScenario(er.scenario, reps[k]));
     if (k == 0) er.layout = run.layout;
-    try {
-      RunOutput o = ExecuteRun(run);
-      json m = ComputeMetrics(run, o.record);
-      std::map<std::string, std::string> files;  // replicates write no files
-      RunPostRunHooks(opt.post_run, MakeRunView(run, task / R, er.spec.label, false, o.record, m),
-                      m, er.study[k], files);
-      er.metrics[k] = std::move(m);
+    try {  // replicates write no files and no series: the record is kept only for a hook
+      AnalyzedRun a = ExecuteAndAnalyze(run, opt.post_run, task / R, er.spec.label, false, false);
+      er.metrics[k] = std::move(a.metrics);
+      er.study[k] = std::move(a.study);
     } catch (const RunFailed& e) {
       er.failures[k] = e.what();
     }
-  });  // each replicate's record is freed when its task ends
+    progress.Done();
+  });
+  progress.Finish();
 
   for (auto& er : runs) {
     ChildResult c;

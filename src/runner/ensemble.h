@@ -5,9 +5,10 @@
 // observer rides on the same replicate, so observer comparisons are paired; with variants
 // (controllers) every variant runs on every draw.
 //
-// Replicates keep only their metrics: the record is dropped as soon as its metrics are
-// computed (memory does not grow with the replicate count), no time series is written, and
-// results are collected by index so they do not depend on --jobs.
+// Replicates keep only their metrics and the hooks' study json: their figures are accumulated
+// while they step (no record is kept unless a hook reads it, runner/run_view.h), so memory
+// grows neither with a replicate's duration nor with the replicate count; no time series is
+// written, and results are collected by index so they do not depend on --jobs.
 #pragma once
 
 #include <Eigen/Core>

@@ -4,164 +4,205 @@
 #include <cmath>
 
 namespace armbench {
-namespace {
 
 using nlohmann::json;
 
+namespace {
+
 std::vector<double> Vec(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
 
-// max |x| and RMS of column block [col, col+n) of row k minus [ref, ref+n) of row k - lag, over
-// rows [from, rows), leaving out the rows where `skip` (when given) is set.
-void ErrorStats(const Record& r, int col, int ref, long from, Eigen::VectorXd& max_abs,
-                Eigen::VectorXd& rms, int lag = 0, const std::vector<char>* skip = nullptr) {
-  const int n = r.layout.n;
-  max_abs.setZero(n);
-  rms.setZero(n);
-  long count = 0;
-  for (long k = std::max<long>(from, lag); k < r.rows; ++k) {
-    if (skip && (*skip)[k]) continue;
-    ++count;
-    for (int j = 0; j < n; ++j) {
-      const double e = r.At(k, col + j) - r.At(k - lag, ref + j);
-      max_abs[j] = std::max(max_abs[j], std::fabs(e));
-      rms[j] += e * e;
-    }
-  }
-  if (count > 0) rms = (rms / static_cast<double>(count)).cwiseSqrt();
-}
-
-// metrics.exclude_after_torque_steps: the rows within `window` seconds after a friction torque
-// step, i.e. after a sign change of any joint's reference velocity (PD+ feedforward switches
-// its Coulomb term with sgn of the reference velocity, issue 8), taken as the sign of the
-// reference's step-to-step difference. Empty when window is 0 (off).
-std::vector<char> RowsAfterTorqueSteps(const Record& r, double window, double timestep) {
-  if (!(window > 0)) return {};
-  std::vector<char> skip(r.rows, 0);
-  const long width = std::max<long>(1, std::lround(window / timestep));
-  for (int j = 0; j < r.layout.n; ++j) {
-    int last_sign = 0;
-    for (long k = 1; k < r.rows; ++k) {
-      const double d = r.At(k, r.layout.ref + j) - r.At(k - 1, r.layout.ref + j);
-      const int sign = (d > 0) - (d < 0);
-      if (sign == 0) continue;
-      if (last_sign != 0 && sign != last_sign)
-        for (long m = k; m < std::min(r.rows, k + width); ++m) skip[m] = 1;
-      last_sign = sign;
-    }
-  }
-  return skip;
+Eigen::VectorXd Rms(const Eigen::VectorXd& sum_sq, long count) {
+  if (count == 0) return sum_sq;  // zero: no row in the window
+  return (sum_sq / static_cast<double>(count)).cwiseSqrt();
 }
 
 // First time after which |e| stays <= band for the rest of the run; null when it never does.
-json SettlingTime(const Record& r, int col, double band) {
-  long last_out = -1;
-  for (long k = 0; k < r.rows; ++k)
-    if (std::fabs(r.At(k, col)) > band) last_out = k;
-  if (last_out == r.rows - 1) return nullptr;
-  return last_out < 0 ? r.At(0, r.layout.t) : r.At(last_out + 1, r.layout.t);
+json SettlingTime(long last_out, double t_in, long rows) {
+  return last_out == rows - 1 ? json(nullptr) : json(t_in);
 }
 
-json SetpointMetrics(const PreparedRun& run, const Record& r) {
-  const int n = r.layout.n;
-  const double dt = run.scenario.timestep;
+}  // namespace
+
+MetricsAccumulator::MetricsAccumulator(const PreparedRun& run)
+    : run_(run),
+      L_(run.record_layout),
+      n_(run.record_layout.n),
+      from_(std::min<long>(run.steps,
+                           std::lround(run.scenario.metrics_from / run.scenario.timestep))),
+      lag_(run.scenario.torque_lag),
+      // metrics.exclude_after_torque_steps: the rows within `window` seconds after a friction
+      // torque step, i.e. after a sign change of any joint's reference velocity (PD+
+      // feedforward switches its Coulomb term with sgn of the reference velocity, issue 8),
+      // taken as the sign of the reference's step-to-step difference.
+      exclude_width_(run.scenario.exclude_after_torque_steps > 0
+                         ? std::max<long>(1, std::lround(run.scenario.exclude_after_torque_steps /
+                                                         run.scenario.timestep))
+                         : 0),
+      setpoint_(run.reference->IsSetpoint()) {
+  auto sums = [&] {
+    ErrorSums s;
+    s.max_abs.setZero(n_);
+    s.sum_sq.setZero(n_);
+    return s;
+  };
+  tracking_ = sums();
+  tau_error_.assign(L_.observer_ids.size(), sums());
+  qd_error_.assign(L_.observer_ids.size(), sums());
+  lag_ring_.setZero(static_cast<long>(lag_ + 1) * n_);
+  prev_ref_.setZero(n_);
+  last_ref_sign_.assign(n_, 0);
+  peak_.setZero(n_);
+  peak_cmd_.setZero(n_);
+  above_.setZero(n_);
+  e0_.setZero(n_);
+  sign0_.setZero(n_);
+  settle_band_.setZero(n_);
+  overshoot_.setZero(n_);
+  iae_.setZero(n_);
+  final_error_.setZero(n_);
+  last_out_settle_.assign(n_, -1);
+  last_out_precise_.assign(n_, -1);
+  t_in_settle_.assign(n_, 0.0);
+  t_in_precise_.assign(n_, 0.0);
+}
+
+void MetricsAccumulator::AddError(ErrorSums& s, const double* x, const double* ref) {
+  ++s.count;
+  for (int j = 0; j < n_; ++j) {
+    const double e = x[j] - ref[j];
+    s.max_abs[j] = std::max(s.max_abs[j], std::fabs(e));
+    s.sum_sq[j] += e * e;
+  }
+}
+
+void MetricsAccumulator::Add(long k, const double* row) {
+  rows_ = k + 1;
+  const Scenario& s = run_.scenario;
+  // The applied torque of row k, kept for scoring row k + lag.
+  double* tau_k = lag_ring_.data() + (k % (lag_ + 1)) * n_;
+  for (int j = 0; j < n_; ++j) tau_k[j] = row[L_.tau + j];
+  if (exclude_width_ > 0 && k >= 1) {
+    for (int j = 0; j < n_; ++j) {
+      const double d = row[L_.ref + j] - prev_ref_[j];
+      const int sign = (d > 0) - (d < 0);
+      if (sign == 0) continue;
+      if (last_ref_sign_[j] != 0 && sign != last_ref_sign_[j])
+        skip_until_ = std::max(skip_until_, k + exclude_width_);
+      last_ref_sign_[j] = sign;
+    }
+  }
+  for (int j = 0; j < n_; ++j) prev_ref_[j] = row[L_.ref + j];
+
+  if (k >= from_) {
+    AddError(tracking_, row + L_.q, row + L_.ref);
+    const bool excluded = k < skip_until_;
+    const bool scored = k >= lag_ && !excluded;
+    const double* tau_lagged = lag_ring_.data() + (scored ? (k - lag_) % (lag_ + 1) : 0) * n_;
+    for (size_t i = 0; i < L_.observer_ids.size(); ++i) {
+      // tau_hat of row k has consumed q(t_k); the last torque that q(t_k) can reveal is the
+      // one applied over [t_{k-1}, t_k], i.e. tau of row k - 1 (kObserverTorqueLag, the
+      // default of metrics.torque_lag).
+      if (scored) AddError(tau_error_[i], row + L_.tau_hat[i], tau_lagged);
+      AddError(qd_error_[i], row + L_.qd_hat[i], row + L_.qd);
+    }
+  }
+  for (int j = 0; j < n_; ++j) {
+    const double tau = std::fabs(row[L_.tau + j]), cmd = std::fabs(row[L_.tau_cmd + j]);
+    peak_[j] = std::max(peak_[j], tau);
+    peak_cmd_[j] = std::max(peak_cmd_[j], cmd);
+    if (cmd > run_.layout.tau_max[j]) above_[j] += 1;
+  }
+  if (!setpoint_) return;
+  const double dt = s.timestep;
+  for (int j = 0; j < n_; ++j) {
+    const double e = row[L_.e + j];
+    if (k == 0) {
+      e0_[j] = e;
+      sign0_[j] = e > 0 ? 1.0 : (e < 0 ? -1.0 : 0.0);
+      settle_band_[j] = s.settle_tolerance * std::fabs(e);
+    }
+    // Settling: the time of the row after the last one outside the band.
+    if (std::fabs(e) > settle_band_[j])
+      last_out_settle_[j] = k;
+    else if (last_out_settle_[j] == k - 1)
+      t_in_settle_[j] = row[L_.t];
+    if (std::fabs(e) > s.precision_band)
+      last_out_precise_[j] = k;
+    else if (last_out_precise_[j] == k - 1)
+      t_in_precise_[j] = row[L_.t];
+    overshoot_[j] = std::max(overshoot_[j], -sign0_[j] * e);  // error past zero, against its start
+    iae_[j] += std::fabs(e) * dt;
+    final_error_[j] = e;
+  }
+}
+
+json MetricsAccumulator::Finish() const {
+  const Scenario& s = run_.scenario;
   json m;
-  json settle = json::array(), precise = json::array();
-  Eigen::VectorXd overshoot = Eigen::VectorXd::Zero(n), overshoot_pct = Eigen::VectorXd::Zero(n),
-                  iae = Eigen::VectorXd::Zero(n), final_err(n), e0(n);
+  m["name"] = s.metrics_name.empty() ? s.name : s.metrics_name;
+  m["steps"] = rows_;
+  m["metrics_from"] = s.metrics_from;
+  if (s.torque_lag != kObserverTorqueLag) m["torque_lag"] = s.torque_lag;  // only when not default
+  if (s.exclude_after_torque_steps > 0)
+    m["exclude_after_torque_steps"] = s.exclude_after_torque_steps;
+  m["tracking"] = {{"max_abs_error", Vec(tracking_.max_abs)},
+                   {"rms_error", Vec(Rms(tracking_.sum_sq, tracking_.count))}};
+  json limit = json::array(), exceeded = json::array();
+  for (int j = 0; j < n_; ++j) {
+    limit.push_back(std::isfinite(run_.layout.tau_max[j]) ? json(run_.layout.tau_max[j])
+                                                          : json(nullptr));
+    exceeded.push_back(above_[j] > 0);
+  }
+  m["torque"] = {{"peak_abs", Vec(peak_)},
+                 {"peak_abs_cmd", Vec(peak_cmd_)},
+                 {"tau_max", limit},
+                 {"limit_mode", s.torque_limit},
+                 {"cmd_exceeded_limit", exceeded},
+                 {"fraction_cmd_above_limit", Vec(above_ / std::max<double>(1.0, rows_))}};
+  json obs = json::object();
+  for (size_t i = 0; i < L_.observer_ids.size(); ++i)
+    obs[L_.observer_ids[i]] = {
+        {"kind", s.observers[i].kind},
+        {"tau_error_max", Vec(tau_error_[i].max_abs)},
+        {"tau_error_rms", Vec(Rms(tau_error_[i].sum_sq, tau_error_[i].count))},
+        {"qd_error_max", Vec(qd_error_[i].max_abs)},
+        {"qd_error_rms", Vec(Rms(qd_error_[i].sum_sq, qd_error_[i].count))}};
+  m["observers"] = obs;
+  if (!setpoint_) return m;
+
+  json sp, settle = json::array(), precise = json::array();
+  Eigen::VectorXd overshoot_pct = Eigen::VectorXd::Zero(n_);
   double t_min = INFINITY, t_max = -INFINITY;
   bool all_settled = true;
-  for (int j = 0; j < n; ++j) {
-    e0[j] = r.At(0, r.layout.e + j);
-    json ts = SettlingTime(r, r.layout.e + j, run.scenario.settle_tolerance * std::fabs(e0[j]));
+  for (int j = 0; j < n_; ++j) {
+    json ts = SettlingTime(last_out_settle_[j], t_in_settle_[j], rows_);
     settle.push_back(ts);
-    precise.push_back(SettlingTime(r, r.layout.e + j, run.scenario.precision_band));
+    precise.push_back(SettlingTime(last_out_precise_[j], t_in_precise_[j], rows_));
     if (ts.is_null()) {
       all_settled = false;
     } else {
       t_min = std::min(t_min, ts.get<double>());
       t_max = std::max(t_max, ts.get<double>());
     }
-    const double sign0 = e0[j] > 0 ? 1.0 : (e0[j] < 0 ? -1.0 : 0.0);
-    for (long k = 0; k < r.rows; ++k) {
-      const double e = r.At(k, r.layout.e + j);
-      overshoot[j] = std::max(overshoot[j], -sign0 * e);  // error past zero, against its start
-      iae[j] += std::fabs(e) * dt;
-    }
-    if (e0[j] != 0) overshoot_pct[j] = 100.0 * overshoot[j] / std::fabs(e0[j]);
-    final_err[j] = r.At(r.rows - 1, r.layout.e + j);
+    if (e0_[j] != 0) overshoot_pct[j] = 100.0 * overshoot_[j] / std::fabs(e0_[j]);
   }
-  m["initial_error"] = Vec(e0);
-  m["settling_time"] = settle;
-  m["settling_spread"] = all_settled ? json(t_max - t_min) : json(nullptr);
-  m["settling_time_all"] = all_settled ? json(t_max) : json(nullptr);
-  m["precision_time"] = precise;
-  m["overshoot"] = Vec(overshoot);
-  m["overshoot_percent"] = Vec(overshoot_pct);
-  m["iae"] = Vec(iae);
-  m["final_error"] = Vec(final_err);
+  sp["initial_error"] = Vec(e0_);
+  sp["settling_time"] = settle;
+  sp["settling_spread"] = all_settled ? json(t_max - t_min) : json(nullptr);
+  sp["settling_time_all"] = all_settled ? json(t_max) : json(nullptr);
+  sp["precision_time"] = precise;
+  sp["overshoot"] = Vec(overshoot_);
+  sp["overshoot_percent"] = Vec(overshoot_pct);
+  sp["iae"] = Vec(iae_);
+  sp["final_error"] = Vec(final_error_);
+  m["setpoint"] = sp;
   return m;
 }
 
-}  // namespace
-
-json ComputeMetrics(const PreparedRun& run, const Record& r) {
-  const Scenario& s = run.scenario;
-  const int n = r.layout.n;
-  long from = std::min<long>(r.rows, std::lround(s.metrics_from / s.timestep));
-  json m;
-  m["name"] = s.metrics_name.empty() ? s.name : s.metrics_name;
-  m["steps"] = r.rows;
-  m["metrics_from"] = s.metrics_from;
-  if (s.torque_lag != kObserverTorqueLag) m["torque_lag"] = s.torque_lag;  // only when not default
-  if (s.exclude_after_torque_steps > 0)
-    m["exclude_after_torque_steps"] = s.exclude_after_torque_steps;
-  Eigen::VectorXd mx, rms;
-  ErrorStats(r, r.layout.q, r.layout.ref, from, mx, rms);
-  m["tracking"] = {{"max_abs_error", Vec(mx)}, {"rms_error", Vec(rms)}};
-
-  Eigen::VectorXd peak = Eigen::VectorXd::Zero(n), peak_cmd = Eigen::VectorXd::Zero(n),
-                  above = Eigen::VectorXd::Zero(n);
-  for (long k = 0; k < r.rows; ++k) {
-    for (int j = 0; j < n; ++j) {
-      const double tau = std::fabs(r.At(k, r.layout.tau + j)),
-                   cmd = std::fabs(r.At(k, r.layout.tau_cmd + j));
-      peak[j] = std::max(peak[j], tau);
-      peak_cmd[j] = std::max(peak_cmd[j], cmd);
-      if (cmd > run.layout.tau_max[j]) above[j] += 1;
-    }
-  }
-  json limit = json::array(), exceeded = json::array();
-  for (int j = 0; j < n; ++j) {
-    limit.push_back(std::isfinite(run.layout.tau_max[j]) ? json(run.layout.tau_max[j])
-                                                         : json(nullptr));
-    exceeded.push_back(above[j] > 0);
-  }
-  m["torque"] = {{"peak_abs", Vec(peak)},
-                 {"peak_abs_cmd", Vec(peak_cmd)},
-                 {"tau_max", limit},
-                 {"limit_mode", s.torque_limit},
-                 {"cmd_exceeded_limit", exceeded},
-                 {"fraction_cmd_above_limit", Vec(above / std::max<double>(1.0, r.rows))}};
-
-  json obs = json::object();
-  const std::vector<char> skip = RowsAfterTorqueSteps(r, s.exclude_after_torque_steps, s.timestep);
-  for (size_t i = 0; i < r.layout.observer_ids.size(); ++i) {
-    Eigen::VectorXd tmax, trms, vmax, vrms;
-    // tau_hat of row k has consumed q(t_k); the last torque that q(t_k) can reveal is the one
-    // applied over [t_{k-1}, t_k], i.e. tau of row k - 1 (kObserverTorqueLag, the default of
-    // metrics.torque_lag).
-    ErrorStats(r, r.layout.tau_hat[i], r.layout.tau, from, tmax, trms, s.torque_lag,
-               skip.empty() ? nullptr : &skip);
-    ErrorStats(r, r.layout.qd_hat[i], r.layout.qd, from, vmax, vrms);
-    obs[r.layout.observer_ids[i]] = {{"kind", s.observers[i].kind},
-                                     {"tau_error_max", Vec(tmax)},
-                                     {"tau_error_rms", Vec(trms)},
-                                     {"qd_error_max", Vec(vmax)},
-                                     {"qd_error_rms", Vec(vrms)}};
-  }
-  m["observers"] = obs;
-  if (run.reference->IsSetpoint()) m["setpoint"] = SetpointMetrics(run, r);
-  return m;
+json ComputeMetrics(const PreparedRun& run, const Record& record) {
+  MetricsAccumulator acc(run);
+  for (long k = 0; k < record.rows; ++k) acc.Add(k, record.Row(k));
+  return acc.Finish();
 }
 
 }  // namespace armbench

@@ -136,11 +136,12 @@ namespace {
 // Per-run state driven by the control trampoline. Everything is sized in the constructor.
 class RunContext final : public ControlHook {
  public:
-  RunContext(PreparedRun& run, mjData* d, Record& record)
+  RunContext(PreparedRun& run, mjData* d, Record& record, bool keep_record)
       : run_(run),
         s_(run.scenario),
         d_(d),
         record_(record),
+        keep_record_(keep_record),
         L_(record.layout),
         n_(run.layout.n),
         encoder_(s_.noise_std, s_.resolution, s_.seed) {
@@ -155,6 +156,7 @@ class RunContext final : public ControlHook {
     ext_applied_.setZero(n_);
     ext_.setZero(n_);
     for (int w = 0; w < mjNWARNING; ++w) warnings_[w] = d->warning[w].number;
+    if (!keep_record_) scratch_.assign(L_.cols, 0.0);
   }
 
   void Start() {
@@ -163,13 +165,18 @@ class RunContext final : public ControlHook {
     for (auto& o : run_.observers) o->Reset(q_meas_);
   }
 
-  void BeginStep(long k) { step_ = k; }
+  void BeginStep(long k) {
+    step_ = k;
+    row_ = keep_record_ ? record_.Row(k) : scratch_.data();
+  }
+  // The row of the current step (complete after EndStep).
+  const double* Row() const { return row_; }
 
   // Called by MuJoCo inside every mj_forward; ticks once per control period, counted in steps.
   void OnControl(const mjModel* m, mjData* d) override {
     if (step_ != last_seen_step_) {
       last_seen_step_ = step_;
-      double* row = record_.Row(step_);
+      double* row = row_;
       // Time of step k as k h (MuJoCo's d->time accumulates rounding over a long run).
       const double t = step_ * s_.timestep;
       row[L_.t] = t;
@@ -193,7 +200,7 @@ class RunContext final : public ControlHook {
       *why = FailedPlugin() + ": " + failure_;
       return false;
     }
-    double* row = record_.Row(step_);
+    double* row = row_;
     if (external_) RecordExternalTorque(row);  // before tau_applied_ moves on to this step
     for (int j = 0; j < n_; ++j) tau_applied_[j] = d_->qfrc_actuator[j];
     std::memcpy(row + L_.q_meas, q_meas_.data(), n_ * sizeof(double));
@@ -282,6 +289,9 @@ class RunContext final : public ControlHook {
   const Scenario& s_;
   mjData* d_;
   Record& record_;
+  const bool keep_record_;
+  std::vector<double> scratch_;  // the one row of a run that keeps no record
+  double* row_ = nullptr;        // the current step's row
   const RecordLayout& L_;
   const int n_;
   EncoderModel encoder_;
@@ -296,7 +306,7 @@ class RunContext final : public ControlHook {
 
 }  // namespace
 
-RunOutput ExecuteRun(PreparedRun& run, const BetweenSteps& between_steps) {
+RunOutput ExecuteRun(PreparedRun& run, const ExecuteOptions& options) {
   const Scenario& s = run.scenario;
   const mjModel* m = run.model.get();
   MjDataPtr data(mj_makeData(m));
@@ -310,10 +320,12 @@ RunOutput ExecuteRun(PreparedRun& run, const BetweenSteps& between_steps) {
   }
   RunOutput out;
   out.record.layout = run.record_layout;
-  out.record.rows = run.steps;
-  out.record.data.assign(static_cast<size_t>(run.steps) * run.record_layout.cols, 0.0);
+  if (options.keep_record) {
+    out.record.rows = run.steps;
+    out.record.data.assign(static_cast<size_t>(run.steps) * run.record_layout.cols, 0.0);
+  }
 
-  RunContext ctx(run, d, out.record);
+  RunContext ctx(run, d, out.record, options.keep_record);
   ActiveControlScope scope(&ctx);
   ctx.Start();
   std::string why;
@@ -325,9 +337,16 @@ RunOutput ExecuteRun(PreparedRun& run, const BetweenSteps& between_steps) {
       std::snprintf(t, sizeof(t), "%.3f", k * s.timestep);
       throw RunFailed(s.file + ": run failed at t = " + t + " s: " + why);
     }
-    if (between_steps) between_steps(m, d);
+    for (RowAccumulator* a : options.accumulators) a->Add(k, ctx.Row());
+    if (options.between_steps) options.between_steps(m, d);
   }
   return out;
+}
+
+RunOutput ExecuteRun(PreparedRun& run, const BetweenSteps& between_steps) {
+  ExecuteOptions options;
+  options.between_steps = between_steps;
+  return ExecuteRun(run, options);
 }
 
 }  // namespace armbench

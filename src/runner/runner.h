@@ -19,6 +19,7 @@
 #include "observers/observer.h"
 #include "references/reference.h"
 #include "runner/record.h"
+#include "runner/row_stream.h"
 #include "scenario/scenario.h"
 
 namespace armbench {
@@ -60,11 +61,22 @@ std::unique_ptr<NominalDynamics> BuildNominal(const NominalConfig& c, const Scen
 using BetweenSteps = std::function<void(const mjModel*, mjData*)>;
 
 struct RunOutput {
-  Record record;
+  Record record;  // every row; without keep_record only the layout (rows = 0)
+};
+
+struct ExecuteOptions {
+  // Keep the full-rate record (timeseries.csv, figures from the series, clips). Without it the
+  // run writes each row into one scratch row and its memory does not depend on its duration.
+  bool keep_record = true;
+  // Fed every completed row, in order, during the run (runner/row_stream.h).
+  std::vector<RowAccumulator*> accumulators;
+  BetweenSteps between_steps;
 };
 
 // Steps the run to the end. Throws RunFailed on NaN/Inf state or any MuJoCo warning, naming
 // the time and the cause. A PreparedRun is executed at most once.
+RunOutput ExecuteRun(PreparedRun& run, const ExecuteOptions& options);
+// The same, keeping the record.
 RunOutput ExecuteRun(PreparedRun& run, const BetweenSteps& between_steps = nullptr);
 
 }  // namespace armbench

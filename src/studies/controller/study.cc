@@ -69,17 +69,34 @@ void Accepts(const Scenario& s, const std::string& file) {
 
 // ---- per run ----------------------------------------------------------------------------
 
-// max_t |E_i(t)| of the synchronization error E = T e, eq. (11).
-json SyncErrorMax(const Record& r) {
-  const int n = r.layout.n;
-  const Eigen::MatrixXd T = SynchronizationMatrix(n);
-  Eigen::VectorXd e(n), E(n), emax = Eigen::VectorXd::Zero(n);
-  for (long k = 0; k < r.rows; ++k) {
-    for (int j = 0; j < n; ++j) e[j] = r.At(k, r.layout.e + j);
-    E.noalias() = T * e;
-    emax = emax.cwiseMax(E.cwiseAbs());
+// max_t |E_i(t)| of the synchronization error E = T e, eq. (11), accumulated row by row.
+class SyncErrorStream final : public RowAccumulator {
+ public:
+  explicit SyncErrorStream(const RecordLayout& L)
+      : col_(L.e),
+        T_(SynchronizationMatrix(L.n)),
+        e_(L.n),
+        E_(L.n),
+        emax_(Eigen::VectorXd::Zero(L.n)) {}
+  void Add(long, const double* row) override {
+    for (int j = 0; j < e_.size(); ++j) e_[j] = row[col_ + j];
+    E_.noalias() = T_ * e_;
+    emax_ = emax_.cwiseMax(E_.cwiseAbs());
   }
-  return Vec(emax);
+  json Max() const { return Vec(emax_); }
+
+ private:
+  const int col_;
+  const Eigen::MatrixXd T_;
+  Eigen::VectorXd e_, E_, emax_;
+};
+
+// From the stream made for the run, else from its kept record.
+json SyncErrorMax(const RunView& run) {
+  if (const auto* stream = dynamic_cast<const SyncErrorStream*>(run.stream)) return stream->Max();
+  SyncErrorStream replay(run.record.layout);
+  for (long k = 0; k < run.record.rows; ++k) replay.Add(k, run.record.Row(k));
+  return replay.Max();
 }
 
 // kappa_g of eq. (8) of each plant of the batch, computed once (n <= 3: a dense grid, exact at
@@ -106,16 +123,21 @@ class GravityBoundsOnce {
 
 PostRunHook Analysis(const Scenario&) {
   auto bounds = std::make_shared<GravityBoundsOnce>();
-  return [bounds](const RunView& run, RunAnalysis& out) {
+  PostRunHook hook([bounds](const RunView& run, RunAnalysis& out) {
     const int n = run.scenario.n;
-    if (run.setpoint && n >= 2)
-      out.metrics["setpoint"]["sync_error_max"] = SyncErrorMax(run.record);
+    if (run.setpoint && n >= 2) out.metrics["setpoint"]["sync_error_max"] = SyncErrorMax(run);
     const Eigen::VectorXd kappa = bounds->Get(run);
     out.study["kappa_g"] = kappa.size() == n ? Vec(kappa) : json(nullptr);
     std::optional<Eigen::VectorXd> bound;
     if (kappa.size() == n && n >= 2) bound = run.controller.TorqueBound(kappa);
     out.study["bound_eq22"] = bound ? Vec(*bound) : json(nullptr);
+  });
+  hook.needs_record = false;  // the synchronization error streams
+  hook.stream = [](const PreparedRun& run) -> std::unique_ptr<RowAccumulator> {
+    if (!run.reference->IsSetpoint() || run.scenario.n < 2) return nullptr;
+    return std::make_unique<SyncErrorStream>(run.record_layout);
   };
+  return hook;
 }
 
 // ---- the table ---------------------------------------------------------------------------

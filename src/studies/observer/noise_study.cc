@@ -118,7 +118,7 @@ void AcceptsSweep(const Scenario& s, const std::string& file) {
                          "; use report none, or controller_study for variants");
 }
 
-PostRunHook Table2Analysis(const Scenario&) { return &AnalyzeTable2Run; }
+PostRunHook Table2Analysis(const Scenario&) { return Table2Hook(); }
 
 void RegimeMap(const std::string& dir, const json& metrics, const figures::FigureOptions& o,
                figures::FigureSet& set) {

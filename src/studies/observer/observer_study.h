@@ -18,7 +18,11 @@ namespace armbench {
 // (Table 2 in the paper's layout with the paper's numbers, improvements, claims T1-T4) and,
 // when the run keeps files, the data behind Fig. 3 (fig3_error_histograms.csv) and Fig. 4
 // (fig4_velocity.csv).
+// Its Fig. 4 statistics come from run.stream when Table2Hook made it, else from run.record.
 void AnalyzeTable2Run(const RunView& run, RunAnalysis& out);
+// AnalyzeTable2Run as a post-run hook that streams (needs no record; Fig. 3/4 data are written
+// only when the run kept its record for its time series).
+PostRunHook Table2Hook();
 // Table 2 and the claims ledger as printed text, from metrics["table2"].
 std::string FormatObserverTable2(const nlohmann::json& table2);
 

@@ -24,7 +24,7 @@ void Accepts(const Scenario& s, const std::string& file) {
             std::string(!linear && !stsmo ? "neither" : (linear ? "no stsmo" : "no linear")));
 }
 
-PostRunHook Analysis(const Scenario&) { return &AnalyzeTable2Run; }
+PostRunHook Analysis(const Scenario&) { return Table2Hook(); }
 
 // One run: its Table 2; variants: one Table 2 per run; a sweep: the sweep's summary.
 std::string Report(const Scenario& parent, const std::vector<ChildResult>& runs, json& metrics,

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <memory>
 #include <sstream>
 
 #include "studies/claims.h"
@@ -36,26 +37,70 @@ std::string Join(const std::vector<double>& v, const char* fmt) {
   return s;
 }
 
-// RMS error against the true velocity, and roughness: the RMS of the sample-to-sample change
-// of that error (the estimate's own jitter, with the true motion taken out), over [from, rows).
-void VelocityStats(const Record& r, long from, int n, const std::function<double(long, int)>& est,
-                   std::vector<double>& rms, std::vector<double>& rough) {
-  rms.assign(n, 0.0);
-  rough.assign(n, 0.0);
-  long count = 0;
-  for (long k = std::max(from, 1L); k < r.rows; ++k, ++count) {
-    for (int j = 0; j < n; ++j) {
-      const double e = est(k, j) - r.At(k, r.layout.qd + j);
-      const double dv = e - (est(k - 1, j) - r.At(k - 1, r.layout.qd + j));
-      rms[j] += e * e;
-      rough[j] += dv * dv;
+// Fig. 4 statistics, accumulated row by row: RMS error against the true velocity, and
+// roughness, the RMS of the sample-to-sample change of that error (the estimate's own jitter,
+// with the true motion taken out), over [from, rows), of the STSMO's velocity estimate and of
+// the finite difference of the measured angle (0 at row 0).
+class Table2Stream final : public RowAccumulator {
+ public:
+  Table2Stream(const Scenario& s, const RecordLayout& L, int sliding, long rows)
+      : n_(L.n),
+        from_(std::max(1L, std::min<long>(rows, std::lround(s.metrics_from / s.timestep)))),
+        dt_(s.timestep),
+        q_meas_(L.q_meas),
+        qd_(L.qd),
+        qd_hat_(L.qd_hat[sliding]),
+        prev_q_meas_(n_, 0.0),
+        prev_e_(n_, 0.0),
+        prev_e_fd_(n_, 0.0),
+        rms_(n_, 0.0),
+        rough_(n_, 0.0),
+        fd_rms_(n_, 0.0),
+        fd_rough_(n_, 0.0) {}
+
+  void Add(long k, const double* row) override {
+    const bool scored = k >= from_;
+    count_ += scored;
+    for (int j = 0; j < n_; ++j) {
+      const double e = row[qd_hat_ + j] - row[qd_ + j];
+      const double fd = k == 0 ? 0.0 : (row[q_meas_ + j] - prev_q_meas_[j]) / dt_;
+      const double e_fd = fd - row[qd_ + j];
+      if (scored) {
+        const double dv = e - prev_e_[j], dv_fd = e_fd - prev_e_fd_[j];
+        rms_[j] += e * e;
+        rough_[j] += dv * dv;
+        fd_rms_[j] += e_fd * e_fd;
+        fd_rough_[j] += dv_fd * dv_fd;
+      }
+      prev_e_[j] = e;
+      prev_e_fd_[j] = e_fd;
+      prev_q_meas_[j] = row[q_meas_ + j];
     }
   }
-  for (int j = 0; j < n; ++j) {
-    rms[j] = std::sqrt(rms[j] / std::max(1L, count));
-    rough[j] = std::sqrt(rough[j] / std::max(1L, count));
+
+  // stsmo_rms_error, finite_difference_rms_error, stsmo_roughness, finite_difference_roughness.
+  void Finish(std::vector<double>& v_rms, std::vector<double>& fd_rms, std::vector<double>& v_rough,
+              std::vector<double>& fd_rough) const {
+    auto rms = [&](const std::vector<double>& sum) {
+      std::vector<double> out(n_);
+      for (int j = 0; j < n_; ++j) out[j] = std::sqrt(sum[j] / std::max(1L, count_));
+      return out;
+    };
+    v_rms = rms(rms_);
+    fd_rms = rms(fd_rms_);
+    v_rough = rms(rough_);
+    fd_rough = rms(fd_rough_);
   }
-}
+
+ private:
+  const int n_;
+  const long from_;
+  const double dt_;
+  const int q_meas_, qd_, qd_hat_;
+  std::vector<double> prev_q_meas_, prev_e_, prev_e_fd_;
+  std::vector<double> rms_, rough_, fd_rms_, fd_rough_;
+  long count_ = 0;
+};
 
 // The data behind Fig. 3 and Fig. 4, as files of the run's directory.
 void FigureData(const RunView& run, long from, int sliding,
@@ -164,18 +209,16 @@ void AnalyzeTable2Run(const RunView& run, RunAnalysis& out) {
                     {"improvement_percent_printed", FromArray(paper::kRmsImprovementPrinted, 6)},
                     {"improvement_percent_from_rows", Improvement(rl, rs)}}}};
   }
-  // Fig. 4 statistics.
+  // Fig. 4 statistics: streamed while the run stepped, or replayed from the kept record.
+  const Table2Stream* stream = dynamic_cast<const Table2Stream*>(run.stream);
+  std::unique_ptr<Table2Stream> replay;
+  if (!stream) {
+    replay = std::make_unique<Table2Stream>(s, r.layout, sl, r.rows);
+    for (long k = 0; k < r.rows; ++k) replay->Add(k, r.Row(k));
+    stream = replay.get();
+  }
   std::vector<double> v_rms, v_rough, fd_rms, fd_rough;
-  VelocityStats(
-      r, from, n, [&](long k, int j) { return r.At(k, r.layout.qd_hat[sl] + j); }, v_rms, v_rough);
-  const double dt = s.timestep;
-  VelocityStats(
-      r, from, n,
-      [&](long k, int j) {
-        return k == 0 ? 0.0
-                      : (r.At(k, r.layout.q_meas + j) - r.At(k - 1, r.layout.q_meas + j)) / dt;
-      },
-      fd_rms, fd_rough);
+  stream->Finish(v_rms, fd_rms, v_rough, fd_rough);
   t["velocity"] = {{"stsmo_rms_error", v_rms},
                    {"finite_difference_rms_error", fd_rms},
                    {"stsmo_roughness", v_rough},
@@ -227,7 +270,20 @@ void AnalyzeTable2Run(const RunView& run, RunAnalysis& out) {
   t["claims"] = claims;
   t["joints_holding"] = {{"T1", t1}, {"T2", t2}, {"T4", smoother}};
   out.metrics["table2"] = t;
-  if (run.keeps_files) FigureData(run, from, sl, out.files);
+  // Figs. 3 and 4 need the series: only a run that kept its record writes their data.
+  if (run.keeps_files && r.rows > 0) FigureData(run, from, sl, out.files);
+}
+
+PostRunHook Table2Hook() {
+  PostRunHook hook(&AnalyzeTable2Run);
+  hook.needs_record = false;  // Table 2 streams; Fig. 3/4 data come with a written series
+  hook.stream = [](const PreparedRun& run) -> std::unique_ptr<RowAccumulator> {
+    const int lin = FindPairObserver(run.scenario, run.scenario.pair_baseline),
+              sl = FindPairObserver(run.scenario, run.scenario.pair_proposed);
+    if (lin < 0 || sl < 0 || lin == sl) return nullptr;
+    return std::make_unique<Table2Stream>(run.scenario, run.record_layout, sl, run.steps);
+  };
+  return hook;
 }
 
 std::string FormatObserverTable2(const json& t) {

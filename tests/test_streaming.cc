@@ -1,0 +1,161 @@
+// Streaming metrics (issue 11): a run that keeps no record gives exactly the figures of the
+// same run scored from its kept record, and its memory does not grow with its duration.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <spawn.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+
+#include <string>
+#include <vector>
+
+#include "cli_support.h"
+#include "runner/batch.h"
+#include "runner/metrics.h"
+#include "scenario/scenario.h"
+#include "studies/observer/observer_study.h"
+#include "studies/study.h"
+
+extern char** environ;
+
+namespace armbench {
+namespace {
+
+using nlohmann::json;
+const std::string kRoot = ARMBENCH_SOURCE_DIR;
+
+Scenario Load(const std::string& name, const std::vector<std::string>& sets) {
+  return LoadScenario(kRoot + "/scenarios/" + name + ".json", sets);
+}
+
+// The run's metrics with every hook, streamed (no record) or from the kept record.
+json Analyze(const Scenario& s, const std::vector<PostRunHook>& hooks, bool series) {
+  PreparedRun run = PrepareRun(s);
+  AnalyzedRun a = ExecuteAndAnalyze(run, hooks, 0, "", false, series);
+  EXPECT_EQ(series, a.record != nullptr);
+  return a.metrics;
+}
+
+// The same hook reading the record instead of its stream.
+PostRunHook FromRecord(PostRunHook h) {
+  h.stream = nullptr;
+  h.needs_record = true;
+  return h;
+}
+
+TEST(Streaming, ObserverFiguresEqualTheRecordsExactly) {
+  // Every branch of the generic metrics: lag 2 (the ring), the torque-step exclusion window.
+  for (const std::vector<std::string>& sets :
+       {std::vector<std::string>{"duration=3"},
+        std::vector<std::string>{"duration=3", "metrics.torque_lag=2",
+                                 "metrics.exclude_after_torque_steps=0.05", "metrics.from=0.5"}}) {
+    const Scenario s = Load("er3_table2", sets);
+    const json streamed = Analyze(s, {Table2Hook()}, false);
+    const json replayed = Analyze(s, {FromRecord(Table2Hook())}, true);
+    ASSERT_TRUE(streamed.contains("table2"));
+    EXPECT_EQ(streamed.dump(), replayed.dump());  // every digit
+    // And the generic metrics of a kept record, scored after the run.
+    PreparedRun run = PrepareRun(s);
+    const RunOutput o = ExecuteRun(run);
+    json m = ComputeMetrics(run, o.record);
+    m.erase("table2");
+    json g = streamed;
+    g.erase("table2");
+    EXPECT_EQ(g.dump(), m.dump());
+  }
+}
+
+TEST(Streaming, SetpointAndSynchronizationFiguresEqualTheRecordsExactly) {
+  const Scenario parent = Load("arm3_sim1", {"duration=3"});
+  const Scenario s = ChildScenario(parent, ExpandChildren(parent)[0]);
+  const PostRunHook hook = FindStudy("controller_study")->analysis(parent);
+  const json streamed = Analyze(s, {hook}, false);
+  const json replayed = Analyze(s, {FromRecord(hook)}, true);
+  ASSERT_TRUE(streamed["setpoint"].contains("sync_error_max"));
+  ASSERT_TRUE(streamed["setpoint"].contains("settling_time"));
+  EXPECT_EQ(streamed.dump(), replayed.dump());
+}
+
+TEST(Streaming, OnlyAHookThatReadsTheRecordKeepsIt) {
+  const Scenario s = Load("er3_table2", {"duration=1"});
+  long rows_seen = -1;
+  PostRunHook reader([&](const RunView& run, RunAnalysis&) { rows_seen = run.record.rows; });
+  PreparedRun a = PrepareRun(s);
+  ExecuteAndAnalyze(a, {reader}, 0, "", false, false);
+  EXPECT_EQ(rows_seen, a.steps);  // a bare function reads the record: kept
+  PostRunHook streaming = reader;
+  streaming.needs_record = false;
+  PreparedRun b = PrepareRun(s);
+  ExecuteAndAnalyze(b, {streaming}, 0, "", false, false);
+  EXPECT_EQ(rows_seen, 0);
+}
+
+// Peak resident size [KiB] of `armbench <args>` in a child process.
+long PeakResidentKiB(const std::string& args) {
+  std::vector<std::string> words = {ARMBENCH_EXE};
+  std::string w;
+  for (char c : args + " ") {
+    if (c != ' ') {
+      w += c;
+    } else if (!w.empty()) {
+      words.push_back(w);
+      w.clear();
+    }
+  }
+  std::vector<char*> argv;
+  for (auto& x : words) argv.push_back(x.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+  pid_t pid;
+  EXPECT_EQ(posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ), 0);
+  posix_spawn_file_actions_destroy(&fa);
+  int status = 0;
+  rusage ru{};
+  EXPECT_EQ(wait4(pid, &status, 0, &ru), pid);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << args;
+  return ru.ru_maxrss;
+}
+
+TEST(Streaming, MemoryOfAMetricsOnlyRunDoesNotGrowWithItsDuration) {
+  testing::ScratchDir dir;
+  const std::string run = "run " + kRoot + "/scenarios/er3_table2.json --quiet --force --out ";
+  const long short_run = PeakResidentKiB(run + (dir / "a") + " --no-series --set duration=10");
+  const long long_run = PeakResidentKiB(run + (dir / "b") + " --no-series --set duration=60");
+  // The same long run keeping its record (a series, thinned on output): ~40 MB more.
+  const long with_series =
+      PeakResidentKiB(run + (dir / "c") + " --set duration=60 --set log.every=1000");
+  EXPECT_LT(long_run - short_run, 4 * 1024) << short_run << " KiB vs " << long_run << " KiB";
+  EXPECT_GT(with_series - long_run, 20 * 1024) << "the measurement cannot see a kept record";
+  EXPECT_FALSE(std::filesystem::exists(dir / "b/timeseries.csv"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "b/fig3_error_histograms.csv"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "b/metrics.json"));
+}
+
+TEST(Streaming, EnsembleMemoryDoesNotGrowWithItsReplicates) {
+  testing::ScratchDir dir;
+  const std::string run =
+      "run " + kRoot + "/scenarios/er3_table2.json --quiet --force --set duration=1 --out ";
+  const long few = PeakResidentKiB(run + (dir / "a") + " --seeds 8");
+  const long many = PeakResidentKiB(run + (dir / "b") + " --seeds 100");
+  // Each finished replicate keeps its metrics (~30 KB with its rows of ensemble.csv); a kept
+  // record would be ~700 KB per simulated second.
+  EXPECT_LT(many - few, 6 * 1024) << few << " KiB vs " << many << " KiB";
+}
+
+TEST(Progress, ALongBatchShowsProgressAndQuietDropsIt) {
+  testing::ScratchDir dir;
+  const std::string run = "run scenarios/er3_table2.json --seeds 4 --set duration=1 --force ";
+  const testing::CliResult loud = testing::RunArmbench(run + "--out " + (dir / "a"));
+  ASSERT_EQ(loud.exit_code, 0) << loud.err;
+  EXPECT_NE(loud.err.find("armbench: er3_table2: 2/4 runs (50%)"), std::string::npos) << loud.err;
+  EXPECT_NE(loud.err.find("ETA"), std::string::npos) << loud.err;
+  EXPECT_NE(loud.err.find("4/4 runs (100%)"), std::string::npos) << loud.err;
+  const testing::CliResult quiet = testing::RunArmbench(run + "--quiet --out " + (dir / "b"));
+  ASSERT_EQ(quiet.exit_code, 0) << quiet.err;
+  EXPECT_EQ(quiet.err, "");
+}
+
+}  // namespace
+}  // namespace armbench
