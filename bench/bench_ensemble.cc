@@ -3,13 +3,15 @@
 //   (b) a Monte Carlo of er3_table2 at 10 s each, metrics only: ARMBENCH_MC_RUNS runs (default
 //       100; 1000 is the figure, ~1 min per --jobs value on 2 cores),
 // each with --jobs 1 and --jobs 2, as `armbench run` does them (RunStudy, no files written).
-// Counters: per_run_s (wall / runs), runs_per_s, efficiency (jobs 2 only: T(jobs 1) /
+// Counters: per_run_s (wall / runs), cpu_per_run_s (process CPU, all threads / runs: nearly
+// load-independent), runs_per_s, efficiency (jobs 2 only: T(jobs 1) /
 // (2 T(jobs 2)), from the jobs-1 case of the same benchmark run), projected_1000_runs_s
 // (Monte Carlo) and load1, the 1-minute load average when the case ended: wall time counts
 // other processes' turns on the cores, so quote it with the figures.
 //   build/bench/bench_ensemble            (ARMBENCH_MC_RUNS=1000 for the full Monte Carlo)
 #include <benchmark/benchmark.h>
 #include <stdlib.h>
+#include <sys/resource.h>
 
 #include <chrono>
 #include <cstdlib>
@@ -31,6 +33,14 @@ int MonteCarloRuns() {
   return v && std::atoi(v) > 0 ? std::atoi(v) : 100;
 }
 
+// CPU seconds (user + system) of the whole process, every thread.
+double ProcessCpuSeconds() {
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  return ru.ru_utime.tv_sec + ru.ru_stime.tv_sec +
+         1e-6 * (ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+}
+
 // Wall seconds of one ensemble; the jobs-1 time by case name, for the efficiency.
 std::map<std::string, double>& JobsOneSeconds() {
   static std::map<std::string, double> t;
@@ -42,20 +52,23 @@ void Ensemble(benchmark::State& state, const std::string& name, int seeds, doubl
   const Scenario s = LoadScenario(
       kRoot + "/scenarios/er3_table2.json",
       {"ensemble.seeds=" + std::to_string(seeds), "duration=" + std::to_string(duration)});
-  double wall = 0;
+  double wall = 0, cpu = 0;
   for (auto _ : state) {
     BatchOptions opt;
     opt.jobs = jobs;
     opt.quiet = true;
     ResultTree files;  // in memory: the time is the runs', not the disk's
     const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = ProcessCpuSeconds();
     StudyResult r = RunStudy(s, opt, files);
     wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    cpu = ProcessCpuSeconds() - c0;
     state.SetIterationTime(wall);
     if (r.any_failed) state.SkipWithError("a replicate failed");
   }
   state.counters["runs"] = seeds;
   state.counters["per_run_s"] = wall / seeds;
+  state.counters["cpu_per_run_s"] = cpu / seeds;  // every thread: does not count waiting
   state.counters["runs_per_s"] = seeds / wall;
   if (jobs == 1) JobsOneSeconds()[name] = wall;
   if (jobs == 2 && JobsOneSeconds().count(name))
