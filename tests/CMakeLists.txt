@@ -33,3 +33,11 @@ foreach(src ${ARMBENCH_TEST_SOURCES})
   gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60
                        NO_PRETTY_VALUES PROPERTIES TIMEOUT ${timeout})
 endforeach()
+
+# tools/slurm/ on a real one-node Slurm cluster started on localhost (needs root, slurm-wlm and
+# munge; skipped with a message otherwise). RESOURCE_LOCK: one private cluster at a time.
+add_test(NAME slurm_job_array
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/test_slurm.sh $<TARGET_FILE:armbench>
+                 ${CMAKE_SOURCE_DIR})
+set_tests_properties(slurm_job_array PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180
+                     RESOURCE_LOCK slurm_cluster)

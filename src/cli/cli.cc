@@ -147,9 +147,17 @@ int RunCli(int argc, char** argv) {
       "robustness", "which observer verdicts survive every scoring choice the paper leaves open");
   AddRobustnessOptions(robustness, robustness_args);
 
+  MergeArgs merge_args;
+  merge_args.argv = run_args.argv;
+  merge_args.cwd = run_args.cwd;
+  CLI::App* merge = app.add_subcommand(
+      "merge", "combine shard directories (run --shard K/N) into the result one run writes");
+  AddMergeOptions(merge, merge_args);
+  merge->footer(HelpFooter("merge"));
+
   std::string help_topic;
   CLI::App* help = app.add_subcommand("help", "this help, or a command's: armbench help COMMAND");
-  help->add_option("command", help_topic, "run, compare, validate, list, check");
+  help->add_option("command", help_topic, "run, compare, merge, validate, list, check");
   help->footer(HelpFooter("help"));
   TidyHelp(&app);
 
@@ -174,6 +182,7 @@ int RunCli(int argc, char** argv) {
   try {
     if (*run) return CommandRun(run_args);
     if (*compare) return CommandCompare(cmp_args);
+    if (*merge) return CommandMerge(merge_args);
     if (*validate) return CommandValidate(validate_file, validate_sets);
     if (*list) return CommandList(list_schema);
     if (*help) {

@@ -7,19 +7,17 @@
 
 #include "cli/commands.h"
 #include "cli/invocation.h"
-#include "cli/portable_models.h"
+#include "cli/result_files.h"
 #include "cli/video_plan.h"
 #include "core/error.h"
 #include "core/temp_registry.h"
 #include "model/arm_model.h"
 #include "runner/batch.h"
-#include "runner/metric_units.h"
 #include "runner/output_dir.h"
 #include "runner/result_tree.h"
 #include "studies/plot_result.h"
 #include "studies/run_study.h"
 #include "studies/collision/collision_clip.h"
-#include "studies/collision/collision_units.h"
 #include "video/clip.h"
 #include "video/run_track.h"
 
@@ -51,6 +49,17 @@ void AddRunOptions(CLI::App* app, RunArgs& a, bool compare) {
                     "run N paired replicates (seeds first_seed..first_seed+N-1): an ensemble with "
                     "intervals (= --set ensemble.seeds=N)")
         ->check(CLI::Range(1, 100000));
+  if (!compare) {
+    app->add_option("--shard", a.shard,
+                    "run shard K of N of a sweep, variants or ensemble into --out (member i is in "
+                    "shard (i mod N)+1); combine the shards with armbench merge")
+        ->type_name("K/N")
+        ->check([](const std::string& v) {  // the form is checked at run (ParseShardSpec)
+          return v.empty() ? std::string("expected K/N, e.g. 2/8") : std::string();
+        });
+    app->add_flag("--resume", a.resume,
+                  "with --shard: keep the members --out already holds, run only the rest");
+  }
   app->add_flag("--sweep-series", a.sweep_series,
                 "also write timeseries.csv for every sweep combination");
   app->add_option("--video", a.video, "write an H.264 clip of the run(s): .mp4, .mkv or .mov");
@@ -154,12 +163,7 @@ ScenarioRun RunOne(Scenario scenario, const RunArgs& a, const VideoPlan& plan, O
   const bool single = sr.result.children.size() == 1 && sr.result.children[0].spec.label.empty();
   if (single && sr.result.any_failed)
     throw RunFailed(out.NameOutputs(sr.result.children[0].failure) + "; no results written");
-  sr.result.metrics["invocation"] = InvocationJson(a);  // how this result was made
-  sr.result.metrics["units"] = MetricUnits();
-  if (HasCollisionMetrics(sr.result.metrics)) AddCollisionUnits(sr.result.metrics["units"]);
-  files.Add("metrics.json", sr.result.metrics.dump(2) + "\n");
-  if (!sr.result.report.empty()) files.Add("report.txt", InvocationHeader(a) + sr.result.report);
-  MakeModelsPortable(files);
+  AddResultFiles(sr.result, InvocationJson(a), InvocationHeader(a), files);
   try {
     WriteResultTree(files, out);
   } catch (const WriteFailed& e) {
@@ -231,6 +235,7 @@ int RunOrFail(const RunArgs& a) {
   std::vector<std::string> sets = a.sets;
   if (a.seeds > 0) sets.push_back("ensemble.seeds=" + std::to_string(a.seeds));
   Scenario s = LoadScenario(a.scenarios.at(0), sets);
+  if (!a.shard.empty() || a.resume) return RunShard(a, std::move(s));
   const VideoPlan plan = PlanVideo(a, {&s});
   CheckCamera(plan, a, {s});
   std::string dir = a.out;

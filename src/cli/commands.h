@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "figures/figures.h"
+#include "scenario/scenario.h"
 
 namespace armbench {
 
@@ -49,6 +50,17 @@ struct RunArgs {
   FigureArgs figures;
   double from = std::numeric_limits<double>::quiet_NaN();  // clip trim [s]; NaN = whole run
   double to = std::numeric_limits<double>::quiet_NaN();
+  std::string shard;    // --shard K/N: run one slice of the members (cli/cmd_run_shard.cc)
+  bool resume = false;  // --resume: keep the members a shard directory already holds
+};
+
+struct MergeArgs {
+  std::string out;
+  std::vector<std::string> dirs;
+  bool force = false;
+  bool quiet = false;
+  std::vector<std::string> argv;  // as RunArgs: recorded in the merged metrics.json
+  std::string cwd;
 };
 
 struct CheckArgs {
@@ -58,6 +70,10 @@ struct CheckArgs {
 void AddRunOptions(CLI::App* app, RunArgs& args, bool compare);
 int CommandRun(const RunArgs& args);
 int CommandCompare(const RunArgs& args);
+// --shard: runs shard K/N of `s` into its shard directory (runner/shard.h).
+int RunShard(const RunArgs& args, Scenario s);
+void AddMergeOptions(CLI::App* app, MergeArgs& args);
+int CommandMerge(const MergeArgs& args);
 int CommandValidate(const std::string& file, const std::vector<std::string>& sets);
 int CommandList(bool schema);
 void AddCheckOptions(CLI::App* app, CheckArgs& args);

@@ -45,7 +45,8 @@ const char* kRunExamples =
     "  armbench run scenarios/arm3_sim1.json --set duration=3 --set controller.kp=[12,6,6]\n"
     "  armbench run scenarios/er3_noise_study.json --jobs 2 # a sweep on two threads\n"
     "  armbench run scenarios/er3_table2.json --video er3.mp4 --frame 5 er3.png\n"
-    "  armbench run results/runs/er3_table2/scenario.json   # rerun a result exactly\n";
+    "  armbench run results/runs/er3_table2/scenario.json   # rerun a result exactly\n"
+    "  armbench run scenarios/er3_noise_study.json --shard 2/4 --out /tmp/s2  # one slice\n";
 
 const char* kCompareExamples =
     "Examples:\n"
@@ -73,6 +74,20 @@ std::string HelpFooter(const std::string& command) {
                "Examples:\n  armbench list            # plugins and their parameters\n"
                "  armbench list --schema   # every scenario field\n\n") +
            Docs();
+  if (command == "merge")
+    return std::string(
+               "Combines the shard directories of one sweep, variants or ensemble (armbench run\n"
+               "SCENARIO --shard K/N --out DIR, K = 1..N) into the result directory a run on one\n"
+               "machine writes: the same files and bytes, except how it was made (metrics.json\n"
+               "invocation.merged_from, report.txt's merged: line). Shards of different sweeps,\n"
+               "a shard given twice or a missing member: one line, exit 2, nothing written.\n"
+               "Per-variant timeseries.csv and study files are not kept by shards.\n\n"
+               "Example:\n"
+               "  for k in 1 2 3 4; do armbench run scenarios/er3_noise_study.json --shard $k/4 "
+               "\\\n"
+               "    --out /tmp/shard$k; done\n"
+               "  armbench merge /tmp/noise /tmp/shard1 /tmp/shard2 /tmp/shard3 /tmp/shard4\n\n") +
+           kExitCodes + "\n" + Docs();
   if (command == "help") return "Example:\n  armbench help run\n";
   return std::string(
              "Examples:\n"
@@ -106,6 +121,8 @@ void TidyHelp(CLI::App* app) {
       {"--zoom", "T0 T1"},
       {"--plot-width", "PIXELS (300-8000)"},
       {"dirs", "DIR ..."},
+      {"out", "OUT_DIR"},
+      {"--shard", "K/N"},
       {"--clip", "FILE.mp4"},
       {"--index", "OUT_DIR"},
       {"result", "DIR"},

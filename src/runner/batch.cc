@@ -127,6 +127,39 @@ void RunPostRunHooks(const std::vector<PostRunHook>& hooks, const RunView& view,
   }
 }
 
+json BatchScenarioJson(const Scenario& s, const std::vector<Scenario>& children) {
+  json resolved = ResolvedScenarioJson(s);
+  if (!s.variants.is_null()) {
+    // Each variant's set as recorded: the patch from the resolved base to the resolved run
+    // (null removes a field the other controller kind does not have), so rerunning this
+    // scenario.json repeats every run exactly.
+    auto strip = [](json j) {
+      for (const char* k : {"name", "report", "provenance", "variants", "sweep"}) j.erase(k);
+      return j;
+    };
+    const json base = strip(resolved);
+    for (size_t i = 0; i < children.size(); ++i)
+      resolved["variants"][i]["set"] = MergePatch(base, strip(ResolvedScenarioJson(children[i])));
+  }
+  return resolved;
+}
+
+void AddChildFiles(const ChildResult& r, ResultTree& out) {
+  const std::string prefix = r.spec.label.empty() ? "" : r.spec.label + "/";
+  json resolved = ResolvedScenarioJson(r.scenario);
+  resolved.erase("variants");
+  resolved.erase("sweep");
+  out.Add(prefix + "scenario.json", resolved.dump(2) + "\n");
+  // A labelled child's files are complete here; a single run's metrics.json is written by the
+  // caller, after the study report has been added to it.
+  if (!prefix.empty()) {
+    if (!r.failure.empty())
+      out.Add(prefix + "FAILED.txt", r.failure + "\n");
+    else
+      out.Add(prefix + "metrics.json", r.metrics.dump(2) + "\n");
+  }
+}
+
 namespace {
 
 void RunChild(const Scenario& parent, const BatchOptions& opt, ResultTree& out, size_t index,
@@ -153,18 +186,8 @@ void RunChild(const Scenario& parent, const BatchOptions& opt, ResultTree& out, 
     r.failure = e.what();
     r.metrics = nullptr;
   }
-  json resolved = ResolvedScenarioJson(s);
-  resolved.erase("variants");
-  resolved.erase("sweep");
-  out.Add(prefix + "scenario.json", resolved.dump(2) + "\n");
-  // A labelled child's files are complete here; a single run's metrics.json is written by the
-  // caller, after the study report has been added to it.
-  if (!prefix.empty()) {
-    if (!r.failure.empty())
-      out.Add(prefix + "FAILED.txt", r.failure + "\n");
-    else
-      out.Add(prefix + "metrics.json", r.metrics.dump(2) + "\n");
-  }
+  AddChildFiles(r, out);
+  if (opt.member_done) opt.member_done({index, r.spec, -1, s, r.metrics, r.study, r.failure});
   if (!opt.quiet && !prefix.empty()) {  // progress of a batch; a single run reports at the end
     static std::mutex print_mutex;
     std::lock_guard<std::mutex> lock(print_mutex);
@@ -186,6 +209,7 @@ BatchResult RunBatch(const Scenario& s, const BatchOptions& opt, ResultTree& out
   std::vector<std::exception_ptr> errors(specs.size());
   auto worker = [&] {
     for (size_t i; (i = next.fetch_add(1)) < specs.size();) {
+      if (opt.run_member && !opt.run_member(i)) continue;
       try {
         RunChild(s, opt, out, i, result.children[i]);
       } catch (...) {
@@ -204,9 +228,16 @@ BatchResult RunBatch(const Scenario& s, const BatchOptions& opt, ResultTree& out
   for (auto& e : errors)
     if (e)
       std::rethrow_exception(e);  // the first failing child, by index: thread-count independent
+  // A shard: the merge collects the batch.
+  if (opt.run_member) return result;
+  return CollectBatch(s, std::move(result.children), out);
+}
 
+BatchResult CollectBatch(const Scenario& s, std::vector<ChildResult> children, ResultTree& out) {
+  BatchResult result;
+  result.children = std::move(children);
   for (const auto& c : result.children) result.any_failed |= !c.failure.empty();
-  if (specs.size() == 1 && specs[0].label.empty()) {
+  if (result.children.size() == 1 && result.children[0].spec.label.empty()) {
     result.metrics = result.children[0].metrics;
     if (result.metrics.is_null()) result.metrics = json{{"failed", result.children[0].failure}};
     return result;
@@ -216,20 +247,9 @@ BatchResult RunBatch(const Scenario& s, const BatchOptions& opt, ResultTree& out
     runs[c.spec.label] = c.failure.empty() ? c.metrics : json{{"failed", c.failure}};
   result.metrics["name"] = s.name;
   result.metrics["runs"] = runs;
-  json resolved = ResolvedScenarioJson(s);
-  if (!s.variants.is_null()) {
-    // Each variant's set as recorded: the patch from the resolved base to the resolved run
-    // (null removes a field the other controller kind does not have), so rerunning this
-    // scenario.json repeats every run exactly.
-    auto strip = [](json j) {
-      for (const char* k : {"name", "report", "provenance", "variants", "sweep"}) j.erase(k);
-      return j;
-    };
-    const json base = strip(resolved);
-    for (size_t i = 0; i < result.children.size(); ++i)
-      resolved["variants"][i]["set"] =
-          MergePatch(base, strip(ResolvedScenarioJson(result.children[i].scenario)));
-  }
+  std::vector<Scenario> child_scenarios;
+  for (const auto& c : result.children) child_scenarios.push_back(c.scenario);
+  const json resolved = BatchScenarioJson(s, child_scenarios);
   out.Add("scenario.json", resolved.dump(2) + "\n");
   return result;
 }

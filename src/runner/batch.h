@@ -5,6 +5,7 @@
 // thread count.
 #pragma once
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -43,6 +44,17 @@ struct ChildResult {
   std::string failure;     // RunFailed message, empty on success
 };
 
+// A member of a batch or ensemble that has just finished, as values (runner/shard.h keeps it).
+struct MemberDone {
+  size_t member;             // batch: the child's index; ensemble: child * replicates + replicate
+  const ChildSpec& spec;     // the child
+  int replicate;             // 0-based replicate of an ensemble, -1 in a batch
+  const Scenario& scenario;  // the member's resolved scenario (replicate applied)
+  const nlohmann::json& metrics;  // null when it failed
+  const nlohmann::json& study;
+  const std::string& failure;  // empty on success
+};
+
 struct BatchOptions {
   int jobs = 1;
   bool quiet = false;
@@ -51,6 +63,11 @@ struct BatchOptions {
   // Called in order after each run, with its record still in memory (a study's analysis, a
   // clip's frames); not called for a run that failed.
   std::vector<PostRunHook> post_run;
+  // Sharding (runner/shard.h): when set, only the members it accepts run and the batch returns
+  // their values without the batch-level files and summary (the merge makes those).
+  std::function<bool(size_t member)> run_member;
+  // Called on the worker thread as soon as a member has finished (after its post-run hooks).
+  std::function<void(const MemberDone&)> member_done;
 };
 
 struct BatchResult {
@@ -64,6 +81,15 @@ struct BatchResult {
 // Runs every child (not an ensemble: runner/ensemble.h) and adds its files to `out`. Throws
 // InputError.
 BatchResult RunBatch(const Scenario& s, const BatchOptions& options, ResultTree& out);
+
+// The batch-level values and files of finished children (what RunBatch does after running
+// them): metrics.json's {name, runs} (or the single run's metrics) and the top scenario.json.
+BatchResult CollectBatch(const Scenario& s, std::vector<ChildResult> children, ResultTree& out);
+// The top scenario.json of a batch: the resolved scenario, each variant's set recorded as the
+// patch from the resolved base to its resolved child (`children`, in ExpandChildren order).
+nlohmann::json BatchScenarioJson(const Scenario& s, const std::vector<Scenario>& children);
+// A child's own files: its scenario.json and, for a labelled child, metrics.json or FAILED.txt.
+void AddChildFiles(const ChildResult& r, ResultTree& out);
 
 // The view of a finished run handed to post-run hooks (runner/run_view.h).
 RunView MakeRunView(const PreparedRun& run, size_t index, const std::string& label,

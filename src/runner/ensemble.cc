@@ -76,6 +76,7 @@ EnsembleResult RunEnsembleBatch(const Scenario& s, const BatchOptions& opt, Resu
   }
   const size_t R = reps.size();
   ParallelFor(runs.size() * R, opt.jobs, [&](size_t task) {
+    if (opt.run_member && !opt.run_member(task)) return;
     EnsembleRun& er = runs[task / R];
     const size_t k = task % R;
     PreparedRun run = PrepareRun(ReplicateScenario(er.scenario, reps[k]));
@@ -90,9 +91,26 @@ EnsembleResult RunEnsembleBatch(const Scenario& s, const BatchOptions& opt, Resu
     } catch (const RunFailed& e) {
       er.failures[k] = e.what();
     }
+    if (opt.member_done)
+      opt.member_done({task, er.spec, static_cast<int>(k), run.scenario, er.metrics[k], er.study[k],
+                       er.failures[k]});
   });  // each replicate's record is freed when its task ends
 
-  for (auto& er : runs) {
+  if (opt.run_member) return result;  // a shard: the merge collects the ensemble
+  if (!opt.quiet)
+    std::fprintf(stderr, "armbench: %s: %zu run%s x %zu replicate%s done\n", s.name.c_str(),
+                 runs.size(), runs.size() == 1 ? "" : "s", R, R == 1 ? "" : "s");
+  return CollectEnsemble(s, std::move(result.runs), std::move(result.replicates), out);
+}
+
+EnsembleResult CollectEnsemble(const Scenario& s, std::vector<EnsembleRun> runs,
+                               std::vector<Replicate> replicates, ResultTree& out) {
+  EnsembleResult result;
+  result.runs = std::move(runs);
+  result.replicates = std::move(replicates);
+  const std::vector<Replicate>& reps = result.replicates;
+  const size_t R = reps.size();
+  for (auto& er : result.runs) {
     ChildResult c;
     c.spec = er.spec;
     for (size_t k = 0; k < R; ++k) {
@@ -110,9 +128,6 @@ EnsembleResult RunEnsembleBatch(const Scenario& s, const BatchOptions& opt, Resu
     c.layout = er.layout;
     result.children.push_back(std::move(c));
   }
-  if (!opt.quiet)
-    std::fprintf(stderr, "armbench: %s: %zu run%s x %zu replicate%s done\n", s.name.c_str(),
-                 runs.size(), runs.size() == 1 ? "" : "s", R, R == 1 ? "" : "s");
   json resolved = ResolvedScenarioJson(s);
   out.Add("scenario.json", resolved.dump(2) + "\n");
   return result;

@@ -56,5 +56,9 @@ struct EnsembleResult {
 // and adds the top scenario.json to `out`; the summaries over replicates are the caller's (a
 // study). Throws InputError.
 EnsembleResult RunEnsembleBatch(const Scenario& s, const BatchOptions& opt, ResultTree& out);
+// What RunEnsembleBatch does after the runs: each run's first failure (`children`) and the top
+// scenario.json.
+EnsembleResult CollectEnsemble(const Scenario& s, std::vector<EnsembleRun> runs,
+                               std::vector<Replicate> replicates, ResultTree& out);
 
 }  // namespace armbench

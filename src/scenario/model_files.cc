@@ -15,6 +15,10 @@ std::string Sha256OfFile(const std::string& path, const std::string& origin) {
   std::ifstream in(path, std::ios::binary);
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (!in && !in.eof()) throw InputError(origin + ": cannot read model '" + path + "'");
+  return Sha256Hex(bytes);
+}
+
+std::string Sha256Hex(const std::string& bytes) {
   unsigned char md[EVP_MAX_MD_SIZE];
   unsigned int len = 0;
   ARMBENCH_DEMAND(EVP_Digest(bytes.data(), bytes.size(), md, &len, EVP_sha256(), nullptr) == 1);

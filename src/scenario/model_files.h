@@ -14,6 +14,8 @@ namespace armbench {
 // Lowercase hex SHA-256 of the file's bytes. Throws InputError naming `origin` when the file
 // cannot be read.
 std::string Sha256OfFile(const std::string& path, const std::string& origin);
+// Lowercase hex SHA-256 of `bytes`.
+std::string Sha256Hex(const std::string& bytes);
 
 // A model field of a scenario document: its field path ("model", "controller.nominal.model",
 // "observers[2].nominal.model") and where it sits in the JSON.

@@ -7,26 +7,48 @@
 
 namespace armbench {
 
-StudyResult RunStudy(const Scenario& s, BatchOptions options, ResultTree& out) {
+namespace {
+
+const StudyInfo& StudyOf(const Scenario& s) {
   const StudyInfo* study = FindStudy(s.report);
   ARMBENCH_DEMAND(study);  // the schema checked the choice
-  if (study->analysis) options.post_run.insert(options.post_run.begin(), study->analysis(s));
-  StudyResult result;
+  return *study;
+}
+
+}  // namespace
+
+StudyResult RunStudy(const Scenario& s, BatchOptions options, ResultTree& out) {
+  const StudyInfo& study = StudyOf(s);
+  if (study.analysis) options.post_run.insert(options.post_run.begin(), study.analysis(s));
+  const bool shard = static_cast<bool>(options.run_member);
   if (s.ensemble) {  // seed / setpoint replicates
     EnsembleResult e = RunEnsembleBatch(s, options, out);
-    result.metrics = nlohmann::json::object();
-    result.metrics["name"] = s.name;
-    result.report = EnsembleReport(s, e, *study, result.metrics, out);
-    result.children = std::move(e.children);
-    result.any_failed = e.any_failed;
-    return result;
+    if (shard) return {};
+    return ReportEnsemble(s, std::move(e), out);
   }
   BatchResult b = RunBatch(s, options, out);
+  if (shard) return {};
+  return ReportBatch(s, std::move(b), out);
+}
+
+StudyResult ReportEnsemble(const Scenario& s, EnsembleResult e, ResultTree& out) {
+  StudyResult result;
+  result.metrics = nlohmann::json::object();
+  result.metrics["name"] = s.name;
+  result.report = EnsembleReport(s, e, StudyOf(s), result.metrics, out);
+  result.children = std::move(e.children);
+  result.any_failed = e.any_failed;
+  return result;
+}
+
+StudyResult ReportBatch(const Scenario& s, BatchResult b, ResultTree& out) {
+  const StudyInfo& study = StudyOf(s);
+  StudyResult result;
   result.metrics = std::move(b.metrics);
   const bool single = b.children.size() == 1 && b.children[0].spec.label.empty();
   // A single run that failed has no report (its metrics say "failed").
-  if (study->report && !(single && !b.children[0].failure.empty()))
-    result.report = study->report(s, b.children, result.metrics, out);
+  if (study.report && !(single && !b.children[0].failure.empty()))
+    result.report = study.report(s, b.children, result.metrics, out);
   result.children = std::move(b.children);
   result.any_failed = b.any_failed;
   return result;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "runner/batch.h"
+#include "runner/ensemble.h"
 #include "runner/result_tree.h"
 #include "scenario/scenario.h"
 
@@ -22,6 +23,13 @@ struct StudyResult {
 
 // `options.post_run` hooks run after the study's own analysis. Adds every file to `out`
 // (the result tree of the scenario). Throws InputError.
+// With options.run_member set (a shard) only those members run and nothing is reported: the
+// result holds no metrics and no report (the shard keeps members' values, runner/shard.h).
 StudyResult RunStudy(const Scenario& s, BatchOptions options, ResultTree& out);
+
+// The study's report over finished members, as RunStudy makes it after running them; `armbench
+// merge` calls these with the values of shards (runner/shard.h).
+StudyResult ReportBatch(const Scenario& s, BatchResult b, ResultTree& out);
+StudyResult ReportEnsemble(const Scenario& s, EnsembleResult e, ResultTree& out);
 
 }  // namespace armbench

@@ -1,0 +1,19 @@
+#include "cli/result_files.h"
+
+#include "cli/portable_models.h"
+#include "runner/metric_units.h"
+#include "studies/collision/collision_units.h"
+
+namespace armbench {
+
+void AddResultFiles(StudyResult& result, const nlohmann::json& invocation,
+                    const std::string& header, ResultTree& files) {
+  result.metrics["invocation"] = invocation;  // how this result was made
+  result.metrics["units"] = MetricUnits();
+  if (HasCollisionMetrics(result.metrics)) AddCollisionUnits(result.metrics["units"]);
+  files.Add("metrics.json", result.metrics.dump(2) + "\n");
+  if (!result.report.empty()) files.Add("report.txt", header + result.report);
+  MakeModelsPortable(files);
+}
+
+}  // namespace armbench

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Submits an armbench sweep as an N-task job array plus the dependent merge, and prints the two
+# job ids ("ARRAY_ID MERGE_ID"):
+#   tools/slurm/submit.sh N SCENARIO ROOT RESULT [armbench run options...]
+# Extra sbatch options (partition, time, cpus) go in $SBATCH_ARGS, e.g.
+#   SBATCH_ARGS="--partition=short --cpus-per-task=4 --time=1:00:00" tools/slurm/submit.sh ...
+# The merge runs only when every array task succeeded (afterok); a task with a failed member
+# exits 3, so the merge does not run: rerun the merge by hand to get the result with the
+# failure listed (armbench merge RESULT ROOT/shard-*).
+set -euo pipefail
+if [ $# -lt 4 ]; then
+  echo "usage: $0 N SCENARIO ROOT RESULT [armbench run options...]" >&2
+  exit 2
+fi
+n=$1
+scenario=$2
+root=$3
+result=$4
+shift 4
+here=$(cd "$(dirname "$0")" && pwd)
+read -r -a extra <<<"${SBATCH_ARGS:-}"
+mkdir -p "$root"
+array=$(sbatch --parsable "${extra[@]}" --array=1-"$n" --output="$root/shard-%a.log" \
+  "$here/shard_array.sh" "$scenario" "$root" "$@")
+array=${array%%;*}
+merge=$(sbatch --parsable "${extra[@]}" --dependency=afterok:"$array" --output="$root/merge.log" \
+  "$here/merge.sh" "$root" "$n" "$result")
+echo "$array ${merge%%;*}"
