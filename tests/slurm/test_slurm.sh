@@ -19,6 +19,7 @@ for b in munged mungekey slurmctld slurmd sbatch squeue scontrol sinfo python3; 
 done
 
 tmp=$(mktemp -d /tmp/armbench-slurm-XXXXXX)
+chmod 711 "$tmp"  # munged wants its socket's directory searchable
 pids=()
 cleanup() {
   local status=$?
@@ -61,7 +62,8 @@ mungekey --create --keyfile="$tmp/munge.key" --bits=1024 >/dev/null 2>&1 ||
   dd if=/dev/urandom of="$tmp/munge.key" bs=128 count=1 status=none
 chmod 600 "$tmp/munge.key"
 munged --foreground --force --socket="$tmp/munge.socket" --key-file="$tmp/munge.key" \
-  --pid-file="$tmp/munged.pid" --log-file="$tmp/munged.log" --seed-file="$tmp/munge.seed" &
+  --pid-file="$tmp/munged.pid" --log-file="$tmp/munged.log" --seed-file="$tmp/munge.seed" \
+  >"$tmp/munged.out" 2>&1 &
 pids+=($!)
 for _ in $(seq 50); do [ -S "$tmp/munge.socket" ] && break; sleep 0.1; done
 [ -S "$tmp/munge.socket" ] || fail "munged did not start"
