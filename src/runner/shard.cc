@@ -175,6 +175,10 @@ ShardWriter::ShardWriter(const std::string& dir, const Scenario& s, const ShardS
     if (ec) throw InputError(dir + ": cannot create the shard directory: " + ec.message());
   }
   fs::create_directories(fs::path(dir) / "members", ec);
+  // Temporaries of a process killed with SIGKILL (the registry could not remove them): one
+  // process writes a shard directory at a time, so none of them is in use.
+  for (const auto& e : fs::directory_iterator(fs::path(dir) / "members", ec))
+    if (e.path().filename().string().rfind(".m", 0) == 0) fs::remove(e.path(), ec);
   WriteAtomically(dir, "shard.json", manifest.dump(2) + "\n");
 }
 
