@@ -113,6 +113,13 @@ RunView MakeRunView(const PreparedRun& run, size_t index, const std::string& lab
                  run.disturbances};
 }
 
+size_t CountMembers(size_t total, const BatchOptions& opt) {
+  if (!opt.run_member) return total;
+  size_t n = 0;
+  for (size_t i = 0; i < total; ++i) n += opt.run_member(i) ? 1 : 0;
+  return n;
+}
+
 void RunPostRunHooks(const std::vector<PostRunHook>& hooks, const RunView& view, json& metrics,
                      json& study, std::map<std::string, std::string>& files,
                      const std::vector<std::unique_ptr<RowAccumulator>>& streams) {
@@ -148,6 +155,39 @@ AnalyzedRun ExecuteAndAnalyze(PreparedRun& run, const std::vector<PostRunHook>& 
   return a;
 }
 
+json BatchScenarioJson(const Scenario& s, const std::vector<Scenario>& children) {
+  json resolved = ResolvedScenarioJson(s);
+  if (!s.variants.is_null()) {
+    // Each variant's set as recorded: the patch from the resolved base to the resolved run
+    // (null removes a field the other controller kind does not have), so rerunning this
+    // scenario.json repeats every run exactly.
+    auto strip = [](json j) {
+      for (const char* k : {"name", "report", "provenance", "variants", "sweep"}) j.erase(k);
+      return j;
+    };
+    const json base = strip(resolved);
+    for (size_t i = 0; i < children.size(); ++i)
+      resolved["variants"][i]["set"] = MergePatch(base, strip(ResolvedScenarioJson(children[i])));
+  }
+  return resolved;
+}
+
+void AddChildFiles(const ChildResult& r, ResultTree& out) {
+  const std::string prefix = r.spec.label.empty() ? "" : r.spec.label + "/";
+  json resolved = ResolvedScenarioJson(r.scenario);
+  resolved.erase("variants");
+  resolved.erase("sweep");
+  out.Add(prefix + "scenario.json", resolved.dump(2) + "\n");
+  // A labelled child's files are complete here; a single run's metrics.json is written by the
+  // caller, after the study report has been added to it.
+  if (!prefix.empty()) {
+    if (!r.failure.empty())
+      out.Add(prefix + "FAILED.txt", r.failure + "\n");
+    else
+      out.Add(prefix + "metrics.json", r.metrics.dump(2) + "\n");
+  }
+}
+
 namespace {
 
 void RunChild(const Scenario& parent, const BatchOptions& opt, ResultTree& out, size_t index,
@@ -170,18 +210,8 @@ void RunChild(const Scenario& parent, const BatchOptions& opt, ResultTree& out, 
     r.failure = e.what();
     r.metrics = nullptr;
   }
-  json resolved = ResolvedScenarioJson(s);
-  resolved.erase("variants");
-  resolved.erase("sweep");
-  out.Add(prefix + "scenario.json", resolved.dump(2) + "\n");
-  // A labelled child's files are complete here; a single run's metrics.json is written by the
-  // caller, after the study report has been added to it.
-  if (!prefix.empty()) {
-    if (!r.failure.empty())
-      out.Add(prefix + "FAILED.txt", r.failure + "\n");
-    else
-      out.Add(prefix + "metrics.json", r.metrics.dump(2) + "\n");
-  }
+  AddChildFiles(r, out);
+  if (opt.member_done) opt.member_done({index, r.spec, -1, s, r.metrics, r.study, r.failure});
   if (!r.failure.empty()) progress.Note("armbench: " + s.name + " FAILED");
   progress.Done();
 }
@@ -196,14 +226,22 @@ BatchResult RunBatch(const Scenario& s, const BatchOptions& opt, ResultTree& out
   for (size_t i = 0; i < specs.size(); ++i) result.children[i].spec = specs[i];
 
   // A single run reports at the end; a batch shows its progress.
-  Progress progress(s.name, specs.size(), !opt.quiet && !specs[0].label.empty());
+  Progress progress(s.name, CountMembers(specs.size(), opt), !opt.quiet && !specs[0].label.empty());
   // Dynamic work split (parallel_for.h); a child's failure to load is rethrown by index.
-  ParallelFor(specs.size(), opt.jobs,
-              [&](size_t i) { RunChild(s, opt, out, i, result.children[i], progress); });
+  ParallelFor(specs.size(), opt.jobs, [&](size_t i) {
+    if (opt.run_member && !opt.run_member(i)) return;
+    RunChild(s, opt, out, i, result.children[i], progress);
+  });
   progress.Finish();
+  if (opt.run_member) return result;  // a shard: the merge collects the batch
+  return CollectBatch(s, std::move(result.children), out);
+}
 
+BatchResult CollectBatch(const Scenario& s, std::vector<ChildResult> children, ResultTree& out) {
+  BatchResult result;
+  result.children = std::move(children);
   for (const auto& c : result.children) result.any_failed |= !c.failure.empty();
-  if (specs.size() == 1 && specs[0].label.empty()) {
+  if (result.children.size() == 1 && result.children[0].spec.label.empty()) {
     result.metrics = result.children[0].metrics;
     if (result.metrics.is_null()) result.metrics = json{{"failed", result.children[0].failure}};
     return result;
@@ -213,20 +251,9 @@ BatchResult RunBatch(const Scenario& s, const BatchOptions& opt, ResultTree& out
     runs[c.spec.label] = c.failure.empty() ? c.metrics : json{{"failed", c.failure}};
   result.metrics["name"] = s.name;
   result.metrics["runs"] = runs;
-  json resolved = ResolvedScenarioJson(s);
-  if (!s.variants.is_null()) {
-    // Each variant's set as recorded: the patch from the resolved base to the resolved run
-    // (null removes a field the other controller kind does not have), so rerunning this
-    // scenario.json repeats every run exactly.
-    auto strip = [](json j) {
-      for (const char* k : {"name", "report", "provenance", "variants", "sweep"}) j.erase(k);
-      return j;
-    };
-    const json base = strip(resolved);
-    for (size_t i = 0; i < result.children.size(); ++i)
-      resolved["variants"][i]["set"] =
-          MergePatch(base, strip(ResolvedScenarioJson(result.children[i].scenario)));
-  }
+  std::vector<Scenario> child_scenarios;
+  for (const auto& c : result.children) child_scenarios.push_back(c.scenario);
+  const json resolved = BatchScenarioJson(s, child_scenarios);
   out.Add("scenario.json", resolved.dump(2) + "\n");
   return result;
 }
