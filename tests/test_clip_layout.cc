@@ -187,37 +187,47 @@ void Record(const std::string& name, double fps, Recorded* out) {
   }
 }
 
-// Over the clip, the arm's extent in each tile (its bounding box over every frame the tile
-// shows) is at least a third of the tile's height.
-void ExpectArmsFillTheirTiles(const std::vector<Track>& tracks) {
+// Whether the mask has an arm pixel on the border of the tile's scene: an arm the camera
+// clips (the 8 % framing margin keeps a framed arm off it).
+bool TouchesBorder(const std::vector<unsigned char>& mask, const mjrRect& scene) {
+  const auto at = [&](int x, int y) { return mask[static_cast<size_t>(y) * kW + x] != 0; };
+  for (int x = scene.left; x < scene.left + scene.width; ++x)
+    if (at(x, scene.bottom) || at(x, scene.bottom + scene.height - 1)) return true;
+  for (int y = scene.bottom; y < scene.bottom + scene.height; ++y)
+    if (at(scene.left, y) || at(scene.left + scene.width - 1, y)) return true;
+  return false;
+}
+
+// In every frame of the clip the arm is inside its tile's scene (never clipped), and in at
+// least `min_share` of the frames its bounding box covers at least a third of the tile's
+// height (the camera follows the arm; in the first swing it frames the whole swing).
+void ExpectArmsFillTheirTiles(const std::vector<Track>& tracks, double min_share) {
   ClipOptions o;
   FrameRenderer r(tracks, o, RenderQuality::kFast);
   const int n = static_cast<int>(tracks.size());
-  std::vector<int> lo(n, kH), hi(n, -1);
   std::vector<std::vector<int>> heights(n);
+  std::vector<int> clipped(n, 0);
   for (int k = 0; k < r.clip_frames(); ++k) {
     const std::vector<unsigned char> mask = r.ArmMask(k);
     for (int i = 0; i < n; ++i) {
-      const mjrRect& vp = r.viewport(i);
-      heights[i].push_back(ArmHeight(mask, vp));
-      for (int y = vp.bottom; y < vp.bottom + vp.height; ++y)
-        for (int x = vp.left; x < vp.left + vp.width; ++x)
-          if (mask[static_cast<size_t>(y) * kW + x]) {
-            lo[i] = std::min(lo[i], y);
-            hi[i] = std::max(hi[i], y);
-          }
+      heights[i].push_back(ArmHeight(mask, r.viewport(i)));
+      clipped[i] += TouchesBorder(mask, r.scene_rect(i));
     }
   }
   for (int i = 0; i < n; ++i) {
     const int tile = r.viewport(i).height;
-    EXPECT_GE(3 * (hi[i] - lo[i] + 1), tile)
-        << tracks[i].label << ": the arm spans " << hi[i] - lo[i] + 1 << " of " << tile << " px";
     std::vector<int> h = heights[i];
     std::sort(h.begin(), h.end());
-    std::printf("%s: arm over the clip %d of %d px (%.0f %%), median frame %d px (%.0f %%)\n",
-                tracks[i].label.c_str(), hi[i] - lo[i] + 1, tile,
-                100.0 * (hi[i] - lo[i] + 1) / tile, h[h.size() / 2],
-                100.0 * h[h.size() / 2] / tile);
+    const long filled = std::count_if(h.begin(), h.end(), [&](int v) { return 3 * v >= tile; });
+    const double share = static_cast<double>(filled) / h.size();
+    std::printf(
+        "%s: arm height / tile height: min %.0f %%, 10th percentile %.0f %%, median %.0f %%; "
+        ">= 1/3 in %.1f %% of %zu frames\n",
+        tracks[i].label.c_str(), 100.0 * h.front() / tile, 100.0 * h[h.size() / 10] / tile,
+        100.0 * h[h.size() / 2] / tile, 100 * share, h.size());
+    EXPECT_GE(share, min_share) << tracks[i].label;
+    EXPECT_GE(3 * h[h.size() / 2], tile) << tracks[i].label << ": median frame";
+    EXPECT_EQ(clipped[i], 0) << tracks[i].label << ": frames with the arm on the scene's border";
   }
 }
 
@@ -225,14 +235,14 @@ TEST(ClipLayoutRuns, FiveControllerTilesFrameTheirOwnArm) {
   Recorded r;
   Record("arm3_all.json", 10, &r);
   ASSERT_EQ(r.tracks.size(), 5u);
-  ExpectArmsFillTheirTiles(r.tracks);
+  ExpectArmsFillTheirTiles(r.tracks, 0.85);
 }
 
 TEST(ClipLayoutRuns, ObserverStudyArmFillsItsTile) {
   Recorded r;
   Record("er3_table2.json", 2, &r);
   ASSERT_EQ(r.tracks.size(), 1u);
-  ExpectArmsFillTheirTiles(r.tracks);
+  ExpectArmsFillTheirTiles(r.tracks, 0.85);
 }
 
 TEST_F(ClipLayout, BackgroundIsNotBlack) {

@@ -12,27 +12,31 @@
 namespace armbench::video {
 namespace {
 
-// At most this many frames per track are posed to find the arm's extent for the free camera
-// (a 12 s clip at 30 fps has 361: all of them).
-constexpr int kFramingSamples = 512;
-
-// Balls covering the arm in each of the frames [first, last] of the track (those the clip
-// shows) and in its ghost: the tile's own motion, which its camera frames.
-std::vector<std::vector<Sphere>> MotionPoses(const Track& track, int first, int last,
-                                             const mjModel* m, mjData* d) {
-  std::vector<std::vector<Sphere>> poses;
-  const int n = last - first + 1;
-  const int samples = std::min(n, kFramingSamples);
-  for (int s = 0; s < samples; ++s) {
-    const int i = samples == 1 ? 0 : static_cast<int>(std::lround(s * (n - 1.0) / (samples - 1)));
-    TrackView::Pose(m, d, track.frames[first + i].qpos.data());
-    AddArmSpheres(m, d, &poses.emplace_back());
+// The cameras of frames [first, last] of a track following its arm (FollowCameras: its own
+// motion and ghost, never another tile's), and for the frames outside that range (a --frame
+// beyond --from/--to) the camera of the nearest one inside: one camera per frame of the track.
+std::vector<mjvCamera> TrackCameras(const Track& track, int first, int last, const mjModel* m,
+                                    double aspect) {
+  MjDataPtr d(mj_makeData(m));
+  ARMBENCH_DEMAND(d != nullptr);
+  std::vector<std::vector<Sphere>> frames;
+  std::vector<double> times;
+  for (int i = first; i <= last; ++i) {
+    TrackView::Pose(m, d.get(), track.frames[i].qpos.data());
+    AddArmSpheres(m, d.get(), &frames.emplace_back());
+    times.push_back(track.frames[i].t);
   }
+  std::vector<Sphere> ghost;
   if (!track.ghost_qpos.empty()) {
-    TrackView::Pose(m, d, track.ghost_qpos.data());
-    AddArmSpheres(m, d, &poses.emplace_back());
+    TrackView::Pose(m, d.get(), track.ghost_qpos.data());
+    AddArmSpheres(m, d.get(), &ghost);
   }
-  return poses;
+  const std::vector<mjvCamera> inside =
+      FollowCameras(frames, times, ghost, m->vis.global.fovy, aspect);
+  std::vector<mjvCamera> cameras;
+  for (int i = 0; i < static_cast<int>(track.frames.size()); ++i)
+    cameras.push_back(inside[std::clamp(i, first, last) - first]);
+  return cameras;
 }
 
 }  // namespace
@@ -74,8 +78,9 @@ FrameRenderer::FrameRenderer(const std::vector<Track>& tracks, const ClipOptions
 
   viewports_ = TileViewports(static_cast<int>(tracks.size()), width_, height_);
 
-  // The free camera of each tile frames that tile's own motion (and ghost), so every arm fills
-  // its tile; a static arm is not shrunk by another tile's sweep.
+  // The free cameras of each tile follow that tile's own arm (and keep its ghost in view), so
+  // every arm fills its tile: a static arm is not shrunk by another tile's sweep, nor a settled
+  // arm by its own first swing.
   size_t largest_viewport = 0;
   for (size_t i = 0; i < tracks.size(); ++i) {
     const ModelRenderContext* context = contexts_[context_of_track_[i]].get();
@@ -93,11 +98,8 @@ FrameRenderer::FrameRenderer(const std::vector<Track>& tracks, const ClipOptions
     views_.back()->set_strip(options.strip, first, last);
     const mjrRect scene = views_.back()->SceneRect(vp);  // the camera frames the 3D part
     if (options.camera.empty()) {
-      MjDataPtr d(mj_makeData(context->model()));
-      ARMBENCH_DEMAND(d != nullptr);
-      views_.back()->set_camera(MotionCamera(
-          MotionPoses(tracks[i], first, last, context->model(), d.get()),
-          context->model()->vis.global.fovy, static_cast<double>(scene.width) / scene.height));
+      views_.back()->set_cameras(TrackCameras(tracks[i], first, last, context->model(),
+                                              static_cast<double>(scene.width) / scene.height));
     } else {
       views_.back()->set_camera(NamedCamera(context->model(), options.camera));
     }

@@ -85,9 +85,16 @@ void TrackView::set_strip(StripKind kind, int first, int last) {
     strip_ = std::make_unique<PlotStrip>(track_, kind, first, last);
 }
 
+void TrackView::set_cameras(std::vector<mjvCamera> per_frame) {
+  ARMBENCH_DEMAND(static_cast<int>(per_frame.size()) == frame_count());
+  cameras_ = std::move(per_frame);
+}
+
 void TrackView::DrawArmMask(int index, mjrRect viewport) {
   const mjModel* m = context_->model();
-  const Frame& frame = track_.frames[std::clamp(index, 0, frame_count() - 1)];
+  index = std::clamp(index, 0, frame_count() - 1);
+  const Frame& frame = track_.frames[index];
+  if (!cameras_.empty()) camera_ = cameras_[index];
   Pose(m, data_.get(), frame.qpos.data());
   mjv_updateScene(m, data_.get(), &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
   for (int g = 0; g < scene_.ngeom; ++g) {  // the floor is not the arm: not drawn
@@ -109,7 +116,9 @@ void TrackView::Pose(const mjModel* m, mjData* d, const double* qpos) {
 
 void TrackView::Draw(int index, mjrRect viewport) {
   const mjModel* m = context_->model();
-  const Frame& frame = track_.frames[std::clamp(index, 0, frame_count() - 1)];
+  index = std::clamp(index, 0, frame_count() - 1);
+  const Frame& frame = track_.frames[index];
+  if (!cameras_.empty()) camera_ = cameras_[index];
   Pose(m, data_.get(), frame.qpos.data());
   data_->time = frame.t;
   mjv_updateScene(m, data_.get(), &option_, nullptr, &camera_, mjCAT_ALL, &scene_);

@@ -7,6 +7,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "model/arm_model.h"
 #include "video/clip.h"
@@ -40,7 +41,12 @@ class TrackView {
   // The part of a viewport the 3D scene gets; the panel under it holds the overlays (left
   // empty when they are off, so the scene is the same either way).
   mjrRect SceneRect(mjrRect viewport) const;
-  void set_camera(const mjvCamera& camera) { camera_ = camera; }
+  void set_camera(const mjvCamera& camera) {
+    camera_ = camera;
+    cameras_.clear();
+  }
+  // One camera per frame of the track (a camera following the arm), size frame_count().
+  void set_cameras(std::vector<mjvCamera> per_frame);
   void set_overlays(bool on) { overlays_ = on; }
   // A plot strip of frames [first, last] between the scene and the panel (kNone: none).
   void set_strip(StripKind kind, int first, int last);
@@ -54,7 +60,8 @@ class TrackView {
   MjDataPtr data_;
   MjDataPtr ghost_;  // null when the track has no ghost
   mjvOption option_;
-  mjvCamera camera_;
+  mjvCamera camera_;                // the camera of the frame being drawn
+  std::vector<mjvCamera> cameras_;  // per frame; empty: camera_ throughout
   mjvScene scene_;
   std::string subtitle_;  // the caption's second line: Track::subtitle unless the label has it
   OverlayTable table_;
