@@ -109,7 +109,7 @@ TEST_F(ClipLayout, OverlaysNeverTouchTheScene) {
   EXPECT_GT(distinct, 1000);
 }
 
-TEST_F(ClipLayout, GhostIsYellowUnlikeTheArm) {
+TEST_F(ClipLayout, GhostIsYellowWithAnOutlineUnlikeTheArm) {
   std::vector<unsigned char> arm;
   const auto with = Render(MakeTrack(true), false, nullptr, &arm),
              without = Render(MakeTrack(false), false);
@@ -117,15 +117,34 @@ TEST_F(ClipLayout, GhostIsYellowUnlikeTheArm) {
   // would frame the ghost too and move everything). Their colour
   // leans to the ghost's yellow (red and green well above blue), unlike the ER3's white, grey and
   // orange links' blend.
+  // The outline: pixels in the outline colour, all where the ghost changed the frame, enough
+  // of them to ring the ghost at 640x480 (2 px wide), and none without a ghost.
+  const auto outline = [](const std::vector<unsigned char>& rgb, size_t i) {
+    const figures::Colour& c = figures::kGhostOutlineColour;
+    return rgb[i] == static_cast<unsigned char>(255 * c.r) &&
+           rgb[i + 1] == static_cast<unsigned char>(255 * c.g) &&
+           rgb[i + 2] == static_cast<unsigned char>(255 * c.b);
+  };
+  long rim = 0, rim_elsewhere = 0, rim_without = 0;
+  for (size_t i = 0; i + 2 < with.size(); i += 3) {
+    rim += outline(with, i);
+    rim_elsewhere += outline(with, i) && SamePixel(with, without, i);
+    rim_without += outline(without, i);
+  }
+  EXPECT_GT(rim, 400) << "no outline around the ghost";
+  EXPECT_EQ(rim_elsewhere, 0);
+  EXPECT_EQ(rim_without, 0);
+  // The outline is a rim, not a fill: most of the ghost keeps its colour.
   double r = 0, g = 0, b = 0;
   long n = 0;
   for (size_t i = 0; i + 2 < with.size(); i += 3) {
-    if (SamePixel(with, without, i)) continue;
+    if (SamePixel(with, without, i) || outline(with, i)) continue;
     r += with[i];
     g += with[i + 1];
     b += with[i + 2];
     ++n;
   }
+  std::printf("ghost at 640x480: %ld px inside, %ld px outline\n", n, rim);
   ASSERT_GT(n, 2000) << "ghost not visible at 640x480";
   EXPECT_GT(g / n, b / n + 30) << "ghost not yellow: mean rgb " << r / n << " " << g / n << " "
                                << b / n;

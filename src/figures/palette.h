@@ -53,6 +53,8 @@ inline constexpr Colour kBoundColour = {"#606060", 0.376f, 0.376f, 0.376f};
 // of a joint whose command exceeds tau_max.
 inline constexpr Colour kClipBackground = {"#5B6B7C", 0.357f, 0.420f, 0.486f};
 inline constexpr Colour kGhostColour = {"#F0E442", 0.941f, 0.894f, 0.259f};
+// The ghost's outline in clips: dark brown, unlike the background, the links and the panel.
+inline constexpr Colour kGhostOutlineColour = {"#3C2A08", 0.235f, 0.165f, 0.031f};
 inline constexpr Colour kOverLimitColour = {"#FF3030", 1.0f, 0.19f, 0.19f};
 inline constexpr Colour kPanelColour = {"#1E2329", 0.118f, 0.137f, 0.161f};  // overlay panel
 

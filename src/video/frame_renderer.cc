@@ -12,6 +12,9 @@
 namespace armbench::video {
 namespace {
 
+// Width [px] of the ghost's outline.
+constexpr int kGhostOutlineWidth = 2;
+
 // The cameras of frames [first, last] of a track following its arm (FollowCameras: its own
 // motion and ghost, never another tile's), and for the frames outside that range (a --frame
 // beyond --from/--to) the camera of the nearest one inside: one camera per frame of the track.
@@ -113,6 +116,8 @@ FrameRenderer::FrameRenderer(const std::vector<Track>& tracks, const ClipOptions
   for (const mjrRect& r : viewports_) covered += static_cast<long>(r.width) * r.height;
   full_frame_tiled_ = covered == static_cast<long>(width_) * height_;
   if (contexts_.size() > 1) scratch_.resize(largest_viewport);
+  for (const auto& v : views_) any_ghost_ = any_ghost_ || v->has_ghost();
+  if (any_ghost_) ghost_mask_.resize(frame_bytes());
 }
 
 FrameRenderer::~FrameRenderer() {
@@ -121,6 +126,16 @@ FrameRenderer::~FrameRenderer() {
 }
 
 void FrameRenderer::Render() {
+  if (any_ghost_) {  // the ghosts' masks, read back before the frame is drawn over them
+    for (size_t c = 0; c < contexts_.size(); ++c) {
+      contexts_[c]->Select();
+      if (!full_frame_tiled_) mjr_rectangle(mjrRect{0, 0, width_, height_}, 0, 0, 0, 1);
+      for (size_t i = 0; i < views_.size(); ++i)
+        if (context_of_track_[i] == static_cast<int>(c))
+          views_[i]->DrawGhostMask(frame_of_track_[i], viewports_[i]);
+    }
+    ReadRaw(ghost_mask_.data());
+  }
   // Whatever no viewport covers (beside a centred last row) is cleared to black here and
   // painted with the background on readback.
   if (!full_frame_tiled_)
@@ -159,6 +174,39 @@ void FrameRenderer::PaintBackground(unsigned char* rgb) const {
 void FrameRenderer::ReadPixels(unsigned char* rgb) {
   ReadRaw(rgb);
   PaintBackground(rgb);
+  if (any_ghost_) OutlineGhosts(rgb);
+}
+
+// A ghost pixel within kGhostOutlineWidth pixels (along a row or a column) of a pixel where no
+// ghost shows is on its rim: painted in the outline colour. The rim lies inside the ghost's
+// visible part, so the outline never covers the arm or widens the ghost.
+void FrameRenderer::OutlineGhosts(unsigned char* rgb) const {
+  const figures::Colour& c = figures::kGhostOutlineColour;
+  const unsigned char r = static_cast<unsigned char>(255 * c.r),
+                      g = static_cast<unsigned char>(255 * c.g),
+                      b = static_cast<unsigned char>(255 * c.b);
+  const auto ghost = [&](int x, int y) {
+    const unsigned char* p = &ghost_mask_[(static_cast<size_t>(y) * width_ + x) * 3];
+    return (p[0] | p[1] | p[2]) != 0;
+  };
+  for (size_t i = 0; i < views_.size(); ++i) {
+    if (!views_[i]->has_ghost()) continue;
+    const mjrRect s = views_[i]->SceneRect(viewports_[i]);
+    const int x1 = s.left + s.width - 1, y1 = s.bottom + s.height - 1;
+    for (int y = s.bottom; y <= y1; ++y)
+      for (int x = s.left; x <= x1; ++x) {
+        if (!ghost(x, y)) continue;
+        bool rim = false;
+        for (int d = 1; d <= kGhostOutlineWidth && !rim; ++d)
+          rim = x - d < s.left || x + d > x1 || y - d < s.bottom || y + d > y1 ||
+                !ghost(x - d, y) || !ghost(x + d, y) || !ghost(x, y - d) || !ghost(x, y + d);
+        if (!rim) continue;
+        unsigned char* p = rgb + (static_cast<size_t>(y) * width_ + x) * 3;
+        p[0] = r;
+        p[1] = g;
+        p[2] = b;
+      }
+  }
 }
 
 void FrameRenderer::ReadRaw(unsigned char* rgb) {

@@ -45,9 +45,11 @@ class FrameRenderer {
   void ReadPixels(unsigned char* rgb);
 
  private:
-  void Render();  // draws frame_of_track_
+  void Render();  // draws frame_of_track_ (the ghosts' masks first, then the frame)
   void ReadRaw(unsigned char* rgb);
   void PaintBackground(unsigned char* rgb) const;
+  // Darkens the rim of each ghost's visible part (ghost_mask_) in the read-back frame.
+  void OutlineGhosts(unsigned char* rgb) const;
 
   int width_, height_, clip_frames_ = 0;
   OsMesaContext gl_;
@@ -60,6 +62,8 @@ class FrameRenderer {
   std::vector<int> first_frame_, frame_count_;  // per track, the frames inside --from/--to
   bool full_frame_tiled_ = true;
   std::vector<unsigned char> scratch_;  // one viewport, when several contexts share a frame
+  bool any_ghost_ = false;
+  std::vector<unsigned char> ghost_mask_;  // RGB, rows bottom-up: non-black where a ghost shows
 };
 
 // Programming-error checks on the recorded tracks (ARMBENCH_DEMAND): at least one track, each

@@ -114,7 +114,7 @@ void TrackView::Pose(const mjModel* m, mjData* d, const double* qpos) {
   mj_camlight(m, d);
 }
 
-void TrackView::Draw(int index, mjrRect viewport) {
+const Frame& TrackView::BuildScene(int index) {
   const mjModel* m = context_->model();
   index = std::clamp(index, 0, frame_count() - 1);
   const Frame& frame = track_.frames[index];
@@ -122,12 +122,12 @@ void TrackView::Draw(int index, mjrRect viewport) {
   Pose(m, data_.get(), frame.qpos.data());
   data_->time = frame.t;
   mjv_updateScene(m, data_.get(), &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
+  ghost_first_ = scene_.ngeom;
   if (ghost_) {
     // Only the moving bodies: the static world (floor, base) is already in the scene.
-    const int first = scene_.ngeom;
     mjv_addGeoms(m, ghost_.get(), &option_, nullptr, mjCAT_DYNAMIC, &scene_);
-    int kept = first;
-    for (int g = first; g < scene_.ngeom; ++g) {
+    int kept = ghost_first_;
+    for (int g = ghost_first_; g < scene_.ngeom; ++g) {
       if (CoincidesWithArm(m, scene_.geoms[g], data_.get())) continue;
       mjvGeom& geom = scene_.geoms[kept++] = scene_.geoms[g];
       geom.rgba[0] = figures::kGhostColour.r;  // one flat colour unlike any link's
@@ -143,6 +143,40 @@ void TrackView::Draw(int index, mjrRect viewport) {
     }
     scene_.ngeom = kept;
   }
+  return frame;
+}
+
+void TrackView::DrawGhostMask(int index, mjrRect viewport) {
+  BuildScene(index);
+  // In segmentation mode a geom is drawn in the colour of segid + 1 (segid -1: black): the arm
+  // in black still hides the ghost behind it. The floor is left out (the ghost is above it), and
+  // shadows, reflections and the skybox are off: the pass costs little next to the frame's.
+  int kept = 0;
+  for (int g = 0; g < scene_.ngeom; ++g) {
+    const mjvGeom& geom = scene_.geoms[g];
+    if (geom.type == mjGEOM_PLANE || geom.type == mjGEOM_HFIELD) continue;
+    mjvGeom& k = scene_.geoms[kept++] = geom;
+    k.segid = g < ghost_first_ ? -1 : 0;
+    if (g >= ghost_first_) {  // opaque: the mask is where the ghost is, not how much of it
+      k.transparent = 0;
+      k.rgba[3] = 1;
+    }
+  }
+  scene_.ngeom = kept;
+  mjr_rectangle(viewport, 0, 0, 0, 1);
+  const mjtByte shadow = scene_.flags[mjRND_SHADOW], reflection = scene_.flags[mjRND_REFLECTION],
+                skybox = scene_.flags[mjRND_SKYBOX];
+  scene_.flags[mjRND_SHADOW] = scene_.flags[mjRND_REFLECTION] = scene_.flags[mjRND_SKYBOX] = 0;
+  scene_.flags[mjRND_SEGMENT] = scene_.flags[mjRND_IDCOLOR] = 1;
+  mjr_render(SceneRect(viewport), &scene_, context_->con());
+  scene_.flags[mjRND_SEGMENT] = scene_.flags[mjRND_IDCOLOR] = 0;
+  scene_.flags[mjRND_SHADOW] = shadow;
+  scene_.flags[mjRND_REFLECTION] = reflection;
+  scene_.flags[mjRND_SKYBOX] = skybox;
+}
+
+void TrackView::Draw(int index, mjrRect viewport) {
+  const Frame& frame = BuildScene(index);
   const mjrContext* con = context_->con();
   const mjrRect scene = SceneRect(viewport);
   mjr_render(scene, &scene_, con);

@@ -38,6 +38,10 @@ class TrackView {
   // The arm alone (no floor, ghost or overlays), each geom in a flat non-black colour on black,
   // for tests that measure where the arm is.
   void DrawArmMask(int index, mjrRect viewport);
+  // Where the ghost is visible (not behind the arm or the floor): non-black on black in
+  // SceneRect(viewport), for the ghost's outline. Draws nothing but black without a ghost.
+  void DrawGhostMask(int index, mjrRect viewport);
+  bool has_ghost() const { return ghost_ != nullptr; }
   // The part of a viewport the 3D scene gets; the panel under it holds the overlays (left
   // empty when they are off, so the scene is the same either way).
   mjrRect SceneRect(mjrRect viewport) const;
@@ -55,10 +59,15 @@ class TrackView {
   static void Pose(const mjModel* m, mjData* d, const double* qpos);
 
  private:
+  // Poses the arm at frame `index` (clamped), takes its camera, and builds scene_: the arm, and
+  // from ghost_first_ on, the ghost's geoms. Returns the frame.
+  const Frame& BuildScene(int index);
+
   const Track& track_;
   const ModelRenderContext* context_;
   MjDataPtr data_;
-  MjDataPtr ghost_;  // null when the track has no ghost
+  MjDataPtr ghost_;      // null when the track has no ghost
+  int ghost_first_ = 0;  // scene_.geoms[ghost_first_, ngeom) are the ghost's
   mjvOption option_;
   mjvCamera camera_;                // the camera of the frame being drawn
   std::vector<mjvCamera> cameras_;  // per frame; empty: camera_ throughout
