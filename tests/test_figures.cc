@@ -153,6 +153,25 @@ TEST(Figures, UserBinsAndLogScale) {
             std::string::npos);
 }
 
+// A clip the page showed stays on it when the figures are redrawn without --clip (while it
+// exists), and goes when it is gone.
+TEST(Figures, ReplotKeepsTheClip) {
+  ScratchDir dir;
+  const std::string clip = dir / "clip.mp4";
+  auto r =
+      RunArmbench("run scenarios/arm3_sim1.json --set duration=0.5 --quiet --size 160x128 --out " +
+                  (dir / "r") + " --video " + clip + " --plots");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(ReadFile(dir / "r/report.html").find("<video"), std::string::npos);
+  r = RunArmbench("plot " + (dir / "r") + " --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(ReadFile(dir / "r/report.html").find("src=\"../clip.mp4\""), std::string::npos);
+  std::filesystem::remove(clip);
+  r = RunArmbench("plot " + (dir / "r") + " --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(ReadFile(dir / "r/report.html").find("<video"), std::string::npos);
+}
+
 TEST(Figures, ControllerStudyPaperLayoutAndComparison) {
   ScratchDir dir;
   const auto r =

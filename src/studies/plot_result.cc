@@ -3,21 +3,46 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 
 #include "core/error.h"
 #include "figures/report_page.h"
 
 namespace armbench::figures {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The clips a page showed are remembered beside the figures (absolute paths, one a line), so
+// a later `armbench plot DIR` without --clip keeps showing them while they exist.
+fs::path ClipList(const std::string& dir) { return fs::path(dir) / "figures" / "clips.txt"; }
+
+std::vector<std::string> RememberedClips(const std::string& dir) {
+  std::vector<std::string> clips;
+  std::ifstream in(ClipList(dir));
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty() && fs::is_regular_file(line)) clips.push_back(line);
+  return clips;
+}
+
+void RememberClips(const std::string& dir, const std::vector<std::string>& clips) {
+  std::ofstream out(ClipList(dir));
+  for (const auto& c : clips) out << fs::absolute(c).lexically_normal().string() << "\n";
+  if (!out) throw WriteFailed(ClipList(dir).string() + ": cannot write");
+}
+
+}  // namespace
 
 void PlotResult(const std::string& dir, const FigureOptions& options,
                 const std::vector<std::string>& clips, bool quiet) {
-  namespace fs = std::filesystem;
   if (!fs::is_regular_file(fs::path(dir) / "metrics.json"))
     throw InputError(dir, "metrics.json",
                      "expected a result directory of armbench run (no metrics.json)");
   const auto start = std::chrono::steady_clock::now();
+  const std::vector<std::string> shown = clips.empty() ? RememberedClips(dir) : clips;
   const std::vector<Figure> figs = DrawFigures(dir, options);
-  WriteReportPage(dir, clips);
+  if (!shown.empty()) RememberClips(dir, shown);
+  WriteReportPage(dir, shown);
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!quiet)
     std::fprintf(stderr, "armbench: %zu figure%s in %s/figures, report %s/report.html (%.1f s)\n",

@@ -9,8 +9,9 @@
 
 namespace armbench::figures {
 
-// Draws DIR/figures/* and writes DIR/report.html; clips are shown on the page. Prints one line
-// per directory unless quiet. Throws InputError for a missing/malformed result file.
+// Draws DIR/figures/* and writes DIR/report.html; clips are shown on the page (none given: the
+// clips an earlier call showed, remembered in DIR/figures/clips.txt, that still exist). Prints
+// one line per directory unless quiet. Throws InputError for a missing/malformed result file.
 void PlotResult(const std::string& dir, const FigureOptions& options,
                 const std::vector<std::string>& clips, bool quiet);
 
