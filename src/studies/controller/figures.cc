@@ -150,7 +150,9 @@ void AddRunFigures(const ControllerRun& r, double shown, const FigureOptions& o,
        GpLabel(scenario + " / " + r.label + ": input torques of " + name + cf_t) +
        " textcolor rgb \"" + hex +
        "\"\nset xlabel \"t [s]\"\nset ylabel \"{/Symbol t}_{cmd} [N m]\"\n" + Range(shown) +
-       "set key outside right font \",9\"\n";
+       "set key outside right font \",9\"\n"
+       // Headroom above and below: a limit line at the autoscaled range's end hid in the frame.
+       "set offsets 0, 0, graph 0.06, graph 0.06\n";
   for (int j = 0; j < r.n; ++j) {
     gp += "set title \"(" + std::string(1, static_cast<char>('a' + j)) + ") joint " + J(j) + "\"\n";
     gp += "plot \"" + data + "\" using 1:" + std::to_string(2 + 2 * r.n + j) +
@@ -203,6 +205,8 @@ void AddComparison(const std::vector<ControllerRun>& runs, double shown, const F
                              J(j) + ": input torque\"\n";
       // Only the bottom row names the time axis: no label runs into the title under it.
       gp += j == n - 1 ? "set xlabel \"t [s]\"\n" : "unset xlabel\n";
+      // Torques: headroom so a tau_max line at the range's end does not hide in the frame.
+      gp += panel == 1 ? "set offsets 0, 0, graph 0.06, graph 0.06\n" : "set offsets 0, 0, 0, 0\n";
       if (j == 0)  // the first row's keys: controllers in row 1, tau_max in row 2
         gp += panel == 0 ? "set key at screen 0.5, screen 0.955\n"
                          : "set key at screen 0.5, screen 0.915\n";
