@@ -165,6 +165,26 @@ TEST_F(ClipLayout, GhostIsYellowWithAnOutlineUnlikeTheArm) {
       << "arm mean rgb " << ar / an << " " << ag / an << " " << ab / an;
 }
 
+// A settled arm keeps its ghost mask (no mask pass): the frame equals one rendered afresh.
+TEST_F(ClipLayout, ReusedGhostMaskGivesTheSameFrame) {
+  Track t = MakeTrack(true);
+  t.frames[3].qpos = t.frames[2].qpos;  // the arm holds still from frame 2 to 3
+  ClipOptions o;
+  o.camera = "front";  // a fixed camera: the mask may be reused
+  const std::vector<Track> tracks{t};
+  FrameRenderer reused(tracks, o, RenderQuality::kFast), fresh(tracks, o, RenderQuality::kFast);
+  std::vector<unsigned char> a(reused.frame_bytes()), b(fresh.frame_bytes());
+  reused.RenderClipFrame(2, a.data());
+  reused.RenderClipFrame(3, a.data());
+  fresh.RenderClipFrame(3, b.data());
+  EXPECT_TRUE(a == b);
+  // And a moving arm gets a new mask: frame 1 after frame 3 equals frame 1 afresh.
+  reused.RenderClipFrame(1, a.data());
+  FrameRenderer fresh1(tracks, o, RenderQuality::kFast);
+  fresh1.RenderClipFrame(1, b.data());
+  EXPECT_TRUE(a == b);
+}
+
 // Height [px] of the rows of tile i (in its scene) where the mask has an arm pixel.
 int ArmHeight(const std::vector<unsigned char>& mask, const mjrRect& vp) {
   int lo = vp.bottom + vp.height, hi = -1;

@@ -126,7 +126,10 @@ FrameRenderer::~FrameRenderer() {
 }
 
 void FrameRenderer::Render() {
-  if (any_ghost_) {  // the ghosts' masks, read back before the frame is drawn over them
+  bool stale = false;  // a mask pass only when some ghost's mask may have changed
+  for (size_t i = 0; i < views_.size() && any_ghost_ && !stale; ++i)
+    stale = views_[i]->has_ghost() && views_[i]->GhostMaskStale(frame_of_track_[i]);
+  if (stale) {  // the ghosts' masks, read back before the frame is drawn over them
     for (size_t c = 0; c < contexts_.size(); ++c) {
       contexts_[c]->Select();
       if (!full_frame_tiled_) mjr_rectangle(mjrRect{0, 0, width_, height_}, 0, 0, 0, 1);

@@ -146,8 +146,33 @@ const Frame& TrackView::BuildScene(int index) {
   return frame;
 }
 
+bool TrackView::GhostMaskStale(int index) const {
+  // 1e-5 rad or 1e-5 m moves a link of a metre by 0.01 mm: far below a pixel at any clip size.
+  constexpr double kTolerance = 1e-5;
+  if (!mask_drawn_) return true;
+  index = std::clamp(index, 0, frame_count() - 1);
+  const std::vector<double>& q = track_.frames[index].qpos;
+  for (size_t i = 0; i < q.size(); ++i)
+    if (std::fabs(q[i] - mask_qpos_[i]) > kTolerance) return true;
+  const mjvCamera& c = cameras_.empty() ? camera_ : cameras_[index];
+  const mjvCamera& m = mask_camera_;
+  bool moved = c.type != m.type || c.fixedcamid != m.fixedcamid ||
+               std::fabs(c.distance - m.distance) > kTolerance ||
+               std::fabs(c.azimuth - m.azimuth) > kTolerance ||
+               std::fabs(c.elevation - m.elevation) > kTolerance;
+  for (int i = 0; i < 3; ++i) moved = moved || std::fabs(c.lookat[i] - m.lookat[i]) > kTolerance;
+  return moved;
+}
+
 void TrackView::DrawGhostMask(int index, mjrRect viewport) {
-  BuildScene(index);
+  if (!ghost_) {
+    mjr_rectangle(viewport, 0, 0, 0, 1);
+    return;
+  }
+  const Frame& frame = BuildScene(index);
+  mask_qpos_ = frame.qpos;  // same size every frame: no allocation after the first
+  mask_camera_ = camera_;
+  mask_drawn_ = true;
   // In segmentation mode a geom is drawn in the colour of segid + 1 (segid -1: black): the arm
   // in black still hides the ghost behind it. The floor is left out (the ghost is above it), and
   // shadows, reflections and the skybox are off: the pass costs little next to the frame's.

@@ -42,6 +42,10 @@ class TrackView {
   // SceneRect(viewport), for the ghost's outline. Draws nothing but black without a ghost.
   void DrawGhostMask(int index, mjrRect viewport);
   bool has_ghost() const { return ghost_ != nullptr; }
+  // Whether the ghost's mask of frame `index` may differ from the last one DrawGhostMask drew:
+  // the arm (which hides the ghost) or the camera moved by more than a small fraction of a
+  // pixel. A settled arm keeps its mask, and the clip skips the mask pass. No allocation.
+  bool GhostMaskStale(int index) const;
   // The part of a viewport the 3D scene gets; the panel under it holds the overlays (left
   // empty when they are off, so the scene is the same either way).
   mjrRect SceneRect(mjrRect viewport) const;
@@ -66,8 +70,11 @@ class TrackView {
   const Track& track_;
   const ModelRenderContext* context_;
   MjDataPtr data_;
-  MjDataPtr ghost_;      // null when the track has no ghost
-  int ghost_first_ = 0;  // scene_.geoms[ghost_first_, ngeom) are the ghost's
+  MjDataPtr ghost_;                // null when the track has no ghost
+  int ghost_first_ = 0;            // scene_.geoms[ghost_first_, ngeom) are the ghost's
+  std::vector<double> mask_qpos_;  // the arm's pose and camera of the last ghost mask
+  mjvCamera mask_camera_{};
+  bool mask_drawn_ = false;
   mjvOption option_;
   mjvCamera camera_;                // the camera of the frame being drawn
   std::vector<mjvCamera> cameras_;  // per frame; empty: camera_ throughout
