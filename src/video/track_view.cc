@@ -68,14 +68,27 @@ TrackView::TrackView(const Track& track, const ModelRenderContext* context, cons
 
 TrackView::~TrackView() { mjv_freeScene(&scene_); }
 
-// The overlay panel's height: caption and table side by side when the viewport is wide enough,
-// else stacked (as PlaceTable places them).
-mjrRect TrackView::SceneRect(mjrRect vp) const {
+// The caption and table's height: side by side when the viewport is wide enough, else stacked
+// (as PlaceTable places them).
+int TrackView::TextHeight(mjrRect vp) const {
   const int table_h = table_.empty() ? 0 : table_.height();
   const bool side = table_.empty() || TableBesideCaption(vp.width, caption_width_, table_.width());
-  const int panel = (side ? std::max(caption_height_, table_h) : caption_height_ + table_h) +
-                    (strip_ ? StripHeight(vp.height) : 0);
-  const int h = std::max(vp.height / 3, vp.height - panel);  // the scene keeps >= 1/3 of the tile
+  return side ? std::max(caption_height_, table_h) : caption_height_ + table_h;
+}
+
+// The plot strip's height: StripHeight, less where the scene's third and the text leave less
+// room (five tiles at 640x480), never below kMinStripHeight.
+int TrackView::StripRows(mjrRect vp) const {
+  if (!strip_) return 0;
+  return std::clamp(vp.height - vp.height / 3 - TextHeight(vp), kMinStripHeight,
+                    StripHeight(vp.height));
+}
+
+mjrRect TrackView::SceneRect(mjrRect vp) const {
+  const int rest = vp.height - TextHeight(vp) - StripRows(vp);
+  // The scene keeps >= 1/3 of the tile; with a strip it gives way instead, so the panel never
+  // runs past the tile (onto the tile under it).
+  const int h = strip_ ? std::max(1, rest) : std::max(vp.height / 3, rest);
   return mjrRect{vp.left, vp.bottom + vp.height - h, vp.width, h};
 }
 
@@ -212,7 +225,7 @@ void TrackView::Draw(int index, mjrRect viewport) {
                   1);
     int top = panel.bottom + panel.height;
     if (strip_) {
-      const int h = std::min(StripHeight(viewport.height), panel.height);
+      const int h = std::min(StripRows(viewport), panel.height);
       strip_->Draw(mjrRect{viewport.left, top - h, viewport.width, h}, frame.t, con);
       top -= h;
     }

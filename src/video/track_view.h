@@ -20,6 +20,9 @@ namespace armbench::video {
 // Ghost look: one flat colour (figures::kGhostColour) at this opacity.
 constexpr float kGhostAlpha = 0.55f;
 constexpr float kGhostEmission = 0.35f;
+// A plot strip squeezed by a small tile keeps at least this height [px]: below it mjr_figure
+// leaves no room for the plot under its title (measured: 48 px draws a flat line).
+constexpr int kMinStripHeight = 60;
 
 class TrackView {
  public:
@@ -63,6 +66,8 @@ class TrackView {
   static void Pose(const mjModel* m, mjData* d, const double* qpos);
 
  private:
+  int TextHeight(mjrRect viewport) const;  // caption and table [px]
+  int StripRows(mjrRect viewport) const;   // plot strip [px], 0 without one
   // Poses the arm at frame `index` (clamped), takes its camera, and builds scene_: the arm, and
   // from ghost_first_ on, the ghost's geoms. Returns the frame.
   const Frame& BuildScene(int index);
