@@ -109,7 +109,7 @@ TEST_F(ClipLayout, OverlaysNeverTouchTheScene) {
   EXPECT_GT(distinct, 1000);
 }
 
-TEST_F(ClipLayout, GhostIsYellowUnlikeTheArm) {
+TEST_F(ClipLayout, GhostIsYellowWithAnOutlineUnlikeTheArm) {
   std::vector<unsigned char> arm;
   const auto with = Render(MakeTrack(true), false, nullptr, &arm),
              without = Render(MakeTrack(false), false);
@@ -117,15 +117,34 @@ TEST_F(ClipLayout, GhostIsYellowUnlikeTheArm) {
   // would frame the ghost too and move everything). Their colour
   // leans to the ghost's yellow (red and green well above blue), unlike the ER3's white, grey and
   // orange links' blend.
+  // The outline: pixels in the outline colour, all where the ghost changed the frame, enough
+  // of them to ring the ghost at 640x480 (2 px wide), and none without a ghost.
+  const auto outline = [](const std::vector<unsigned char>& rgb, size_t i) {
+    const figures::Colour& c = figures::kGhostOutlineColour;
+    return rgb[i] == static_cast<unsigned char>(255 * c.r) &&
+           rgb[i + 1] == static_cast<unsigned char>(255 * c.g) &&
+           rgb[i + 2] == static_cast<unsigned char>(255 * c.b);
+  };
+  long rim = 0, rim_elsewhere = 0, rim_without = 0;
+  for (size_t i = 0; i + 2 < with.size(); i += 3) {
+    rim += outline(with, i);
+    rim_elsewhere += outline(with, i) && SamePixel(with, without, i);
+    rim_without += outline(without, i);
+  }
+  EXPECT_GT(rim, 400) << "no outline around the ghost";
+  EXPECT_EQ(rim_elsewhere, 0);
+  EXPECT_EQ(rim_without, 0);
+  // The outline is a rim, not a fill: most of the ghost keeps its colour.
   double r = 0, g = 0, b = 0;
   long n = 0;
   for (size_t i = 0; i + 2 < with.size(); i += 3) {
-    if (SamePixel(with, without, i)) continue;
+    if (SamePixel(with, without, i) || outline(with, i)) continue;
     r += with[i];
     g += with[i + 1];
     b += with[i + 2];
     ++n;
   }
+  std::printf("ghost at 640x480: %ld px inside, %ld px outline\n", n, rim);
   ASSERT_GT(n, 2000) << "ghost not visible at 640x480";
   EXPECT_GT(g / n, b / n + 30) << "ghost not yellow: mean rgb " << r / n << " " << g / n << " "
                                << b / n;
@@ -144,6 +163,26 @@ TEST_F(ClipLayout, GhostIsYellowUnlikeTheArm) {
   const double dr = r / n - ar / an, dg = g / n - ag / an, db = b / n - ab / an;
   EXPECT_GT(std::sqrt(dr * dr + dg * dg + db * db), 40)
       << "arm mean rgb " << ar / an << " " << ag / an << " " << ab / an;
+}
+
+// A settled arm keeps its ghost mask (no mask pass): the frame equals one rendered afresh.
+TEST_F(ClipLayout, ReusedGhostMaskGivesTheSameFrame) {
+  Track t = MakeTrack(true);
+  t.frames[3].qpos = t.frames[2].qpos;  // the arm holds still from frame 2 to 3
+  ClipOptions o;
+  o.camera = "front";  // a fixed camera: the mask may be reused
+  const std::vector<Track> tracks{t};
+  FrameRenderer reused(tracks, o, RenderQuality::kFast), fresh(tracks, o, RenderQuality::kFast);
+  std::vector<unsigned char> a(reused.frame_bytes()), b(fresh.frame_bytes());
+  reused.RenderClipFrame(2, a.data());
+  reused.RenderClipFrame(3, a.data());
+  fresh.RenderClipFrame(3, b.data());
+  EXPECT_TRUE(a == b);
+  // And a moving arm gets a new mask: frame 1 after frame 3 equals frame 1 afresh.
+  reused.RenderClipFrame(1, a.data());
+  FrameRenderer fresh1(tracks, o, RenderQuality::kFast);
+  fresh1.RenderClipFrame(1, b.data());
+  EXPECT_TRUE(a == b);
 }
 
 // Height [px] of the rows of tile i (in its scene) where the mask has an arm pixel.
@@ -187,37 +226,47 @@ void Record(const std::string& name, double fps, Recorded* out) {
   }
 }
 
-// Over the clip, the arm's extent in each tile (its bounding box over every frame the tile
-// shows) is at least a third of the tile's height.
-void ExpectArmsFillTheirTiles(const std::vector<Track>& tracks) {
+// Whether the mask has an arm pixel on the border of the tile's scene: an arm the camera
+// clips (the 8 % framing margin keeps a framed arm off it).
+bool TouchesBorder(const std::vector<unsigned char>& mask, const mjrRect& scene) {
+  const auto at = [&](int x, int y) { return mask[static_cast<size_t>(y) * kW + x] != 0; };
+  for (int x = scene.left; x < scene.left + scene.width; ++x)
+    if (at(x, scene.bottom) || at(x, scene.bottom + scene.height - 1)) return true;
+  for (int y = scene.bottom; y < scene.bottom + scene.height; ++y)
+    if (at(scene.left, y) || at(scene.left + scene.width - 1, y)) return true;
+  return false;
+}
+
+// In every frame of the clip the arm is inside its tile's scene (never clipped), and in at
+// least `min_share` of the frames its bounding box covers at least a third of the tile's
+// height (the camera follows the arm; in the first swing it frames the whole swing).
+void ExpectArmsFillTheirTiles(const std::vector<Track>& tracks, double min_share) {
   ClipOptions o;
   FrameRenderer r(tracks, o, RenderQuality::kFast);
   const int n = static_cast<int>(tracks.size());
-  std::vector<int> lo(n, kH), hi(n, -1);
   std::vector<std::vector<int>> heights(n);
+  std::vector<int> clipped(n, 0);
   for (int k = 0; k < r.clip_frames(); ++k) {
     const std::vector<unsigned char> mask = r.ArmMask(k);
     for (int i = 0; i < n; ++i) {
-      const mjrRect& vp = r.viewport(i);
-      heights[i].push_back(ArmHeight(mask, vp));
-      for (int y = vp.bottom; y < vp.bottom + vp.height; ++y)
-        for (int x = vp.left; x < vp.left + vp.width; ++x)
-          if (mask[static_cast<size_t>(y) * kW + x]) {
-            lo[i] = std::min(lo[i], y);
-            hi[i] = std::max(hi[i], y);
-          }
+      heights[i].push_back(ArmHeight(mask, r.viewport(i)));
+      clipped[i] += TouchesBorder(mask, r.scene_rect(i));
     }
   }
   for (int i = 0; i < n; ++i) {
     const int tile = r.viewport(i).height;
-    EXPECT_GE(3 * (hi[i] - lo[i] + 1), tile)
-        << tracks[i].label << ": the arm spans " << hi[i] - lo[i] + 1 << " of " << tile << " px";
     std::vector<int> h = heights[i];
     std::sort(h.begin(), h.end());
-    std::printf("%s: arm over the clip %d of %d px (%.0f %%), median frame %d px (%.0f %%)\n",
-                tracks[i].label.c_str(), hi[i] - lo[i] + 1, tile,
-                100.0 * (hi[i] - lo[i] + 1) / tile, h[h.size() / 2],
-                100.0 * h[h.size() / 2] / tile);
+    const long filled = std::count_if(h.begin(), h.end(), [&](int v) { return 3 * v >= tile; });
+    const double share = static_cast<double>(filled) / h.size();
+    std::printf(
+        "%s: arm height / tile height: min %.0f %%, 10th percentile %.0f %%, median %.0f %%; "
+        ">= 1/3 in %.1f %% of %zu frames\n",
+        tracks[i].label.c_str(), 100.0 * h.front() / tile, 100.0 * h[h.size() / 10] / tile,
+        100.0 * h[h.size() / 2] / tile, 100 * share, h.size());
+    EXPECT_GE(share, min_share) << tracks[i].label;
+    EXPECT_GE(3 * h[h.size() / 2], tile) << tracks[i].label << ": median frame";
+    EXPECT_EQ(clipped[i], 0) << tracks[i].label << ": frames with the arm on the scene's border";
   }
 }
 
@@ -225,14 +274,14 @@ TEST(ClipLayoutRuns, FiveControllerTilesFrameTheirOwnArm) {
   Recorded r;
   Record("arm3_all.json", 10, &r);
   ASSERT_EQ(r.tracks.size(), 5u);
-  ExpectArmsFillTheirTiles(r.tracks);
+  ExpectArmsFillTheirTiles(r.tracks, 0.85);
 }
 
 TEST(ClipLayoutRuns, ObserverStudyArmFillsItsTile) {
   Recorded r;
   Record("er3_table2.json", 2, &r);
   ASSERT_EQ(r.tracks.size(), 1u);
-  ExpectArmsFillTheirTiles(r.tracks);
+  ExpectArmsFillTheirTiles(r.tracks, 0.85);
 }
 
 TEST_F(ClipLayout, BackgroundIsNotBlack) {

@@ -12,27 +12,34 @@
 namespace armbench::video {
 namespace {
 
-// At most this many frames per track are posed to find the arm's extent for the free camera
-// (a 12 s clip at 30 fps has 361: all of them).
-constexpr int kFramingSamples = 512;
+// Width [px] of the ghost's outline.
+constexpr int kGhostOutlineWidth = 2;
 
-// Balls covering the arm in each of the frames [first, last] of the track (those the clip
-// shows) and in its ghost: the tile's own motion, which its camera frames.
-std::vector<std::vector<Sphere>> MotionPoses(const Track& track, int first, int last,
-                                             const mjModel* m, mjData* d) {
-  std::vector<std::vector<Sphere>> poses;
-  const int n = last - first + 1;
-  const int samples = std::min(n, kFramingSamples);
-  for (int s = 0; s < samples; ++s) {
-    const int i = samples == 1 ? 0 : static_cast<int>(std::lround(s * (n - 1.0) / (samples - 1)));
-    TrackView::Pose(m, d, track.frames[first + i].qpos.data());
-    AddArmSpheres(m, d, &poses.emplace_back());
+// The cameras of frames [first, last] of a track following its arm (FollowCameras: its own
+// motion and ghost, never another tile's), and for the frames outside that range (a --frame
+// beyond --from/--to) the camera of the nearest one inside: one camera per frame of the track.
+std::vector<mjvCamera> TrackCameras(const Track& track, int first, int last, const mjModel* m,
+                                    double aspect) {
+  MjDataPtr d(mj_makeData(m));
+  ARMBENCH_DEMAND(d != nullptr);
+  std::vector<std::vector<Sphere>> frames;
+  std::vector<double> times;
+  for (int i = first; i <= last; ++i) {
+    TrackView::Pose(m, d.get(), track.frames[i].qpos.data());
+    AddArmSpheres(m, d.get(), &frames.emplace_back());
+    times.push_back(track.frames[i].t);
   }
+  std::vector<Sphere> ghost;
   if (!track.ghost_qpos.empty()) {
-    TrackView::Pose(m, d, track.ghost_qpos.data());
-    AddArmSpheres(m, d, &poses.emplace_back());
+    TrackView::Pose(m, d.get(), track.ghost_qpos.data());
+    AddArmSpheres(m, d.get(), &ghost);
   }
-  return poses;
+  const std::vector<mjvCamera> inside =
+      FollowCameras(frames, times, ghost, m->vis.global.fovy, aspect);
+  std::vector<mjvCamera> cameras;
+  for (int i = 0; i < static_cast<int>(track.frames.size()); ++i)
+    cameras.push_back(inside[std::clamp(i, first, last) - first]);
+  return cameras;
 }
 
 }  // namespace
@@ -74,8 +81,9 @@ FrameRenderer::FrameRenderer(const std::vector<Track>& tracks, const ClipOptions
 
   viewports_ = TileViewports(static_cast<int>(tracks.size()), width_, height_);
 
-  // The free camera of each tile frames that tile's own motion (and ghost), so every arm fills
-  // its tile; a static arm is not shrunk by another tile's sweep.
+  // The free cameras of each tile follow that tile's own arm (and keep its ghost in view), so
+  // every arm fills its tile: a static arm is not shrunk by another tile's sweep, nor a settled
+  // arm by its own first swing.
   size_t largest_viewport = 0;
   for (size_t i = 0; i < tracks.size(); ++i) {
     const ModelRenderContext* context = contexts_[context_of_track_[i]].get();
@@ -93,11 +101,8 @@ FrameRenderer::FrameRenderer(const std::vector<Track>& tracks, const ClipOptions
     views_.back()->set_strip(options.strip, first, last);
     const mjrRect scene = views_.back()->SceneRect(vp);  // the camera frames the 3D part
     if (options.camera.empty()) {
-      MjDataPtr d(mj_makeData(context->model()));
-      ARMBENCH_DEMAND(d != nullptr);
-      views_.back()->set_camera(MotionCamera(
-          MotionPoses(tracks[i], first, last, context->model(), d.get()),
-          context->model()->vis.global.fovy, static_cast<double>(scene.width) / scene.height));
+      views_.back()->set_cameras(TrackCameras(tracks[i], first, last, context->model(),
+                                              static_cast<double>(scene.width) / scene.height));
     } else {
       views_.back()->set_camera(NamedCamera(context->model(), options.camera));
     }
@@ -111,6 +116,8 @@ FrameRenderer::FrameRenderer(const std::vector<Track>& tracks, const ClipOptions
   for (const mjrRect& r : viewports_) covered += static_cast<long>(r.width) * r.height;
   full_frame_tiled_ = covered == static_cast<long>(width_) * height_;
   if (contexts_.size() > 1) scratch_.resize(largest_viewport);
+  for (const auto& v : views_) any_ghost_ = any_ghost_ || v->has_ghost();
+  if (any_ghost_) ghost_mask_.resize(frame_bytes());
 }
 
 FrameRenderer::~FrameRenderer() {
@@ -119,6 +126,19 @@ FrameRenderer::~FrameRenderer() {
 }
 
 void FrameRenderer::Render() {
+  bool stale = false;  // a mask pass only when some ghost's mask may have changed
+  for (size_t i = 0; i < views_.size() && any_ghost_ && !stale; ++i)
+    stale = views_[i]->has_ghost() && views_[i]->GhostMaskStale(frame_of_track_[i]);
+  if (stale) {  // the ghosts' masks, read back before the frame is drawn over them
+    for (size_t c = 0; c < contexts_.size(); ++c) {
+      contexts_[c]->Select();
+      if (!full_frame_tiled_) mjr_rectangle(mjrRect{0, 0, width_, height_}, 0, 0, 0, 1);
+      for (size_t i = 0; i < views_.size(); ++i)
+        if (context_of_track_[i] == static_cast<int>(c))
+          views_[i]->DrawGhostMask(frame_of_track_[i], viewports_[i]);
+    }
+    ReadRaw(ghost_mask_.data());
+  }
   // Whatever no viewport covers (beside a centred last row) is cleared to black here and
   // painted with the background on readback.
   if (!full_frame_tiled_)
@@ -157,6 +177,39 @@ void FrameRenderer::PaintBackground(unsigned char* rgb) const {
 void FrameRenderer::ReadPixels(unsigned char* rgb) {
   ReadRaw(rgb);
   PaintBackground(rgb);
+  if (any_ghost_) OutlineGhosts(rgb);
+}
+
+// A ghost pixel within kGhostOutlineWidth pixels (along a row or a column) of a pixel where no
+// ghost shows is on its rim: painted in the outline colour. The rim lies inside the ghost's
+// visible part, so the outline never covers the arm or widens the ghost.
+void FrameRenderer::OutlineGhosts(unsigned char* rgb) const {
+  const figures::Colour& c = figures::kGhostOutlineColour;
+  const unsigned char r = static_cast<unsigned char>(255 * c.r),
+                      g = static_cast<unsigned char>(255 * c.g),
+                      b = static_cast<unsigned char>(255 * c.b);
+  const auto ghost = [&](int x, int y) {
+    const unsigned char* p = &ghost_mask_[(static_cast<size_t>(y) * width_ + x) * 3];
+    return (p[0] | p[1] | p[2]) != 0;
+  };
+  for (size_t i = 0; i < views_.size(); ++i) {
+    if (!views_[i]->has_ghost()) continue;
+    const mjrRect s = views_[i]->SceneRect(viewports_[i]);
+    const int x1 = s.left + s.width - 1, y1 = s.bottom + s.height - 1;
+    for (int y = s.bottom; y <= y1; ++y)
+      for (int x = s.left; x <= x1; ++x) {
+        if (!ghost(x, y)) continue;
+        bool rim = false;
+        for (int d = 1; d <= kGhostOutlineWidth && !rim; ++d)
+          rim = x - d < s.left || x + d > x1 || y - d < s.bottom || y + d > y1 ||
+                !ghost(x - d, y) || !ghost(x + d, y) || !ghost(x, y - d) || !ghost(x, y + d);
+        if (!rim) continue;
+        unsigned char* p = rgb + (static_cast<size_t>(y) * width_ + x) * 3;
+        p[0] = r;
+        p[1] = g;
+        p[2] = b;
+      }
+  }
 }
 
 void FrameRenderer::ReadRaw(unsigned char* rgb) {

@@ -68,14 +68,27 @@ TrackView::TrackView(const Track& track, const ModelRenderContext* context, cons
 
 TrackView::~TrackView() { mjv_freeScene(&scene_); }
 
-// The overlay panel's height: caption and table side by side when the viewport is wide enough,
-// else stacked (as PlaceTable places them).
-mjrRect TrackView::SceneRect(mjrRect vp) const {
+// The caption and table's height: side by side when the viewport is wide enough, else stacked
+// (as PlaceTable places them).
+int TrackView::TextHeight(mjrRect vp) const {
   const int table_h = table_.empty() ? 0 : table_.height();
   const bool side = table_.empty() || TableBesideCaption(vp.width, caption_width_, table_.width());
-  const int panel = (side ? std::max(caption_height_, table_h) : caption_height_ + table_h) +
-                    (strip_ ? StripHeight(vp.height) : 0);
-  const int h = std::max(vp.height / 3, vp.height - panel);  // the scene keeps >= 1/3 of the tile
+  return side ? std::max(caption_height_, table_h) : caption_height_ + table_h;
+}
+
+// The plot strip's height: StripHeight, less where the scene's third and the text leave less
+// room (five tiles at 640x480), never below kMinStripHeight.
+int TrackView::StripRows(mjrRect vp) const {
+  if (!strip_) return 0;
+  return std::clamp(vp.height - vp.height / 3 - TextHeight(vp), kMinStripHeight,
+                    StripHeight(vp.height));
+}
+
+mjrRect TrackView::SceneRect(mjrRect vp) const {
+  const int rest = vp.height - TextHeight(vp) - StripRows(vp);
+  // The scene keeps >= 1/3 of the tile; with a strip it gives way instead, so the panel never
+  // runs past the tile (onto the tile under it).
+  const int h = strip_ ? std::max(1, rest) : std::max(vp.height / 3, rest);
   return mjrRect{vp.left, vp.bottom + vp.height - h, vp.width, h};
 }
 
@@ -85,9 +98,16 @@ void TrackView::set_strip(StripKind kind, int first, int last) {
     strip_ = std::make_unique<PlotStrip>(track_, kind, first, last);
 }
 
+void TrackView::set_cameras(std::vector<mjvCamera> per_frame) {
+  ARMBENCH_DEMAND(static_cast<int>(per_frame.size()) == frame_count());
+  cameras_ = std::move(per_frame);
+}
+
 void TrackView::DrawArmMask(int index, mjrRect viewport) {
   const mjModel* m = context_->model();
-  const Frame& frame = track_.frames[std::clamp(index, 0, frame_count() - 1)];
+  index = std::clamp(index, 0, frame_count() - 1);
+  const Frame& frame = track_.frames[index];
+  if (!cameras_.empty()) camera_ = cameras_[index];
   Pose(m, data_.get(), frame.qpos.data());
   mjv_updateScene(m, data_.get(), &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
   for (int g = 0; g < scene_.ngeom; ++g) {  // the floor is not the arm: not drawn
@@ -107,18 +127,20 @@ void TrackView::Pose(const mjModel* m, mjData* d, const double* qpos) {
   mj_camlight(m, d);
 }
 
-void TrackView::Draw(int index, mjrRect viewport) {
+const Frame& TrackView::BuildScene(int index) {
   const mjModel* m = context_->model();
-  const Frame& frame = track_.frames[std::clamp(index, 0, frame_count() - 1)];
+  index = std::clamp(index, 0, frame_count() - 1);
+  const Frame& frame = track_.frames[index];
+  if (!cameras_.empty()) camera_ = cameras_[index];
   Pose(m, data_.get(), frame.qpos.data());
   data_->time = frame.t;
   mjv_updateScene(m, data_.get(), &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
+  ghost_first_ = scene_.ngeom;
   if (ghost_) {
     // Only the moving bodies: the static world (floor, base) is already in the scene.
-    const int first = scene_.ngeom;
     mjv_addGeoms(m, ghost_.get(), &option_, nullptr, mjCAT_DYNAMIC, &scene_);
-    int kept = first;
-    for (int g = first; g < scene_.ngeom; ++g) {
+    int kept = ghost_first_;
+    for (int g = ghost_first_; g < scene_.ngeom; ++g) {
       if (CoincidesWithArm(m, scene_.geoms[g], data_.get())) continue;
       mjvGeom& geom = scene_.geoms[kept++] = scene_.geoms[g];
       geom.rgba[0] = figures::kGhostColour.r;  // one flat colour unlike any link's
@@ -134,6 +156,65 @@ void TrackView::Draw(int index, mjrRect viewport) {
     }
     scene_.ngeom = kept;
   }
+  return frame;
+}
+
+bool TrackView::GhostMaskStale(int index) const {
+  // 1e-5 rad or 1e-5 m moves a link of a metre by 0.01 mm: far below a pixel at any clip size.
+  constexpr double kTolerance = 1e-5;
+  if (!mask_drawn_) return true;
+  index = std::clamp(index, 0, frame_count() - 1);
+  const std::vector<double>& q = track_.frames[index].qpos;
+  for (size_t i = 0; i < q.size(); ++i)
+    if (std::fabs(q[i] - mask_qpos_[i]) > kTolerance) return true;
+  const mjvCamera& c = cameras_.empty() ? camera_ : cameras_[index];
+  const mjvCamera& m = mask_camera_;
+  bool moved = c.type != m.type || c.fixedcamid != m.fixedcamid ||
+               std::fabs(c.distance - m.distance) > kTolerance ||
+               std::fabs(c.azimuth - m.azimuth) > kTolerance ||
+               std::fabs(c.elevation - m.elevation) > kTolerance;
+  for (int i = 0; i < 3; ++i) moved = moved || std::fabs(c.lookat[i] - m.lookat[i]) > kTolerance;
+  return moved;
+}
+
+void TrackView::DrawGhostMask(int index, mjrRect viewport) {
+  if (!ghost_) {
+    mjr_rectangle(viewport, 0, 0, 0, 1);
+    return;
+  }
+  const Frame& frame = BuildScene(index);
+  mask_qpos_ = frame.qpos;  // same size every frame: no allocation after the first
+  mask_camera_ = camera_;
+  mask_drawn_ = true;
+  // In segmentation mode a geom is drawn in the colour of segid + 1 (segid -1: black): the arm
+  // in black still hides the ghost behind it. The floor is left out (the ghost is above it), and
+  // shadows, reflections and the skybox are off: the pass costs little next to the frame's.
+  int kept = 0;
+  for (int g = 0; g < scene_.ngeom; ++g) {
+    const mjvGeom& geom = scene_.geoms[g];
+    if (geom.type == mjGEOM_PLANE || geom.type == mjGEOM_HFIELD) continue;
+    mjvGeom& k = scene_.geoms[kept++] = geom;
+    k.segid = g < ghost_first_ ? -1 : 0;
+    if (g >= ghost_first_) {  // opaque: the mask is where the ghost is, not how much of it
+      k.transparent = 0;
+      k.rgba[3] = 1;
+    }
+  }
+  scene_.ngeom = kept;
+  mjr_rectangle(viewport, 0, 0, 0, 1);
+  const mjtByte shadow = scene_.flags[mjRND_SHADOW], reflection = scene_.flags[mjRND_REFLECTION],
+                skybox = scene_.flags[mjRND_SKYBOX];
+  scene_.flags[mjRND_SHADOW] = scene_.flags[mjRND_REFLECTION] = scene_.flags[mjRND_SKYBOX] = 0;
+  scene_.flags[mjRND_SEGMENT] = scene_.flags[mjRND_IDCOLOR] = 1;
+  mjr_render(SceneRect(viewport), &scene_, context_->con());
+  scene_.flags[mjRND_SEGMENT] = scene_.flags[mjRND_IDCOLOR] = 0;
+  scene_.flags[mjRND_SHADOW] = shadow;
+  scene_.flags[mjRND_REFLECTION] = reflection;
+  scene_.flags[mjRND_SKYBOX] = skybox;
+}
+
+void TrackView::Draw(int index, mjrRect viewport) {
+  const Frame& frame = BuildScene(index);
   const mjrContext* con = context_->con();
   const mjrRect scene = SceneRect(viewport);
   mjr_render(scene, &scene_, con);
@@ -144,7 +225,7 @@ void TrackView::Draw(int index, mjrRect viewport) {
                   1);
     int top = panel.bottom + panel.height;
     if (strip_) {
-      const int h = std::min(StripHeight(viewport.height), panel.height);
+      const int h = std::min(StripRows(viewport), panel.height);
       strip_->Draw(mjrRect{viewport.left, top - h, viewport.width, h}, frame.t, con);
       top -= h;
     }

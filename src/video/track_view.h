@@ -7,6 +7,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "model/arm_model.h"
 #include "video/clip.h"
@@ -19,6 +20,9 @@ namespace armbench::video {
 // Ghost look: one flat colour (figures::kGhostColour) at this opacity.
 constexpr float kGhostAlpha = 0.55f;
 constexpr float kGhostEmission = 0.35f;
+// A plot strip squeezed by a small tile keeps at least this height [px]: below it mjr_figure
+// leaves no room for the plot under its title (measured: 48 px draws a flat line).
+constexpr int kMinStripHeight = 60;
 
 class TrackView {
  public:
@@ -37,10 +41,23 @@ class TrackView {
   // The arm alone (no floor, ghost or overlays), each geom in a flat non-black colour on black,
   // for tests that measure where the arm is.
   void DrawArmMask(int index, mjrRect viewport);
+  // Where the ghost is visible (not behind the arm or the floor): non-black on black in
+  // SceneRect(viewport), for the ghost's outline. Draws nothing but black without a ghost.
+  void DrawGhostMask(int index, mjrRect viewport);
+  bool has_ghost() const { return ghost_ != nullptr; }
+  // Whether the ghost's mask of frame `index` may differ from the last one DrawGhostMask drew:
+  // the arm (which hides the ghost) or the camera moved by more than a small fraction of a
+  // pixel. A settled arm keeps its mask, and the clip skips the mask pass. No allocation.
+  bool GhostMaskStale(int index) const;
   // The part of a viewport the 3D scene gets; the panel under it holds the overlays (left
   // empty when they are off, so the scene is the same either way).
   mjrRect SceneRect(mjrRect viewport) const;
-  void set_camera(const mjvCamera& camera) { camera_ = camera; }
+  void set_camera(const mjvCamera& camera) {
+    camera_ = camera;
+    cameras_.clear();
+  }
+  // One camera per frame of the track (a camera following the arm), size frame_count().
+  void set_cameras(std::vector<mjvCamera> per_frame);
   void set_overlays(bool on) { overlays_ = on; }
   // A plot strip of frames [first, last] between the scene and the panel (kNone: none).
   void set_strip(StripKind kind, int first, int last);
@@ -49,12 +66,23 @@ class TrackView {
   static void Pose(const mjModel* m, mjData* d, const double* qpos);
 
  private:
+  int TextHeight(mjrRect viewport) const;  // caption and table [px]
+  int StripRows(mjrRect viewport) const;   // plot strip [px], 0 without one
+  // Poses the arm at frame `index` (clamped), takes its camera, and builds scene_: the arm, and
+  // from ghost_first_ on, the ghost's geoms. Returns the frame.
+  const Frame& BuildScene(int index);
+
   const Track& track_;
   const ModelRenderContext* context_;
   MjDataPtr data_;
-  MjDataPtr ghost_;  // null when the track has no ghost
+  MjDataPtr ghost_;                // null when the track has no ghost
+  int ghost_first_ = 0;            // scene_.geoms[ghost_first_, ngeom) are the ghost's
+  std::vector<double> mask_qpos_;  // the arm's pose and camera of the last ghost mask
+  mjvCamera mask_camera_{};
+  bool mask_drawn_ = false;
   mjvOption option_;
-  mjvCamera camera_;
+  mjvCamera camera_;                // the camera of the frame being drawn
+  std::vector<mjvCamera> cameras_;  // per frame; empty: camera_ throughout
   mjvScene scene_;
   std::string subtitle_;  // the caption's second line: Track::subtitle unless the label has it
   OverlayTable table_;
