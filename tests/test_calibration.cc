@@ -7,11 +7,11 @@
 #include <cmath>
 #include <filesystem>
 
-#include "studies/observer/calibration/fit.h"
-#include "studies/observer/calibration/probe.h"
 #include "cli_support.h"
 #include "core/error.h"
 #include "scenario/scenario.h"
+#include "studies/observer/calibration/fit.h"
+#include "studies/observer/calibration/probe.h"
 
 namespace armbench {
 namespace {
@@ -88,12 +88,12 @@ TEST(Calibration, ABracketThatMissesTheTargetIsBadInput) {
 TEST(CalibrationCli, BadInputIsOneLineExit2AndWritesNothing) {
   testing::ScratchDir dir;
   const std::string out = dir / "cal";
-  for (const char* args :
-       {"--parameter sensors.position.nois", "--bracket 1e-3,1e-6",
-        "--statistic observers.nobody.tau_error_rms --target 1",
-        "--bracket 1e-6,1e-5 --seeds 1 --table-seeds 0", "--target lots"}) {
-    const auto r = testing::RunArmbench("calibrate " + kTable2 + " --set duration=1 --quiet " +
-                                        args + " --out " + out);
+  for (const char* args : {"--parameter sensors.position.nois", "--bracket 1e-3,1e-6",
+                           "--statistic observers.nobody.tau_error_rms --target 1",
+                           "--bracket 1e-6,1e-5 --seeds 1 --table-seeds 0", "--target lots"}) {
+    // Without --quiet: no progress line may come before the error.
+    const auto r = testing::RunArmbench("calibrate " + kTable2 + " --set duration=1 " + args +
+                                        " --out " + out);
     EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << "\n" << r.err;
     EXPECT_FALSE(std::filesystem::exists(out)) << args;

@@ -82,10 +82,11 @@ std::string RunCalibration(const Scenario& s, const CalibrateRequest& r,
                            const CalibrationPlan& plan, json& result) {
   const FitSpec& spec = plan.spec;
   const std::string& target_text = plan.target_text;
-  if (!r.quiet)
-    std::fprintf(stderr, "armbench: calibrate: fitting %s on %d seeds...\n", r.parameter.c_str(),
-                 r.seeds);
-  const FitResult fit = FitParameter(s, spec);
+  const FitResult fit = FitParameter(s, spec, [&] {
+    if (!r.quiet)
+      std::fprintf(stderr, "armbench: calibrate: fitting %s on %d seeds (bracket holds)...\n",
+                   r.parameter.c_str(), r.seeds);
+  });
   result = json::object();
   result["scenario"] = s.name;
   result["parameter"] = r.parameter;

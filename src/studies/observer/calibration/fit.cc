@@ -21,18 +21,23 @@ namespace {
 
 std::string Num(double v) { return Significant(v, 6); }
 
-SeedFit FitOneSeed(const Scenario& base, const FitSpec& spec, std::uint64_t seed) {
+auto StatisticAt(const Scenario& base, const FitSpec& spec, SeedFit& fit) {
+  return [&base, &spec, &fit](double log_value) {
+    ++fit.runs;
+    return Statistic(
+        ProbeMetrics(ProbeScenario(base, spec.parameter, std::exp(log_value), fit.seed)),
+        spec.statistic, "--statistic " + spec.statistic);
+  };
+}
+
+// The statistic at both ends of the bracket; throws InputError when the bracket does not
+// contain the target (or the statistic is not in metrics.json).
+SeedFit BracketOneSeed(const Scenario& base, const FitSpec& spec, std::uint64_t seed) {
   SeedFit fit;
   fit.seed = seed;
-  const std::string origin = "--statistic " + spec.statistic;
-  auto statistic_at = [&](double log_value) {
-    ++fit.runs;
-    return Statistic(ProbeMetrics(ProbeScenario(base, spec.parameter, std::exp(log_value), seed)),
-                     spec.statistic, origin);
-  };
-  const double a = std::log(spec.low), b = std::log(spec.high);
-  fit.at_low = statistic_at(a);
-  fit.at_high = statistic_at(b);
+  auto statistic_at = StatisticAt(base, spec, fit);
+  fit.at_low = statistic_at(std::log(spec.low));
+  fit.at_high = statistic_at(std::log(spec.high));
   const double fa = fit.at_low - spec.target, fb = fit.at_high - spec.target;
   if (!(fa * fb <= 0))  // also NaN
     throw InputError("--bracket " + Num(spec.low) + "," + Num(spec.high) +
@@ -40,6 +45,14 @@ SeedFit FitOneSeed(const Scenario& base, const FitSpec& spec, std::uint64_t seed
                      std::to_string(seed) + ": " + spec.statistic + " = " + Num(fit.at_low) +
                      " at " + Num(spec.low) + ", " + Num(fit.at_high) + " at " + Num(spec.high) +
                      ")");
+  return fit;
+}
+
+// The root inside a bracket BracketOneSeed checked.
+void SolveOneSeed(const Scenario& base, const FitSpec& spec, SeedFit& fit) {
+  auto statistic_at = StatisticAt(base, spec, fit);
+  const double a = std::log(spec.low), b = std::log(spec.high);
+  const double fa = fit.at_low - spec.target, fb = fit.at_high - spec.target;
   double root = fa == 0 ? a : b;
   if (fa != 0 && fb != 0) {
     auto f = [&](double x) { return statistic_at(x) - spec.target; };
@@ -50,7 +63,6 @@ SeedFit FitOneSeed(const Scenario& base, const FitSpec& spec, std::uint64_t seed
   }
   fit.value = std::exp(root);
   fit.statistic = statistic_at(root);
-  return fit;
 }
 
 }  // namespace
@@ -64,13 +76,18 @@ void CheckParameter(const Scenario& base, const std::string& parameter) {
                      "sensors.position.noise_std)");
 }
 
-FitResult FitParameter(const Scenario& base, const FitSpec& spec) {
+FitResult FitParameter(const Scenario& base, const FitSpec& spec,
+                       const std::function<void()>& bracketed) {
   CheckParameter(base, spec.parameter);
   ARMBENCH_DEMAND(spec.low > 0 && spec.high > spec.low && spec.seeds >= 1);
   FitResult r;
   r.seeds.resize(spec.seeds);
+  // Every seed's bracket first, so bad input (a statistic not in metrics.json, a bracket that
+  // does not contain the target) is one line before any progress line.
   ParallelFor(r.seeds.size(), spec.jobs,
-              [&](size_t k) { r.seeds[k] = FitOneSeed(base, spec, spec.first_seed + k); });
+              [&](size_t k) { r.seeds[k] = BracketOneSeed(base, spec, spec.first_seed + k); });
+  if (bracketed) bracketed();
+  ParallelFor(r.seeds.size(), spec.jobs, [&](size_t k) { SolveOneSeed(base, spec, r.seeds[k]); });
   std::vector<double> logs;
   for (const SeedFit& f : r.seeds) logs.push_back(std::log(f.value));
   r.log_mean = stats::MeanInterval(logs);

@@ -10,6 +10,8 @@
 // 95 % prediction interval (where one more seed's fit would fall).
 #pragma once
 
+#include <functional>
+
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -50,7 +52,9 @@ struct FitResult {
 // Throws InputError when the parameter is not a number of the scenario, the statistic is not
 // in a run's metrics, or the bracket does not contain the target for some seed (naming it and
 // the statistic at both ends); RunFailed when a run diverges. Writes nothing.
-FitResult FitParameter(const Scenario& base, const FitSpec& spec);
+// `bracketed` is called once every seed's bracket holds the target (before the root finding).
+FitResult FitParameter(const Scenario& base, const FitSpec& spec,
+                       const std::function<void()>& bracketed = nullptr);
 
 // `v` with `digits` significant digits (%g), for messages and reports.
 std::string Significant(double v, int digits);
