@@ -90,6 +90,23 @@ TEST(Streaming, OnlyAHookThatReadsTheRecordKeepsIt) {
   EXPECT_EQ(rows_seen, 0);
 }
 
+// AddressSanitizer keeps freed memory in a quarantine (256 MB by default) and maps shadow
+// memory, so the resident size of a sanitized armbench says nothing about the program's own
+// memory: the memory tests below run in the plain build (tools/test.sh), not under --sanitize.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kAddressSanitizer = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kAddressSanitizer = true;
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+#define SKIP_UNDER_ASAN() \
+  if (kAddressSanitizer) GTEST_SKIP() << "resident size is not meaningful under AddressSanitizer"
+
 // Peak resident size [KiB] of `armbench <args>` in a child process.
 long PeakResidentKiB(const std::string& args) {
   std::vector<std::string> words = {ARMBENCH_EXE};
@@ -119,6 +136,7 @@ long PeakResidentKiB(const std::string& args) {
 }
 
 TEST(Streaming, MemoryOfAMetricsOnlyRunDoesNotGrowWithItsDuration) {
+  SKIP_UNDER_ASAN();
   testing::ScratchDir dir;
   const std::string run = "run " + kRoot + "/scenarios/er3_table2.json --quiet --force --out ";
   const long short_run = PeakResidentKiB(run + (dir / "a") + " --no-series --set duration=10");
@@ -134,6 +152,7 @@ TEST(Streaming, MemoryOfAMetricsOnlyRunDoesNotGrowWithItsDuration) {
 }
 
 TEST(Streaming, EnsembleMemoryDoesNotGrowWithItsReplicates) {
+  SKIP_UNDER_ASAN();
   testing::ScratchDir dir;
   const std::string run =
       "run " + kRoot + "/scenarios/er3_table2.json --quiet --force --set duration=1 --out ";
