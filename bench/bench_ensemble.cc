@@ -81,20 +81,14 @@ void Ensemble(benchmark::State& state, const std::string& name, int seeds, doubl
 void BM_Table2Ensemble32(benchmark::State& state) { Ensemble(state, "table2", 32, 20.0); }
 void BM_MonteCarlo10s(benchmark::State& state) { Ensemble(state, "mc", MonteCarloRuns(), 10.0); }
 
-BENCHMARK(BM_Table2Ensemble32)
-    ->ArgName("jobs")
-    ->Arg(1)
-    ->Arg(2)
-    ->Iterations(1)
-    ->UseManualTime()
-    ->Unit(benchmark::kSecond);
-BENCHMARK(BM_MonteCarlo10s)
-    ->ArgName("jobs")
-    ->Arg(1)
-    ->Arg(2)
-    ->Iterations(1)
-    ->UseManualTime()
-    ->Unit(benchmark::kSecond);
+// Each ensemble with --jobs 1 then 2 (in that order: the efficiency counter of jobs 2 divides by
+// the jobs-1 time), one iteration of wall time.
+void JobsOneAndTwo(benchmark::internal::Benchmark* b) {
+  b->ArgName("jobs")->Arg(1)->Arg(2)->Iterations(1)->UseManualTime()->Unit(benchmark::kSecond);
+}
+
+BENCHMARK(BM_Table2Ensemble32)->Apply(JobsOneAndTwo);
+BENCHMARK(BM_MonteCarlo10s)->Apply(JobsOneAndTwo);
 
 }  // namespace
 }  // namespace armbench

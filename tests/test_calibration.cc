@@ -99,6 +99,16 @@ TEST(CalibrationCli, BadInputIsOneLineExit2AndWritesNothing) {
     EXPECT_FALSE(std::filesystem::exists(out)) << args;
     EXPECT_TRUE(std::filesystem::is_empty(dir.path())) << args;  // no temporaries left
   }
+  // A statistic the runs do not produce names the scenario file it was looked for in.
+  const auto r = testing::RunArmbench("calibrate " + kTable2 +
+                                      " --set duration=1 --statistic observers.linear.nothing "
+                                      "--target 1 --seeds 1 --table-seeds 0 --out " +
+                                      out);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(r.err, "armbench: " + kTable2 +
+                       ": --statistic observers.linear.nothing: no figure "
+                       "'observers.linear.nothing' in the run's metrics.json\n");
+  EXPECT_FALSE(std::filesystem::exists(out));
 }
 
 TEST(MetricsOptions, ExcludingTorqueStepsAndTheLagChangeTheScoreOnly) {

@@ -4,6 +4,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "cli/suggest.h"
 #include "cli_support.h"
 
@@ -90,6 +92,30 @@ TEST(CliUsage, MisspellingsGetDidYouMeanInOneLine) {
     EXPECT_THAT(r.err, HasSubstr(t.expected)) << t.args;
     EXPECT_EQ(Lines(r.err), 1u) << t.args << ": " << r.err;
     EXPECT_EQ(r.err.rfind("armbench: command line: ", 0), 0u) << r.err;
+  }
+}
+
+TEST(CliUsage, ACountThatIsNoWholeNumberSaysAnIntegerWasExpected) {
+  // CLI11's range check alone let "2.5" through to say "not in range 1 to 100000".
+  const Typo cases[] = {
+      {"run scenarios/er3_table2.json --seeds 2.5",
+       "--seeds: expected an integer 1..100000, got 2.5 (see 'armbench run --help')"},
+      {"run scenarios/er3_table2.json --seeds 0", "--seeds: expected an integer 1..100000, got 0"},
+      {"run scenarios/er3_table2.json --seeds 1e3", "--seeds: expected an integer 1..100000"},
+      {"run scenarios/er3_table2.json --jobs 1.5", "--jobs: expected an integer 1..64, got 1.5"},
+      {"calibrate scenarios/er3_table2.json --seeds 2.5",
+       "--seeds: expected an integer 1..100000, got 2.5 (see 'armbench calibrate --help')"},
+      {"calibrate scenarios/er3_table2.json --table-seeds -1",
+       "--table-seeds: expected an integer 0..100000, got -1"},
+      {"robustness scenarios/er3_table2.json --jobs 65", "--jobs: expected an integer 1..64"},
+  };
+  testing::ScratchDir dir;
+  for (const Typo& t : cases) {
+    CliResult r = RunArmbench(std::string(t.args) + " --out " + (dir / "out"));
+    EXPECT_EQ(r.exit_code, 2) << t.args;
+    EXPECT_EQ(r.err.rfind("armbench: command line: " + std::string(t.expected), 0), 0u) << r.err;
+    EXPECT_EQ(Lines(r.err), 1u) << t.args << ": " << r.err;
+    EXPECT_TRUE(std::filesystem::is_empty(dir.path())) << t.args << ": something was written";
   }
 }
 

@@ -161,6 +161,57 @@ TEST(Shard, VariantsShardsMergedHoldTheSingleRunsSummary) {
   EXPECT_TRUE(b.count("metrics.json") && b.count("report.txt") && b.count("sopd/metrics.json"));
 }
 
+// Every other shape of members `run` accepts (sweeps of ensembles and seed ensembles: the tests
+// above), sharded and merged, is the single --jobs 2 run byte for byte (all but the record of
+// how it was made).
+struct Shape {
+  const char* name;
+  std::string args;  // after "run "
+  int shards;
+};
+void PrintTo(const Shape& s, std::ostream* os) { *os << s.name; }
+
+class ShardShapes : public ::testing::TestWithParam<Shape> {};
+
+TEST_P(ShardShapes, MergedShardsAreTheSingleRun) {
+  const Shape& shape = GetParam();
+  ScratchDir dir;
+  auto single = RunArmbench("run " + shape.args + " --jobs 2 --out " + (dir / "single"));
+  ASSERT_EQ(single.exit_code, 0) << single.err;
+  const std::string shards = RunShards(shape.args, shape.shards, dir);
+  auto merged = RunArmbench("merge " + (dir / "merged") + shards + " --quiet");
+  ASSERT_EQ(merged.exit_code, 0) << merged.err;
+  EXPECT_EQ(merged.out, single.out);  // the printed report
+  ExpectSameResult(dir / "single", dir / "merged");
+  // The top scenario.json (the same in both) reruns: a variants ensemble's records each set as
+  // a patch, as a batch's does (the raw sets carried one controller's fields into another's).
+  auto rerun = RunArmbench("validate " + (dir / "merged/scenario.json"));
+  EXPECT_EQ(rerun.exit_code, 0) << rerun.err;
+}
+
+// The controller study's random setpoints (5 variants x draws), short.
+const std::string kSetpoints =
+    kSrc + "/scenarios/arm3_random_setpoints.json --quiet --set duration=0.3";
+
+INSTANTIATE_TEST_SUITE_P(
+    Shapes, ShardShapes,
+    ::testing::Values(
+        Shape{"sweep",
+              kSrc + "/scenarios/er3_table2.json --quiet --set duration=0.8 --set "
+                     "'sweep.axes=[{\"name\":\"seed\",\"paths\":[\"seed\"],"
+                     "\"values\":[1,2,3]}]'",
+              2},
+        Shape{"variants", kSrc + "/scenarios/arm3_sim2.json --quiet --no-series --set duration=0.3",
+              2},
+        Shape{
+            "setpoint_ensemble",
+            kSetpoints + " --set variants=null --set report=none --set ensemble.setpoints.draws=3",
+            2},
+        Shape{"variants_x_setpoints", kSetpoints + " --set ensemble.setpoints.draws=2", 3},
+        Shape{"variants_x_seeds",
+              kSrc + "/scenarios/arm3_sim2.json --quiet --set duration=0.3 --seeds 2", 3}),
+    [](const ::testing::TestParamInfo<Shape>& info) { return std::string(info.param.name); });
+
 TEST(Shard, BadShardSpecsAreOneLineExit2) {
   ScratchDir dir;
   for (const std::string spec : {"3/2", "0/0", "a/b", "1", "1/x", "-1/2", "1/2/3", "2/0", ""}) {

@@ -6,10 +6,13 @@
 #include <sys/resource.h>
 #include <sys/wait.h>
 
+#include <algorithm>
+#include <filesystem>
 #include <string>
 #include <vector>
 
 #include "cli_support.h"
+#include "core/error.h"
 #include "runner/batch.h"
 #include "runner/metrics.h"
 #include "scenario/scenario.h"
@@ -161,6 +164,72 @@ TEST(Streaming, EnsembleMemoryDoesNotGrowWithItsReplicates) {
   // Each finished replicate keeps its metrics (~30 KB with its rows of ensemble.csv); a kept
   // record would be ~700 KB per simulated second.
   EXPECT_LT(many - few, 6 * 1024) << few << " KiB vs " << many << " KiB";
+}
+
+// er3_table2 for 20000 s: 2e7 steps x 85 columns x 8 bytes = 12.7 GiB of record, above the
+// 4 GiB bound (kMaxRecordBytes); well within kMaxSteps.
+const char* kLongerThanARecord = "duration=20000";
+
+TEST(RecordBound, AMetricsOnlyRunOfAnyDurationLoadsAndSteps) {
+  const Scenario s = Load("er3_table2", {kLongerThanARecord});
+  PreparedRun run = PrepareRun(s);  // neither load nor preparation refuses it
+  EXPECT_EQ(run.steps, 20000000);
+  struct Stop {};
+  long steps = 0;
+  ExecuteOptions streamed;
+  streamed.keep_record = false;
+  streamed.between_steps = [&](const mjModel*, mjData*) {
+    if (++steps == 200) throw Stop{};  // it runs: enough to show it, not 20000 s of it
+  };
+  EXPECT_THROW(ExecuteRun(run, streamed), Stop);
+  EXPECT_EQ(steps, 200);
+}
+
+TEST(RecordBound, ARunThatKeepsItsRecordIsRefusedBeforeItsFirstStep) {
+  const Scenario s = Load("er3_table2", {kLongerThanARecord});
+  PreparedRun run = PrepareRun(s);
+  long steps = 0;
+  ExecuteOptions kept;  // keep_record: a series, a clip, a hook reading the record
+  kept.between_steps = [&](const mjModel*, mjData*) { ++steps; };
+  try {
+    ExecuteRun(run, kept);
+    ADD_FAILURE() << "a 12.7 GiB record was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              s.file +
+                  ": duration: expected a run whose record fits in 4 GiB (steps x columns x 8 "
+                  "bytes), got 20000000 steps x 85 columns = 12.7 GiB; shorten the run or raise "
+                  "timestep");
+  }
+  EXPECT_EQ(steps, 0);
+  // The batch's decision: a hook that reads the record makes the run keep it.
+  PreparedRun again = PrepareRun(s);
+  EXPECT_THROW(ExecuteAndAnalyze(again, {PostRunHook()}, 0, "", false, false), InputError);
+}
+
+TEST(RecordBound, TheCommandLineRefusesOnlyWhatKeepsARecord) {
+  testing::ScratchDir dir;
+  const std::string table2 = kRoot + "/scenarios/er3_table2.json";
+  const std::string out = dir / "out";
+  auto validated = testing::RunArmbench("validate " + table2 + " --set " + kLongerThanARecord);
+  EXPECT_EQ(validated.exit_code, 0) << validated.err;
+  const std::string sweep =
+      " --set 'sweep.axes=[{\"name\":\"s\",\"paths\":[\"seed\"],\"values\":[1,2]}]' "
+      "--sweep-series";
+  for (const std::string& kept :
+       {std::string(""), sweep, std::string(" --frame 1 ") + (dir / "f.png")}) {
+    auto r = testing::RunArmbench("run " + table2 + " --quiet --set " + kLongerThanARecord + kept +
+                                  " --out " + out);
+    EXPECT_EQ(r.exit_code, 2) << kept << ": " << r.err;
+    EXPECT_EQ(r.err.rfind("armbench: " + table2 +
+                              ": duration: expected a run whose record fits "
+                              "in 4 GiB",
+                          0),
+              0u)
+        << kept << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_TRUE(std::filesystem::is_empty(dir.path())) << kept << ": something was written";
+  }
 }
 
 TEST(Progress, ALongBatchShowsProgressAndQuietDropsIt) {

@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "cli/cmd_calibrate.h"
+#include "cli/option_checks.h"
 #include "cli/study_output.h"
 #include "core/error.h"
 #include "studies/observer/calibration/calibrate.h"
@@ -31,17 +32,11 @@ void AddCalibrateOptions(CLI::App* app, CalibrateArgs& a) {
       ->expected(2)
       ->delimiter(',');
   app->add_option("--seeds", a.seeds, "seeds fitted one by one (default 8)")
-      ->check(CLI::Range(1, 100000));
+      ->check(WholeNumberIn(1, 100000));
   app->add_option("--table-seeds", a.table_seeds,
                   "seeds of Table 2 at the fitted value (default 32; 0 = no table)")
-      ->check(CLI::Range(0, 100000));
-  app->add_option("--set", a.common.sets, "override a field: PATH=JSON (repeatable)");
-  app->add_option("--out", a.common.out,
-                  "results directory (default results/calibration/<scenario name>)");
-  app->add_option("--jobs", a.common.jobs, "seeds fitted in parallel threads")
-      ->check(CLI::Range(1, 64));
-  app->add_flag("--quiet", a.common.quiet, "no progress messages");
-  app->add_flag("--force", a.common.force, "replace an existing --out that is not a result");
+      ->check(WholeNumberIn(0, 100000));
+  AddStudyOptions(app, a.common, "calibration", "seeds fitted in parallel threads");
   app->footer(
       "Example:\n"
       "  armbench calibrate scenarios/er3_table2.json --seeds 8 --jobs 2\n"

@@ -61,9 +61,19 @@ int MergeOrFail(const MergeArgs& a) {
     throw RunFailed(out.NameOutputs(e.what()));
   }
   out.Commit();
+  // A failed member is a result: each is listed (also with --quiet), stdout stays the report a
+  // single run prints.
+  size_t failed = 0;
+  for (const MemberRecord& m : shards.members) {
+    if (m.failure.empty()) continue;
+    ++failed;
+    std::fprintf(stderr, "armbench: merge: FAILED %s: %s\n", m.description.c_str(),
+                 m.failure.c_str());
+  }
   if (!a.quiet)
-    std::fprintf(stderr, "armbench: merged %zu shard%s (%zu members) into %s\n", a.dirs.size(),
-                 a.dirs.size() == 1 ? "" : "s", shards.members.size(), out.final_dir().c_str());
+    std::fprintf(stderr, "armbench: merged %zu shard%s (%zu members, %zu failed) into %s\n",
+                 a.dirs.size(), a.dirs.size() == 1 ? "" : "s", shards.members.size(), failed,
+                 out.final_dir().c_str());
   if (!result.report.empty()) std::fputs(result.report.c_str(), stdout);
   std::fflush(stdout);
   return result.any_failed ? kExitRunFailed : kExitOk;

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "cli/cmd_calibrate.h"
+#include "cli/option_checks.h"
 #include "cli/study_output.h"
 #include "core/error.h"
 #include "studies/observer/robustness/observer_robustness.h"
@@ -16,14 +17,8 @@ void AddRobustnessOptions(CLI::App* app, RobustnessArgs& a) {
                   "observer-study scenario JSON file (a single run)")
       ->required()
       ->expected(1);
-  app->add_option("--seeds", a.seeds, "replicates (default 32)")->check(CLI::Range(1, 100000));
-  app->add_option("--set", a.common.sets, "override a field: PATH=JSON (repeatable)");
-  app->add_option("--out", a.common.out,
-                  "results directory (default results/robustness/<scenario name>)");
-  app->add_option("--jobs", a.common.jobs, "replicates in parallel threads")
-      ->check(CLI::Range(1, 64));
-  app->add_flag("--quiet", a.common.quiet, "no progress messages");
-  app->add_flag("--force", a.common.force, "replace an existing --out that is not a result");
+  app->add_option("--seeds", a.seeds, "replicates (default 32)")->check(WholeNumberIn(1, 100000));
+  AddStudyOptions(app, a.common, "robustness", "replicates in parallel threads");
   app->footer(
       "Example:\n"
       "  armbench robustness scenarios/er3_table2.json --seeds 32 --jobs 2\n\n"

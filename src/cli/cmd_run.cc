@@ -7,6 +7,7 @@
 
 #include "cli/commands.h"
 #include "cli/invocation.h"
+#include "cli/option_checks.h"
 #include "cli/result_files.h"
 #include "cli/video_plan.h"
 #include "core/error.h"
@@ -15,9 +16,9 @@
 #include "runner/batch.h"
 #include "runner/output_dir.h"
 #include "runner/result_tree.h"
+#include "studies/collision/collision_clip.h"
 #include "studies/plot_result.h"
 #include "studies/run_study.h"
-#include "studies/collision/collision_clip.h"
 #include "studies/study.h"
 #include "video/clip.h"
 #include "video/run_track.h"
@@ -44,12 +45,12 @@ void AddRunOptions(CLI::App* app, RunArgs& a, bool compare) {
   app->add_flag("--quiet", a.quiet, "no progress messages");
   app->add_option("--jobs", a.jobs,
                   "runs of a sweep/variants in parallel threads (results do not depend on it)")
-      ->check(CLI::Range(1, 64));
+      ->check(WholeNumberIn(1, 64));
   if (!compare)
     app->add_option("--seeds", a.seeds,
                     "run N paired replicates (seeds first_seed..first_seed+N-1): an ensemble with "
                     "intervals (= --set ensemble.seeds=N)")
-        ->check(CLI::Range(1, 100000));
+        ->check(WholeNumberIn(1, 100000));
   if (!compare) {
     app->add_option("--shard", a.shard,
                     "run shard K of N of a sweep, variants or ensemble into --out (member i is in "

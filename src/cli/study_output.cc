@@ -3,9 +3,20 @@
 #include <cstdio>
 
 #include "cli/invocation.h"
+#include "cli/option_checks.h"
 #include "core/error.h"
 
 namespace armbench {
+
+void AddStudyOptions(CLI::App* app, RunArgs& common, const std::string& kind,
+                     const std::string& jobs_help) {
+  app->add_option("--set", common.sets, "override a field: PATH=JSON (repeatable)");
+  app->add_option("--out", common.out,
+                  "results directory (default results/" + kind + "/<scenario name>)");
+  app->add_option("--jobs", common.jobs, jobs_help)->check(WholeNumberIn(1, 64));
+  app->add_flag("--quiet", common.quiet, "no progress messages");
+  app->add_flag("--force", common.force, "replace an existing --out that is not a result");
+}
 
 std::unique_ptr<OutputDir> OpenStudyOutput(const RunArgs& common, const Scenario& s,
                                            const std::string& kind) {

@@ -3,6 +3,7 @@
 // on bad input: the directory appears at Commit).
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -12,6 +13,11 @@
 #include "scenario/scenario.h"
 
 namespace armbench {
+
+// The options every study command shares: --set, --out (default results/<kind>/<scenario
+// name>), --jobs (what runs in parallel: `jobs_help`), --quiet, --force.
+void AddStudyOptions(CLI::App* app, RunArgs& common, const std::string& kind,
+                     const std::string& jobs_help);
 
 // Opens --out (default results/<kind>/<scenario name>). Throws InputError.
 std::unique_ptr<OutputDir> OpenStudyOutput(const RunArgs& common, const Scenario& s,

@@ -128,8 +128,12 @@ EnsembleResult CollectEnsemble(const Scenario& s, std::vector<EnsembleRun> runs,
     c.layout = er.layout;
     result.children.push_back(std::move(c));
   }
-  json resolved = ResolvedScenarioJson(s);
-  out.Add("scenario.json", resolved.dump(2) + "\n");
+  // As a batch records it: each variant's set as the patch from the resolved base, so that
+  // rerunning this scenario.json repeats every run (the raw sets merged into the resolved base
+  // would carry one controller kind's fields into another's).
+  std::vector<Scenario> child_scenarios;
+  for (const auto& er : result.runs) child_scenarios.push_back(er.scenario);
+  out.Add("scenario.json", BatchScenarioJson(s, child_scenarios).dump(2) + "\n");
   return result;
 }
 

@@ -126,7 +126,6 @@ PreparedRun PrepareRun(const Scenario& s) {
   for (auto& [key, evaluator] : evaluators) run.evaluators.push_back(evaluator);
   run.record_layout =
       RecordLayout::Make(s.n, ids, run.controller->SignalNames(), !s.disturbances.empty());
-  CheckRecordFits(s, run.record_layout.cols);  // now with the controller's signals
   run.steps = s.steps;
   return run;
 }
@@ -321,6 +320,7 @@ RunOutput ExecuteRun(PreparedRun& run, const ExecuteOptions& options) {
   RunOutput out;
   out.record.layout = run.record_layout;
   if (options.keep_record) {
+    CheckRecordFits(s, run.record_layout.cols);  // InputError before the first step
     out.record.rows = run.steps;
     out.record.data.assign(static_cast<size_t>(run.steps) * run.record_layout.cols, 0.0);
   }

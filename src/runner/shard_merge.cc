@@ -55,8 +55,14 @@ Manifest ReadManifest(const std::string& dir) {
   return m;
 }
 
-ArmLayout LayoutOf(const Scenario& s) {
-  return ResolveArm(s.models->Get(s.model, s.file + ": model").get(), s.file + ": model");
+// A merged child (ChildResult or EnsembleRun) as the run that made it had it: its spec, its
+// resolved scenario and the arm's layout.
+template <class Child>
+void DescribeChild(const Scenario& parent, const ChildSpec& spec, Child& child) {
+  child.spec = spec;
+  child.scenario = ChildScenario(parent, spec);
+  const Scenario& s = child.scenario;
+  child.layout = ResolveArm(s.models->Get(s.model, s.file + ": model").get(), s.file + ": model");
 }
 
 }  // namespace
@@ -127,6 +133,7 @@ LoadedShards LoadShards(const std::vector<std::string>& dirs) {
       r.metrics = record.value("metrics", json());
       r.study = record.value("study", json());
       r.failure = record.value("failed", "");
+      r.description = DescribeMember(members[i]);
     }
   }
   size_t missing = 0;
@@ -154,9 +161,7 @@ BatchResult MergedBatch(const LoadedShards& shards, ResultTree& out) {
   std::vector<ChildResult> children(specs.size());
   for (size_t i = 0; i < specs.size(); ++i) {
     ChildResult& c = children[i];
-    c.spec = specs[i];
-    c.scenario = ChildScenario(s, specs[i]);
-    c.layout = LayoutOf(c.scenario);
+    DescribeChild(s, specs[i], c);
     c.metrics = shards.members[i].metrics;
     c.study = shards.members[i].study;
     c.failure = shards.members[i].failure;
@@ -174,9 +179,7 @@ EnsembleResult MergedEnsemble(const LoadedShards& shards, ResultTree& out) {
   std::vector<EnsembleRun> runs(specs.size());
   for (size_t i = 0; i < specs.size(); ++i) {
     EnsembleRun& er = runs[i];
-    er.spec = specs[i];
-    er.scenario = ChildScenario(s, specs[i]);
-    er.layout = LayoutOf(er.scenario);
+    DescribeChild(s, specs[i], er);
     for (size_t k = 0; k < R; ++k) {
       const MemberRecord& r = shards.members[i * R + k];
       er.metrics.push_back(r.metrics);

@@ -19,7 +19,8 @@ namespace armbench {
 struct MemberRecord {
   nlohmann::json metrics;  // null when the member failed
   nlohmann::json study;
-  std::string failure;  // empty on success
+  std::string failure;      // empty on success
+  std::string description;  // "member 12 (run noise=0.1, replicate 3)" (DescribeMember)
 };
 
 struct LoadedShards {

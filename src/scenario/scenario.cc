@@ -265,14 +265,6 @@ bool ParseVideoSize(const std::string& text, int* width, int* height) {
 
 }  // namespace
 
-long RecordColumnsWithoutSignals(const Scenario& s) {
-  // t, q, qd, q_meas, tau, ref, per observer tau_hat and qd_hat, tau_cmd, e (record.h).
-  const long observers = static_cast<long>(s.observers.size());
-  // With disturbances: tau_ext, contact and per observer tau_ext_hat (record.h).
-  const long external = s.disturbances.empty() ? 0 : s.n + 1 + s.n * observers;
-  return 1 + 7L * s.n + 2L * s.n * observers + external;
-}
-
 void CheckRecordFits(const Scenario& s, long columns) {
   const double bytes = static_cast<double>(s.steps) * columns * sizeof(double);
   if (bytes <= kMaxRecordBytes) return;
@@ -435,9 +427,9 @@ Scenario ParseScenario(const json& doc, const std::string& file,
   if (!s.variants.is_null() && !s.sweep.is_null())
     throw InputError(file, "sweep", "expected either variants or sweep, not both");
   CheckStudyAccepts(s, file);  // the study's own rule (src/studies/)
-  // The record of one run: every step in memory (controller signals are added by PrepareRun,
-  // which checks again with the exact column count).
-  CheckRecordFits(s, RecordColumnsWithoutSignals(s));
+  // The record's size is not a property of the scenario: a run keeps its record only for a
+  // written series, a clip or a study that reads it, and ExecuteRun checks it then
+  // (CheckRecordFits); a metrics-only run of any duration within kMaxSteps is accepted.
   return s;
 }
 

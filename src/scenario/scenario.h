@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "scenario/disturbance_config.h"
 #include "model/friction.h"
 #include "model/model_cache.h"
+#include "scenario/disturbance_config.h"
 #include "scenario/field.h"
 #include "scenario/schema.h"
 #include "scenario/study_choices.h"
@@ -272,9 +272,9 @@ Scenario ParseScenario(const nlohmann::json& doc, const std::string& file,
 // string as is, anything else as JSON) mapped into the name alphabet (names.h).
 std::string SweepValueLabel(const nlohmann::json& axis, size_t k);
 
-// Columns of the run's record before the controller's signals; and the check that steps x
-// columns x 8 bytes stays within kMaxRecordBytes (InputError naming `duration`).
-long RecordColumnsWithoutSignals(const Scenario& s);
+// The check that a kept record (steps x columns x 8 bytes) stays within kMaxRecordBytes
+// (InputError naming `duration`). Made by ExecuteRun when the run keeps its record (a written
+// series, a clip, a study reading it), never at load: a metrics-only run streams.
 void CheckRecordFits(const Scenario& s, long columns);
 
 // The fully resolved scenario (every default filled in, model paths absolute): the

@@ -114,33 +114,63 @@ for _ in $(seq 150); do
 done
 [ "$state" = idle ] || fail "the node did not come up (state '$state')"
 
-# The sweep: the observer study's noise sweep, 2 x 2 combinations x 2 seeds (8 members), short.
+# Case 1, the sweep: the observer study's noise sweep, 2 x 2 combinations x 2 seeds (8
+# members), short. Case 2: a plain sweep of three gains whose second (member 1, in shard 2/2)
+# diverges at once: its task exits 3 (complete, a member failed), the merge still runs
+# (afterany) and writes the result with the failure listed, exit 3.
 axes='[{"name":"noise_std","paths":["sensors.position.noise_std"],"values":[0,0.001]},'
 axes+='{"name":"mismatch","paths":["observers.*.nominal.mass_scale"],"values":[1,1.2]}]'
 run_options=(--seeds 2 --set duration=0.6 --set "sweep.axes=$axes")
 scenario=$src/scenarios/er3_noise_study.json
+gains='{"axes":[{"name":"kp","paths":["controller.kp","controller.kd"],'
+gains+='"values":[[800,40],[1e9,1e7],[400,20]],"labels":["a","b","c"]}]}'
+failing_options=(--set duration=0.3 --set metrics.from=0 --set report=none
+  --set plant.torque_limit=ignore --set "sweep=$gains")
+failing=$src/scenarios/er3_table2.json
 cd "$tmp/jobs"
 read -r array merge < <(ARMBENCH=$exe SBATCH_ARGS="--time=5" \
   bash "$src/tools/slurm/submit.sh" 4 "$scenario" "$tmp/jobs/shards" "$tmp/jobs/merged" \
   "${run_options[@]}")
-echo "submitted array $array, merge $merge"
+read -r farray fmerge < <(ARMBENCH=$exe SBATCH_ARGS="--time=5" \
+  bash "$src/tools/slurm/submit.sh" 2 "$failing" "$tmp/jobs/fshards" "$tmp/jobs/fmerged" \
+  "${failing_options[@]}")
+echo "submitted array $array, merge $merge; with a failing member: array $farray, merge $fmerge"
 "$exe" run "$scenario" "${run_options[@]}" --jobs 2 --quiet --out "$tmp/local" >/dev/null
+status=0
+"$exe" run "$failing" "${failing_options[@]}" --jobs 2 --quiet --out "$tmp/flocal" >/dev/null ||
+  status=$?
+[ "$status" -eq 3 ] || fail "the local run with a diverging member exited $status, not 3"
 
-deadline=$((SECONDS + 120))
-while [ -n "$(squeue -h -j "$array,$merge" 2>/dev/null)" ]; do
-  [ "$SECONDS" -lt "$deadline" ] || fail "the jobs did not finish within 120 s: $(squeue)"
+deadline=$((SECONDS + 140))
+while [ -n "$(squeue -h -j "$array,$merge,$farray,$fmerge" 2>/dev/null)" ]; do
+  [ "$SECONDS" -lt "$deadline" ] || fail "the jobs did not finish within 140 s: $(squeue)"
   sleep 0.5
 done
+# "STATE EXIT" of each job (each task of an array), e.g. "COMPLETED 0:0 FAILED 3:0".
+job_states() {
+  scontrol -o show job "$1" | sed -n 's/.*JobState=\([A-Z_]*\).* ExitCode=\([0-9:]*\).*/\1 \2/p' |
+    tr '\n' ' '
+}
 for job in "$array" "$merge"; do
-  states=$(scontrol -o show job "$job" | grep -o 'JobState=[A-Z_]*' | sort -u | tr '\n' ' ')
-  [ "$states" = "JobState=COMPLETED " ] || fail "job $job: $states"
+  states=$(job_states "$job" | tr ' ' '\n' | grep -v : | sort -u | tr '\n' ' ')
+  [ "$states" = "COMPLETED " ] || fail "job $job: $(job_states "$job")"
 done
 for k in 1 2 3 4; do
   [ -f "$tmp/jobs/shards/shard-$k/shard.json" ] || fail "array task $k wrote no shard"
 done
+# The failing sweep: task 1 succeeded, task 2 (member 1) exited 3, the merge ran and exited 3.
+tasks=$(for k in 1 2; do job_states "${farray}_$k"; done)
+[ "$tasks" = "COMPLETED 0:0 FAILED 3:0 " ] || fail "tasks of $farray: '$tasks'"
+[ "$(job_states "$fmerge")" = "FAILED 3:0 " ] || fail "merge $fmerge: $(job_states "$fmerge")"
+grep -q "shard 2/2 complete; some members failed" "$tmp/jobs/fshards/shard-2.log" ||
+  fail "task 2's log does not say its shard is complete"
+grep -q "armbench: merge: FAILED member 1 (run kp=b): " "$tmp/jobs/fshards/merge.log" ||
+  fail "the merge's log does not list the failed member"
+[ -f "$tmp/jobs/fmerged/kp=b/FAILED.txt" ] || fail "the merged result does not hold kp=b/FAILED.txt"
 
 # Byte for byte, all but the record of how each result was made.
-python3 - "$tmp/local" "$tmp/jobs/merged" <<'PY'
+same_result() {
+  python3 - "$1" "$2" <<'PY'
 import os, sys
 
 def files(root):
@@ -174,5 +204,8 @@ if bad:
     sys.exit("FAIL: files differ: %s" % bad)
 print("merged result of %d files identical to the local --jobs 2 run" % len(a))
 PY
+}
+same_result "$tmp/local" "$tmp/jobs/merged"
+same_result "$tmp/flocal" "$tmp/jobs/fmerged"
 grep -q '"merged_from"' "$tmp/jobs/merged/metrics.json" || fail "merged metrics.json has no merged_from"
 echo "PASS"

@@ -4,9 +4,9 @@
 #   tools/slurm/submit.sh N SCENARIO ROOT RESULT [armbench run options...]
 # Extra sbatch options (partition, time, cpus) go in $SBATCH_ARGS, e.g.
 #   SBATCH_ARGS="--partition=short --cpus-per-task=4 --time=1:00:00" tools/slurm/submit.sh ...
-# The merge runs only when every array task succeeded (afterok); a task with a failed member
-# exits 3, so the merge does not run: rerun the merge by hand to get the result with the
-# failure listed (armbench merge RESULT ROOT/shard-*).
+# The merge runs when every array task has ended, however (afterany): it writes the result with
+# failed members listed (exit 3), or refuses, naming the shard to rerun, when a task left its
+# shard incomplete (exit 2; tools/slurm/merge.sh).
 set -euo pipefail
 if [ $# -lt 4 ]; then
   echo "usage: $0 N SCENARIO ROOT RESULT [armbench run options...]" >&2
@@ -23,6 +23,6 @@ mkdir -p "$root"
 array=$(sbatch --parsable "${extra[@]}" --array=1-"$n" --output="$root/shard-%a.log" \
   "$here/shard_array.sh" "$scenario" "$root" "$@")
 array=${array%%;*}
-merge=$(sbatch --parsable "${extra[@]}" --dependency=afterok:"$array" --output="$root/merge.log" \
+merge=$(sbatch --parsable "${extra[@]}" --dependency=afterany:"$array" --output="$root/merge.log" \
   "$here/merge.sh" "$root" "$n" "$result")
 echo "$array ${merge%%;*}"

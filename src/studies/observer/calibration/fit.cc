@@ -26,7 +26,7 @@ auto StatisticAt(const Scenario& base, const FitSpec& spec, SeedFit& fit) {
     ++fit.runs;
     return Statistic(
         ProbeMetrics(ProbeScenario(base, spec.parameter, std::exp(log_value), fit.seed)),
-        spec.statistic, "--statistic " + spec.statistic);
+        spec.statistic, base.file + ": --statistic " + spec.statistic);
   };
 }
 
@@ -40,7 +40,7 @@ SeedFit BracketOneSeed(const Scenario& base, const FitSpec& spec, std::uint64_t 
   fit.at_high = statistic_at(std::log(spec.high));
   const double fa = fit.at_low - spec.target, fb = fit.at_high - spec.target;
   if (!(fa * fb <= 0))  // also NaN
-    throw InputError("--bracket " + Num(spec.low) + "," + Num(spec.high) +
+    throw InputError(base.file + ": --bracket " + Num(spec.low) + "," + Num(spec.high) +
                      ": does not contain the target " + Num(spec.target) + " (seed " +
                      std::to_string(seed) + ": " + spec.statistic + " = " + Num(fit.at_low) +
                      " at " + Num(spec.low) + ", " + Num(fit.at_high) + " at " + Num(spec.high) +
