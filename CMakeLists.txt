@@ -31,12 +31,16 @@ if(NOT ARMBENCH_GIT_DESCRIBE)
   set(ARMBENCH_GIT_DESCRIBE "unknown")
 endif()
 
-# Core engine: everything under src/ except the CLI entry point and video.
-file(GLOB_RECURSE ARMBENCH_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cc)
-list(FILTER ARMBENCH_CORE_SOURCES EXCLUDE REGEX "/src/(cli/|video/|main.cc)")
-add_library(armbench_core STATIC ${ARMBENCH_CORE_SOURCES})
-target_include_directories(armbench_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(armbench_core PUBLIC mujoco::mujoco Eigen3::Eigen nlohmann_json::nlohmann_json
+# The layers of src/ as libraries, each linking only the ones below it (tests/test_include_layers.cc
+# checks the includes): engine -> figures -> video -> studies -> cli.
+# The engine: everything under src/ but the figures, statistics, video, studies and CLI. It
+# links alone (tests/test_engine.cc links nothing else): scenario loading is handed the
+# studies it knows (scenario/study_catalog.h).
+file(GLOB_RECURSE ARMBENCH_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cc)
+list(FILTER ARMBENCH_ENGINE_SOURCES EXCLUDE REGEX "/src/(cli/|video/|studies/|figures/|stats/|main.cc)")
+add_library(armbench_engine STATIC ${ARMBENCH_ENGINE_SOURCES})
+target_include_directories(armbench_engine PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(armbench_engine PUBLIC mujoco::mujoco Eigen3::Eigen nlohmann_json::nlohmann_json
                       OpenSSL::Crypto Boost::headers)
 # Build facts live in one generated header, not on every compile line, so that a new commit or a
 # second checkout does not change the command line of every translation unit (ccache-friendly).
@@ -48,19 +52,30 @@ file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/generated/build_info.h CONTENT
 #define ARMBENCH_SOURCE_DIR \"${CMAKE_SOURCE_DIR}\"
 #define ARMBENCH_EXE \"$<TARGET_FILE:armbench>\"
 ")
-target_include_directories(armbench_core PUBLIC ${CMAKE_BINARY_DIR}/generated)
+target_include_directories(armbench_engine PUBLIC ${CMAKE_BINARY_DIR}/generated)
 find_package(Threads REQUIRED)
-target_link_libraries(armbench_core PUBLIC Threads::Threads)
+target_link_libraries(armbench_engine PUBLIC Threads::Threads)
+
+# Figures (gnuplot, report page) and the statistics of replicates: on the engine's core only.
+file(GLOB ARMBENCH_FIGURES_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/figures/*.cc
+     ${CMAKE_SOURCE_DIR}/src/stats/*.cc)
+add_library(armbench_figures STATIC ${ARMBENCH_FIGURES_SOURCES})
+target_link_libraries(armbench_figures PUBLIC armbench_engine)
 
 # Headless rendering and encoding (OSMesa + FFmpeg), kept apart so the engine never needs GL.
 file(GLOB ARMBENCH_VIDEO_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/video/*.cc)
 add_library(armbench_video STATIC ${ARMBENCH_VIDEO_SOURCES})
-target_link_libraries(armbench_video PUBLIC armbench_core PkgConfig::OSMESA PkgConfig::FFMPEG
+target_link_libraries(armbench_video PUBLIC armbench_figures PkgConfig::OSMESA PkgConfig::FFMPEG
                       PkgConfig::LIBPNG)
+
+# The papers' studies (src/studies/registry.cc: the study table).
+file(GLOB_RECURSE ARMBENCH_STUDIES_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/studies/*.cc)
+add_library(armbench_studies STATIC ${ARMBENCH_STUDIES_SOURCES})
+target_link_libraries(armbench_studies PUBLIC armbench_video)
 
 file(GLOB ARMBENCH_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cc)
 add_library(armbench_cli STATIC ${ARMBENCH_CLI_SOURCES})
-target_link_libraries(armbench_cli PUBLIC armbench_core armbench_video CLI11::CLI11)
+target_link_libraries(armbench_cli PUBLIC armbench_studies CLI11::CLI11)
 add_executable(armbench ${CMAKE_SOURCE_DIR}/src/main.cc)
 target_link_libraries(armbench PRIVATE armbench_cli)
 

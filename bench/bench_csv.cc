@@ -15,14 +15,16 @@
 #include "runner/csv_writer.h"
 #include "runner/runner.h"
 #include "scenario/scenario.h"
+#include "studies/study.h"
 
 namespace armbench {
 namespace {
 
 const Record& Er3Record() {
   static const Record record = [] {
-    PreparedRun run = PrepareRun(LoadScenario(
-        std::string(ARMBENCH_SOURCE_DIR) + "/scenarios/er3_table2.json", {"duration=2"}));
+    PreparedRun run =
+        PrepareRun(LoadScenario(std::string(ARMBENCH_SOURCE_DIR) + "/scenarios/er3_table2.json",
+                                {"duration=2"}, RegisteredStudyCatalog()));
     return ExecuteRun(run).record;
   }();
   return record;

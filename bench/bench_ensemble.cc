@@ -22,6 +22,7 @@
 #include "runner/result_tree.h"
 #include "scenario/scenario.h"
 #include "studies/run_study.h"
+#include "studies/study.h"
 
 namespace armbench {
 namespace {
@@ -51,7 +52,8 @@ void Ensemble(benchmark::State& state, const std::string& name, int seeds, doubl
   const int jobs = static_cast<int>(state.range(0));
   const Scenario s = LoadScenario(
       kRoot + "/scenarios/er3_table2.json",
-      {"ensemble.seeds=" + std::to_string(seeds), "duration=" + std::to_string(duration)});
+      {"ensemble.seeds=" + std::to_string(seeds), "duration=" + std::to_string(duration)},
+      RegisteredStudyCatalog());
   double wall = 0, cpu = 0;
   for (auto _ : state) {
     BatchOptions opt;

@@ -18,6 +18,7 @@
 #include "observers/registry.h"
 #include "runner/runner.h"
 #include "scenario/scenario.h"
+#include "studies/study.h"
 
 namespace armbench {
 namespace {
@@ -53,7 +54,8 @@ double BareStepNs(const std::string& model) {
 double FullStepNs() {
   static double ns = 0;
   if (ns > 0) return ns;
-  PreparedRun run = PrepareRun(LoadScenario(kRoot + "/scenarios/er3_table2.json", {"duration=5"}));
+  PreparedRun run = PrepareRun(
+      LoadScenario(kRoot + "/scenarios/er3_table2.json", {"duration=5"}, RegisteredStudyCatalog()));
   const double t0 = CpuNs();
   ExecuteRun(run);
   return ns = (CpuNs() - t0) / run.steps;
@@ -77,7 +79,8 @@ BENCHMARK_CAPTURE(BM_BareMjStep, arm3, std::string("arm3"));
 void BM_RunnerStep(benchmark::State& state, const std::string& scenario, const std::string& model,
                    const std::vector<std::string>& sets) {
   const double bare = BareStepNs(model);
-  Scenario s = LoadScenario(kRoot + "/scenarios/" + scenario + ".json", sets);
+  Scenario s =
+      LoadScenario(kRoot + "/scenarios/" + scenario + ".json", sets, RegisteredStudyCatalog());
   double total_ns = 0;
   long steps = 0;
   for (auto _ : state) {
@@ -109,7 +112,8 @@ BENCHMARK_CAPTURE(BM_RunnerStep, arm3_sofpd_s, std::string("arm3_sim1"), std::st
 
 // One observer update on the ER3 along a moving measurement.
 void BM_ObserverUpdate(benchmark::State& state, const std::string& kind) {
-  Scenario s = LoadScenario(kRoot + "/scenarios/er3_table2.json", {"duration=2"});
+  Scenario s =
+      LoadScenario(kRoot + "/scenarios/er3_table2.json", {"duration=2"}, RegisteredStudyCatalog());
   PluginSetup setup;
   setup.n = s.n;
   setup.dt = s.timestep;

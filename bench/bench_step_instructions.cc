@@ -16,6 +16,7 @@
 
 #include "runner/runner.h"
 #include "scenario/scenario.h"
+#include "studies/study.h"
 
 namespace armbench {
 
@@ -39,7 +40,8 @@ int main(int argc, char** argv) {
   }
   const std::string root = ARMBENCH_SOURCE_DIR;
   const std::vector<std::string> sets(argv + 3, argv + argc);
-  PreparedRun run = PrepareRun(LoadScenario(root + "/scenarios/" + argv[2] + ".json", sets));
+  PreparedRun run = PrepareRun(
+      LoadScenario(root + "/scenarios/" + argv[2] + ".json", sets, RegisteredStudyCatalog()));
   MjModelPtr m = LoadMjcf(root + "/models/" + argv[1] + ".xml", "bench");
   MjDataPtr d(mj_makeData(m.get()));
   BareSteps(m.get(), d.get(), run.steps);  // as bench_step: at rest from the reference pose

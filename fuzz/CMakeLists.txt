@@ -3,7 +3,7 @@
 # libFuzzer executables need -DARMBENCH_FUZZ=ON (clang; tools/fuzz.sh): every library is then
 # compiled with -fsanitize=fuzzer-no-link (cmake/sanitizers.cmake) and they link libFuzzer.
 add_library(armbench_fuzz_harness STATIC fuzz_harness.cc)
-target_link_libraries(armbench_fuzz_harness PUBLIC armbench_core)
+target_link_libraries(armbench_fuzz_harness PUBLIC armbench_studies)
 target_include_directories(armbench_fuzz_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 if(ARMBENCH_FUZZ)
@@ -13,5 +13,5 @@ if(ARMBENCH_FUZZ)
     target_link_options(${name} PRIVATE -fsanitize=fuzzer)
   endforeach()
   add_executable(fuzz_dict fuzz_dict.cc)  # prints the dictionary tools/fuzz.sh passes
-  target_link_libraries(fuzz_dict PRIVATE armbench_core)
+  target_link_libraries(fuzz_dict PRIVATE armbench_studies)
 endif()

@@ -9,6 +9,7 @@
 #include "observers/registry.h"
 #include "references/reference.h"
 #include "scenario/schema.h"
+#include "studies/study.h"
 
 namespace {
 
@@ -33,7 +34,7 @@ void AddFamily(const Table& table, Tokens& tokens) {
 
 int main() {
   Tokens tokens;
-  for (const auto& s : armbench::ScenarioSchema()) {
+  for (const auto& s : armbench::ScenarioSchema(armbench::RegisteredStudyCatalog())) {
     AddParams(s.fields, tokens);
     for (const auto& sub : s.subsections) tokens.insert("\"" + sub + "\":");
   }

@@ -13,6 +13,7 @@
 #include "core/error.h"
 #include "runner/batch.h"
 #include "studies/run_study.h"
+#include "studies/study.h"
 
 namespace armbench::fuzz {
 namespace fs = std::filesystem;
@@ -131,11 +132,11 @@ Outcome ValidateTarget(const std::string& bytes) {
   return Classify([&] {
     const FuzzInput in = SplitFuzzInput(bytes);
     const std::string file = Sandbox::Get().WriteScenario(in.document);
-    Scenario s = LoadScenario(file, in.sets);
+    Scenario s = LoadScenario(file, in.sets, RegisteredStudyCatalog());
     if (!WithinHarnessBounds(s)) return Outcome::kSkipped;
     for (const ChildSpec& c : ExpandChildren(s)) PrepareRun(ChildScenario(s, c));
     try {
-      ParseScenario(ResolvedScenarioJson(s), file);
+      ParseScenario(ResolvedScenarioJson(s), file, RegisteredStudyCatalog());
     } catch (const InputError& e) {
       throw std::logic_error(std::string("the resolved scenario of a valid one is rejected: ") +
                              e.what());
@@ -148,7 +149,7 @@ Outcome ShortRunTarget(const std::string& bytes) {
   return Classify([&] {
     FuzzInput in = SplitFuzzInput(bytes);
     const std::string file = Sandbox::Get().WriteScenario(in.document);
-    Scenario s = LoadScenario(file, in.sets);
+    Scenario s = LoadScenario(file, in.sets, RegisteredStudyCatalog());
     if (!WithinHarnessBounds(s)) return Outcome::kSkipped;
     if (s.duration > kMaxDuration) {  // cap, keeping any shorter duration the input asks for
       in.sets.push_back("duration=" + std::to_string(kMaxDuration));
@@ -157,7 +158,7 @@ Outcome ShortRunTarget(const std::string& bytes) {
       // Disturbances scheduled after the capped end are bad input of the capped run only: the
       // input itself loaded, so it is out of this target's reach, not a finding.
       if (!s.disturbances.empty()) return Outcome::kSkipped;
-      s = LoadScenario(file, in.sets);
+      s = LoadScenario(file, in.sets, RegisteredStudyCatalog());
     }
     const std::vector<ChildSpec> children = ExpandChildren(s);
     if (!CheapAndContained(s, children)) return Outcome::kSkipped;

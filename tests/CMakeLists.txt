@@ -2,23 +2,26 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # One executable per tests/test_*.cc, each discovered by ctest.
-# Per-test timeout: 60 s in a plain build; a sanitizer build (ASan + UBSan at -O1) runs the same
-# tests 3-5x slower, so it gets 5x the budget rather than a list of exclusions.
+# Per-test timeout: 60 s for every case in a plain build (the long studies are split into one
+# case per scenario, manifest entry or README command, and the README's clip commands run
+# shortened: tests/test_readme_examples.cc says how). A sanitizer build (ASan + UBSan at -O1)
+# runs the same tests 3-5x slower, so it gets 5x the budget rather than a list of exclusions.
 if(ARMBENCH_SANITIZE)
   set(ARMBENCH_TEST_TIMEOUT 300)
-  set(ARMBENCH_STUDY_TEST_TIMEOUT 1800)
 else()
   set(ARMBENCH_TEST_TIMEOUT 60)
-  set(ARMBENCH_STUDY_TEST_TIMEOUT 600)
 endif()
-# These executables run whole committed studies (the 144-run noise study among them): on the
-# loaded 2-core machine they exceed 60 s. They keep the old budget until they are split.
-set(ARMBENCH_STUDY_TESTS test_readme_examples test_output_docs test_golden test_controller_stability)
 file(GLOB ARMBENCH_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cc)
 foreach(src ${ARMBENCH_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE armbench_cli GTest::gmock GTest::gtest GTest::gtest_main)
+  # The engine's own test links the engine library alone: a link error here is an arrow from
+  # the engine up to the studies, figures, video or CLI (issue 9).
+  set(layer armbench_cli)
+  if(name STREQUAL "test_engine")
+    set(layer armbench_engine)
+  endif()
+  target_link_libraries(${name} PRIVATE ${layer} GTest::gmock GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   if(name STREQUAL "test_fuzz_regressions")
     target_link_libraries(${name} PRIVATE armbench_fuzz_harness)  # replays through fuzz/
@@ -26,12 +29,8 @@ foreach(src ${ARMBENCH_TEST_SOURCES})
   add_dependencies(${name} armbench)
   # NO_PRETTY_VALUES: a parameterised case is named by its generator's label, never by a
   # byte dump of its parameter (which holds heap pointers and changes from run to run).
-  set(timeout ${ARMBENCH_TEST_TIMEOUT})
-  if(name IN_LIST ARMBENCH_STUDY_TESTS)
-    set(timeout ${ARMBENCH_STUDY_TEST_TIMEOUT})
-  endif()
   gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60
-                       NO_PRETTY_VALUES PROPERTIES TIMEOUT ${timeout})
+                       NO_PRETTY_VALUES PROPERTIES TIMEOUT ${ARMBENCH_TEST_TIMEOUT})
 endforeach()
 
 # tools/slurm/ on a real one-node Slurm cluster started on localhost (needs root, slurm-wlm and

@@ -12,6 +12,7 @@
 #include "scenario/scenario.h"
 #include "studies/observer/calibration/fit.h"
 #include "studies/observer/calibration/probe.h"
+#include "studies/study.h"
 
 namespace armbench {
 namespace {
@@ -27,7 +28,7 @@ double RmsAt(const Scenario& s, double noise, std::uint64_t seed) {
 }
 
 TEST(Calibration, FindsTheNoiseLevelTheTargetWasGeneratedFrom) {
-  const Scenario s = LoadScenario(kTable2, kShort);
+  const Scenario s = LoadScenario(kTable2, kShort, RegisteredStudyCatalog());
   const double known = 3e-4;
   calibration::FitSpec spec;
   spec.parameter = kNoise;
@@ -46,7 +47,7 @@ TEST(Calibration, FindsTheNoiseLevelTheTargetWasGeneratedFrom) {
 }
 
 TEST(Calibration, OtherSeedsFitNearbyAndTheIntervalCoversTheKnownValue) {
-  const Scenario s = LoadScenario(kTable2, kShort);
+  const Scenario s = LoadScenario(kTable2, kShort, RegisteredStudyCatalog());
   const double known = 3e-4;
   calibration::FitSpec spec;
   spec.parameter = kNoise;
@@ -65,7 +66,7 @@ TEST(Calibration, OtherSeedsFitNearbyAndTheIntervalCoversTheKnownValue) {
 }
 
 TEST(Calibration, ABracketThatMissesTheTargetIsBadInput) {
-  const Scenario s = LoadScenario(kTable2, kShort);
+  const Scenario s = LoadScenario(kTable2, kShort, RegisteredStudyCatalog());
   calibration::FitSpec spec;
   spec.parameter = kNoise;
   spec.statistic = kRms;
@@ -102,12 +103,13 @@ TEST(CalibrationCli, BadInputIsOneLineExit2AndWritesNothing) {
 }
 
 TEST(MetricsOptions, ExcludingTorqueStepsAndTheLagChangeTheScoreOnly) {
-  const Scenario s = LoadScenario(kTable2, {"duration=3"});
+  const Scenario s = LoadScenario(kTable2, {"duration=3"}, RegisteredStudyCatalog());
   const auto base = calibration::ProbeMetrics(s);
   const auto excluded = calibration::ProbeMetrics(
-      LoadScenario(kTable2, {"duration=3", "metrics.exclude_after_torque_steps=0.05"}));
-  const auto lag0 =
-      calibration::ProbeMetrics(LoadScenario(kTable2, {"duration=3", "metrics.torque_lag=0"}));
+      LoadScenario(kTable2, {"duration=3", "metrics.exclude_after_torque_steps=0.05"},
+                   RegisteredStudyCatalog()));
+  const auto lag0 = calibration::ProbeMetrics(
+      LoadScenario(kTable2, {"duration=3", "metrics.torque_lag=0"}, RegisteredStudyCatalog()));
   EXPECT_FALSE(base.contains("torque_lag"));  // defaults leave metrics.json as it was
   EXPECT_FALSE(base.contains("exclude_after_torque_steps"));
   EXPECT_EQ(lag0["torque_lag"], 0);

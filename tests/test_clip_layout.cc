@@ -18,6 +18,7 @@
 #include "runner/metrics.h"
 #include "runner/runner.h"
 #include "scenario/scenario.h"
+#include "studies/study.h"
 #include "video/clip.h"
 #include "video/frame_renderer.h"
 #include "video/run_track.h"
@@ -214,7 +215,8 @@ struct Recorded {
 };
 
 void Record(const std::string& name, double fps, Recorded* out) {
-  const Scenario parent = LoadScenario(std::string(ARMBENCH_SOURCE_DIR) + "/scenarios/" + name);
+  const Scenario parent = LoadScenario(std::string(ARMBENCH_SOURCE_DIR) + "/scenarios/" + name, {},
+                                       RegisteredStudyCatalog());
   for (const ChildSpec& c : ExpandChildren(parent)) {
     PreparedRun& run =
         out->runs.emplace_back(PrepareRun(c.label.empty() ? parent : ChildScenario(parent, c)));

@@ -16,6 +16,7 @@
 #include "scenario/scenario.h"
 #include "scenario/time_profile.h"
 #include "studies/collision/collision_metrics.h"
+#include "studies/study.h"
 
 namespace armbench {
 namespace {
@@ -69,7 +70,7 @@ struct Ran {
   json metrics;
 };
 Ran RunScenario(const json& doc, const std::string& file, const BetweenSteps& between = nullptr) {
-  Ran r{PrepareRun(ParseScenario(doc, file)), {}, {}};
+  Ran r{PrepareRun(ParseScenario(doc, file, RegisteredStudyCatalog())), {}, {}};
   r.record = ExecuteRun(r.run, between).record;
   r.metrics = ComputeMetrics(r.run, r.record);
   if (r.record.layout.tau_ext >= 0)  // what the collision study's post-run hook adds
@@ -239,7 +240,7 @@ TEST(Disturbances, SeededImpactsAreReproducible) {
   auto windows = [&](int seed) {
     json d = doc;
     d["seed"] = seed;
-    PreparedRun run = PrepareRun(ParseScenario(d, p.file));
+    PreparedRun run = PrepareRun(ParseScenario(d, p.file, RegisteredStudyCatalog()));
     return run.disturbances.windows();
   };
   const auto a = windows(1), b = windows(1), c = windows(2);

@@ -21,6 +21,7 @@
 #include "runner/encoder_model.h"
 #include "runner/runner.h"
 #include "scenario/scenario.h"
+#include "scenario/study_catalog.h"
 
 namespace armbench {
 namespace {
@@ -28,6 +29,14 @@ namespace {
 using nlohmann::json;
 
 const std::string kScenarioFile = std::string(ARMBENCH_SOURCE_DIR) + "/scenarios/inline_test.json";
+
+// This executable links the engine library alone (tests/CMakeLists.txt): its scenarios load
+// against a catalog of no study, so loading and running one needs nothing of src/studies/.
+std::shared_ptr<const StudyCatalog> NoStudies() {
+  static const auto catalog =
+      std::make_shared<const StudyCatalog>(StudyCatalog{{{"none", nullptr, ""}}});
+  return catalog;
+}
 
 json Arm3Setpoint() {
   return json::parse(R"({
@@ -60,7 +69,7 @@ class CountingController final : public Controller {
 TEST(Runner, UpdatesOncePerControlTickCountedInSteps) {
   json doc = Arm3Setpoint();
   doc["control_period_steps"] = 5;
-  PreparedRun run = PrepareRun(ParseScenario(doc, kScenarioFile));
+  PreparedRun run = PrepareRun(ParseScenario(doc, kScenarioFile, NoStudies()));
   auto* counter = new CountingController(std::move(run.controller));
   run.controller.reset(counter);
   // Extra mj_forward calls between steps must not add ticks (they do call mjcb_control).
@@ -100,7 +109,7 @@ class FailingController final : public Controller {
 };
 
 TEST(Runner, PluginFailureStopsTheRunAtThatStepNamingThePlugin) {
-  PreparedRun run = PrepareRun(ParseScenario(Arm3Setpoint(), kScenarioFile));
+  PreparedRun run = PrepareRun(ParseScenario(Arm3Setpoint(), kScenarioFile, NoStudies()));
   run.controller = std::make_unique<FailingController>(std::move(run.controller), 7);
   try {
     ExecuteRun(run);
@@ -115,7 +124,7 @@ TEST(Runner, PluginFailureStopsTheRunAtThatStepNamingThePlugin) {
 // Model and data apart: the plant and the nominal models of every run of one scenario are
 // compiled once and shared; each run steps its own mjData, with the same numbers.
 TEST(Runner, RunsOfOneScenarioShareOneCompiledModel) {
-  const Scenario s = ParseScenario(Arm3Setpoint(), kScenarioFile);
+  const Scenario s = ParseScenario(Arm3Setpoint(), kScenarioFile, NoStudies());
   PreparedRun a = PrepareRun(s), b = PrepareRun(s);
   EXPECT_EQ(a.model.get(), b.model.get());
   EXPECT_EQ(s.models->Compilations(s.model), 1);  // arm3.xml: the plant and the controller's model
@@ -127,7 +136,8 @@ TEST(Runner, RunsOfOneScenarioShareOneCompiledModel) {
 // compilation of each file (ProcessModelCache).
 TEST(Runner, NoiseStudyCompilesEachModelOnce) {
   const Scenario s =
-      LoadScenario(std::string(ARMBENCH_SOURCE_DIR) + "/scenarios/er3_noise_study.json");
+      LoadScenario(std::string(ARMBENCH_SOURCE_DIR) + "/scenarios/er3_noise_study.json",
+                   {"report=none"}, NoStudies());
   const std::vector<ChildSpec> children = ExpandChildren(s);
   ASSERT_EQ(children.size(), 18u);
   std::vector<PreparedRun> runs;
@@ -135,7 +145,8 @@ TEST(Runner, NoiseStudyCompilesEachModelOnce) {
   EXPECT_EQ(s.models->Compilations(s.model), 1);  // er3.xml: plant and every nominal model
   EXPECT_EQ(runs.front().model.get(), runs.back().model.get());
   const Scenario other =
-      LoadScenario(std::string(ARMBENCH_SOURCE_DIR) + "/scenarios/er3_table2.json");
+      LoadScenario(std::string(ARMBENCH_SOURCE_DIR) + "/scenarios/er3_table2.json", {"report=none"},
+                   NoStudies());
   EXPECT_EQ(other.models.get(), s.models.get());  // one cache per process
   EXPECT_EQ(PrepareRun(other).model.get(), runs.front().model.get());
   EXPECT_EQ(s.models->Compilations(s.model), 1);
@@ -160,8 +171,8 @@ TEST(Runner, ModelCacheRecompilesAFileChangedOnDisk) {
 }
 
 TEST(Runner, ExtraForwardCallsDoNotChangeResults) {
-  PreparedRun a = PrepareRun(ParseScenario(Arm3Setpoint(), kScenarioFile));
-  PreparedRun b = PrepareRun(ParseScenario(Arm3Setpoint(), kScenarioFile));
+  PreparedRun a = PrepareRun(ParseScenario(Arm3Setpoint(), kScenarioFile, NoStudies()));
+  PreparedRun b = PrepareRun(ParseScenario(Arm3Setpoint(), kScenarioFile, NoStudies()));
   RunOutput ra = ExecuteRun(a);
   RunOutput rb = ExecuteRun(b, [](const mjModel* m, mjData* d) { mj_forward(m, d); });
   ASSERT_EQ(ra.record.data.size(), rb.record.data.size());
@@ -171,7 +182,7 @@ TEST(Runner, ExtraForwardCallsDoNotChangeResults) {
 
 TEST(Runner, SameSeedSameNumbersOnAnyThread) {
   auto run_once = [] {
-    PreparedRun r = PrepareRun(ParseScenario(Arm3Setpoint(), kScenarioFile));
+    PreparedRun r = PrepareRun(ParseScenario(Arm3Setpoint(), kScenarioFile, NoStudies()));
     return ExecuteRun(r).record.data;
   };
   std::vector<double> main_thread = run_once();
@@ -184,12 +195,12 @@ TEST(Runner, SameSeedSameNumbersOnAnyThread) {
   EXPECT_EQ(main_thread, t2);
   json other = Arm3Setpoint();
   other["seed"] = 8;
-  PreparedRun r = PrepareRun(ParseScenario(other, kScenarioFile));
+  PreparedRun r = PrepareRun(ParseScenario(other, kScenarioFile, NoStudies()));
   EXPECT_NE(ExecuteRun(r).record.data, main_thread);  // the seed does matter
 }
 
 TEST(Runner, ControllerSeesMeasuredNotTrueAngles) {
-  PreparedRun run = PrepareRun(ParseScenario(Arm3Setpoint(), kScenarioFile));
+  PreparedRun run = PrepareRun(ParseScenario(Arm3Setpoint(), kScenarioFile, NoStudies()));
   RunOutput out = ExecuteRun(run);
   const auto& L = out.record.layout;
   double max_diff = 0;
@@ -208,10 +219,10 @@ TEST(Runner, TorqueLimitClampOrIgnore) {
   doc["duration"] = 1.0;
   doc["reference"]["q"] = json::parse("[3.14159, 3.14159, 3.14159]");
   doc["plant"]["torque_limit"] = "clamp";
-  PreparedRun c = PrepareRun(ParseScenario(doc, kScenarioFile));
+  PreparedRun c = PrepareRun(ParseScenario(doc, kScenarioFile, NoStudies()));
   RunOutput rc = ExecuteRun(c);
   doc["plant"]["torque_limit"] = "ignore";
-  PreparedRun i = PrepareRun(ParseScenario(doc, kScenarioFile));
+  PreparedRun i = PrepareRun(ParseScenario(doc, kScenarioFile, NoStudies()));
   RunOutput ri = ExecuteRun(i);
   const auto& L = rc.record.layout;
   const double limits[3] = {50, 30, 30};
@@ -231,7 +242,7 @@ TEST(Runner, DivergenceIsReportedNotReset) {
   json doc = Arm3Setpoint();
   doc["controller"] = json::parse(R"({"kind": "pd_gravity", "kp": 1e9, "kd": 1e7})");
   doc["plant"]["torque_limit"] = "ignore";
-  PreparedRun run = PrepareRun(ParseScenario(doc, kScenarioFile));
+  PreparedRun run = PrepareRun(ParseScenario(doc, kScenarioFile, NoStudies()));
   try {
     ExecuteRun(run);
     FAIL() << "expected RunFailed";
@@ -253,7 +264,7 @@ TEST(Runner, PlantFrictionIsEquationTwo) {
       json::parse(R"({"coulomb": [5, 0, 0], "viscous": [0, 0, 0], "offset": [0.5, 0, 0]})");
   doc["initial"]["q"] = json::parse("[0, 0.3, -0.2]");
   doc["initial"]["qd"] = json::parse("[1.0, 0, 0]");
-  PreparedRun run = PrepareRun(ParseScenario(doc, kScenarioFile));
+  PreparedRun run = PrepareRun(ParseScenario(doc, kScenarioFile, NoStudies()));
   RunOutput out = ExecuteRun(run);
   const auto& L = out.record.layout;
   NominalDynamics dyn(LoadMjcf(run.scenario.model, "test"), FrictionParams::Zero(3));

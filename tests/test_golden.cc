@@ -9,6 +9,7 @@
 // Regenerate on purpose only (say why, with old and new numbers): tools/regen_golden.sh
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -52,15 +53,26 @@ armbench::testing::CliResult RunAndCheck(const GoldenRun& g, const std::string& 
   return RunArmbench("check " + out + " --against " + src + "/results/golden/" + g.golden);
 }
 
-TEST(Golden, EveryManifestRunMatchesItsGoldenFile) {
-  const auto runs = Manifest();
-  ASSERT_GE(runs.size(), 6u);
-  for (const auto& g : runs) {
-    ScratchDir dir;
-    auto c = RunAndCheck(g, "", dir);
-    EXPECT_EQ(c.exit_code, 0) << g.golden << ":\n" << c.out.substr(0, 4000) << c.err;
-  }
+TEST(Golden, ManifestListsTheCommittedRuns) { ASSERT_GE(Manifest().size(), 6u); }
+
+// One case per manifest entry (named by its golden file), so each has its own timeout.
+class GoldenRunMatches : public ::testing::TestWithParam<GoldenRun> {};
+
+TEST_P(GoldenRunMatches, ItsGoldenFile) {
+  const GoldenRun& g = GetParam();
+  ScratchDir dir;
+  auto c = RunAndCheck(g, "", dir);
+  EXPECT_EQ(c.exit_code, 0) << g.golden << ":\n" << c.out.substr(0, 4000) << c.err;
 }
+
+std::string GoldenLabel(const ::testing::TestParamInfo<GoldenRun>& info) {
+  std::string label;
+  for (char c : info.param.golden.substr(0, info.param.golden.rfind('.')))
+    label += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+  return label;
+}
+
+INSTANTIATE_TEST_SUITE_P(Manifest, GoldenRunMatches, ::testing::ValuesIn(Manifest()), GoldenLabel);
 
 TEST(Golden, AnObserverGainFivePercentOffIsCaught) {
   // The STSMO's k3 5 % off (1800 -> 1890) is a real change: it must fail with exit 4, naming

@@ -1,6 +1,8 @@
 // The layering of src/, checked on the includes themselves (a grep-able rule): the engine
-// (runner/) reaches nothing above it (studies/, reports/, video/, figures/, cli/), and no two
-// top-level folders of src/ include each other, directly or around a circle.
+// (runner/) reaches nothing above it (studies/, reports/, video/, figures/, cli/), scenario/
+// nothing above it either (it is handed a StudyCatalog), and no two top-level folders of src/
+// include each other, directly or around a circle. (That the engine also links without the
+// layers above is checked by linking test_engine against armbench_engine alone.)
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -79,6 +81,14 @@ TEST(IncludeLayers, RunnerIncludesNothingAboveTheEngine) {
   ASSERT_TRUE(g.count("runner")) << "no includes found under " << kSrc;
   for (const char* above : {"studies", "reports", "video", "figures", "cli"})
     if (g.at("runner").count(above)) ADD_FAILURE() << g.at("runner").at(above);
+}
+
+// Scenario loading is handed the studies it knows (scenario/study_catalog.h); it names none.
+TEST(IncludeLayers, ScenarioIncludesNoStudy) {
+  const Graph g = IncludeGraph(kSrc);
+  ASSERT_TRUE(g.count("scenario")) << "no includes found under " << kSrc;
+  for (const char* above : {"studies", "reports", "video", "figures", "cli", "runner"})
+    if (g.at("scenario").count(above)) ADD_FAILURE() << g.at("scenario").at(above);
 }
 
 TEST(IncludeLayers, NoCircleBetweenTopLevelFolders) {

@@ -10,6 +10,7 @@
 
 #include "runner/runner.h"
 #include "scenario/scenario.h"
+#include "studies/study.h"
 
 namespace armbench {
 namespace {
@@ -24,7 +25,8 @@ Eigen::MatrixXd MassAtStart(const Scenario& s, const NominalConfig& c) {
 }
 
 TEST(Mismatch, MassScaleAloneMissesTheArmatureArmatureScaleMovesTheWholeInertia) {
-  const Scenario s = LoadScenario(std::string(ARMBENCH_SOURCE_DIR) + "/scenarios/er3_table2.json");
+  const Scenario s = LoadScenario(std::string(ARMBENCH_SOURCE_DIR) + "/scenarios/er3_table2.json",
+                                  {}, RegisteredStudyCatalog());
   const NominalConfig plant;  // scales 1
   const Eigen::MatrixXd M0 = MassAtStart(s, plant);
   for (double m : {1.05, 1.2}) {

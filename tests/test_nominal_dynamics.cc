@@ -13,6 +13,7 @@
 #include "registry_cases.h"
 #include "runner/runner.h"
 #include "scenario/scenario.h"
+#include "studies/study.h"
 
 namespace armbench {
 namespace {
@@ -195,8 +196,9 @@ TEST(NominalDynamics, EveryControllerEvaluatesItsModelOncePerTick) {
 // the two third-order observers each evaluate at their own estimate. Three placements of the
 // arm per tick (and one factorisation per third-order observer), for four plugins.
 TEST(NominalDynamics, Er3Table2PlacesTheArmThreeTimesPerTick) {
-  PreparedRun run = PrepareRun(
-      LoadScenario(kRoot + "/scenarios/er3_table2.json", {"duration=0.2", "metrics.from=0"}));
+  PreparedRun run =
+      PrepareRun(LoadScenario(kRoot + "/scenarios/er3_table2.json",
+                              {"duration=0.2", "metrics.from=0"}, RegisteredStudyCatalog()));
   ASSERT_EQ(run.evaluators.size(), 1u);  // every plugin uses the plant's model unscaled
   const EvaluationCounts before = run.evaluators[0]->counts();
   ExecuteRun(run);

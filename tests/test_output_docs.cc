@@ -1,10 +1,14 @@
 // Outputs explain themselves: on the REAL output of every committed scenario, metrics.json
 // matches docs/metrics.schema.json (checked with Debian's python3-jsonschema), every number in
-// it has a unit in its "units" map (and every unit names a field that exists), and every CSV
-// column it writes is documented in docs/outputs.md.
+// it has a unit in its "units" map (and every unit names a field that some committed scenario
+// writes), and every CSV column it writes is documented in docs/outputs.md. One case per
+// committed scenario (named by it), so each run has its own timeout.
 #include <gtest/gtest.h>
 
+#include <cctype>
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <regex>
@@ -24,50 +28,65 @@ namespace fs = std::filesystem;
 
 const std::string kSource = ARMBENCH_SOURCE_DIR;
 
-// Every committed scenario, run once for the whole suite. The 18-run noise study runs 2 s of
-// its 20 s (same scenario, same columns and keys; --sweep-series for the children's series).
-class OutputDocs : public ::testing::Test {
+// The committed scenarios, by name.
+std::vector<std::string> CommittedScenarios() {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(kSource + "/scenarios"))
+    if (e.path().extension() == ".json") names.push_back(e.path().stem().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+// Each case runs one committed scenario as committed, but two that are long for the per-test
+// timeout with the same files, columns and keys: the 144-run noise study runs 2 of its 8 seeds for
+// 2 s of its 20 s
+// (--sweep-series for the children's series), the 500-run random setpoints 4 draws of 100.
+std::string Shortened(const std::string& name) {
+  if (name == "er3_noise_study")
+    return " --set duration=2 --set ensemble.seeds=2 --sweep-series --jobs 2";
+  if (name == "arm3_random_setpoints") return " --set ensemble.setpoints.draws=4 --jobs 2";
+  return "";
+}
+
+class OutputDocs : public ::testing::TestWithParam<std::string> {
  protected:
-  static void SetUpTestSuite() {
-    dir_ = new ScratchDir;
-    for (const auto& e : fs::directory_iterator(kSource + "/scenarios")) {
-      const std::string name = e.path().stem().string();
-      const std::string extra =
-          name == "er3_noise_study" ? " --set duration=2 --sweep-series --jobs 2" : "";
-      auto r =
-          RunArmbench("run " + e.path().string() + " --out " + (*dir_ / name) + " --quiet" + extra);
-      ASSERT_EQ(r.exit_code, 0) << name << ": " << r.err;
-      names_.push_back(name);
-    }
-    std::sort(names_.begin(), names_.end());
+  void SetUp() override {
+    name_ = GetParam();
+    const std::string extra = Shortened(name_);
+    auto r = RunArmbench("run " + kSource + "/scenarios/" + name_ + ".json --out " +
+                         (dir_ / name_) + " --quiet" + extra);
+    ASSERT_EQ(r.exit_code, 0) << name_ << ": " << r.err;
   }
-  static void TearDownTestSuite() { delete dir_; }
-  static std::vector<fs::path> Files(const std::string& filename) {
+  std::vector<fs::path> Files(const std::string& filename) const {
     std::vector<fs::path> files;
-    for (const auto& e : fs::recursive_directory_iterator(dir_->path()))
+    for (const auto& e : fs::recursive_directory_iterator(dir_.path()))
       if (e.path().filename() == filename) files.push_back(e.path());
     std::sort(files.begin(), files.end());
     return files;
   }
   void MetricsMatchTheSchema();
   void EveryNumberHasAUnit();
+  void EveryUnitIsWrittenBySomeScenario();
   void EveryCsvColumnIsDocumented();
-  static ScratchDir* dir_;
-  static std::vector<std::string> names_;
+  ScratchDir dir_;
+  std::string name_;
+  std::set<std::string> used_units_;  // the units keys this scenario's numbers use
 };
-ScratchDir* OutputDocs::dir_ = nullptr;
-std::vector<std::string> OutputDocs::names_;
 
 void OutputDocs::MetricsMatchTheSchema() {
   std::string args;
   int top = 0, child = 0;
   for (const fs::path& f : Files("metrics.json")) {
-    const bool is_top = f.parent_path().parent_path() == dir_->path();
+    const bool is_top = f.parent_path().parent_path() == dir_.path();
     args += std::string(" '") + (is_top ? "top:" : "run:") + f.string() + "'";
     (is_top ? top : child)++;
   }
-  EXPECT_EQ(top, static_cast<int>(names_.size()));
-  EXPECT_GE(child, 18);
+  EXPECT_EQ(top, 1);
+  // A variant writes its own metrics.json (a sweep child only its row of summary.csv, an
+  // ensemble's members their rows of ensemble.csv).
+  const json sc = json::parse(ReadFile(dir_ / (name_ + "/scenario.json")));
+  const bool per_variant = sc.contains("variants") && !sc.contains("ensemble");
+  EXPECT_EQ(child, per_variant ? static_cast<int>(sc["variants"].size()) : 0);
   const std::string cmd = "/usr/bin/python3 " + kSource + "/tests/validate_metrics_schema.py " +
                           kSource + "/docs/metrics.schema.json" + args + " 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
@@ -104,12 +123,10 @@ void NumericPaths(const json& j, const std::string& path, std::set<std::string>&
 }
 
 void OutputDocs::EveryNumberHasAUnit() {
-  std::set<std::string> used;
-  json units;
-  for (const std::string& name : names_) {
-    const json m = json::parse(ReadFile(*dir_ / (name + "/metrics.json")));
-    ASSERT_TRUE(m.contains("units")) << name;
-    units = m["units"];
+  {
+    const json m = json::parse(ReadFile(dir_ / (name_ + "/metrics.json")));
+    ASSERT_TRUE(m.contains("units")) << name_;
+    const json& units = m["units"];
     std::set<std::string> paths;
     if (m.contains("runs")) {
       for (auto it = m["runs"].begin(); it != m["runs"].end(); ++it)
@@ -136,11 +153,43 @@ void OutputDocs::EveryNumberHasAUnit() {
       for (auto it = units.begin(); it != units.end(); ++it)
         if (Matches(it.key(), field)) {
           found = true;
-          used.insert(it.key());
+          used_units_.insert(it.key());
         }
-      EXPECT_TRUE(found) << name << ": metrics.json field " << p
+      EXPECT_TRUE(found) << name_ << ": metrics.json field " << p
                          << " has no unit (add it to src/runner/metric_units.cc)";
     }
+  }
+}
+
+// A unit that no committed scenario writes is stale. Each case leaves the units map and the
+// keys its scenario used in the build tree (beside the armbench it ran); the check over all
+// scenarios runs in every case that finds every scenario's file fresh (newer than armbench
+// and than the scenario file: the same armbench on the same scenario writes the same numbers),
+// so in a whole ctest run the last case to finish checks the union.
+void OutputDocs::EveryUnitIsWrittenBySomeScenario() {
+  const fs::path store = fs::path(ARMBENCH_EXE).parent_path() / "test_output_docs_units";
+  fs::create_directories(store);
+  const json m = json::parse(ReadFile(dir_ / (name_ + "/metrics.json")));
+  {
+    const fs::path tmp = store / (name_ + ".json.tmp");
+    std::ofstream(tmp) << json{{"units", m["units"]}, {"used", used_units_}}.dump();
+    fs::rename(tmp, store / (name_ + ".json"));
+  }
+  std::set<std::string> used;
+  json units;
+  for (const std::string& s : CommittedScenarios()) {
+    const fs::path f = store / (s + ".json");
+    std::error_code ec;
+    const auto t = fs::last_write_time(f, ec);
+    if (ec || t < fs::last_write_time(ARMBENCH_EXE) ||
+        t < fs::last_write_time(kSource + "/scenarios/" + s + ".json")) {
+      std::printf("(units over all scenarios: checked by the case of %s when it has run)\n",
+                  s.c_str());
+      return;
+    }
+    const json j = json::parse(ReadFile(f.string()));
+    units = j["units"];
+    for (const auto& k : j["used"]) used.insert(k.get<std::string>());
   }
   for (auto it = units.begin(); it != units.end(); ++it)
     EXPECT_TRUE(used.count(it.key()))
@@ -190,12 +239,14 @@ void OutputDocs::EveryCsvColumnIsDocumented() {
       }
     }
   }
-  EXPECT_GT(checked, 500);
+  // Every run but an ensemble of single runs writes timeseries.csv or summary.csv.
+  const json sc = json::parse(ReadFile(dir_ / (name_ + "/scenario.json")));
+  if (!sc.contains("ensemble") || sc.contains("sweep")) {
+    EXPECT_GT(checked, 0) << "no CSV written";
+  }
 }
 
-// One test (one process): the runs are shared, and each check names what it found.
-TEST_F(OutputDocs, CommittedScenariosExplainThemselves) {
-  EXPECT_GE(names_.size(), 8u);
+TEST_P(OutputDocs, ExplainThemselves) {
   {
     SCOPED_TRACE("metrics.json against docs/metrics.schema.json");
     MetricsMatchTheSchema();
@@ -203,12 +254,23 @@ TEST_F(OutputDocs, CommittedScenariosExplainThemselves) {
   {
     SCOPED_TRACE("units of metrics.json");
     EveryNumberHasAUnit();
+    EveryUnitIsWrittenBySomeScenario();
   }
   {
     SCOPED_TRACE("CSV columns in docs/outputs.md");
     EveryCsvColumnIsDocumented();
   }
 }
+
+TEST(OutputDocsScenarios, AreThere) { EXPECT_GE(CommittedScenarios().size(), 8u); }
+
+INSTANTIATE_TEST_SUITE_P(Committed, OutputDocs, ::testing::ValuesIn(CommittedScenarios()),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           std::string label;
+                           for (char c : info.param)
+                             label += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+                           return label;
+                         });
 
 }  // namespace
 }  // namespace armbench

@@ -9,6 +9,7 @@
 #include "observers/registry.h"
 #include "references/reference.h"
 #include "runner/runner.h"
+#include "studies/study.h"
 
 namespace armbench {
 namespace {
@@ -42,7 +43,7 @@ TEST(Registry, EveryControllerRunsAndMovesTowardTheSetpoint) {
     json doc = json::parse(R"({"model": "../models/arm3.xml", "duration": 1.0,
       "reference": {"kind": "setpoint", "q": [0.5, 0.5, 0.5]}})");
     doc["controller"] = {{"kind", info.name}};
-    PreparedRun run = PrepareRun(ParseScenario(doc, kFile));
+    PreparedRun run = PrepareRun(ParseScenario(doc, kFile, RegisteredStudyCatalog()));
     RunOutput out = ExecuteRun(run);
     ASSERT_TRUE(AllFinite(out.record));
     const auto& L = out.record.layout;
@@ -61,7 +62,7 @@ TEST(Registry, EveryObserverRidesOnTheEr3AndTracksTheTorque) {
     "controller": {"kind": "pd_gravity", "kp": [800, 800, 400, 100, 100, 40], "kd": [40, 40, 20, 5, 5, 2]}})");
   doc["observers"] = json::array();
   for (const auto& info : ObserverRegistry()) doc["observers"].push_back({{"kind", info.name}});
-  PreparedRun run = PrepareRun(ParseScenario(doc, kFile));
+  PreparedRun run = PrepareRun(ParseScenario(doc, kFile, RegisteredStudyCatalog()));
   RunOutput out = ExecuteRun(run);
   ASSERT_TRUE(AllFinite(out.record));
   const auto& L = out.record.layout;

@@ -8,6 +8,7 @@
 
 #include "cli_support.h"
 #include "scenario/schema.h"
+#include "studies/study.h"
 
 namespace armbench {
 namespace {
@@ -17,7 +18,7 @@ TEST(SchemaDocs, EveryFieldIsDocumented) {
       armbench::testing::ReadFile(std::string(ARMBENCH_SOURCE_DIR) + "/docs/scenario.md");
   ASSERT_FALSE(doc.empty());
   std::set<std::string> paths;
-  for (const auto& section : ScenarioSchema()) {
+  for (const auto& section : ScenarioSchema(RegisteredStudyCatalog())) {
     for (const auto& f : section.fields)
       paths.insert(section.path.empty() ? f.name : section.path + "." + f.name);
     for (const auto& sub : section.subsections)
@@ -38,7 +39,7 @@ TEST(SchemaDocs, EveryFieldIsDocumented) {
 TEST(SchemaDocs, EveryRowMatchesTheSchema) {
   const std::string doc =
       armbench::testing::ReadFile(std::string(ARMBENCH_SOURCE_DIR) + "/docs/scenario.md");
-  for (const auto& section : ScenarioSchema()) {
+  for (const auto& section : ScenarioSchema(RegisteredStudyCatalog())) {
     for (const auto& f : section.fields) {
       const std::string path = section.path.empty() ? f.name : section.path + "." + f.name;
       std::string def = f.default_value.is_null() ? (f.optional ? "(derived)" : "(required)")

@@ -8,6 +8,7 @@
 #include "malloc_counter.h"
 #include "observers/registry.h"
 #include "runner/runner.h"
+#include "studies/study.h"
 
 namespace armbench {
 namespace {
@@ -17,7 +18,7 @@ const std::string kFile = std::string(ARMBENCH_SOURCE_DIR) + "/scenarios/inline_
 
 // Mallocs during steps 3 .. end (the first steps may warm lazily-initialised libraries).
 long MallocsDuringSteps(const json& doc) {
-  PreparedRun run = PrepareRun(ParseScenario(doc, kFile));
+  PreparedRun run = PrepareRun(ParseScenario(doc, kFile, RegisteredStudyCatalog()));
   long step = 0, total = 0;
   ExecuteRun(run, [&](const mjModel*, mjData*) {
     g_count_mallocs = false;

@@ -25,7 +25,7 @@ using nlohmann::json;
 const std::string kRoot = ARMBENCH_SOURCE_DIR;
 
 Scenario Load(const std::string& name, const std::vector<std::string>& sets) {
-  return LoadScenario(kRoot + "/scenarios/" + name + ".json", sets);
+  return LoadScenario(kRoot + "/scenarios/" + name + ".json", sets, RegisteredStudyCatalog());
 }
 
 // The run's metrics with every hook, streamed (no record) or from the kept record.

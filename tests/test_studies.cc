@@ -15,7 +15,7 @@
 #include "runner/batch.h"
 #include "runner/runner.h"
 #include "scenario/schema.h"
-#include "scenario/study_choices.h"
+#include "scenario/study_catalog.h"
 #include "studies/run_study.h"
 #include "studies/study.h"
 
@@ -29,14 +29,43 @@ const std::string kRoot = ARMBENCH_SOURCE_DIR;
 TEST(Studies, TableGivesTheSchemaItsReportChoices) {
   std::vector<std::string> names;
   for (const StudyInfo& s : StudyRegistry()) names.push_back(s.name);
-  EXPECT_EQ(names, StudyNames());
-  for (const ParamSpec& p : SchemaFor("").fields) {
+  EXPECT_EQ(names, RegisteredStudyCatalog()->Names());
+  bool found = false;
+  for (const ParamSpec& p : ScenarioSchema(RegisteredStudyCatalog()).front().fields) {
     if (p.name == "report") {
       EXPECT_EQ(p.choices, names);
+      found = true;
     }
   }
+  EXPECT_TRUE(found);
   EXPECT_EQ(FindStudy("none")->name, std::string("none"));
   EXPECT_EQ(FindStudy("pid"), nullptr);
+}
+
+// The loader knows studies only through the catalog it is handed (scenario/study_catalog.h):
+// a catalog of its own gives `report` its choices and its own load-time shape check.
+TEST(Studies, LoaderUsesTheCatalogItIsHanded) {
+  auto catalog = std::make_shared<StudyCatalog>();
+  catalog->studies = {{"none", nullptr, ""},
+                      {"demo",
+                       [](const Scenario&, const std::string& file) {
+                         throw InputError(file, "report", "demo rejects every scenario");
+                       },
+                       ""}};
+  const std::string file = kRoot + "/scenarios/arm3_sim2.json";
+  auto error = [&](const std::vector<std::string>& sets) -> std::string {
+    try {
+      LoadScenario(file, sets, catalog);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_EQ(error({"report=demo"}), file + ": report: demo rejects every scenario");
+  // The committed file asks for controller_study, which this catalog does not hold.
+  EXPECT_NE(error({}).find(file + ": report: "), std::string::npos) << error({});
+  EXPECT_NE(error({}).find("none, demo"), std::string::npos) << error({});
+  EXPECT_EQ(LoadScenario(file, {"report=none"}, catalog).studies, catalog);
 }
 
 TEST(Studies, EveryCommittedScenarioIsListedByItsStudy) {
@@ -45,7 +74,8 @@ TEST(Studies, EveryCommittedScenarioIsListedByItsStudy) {
     for (const std::string& f : study.scenarios) {
       EXPECT_TRUE(fs::exists(kRoot + "/" + f)) << study.name << " lists " << f;
       EXPECT_TRUE(listed.insert(f).second) << f << " listed twice";
-      EXPECT_EQ(LoadScenario(kRoot + "/" + f, {}).report, study.name) << f;
+      EXPECT_EQ(LoadScenario(kRoot + "/" + f, {}, RegisteredStudyCatalog()).report, study.name)
+          << f;
     }
   for (const auto& e : fs::directory_iterator(kRoot + "/scenarios")) {
     if (e.path().extension() == ".json") {
@@ -64,7 +94,8 @@ TEST(Studies, EveryGoldenFileIsListedByTheStudyOfItsScenario) {
     std::istringstream words(line);
     std::string golden, scenario;
     words >> golden >> scenario;
-    const StudyInfo* study = FindStudy(LoadScenario(kRoot + "/" + scenario, {}).report);
+    const StudyInfo* study =
+        FindStudy(LoadScenario(kRoot + "/" + scenario, {}, RegisteredStudyCatalog()).report);
     ASSERT_NE(study, nullptr) << line;
     EXPECT_NE(std::find(study->golden.begin(), study->golden.end(), golden), study->golden.end())
         << study->name << " does not list " << golden;
@@ -90,7 +121,7 @@ TEST(Studies, AStudyRejectsAScenarioItCannotRead) {
              "variants sopd: report: controller_study needs a setpoint reference in every "
              "variant"}}) {
     try {
-      LoadScenario(kRoot + "/scenarios/" + c.scenario, {c.set});
+      LoadScenario(kRoot + "/scenarios/" + c.scenario, {c.set}, RegisteredStudyCatalog());
       ADD_FAILURE() << c.scenario << " --set " << c.set << " was accepted";
     } catch (const InputError& e) {
       const std::string what = e.what();
@@ -106,7 +137,7 @@ TEST(Studies, AnalysisRunsBecauseTheStudyAsks) {
   const std::vector<std::string> short_run = {"duration=0.3", "metrics.from=0.1"};
   auto run = [&](const std::string& file, std::vector<std::string> sets) {
     for (const auto& s : short_run) sets.push_back(s);
-    const Scenario s = LoadScenario(kRoot + "/scenarios/" + file, sets);
+    const Scenario s = LoadScenario(kRoot + "/scenarios/" + file, sets, RegisteredStudyCatalog());
     ResultTree out;
     BatchOptions o;
     o.quiet = true;
@@ -128,7 +159,8 @@ TEST(Studies, AnalysisRunsBecauseTheStudyAsks) {
 // The bound of eq. (22) comes from the controller: the saturated laws state it, LOPD+S (linear)
 // and PD+ do not; no study lists controller names for it.
 TEST(Studies, ControllersStateTheirOwnTorqueBound) {
-  const Scenario all = LoadScenario(kRoot + "/scenarios/arm3_all.json", {});
+  const Scenario all =
+      LoadScenario(kRoot + "/scenarios/arm3_all.json", {}, RegisteredStudyCatalog());
   const Eigen::Vector3d kappa(0.0, 3.085, 0.99);
   int bounded = 0;
   for (const ChildSpec& c : ExpandChildren(all)) {
@@ -143,7 +175,7 @@ TEST(Studies, ControllersStateTheirOwnTorqueBound) {
     }
   }
   EXPECT_EQ(bounded, 4);
-  Scenario pd = LoadScenario(kRoot + "/scenarios/er3_table2.json", {});
+  Scenario pd = LoadScenario(kRoot + "/scenarios/er3_table2.json", {}, RegisteredStudyCatalog());
   EXPECT_FALSE(PrepareRun(pd).controller->TorqueBound(Eigen::VectorXd::Zero(6)).has_value());
 }
 

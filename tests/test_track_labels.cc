@@ -9,6 +9,7 @@
 #include "build_info.h"
 #include "runner/batch.h"
 #include "scenario/scenario.h"
+#include "studies/study.h"
 #include "video/run_track.h"
 
 namespace armbench {
@@ -18,7 +19,8 @@ TEST(TrackLabels, AStillAfterAFailedChildIsCaptionedWithItsOwnController) {
   // sofpd_s with absurd gains diverges at the first step; sopd runs.
   const Scenario s =
       LoadScenario(std::string(ARMBENCH_SOURCE_DIR) + "/scenarios/arm3_sim2.json",
-                   {"duration=0.2", "variants[0].set.controller.kp=[1e300,1e300,1e300]"});
+                   {"duration=0.2", "variants[0].set.controller.kp=[1e300,1e300,1e300]"},
+                   RegisteredStudyCatalog());
   std::mutex mutex;
   std::map<size_t, video::Track> tracks;
   BatchOptions o;

@@ -10,6 +10,7 @@
 #include "cli/study_output.h"
 #include "core/error.h"
 #include "studies/observer/calibration/calibrate.h"
+#include "studies/study.h"
 
 namespace armbench {
 using nlohmann::json;
@@ -56,7 +57,8 @@ int CommandCalibrate(const CalibrateArgs& a) {
   if (!(a.bracket.size() == 2 && a.bracket[0] > 0 && a.bracket[1] > a.bracket[0] &&
         std::isfinite(a.bracket[1])))
     throw InputError("--bracket: expected LOW,HIGH with 0 < LOW < HIGH");
-  const Scenario s = LoadScenario(a.common.scenarios.at(0), a.common.sets);
+  const Scenario s =
+      LoadScenario(a.common.scenarios.at(0), a.common.sets, RegisteredStudyCatalog());
   calibration::CalibrateRequest r;
   r.parameter = a.parameter;
   r.statistic = a.statistic;

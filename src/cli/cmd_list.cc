@@ -7,6 +7,7 @@
 #include "observers/registry.h"
 #include "references/reference.h"
 #include "scenario/schema.h"
+#include "studies/study.h"
 
 namespace armbench {
 namespace {
@@ -42,7 +43,7 @@ void PrintFamily(const char* title, const Table& table) {
 
 int CommandList(bool schema) {
   if (schema) {
-    for (const auto& s : ScenarioSchema()) {
+    for (const auto& s : ScenarioSchema(RegisteredStudyCatalog())) {
       std::printf("%s  (%s)\n", s.path.empty() ? "<top level>" : s.path.c_str(), s.meaning.c_str());
       PrintParams(s.fields);
       for (const auto& sub : s.subsections) std::printf("    %-22s (section)\n", sub.c_str());

@@ -13,6 +13,7 @@
 #include "runner/output_dir.h"
 #include "runner/shard_merge.h"
 #include "studies/run_study.h"
+#include "studies/study.h"
 
 namespace armbench {
 namespace fs = std::filesystem;
@@ -29,7 +30,8 @@ void AddMergeOptions(CLI::App* app, MergeArgs& a) {
 namespace {
 
 int MergeOrFail(const MergeArgs& a) {
-  const LoadedShards shards = LoadShards(a.dirs);  // every check before anything is written
+  const LoadedShards shards =
+      LoadShards(a.dirs, RegisteredStudyCatalog());  // every check before anything is written
   const Scenario& s = shards.scenario;
   OutputPolicy policy;
   policy.force = a.force;

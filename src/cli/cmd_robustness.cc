@@ -7,6 +7,7 @@
 #include "cli/study_output.h"
 #include "core/error.h"
 #include "studies/observer/robustness/observer_robustness.h"
+#include "studies/study.h"
 
 namespace armbench {
 using nlohmann::json;
@@ -31,7 +32,7 @@ void AddRobustnessOptions(CLI::App* app, RobustnessArgs& a) {
 }
 
 int CommandRobustness(const RobustnessArgs& a) {
-  Scenario s = LoadScenario(a.common.scenarios.at(0), a.common.sets);
+  Scenario s = LoadScenario(a.common.scenarios.at(0), a.common.sets, RegisteredStudyCatalog());
   robustness::CheckRobustnessScenario(s);
   std::unique_ptr<OutputDir> out = OpenStudyOutput(a.common, s, "robustness");
   robustness::RobustnessSpec spec;

@@ -239,7 +239,7 @@ int RunOrFail(const RunArgs& a) {
   if (a.plots) ToFigureOptions(a.figures);  // bad figure options fail before the run
   std::vector<std::string> sets = a.sets;
   if (a.seeds > 0) sets.push_back("ensemble.seeds=" + std::to_string(a.seeds));
-  Scenario s = LoadScenario(a.scenarios.at(0), sets);
+  Scenario s = LoadScenario(a.scenarios.at(0), sets, RegisteredStudyCatalog());
   if (!a.shard.empty() || a.resume) return RunShard(a, std::move(s));
   const VideoPlan plan = PlanVideo(a, {&s});
   CheckCamera(plan, a, {s});
@@ -265,7 +265,8 @@ int RunOrFail(const RunArgs& a) {
 int CompareOrFail(const RunArgs& a) {
   if (a.plots) ToFigureOptions(a.figures);
   std::vector<Scenario> scenarios;
-  for (const auto& f : a.scenarios) scenarios.push_back(LoadScenario(f, a.sets));
+  for (const auto& f : a.scenarios)
+    scenarios.push_back(LoadScenario(f, a.sets, RegisteredStudyCatalog()));
   std::vector<const Scenario*> pointers;
   for (const auto& s : scenarios) pointers.push_back(&s);
   const VideoPlan plan = PlanVideo(a, pointers);
@@ -320,7 +321,7 @@ int CommandCompare(const RunArgs& a) {
 }
 
 int CommandValidate(const std::string& file, const std::vector<std::string>& sets) {
-  Scenario s = LoadScenario(file, sets);
+  Scenario s = LoadScenario(file, sets, RegisteredStudyCatalog());
   std::vector<ChildSpec> children = ExpandChildren(s);
   for (const auto& c : children) PrepareRun(ChildScenario(s, c));  // builds every plugin
   ValidateScenarioVideo(s);

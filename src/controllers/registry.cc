@@ -6,23 +6,29 @@
 
 namespace armbench {
 
-// Each plugin file defines its Info(); declared here so the table is the only place to edit.
-const ControllerInfo& PdGravityInfo();
-const ControllerInfo& LopdSInfo();
-const ControllerInfo& SofpdInfo();
-const ControllerInfo& SofpdSInfo();
-const ControllerInfo& SopdInfo();
-const ControllerInfo& SopdSInfo();
+// One line per plugin, X(<the Info function its file defines>). The line both declares
+// `const ControllerInfo& <Name>Info()` and puts it in the table (sorted by name), so it is the
+// only place to edit.
+// clang-format off
+#define ARMBENCH_CONTROLLER_TABLE(X) \
+  X(PdGravityInfo) \
+  X(LopdSInfo) \
+  X(SofpdInfo) \
+  X(SofpdSInfo) \
+  X(SopdInfo) \
+  X(SopdSInfo) \
+  /* a new controller: one line above this one */
+// clang-format on
+
+#define ARMBENCH_DECLARE_CONTROLLER(info) const ControllerInfo& info();
+ARMBENCH_CONTROLLER_TABLE(ARMBENCH_DECLARE_CONTROLLER)
+#undef ARMBENCH_DECLARE_CONTROLLER
 
 const std::vector<ControllerInfo>& ControllerRegistry() {
-  static const std::vector<ControllerInfo> table = SortedByName<ControllerInfo>({
-      PdGravityInfo(),
-      LopdSInfo(),
-      SofpdInfo(),
-      SofpdSInfo(),
-      SopdInfo(),
-      SopdSInfo(),
-  });
+#define ARMBENCH_CONTROLLER_ENTRY(info) info(),
+  static const std::vector<ControllerInfo> table =
+      SortedByName<ControllerInfo>({ARMBENCH_CONTROLLER_TABLE(ARMBENCH_CONTROLLER_ENTRY)});
+#undef ARMBENCH_CONTROLLER_ENTRY
   return table;
 }
 

@@ -6,17 +6,26 @@
 
 namespace armbench {
 
-// Each plugin file defines its Info(); declared here so the table is the only place to edit.
-const ObserverInfo& LinearObserverInfo();
-const ObserverInfo& MomentumObserverInfo();
-const ObserverInfo& StsmoInfo();
+// One line per plugin, X(<the Info function its file defines>). The line both declares
+// `const ObserverInfo& <Name>Info()` and puts it in the table (sorted by name), so it is the
+// only place to edit.
+// clang-format off
+#define ARMBENCH_OBSERVER_TABLE(X) \
+  X(LinearObserverInfo) \
+  X(MomentumObserverInfo) \
+  X(StsmoInfo) \
+  /* a new observer: one line above this one */
+// clang-format on
+
+#define ARMBENCH_DECLARE_OBSERVER(info) const ObserverInfo& info();
+ARMBENCH_OBSERVER_TABLE(ARMBENCH_DECLARE_OBSERVER)
+#undef ARMBENCH_DECLARE_OBSERVER
 
 const std::vector<ObserverInfo>& ObserverRegistry() {
-  static const std::vector<ObserverInfo> table = SortedByName<ObserverInfo>({
-      LinearObserverInfo(),
-      MomentumObserverInfo(),
-      StsmoInfo(),
-  });
+#define ARMBENCH_OBSERVER_ENTRY(info) info(),
+  static const std::vector<ObserverInfo> table =
+      SortedByName<ObserverInfo>({ARMBENCH_OBSERVER_TABLE(ARMBENCH_OBSERVER_ENTRY)});
+#undef ARMBENCH_OBSERVER_ENTRY
   return table;
 }
 

@@ -9,7 +9,6 @@
 #include "runner/progress.h"
 #include "scenario/json_path.h"
 #include "scenario/names.h"
-#include "scenario/study_choices.h"
 
 namespace armbench {
 using nlohmann::json;
@@ -72,9 +71,9 @@ Scenario ChildScenario(const Scenario& parent, const ChildSpec& child) {
                                     ? doc["name"].get<std::string>()
                                     : parent.name;
   doc["name"] = base_name + "." + child.label;
-  doc["report"] = ChildReport(parent.report);
+  doc["report"] = parent.studies->ChildReport(parent.report);
   try {
-    Scenario s = ParseScenario(doc, parent.file, parent.models);
+    Scenario s = ParseScenario(doc, parent.file, parent.studies, parent.models);
     // metrics.json keeps the name it had before child names became one path component, so
     // the pinned results (results/golden) stay byte-identical.
     s.metrics_name = base_name + "/" + child.label;

@@ -61,7 +61,8 @@ ArmLayout LayoutOf(const Scenario& s) {
 
 }  // namespace
 
-LoadedShards LoadShards(const std::vector<std::string>& dirs) {
+LoadedShards LoadShards(const std::vector<std::string>& dirs,
+                        std::shared_ptr<const StudyCatalog> studies) {
   std::vector<Manifest> manifests;
   for (const std::string& dir : dirs) manifests.push_back(ReadManifest(dir));
   const Manifest& first = manifests.at(0);
@@ -84,7 +85,7 @@ LoadedShards LoadShards(const std::vector<std::string>& dirs) {
 
   LoadedShards out;
   const std::string file = first.doc.value("scenario_file", first.path);
-  out.scenario = ParseScenario(first.doc["scenario"], file);
+  out.scenario = ParseScenario(first.doc["scenario"], file, studies);
   const std::vector<MemberInfo> members = ListMembers(out.scenario);
   if (SweepHash(out.scenario, members.size()) != first.doc["sweep_hash"] ||
       first.doc["members"] != members.size())

@@ -31,8 +31,9 @@ struct LoadedShards {
 
 // Checks that `dirs` are shards of one sweep (same sweep_hash and shard count, each shard
 // given once) that together hold every member exactly once, each with the hash of its resolved
-// scenario. Throws InputError with one line naming the file and field.
-LoadedShards LoadShards(const std::vector<std::string>& dirs);
+// scenario (parsed against `studies`). Throws InputError with one line naming the file and field.
+LoadedShards LoadShards(const std::vector<std::string>& dirs,
+                        std::shared_ptr<const StudyCatalog> studies);
 
 // The batch of a merged sweep or variants: every child's own files (AddChildFiles) and the
 // batch-level ones (CollectBatch), added to `out`.

@@ -315,13 +315,6 @@ class FieldNamesArchive {
 
 // Helpers over a struct with a Serialize(Archive*) member.
 template <class T>
-std::vector<SchemaSection> SchemaOf() {
-  SchemaArchive a;
-  auto scratch = std::make_unique<T>();  // on the heap: a Scenario is large
-  scratch->Serialize(&a);
-  return a.Take();
-}
-template <class T>
 void ReadSection(T* object, const std::string& path, const ParamValues& values) {
   ReadArchive a(path, values);
   object->Serialize(&a);

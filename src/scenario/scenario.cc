@@ -1,5 +1,4 @@
 #include "scenario/scenario.h"
-#include "scenario/study_choices.h"
 
 #include <mujoco/mujoco.h>
 
@@ -285,13 +284,16 @@ void CheckRecordFits(const Scenario& s, long columns) {
 }
 
 Scenario ParseScenario(const json& doc, const std::string& file,
+                       std::shared_ptr<const StudyCatalog> studies,
                        std::shared_ptr<ModelCache> models) {
+  ARMBENCH_DEMAND(studies && "a scenario is loaded against a study catalog");
   if (!doc.is_object()) throw InputError(file, "", "expected a JSON object at the top level");
   Scenario s;
   s.models = models ? std::move(models) : ProcessModelCache();
+  s.studies = std::move(studies);
   s.file = file;
   s.raw = doc;
-  const SchemaSection& top = SchemaFor("");
+  const SchemaSection top = ScenarioSchema(s.studies).front();  // with the `report` choices
   std::vector<std::string> subsections = top.subsections;
   subsections.push_back("provenance");  // written by armbench into scenario.json; ignored here
   ParamValues tv = ParseParams(top.fields, doc, 0, file, "", subsections);
@@ -434,7 +436,7 @@ Scenario ParseScenario(const json& doc, const std::string& file,
   }
   if (!s.variants.is_null() && !s.sweep.is_null())
     throw InputError(file, "sweep", "expected either variants or sweep, not both");
-  CheckStudyAccepts(s, file);  // the study's own rule (src/studies/)
+  s.studies->CheckAccepts(s, file);  // the study's own rule (src/studies/)
   // The record of one run: every step in memory (controller signals are added by PrepareRun,
   // which checks again with the exact column count).
   CheckRecordFits(s, RecordColumnsWithoutSignals(s));
@@ -555,9 +557,10 @@ json ReadScenarioFile(const std::string& file) {
   return ParseJsonStrict(text, file);
 }
 
-Scenario LoadScenarioOrThrow(const std::string& file, const std::vector<std::string>& overrides) {
+Scenario LoadScenarioOrThrow(const std::string& file, const std::vector<std::string>& overrides,
+                             const std::shared_ptr<const StudyCatalog>& studies) {
   json doc = ReadScenarioFile(file);
-  if (overrides.empty()) return ParseScenario(doc, file);
+  if (overrides.empty()) return ParseScenario(doc, file, studies);
   json base = doc;
   std::vector<Override> wins;
   for (const std::string& o : overrides) {
@@ -572,11 +575,11 @@ Scenario LoadScenarioOrThrow(const std::string& file, const std::vector<std::str
   }
   ApplyOverridesToRuns(doc, wins, file);
   try {
-    return ParseScenario(doc, file);
+    return ParseScenario(doc, file, studies);
   } catch (const InputError& e) {
     // Blame the override when the file alone is fine.
     try {
-      ParseScenario(base, file);
+      ParseScenario(base, file, studies);
     } catch (const InputError&) {
       throw e;
     }
@@ -590,9 +593,10 @@ Scenario LoadScenarioOrThrow(const std::string& file, const std::vector<std::str
 
 }  // namespace
 
-Scenario LoadScenario(const std::string& file, const std::vector<std::string>& overrides) {
+Scenario LoadScenario(const std::string& file, const std::vector<std::string>& overrides,
+                      std::shared_ptr<const StudyCatalog> studies) {
   try {
-    Scenario s = LoadScenarioOrThrow(file, overrides);
+    Scenario s = LoadScenarioOrThrow(file, overrides, studies);
     WarnIfModelsChanged(s);
     return s;
   } catch (const json::exception& e) {

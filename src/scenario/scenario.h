@@ -12,12 +12,12 @@
 #include <string>
 #include <vector>
 
-#include "scenario/disturbance_config.h"
 #include "model/friction.h"
 #include "model/model_cache.h"
+#include "scenario/disturbance_config.h"
 #include "scenario/field.h"
 #include "scenario/schema.h"
-#include "scenario/study_choices.h"
+#include "scenario/study_catalog.h"
 
 namespace armbench {
 
@@ -131,6 +131,9 @@ struct Scenario {
   int n = 0;                // joints of the plant model (known after loading it)
   // Every MJCF this scenario names, compiled once per process and shared (model/model_cache.h).
   std::shared_ptr<ModelCache> models;
+  // The studies it was loaded against (scenario/study_catalog.h); its children are parsed
+  // against the same. Null in a default-constructed scenario: `report` then has no choices.
+  std::shared_ptr<const StudyCatalog> studies;
 
   // Every field of the document, once. Sections are declared in document order; a section's
   // fields are parsed (ParseParams) and copied in (ReadArchive) by ParseScenario, which adds
@@ -155,9 +158,12 @@ struct Scenario {
              "euler | implicit (RK4 is rejected: it calls mjcb_control 4x per step)");
     a->Visit("control_period_steps", &control_period_steps, Rule(R::kPositiveInt).Max(kMaxSteps),
              "physics steps per control tick (sample-and-hold in between)");
-    a->Visit("report", &report, OneOf(StudyNames()),  // the study table (src/studies/registry.cc)
-             "study report printed after the run: none | observer_table2 | controller_study | "
-             "sweep | collision");
+    // `report` names a study of the catalog the scenario is loaded against (none: no choices).
+    const StudyCatalog no_studies;
+    const StudyCatalog& catalog = studies ? *studies : no_studies;
+    const std::string report_meaning =
+        "study report printed after the run: " + catalog.NamesText(" | ");
+    a->Visit("report", &report, OneOf(catalog.Names()), report_meaning.c_str());
     a->Section("initial", "initial state of the plant");
     a->Visit("q", &q0, Rule(), "initial joint angles [rad]");
     a->Visit("qd", &qd0, Rule(), "initial joint velocities [rad/s]");
@@ -258,14 +264,17 @@ struct Scenario {
 };
 
 // Reads `file`, applies `overrides` (PATH=JSON strings, as given to --set), validates
-// everything (including the model it names and every plugin's parameters) and returns the
-// scenario. Throws InputError with one line "<file>: <field path>: <what was expected>".
-Scenario LoadScenario(const std::string& file, const std::vector<std::string>& overrides = {});
+// everything (including the model it names, every plugin's parameters and, by `studies`, the
+// study it asks for) and returns the scenario. Throws InputError with one line
+// "<file>: <field path>: <what was expected>".
+Scenario LoadScenario(const std::string& file, const std::vector<std::string>& overrides,
+                      std::shared_ptr<const StudyCatalog> studies);
 
 // Same, from an in-memory document; `file` is used for messages and for resolving relative
 // model paths (its directory). Models are compiled into `models` (the process's cache,
 // ProcessModelCache, when null), so each file is compiled once per process.
 Scenario ParseScenario(const nlohmann::json& doc, const std::string& file,
+                       std::shared_ptr<const StudyCatalog> studies,
                        std::shared_ptr<ModelCache> models = nullptr);
 
 // The directory label of value k of a sweep axis: its `labels` entry, else the value (a

@@ -6,16 +6,20 @@
 
 namespace armbench {
 
-const std::vector<SchemaSection>& ScenarioSchema() {
-  static const std::vector<SchemaSection> schema = [] { return SchemaOf<Scenario>(); }();
-  return schema;
+std::vector<SchemaSection> ScenarioSchema(std::shared_ptr<const StudyCatalog> studies) {
+  SchemaArchive a;
+  auto scratch = std::make_unique<Scenario>();  // on the heap: a Scenario is large
+  scratch->studies = std::move(studies);
+  scratch->Serialize(&a);
+  return a.Take();
 }
 
 const SchemaSection& SchemaFor(const std::string& path) {
-  for (const auto& s : ScenarioSchema())
+  static const std::vector<SchemaSection> schema = ScenarioSchema(nullptr);
+  for (const auto& s : schema)
     if (s.path == path) return s;
   ARMBENCH_DEMAND(false && "unknown schema section");
-  return ScenarioSchema().front();
+  return schema.front();
 }
 
 }  // namespace armbench

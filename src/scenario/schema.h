@@ -3,6 +3,7 @@
 // `armbench list --schema` and checked against docs/scenario.md by a test.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -25,7 +26,13 @@ struct SchemaSection {
   std::vector<std::string> subsections;  // object/array-valued keys handled separately
 };
 
-const std::vector<SchemaSection>& ScenarioSchema();
+struct StudyCatalog;
+
+// Every section, with the `report` choices of `studies` (`armbench list --schema`, the docs,
+// the fuzz dictionary, the top level's validation).
+std::vector<SchemaSection> ScenarioSchema(std::shared_ptr<const StudyCatalog> studies);
+// One section, without the `report` choices (they are the only part that depends on the
+// studies): its fields' rules and defaults, built once per process.
 const SchemaSection& SchemaFor(const std::string& path);
 
 }  // namespace armbench

@@ -1,29 +1,35 @@
 // The study table: one line per study, in the order of the `report` choices. The schema's
-// choices, the load-time shape check and the figures of a result directory come from it.
+// choices, the load-time shape check (both through the StudyCatalog the loaders are handed)
+// and the figures of a result directory come from it.
 // Add a study: one folder src/studies/<name>/ defining its StudyInfo, one line here.
-#include "core/error.h"
 #include "plugins/registry_table.h"
 #include "runner/metric_units.h"
-#include "scenario/study_choices.h"
+#include "scenario/study_catalog.h"
 #include "studies/study.h"
 
 namespace armbench {
 
-// Each study folder defines its Info(); declared here so the table is the only place to edit.
-const StudyInfo& NoStudyInfo();              // studies/no_study.cc
-const StudyInfo& ObserverTable2StudyInfo();  // studies/observer/
-const StudyInfo& ControllerStudyInfo();      // studies/controller/
-const StudyInfo& NoiseStudyInfo();           // studies/observer/ (report "sweep")
-const StudyInfo& CollisionStudyInfo();       // studies/collision/
+// One line per study, X(<the function its folder defines>), in the order of the `report`
+// choices. The line both declares `const StudyInfo& <Name>StudyInfo()` and puts it in the
+// table, so it is the only place to edit.
+// clang-format off
+#define ARMBENCH_STUDY_TABLE(X) \
+  X(NoStudyInfo) /* studies/no_study.cc */ \
+  X(ObserverTable2StudyInfo) /* studies/observer/ */ \
+  X(ControllerStudyInfo) /* studies/controller/ */ \
+  X(NoiseStudyInfo) /* studies/observer/ (report "sweep") */ \
+  X(CollisionStudyInfo) /* studies/collision/ */ \
+  /* a new study: one line above this one */
+// clang-format on
+
+#define ARMBENCH_DECLARE_STUDY(info) const StudyInfo& info();
+ARMBENCH_STUDY_TABLE(ARMBENCH_DECLARE_STUDY)
+#undef ARMBENCH_DECLARE_STUDY
 
 const std::vector<StudyInfo>& StudyRegistry() {
-  static const std::vector<StudyInfo> table = {
-      NoStudyInfo(),
-      ObserverTable2StudyInfo(),
-      ControllerStudyInfo(),
-      NoiseStudyInfo(),
-      CollisionStudyInfo(),
-  };
+#define ARMBENCH_STUDY_ENTRY(info) info(),
+  static const std::vector<StudyInfo> table = {ARMBENCH_STUDY_TABLE(ARMBENCH_STUDY_ENTRY)};
+#undef ARMBENCH_STUDY_ENTRY
   return table;
 }
 
@@ -36,24 +42,14 @@ nlohmann::json ResultUnits(const nlohmann::json& metrics) {
   return units;
 }
 
-const std::vector<std::string>& StudyNames() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> v;
-    for (const StudyInfo& s : StudyRegistry()) v.push_back(s.name);
-    return v;
+const std::shared_ptr<const StudyCatalog>& RegisteredStudyCatalog() {
+  static const std::shared_ptr<const StudyCatalog> catalog = [] {
+    auto c = std::make_shared<StudyCatalog>();
+    for (const StudyInfo& s : StudyRegistry())
+      c->studies.push_back({s.name, s.accepts, s.child_report ? s.child_report : ""});
+    return c;
   }();
-  return names;
-}
-
-void CheckStudyAccepts(const Scenario& s, const std::string& file) {
-  const StudyInfo* study = FindStudy(s.report);
-  ARMBENCH_DEMAND(study);  // the schema checked the choice
-  if (study->accepts) study->accepts(s, file);
-}
-
-std::string ChildReport(const std::string& report) {
-  const StudyInfo* study = FindStudy(report);
-  return study && study->child_report ? study->child_report : "none";
+  return catalog;
 }
 
 }  // namespace armbench

@@ -8,6 +8,7 @@
 // post-run hook (runner/run_view.h) and the batch's results as values (runner/batch.h).
 #pragma once
 
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -61,5 +62,8 @@ const std::vector<StudyInfo>& StudyRegistry();
 const StudyInfo* FindStudy(const std::string& name);
 // The "units" map of a result's metrics.json: the engine's units and every study's.
 nlohmann::json ResultUnits(const nlohmann::json& metrics);
+// What the scenario layer is told of the table (scenario/study_catalog.h): built once, handed
+// to LoadScenario / ParseScenario by every caller above the engine.
+const std::shared_ptr<const StudyCatalog>& RegisteredStudyCatalog();
 
 }  // namespace armbench

@@ -63,7 +63,7 @@ Scenario ProbeScenario(const Scenario& base, const std::string& parameter, doubl
   doc.erase("sweep");
   SetJsonPath(doc, parameter, value, base.file + ": " + parameter);
   doc["seed"] = seed;
-  return ParseScenario(doc, base.file);
+  return ParseScenario(doc, base.file, base.studies);
 }
 
 json ProbeMetrics(const Scenario& probe) {

@@ -50,7 +50,7 @@ Scenario SingleRun(const Scenario& base, std::uint64_t seed) {
   json doc = base.raw;
   doc.erase("ensemble");
   doc["seed"] = seed;
-  return ParseScenario(doc, base.file);
+  return ParseScenario(doc, base.file, base.studies);
 }
 
 // Per-item verdicts of one choice's ledger: "T1 joint 3" -> "reproduced", and each claim's

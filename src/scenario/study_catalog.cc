@@ -1,0 +1,35 @@
+#include "scenario/study_catalog.h"
+
+#include "core/error.h"
+#include "scenario/scenario.h"
+
+namespace armbench {
+
+std::vector<std::string> StudyCatalog::Names() const {
+  std::vector<std::string> names;
+  for (const Entry& e : studies) names.push_back(e.name);
+  return names;
+}
+
+std::string StudyCatalog::NamesText(const std::string& separator) const {
+  std::string text;
+  for (const Entry& e : studies) text += (text.empty() ? "" : separator) + e.name;
+  return text;
+}
+
+void StudyCatalog::CheckAccepts(const Scenario& s, const std::string& file) const {
+  for (const Entry& e : studies)
+    if (e.name == s.report) {
+      if (e.accepts) e.accepts(s, file);
+      return;
+    }
+  ARMBENCH_DEMAND(false && "the schema checked the `report` choice");
+}
+
+std::string StudyCatalog::ChildReport(const std::string& report) const {
+  for (const Entry& e : studies)
+    if (e.name == report && !e.child_report.empty()) return e.child_report;
+  return "none";
+}
+
+}  // namespace armbench

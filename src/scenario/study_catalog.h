@@ -1,0 +1,37 @@
+// What the scenario layer knows about studies: a value handed in by whoever loads a scenario
+// (the CLI, tests, fuzz and bench mains build it from the study table, src/studies/registry.cc,
+// with RegisteredStudyCatalog()). The schema's `report` choices, the load-time check of a
+// study's shape and the report a variant or sweep child records come from it, so scenario/ and
+// runner/ neither name a study nor need the studies to link (dependency injection).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace armbench {
+
+struct Scenario;
+
+struct StudyCatalog {
+  struct Entry {
+    std::string name;  // a value of the scenario field `report`
+    // Throws InputError (one line naming the file and `report`) when the study cannot read a
+    // scenario of this shape; null: it reads any.
+    void (*accepts)(const Scenario& s, const std::string& file) = nullptr;
+    // The `report` each variant / sweep child records; "" = "none" (a child rerun alone makes
+    // only the report a single run makes).
+    std::string child_report;
+  };
+  std::vector<Entry> studies;  // in table order, "none" first
+
+  // The valid values of `report`, in table order.
+  std::vector<std::string> Names() const;
+  // The names joined by `separator`.
+  std::string NamesText(const std::string& separator) const;
+  // The study's own load-time rule; `report` is known to be one of Names().
+  void CheckAccepts(const Scenario& s, const std::string& file) const;
+  // The `report` a variant or sweep child of a scenario with this report records.
+  std::string ChildReport(const std::string& report) const;
+};
+
+}  // namespace armbench
