@@ -31,7 +31,8 @@ TEST(Studies, TableGivesTheSchemaItsReportChoices) {
   for (const StudyInfo& s : StudyRegistry()) names.push_back(s.name);
   EXPECT_EQ(names, RegisteredStudyCatalog()->Names());
   bool found = false;
-  for (const ParamSpec& p : ScenarioSchema(RegisteredStudyCatalog()).front().fields) {
+  const std::vector<SchemaSection> schema = ScenarioSchema(RegisteredStudyCatalog());
+  for (const ParamSpec& p : schema.front().fields) {
     if (p.name == "report") {
       EXPECT_EQ(p.choices, names);
       found = true;
