@@ -151,10 +151,14 @@ Video Decode(const std::string& path) {
       Image image;
       image.width = frame->width;
       image.height = frame->height;
-      image.rgb.resize(size_t(image.width) * image.height * 3);
+      // swscale's SIMD writes whole blocks of pixels: past a row's end at widths like 200 or 426
+      // (into the next row, converted after it, and past the last one: the slack).
+      constexpr size_t kSlack = 3 * 64;
+      image.rgb.resize(size_t(image.width) * image.height * 3 + kSlack);
       uint8_t* dst[1] = {image.rgb.data()};
       int dst_stride[1] = {3 * image.width};
       sws_scale(sws, frame->data, frame->linesize, 0, frame->height, dst, dst_stride);
+      image.rgb.resize(size_t(image.width) * image.height * 3);
       v.frames.push_back(std::move(image));
     }
   };
@@ -303,26 +307,37 @@ TEST_F(VideoTest, SideBySideShowsEveryTrack) {
   EXPECT_GT(difference / (160.0 * 240), 2);
 }
 
-// llvmpipe renders deterministically and libx264's frame threads are deterministic, so the
-// same recording gives the same bytes whatever the thread timing of the pipeline.
+// llvmpipe renders deterministically, and libx264 runs without its AVX-512 code (mp4_encoder.cc),
+// so the same recording gives the same bytes whatever ran before it. With AVX-512, 426x240 (and
+// 200x150 in a smaller program) gave other bytes after an encoder of another size had run.
 TEST_F(VideoTest, SameTracksGiveIdenticalBytes) {
-  // A height that is a multiple of 16 (H.264 macroblocks), like 480 and 720. At 160x120 the
-  // rendered frames are byte-identical every time, but libx264 (Debian 12) encoded them to
-  // different bytes when an encoder of another size ran earlier in the process (measured, also
-  // with one encoder thread and with the input frame's buffers zeroed; cause not found).
-  ClipOptions options;
-  options.width = 160;
-  options.height = 128;
   const std::vector<Track> tracks = {SineTrack(arm_.get(), "same", 0, true)};
-  WriteClip(tracks, options, dir_ / "a.mp4");
-  WriteClip(tracks, options, dir_ / "b.mp4");
+  ClipOptions other;
+  other.width = 320;
+  other.height = 240;
   auto bytes = [](const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     return std::string(std::istreambuf_iterator<char>(in), {});
   };
-  const std::string a = bytes(dir_ / "a.mp4");
-  EXPECT_GT(a.size(), 1000u);
-  EXPECT_TRUE(a == bytes(dir_ / "b.mp4"));
+  for (const auto& [w, h] : {std::pair{200, 150}, std::pair{426, 240}}) {
+    ClipOptions options;
+    options.width = w;
+    options.height = h;
+    const std::string a = dir_ / ("a" + std::to_string(w) + ".mp4"),
+                      b = dir_ / ("b" + std::to_string(w) + ".mp4");
+    WriteClip(tracks, options, a);
+    WriteClip(tracks, other, dir_ / "other.mp4");  // an encoder of another size in between
+    WriteClip(tracks, options, b);
+    EXPECT_GT(bytes(a).size(), 1000u);
+    EXPECT_TRUE(bytes(a) == bytes(b)) << w << "x" << h;
+    // Every decoded frame has the requested size.
+    const Video v = Decode(a);
+    EXPECT_EQ(v.width, w);
+    EXPECT_EQ(v.height, h);
+    ASSERT_FALSE(v.frames.empty());
+    EXPECT_EQ(v.frames[0].width, w);
+    EXPECT_EQ(v.frames[0].height, h);
+  }
 }
 
 TEST_F(VideoTest, StillIsAnUprightPngOfTheRequestedSize) {

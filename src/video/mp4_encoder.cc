@@ -3,6 +3,7 @@
 extern "C" {
 #include <libavcodec/avcodec.h>
 #include <libavformat/avformat.h>
+#include <libavutil/cpu.h>
 #include <libavutil/imgutils.h>
 #include <libavutil/opt.h>
 #include <libswscale/swscale.h>
@@ -34,6 +35,14 @@ constexpr const char* kX264Crf = "20";
 constexpr double kOpenH264BitsPerPixel = 0.12;
 // A keyframe every 2 s keeps seeking in players responsive.
 constexpr double kKeyframeInterval = 2.0;
+// libx264's AVX-512 code (Debian 12, x264 0.164) makes its output depend on what ran before in
+// the process: at 200x150 and 426x240 (a side not a multiple of 16) a clip encoded after an
+// encoder of another size had other bytes (every frame, same input; also with one thread,
+// deterministic=1 and padding to whole macroblocks; never with its assembly off or limited to
+// AVX2: measured, tests/test_video SameTracksGiveIdenticalBytes). On a CPU with AVX-512 the
+// encoder is told to use up to AVX2 (every AVX-512 CPU has AVX2, BMI2 and FMA3; Cache64 keeps
+// the cache-line tuning auto-detection would set); elsewhere it detects the CPU itself.
+constexpr const char* kX264AsmWithoutAvx512 = "asm=AVX2,Cache64";
 
 std::string AvError(int code) {
   char buf[AV_ERROR_MAX_STRING_SIZE] = "";
@@ -157,6 +166,8 @@ Mp4Encoder::Mp4Encoder(const std::string& path, int width, int height, double fp
   if (std::string(I.codec->name) == "libx264") {
     av_opt_set(e->priv_data, "preset", kX264Preset, 0);
     av_opt_set(e->priv_data, "crf", kX264Crf, 0);
+    if (av_get_cpu_flags() & AV_CPU_FLAG_AVX512)
+      av_opt_set(e->priv_data, "x264-params", kX264AsmWithoutAvx512, 0);
   } else {
     e->bit_rate = static_cast<int64_t>(kOpenH264BitsPerPixel * width * height * fps);
     e->max_b_frames = 0;
