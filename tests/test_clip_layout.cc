@@ -21,6 +21,7 @@
 #include "video/clip.h"
 #include "video/frame_renderer.h"
 #include "video/run_track.h"
+#include "video/tile_layout.h"
 
 namespace armbench::video {
 namespace {
@@ -78,35 +79,31 @@ bool SamePixel(const std::vector<unsigned char>& a, const std::vector<unsigned c
   return a[i] == b[i] && a[i + 1] == b[i + 1] && a[i + 2] == b[i + 2];
 }
 
-// Rows of the frame (bottom-up) whose pixels differ between a and b.
-std::vector<int> ChangedRows(const std::vector<unsigned char>& a,
-                             const std::vector<unsigned char>& b) {
-  std::vector<int> rows;
-  for (int y = 0; y < kH; ++y)
-    for (int x = 0; x < kW; ++x)
-      if (!SamePixel(a, b, (static_cast<size_t>(y) * kW + x) * 3)) {
-        rows.push_back(y);
-        break;
-      }
-  return rows;
+bool Inside(const mjrRect& r, int x, int y) {
+  return x >= r.left && x < r.left + r.width && y >= r.bottom && y < r.bottom + r.height;
 }
 
 TEST_F(ClipLayout, OverlaysNeverTouchTheScene) {
   const Track t = MakeTrack(true);
   mjrRect scene;
   const auto with = Render(t, true, &scene), without = Render(t, false);
-  const std::vector<int> rows = ChangedRows(with, without);
-  ASSERT_FALSE(rows.empty()) << "the overlay drew nothing";
-  // Every changed row is in the panel under the scene; the scene is byte-identical.
-  const int panel_top = *std::max_element(rows.begin(), rows.end());
-  EXPECT_LT(panel_top, scene.bottom)
-      << "overlay reaches row " << panel_top << ", scene from " << scene.bottom;
-  EXPECT_GE(scene.height, 2 * kH / 3) << "the panel takes more than a third of the tile";
-  // The arm is in the scene: the scene is not a flat background.
-  long distinct = 0;
-  for (size_t i = static_cast<size_t>(scene.bottom) * kW * 3; i + 5 < with.size(); i += 3)
-    distinct += with[i] != with[i + 3];
-  EXPECT_GT(distinct, 1000);
+  // The overlay changes pixels only outside the scene (in its panel); the scene is
+  // byte-identical with and without it.
+  long changed = 0, in_scene = 0, distinct = 0;
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x) {
+      const size_t i = (static_cast<size_t>(y) * kW + x) * 3;
+      const bool differs = !SamePixel(with, without, i);
+      changed += differs;
+      if (!Inside(scene, x, y)) continue;
+      in_scene += differs;
+      distinct += x + 1 < kW && with[i] != with[i + 3];
+    }
+  ASSERT_GT(changed, 1000) << "the overlay drew nothing";
+  EXPECT_EQ(in_scene, 0) << "overlay pixels inside the scene";
+  EXPECT_GE(3 * scene.width * scene.height, 2 * kW * kH)
+      << "the panel takes more than a third of the tile";
+  EXPECT_GT(distinct, 1000) << "the scene is a flat background";  // the arm is in it
 }
 
 TEST_F(ClipLayout, GhostIsYellowWithAnOutlineUnlikeTheArm) {
@@ -185,12 +182,13 @@ TEST_F(ClipLayout, ReusedGhostMaskGivesTheSameFrame) {
   EXPECT_TRUE(a == b);
 }
 
-// Height [px] of the rows of tile i (in its scene) where the mask has an arm pixel.
-int ArmHeight(const std::vector<unsigned char>& mask, const mjrRect& vp) {
+// Height [px] of the rows of tile i (in its scene) where the mask (of a frame `width` px wide)
+// has an arm pixel.
+int ArmHeight(const std::vector<unsigned char>& mask, const mjrRect& vp, int width = kW) {
   int lo = vp.bottom + vp.height, hi = -1;
   for (int y = vp.bottom; y < vp.bottom + vp.height; ++y)
     for (int x = vp.left; x < vp.left + vp.width; ++x)
-      if (mask[static_cast<size_t>(y) * kW + x]) {
+      if (mask[static_cast<size_t>(y) * width + x]) {
         lo = std::min(lo, y);
         hi = std::max(hi, y);
         break;
@@ -228,8 +226,8 @@ void Record(const std::string& name, double fps, Recorded* out) {
 
 // Whether the mask has an arm pixel on the border of the tile's scene: an arm the camera
 // clips (the 8 % framing margin keeps a framed arm off it).
-bool TouchesBorder(const std::vector<unsigned char>& mask, const mjrRect& scene) {
-  const auto at = [&](int x, int y) { return mask[static_cast<size_t>(y) * kW + x] != 0; };
+bool TouchesBorder(const std::vector<unsigned char>& mask, const mjrRect& scene, int width) {
+  const auto at = [&](int x, int y) { return mask[static_cast<size_t>(y) * width + x] != 0; };
   for (int x = scene.left; x < scene.left + scene.width; ++x)
     if (at(x, scene.bottom) || at(x, scene.bottom + scene.height - 1)) return true;
   for (int y = scene.bottom; y < scene.bottom + scene.height; ++y)
@@ -237,11 +235,14 @@ bool TouchesBorder(const std::vector<unsigned char>& mask, const mjrRect& scene)
   return false;
 }
 
-// In every frame of the clip the arm is inside its tile's scene (never clipped), and in at
-// least `min_share` of the frames its bounding box covers at least a third of the tile's
-// height (the camera follows the arm; in the first swing it frames the whole swing).
-void ExpectArmsFillTheirTiles(const std::vector<Track>& tracks, double min_share) {
+// In every frame of the clip (width x height) the arm is inside its tile's scene (never
+// clipped), and its bounding box covers at least a third of the tile's height (the camera
+// follows the arm; in the first swing it frames the whole swing; the panel leaves the scene
+// enough of the tile).
+void ExpectArmsFillTheirTiles(const std::vector<Track>& tracks, int width, int height) {
   ClipOptions o;
+  o.width = width;
+  o.height = height;
   FrameRenderer r(tracks, o, RenderQuality::kFast);
   const int n = static_cast<int>(tracks.size());
   std::vector<std::vector<int>> heights(n);
@@ -249,8 +250,8 @@ void ExpectArmsFillTheirTiles(const std::vector<Track>& tracks, double min_share
   for (int k = 0; k < r.clip_frames(); ++k) {
     const std::vector<unsigned char> mask = r.ArmMask(k);
     for (int i = 0; i < n; ++i) {
-      heights[i].push_back(ArmHeight(mask, r.viewport(i)));
-      clipped[i] += TouchesBorder(mask, r.scene_rect(i));
+      heights[i].push_back(ArmHeight(mask, r.viewport(i), width));
+      clipped[i] += TouchesBorder(mask, r.scene_rect(i), width);
     }
   }
   for (int i = 0; i < n; ++i) {
@@ -260,12 +261,12 @@ void ExpectArmsFillTheirTiles(const std::vector<Track>& tracks, double min_share
     const long filled = std::count_if(h.begin(), h.end(), [&](int v) { return 3 * v >= tile; });
     const double share = static_cast<double>(filled) / h.size();
     std::printf(
-        "%s: arm height / tile height: min %.0f %%, 10th percentile %.0f %%, median %.0f %%; "
-        ">= 1/3 in %.1f %% of %zu frames\n",
-        tracks[i].label.c_str(), 100.0 * h.front() / tile, 100.0 * h[h.size() / 10] / tile,
-        100.0 * h[h.size() / 2] / tile, 100 * share, h.size());
-    EXPECT_GE(share, min_share) << tracks[i].label;
-    EXPECT_GE(3 * h[h.size() / 2], tile) << tracks[i].label << ": median frame";
+        "%dx%d %s: arm height / tile height: min %.0f %%, 10th percentile %.0f %%, median %.0f "
+        "%%; >= 1/3 in %.1f %% of %zu frames\n",
+        width, height, tracks[i].label.c_str(), 100.0 * h.front() / tile,
+        100.0 * h[h.size() / 10] / tile, 100.0 * h[h.size() / 2] / tile, 100 * share, h.size());
+    EXPECT_EQ(filled, static_cast<long>(h.size()))
+        << tracks[i].label << " at " << width << "x" << height << ": smallest " << h.front();
     EXPECT_EQ(clipped[i], 0) << tracks[i].label << ": frames with the arm on the scene's border";
   }
 }
@@ -274,14 +275,133 @@ TEST(ClipLayoutRuns, FiveControllerTilesFrameTheirOwnArm) {
   Recorded r;
   Record("arm3_all.json", 10, &r);
   ASSERT_EQ(r.tracks.size(), 5u);
-  ExpectArmsFillTheirTiles(r.tracks, 0.85);
+  ExpectArmsFillTheirTiles(r.tracks, 640, 480);  // the default size
+  ExpectArmsFillTheirTiles(r.tracks, 640, 360);  // 213x180 tiles, the smallest font
+  ExpectArmsFillTheirTiles(r.tracks, 1280, 720);
 }
 
 TEST(ClipLayoutRuns, ObserverStudyArmFillsItsTile) {
   Recorded r;
   Record("er3_table2.json", 2, &r);
   ASSERT_EQ(r.tracks.size(), 1u);
-  ExpectArmsFillTheirTiles(r.tracks, 0.85);
+  ExpectArmsFillTheirTiles(r.tracks, 640, 480);
+}
+
+bool Within(const mjrRect& inner, const mjrRect& outer) {
+  return inner.left >= outer.left && inner.bottom >= outer.bottom &&
+         inner.left + inner.width <= outer.left + outer.width &&
+         inner.bottom + inner.height <= outer.bottom + outer.height;
+}
+bool Overlap(const mjrRect& a, const mjrRect& b) {
+  return a.width > 0 && a.height > 0 && b.width > 0 && b.height > 0 && a.left < b.left + b.width &&
+         b.left < a.left + a.width && a.bottom < b.bottom + b.height &&
+         b.bottom < a.bottom + a.height;
+}
+
+// The layout's text boxes lie whole in the panel, the panel in the tile, and none of them
+// over the scene or the strip; a complete layout holds the caption and the table at full size.
+void ExpectSoundLayout(const TileLayout& l, const mjrRect& tile, TextBox caption, TextBox table,
+                       const std::string& what) {
+  SCOPED_TRACE(what);
+  EXPECT_TRUE(Within(l.scene, tile));
+  EXPECT_GE(3 * l.scene.height, tile.height - l.strip.height) << "scene under a third";
+  if (l.strip.height > 0) {
+    EXPECT_TRUE(Within(l.strip, tile));
+  }
+  EXPECT_FALSE(Overlap(l.strip, l.scene));
+  if (l.placement == PanelPlacement::kNone) return;
+  EXPECT_TRUE(Within(l.panel, tile));
+  EXPECT_FALSE(Overlap(l.panel, l.scene));
+  EXPECT_FALSE(Overlap(l.panel, l.strip));
+  EXPECT_TRUE(Within(l.caption, l.panel));
+  EXPECT_EQ(l.caption.width, caption.width);
+  EXPECT_EQ(l.caption.height, caption.height);
+  if (!l.complete()) return;
+  if (table.width > 0) {
+    EXPECT_TRUE(Within(l.table, l.panel));
+    EXPECT_FALSE(Overlap(l.table, l.caption));
+    EXPECT_EQ(l.table.width, table.width);
+    EXPECT_EQ(l.table.height, table.height);
+  }
+}
+
+TEST(TileLayout, TextFitsWholeOrIsLeftOut) {
+  for (int w = 60; w <= 960; w += 37)
+    for (int h = 60; h <= 720; h += 41)
+      for (const TextBox caption : {TextBox{70, 26}, TextBox{150, 55}})
+        for (const TextBox table : {TextBox{}, TextBox{80, 46}, TextBox{300, 127}})
+          for (const int strip : {0, 90}) {
+            const mjrRect tile{13, 7, w, h};
+            const TileLayout l = LayOutTile(tile, caption, table, strip ? 60 : 0, strip);
+            ExpectSoundLayout(l, tile, caption, table,
+                              std::to_string(w) + "x" + std::to_string(h) + " table " +
+                                  std::to_string(table.width) + " strip " + std::to_string(strip));
+          }
+}
+
+TEST(TileLayout, WideTilesGetASidePanelSmallOnesTheirTextUnder) {
+  const TextBox caption{150, 55}, table{150, 74};
+  EXPECT_EQ(LayOutTile({0, 0, 640, 240}, caption, table).placement, PanelPlacement::kSide);
+  EXPECT_EQ(LayOutTile({0, 0, 426, 360}, caption, table).placement, PanelPlacement::kUnderBeside);
+  EXPECT_EQ(LayOutTile({0, 0, 200, 400}, caption, table).placement, PanelPlacement::kUnderStacked);
+  EXPECT_EQ(LayOutTile({0, 0, 120, 100}, caption, table).placement, PanelPlacement::kNone);
+}
+
+// The clips armbench makes (the controller study's five tiles, one to five controller tiles,
+// the observer study's ER3 alone or beside another) at sizes from 320x240 up: the font chosen
+// for the clip lets every tile show its caption and every table row whole.
+TEST_F(ClipLayout, EveryTextRowFitsFrom320x240Up) {
+  MjModelPtr arm3 = LoadMjcf(std::string(ARMBENCH_SOURCE_DIR) + "/models/arm3.xml", "arm3");
+  Track controller;
+  controller.model = arm3.get();
+  controller.label = "arm3_all / sofpd_s";
+  controller.columns = {"e [rad]", "tau [N m]"};
+  Frame f;
+  f.t = 12;
+  f.qpos.assign(arm3->nq, 0.0);
+  f.values.assign(arm3->nq * 2, -12.345);
+  controller.frames = {f};
+  Track observer = MakeTrack(false);
+  observer.label = "er3_table2_paper_regime";
+  observer.columns = {"tau [N m]", "linear", "stsmo", "momentum"};
+  for (Frame& g : observer.frames) g.values.assign(model_->nq * 4, -123.456);
+  // From which frame height on each case must show all its text (smaller tiles leave the table
+  // out, never cut it: TextFitsWholeOrIsLeftOut); a plot strip wants 640x480 at least.
+  struct Case {
+    std::vector<Track> tracks;
+    const char* name;
+    int from_height;
+  };
+  const std::vector<Case> cases = {
+      {{controller}, "1 controller", 240},
+      {std::vector<Track>(5, controller), "5 controllers", 360},
+      {std::vector<Track>(2, observer), "2 ER3 observer tiles", 360},
+      {{observer}, "1 ER3 observer tile", 240},
+  };
+  for (const auto& [w, h] :
+       {std::pair{320, 240}, std::pair{426, 240}, std::pair{640, 360}, std::pair{640, 480},
+        std::pair{854, 480}, std::pair{1280, 720}, std::pair{1920, 1080}})
+    for (const Case& c : cases)
+      for (const StripKind strip : {StripKind::kNone, StripKind::kError}) {
+        if (h < (strip == StripKind::kNone ? c.from_height : 480)) continue;
+        ClipOptions o;
+        o.width = w;
+        o.height = h;
+        o.strip = strip;
+        o.camera = "front";  // the layout does not depend on the camera
+        FrameRenderer r(c.tracks, o, RenderQuality::kFast);
+        for (size_t i = 0; i < c.tracks.size(); ++i) {
+          const TileLayout l = r.layout(static_cast<int>(i));
+          const std::string what = std::to_string(w) + "x" + std::to_string(h) + " " + c.name +
+                                   (strip == StripKind::kNone ? "" : " with a strip");
+          EXPECT_TRUE(l.complete()) << what << ": text left out";
+          EXPECT_TRUE(Within(l.caption, l.panel) && Within(l.table, l.panel) &&
+                      !Overlap(l.caption, l.table) && !Overlap(l.panel, l.scene) &&
+                      Within(l.panel, r.viewport(static_cast<int>(i))))
+              << what;
+          EXPECT_GT(l.table.height, 0) << what;
+        }
+      }
 }
 
 TEST_F(ClipLayout, BackgroundIsNotBlack) {

@@ -14,6 +14,8 @@ namespace {
 
 // Width [px] of the ghost's outline.
 constexpr int kGhostOutlineWidth = 2;
+// A font is small enough when the text leaves the scene (and strip) this share of the tile.
+constexpr double kRoomySceneShare = 0.7;
 
 // The cameras of frames [first, last] of a track following its arm (FollowCameras: its own
 // motion and ghost, never another tile's), and for the frames outside that range (a --frame
@@ -81,6 +83,39 @@ FrameRenderer::FrameRenderer(const std::vector<Track>& tracks, const ClipOptions
 
   viewports_ = TileViewports(static_cast<int>(tracks.size()), width_, height_);
 
+  // --from/--to: the frames of each track inside [t_from, t_to].
+  for (const Track& t : tracks) {
+    const std::vector<Frame>& f = t.frames;
+    int first = 0, last = static_cast<int>(f.size()) - 1;
+    while (first < static_cast<int>(f.size()) && f[first].t < options.t_from - 1e-9) ++first;
+    while (last >= first && f[last].t > options.t_to + 1e-9) --last;
+    if (first > last)
+      throw InputError("--from/--to: no recorded frame between the two times (the run lasts " +
+                       std::to_string(f.back().t) + " s)");
+    first_frame_.push_back(first);
+    frame_count_.push_back(last - first + 1);
+    clip_frames_ = std::max(clip_frames_, last - first + 1);
+  }
+
+  // The largest font (from the frame's height down) whose caption and table fit every tile whole
+  // and leave its scene most of the tile (five tiles at 640x480 or 640x360 get the smallest).
+  for (int scale = fontscale; scale > 0; scale = SmallerFontScale(scale)) {
+    for (auto& c : contexts_) c->SetFontScale(scale);
+    views_.clear();
+    bool roomy = true;
+    for (size_t i = 0; i < tracks.size(); ++i) {
+      views_.push_back(std::make_unique<TrackView>(tracks[i], contexts_[context_of_track_[i]].get(),
+                                                   mjvCamera{}));
+      views_.back()->set_overlays(options.overlays);
+      views_.back()->set_strip(options.strip, first_frame_[i],
+                               first_frame_[i] + frame_count_[i] - 1);
+      const TileLayout l = views_.back()->Layout(viewports_[i]);
+      roomy = roomy && l.complete() &&
+              l.scene.height + l.strip.height >= kRoomySceneShare * viewports_[i].height;
+    }
+    if (roomy) break;
+  }
+
   // The free cameras of each tile follow that tile's own arm (and keep its ghost in view), so
   // every arm fills its tile: a static arm is not shrunk by another tile's sweep, nor a settled
   // arm by its own first swing.
@@ -88,27 +123,14 @@ FrameRenderer::FrameRenderer(const std::vector<Track>& tracks, const ClipOptions
   for (size_t i = 0; i < tracks.size(); ++i) {
     const ModelRenderContext* context = contexts_[context_of_track_[i]].get();
     const mjrRect& vp = viewports_[i];
-    // --from/--to: the frames of this track inside [t_from, t_to].
-    const std::vector<Frame>& f = tracks[i].frames;
-    int first = 0, last = static_cast<int>(f.size()) - 1;
-    while (first < static_cast<int>(f.size()) && f[first].t < options.t_from - 1e-9) ++first;
-    while (last >= first && f[last].t > options.t_to + 1e-9) --last;
-    if (first > last)
-      throw InputError("--from/--to: no recorded frame between the two times (the run lasts " +
-                       std::to_string(f.back().t) + " s)");
-    views_.push_back(std::make_unique<TrackView>(tracks[i], context, mjvCamera{}));
-    views_.back()->set_overlays(options.overlays);
-    views_.back()->set_strip(options.strip, first, last);
-    const mjrRect scene = views_.back()->SceneRect(vp);  // the camera frames the 3D part
+    const mjrRect scene = views_[i]->SceneRect(vp);  // the camera frames the 3D part
+    const int first = first_frame_[i], last = first + frame_count_[i] - 1;
     if (options.camera.empty()) {
-      views_.back()->set_cameras(TrackCameras(tracks[i], first, last, context->model(),
-                                              static_cast<double>(scene.width) / scene.height));
+      views_[i]->set_cameras(TrackCameras(tracks[i], first, last, context->model(),
+                                          static_cast<double>(scene.width) / scene.height));
     } else {
-      views_.back()->set_camera(NamedCamera(context->model(), options.camera));
+      views_[i]->set_camera(NamedCamera(context->model(), options.camera));
     }
-    first_frame_.push_back(first);
-    frame_count_.push_back(last - first + 1);
-    clip_frames_ = std::max(clip_frames_, last - first + 1);
     largest_viewport = std::max(largest_viewport, static_cast<size_t>(vp.width) * vp.height * 3);
   }
   frame_of_track_.assign(tracks.size(), 0);

@@ -40,6 +40,8 @@ class FrameRenderer {
   // Viewport of track i and the part of it the 3D scene gets (the rest is its panel).
   const mjrRect& viewport(int i) const { return viewports_[i]; }
   mjrRect scene_rect(int i) const { return views_[i]->SceneRect(viewports_[i]); }
+  // Where track i's scene, strip, panel, caption and table go (in the font chosen for the clip).
+  TileLayout layout(int i) const { return views_[i]->Layout(viewports_[i]); }
   // Renders only (no readback), for benchmarks; then ReadPixels reads it back.
   void RenderOnly(int k);
   void ReadPixels(unsigned char* rgb);

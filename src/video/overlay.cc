@@ -61,19 +61,6 @@ void CaptionSize(const std::string& label, const std::string& subtitle, double t
   *height = 2 * kPad + lines * con->charHeight + (lines - 1) * kLineGap;
 }
 
-bool TableBesideCaption(int width, int caption_width, int table_width) {
-  return caption_width + table_width <= width;
-}
-
-mjrRect PlaceTable(mjrRect panel, int caption_width, int caption_height, int table_width,
-                   int table_height) {
-  const int top = panel.bottom + panel.height;
-  if (TableBesideCaption(panel.width, caption_width, table_width))
-    return mjrRect{panel.left + panel.width - table_width, top - table_height, table_width,
-                   table_height};
-  return mjrRect{panel.left, top - caption_height - table_height, table_width, table_height};
-}
-
 OverlayTable::OverlayTable(const std::vector<std::string>& columns,
                            const std::vector<Frame>& frames, const mjrContext* con)
     : columns_(columns) {

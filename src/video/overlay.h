@@ -1,6 +1,6 @@
 // 2D overlays drawn with MuJoCo's own text functions in the panel under each tile's 3D view: a
-// caption (label, subtitle, simulated time) at the top left and a numeric table (one row per
-// joint, one column per Track::columns entry) beside it, or under it if the tile is too narrow.
+// caption (label, subtitle, simulated time) and a numeric table (one row per joint, one column per
+// Track::columns entry), placed by LayOutTile (video/tile_layout.h).
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -19,13 +19,6 @@ void DrawCaption(mjrRect box, const std::string& label, const std::string& subti
 // Size [px] of the caption box for these texts, the time line measured at t_max (the widest).
 void CaptionSize(const std::string& label, const std::string& subtitle, double t_max,
                  const mjrContext* con, int* width, int* height);
-// Whether a table fits beside the caption in a panel this wide (else it goes under it).
-bool TableBesideCaption(int width, int caption_width, int table_width);
-// Where a table_width x table_height table goes in `panel`: at the top right beside a caption
-// of caption_width x caption_height at the top left, or under it.
-mjrRect PlaceTable(mjrRect panel, int caption_width, int caption_height, int table_width,
-                   int table_height);
-
 // The table "   <col 1> <col 2> ... / j1 +0.123 ...". Column widths are fixed over
 // the whole clip (measured over all frames at construction), so the table does not jitter.
 class OverlayTable {
@@ -42,7 +35,7 @@ class OverlayTable {
   int width() const { return width_; }    // [px]
   int height() const { return height_; }  // [px]
   // Draws the values of one frame (values.size() == rows x columns) in `box` (width() x
-  // height(), from PlaceTable). No allocation.
+  // height(), from LayOutTile). No allocation.
   void Draw(mjrRect box, const std::vector<double>& values, const mjrContext* con) const;
 
  private:

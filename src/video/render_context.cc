@@ -51,10 +51,16 @@ ModelRenderContext::~ModelRenderContext() { mjr_freeContext(&con_); }
 
 void ModelRenderContext::Select() { mjr_setBuffer(mjFB_OFFSCREEN, &con_); }
 
+void ModelRenderContext::SetFontScale(int fontscale) {
+  if (con_.fontScale != fontscale) mjr_changeFont(fontscale, &con_);
+}
+
 int FontScaleForHeight(int height) {
   if (height < 800) return mjFONTSCALE_100;
   if (height < 1400) return mjFONTSCALE_150;
   return mjFONTSCALE_200;
 }
+
+int SmallerFontScale(int fontscale) { return fontscale > mjFONTSCALE_50 ? fontscale - 50 : 0; }
 
 }  // namespace armbench::video

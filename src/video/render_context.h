@@ -37,6 +37,8 @@ class ModelRenderContext {
   const mjrContext* con() const { return &con_; }
   // Binds this context's offscreen framebuffer (call before rendering with it).
   void Select();
+  // Remakes the context's fonts at this mjtFontScale (a small tile's panel needs a small font).
+  void SetFontScale(int fontscale);
 
  private:
   const mjModel* source_;
@@ -44,7 +46,10 @@ class ModelRenderContext {
   mjrContext con_;
 };
 
-// Font scale for a frame height: characters stay readable without covering small frames.
+// Font scale for a frame height: characters stay readable without covering small frames (the
+// largest a clip tries; a tile too small for its text gets a smaller one, FrameRenderer).
 int FontScaleForHeight(int height);
+// The next smaller mjtFontScale (50 -> 0: none).
+int SmallerFontScale(int fontscale);
 
 }  // namespace armbench::video

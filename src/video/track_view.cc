@@ -63,33 +63,16 @@ TrackView::TrackView(const Track& track, const ModelRenderContext* context, cons
   mjv_makeScene(m, &scene_, SceneCapacity(m));
   double t_max = 0;
   for (const Frame& f : track.frames) t_max = std::max(t_max, std::fabs(f.t));
-  CaptionSize(track.label, subtitle_, t_max, context->con(), &caption_width_, &caption_height_);
+  CaptionSize(track.label, subtitle_, t_max, context->con(), &caption_.width, &caption_.height);
 }
 
 TrackView::~TrackView() { mjv_freeScene(&scene_); }
 
-// The caption and table's height: side by side when the viewport is wide enough, else stacked
-// (as PlaceTable places them).
-int TrackView::TextHeight(mjrRect vp) const {
-  const int table_h = table_.empty() ? 0 : table_.height();
-  const bool side = table_.empty() || TableBesideCaption(vp.width, caption_width_, table_.width());
-  return side ? std::max(caption_height_, table_h) : caption_height_ + table_h;
-}
-
-// The plot strip's height: StripHeight, less where the scene's third and the text leave less
-// room (five tiles at 640x480), never below kMinStripHeight.
-int TrackView::StripRows(mjrRect vp) const {
-  if (!strip_) return 0;
-  return std::clamp(vp.height - vp.height / 3 - TextHeight(vp), kMinStripHeight,
-                    StripHeight(vp.height));
-}
-
-mjrRect TrackView::SceneRect(mjrRect vp) const {
-  const int rest = vp.height - TextHeight(vp) - StripRows(vp);
-  // The scene keeps >= 1/3 of the tile; with a strip it gives way instead, so the panel never
-  // runs past the tile (onto the tile under it).
-  const int h = strip_ ? std::max(1, rest) : std::max(vp.height / 3, rest);
-  return mjrRect{vp.left, vp.bottom + vp.height - h, vp.width, h};
+TileLayout TrackView::Layout(mjrRect vp) const {
+  const TextBox table = table_.empty() ? TextBox{} : TextBox{table_.width(), table_.height()};
+  // A strip squeezed by a small tile keeps at least kMinStripHeight.
+  const int strip_max = strip_ ? std::max(kMinStripHeight, StripHeight(vp.height)) : 0;
+  return LayOutTile(vp, caption_, table, strip_ ? kMinStripHeight : 0, strip_max);
 }
 
 void TrackView::set_strip(StripKind kind, int first, int last) {
@@ -216,26 +199,16 @@ void TrackView::DrawGhostMask(int index, mjrRect viewport) {
 void TrackView::Draw(int index, mjrRect viewport) {
   const Frame& frame = BuildScene(index);
   const mjrContext* con = context_->con();
-  const mjrRect scene = SceneRect(viewport);
-  mjr_render(scene, &scene_, con);
+  const TileLayout layout = Layout(viewport);
+  mjr_render(layout.scene, &scene_, con);
   if (overlays_) {
-    const mjrRect panel{viewport.left, viewport.bottom, viewport.width,
-                        viewport.height - scene.height};
-    mjr_rectangle(panel, figures::kPanelColour.r, figures::kPanelColour.g, figures::kPanelColour.b,
-                  1);
-    int top = panel.bottom + panel.height;
-    if (strip_) {
-      const int h = std::min(StripRows(viewport), panel.height);
-      strip_->Draw(mjrRect{viewport.left, top - h, viewport.width, h}, frame.t, con);
-      top -= h;
-    }
-    const mjrRect text{panel.left, panel.bottom, panel.width, top - panel.bottom};
-    DrawCaption(mjrRect{text.left, top - caption_height_, caption_width_, caption_height_},
-                track_.label, subtitle_, frame.t, con);
-    if (!table_.empty())
-      table_.Draw(
-          PlaceTable(text, caption_width_, caption_height_, table_.width(), table_.height()),
-          frame.values, con);
+    const figures::Colour& c = figures::kPanelColour;
+    if (layout.panel.width > 0 && layout.panel.height > 0)
+      mjr_rectangle(layout.panel, c.r, c.g, c.b, 1);
+    if (strip_ && layout.strip.height > 0) strip_->Draw(layout.strip, frame.t, con);
+    if (layout.caption.height > 0)
+      DrawCaption(layout.caption, track_.label, subtitle_, frame.t, con);
+    if (layout.table.height > 0) table_.Draw(layout.table, frame.values, con);
   }
   if (viewport.left > 0)  // separator from the viewport on the left
     mjr_rectangle(mjrRect{viewport.left, viewport.bottom, 2, viewport.height}, 0.05f, 0.05f, 0.05f,

@@ -14,6 +14,7 @@
 #include "video/overlay.h"
 #include "video/plot_strip.h"
 #include "video/render_context.h"
+#include "video/tile_layout.h"
 
 namespace armbench::video {
 
@@ -49,9 +50,12 @@ class TrackView {
   // the arm (which hides the ghost) or the camera moved by more than a small fraction of a
   // pixel. A settled arm keeps its mask, and the clip skips the mask pass. No allocation.
   bool GhostMaskStale(int index) const;
-  // The part of a viewport the 3D scene gets; the panel under it holds the overlays (left
-  // empty when they are off, so the scene is the same either way).
-  mjrRect SceneRect(mjrRect viewport) const;
+  // Where the scene, strip, panel, caption and table go in a viewport (LayOutTile with this
+  // track's caption and table in the context's font). The same with overlays off (the panel is
+  // left empty), so the scene is the same either way.
+  TileLayout Layout(mjrRect viewport) const;
+  // The part of a viewport the 3D scene gets (Layout(viewport).scene).
+  mjrRect SceneRect(mjrRect viewport) const { return Layout(viewport).scene; }
   void set_camera(const mjvCamera& camera) {
     camera_ = camera;
     cameras_.clear();
@@ -66,8 +70,6 @@ class TrackView {
   static void Pose(const mjModel* m, mjData* d, const double* qpos);
 
  private:
-  int TextHeight(mjrRect viewport) const;  // caption and table [px]
-  int StripRows(mjrRect viewport) const;   // plot strip [px], 0 without one
   // Poses the arm at frame `index` (clamped), takes its camera, and builds scene_: the arm, and
   // from ghost_first_ on, the ghost's geoms. Returns the frame.
   const Frame& BuildScene(int index);
@@ -86,8 +88,8 @@ class TrackView {
   mjvScene scene_;
   std::string subtitle_;  // the caption's second line: Track::subtitle unless the label has it
   OverlayTable table_;
-  int caption_width_ = 0, caption_height_ = 0;  // [px], for placing the table beside it
-  std::unique_ptr<PlotStrip> strip_;            // null: no strip
+  TextBox caption_;                   // [px]
+  std::unique_ptr<PlotStrip> strip_;  // null: no strip
   bool overlays_ = true;
   int over_limit_column_ = -1;  // table column whose |value| > limit turns red (-1: none)
 };
