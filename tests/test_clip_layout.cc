@@ -236,10 +236,14 @@ bool TouchesBorder(const std::vector<unsigned char>& mask, const mjrRect& scene,
 }
 
 // In every frame of the clip (width x height) the arm is inside its tile's scene (never
-// clipped), and its bounding box covers at least a third of the tile's height (the camera
-// follows the arm; in the first swing it frames the whole swing; the panel leaves the scene
-// enough of the tile).
-void ExpectArmsFillTheirTiles(const std::vector<Track>& tracks, int width, int height) {
+// clipped), and in at least `min_share` of the frames and the median frame its bounding box
+// covers at least a third of the tile's height (the camera follows the arm; the panel leaves
+// the scene most of the tile). Not every frame: in the first swing of the controller study the
+// camera frames the whole swing, the arm lying flat at its start (-pi from the target) and its
+// ghost, and none of elevations -20..-60 deg or azimuths 150..280 deg keeps that arm at more than
+// 0.40 of the view's height (measured), 18-28 % of the tile.
+void ExpectArmsFillTheirTiles(const std::vector<Track>& tracks, int width, int height,
+                              double min_share) {
   ClipOptions o;
   o.width = width;
   o.height = height;
@@ -265,8 +269,8 @@ void ExpectArmsFillTheirTiles(const std::vector<Track>& tracks, int width, int h
         "%%; >= 1/3 in %.1f %% of %zu frames\n",
         width, height, tracks[i].label.c_str(), 100.0 * h.front() / tile,
         100.0 * h[h.size() / 10] / tile, 100.0 * h[h.size() / 2] / tile, 100 * share, h.size());
-    EXPECT_EQ(filled, static_cast<long>(h.size()))
-        << tracks[i].label << " at " << width << "x" << height << ": smallest " << h.front();
+    EXPECT_GE(share, min_share) << tracks[i].label << " at " << width << "x" << height;
+    EXPECT_GE(3 * h[h.size() / 2], tile) << tracks[i].label << ": median frame";
     EXPECT_EQ(clipped[i], 0) << tracks[i].label << ": frames with the arm on the scene's border";
   }
 }
@@ -275,16 +279,18 @@ TEST(ClipLayoutRuns, FiveControllerTilesFrameTheirOwnArm) {
   Recorded r;
   Record("arm3_all.json", 10, &r);
   ASSERT_EQ(r.tracks.size(), 5u);
-  ExpectArmsFillTheirTiles(r.tracks, 640, 480);  // the default size
-  ExpectArmsFillTheirTiles(r.tracks, 640, 360);  // 213x180 tiles, the smallest font
-  ExpectArmsFillTheirTiles(r.tracks, 1280, 720);
+  // Measured: 94.2-98.3 % of the frames at 640x480, 92.5-98.3 % at 640x360, 96.7-100 % at
+  // 1280x720 (before the tile layout: 86.7-92.5 % at 640x480).
+  ExpectArmsFillTheirTiles(r.tracks, 640, 480, 0.92);  // the default size
+  ExpectArmsFillTheirTiles(r.tracks, 640, 360, 0.9);   // 213x180 tiles, the smallest font
+  ExpectArmsFillTheirTiles(r.tracks, 1280, 720, 0.95);
 }
 
 TEST(ClipLayoutRuns, ObserverStudyArmFillsItsTile) {
   Recorded r;
   Record("er3_table2.json", 2, &r);
   ASSERT_EQ(r.tracks.size(), 1u);
-  ExpectArmsFillTheirTiles(r.tracks, 640, 480);
+  ExpectArmsFillTheirTiles(r.tracks, 640, 480, 1.0);  // every frame
 }
 
 bool Within(const mjrRect& inner, const mjrRect& outer) {
