@@ -250,6 +250,44 @@ const json* At(const json& root, const std::string& path) {
   return j;
 }
 
+// The page at 1200 px width has no horizontal scrollbar: a copy of it (beside it, so its
+// figures resolve) with a probe script that writes the scrolling element's scrollWidth and
+// clientWidth and the elements reaching past it into the DOM (report.html has no script).
+void ExpectNoHorizontalOverflow(const fs::path& dir, const ScratchDir& profile,
+                                const ScratchDir& io) {
+  std::string html = ReadFile(dir / "report.html");
+  const size_t end = html.rfind("</body>");
+  ASSERT_NE(end, std::string::npos);
+  html.insert(end, R"(<script>addEventListener("load", () => {
+  const s = document.scrollingElement, wide = [];
+  for (const e of document.querySelectorAll("body *"))
+    if (e.getBoundingClientRect().right > s.clientWidth + 0.5)
+      wide.push(e.tagName + " " + (e.textContent || "").slice(0, 60));
+  const p = document.createElement("pre");
+  p.id = "probe";
+  p.textContent = "WIDTH " + s.scrollWidth + " " + s.clientWidth + " " + wide.slice(0, 5).join(" | ");
+  document.body.appendChild(p);
+});</script>)");
+  const fs::path probe = dir / "overflow_probe.html";
+  testing::WriteFile(probe.string(), html);
+  ASSERT_EQ(std::system((Chromium(profile,
+                                  "--window-size=1200,900 --virtual-time-budget=3000 --dump-dom "
+                                  "file://" +
+                                      fs::absolute(probe).string(),
+                                  io / "err3") +
+                         " >" + (io / "probe"))
+                            .c_str()),
+            0);
+  fs::remove(probe);
+  const std::string dom = ReadFile(io / "probe");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(dom, m, std::regex(R"(WIDTH (\d+) (\d+)([^<]*))")))
+      << "probe did not run";
+  EXPECT_LE(std::stoi(m[1].str()), std::stoi(m[2].str()))
+      << "horizontal scrollbar at 1200 px; too wide:" << m[3].str();
+  EXPECT_GT(std::stoi(m[2].str()), 1000);
+}
+
 void CheckReportInChromium(const fs::path& dir) {
   if (!fs::exists(kChromium))
     GTEST_SKIP() << "chromium not installed (/usr/bin/chromium): report not opened";
@@ -305,6 +343,14 @@ void CheckReportInChromium(const fs::path& dir) {
                       .c_str()),
       0);
   EXPECT_GT(InkFraction(ReadPng(io / "shot.png")), 0.03);
+  ExpectNoHorizontalOverflow(dir, profile, io);
+  // Provenance renders as text: model_sha256 is "name: hash", not raw JSON.
+  const size_t sha = html.find("model_sha256</th>");
+  ASSERT_NE(sha, std::string::npos);
+  const std::string row = html.substr(sha, html.find("</tr>", sha) - sha);
+  EXPECT_EQ(row.find('{'), std::string::npos) << row;
+  EXPECT_EQ(row.find("&quot;"), std::string::npos) << row;
+  EXPECT_NE(row.find(": <code>"), std::string::npos) << row;
 }
 
 TEST(Report, ObserverReportOpensInChromium) {
@@ -321,7 +367,8 @@ TEST(Report, ObserverReportOpensInChromium) {
 
 TEST(Report, ControllerReportOpensInChromium) {
   ScratchDir dir;
-  ASSERT_EQ(RunArmbench("run scenarios/arm3_sim1.json --set duration=2 --quiet --plots --out " +
+  // Five controllers: the widest table of any page.
+  ASSERT_EQ(RunArmbench("run scenarios/arm3_all.json --set duration=2 --quiet --plots --out " +
                         (dir / "r"))
                 .exit_code,
             0);

@@ -19,16 +19,17 @@ using nlohmann::json;
 namespace {
 
 constexpr const char* kStyle = R"(
-body{font-family:"DejaVu Sans",Helvetica,Arial,sans-serif;margin:2em auto;max-width:1250px;color:#222;background:#fff;line-height:1.4}
+*,*::before,*::after{box-sizing:border-box}
+body{font-family:"DejaVu Sans",Helvetica,Arial,sans-serif;margin:2em auto;padding:0 1em;max-width:1250px;color:#222;background:#fff;line-height:1.4}
 h1{font-size:1.6em;margin-bottom:.2em} h2{margin-top:1.6em;border-bottom:1px solid #ccc}
-table{border-collapse:collapse;margin:.6em 0 1.2em;font-size:.9em}
+table{border-collapse:collapse;margin:.6em 0 1.2em;font-size:.9em;display:block;max-width:100%;overflow-x:auto}
 th,td{border:1px solid #ccc;padding:.25em .5em;text-align:right;vertical-align:top}
-td .paper{white-space:nowrap} td.nowrap{white-space:nowrap} .scroll{overflow-x:auto}
+td .paper{white-space:nowrap} td.nowrap span{white-space:nowrap} .scroll{overflow-x:auto;max-width:100%}
 th{background:#f2f2f2} td.text,th.text{text-align:left}
 .paper{color:#666} .reproduced{background:#d9f0d3} .notrep{background:#fbd5c8} .undecided{background:#fff2b3}
 .swatch{display:inline-block;width:.8em;height:.8em;margin-right:.35em;vertical-align:baseline;border:1px solid #444}
 figure{margin:1em 0 2em} figure img{max-width:100%;border:1px solid #ddd} figcaption{font-size:.9em;color:#444}
-code,pre{background:#f6f6f6;padding:.1em .3em} pre{padding:.6em;overflow-x:auto}
+code,pre{background:#f6f6f6;padding:.1em .3em;overflow-wrap:anywhere} pre{padding:.6em;overflow-x:auto;white-space:pre-wrap}
 .note{color:#555;font-size:.9em}
 )";
 
@@ -310,6 +311,24 @@ std::string ClaimsTable(const json& claims) {
   return h + "</table>\n";
 }
 
+// A provenance value as text: a string as itself, an object (model_sha256: one hash per model)
+// as "name: value" lines, an array as its items; never raw JSON.
+std::string ProvenanceText(const json& v) {
+  if (v.is_string()) return HtmlEscape(v.get<std::string>());
+  std::string h;
+  if (v.is_object()) {
+    for (const auto& [k, item] : v.items())
+      h +=
+          (h.empty() ? "" : "<br>") + HtmlEscape(k) + ": <code>" + ProvenanceText(item) + "</code>";
+    return h.empty() ? "none" : h;
+  }
+  if (v.is_array()) {
+    for (const auto& item : v) h += (h.empty() ? "" : ", ") + ProvenanceText(item);
+    return h.empty() ? "none" : h;
+  }
+  return HtmlEscape(v.dump());  // a number or a boolean reads as text already
+}
+
 std::string Provenance(const json& scenario, const json& metrics) {
   std::string h = "<h2 id=\"provenance\">Provenance</h2>\n<table>";
   auto row = [&](const std::string& k, const std::string& v) {
@@ -317,8 +336,7 @@ std::string Provenance(const json& scenario, const json& metrics) {
         "<tr><th class=\"text\">" + HtmlEscape(k) + "</th><td class=\"text\">" + v + "</td></tr>\n";
   };
   const json prov = scenario.value("provenance", json::object());
-  for (const auto& [k, v] : prov.items())
-    row(k, HtmlEscape(v.is_string() ? v.get<std::string>() : v.dump()));
+  for (const auto& [k, v] : prov.items()) row(k, ProvenanceText(v));
   if (scenario.contains("seed")) row("seed", HtmlEscape(scenario["seed"].dump()));
   if (scenario.contains("duration")) row("duration [s]", HtmlEscape(scenario["duration"].dump()));
   if (scenario.contains("timestep")) row("timestep [s]", HtmlEscape(scenario["timestep"].dump()));
