@@ -1,9 +1,11 @@
 // Sweeps: the regime map (for each claim, its verdict in every cell of the first two sweep
-// axes, with "k of n" joints where summary.csv has the count). Ensembles: every object in
-// metrics.json with a numeric "mean" and an interval ("interval"/"ci"/"ci95": [lo, hi], or
-// "lo"/"hi") drawn as a mean with its interval bar; nothing is drawn when there is none.
+// axes, with "k of n" joints where summary.csv has the count). Ensembles: each run's statistics
+// (metrics.json runs.*.figures: a numeric "mean" and an interval, "interval"/"ci"/"ci95": [lo,
+// hi] or "lo"/"hi"), one panel per metric, bars at the means with interval bars, every run (sweep
+// cell or variant) side by side; nothing is drawn when there is none.
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 
@@ -34,8 +36,11 @@ std::string TicLabel(const std::string& s) {
   return GpLabel(o);
 }
 
-struct Interval {
-  std::string name;
+// One ensemble statistic of one run: its mean and interval, for one series (an observer, or the
+// run itself) and one joint (0 when the metric is not per joint).
+struct Stat {
+  std::string run, series, metric;
+  int joint;
   double mean, lo, hi;
 };
 
@@ -56,17 +61,61 @@ bool IntervalOf(const nlohmann::json& o, double* lo, double* hi) {
   return false;
 }
 
-void Collect(const nlohmann::json& j, const std::string& path, std::vector<Interval>& out) {
-  if (j.is_object()) {
+// The statistics of one run's "figures" summary (keys like "observers.stsmo.tau_error_rms[2]" or
+// "setpoint.iae[0]"): "observers.<id>." makes <id> the series and "observers.*.<rest>" the
+// metric (the form metrics.json's units use), a trailing [j] the joint. Not metrics: the time
+// scoring starts (metrics_from) and Table 2's restatement of the observers' own errors.
+void CollectRun(const nlohmann::json& figures, const std::string& run, std::vector<Stat>& out) {
+  if (!figures.is_object()) return;
+  for (const auto& [key, v] : figures.items()) {
     double lo = 0, hi = 0;
-    if (j.contains("mean") && j["mean"].is_number() && IntervalOf(j, &lo, &hi)) {
-      out.push_back({path, j["mean"].get<double>(), lo, hi});
-      return;
+    if (!v.is_object() || !v.contains("mean") || !v["mean"].is_number() || !IntervalOf(v, &lo, &hi))
+      continue;
+    std::string metric = key;
+    int joint = 0;
+    const size_t bracket = metric.find('[');
+    if (bracket != std::string::npos) {
+      joint = std::atoi(metric.c_str() + bracket + 1);
+      metric.resize(bracket);
     }
-    for (const auto& [k, v] : j.items()) Collect(v, path.empty() ? k : path + "." + k, out);
-  } else if (j.is_array()) {
-    for (size_t i = 0; i < j.size(); ++i) Collect(j[i], path + "[" + std::to_string(i) + "]", out);
+    if (metric == "metrics_from" || metric.rfind("table2.", 0) == 0) continue;
+    std::string series = run;
+    if (metric.rfind("observers.", 0) == 0) {
+      const size_t dot = metric.find('.', 10);
+      if (dot == std::string::npos) continue;
+      series = metric.substr(10, dot - 10);
+      metric = "observers.*" + metric.substr(dot);
+    }
+    out.push_back({run, series, metric, joint, v["mean"].get<double>(), lo, hi});
   }
+}
+
+// Text for inside a gnuplot enhanced-text string literal (GpLabel without its quotes).
+std::string Unquoted(const std::string& s) {
+  const std::string q = GpLabel(s);
+  return q.substr(1, q.size() - 2);
+}
+
+// A sweep cell's label "noise_std=0.001_mismatch=0.05" as its values, one per line
+// ("0.001\n0.05"), and its axis names ("noise_std / mismatch"); any other label as itself.
+std::string CellTic(const std::string& label, std::string* axes) {
+  std::string values, names;
+  size_t pos = 0;
+  while (pos < label.size()) {
+    const size_t eq = label.find('=', pos);
+    if (eq == std::string::npos) return Unquoted(label);
+    size_t end = label.find('_', eq);
+    // A value ends where the next "name=" begins (names may hold '_', values do not).
+    while (end != std::string::npos && label.find('=', end) == std::string::npos)
+      end = std::string::npos;
+    const std::string name = label.substr(pos, eq - pos);
+    const std::string value = label.substr(eq + 1, end == std::string::npos ? end : end - eq - 1);
+    names += (names.empty() ? "" : " / ") + name;
+    values += (values.empty() ? "" : "\\n") + Unquoted(value);
+    pos = end == std::string::npos ? label.size() : end + 1;
+  }
+  if (axes) *axes = names;
+  return values;
 }
 
 // "T1: <claim text>" from the first child's claims ledger (metrics.json runs.<child>.table2),
@@ -195,33 +244,131 @@ void AddSweepFigures(const std::string& dir, const FigureOptions& o, FigureSet& 
 
 void AddEnsembleFigures(const std::string& dir, const FigureOptions& o, FigureSet& set) {
   const nlohmann::json metrics = ReadJson((fs::path(dir) / "metrics.json").string());
-  std::vector<Interval> found;
-  Collect(metrics, "", found);
-  if (found.empty()) return;
-  constexpr size_t kMaxShown = 40;
-  if (found.size() > kMaxShown) found.resize(kMaxShown);
-  std::vector<std::vector<double>> cols(4);
-  std::string yt = "set ytics (";
-  for (size_t i = 0; i < found.size(); ++i) {
-    cols[0].push_back(static_cast<double>(i));
-    cols[1].push_back(found[i].mean);
-    cols[2].push_back(found[i].lo);
-    cols[3].push_back(found[i].hi);
-    yt += (i ? ", " : "") + TicLabel(found[i].name) + " " + std::to_string(i);
+  std::vector<Stat> stats;
+  if (metrics.contains("runs") && metrics["runs"].is_object()) {
+    for (const auto& [run, r] : metrics["runs"].items())
+      if (r.is_object() && r.contains("figures")) CollectRun(r["figures"], run, stats);
+  } else if (metrics.contains("figures")) {
+    CollectRun(metrics["figures"], metrics.value("name", std::string("run")), stats);
   }
-  set.WriteData("ensemble_intervals.dat", {"index", "mean", "low", "high"}, cols);
-  std::string gp = yt + ") font \",8\"\nset yrange [-1:" + std::to_string(found.size()) +
-                   "]\nset xlabel \"value (units of each metric)\"\nset title \"Ensemble means "
-                   "with their intervals\"\nplot \"ensemble_intervals.dat\" using 2:1:3:4 with "
-                   "xerrorbars pt 7 lc rgb \"" +
-                   std::string(ColourOf("stsmo").hex) + "\" title \"mean, interval\"\n";
+  // Panels: one per metric (so one unit per axis), the observers' first; a metric whose every
+  // interval has no width (a constant such as tau_max) says nothing about uncertainty.
+  std::vector<std::string> panels, runs;
+  std::map<std::string, bool> varies;
+  for (const Stat& st : stats) varies[st.metric] = varies[st.metric] || st.hi > st.lo;
+  for (int observers_first = 1; observers_first >= 0; --observers_first)
+    for (const Stat& st : stats)
+      if (varies[st.metric] && (st.metric.rfind("observers.", 0) == 0) == (observers_first == 1) &&
+          std::find(panels.begin(), panels.end(), st.metric) == panels.end())
+        panels.push_back(st.metric);
+  if (panels.empty()) return;
+  constexpr size_t kMaxPanels = 6;
+  const size_t all_panels = panels.size();
+  if (panels.size() > kMaxPanels) panels.resize(kMaxPanels);
+  const auto index = [](const std::vector<std::string>& v, const std::string& x) {
+    return static_cast<size_t>(std::find(v.begin(), v.end(), x) - v.begin());
+  };
+  // Per panel: its series (observers, or each run alone) and joints.
+  std::vector<std::vector<std::string>> series(panels.size());
+  std::vector<int> joints(panels.size(), 1);
+  for (const Stat& st : stats) {
+    const size_t p = index(panels, st.metric);
+    if (p == panels.size()) continue;
+    if (index(runs, st.run) == runs.size()) runs.push_back(st.run);
+    const std::string id = st.series == st.run ? "" : st.series;
+    if (index(series[p], id) == series[p].size()) series[p].push_back(id);
+    joints[p] = std::max(joints[p], st.joint + 1);
+  }
+  // Within a run's slot (width 0.8), one bar per series and joint, side by side, in the colour
+  // of the series (an observer) or of the run (a controller variant).
+  std::vector<std::vector<double>> cols(8);
+  int widest = 1;
+  for (size_t p = 0; p < panels.size(); ++p)
+    widest = std::max(widest, static_cast<int>(series[p].size()) * joints[p]);
+  for (const Stat& st : stats) {
+    const size_t p = index(panels, st.metric);
+    if (p == panels.size()) continue;
+    const std::string id = st.series == st.run ? "" : st.series;
+    const int per_run = static_cast<int>(series[p].size()) * joints[p];
+    const double slot = static_cast<double>(index(series[p], id) * joints[p] + st.joint);
+    // A sweep cell is no controller or observer: its bars are neutral grey.
+    const std::string coloured = id.empty() ? st.run : id;
+    bool known = false;
+    for (const auto& e : kPalette) known = known || coloured == e.id;
+    const Colour c = known ? ColourOf(coloured) : Colour{"#9A9A9A", 0.604f, 0.604f, 0.604f};
+    cols[0].push_back(static_cast<double>(p));
+    cols[1].push_back(static_cast<double>(index(runs, st.run)) - 0.4 +
+                      (slot + 0.5) * 0.8 / per_run);
+    cols[2].push_back(st.mean);
+    cols[3].push_back(st.lo);
+    cols[4].push_back(st.hi);
+    cols[5].push_back(static_cast<double>(index(series[p], id)));
+    cols[6].push_back(st.joint + 1);
+    cols[7].push_back(std::round(c.r * 255) * 65536 + std::round(c.g * 255) * 256 +
+                      std::round(c.b * 255));
+  }
+  set.WriteData("ensemble_intervals.dat",
+                {"panel", "x", "mean", "low", "high", "series", "joint", "rgb"}, cols);
+  std::string axes, tics = "set xtics (";
+  for (size_t r = 0; r < runs.size(); ++r)
+    tics +=
+        (r ? ", " : "") + std::string("\"") + CellTic(runs[r], &axes) + "\" " + std::to_string(r);
+  tics += ") font \",9\"\n";
+  const nlohmann::json units = metrics.value("units", nlohmann::json::object());
+  std::string gp = "set multiplot layout " + std::to_string(panels.size()) +
+                   ",1 title \"Ensemble means with their 95 % intervals\"\n" + tics +
+                   "set xrange [-0.5:" + std::to_string(runs.size() - 0.5) +
+                   "]\nset grid ytics\nset key outside right top\nset style fill solid 0.75 "
+                   "border rgb \"#333333\"\n" +
+                   (axes.empty() ? "" : "set xlabel " + Esc(axes) + "\n");
+  for (size_t p = 0; p < panels.size(); ++p) {
+    const std::string& m = panels[p];
+    const std::string name = m.substr(m.rfind('.') + 1);
+    const std::string unit =
+        units.contains(m) && units[m].is_string() ? units[m].get<std::string>() : "";
+    const int per_run = static_cast<int>(series[p].size()) * joints[p];
+    // Means over orders of magnitude (noise levels): a log axis, where every bar is positive.
+    double lo = INFINITY, hi = 0;
+    for (size_t k = 0; k < cols[0].size(); ++k)
+      if (cols[0][k] == static_cast<double>(p)) {
+        lo = std::min(lo, cols[3][k]);
+        hi = std::max(hi, cols[4][k]);
+      }
+    const bool log = lo > 0 && hi > 100 * lo;
+    // Both x and y of other panels' rows undefined: they then stay out of the autoscaled range.
+    const std::string in = "($1==" + std::to_string(p) + " ? ";
+    const std::string when = in + "$2 : NaN):" + in + "$3 : NaN)";
+    gp += "set title " + Esc(m) + "\nset ylabel " +
+          Esc(name + (unit.empty() ? "" : " [" + unit + "]")) + "\n" +
+          (log ? "set logscale y\n" : "unset logscale y\n") + "set boxwidth " +
+          std::to_string(0.8 / per_run * 0.9) +
+          " absolute\nplot \"ensemble_intervals.dat\" using " + when + ":(" +
+          std::to_string(0.8 / per_run * 0.9) +
+          "):8 with boxes lc rgb variable notitle, \\\n     \"\" using " + when + ":" + in +
+          "$4 : NaN):" + in + "$5 : NaN) with yerrorbars lc rgb \"#000000\" pt 7 ps 0 notitle";
+    for (const std::string& id : series[p])
+      if (!id.empty())
+        gp += ", \\\n     NaN with boxes lc rgb \"" + std::string(ColourOf(id).hex) + "\" title " +
+              Esc(id);
+    gp += "\n";
+  }
+  gp += "unset multiplot\n";
+  const int bars = static_cast<int>(runs.size()) * widest;
+  std::string shown = "every metric";
+  if (all_panels > panels.size())
+    shown = "the first " + std::to_string(panels.size()) + " of " + std::to_string(all_panels) +
+            " metrics (all are in metrics.json)";
   set.Add({"ensemble_intervals",
            "Ensemble means with intervals",
-           "Every ensemble statistic in metrics.json (an object with a mean and an interval), "
-           "mean with its interval bar" +
-               std::string(found.size() == kMaxShown ? " (first 40)" : "") + ".",
+           "Per-run ensemble statistics (metrics.json runs.*.figures): " + shown +
+               ", one panel per metric with its unit on the axis (log where the means span "
+               "orders of magnitude); per run (sweep cell or variant) one bar per observer "
+               "(colour) and joint, joint 1 at the left, the bar at the mean and the 95 % "
+               "interval over the seeds as an error bar. Constant statistics and the scoring "
+               "window's start are left out.",
            {"ensemble_intervals.dat"}},
-          gp, o.width, 40 + 22 * static_cast<int>(found.size()) + 100);
+          gp, std::clamp(160 + 7 * bars, o.width, 3200),
+          60 + 300 * static_cast<int>(panels.size()));
 }
 
 }  // namespace armbench::figures
