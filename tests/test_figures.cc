@@ -209,6 +209,24 @@ TEST(Figures, SweepRegimeMap) {
   for (const auto& row : map)
     for (size_t c = 2; c < row.size(); c += 2)
       EXPECT_TRUE(row[c] == 1 || row[c] == 0.5 || row[c] == 0) << row[c];
+  // The ensemble figure: every sweep cell in every panel, one panel per metric with its unit on
+  // the axis, bars at the means inside their intervals; no scoring-window start.
+  ASSERT_TRUE(stems.count("ensemble_intervals"));
+  const auto bars = ReadDat(dir / "sweep/figures/ensemble_intervals.dat");
+  ASSERT_FALSE(bars.empty());
+  std::map<int, std::set<int>> cells_of_panel;  // run slot (rounded x) per panel
+  for (const auto& row : bars) {
+    cells_of_panel[static_cast<int>(row[0])].insert(static_cast<int>(std::lround(row[1])));
+    EXPECT_LE(row[3], row[2]);
+    EXPECT_LE(row[2], row[4]);
+  }
+  EXPECT_GE(cells_of_panel.size(), 4u);  // the observers' four errors at least
+  for (const auto& [panel, cells] : cells_of_panel) EXPECT_EQ(cells.size(), 18u) << panel;
+  const std::string gp = ReadFile(dir / "sweep/figures/ensemble_intervals.gp");
+  EXPECT_EQ(gp.find("metrics_from"), std::string::npos);
+  EXPECT_NE(gp.find("set ylabel \"tau\\\\_error\\\\_rms [N m]\""), std::string::npos) << gp;
+  EXPECT_NE(gp.find("set multiplot layout " + std::to_string(cells_of_panel.size()) + ",1"),
+            std::string::npos);
 }
 
 TEST(Figures, PlotOfANonResultIsBadInput) {

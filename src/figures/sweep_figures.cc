@@ -353,7 +353,6 @@ void AddEnsembleFigures(const std::string& dir, const FigureOptions& o, FigureSe
     gp += "\n";
   }
   gp += "unset multiplot\n";
-  const int bars = static_cast<int>(runs.size()) * widest;
   std::string shown = "every metric";
   if (all_panels > panels.size())
     shown = "the first " + std::to_string(panels.size()) + " of " + std::to_string(all_panels) +
@@ -365,10 +364,12 @@ void AddEnsembleFigures(const std::string& dir, const FigureOptions& o, FigureSe
                "orders of magnitude); per run (sweep cell or variant) one bar per observer "
                "(colour) and joint, joint 1 at the left, the bar at the mean and the 95 % "
                "interval over the seeds as an error bar. Constant statistics and the scoring "
-               "window's start are left out.",
+               "window's start are left out" +
+               std::string(runs.size() * widest > 150 ? " (many bars: --plot-width 2400 widens it)"
+                                                      : "") +
+               ".",
            {"ensemble_intervals.dat"}},
-          gp, std::clamp(160 + 7 * bars, o.width, 3200),
-          60 + 300 * static_cast<int>(panels.size()));
+          gp, o.width, 60 + 300 * static_cast<int>(panels.size()));
 }
 
 }  // namespace armbench::figures
