@@ -385,12 +385,22 @@ TEST(Report, ObserverReportOpensInChromium) {
 
 TEST(Report, ControllerReportOpensInChromium) {
   ScratchDir dir;
-  // Five controllers: the widest table of any page.
-  ASSERT_EQ(RunArmbench("run scenarios/arm3_all.json --set duration=2 --quiet --plots --out " +
+  ASSERT_EQ(RunArmbench("run scenarios/arm3_sim1.json --set duration=2 --quiet --plots --out " +
                         (dir / "r"))
                 .exit_code,
             0);
   CheckReportInChromium(dir / "r");
+}
+
+// Five controllers side by side: the widest table of any page still fits 1200 px.
+TEST(Report, FiveControllerPageHasNoHorizontalScrollbar) {
+  if (!fs::exists(kChromium)) GTEST_SKIP() << "chromium not installed (/usr/bin/chromium)";
+  ScratchDir dir, profile, io;
+  ASSERT_EQ(RunArmbench("run scenarios/arm3_all.json --set duration=1 --quiet --plots --out " +
+                        (dir / "r"))
+                .exit_code,
+            0);
+  ExpectNoHorizontalOverflow(dir / "r", profile, io);
 }
 
 TEST(Report, MissingKeysAreOmittedNotFatal) {

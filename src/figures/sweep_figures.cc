@@ -279,6 +279,17 @@ void AddEnsembleFigures(const std::string& dir, const FigureOptions& o, FigureSe
     if (index(series[p], id) == series[p].size()) series[p].push_back(id);
     joints[p] = std::max(joints[p], st.joint + 1);
   }
+  // Sweep cells in the order of their axis values (0, 1e-05, 0.0001, ...; metrics.json sorts
+  // them as text), the first axis slowest; variants keep their order.
+  const auto values_of = [](const std::string& label) {
+    std::vector<double> v;
+    for (size_t eq = label.find('='); eq != std::string::npos; eq = label.find('=', eq + 1))
+      v.push_back(std::strtod(label.c_str() + eq + 1, nullptr));
+    return v;
+  };
+  std::stable_sort(runs.begin(), runs.end(), [&](const std::string& a, const std::string& b) {
+    return values_of(a) < values_of(b);
+  });
   // Within a run's slot (width 0.8), one bar per series and joint, side by side, in the colour
   // of the series (an observer) or of the run (a controller variant).
   std::vector<std::vector<double>> cols(8);
