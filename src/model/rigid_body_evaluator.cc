@@ -36,6 +36,7 @@ RigidBodyEvaluator::RigidBodyEvaluator(std::shared_ptr<const mjModel> dynamics_o
   ARMBENCH_DEMAND(data_);
   n_ = model_->nv;
   ARMBENCH_DEMAND(model_->nq == n_);
+  dense_m_storage_.assign(static_cast<size_t>(n_) * n_, 0.0);
 }
 
 bool RigidBodyEvaluator::AtPosition(const double* q) {
@@ -46,7 +47,7 @@ bool RigidBodyEvaluator::AtPosition(const double* q) {
   mj_comPos(model_.get(), d);
   ++counts_.positions;
   position_ = true;
-  inertia_ = factor_ = velocity_ = bias_ = false;
+  inertia_ = factor_ = velocity_ = bias_ = dense_m_ = false;
   return true;
 }
 
@@ -96,6 +97,15 @@ bool RigidBodyEvaluator::EnsureBias() {
   ++counts_.biases;
   bias_ = true;
   return true;
+}
+
+const double* RigidBodyEvaluator::DenseM() {
+  ARMBENCH_DEMAND(inertia_);
+  if (!dense_m_) {
+    mj_fullM(model_.get(), dense_m_storage_.data(), data_->qM);
+    dense_m_ = true;
+  }
+  return dense_m_storage_.data();
 }
 
 void RigidBodyEvaluator::SolveM(const double* y, double* x) {

@@ -15,7 +15,9 @@ class Sinusoid final : public Reference {
       : offset_(std::move(offset)),
         amp_(std::move(amp)),
         w_(2 * M_PI * freq),
-        phase_(std::move(phase)) {}
+        phase_(std::move(phase)),
+        amp_w_(amp_.cwiseProduct(w_)),
+        amp_w2_(amp_w_.cwiseProduct(w_)) {}
 
   void Evaluate(double t, Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> qd,
                 Eigen::Ref<Eigen::VectorXd> qdd) const override {
@@ -25,8 +27,8 @@ class Sinusoid final : public Reference {
         const double arg = w_(i, k) * t + phase_(i, k);
         const double s = std::sin(arg), c = std::cos(arg);
         p += amp_(i, k) * s;
-        v += amp_(i, k) * w_(i, k) * c;
-        a -= amp_(i, k) * w_(i, k) * w_(i, k) * s;
+        v += amp_w_(i, k) * c;
+        a -= amp_w2_(i, k) * s;
       }
       q[i] = p;
       qd[i] = v;
@@ -37,6 +39,9 @@ class Sinusoid final : public Reference {
  private:
   Eigen::VectorXd offset_;
   Eigen::MatrixXd amp_, w_, phase_;
+  // amp w and (amp w) w, the products the derivatives evaluated left to right at every tick
+  // (amp * w * c == (amp * w) * c in IEEE arithmetic: the same numbers, computed once).
+  Eigen::MatrixXd amp_w_, amp_w2_;
 };
 
 std::vector<ParamSpec> Params() {
