@@ -65,7 +65,7 @@ void NominalDynamics::Bias(const Eigen::Ref<const Eigen::VectorXd>& q,
   AtPosition(q);
   AtVelocity(qd);
   EnsureBias();
-  const double* b = rigid_body_->bias();
+  const double* b = rigid_body_->data()->qfrc_bias;
   for (int i = 0; i < n_; ++i) bias[i] = b[i];
 }
 
@@ -89,9 +89,9 @@ void NominalDynamics::FreeAcceleration(const Eigen::Ref<const Eigen::VectorXd>& 
   EnsureFactor();
   AtVelocity(qd);
   EnsureBias();
-  const double* b = rigid_body_->bias();
+  const mjData* d = rigid_body_->data();
   Friction(qd, work_);
-  for (int i = 0; i < n_; ++i) work_[i] = -(b[i] + work_[i]);
+  for (int i = 0; i < n_; ++i) work_[i] = -(d->qfrc_bias[i] + work_[i]);
   rigid_body_->SolveM(work_.data(), acc.data());  // eq. (A.2)
   if (M_out) {
     ARMBENCH_DEMAND(M_out->rows() == n_ && M_out->cols() == n_);

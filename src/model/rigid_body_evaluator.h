@@ -27,20 +27,8 @@
 #include <vector>
 
 #include "model/arm_model.h"
-#include "model/serial_chain_dynamics.h"
 
 namespace armbench {
-
-// Who computes the stages. kMujoco: MuJoCo's own (mj_kinematics ... mj_rne), the reference.
-// kSerialChain: model/serial_chain_dynamics.h, fixed-structure recursions for a serial chain of
-// hinges; the same terms to rounding (not bitwise), several times cheaper. Same caching and
-// counting either way (a placement counts as a position, the CRBA as an inertia, the
-// Cholesky factorisation of the dense M as a factorisation, a Newton-Euler pass as a velocity
-// and a bias).
-enum class RigidBodyBackend { kMujoco, kSerialChain };
-
-// The backend a run's plugins use for `model`: kSerialChain where it applies.
-RigidBodyBackend PreferredBackend(const mjModel* model);
 
 struct EvaluationCounts {
   long positions = 0;       // mj_kinematics + mj_comPos
@@ -56,17 +44,13 @@ class RigidBodyEvaluator {
   explicit RigidBodyEvaluator(MjModelPtr model);
   // Shares a dynamics-only model (ModelCache, variant dynamics_only): only the scratch mjData
   // is this evaluator's own.
-  explicit RigidBodyEvaluator(std::shared_ptr<const mjModel> dynamics_only_model,
-                              RigidBodyBackend backend = RigidBodyBackend::kMujoco);
+  explicit RigidBodyEvaluator(std::shared_ptr<const mjModel> dynamics_only_model);
   RigidBodyEvaluator(const RigidBodyEvaluator&) = delete;
   RigidBodyEvaluator& operator=(const RigidBodyEvaluator&) = delete;
 
   int n() const { return n_; }
   const mjModel* model() const { return model_.get(); }
   const mjData* data() const { return data_.get(); }
-  RigidBodyBackend backend() const {
-    return chain_ ? RigidBodyBackend::kSerialChain : RigidBodyBackend::kMujoco;
-  }
 
   // Each call returns true when it computed the stage, false when the cached one was valid.
   // Stages after the position stage require a preceding AtPosition (and Bias an AtVelocity).
@@ -81,8 +65,6 @@ class RigidBodyEvaluator {
   // mj_fullM of qM run once per position and kept: a second plugin asking for the dense M at
   // the same state gets a copy of the same numbers.
   const double* DenseM();
-  // C(q, qd) qd + G(q) of the current state (EnsureBias first).
-  const double* bias() const { return chain_ ? chain_bias_.data() : data_->qfrc_bias; }
 
   const EvaluationCounts& counts() const { return counts_; }
 
@@ -93,9 +75,6 @@ class RigidBodyEvaluator {
   bool position_ = false, inertia_ = false, factor_ = false, velocity_ = false, bias_ = false,
        dense_m_ = false;
   std::vector<double> dense_m_storage_;
-  // kSerialChain only: the recursions, the bias and the Cholesky factor L (row-major, lower).
-  std::unique_ptr<SerialChainDynamics> chain_;
-  std::vector<double> chain_bias_, cholesky_;
   EvaluationCounts counts_;
 };
 
