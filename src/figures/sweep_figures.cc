@@ -329,7 +329,7 @@ void AddEnsembleFigures(const std::string& dir, const FigureOptions& o, FigureSe
   std::string gp = "set multiplot layout " + std::to_string(panels.size()) +
                    ",1 title \"Ensemble means with their 95 % intervals\"\n" + tics +
                    "set xrange [-0.5:" + std::to_string(runs.size() - 0.5) +
-                   "]\nset grid ytics\nset key outside right top\nset style fill solid 0.75 "
+                   "]\nset grid ytics\nset style fill solid 0.75 "
                    "border rgb \"#333333\"\n" +
                    (axes.empty() ? "" : "set xlabel " + Esc(axes) + "\n");
   for (size_t p = 0; p < panels.size(); ++p) {
@@ -349,9 +349,15 @@ void AddEnsembleFigures(const std::string& dir, const FigureOptions& o, FigureSe
     // Both x and y of other panels' rows undefined: they then stay out of the autoscaled range.
     const std::string in = "($1==" + std::to_string(p) + " ? ";
     const std::string when = in + "$2 : NaN):" + in + "$3 : NaN)";
-    gp += "set title " + Esc(m) + "\nset ylabel " +
-          Esc(name + (unit.empty() ? "" : " [" + unit + "]")) + "\n" +
-          (log ? "set logscale y\n" : "unset logscale y\n") + "set boxwidth " +
+    // Which bar is which joint is said in the title; a key only where observers are coloured
+    // (a controller's colour is already its tic label; an empty key draws a stray box).
+    bool titled = false;
+    for (const std::string& id : series[p]) titled = titled || !id.empty();
+    const std::string which =
+        joints[p] > 1 ? "  (bars: joints 1-" + std::to_string(joints[p]) + ", left to right)" : "";
+    gp += std::string(titled ? "set key outside right top\n" : "unset key\n") + "set title " +
+          Esc(m + which) + "\nset ylabel " + Esc(name + (unit.empty() ? "" : " [" + unit + "]")) +
+          "\n" + (log ? "set logscale y\n" : "unset logscale y\n") + "set boxwidth " +
           std::to_string(0.8 / per_run * 0.9) +
           " absolute\nplot \"ensemble_intervals.dat\" using " + when + ":(" +
           std::to_string(0.8 / per_run * 0.9) +
