@@ -19,4 +19,15 @@ cmake --build build-fma -j"$jobs" --target armbench test_golden >build-fma/build
   tail -40 build-fma/build.log >&2
   exit 1
 }
-build-fma/tests/test_golden --gtest_filter='Golden.EveryManifestRunMatchesItsGoldenFile'
+# One case per golden manifest entry; a filter that selects none would pass vacuously, so the
+# number of cases that passed is checked against the number listed.
+filter='Manifest/GoldenRunMatches.*'
+listed=$(build-fma/tests/test_golden --gtest_list_tests --gtest_filter="$filter" | grep -c 'ItsGoldenFile/' || true)
+log=build-fma/golden.log
+build-fma/tests/test_golden --gtest_filter="$filter" 2>&1 | tee "$log"
+passed=$(grep -c '^\[       OK \] Manifest/GoldenRunMatches\.ItsGoldenFile/' "$log" || true)
+if [ "$listed" -lt 1 ] || [ "$passed" -ne "$listed" ]; then
+  echo "test_fp_variant: $passed of $listed golden cases passed under -ffp-contract=fast" >&2
+  exit 1
+fi
+echo "test_fp_variant: all $listed golden cases passed under -mfma -ffp-contract=fast"
