@@ -3,13 +3,6 @@
 #include "core/error.h"
 
 namespace armbench {
-namespace {
-
-void CopyDense(const double* from, Eigen::Ref<Eigen::MatrixXd> M) {
-  for (Eigen::Index i = 0; i < M.size(); ++i) M.data()[i] = from[i];
-}
-
-}  // namespace
 
 NominalDynamics::NominalDynamics(MjModelPtr model, FrictionParams friction)
     : NominalDynamics(std::make_shared<RigidBodyEvaluator>(std::move(model)), std::move(friction)) {
@@ -54,8 +47,8 @@ void NominalDynamics::MassMatrix(const Eigen::Ref<const Eigen::VectorXd>& q,
   ARMBENCH_DEMAND(M.rows() == n_ && M.cols() == n_);
   AtPosition(q);
   EnsureInertia();
-  // DenseM is row-major; M is symmetric so the layout does not matter.
-  CopyDense(rigid_body_->DenseM(), M);
+  // mj_fullM writes row-major; M is symmetric so the layout does not matter.
+  mj_fullM(model(), M.data(), rigid_body_->data()->qM);
 }
 
 void NominalDynamics::Bias(const Eigen::Ref<const Eigen::VectorXd>& q,
@@ -95,7 +88,7 @@ void NominalDynamics::FreeAcceleration(const Eigen::Ref<const Eigen::VectorXd>& 
   rigid_body_->SolveM(work_.data(), acc.data());  // eq. (A.2)
   if (M_out) {
     ARMBENCH_DEMAND(M_out->rows() == n_ && M_out->cols() == n_);
-    CopyDense(rigid_body_->DenseM(), *M_out);
+    mj_fullM(model(), M_out->data(), d->qM);
   }
 }
 

@@ -36,7 +36,6 @@ RigidBodyEvaluator::RigidBodyEvaluator(std::shared_ptr<const mjModel> dynamics_o
   ARMBENCH_DEMAND(data_);
   n_ = model_->nv;
   ARMBENCH_DEMAND(model_->nq == n_);
-  dense_m_storage_.assign(static_cast<size_t>(n_) * n_, 0.0);
 }
 
 bool RigidBodyEvaluator::AtPosition(const double* q) {
@@ -47,7 +46,7 @@ bool RigidBodyEvaluator::AtPosition(const double* q) {
   mj_comPos(model_.get(), d);
   ++counts_.positions;
   position_ = true;
-  inertia_ = factor_ = velocity_ = bias_ = dense_m_ = false;
+  inertia_ = factor_ = velocity_ = bias_ = false;
   return true;
 }
 
@@ -97,15 +96,6 @@ bool RigidBodyEvaluator::EnsureBias() {
   ++counts_.biases;
   bias_ = true;
   return true;
-}
-
-const double* RigidBodyEvaluator::DenseM() {
-  ARMBENCH_DEMAND(inertia_);
-  if (!dense_m_) {
-    mj_fullM(model_.get(), dense_m_storage_.data(), data_->qM);
-    dense_m_ = true;
-  }
-  return dense_m_storage_.data();
 }
 
 void RigidBodyEvaluator::SolveM(const double* y, double* x) {

@@ -24,7 +24,6 @@
 #include <mujoco/mujoco.h>
 
 #include <memory>
-#include <vector>
 
 #include "model/arm_model.h"
 
@@ -61,10 +60,6 @@ class RigidBodyEvaluator {
   bool EnsureBias();
   // x = M^-1 y with the factorisation of the current position (EnsureFactor first).
   void SolveM(const double* y, double* x);
-  // M(q) of the current position as a dense n x n row-major array (EnsureInertia first),
-  // mj_fullM of qM run once per position and kept: a second plugin asking for the dense M at
-  // the same state gets a copy of the same numbers.
-  const double* DenseM();
 
   const EvaluationCounts& counts() const { return counts_; }
 
@@ -72,9 +67,7 @@ class RigidBodyEvaluator {
   std::shared_ptr<const mjModel> model_;
   MjDataPtr data_;
   int n_;
-  bool position_ = false, inertia_ = false, factor_ = false, velocity_ = false, bias_ = false,
-       dense_m_ = false;
-  std::vector<double> dense_m_storage_;
+  bool position_ = false, inertia_ = false, factor_ = false, velocity_ = false, bias_ = false;
   EvaluationCounts counts_;
 };
 
