@@ -15,6 +15,8 @@
 
 #include <map>
 
+#include "model/model_cache.h"
+#include "model/rigid_body_evaluator.h"
 #include "observers/registry.h"
 #include "runner/runner.h"
 #include "scenario/scenario.h"
@@ -146,6 +148,34 @@ void BM_ObserverUpdate(benchmark::State& state, const std::string& kind) {
 BENCHMARK_CAPTURE(BM_ObserverUpdate, stsmo, std::string("stsmo"));
 BENCHMARK_CAPTURE(BM_ObserverUpdate, linear, std::string("linear"));
 BENCHMARK_CAPTURE(BM_ObserverUpdate, momentum, std::string("momentum"));
+
+// One full rigid-body evaluation of the ER3 at a new state (placement, M, factorisation, bias,
+// M^-1 y: what a third-order observer needs per tick) by each backend, MuJoCo's stages and the
+// serial-chain recursions (model/serial_chain_dynamics.h).
+void BM_RigidBodyEvaluation(benchmark::State& state, RigidBodyBackend backend) {
+  MjModelPtr full = LoadMjcf(ModelPath("er3"), "bench");
+  StripToDynamics(full.get());
+  RigidBodyEvaluator e(std::shared_ptr<const mjModel>(std::move(full)), backend);
+  const int n = e.n();
+  std::vector<double> q(n), qd(n, 0.4), y(n, 1.0), x(n);
+  long k = 0;
+  const double t0 = CpuNs();
+  for (auto _ : state) {
+    for (int i = 0; i < n; ++i) q[i] = 0.3 + 1e-3 * ((k + i) % 97);
+    e.AtPosition(q.data());
+    e.EnsureFactor();
+    e.AtVelocity(qd.data());
+    e.EnsureBias();
+    e.SolveM(y.data(), x.data());
+    benchmark::DoNotOptimize(x.data());
+    ++k;
+  }
+  const double ns = (CpuNs() - t0) / k;
+  state.counters["ns_per_evaluation"] = ns;
+  state.counters["ratio_vs_bare_step"] = ns / BareStepNs("er3");
+}
+BENCHMARK_CAPTURE(BM_RigidBodyEvaluation, mujoco, RigidBodyBackend::kMujoco);
+BENCHMARK_CAPTURE(BM_RigidBodyEvaluation, serial_chain, RigidBodyBackend::kSerialChain);
 
 }  // namespace
 }  // namespace armbench

@@ -21,8 +21,15 @@
 namespace armbench {
 
 // noinline: callgrind attributes each loop's instructions to one named function.
-__attribute__((noinline)) void BareSteps(const mjModel* m, mjData* d, long steps) {
-  for (long k = 0; k < steps; ++k) mj_step(m, d);
+// Both sides count the same things: the run's own mjData (mj_makeData, which zero-fills
+// MuJoCo's whole arena: about 1.6k instructions per step of a 2 s arm3 run) and its steps.
+// ExecuteRun makes its mjData inside RunnerSteps, so the bare loop makes its own inside
+// BareSteps (before 2026-12-14 it was made outside, and only the runner side paid for it).
+// Plugin construction (PrepareRun) is outside both.
+__attribute__((noinline)) double BareSteps(const mjModel* m, long steps) {
+  MjDataPtr d(mj_makeData(m));
+  for (long k = 0; k < steps; ++k) mj_step(m, d.get());
+  return d->qpos[0];
 }
 
 __attribute__((noinline)) double RunnerSteps(PreparedRun& run) {
@@ -43,9 +50,9 @@ int main(int argc, char** argv) {
   PreparedRun run = PrepareRun(
       LoadScenario(root + "/scenarios/" + argv[2] + ".json", sets, RegisteredStudyCatalog()));
   MjModelPtr m = LoadMjcf(root + "/models/" + argv[1] + ".xml", "bench");
-  MjDataPtr d(mj_makeData(m.get()));
-  BareSteps(m.get(), d.get(), run.steps);  // as bench_step: at rest from the reference pose
+  // As bench_step: at rest from the reference pose.
+  const double bare_last = BareSteps(m.get(), run.steps);
   const double last = RunnerSteps(run);
-  std::printf("steps %ld (bare and runner), last value %g\n", run.steps, last);
+  std::printf("steps %ld (bare and runner), last values %g %g\n", run.steps, bare_last, last);
   return 0;
 }

@@ -47,8 +47,8 @@ void NominalDynamics::MassMatrix(const Eigen::Ref<const Eigen::VectorXd>& q,
   ARMBENCH_DEMAND(M.rows() == n_ && M.cols() == n_);
   AtPosition(q);
   EnsureInertia();
-  // mj_fullM writes row-major; M is symmetric so the layout does not matter.
-  mj_fullM(model(), M.data(), rigid_body_->data()->qM);
+  // CopyM writes row-major; M is symmetric so the layout does not matter.
+  rigid_body_->CopyM(M.data());
 }
 
 void NominalDynamics::Bias(const Eigen::Ref<const Eigen::VectorXd>& q,
@@ -58,7 +58,7 @@ void NominalDynamics::Bias(const Eigen::Ref<const Eigen::VectorXd>& q,
   AtPosition(q);
   AtVelocity(qd);
   EnsureBias();
-  const double* b = rigid_body_->data()->qfrc_bias;
+  const double* b = rigid_body_->bias();
   for (int i = 0; i < n_; ++i) bias[i] = b[i];
 }
 
@@ -82,13 +82,13 @@ void NominalDynamics::FreeAcceleration(const Eigen::Ref<const Eigen::VectorXd>& 
   EnsureFactor();
   AtVelocity(qd);
   EnsureBias();
-  const mjData* d = rigid_body_->data();
+  const double* b = rigid_body_->bias();
   Friction(qd, work_);
-  for (int i = 0; i < n_; ++i) work_[i] = -(d->qfrc_bias[i] + work_[i]);
+  for (int i = 0; i < n_; ++i) work_[i] = -(b[i] + work_[i]);
   rigid_body_->SolveM(work_.data(), acc.data());  // eq. (A.2)
   if (M_out) {
     ARMBENCH_DEMAND(M_out->rows() == n_ && M_out->cols() == n_);
-    mj_fullM(model(), M_out->data(), d->qM);
+    rigid_body_->CopyM(M_out->data());
   }
 }
 

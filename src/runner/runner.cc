@@ -35,8 +35,9 @@ std::unique_ptr<NominalDynamics> BuildNominal(const NominalConfig& c, const Scen
     variant.mass_scale = c.mass_scale;
     variant.armature_scale = c.armature_scale;
     variant.dynamics_only = true;
-    rigid_body = std::make_shared<RigidBodyEvaluator>(
-        ModelsOf(s)->Get(path, s.file + ": nominal model", variant));
+    std::shared_ptr<const mjModel> model =
+        ModelsOf(s)->Get(path, s.file + ": nominal model", variant);
+    rigid_body = std::make_shared<RigidBodyEvaluator>(model, PreferredBackend(model.get()));
   }
   FrictionParams f = (c.friction ? *c.friction : s.friction).Scaled(c.friction_scale);
   return std::make_unique<NominalDynamics>(rigid_body, std::move(f));
