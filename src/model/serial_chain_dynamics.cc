@@ -1,6 +1,7 @@
 #include "model/serial_chain_dynamics.h"
 
 #include <Eigen/Geometry>
+#include <cmath>
 
 #include "core/error.h"
 
@@ -31,11 +32,18 @@ SerialChainDynamics::SerialChainDynamics(const mjModel* m) : n_(m->nv) {
   for (int i = 1; i < m->nbody; ++i) {
     const int j = i - 1;
     Link l;
-    l.body_rot = quat(m->body_quat + 4 * i);
-    l.body_pos = vec(m->body_pos + 3 * i);
-    l.axis = vec(m->jnt_axis + 3 * j).normalized();
+    const Eigen::Matrix3d body_rot = quat(m->body_quat + 4 * i);
+    const Eigen::Vector3d axis = vec(m->jnt_axis + 3 * j).normalized();
     l.anchor = vec(m->jnt_pos + 3 * j);
-    l.ipos = vec(m->body_ipos + 3 * i);
+    l.axis_in_parent = body_rot * axis;
+    l.anchor_in_parent = vec(m->body_pos + 3 * i) + body_rot * l.anchor;
+    // Rodrigues: rotation by t about the axis = E + sin t K + (1 - cos t) K^2, K = [axis]x.
+    Eigen::Matrix3d K;
+    K << 0, -axis.z(), axis.y(), axis.z(), 0, -axis.x(), -axis.y(), axis.x(), 0;
+    l.rot = body_rot;
+    l.rot_k = body_rot * K;
+    l.rot_k2 = body_rot * K * K;
+    l.com_from_anchor = vec(m->body_ipos + 3 * i) - l.anchor;
     const Eigen::Matrix3d R = quat(m->body_iquat + 4 * i);
     l.inertia = R * vec(m->body_inertia + 3 * i).asDiagonal() * R.transpose();
     l.mass = m->body_mass[i];
@@ -47,23 +55,28 @@ SerialChainDynamics::SerialChainDynamics(const mjModel* m) : n_(m->nv) {
   world_inertia_.resize(n_);
   force_.resize(n_);
   moment_.resize(n_);
+  u_.resize(n_);
 }
 
 void SerialChainDynamics::Place(const double* q) {
+  // MuJoCo's placement (mj_kinematics): body i's frame is its parent's frame moved by
+  // (body_pos, body_quat), then turned by q_i - qpos0_i about the hinge axis through the
+  // anchor jnt_pos. With the constant parts folded into Link: the anchor o_i and axis z_i from
+  // the parent's frame (R, p), the body's rotation R_i = R body_rot Rot(axis, t), its origin
+  // o_i - R_i anchor and its COM o_i + R_i (ipos - anchor).
   Eigen::Matrix3d R = Eigen::Matrix3d::Identity();  // parent's frame (the world first)
   Eigen::Vector3d p = Eigen::Vector3d::Zero();
   for (int i = 0; i < n_; ++i) {
     const Link& l = links_[i];
     Placed& x = placed_[i];
-    const Eigen::Matrix3d frame = R * l.body_rot;  // before the joint turns
-    const Eigen::Vector3d origin = p + R * l.body_pos;
-    x.z = frame * l.axis;
-    x.o = origin + frame * l.anchor;
-    R = frame * Eigen::AngleAxisd(q[i] - l.qpos0, l.axis).toRotationMatrix();
-    p = x.o - R * l.anchor;  // the body turns about the anchor
-    x.c = p + R * l.ipos;
+    x.z = R * l.axis_in_parent;
+    x.o = p + R * l.anchor_in_parent;
+    const double t = q[i] - l.qpos0;
+    const double s = std::sin(t), versine = 1.0 - std::cos(t);
+    R = R * (l.rot + s * l.rot_k + versine * l.rot_k2);
+    p = x.o - R * l.anchor;
+    x.c = x.o + R * l.com_from_anchor;
     x.R = R;
-    x.u = x.o.cross(x.z);
   }
   world_inertias_ = false;
 }
@@ -77,6 +90,7 @@ void SerialChainDynamics::EnsureWorldInertias() {
 
 void SerialChainDynamics::MassMatrix(double* M) {
   EnsureWorldInertias();
+  for (int i = 0; i < n_; ++i) u_[i] = placed_[i].o.cross(placed_[i].z);
   // Composite spatial inertia of links i..n-1 about the world origin:
   //   Ic = [J, S(h); -S(h), m E],  J = sum I_k + m_k (|c_k|^2 E - c_k c_k^T),  h = sum m_k c_k.
   Eigen::Matrix3d J = Eigen::Matrix3d::Zero();
@@ -90,10 +104,10 @@ void SerialChainDynamics::MassMatrix(double* M) {
     h += m * x.c;
     mass += m;
     // Ic S_i as a force [moment; force].
-    const Eigen::Vector3d moment = J * x.z + h.cross(x.u);
-    const Eigen::Vector3d force = mass * x.u - h.cross(x.z);
+    const Eigen::Vector3d moment = J * x.z + h.cross(u_[i]);
+    const Eigen::Vector3d force = mass * u_[i] - h.cross(x.z);
     for (int j = 0; j <= i; ++j) {
-      const double mij = placed_[j].z.dot(moment) + placed_[j].u.dot(force);
+      const double mij = placed_[j].z.dot(moment) + u_[j].dot(force);
       M[i * n_ + j] = M[j * n_ + i] = mij;
     }
     M[i * n_ + i] += links_[i].armature;

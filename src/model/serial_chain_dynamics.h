@@ -42,15 +42,19 @@ class SerialChainDynamics {
   void Gravity(double* g);
 
  private:
-  struct Link {                // constant, from the model
-    Eigen::Matrix3d body_rot;  // body_quat
-    Eigen::Vector3d body_pos, axis, anchor, ipos;
+  struct Link {  // constant, from the model
+    // In the parent's frame: the hinge axis and anchor before the joint turns.
+    Eigen::Vector3d axis_in_parent, anchor_in_parent;
+    // body_rot, body_rot K and body_rot K^2 (K = [axis]x): body_rot Rot(axis, t) =
+    // rot + sin t rot_k + (1 - cos t) rot_k2.
+    Eigen::Matrix3d rot, rot_k, rot_k2;
+    Eigen::Vector3d anchor, com_from_anchor;  // in the body frame: jnt_pos, ipos - jnt_pos
     Eigen::Matrix3d inertia;  // about the COM, in the body frame (iquat diag iquat^T)
     double mass, qpos0, armature;
   };
-  struct Placed {                // at the current q, world frame
-    Eigen::Vector3d z, o, c, u;  // u = o x z, the linear part of the motion axis
-    Eigen::Matrix3d R;           // body orientation
+  struct Placed {             // at the current q, world frame
+    Eigen::Vector3d z, o, c;  // hinge axis, anchor, COM
+    Eigen::Matrix3d R;        // body orientation
   };
   int n_;
   Eigen::Vector3d gravity_;
@@ -63,6 +67,8 @@ class SerialChainDynamics {
   std::vector<Eigen::Matrix3d> world_inertia_;
   // Newton-Euler scratch: each link's force and moment about its COM.
   std::vector<Eigen::Vector3d> force_, moment_;
+  // Composite-rigid-body scratch: u_i = o_i x z_i, the linear part of the motion axis.
+  std::vector<Eigen::Vector3d> u_;
 };
 
 }  // namespace armbench
