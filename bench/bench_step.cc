@@ -52,6 +52,22 @@ double BareStepNs(const std::string& model) {
   return cache[model] = best;
 }
 
+// Nanoseconds of one mj_makeData on a model (best of 5). ExecuteRun makes the run's mjData
+// (MuJoCo zero-fills its whole arena), so the bare side of BM_RunnerStep's ratio pays for one
+// too, spread over the same number of steps: both sides count the same things.
+double MakeDataNs(const std::string& model) {
+  static std::map<std::string, double> cache;
+  if (cache.count(model)) return cache[model];
+  MjModelPtr m = LoadMjcf(ModelPath(model), "bench");
+  double best = 1e300;
+  for (int rep = 0; rep < 5; ++rep) {
+    const double t0 = CpuNs();
+    MjDataPtr d(mj_makeData(m.get()));
+    best = std::min(best, CpuNs() - t0);
+  }
+  return cache[model] = best;
+}
+
 // Nanoseconds per full runner step of er3_table2 (three observers), measured once.
 double FullStepNs() {
   static double ns = 0;
@@ -77,7 +93,8 @@ void BM_BareMjStep(benchmark::State& state, const std::string& model) {
 BENCHMARK_CAPTURE(BM_BareMjStep, er3, std::string("er3"));
 BENCHMARK_CAPTURE(BM_BareMjStep, arm3, std::string("arm3"));
 
-// One iteration = one whole run of `steps` steps (prepare excluded).
+// One iteration = one whole run of `steps` steps (prepare excluded), its mjData included; the
+// ratio is against a bare run of as many steps that makes its own mjData (bare_run_ns_per_step).
 void BM_RunnerStep(benchmark::State& state, const std::string& scenario, const std::string& model,
                    const std::vector<std::string>& sets) {
   const double bare = BareStepNs(model);
@@ -95,9 +112,12 @@ void BM_RunnerStep(benchmark::State& state, const std::string& scenario, const s
     steps += run.steps;
     benchmark::DoNotOptimize(out.record.data.data());
   }
+  // The bare run of the same length: its own mj_makeData plus its steps.
+  const double bare_run = bare + MakeDataNs(model) * state.iterations() / steps;
   state.counters["ns_per_step"] = total_ns / steps;
   state.counters["bare_ns_per_step"] = bare;
-  state.counters["ratio_vs_bare"] = total_ns / steps / bare;
+  state.counters["bare_run_ns_per_step"] = bare_run;
+  state.counters["ratio_vs_bare"] = total_ns / steps / bare_run;
 }
 // er3_table2 without its variants (one run, 2 s), arm3: the SOFPD+S run of simulation 1.
 // PD+ alone drops the observers, so it also sets report to "none": the observer_table2 study

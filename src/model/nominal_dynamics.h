@@ -1,5 +1,5 @@
-// An observer's or controller's own model of the arm: rigid-body terms from MuJoCo evaluated
-// on a private scratch mjData (never the plant's), plus the friction of eq. (2). The model may
+// An observer's or controller's own model of the arm: rigid-body terms evaluated on private
+// scratch storage (never the plant's mjData), plus the friction of eq. (2). The model may
 // differ from the plant (another MJCF, scaled masses, other friction): observer paper, Remark 1.
 //
 // The rigid-body terms come from a RigidBodyEvaluator (model/rigid_body_evaluator.h), which
@@ -10,8 +10,10 @@
 // changes no number: a stage is reused only at a bitwise identical state.
 //
 // Every query allocates nothing: scratch storage is sized once in the constructor. Evaluation
-// uses mj_kinematics, mj_comPos, mj_crb, mj_comVel and mj_rne only (never mj_forward, which
-// would run the control callback again).
+// uses the serial-chain recursions where the model is a chain of hinges (the runner's
+// BuildNominal; model/serial_chain_dynamics.h), otherwise mj_kinematics, mj_comPos, mj_crb,
+// mj_comVel and mj_rne only (never mj_forward, which would run the control callback again).
+// NominalDynamics(MjModelPtr, ...) keeps MuJoCo's stages (the reference, bitwise).
 #pragma once
 
 #include <Eigen/Core>
