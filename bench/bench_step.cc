@@ -15,6 +15,8 @@
 
 #include <map>
 
+#include "model/model_cache.h"
+#include "model/rigid_body_evaluator.h"
 #include "observers/registry.h"
 #include "runner/runner.h"
 #include "scenario/scenario.h"
@@ -50,6 +52,22 @@ double BareStepNs(const std::string& model) {
   return cache[model] = best;
 }
 
+// Nanoseconds of one mj_makeData on a model (best of 5). ExecuteRun makes the run's mjData
+// (MuJoCo zero-fills its whole arena), so the bare side of BM_RunnerStep's ratio pays for one
+// too, spread over the same number of steps: both sides count the same things.
+double MakeDataNs(const std::string& model) {
+  static std::map<std::string, double> cache;
+  if (cache.count(model)) return cache[model];
+  MjModelPtr m = LoadMjcf(ModelPath(model), "bench");
+  double best = 1e300;
+  for (int rep = 0; rep < 5; ++rep) {
+    const double t0 = CpuNs();
+    MjDataPtr d(mj_makeData(m.get()));
+    best = std::min(best, CpuNs() - t0);
+  }
+  return cache[model] = best;
+}
+
 // Nanoseconds per full runner step of er3_table2 (three observers), measured once.
 double FullStepNs() {
   static double ns = 0;
@@ -75,7 +93,8 @@ void BM_BareMjStep(benchmark::State& state, const std::string& model) {
 BENCHMARK_CAPTURE(BM_BareMjStep, er3, std::string("er3"));
 BENCHMARK_CAPTURE(BM_BareMjStep, arm3, std::string("arm3"));
 
-// One iteration = one whole run of `steps` steps (prepare excluded).
+// One iteration = one whole run of `steps` steps (prepare excluded), its mjData included; the
+// ratio is against a bare run of as many steps that makes its own mjData (bare_run_ns_per_step).
 void BM_RunnerStep(benchmark::State& state, const std::string& scenario, const std::string& model,
                    const std::vector<std::string>& sets) {
   const double bare = BareStepNs(model);
@@ -93,9 +112,12 @@ void BM_RunnerStep(benchmark::State& state, const std::string& scenario, const s
     steps += run.steps;
     benchmark::DoNotOptimize(out.record.data.data());
   }
+  // The bare run of the same length: its own mj_makeData plus its steps.
+  const double bare_run = bare + MakeDataNs(model) * state.iterations() / steps;
   state.counters["ns_per_step"] = total_ns / steps;
   state.counters["bare_ns_per_step"] = bare;
-  state.counters["ratio_vs_bare"] = total_ns / steps / bare;
+  state.counters["bare_run_ns_per_step"] = bare_run;
+  state.counters["ratio_vs_bare"] = total_ns / steps / bare_run;
 }
 // er3_table2 without its variants (one run, 2 s), arm3: the SOFPD+S run of simulation 1.
 // PD+ alone drops the observers, so it also sets report to "none": the observer_table2 study
@@ -146,6 +168,34 @@ void BM_ObserverUpdate(benchmark::State& state, const std::string& kind) {
 BENCHMARK_CAPTURE(BM_ObserverUpdate, stsmo, std::string("stsmo"));
 BENCHMARK_CAPTURE(BM_ObserverUpdate, linear, std::string("linear"));
 BENCHMARK_CAPTURE(BM_ObserverUpdate, momentum, std::string("momentum"));
+
+// One full rigid-body evaluation of the ER3 at a new state (placement, M, factorisation, bias,
+// M^-1 y: what a third-order observer needs per tick) by each backend, MuJoCo's stages and the
+// serial-chain recursions (model/serial_chain_dynamics.h).
+void BM_RigidBodyEvaluation(benchmark::State& state, RigidBodyBackend backend) {
+  MjModelPtr full = LoadMjcf(ModelPath("er3"), "bench");
+  StripToDynamics(full.get());
+  RigidBodyEvaluator e(std::shared_ptr<const mjModel>(std::move(full)), backend);
+  const int n = e.n();
+  std::vector<double> q(n), qd(n, 0.4), y(n, 1.0), x(n);
+  long k = 0;
+  const double t0 = CpuNs();
+  for (auto _ : state) {
+    for (int i = 0; i < n; ++i) q[i] = 0.3 + 1e-3 * ((k + i) % 97);
+    e.AtPosition(q.data());
+    e.EnsureFactor();
+    e.AtVelocity(qd.data());
+    e.EnsureBias();
+    e.SolveM(y.data(), x.data());
+    benchmark::DoNotOptimize(x.data());
+    ++k;
+  }
+  const double ns = (CpuNs() - t0) / k;
+  state.counters["ns_per_evaluation"] = ns;
+  state.counters["ratio_vs_bare_step"] = ns / BareStepNs("er3");
+}
+BENCHMARK_CAPTURE(BM_RigidBodyEvaluation, mujoco, RigidBodyBackend::kMujoco);
+BENCHMARK_CAPTURE(BM_RigidBodyEvaluation, serial_chain, RigidBodyBackend::kSerialChain);
 
 }  // namespace
 }  // namespace armbench
