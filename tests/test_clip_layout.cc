@@ -20,7 +20,9 @@
 #include "scenario/scenario.h"
 #include "studies/study.h"
 #include "video/clip.h"
+#include "video/follow_camera.h"
 #include "video/frame_renderer.h"
+#include "video/framing.h"
 #include "video/run_track.h"
 #include "video/tile_layout.h"
 
@@ -237,15 +239,46 @@ bool TouchesBorder(const std::vector<unsigned char>& mask, const mjrRect& scene,
   return false;
 }
 
+// The camera path of a tile: one view direction throughout, and between consecutive frames a
+// zoom (ratio of distances) and a move across the view within the limits the path states,
+// which are at most the fastest pace's: the view follows the arm, it never jumps or shakes.
+void ExpectSmoothPath(const FollowPath& p, double fps, const std::string& what) {
+  SCOPED_TRACE(what);
+  ASSERT_FALSE(p.cameras.empty());
+  const mjvCamera& c0 = p.cameras.front();
+  const View v = ViewOf(45, 1, c0.azimuth, c0.elevation);  // the axes only
+  const auto position = [&](const mjvCamera& c, const double* axis) {
+    double r = 0;
+    for (int i = 0; i < 3; ++i) r += (c.lookat[i] - c.distance * v.forward[i]) * axis[i];
+    return r;
+  };
+  double lateral = 0, zoom = 0;  // the largest per-frame changes
+  for (size_t i = 1; i < p.cameras.size(); ++i) {
+    const mjvCamera &a = p.cameras[i - 1], &b = p.cameras[i];
+    ASSERT_EQ(b.azimuth, c0.azimuth);
+    ASSERT_EQ(b.elevation, c0.elevation);
+    const double across = std::hypot(position(b, v.right) - position(a, v.right),
+                                     position(b, v.up) - position(a, v.up)) /
+                          std::min(a.distance, b.distance);
+    const double ratio = std::fabs(std::log(b.distance / a.distance));
+    EXPECT_LE(across, p.max_lateral_step * (1 + 1e-9)) << "frame " << i;
+    EXPECT_LE(ratio, p.max_zoom_step * (1 + 1e-9) + 1e-12) << "frame " << i;
+    lateral = std::max(lateral, across);
+    zoom = std::max(zoom, ratio);
+  }
+  std::printf(
+      "  camera: elevation %.0f, pace zoom %g/s lateral %g/s smoothed %g s; largest "
+      "change per frame: distance x %.3f, across %.1f %% of it\n",
+      c0.elevation, p.pace.zoom, p.pace.lateral, p.pace.smoothing, std::exp(zoom), 100 * lateral);
+  EXPECT_LE(p.max_zoom_step * fps, kFollowMaxZoom * (1 + 1e-9));
+  EXPECT_LE(p.max_lateral_step * fps, kFollowMaxLateral * (1 + 1e-9));
+}
+
 // In every frame of the clip (width x height) the arm is inside its tile's scene (never
-// clipped), and in at least `min_share` of the frames and the median frame its bounding box
-// covers at least a third of the tile's height (the camera follows the arm; the panel leaves
-// the scene most of the tile). Not every frame: in the first swing of the controller study the
-// camera frames the whole swing, the arm lying flat at its start (-pi from the target) and its
-// ghost, and none of elevations -20..-60 deg or azimuths 150..280 deg keeps that arm at more than
-// 0.40 of the view's height (measured), 18-28 % of the tile.
-void ExpectArmsFillTheirTiles(const std::vector<Track>& tracks, int width, int height,
-                              double min_share) {
+// clipped) and its bounding box covers at least a third of the tile's height (the camera
+// follows the arm; the panel leaves the scene most of the tile), and the camera's path is
+// smooth (ExpectSmoothPath). Prints the smallest and the median share of the tile's height.
+void ExpectArmsFillTheirTiles(const std::vector<Track>& tracks, int width, int height, double fps) {
   ClipOptions o;
   o.width = width;
   o.height = height;
@@ -261,38 +294,54 @@ void ExpectArmsFillTheirTiles(const std::vector<Track>& tracks, int width, int h
     }
   }
   for (int i = 0; i < n; ++i) {
+    const std::string what =
+        tracks[i].label + " at " + std::to_string(width) + "x" + std::to_string(height);
     const int tile = r.viewport(i).height;
-    std::vector<int> h = heights[i];
-    std::sort(h.begin(), h.end());
-    const long filled = std::count_if(h.begin(), h.end(), [&](int v) { return 3 * v >= tile; });
-    const double share = static_cast<double>(filled) / h.size();
+    const std::vector<int>& h = heights[i];
+    const size_t low = std::min_element(h.begin(), h.end()) - h.begin();
+    std::vector<int> sorted = h;
+    std::sort(sorted.begin(), sorted.end());
+    const mjrRect sc = r.scene_rect(i);
     std::printf(
-        "%dx%d %s: arm height / tile height: min %.0f %%, 10th percentile %.0f %%, median %.0f "
-        "%%; >= 1/3 in %.1f %% of %zu frames\n",
-        width, height, tracks[i].label.c_str(), 100.0 * h.front() / tile,
-        100.0 * h[h.size() / 10] / tile, 100.0 * h[h.size() / 2] / tile, 100 * share, h.size());
-    EXPECT_GE(share, min_share) << tracks[i].label << " at " << width << "x" << height;
-    EXPECT_GE(3 * h[h.size() / 2], tile) << tracks[i].label << ": median frame";
-    EXPECT_EQ(clipped[i], 0) << tracks[i].label << ": frames with the arm on the scene's border";
+        "%s: scene %dx%d of %dx%d, arm height / tile height: min %.1f %% (t = %.2f s), median %.0f "
+        "%% of %zu "
+        "frames\n",
+        what.c_str(), sc.width, sc.height, r.viewport(i).width, tile, 100.0 * h[low] / tile,
+        tracks[i].frames[low].t, 100.0 * sorted[sorted.size() / 2] / tile, h.size());
+    for (size_t k = 0; k < h.size(); ++k)
+      EXPECT_GE(3 * h[k], tile) << what << ", t = " << tracks[i].frames[k].t << " s";
+    EXPECT_EQ(clipped[i], 0) << what << ": frames with the arm on the scene's border";
+    ExpectSmoothPath(r.follow_path(i), fps, what);
   }
 }
 
-TEST(ClipLayoutRuns, FiveControllerTilesFrameTheirOwnArm) {
+// One test per size: each renders the five tiles' masks of every frame (within ctest's timeout).
+void ExpectFiveControllerTilesFilled(int width, int height) {
   Recorded r;
-  Record("arm3_all.json", 10, &r);
+  constexpr double kFps = 10;
+  Record("arm3_all.json", kFps, &r);
   ASSERT_EQ(r.tracks.size(), 5u);
-  // Measured: 94.2-98.3 % of the frames at 640x480, 92.5-98.3 % at 640x360, 96.7-100 % at
-  // 1280x720 (before the tile layout: 86.7-92.5 % at 640x480).
-  ExpectArmsFillTheirTiles(r.tracks, 640, 480, 0.92);  // the default size
-  ExpectArmsFillTheirTiles(r.tracks, 640, 360, 0.9);   // 213x180 tiles, the smallest font
-  ExpectArmsFillTheirTiles(r.tracks, 1280, 720, 0.95);
+  ExpectArmsFillTheirTiles(r.tracks, width, height, kFps);
+}
+
+TEST(ClipLayoutRuns, FiveControllerTilesFrameTheirOwnArmAt640x480) {
+  ExpectFiveControllerTilesFilled(640, 480);  // the default size
+}
+TEST(ClipLayoutRuns, FiveControllerTilesFrameTheirOwnArmAt640x360) {
+  ExpectFiveControllerTilesFilled(640, 360);  // 213x180 tiles, the smallest font
+}
+TEST(ClipLayoutRuns, FiveControllerTilesFrameTheirOwnArmAt1280x720) {
+  ExpectFiveControllerTilesFilled(1280, 720);
 }
 
 TEST(ClipLayoutRuns, ObserverStudyArmFillsItsTile) {
   Recorded r;
-  Record("er3_table2.json", 2, &r);
+  constexpr double kFps = 2;
+  Record("er3_table2.json", kFps, &r);
   ASSERT_EQ(r.tracks.size(), 1u);
-  ExpectArmsFillTheirTiles(r.tracks, 640, 480, 1.0);  // every frame
+  ExpectArmsFillTheirTiles(r.tracks, 640, 480, kFps);
+  ExpectArmsFillTheirTiles(r.tracks, 640, 360, kFps);
+  ExpectArmsFillTheirTiles(r.tracks, 1280, 720, kFps);
 }
 
 bool Within(const mjrRect& inner, const mjrRect& outer) {

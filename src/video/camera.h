@@ -1,5 +1,5 @@
-// Cameras for clips: free cameras that follow the arm through its recorded motion, framing it
-// as tightly as the view allows without ever clipping it, or a named MJCF camera.
+// Cameras for clips: the balls that outline the arm, the closest free camera that frames them
+// (follow_camera.h makes one per frame that follows the arm), or a named MJCF camera.
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -15,10 +15,11 @@ struct Sphere {
   double radius;
 };
 
-// Appends balls covering the arm in the pose held by d (after mj_kinematics): capsules and
-// cylinders as the two balls at their ends (what the projection of the geom actually needs),
-// boxes as their 8 corners, spheres as themselves, anything else by its bounding sphere.
-// Planes and height fields (the floor) are left out: they would dominate the framing.
+// Appends balls covering the arm in the pose held by d (after mj_kinematics): capsules as the
+// two balls at their ends (what the projection of the geom actually needs), cylinders as the
+// corners of an octagon around each end disc, boxes as their 8 corners, spheres as themselves,
+// anything else by its bounding sphere. Planes and height fields (the floor) are left out: they
+// would dominate the framing.
 void AddArmSpheres(const mjModel* m, const mjData* d, std::vector<Sphere>* out);
 
 // View direction of the default camera: from the front-right, slightly above the arm.
@@ -36,28 +37,6 @@ constexpr double kFramingFill = 0.92;
 mjvCamera FramingCamera(const std::vector<Sphere>& balls, double fovy_deg, double aspect,
                         double azimuth = kFreeCameraAzimuth,
                         double elevation = kFreeCameraElevation);
-
-// Elevations [deg] the following camera chooses from: the first is the default view.
-inline constexpr double kMotionCameraElevations[] = {kFreeCameraElevation, -30, -40};
-// Half-width [s] of the window of frames a following camera keeps in view, and over which its
-// position is smoothed: the camera eases over about 2 windows when the arm swings.
-constexpr double kFollowWindow = 0.5;
-
-// The cameras of a tile, one per frame (balls covering the arm in each frame, at `times` [s] in
-// order), following the arm: the camera of frame i is a Hann-weighted mean over the frames
-// within `window` s of i of the closest camera (FramingCamera) that sees every frame within
-// `window` s of that frame, and the ghost. Each of those sees frame i, and the cameras that see
-// a set of balls form a convex set (linear inequalities in the position), so the mean sees frame
-// i too: the arm is never clipped, the camera moves smoothly (no jump when a frame enters or
-// leaves a window), and a still arm is framed as tightly as FramingCamera frames it. All from
-// the default azimuth, at the elevation of kMotionCameraElevations under which the arm's
-// height in the 10th percentile of frames is the largest (an arm that stays flat is seen more
-// from above); low_fraction, if given, receives that fraction of the view's height.
-std::vector<mjvCamera> FollowCameras(const std::vector<std::vector<Sphere>>& frames,
-                                     const std::vector<double>& times,
-                                     const std::vector<Sphere>& ghost, double fovy_deg,
-                                     double aspect, double window = kFollowWindow,
-                                     double* low_fraction = nullptr);
 
 // mjCAMERA_FIXED camera for the named MJCF camera; the name must exist (ValidateClipOptions).
 mjvCamera NamedCamera(const mjModel* m, const std::string& name);

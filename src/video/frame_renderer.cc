@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "figures/palette.h"
 #include "video/camera.h"
+#include "video/follow_camera.h"
 #include "video/layout.h"
 
 namespace armbench::video {
@@ -16,12 +17,22 @@ namespace {
 constexpr int kGhostOutlineWidth = 2;
 // A font is small enough when the text leaves the scene (and strip) this share of the tile.
 constexpr double kRoomySceneShare = 0.7;
+// Pixels an arm's silhouette may fall short of the balls that outline it (rasterization).
+constexpr int kArmShareMarginPx = 2;
+// The largest font a clip's panel may get (mjtFontScale).
+constexpr int kLargestFontScale = mjFONTSCALE_300;
+
+// The fraction of the scene's height an arm must span to cover a third of its tile's height
+// (with kArmShareMarginPx for the rasterized silhouette against the balls' outline).
+double ArmShareOfScene(const mjrRect& tile, const mjrRect& scene) {
+  return ((tile.height + 2) / 3 + kArmShareMarginPx) / static_cast<double>(scene.height);
+}
 
 // The cameras of frames [first, last] of a track following its arm (FollowCameras: its own
 // motion and ghost, never another tile's), and for the frames outside that range (a --frame
 // beyond --from/--to) the camera of the nearest one inside: one camera per frame of the track.
 std::vector<mjvCamera> TrackCameras(const Track& track, int first, int last, const mjModel* m,
-                                    double aspect) {
+                                    double aspect, double min_fraction, FollowPath* path) {
   MjDataPtr d(mj_makeData(m));
   ARMBENCH_DEMAND(d != nullptr);
   std::vector<std::vector<Sphere>> frames;
@@ -36,15 +47,67 @@ std::vector<mjvCamera> TrackCameras(const Track& track, int first, int last, con
     TrackView::Pose(m, d.get(), track.ghost_qpos.data());
     AddArmSpheres(m, d.get(), &ghost);
   }
-  const std::vector<mjvCamera> inside =
-      FollowCameras(frames, times, ghost, m->vis.global.fovy, aspect);
+  *path = FollowCameras(frames, times, ghost, m->vis.global.fovy, aspect, min_fraction);
   std::vector<mjvCamera> cameras;
   for (int i = 0; i < static_cast<int>(track.frames.size()); ++i)
-    cameras.push_back(inside[std::clamp(i, first, last) - first]);
+    cameras.push_back(path->cameras[std::clamp(i, first, last) - first]);
   return cameras;
 }
 
+// One panel placement for every tile of a clip (five 426x360 tiles mixed side and under
+// panels by a few pixels of caption width): of the placements some tile would pick for itself
+// and in which every tile shows its text whole, the one whose smallest scene square is the
+// largest. Returns that placement, or nullopt when the tiles agree already or none fits all.
+std::optional<PanelPlacement> UniformPlacement(const std::vector<std::unique_ptr<TrackView>>& views,
+                                               const std::vector<mjrRect>& viewports) {
+  std::vector<PanelPlacement> own;
+  for (size_t i = 0; i < views.size(); ++i) own.push_back(views[i]->Layout(viewports[i]).placement);
+  if (std::all_of(own.begin(), own.end(), [&](PanelPlacement p) { return p == own.front(); }))
+    return std::nullopt;
+  std::optional<PanelPlacement> best;
+  int best_square = -1;
+  for (const PanelPlacement p : own) {
+    int smallest = 1 << 30;
+    bool fits = true;
+    for (size_t i = 0; i < views.size(); ++i) {
+      views[i]->set_placement(p);
+      const TileLayout l = views[i]->Layout(viewports[i]);
+      fits = fits && l.complete() && l.placement == p;
+      smallest = std::min(smallest, std::min(l.scene.width, l.scene.height));
+      views[i]->set_placement(std::nullopt);
+    }
+    if (fits && smallest > best_square) {
+      best = p;
+      best_square = smallest;
+    }
+  }
+  return best;
+}
+
 }  // namespace
+
+bool FrameRenderer::MakeViews(const std::vector<Track>& tracks, const ClipOptions& options,
+                              int fontscale, int* smallest_square) {
+  for (auto& c : contexts_) c->SetFontScale(fontscale);
+  views_.clear();
+  for (size_t i = 0; i < tracks.size(); ++i) {
+    views_.push_back(
+        std::make_unique<TrackView>(tracks[i], contexts_[context_of_track_[i]].get(), mjvCamera{}));
+    views_.back()->set_overlays(options.overlays);
+    views_.back()->set_strip(options.strip, first_frame_[i], first_frame_[i] + frame_count_[i] - 1);
+  }
+  const std::optional<PanelPlacement> placement = UniformPlacement(views_, viewports_);
+  bool roomy = true;
+  *smallest_square = 1 << 30;
+  for (size_t i = 0; i < views_.size(); ++i) {
+    views_[i]->set_placement(placement);
+    const TileLayout l = views_[i]->Layout(viewports_[i]);
+    roomy = roomy && l.complete() &&
+            l.scene.height + l.strip.height >= kRoomySceneShare * viewports_[i].height;
+    *smallest_square = std::min(*smallest_square, std::min(l.scene.width, l.scene.height));
+  }
+  return roomy;
+}
 
 void CheckTracks(const std::vector<Track>& tracks) {
   ARMBENCH_DEMAND(!tracks.empty());
@@ -99,27 +162,26 @@ FrameRenderer::FrameRenderer(const std::vector<Track>& tracks, const ClipOptions
 
   // The largest font (from the frame's height down) whose caption and table fit every tile whole
   // and leave its scene most of the tile (five tiles at 640x480 or 640x360 get the smallest).
-  for (int scale = fontscale; scale > 0; scale = SmallerFontScale(scale)) {
-    for (auto& c : contexts_) c->SetFontScale(scale);
-    views_.clear();
-    bool roomy = true;
-    for (size_t i = 0; i < tracks.size(); ++i) {
-      views_.push_back(std::make_unique<TrackView>(tracks[i], contexts_[context_of_track_[i]].get(),
-                                                   mjvCamera{}));
-      views_.back()->set_overlays(options.overlays);
-      views_.back()->set_strip(options.strip, first_frame_[i],
-                               first_frame_[i] + frame_count_[i] - 1);
-      const TileLayout l = views_.back()->Layout(viewports_[i]);
-      roomy = roomy && l.complete() &&
-              l.scene.height + l.strip.height >= kRoomySceneShare * viewports_[i].height;
+  int chosen = 0, square = 0;
+  for (int scale = fontscale; scale > 0 && !chosen; scale = SmallerFontScale(scale))
+    if (MakeViews(tracks, options, scale, &square)) chosen = scale;
+  // Then a larger one where it costs the scene nothing: a panel with room to spare (one ER3
+  // tile's side panel) gets text that reads from the back of a room.
+  if (chosen) {
+    bool larger = false;
+    for (int scale = kLargestFontScale; scale > chosen && !larger;
+         scale = SmallerFontScale(scale)) {
+      int s = 0;
+      larger = MakeViews(tracks, options, scale, &s) && s >= square;
     }
-    if (roomy) break;
+    if (!larger) MakeViews(tracks, options, chosen, &square);
   }
 
   // The free cameras of each tile follow that tile's own arm (and keep its ghost in view), so
   // every arm fills its tile: a static arm is not shrunk by another tile's sweep, nor a settled
   // arm by its own first swing.
   size_t largest_viewport = 0;
+  paths_.resize(tracks.size());
   for (size_t i = 0; i < tracks.size(); ++i) {
     const ModelRenderContext* context = contexts_[context_of_track_[i]].get();
     const mjrRect& vp = viewports_[i];
@@ -127,7 +189,8 @@ FrameRenderer::FrameRenderer(const std::vector<Track>& tracks, const ClipOptions
     const int first = first_frame_[i], last = first + frame_count_[i] - 1;
     if (options.camera.empty()) {
       views_[i]->set_cameras(TrackCameras(tracks[i], first, last, context->model(),
-                                          static_cast<double>(scene.width) / scene.height));
+                                          static_cast<double>(scene.width) / scene.height,
+                                          ArmShareOfScene(vp, scene), &paths_[i]));
     } else {
       views_[i]->set_camera(NamedCamera(context->model(), options.camera));
     }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "video/clip.h"
+#include "video/follow_camera.h"
 #include "video/gl_context.h"
 #include "video/render_context.h"
 #include "video/track_view.h"
@@ -42,11 +43,19 @@ class FrameRenderer {
   mjrRect scene_rect(int i) const { return views_[i]->SceneRect(viewports_[i]); }
   // Where track i's scene, strip, panel, caption and table go (in the font chosen for the clip).
   TileLayout layout(int i) const { return views_[i]->Layout(viewports_[i]); }
+  // The following cameras of track i's frames inside --from/--to and the limits they keep
+  // (FollowCameras; no cameras with a named MJCF camera).
+  const FollowPath& follow_path(int i) const { return paths_[i]; }
   // Renders only (no readback), for benchmarks; then ReadPixels reads it back.
   void RenderOnly(int k);
   void ReadPixels(unsigned char* rgb);
 
  private:
+  // Makes the track views with their fonts at this mjtFontScale, laid out alike
+  // (UniformPlacement); whether every tile shows its text whole and keeps its scene most of the
+  // tile, and the smallest scene's square side [px].
+  bool MakeViews(const std::vector<Track>& tracks, const ClipOptions& options, int fontscale,
+                 int* smallest_square);
   void Render();  // draws frame_of_track_ (the ghosts' masks first, then the frame)
   void ReadRaw(unsigned char* rgb);
   void PaintBackground(unsigned char* rgb) const;
@@ -60,6 +69,7 @@ class FrameRenderer {
   std::vector<std::unique_ptr<TrackView>> views_;  // views_[i] draws tracks[i]
   std::vector<int> context_of_track_;
   std::vector<mjrRect> viewports_;
+  std::vector<FollowPath> paths_;
   std::vector<int> frame_of_track_;
   std::vector<int> first_frame_, frame_count_;  // per track, the frames inside --from/--to
   bool full_frame_tiled_ = true;

@@ -28,12 +28,14 @@ int SquareSide(const mjrRect& r) { return std::min(r.width, r.height); }
 
 }  // namespace
 
-TileLayout LayOutTile(mjrRect tile, TextBox caption, TextBox table, int strip_min, int strip_max) {
+TileLayout LayOutTile(mjrRect tile, TextBox caption, TextBox table, int strip_min, int strip_max,
+                      std::optional<PanelPlacement> only) {
   const bool has_table = table.width > 0 && table.height > 0;
   const int wide = std::max(caption.width, table.width);
   TileLayout best;
   const auto consider = [&](const TileLayout& l) {
     if (l.placement == PanelPlacement::kNone) return;
+    if (only && l.placement != *only && l.placement != PanelPlacement::kCaptionOnly) return;
     if (best.placement == PanelPlacement::kNone || SquareSide(l.scene) > SquareSide(best.scene))
       best = l;
   };

@@ -5,6 +5,8 @@
 
 #include <mujoco/mujoco.h>
 
+#include <optional>
+
 namespace armbench::video {
 
 // The size [px] of a block of text (the caption or the table); 0 x 0 for none.
@@ -38,8 +40,10 @@ struct TileLayout {
 // quarter), the one whose scene holds the largest square (an arm is about as tall as wide; a
 // side panel wins only when the tile is wide); ties go to the panel under the scene. A strip of
 // strip_max px (0: none) gives way down to strip_min where the scene would keep less than a
-// third; a side panel is not offered with a strip. Pure arithmetic, no allocation.
+// third; a side panel is not offered with a strip. `only` restricts the choice to one placement
+// (a clip lays out all its tiles alike); where that placement does not fit, the result is as
+// if nothing but the caption, or nothing at all, fitted. Pure arithmetic, no allocation.
 TileLayout LayOutTile(mjrRect tile, TextBox caption, TextBox table, int strip_min = 0,
-                      int strip_max = 0);
+                      int strip_max = 0, std::optional<PanelPlacement> only = std::nullopt);
 
 }  // namespace armbench::video

@@ -72,7 +72,7 @@ TileLayout TrackView::Layout(mjrRect vp) const {
   const TextBox table = table_.empty() ? TextBox{} : TextBox{table_.width(), table_.height()};
   // A strip squeezed by a small tile keeps at least kMinStripHeight.
   const int strip_max = strip_ ? std::max(kMinStripHeight, StripHeight(vp.height)) : 0;
-  return LayOutTile(vp, caption_, table, strip_ ? kMinStripHeight : 0, strip_max);
+  return LayOutTile(vp, caption_, table, strip_ ? kMinStripHeight : 0, strip_max, placement_);
 }
 
 void TrackView::set_strip(StripKind kind, int first, int last) {

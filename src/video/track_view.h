@@ -6,6 +6,7 @@
 #include <mujoco/mujoco.h>
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -63,6 +64,8 @@ class TrackView {
   // One camera per frame of the track (a camera following the arm), size frame_count().
   void set_cameras(std::vector<mjvCamera> per_frame);
   void set_overlays(bool on) { overlays_ = on; }
+  // Lays the tile out with this panel placement only (nullopt: the best for this tile alone).
+  void set_placement(std::optional<PanelPlacement> only) { placement_ = only; }
   // A plot strip of frames [first, last] between the scene and the panel (kNone: none).
   void set_strip(StripKind kind, int first, int last);
 
@@ -91,6 +94,7 @@ class TrackView {
   TextBox caption_;                   // [px]
   std::unique_ptr<PlotStrip> strip_;  // null: no strip
   bool overlays_ = true;
+  std::optional<PanelPlacement> placement_;
   int over_limit_column_ = -1;  // table column whose |value| > limit turns red (-1: none)
 };
 
