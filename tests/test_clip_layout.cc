@@ -242,7 +242,7 @@ bool TouchesBorder(const std::vector<unsigned char>& mask, const mjrRect& scene,
 // The camera path of a tile: one view direction throughout, and between consecutive frames a
 // zoom (ratio of distances) and a move across the view within the limits the path states,
 // which are at most the fastest pace's: the view follows the arm, it never jumps or shakes.
-void ExpectSmoothPath(const FollowPath& p, double fps, const std::string& what) {
+void ExpectSmoothPath(const FollowPath& p, const Track& track, const std::string& what) {
   SCOPED_TRACE(what);
   ASSERT_FALSE(p.cameras.empty());
   const mjvCamera& c0 = p.cameras.front();
@@ -270,15 +270,17 @@ void ExpectSmoothPath(const FollowPath& p, double fps, const std::string& what) 
       "  camera: elevation %.0f, pace zoom %g/s lateral %g/s smoothed %g s; largest "
       "change per frame: distance x %.3f, across %.1f %% of it\n",
       c0.elevation, p.pace.zoom, p.pace.lateral, p.pace.smoothing, std::exp(zoom), 100 * lateral);
-  EXPECT_LE(p.max_zoom_step * fps, kFollowMaxZoom * (1 + 1e-9));
-  EXPECT_LE(p.max_lateral_step * fps, kFollowMaxLateral * (1 + 1e-9));
+  // Per second of the recording (its frames lie on the 1 ms steps: 1/30 s apart on average).
+  const double dt = (track.frames.back().t - track.frames.front().t) / (track.frames.size() - 1);
+  EXPECT_LE(p.max_zoom_step, kFollowMaxZoom * dt * (1 + 1e-9));
+  EXPECT_LE(p.max_lateral_step, kFollowMaxLateral * dt * (1 + 1e-9));
 }
 
 // In every frame of the clip (width x height) the arm is inside its tile's scene (never
 // clipped) and its bounding box covers at least a third of the tile's height (the camera
 // follows the arm; the panel leaves the scene most of the tile), and the camera's path is
 // smooth (ExpectSmoothPath). Prints the smallest and the median share of the tile's height.
-void ExpectArmsFillTheirTiles(const std::vector<Track>& tracks, int width, int height, double fps) {
+void ExpectArmsFillTheirTiles(const std::vector<Track>& tracks, int width, int height) {
   ClipOptions o;
   o.width = width;
   o.height = height;
@@ -311,17 +313,18 @@ void ExpectArmsFillTheirTiles(const std::vector<Track>& tracks, int width, int h
     for (size_t k = 0; k < h.size(); ++k)
       EXPECT_GE(3 * h[k], tile) << what << ", t = " << tracks[i].frames[k].t << " s";
     EXPECT_EQ(clipped[i], 0) << what << ": frames with the arm on the scene's border";
-    ExpectSmoothPath(r.follow_path(i), fps, what);
+    ExpectSmoothPath(r.follow_path(i), tracks[i], what);
   }
 }
 
-// One test per size: each renders the five tiles' masks of every frame (within ctest's timeout).
+// One test per size: each renders the five tiles' masks of every frame of the clip at its
+// default 30 fps (within ctest's timeout).
 void ExpectFiveControllerTilesFilled(int width, int height) {
   Recorded r;
-  constexpr double kFps = 10;
+  constexpr double kFps = 30;
   Record("arm3_all.json", kFps, &r);
   ASSERT_EQ(r.tracks.size(), 5u);
-  ExpectArmsFillTheirTiles(r.tracks, width, height, kFps);
+  ExpectArmsFillTheirTiles(r.tracks, width, height);
 }
 
 TEST(ClipLayoutRuns, FiveControllerTilesFrameTheirOwnArmAt640x480) {
@@ -336,12 +339,12 @@ TEST(ClipLayoutRuns, FiveControllerTilesFrameTheirOwnArmAt1280x720) {
 
 TEST(ClipLayoutRuns, ObserverStudyArmFillsItsTile) {
   Recorded r;
-  constexpr double kFps = 2;
+  constexpr double kFps = 10;
   Record("er3_table2.json", kFps, &r);
   ASSERT_EQ(r.tracks.size(), 1u);
-  ExpectArmsFillTheirTiles(r.tracks, 640, 480, kFps);
-  ExpectArmsFillTheirTiles(r.tracks, 640, 360, kFps);
-  ExpectArmsFillTheirTiles(r.tracks, 1280, 720, kFps);
+  ExpectArmsFillTheirTiles(r.tracks, 640, 480);
+  ExpectArmsFillTheirTiles(r.tracks, 640, 360);
+  ExpectArmsFillTheirTiles(r.tracks, 1280, 720);
 }
 
 bool Within(const mjrRect& inner, const mjrRect& outer) {

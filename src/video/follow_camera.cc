@@ -113,11 +113,12 @@ FollowPath PathFrom(const View& v, double azimuth, double elevation, const Follo
   path.pace = pace;
   path.max_zoom_step = pace.zoom * dt;
   path.max_lateral_step = pace.lateral * dt;
-  // The lateral path is smoothed over the gentlest pace's window at least; the lookat point
-  // sits at the arm's (smoothed) depth, so the camera's distance is its distance to the arm.
-  const int lateral_k =
+  // The lookat point sits at the arm's depth, smoothed over the gentlest pace's window at
+  // least (the camera's position is lookat_z - distance: both smooth), so the camera's distance
+  // is its distance to the arm.
+  const int depth_k =
       std::max(k, dt > 0 ? static_cast<int>(std::lround(kFollowPaces[0].smoothing / dt)) : 0);
-  const Signal lookat_z = HannMean(depth, lateral_k);
+  const Signal lookat_z = HannMean(depth, depth_k);
   // The distance must stay above lookat_z - (the closest camera that sees the frame); in
   // logarithms, so the limit is on the ratio of consecutive distances (the zoom).
   Signal least(n);
@@ -130,7 +131,7 @@ FollowPath PathFrom(const View& v, double azimuth, double elevation, const Follo
   Signal steps(n, 0);
   for (size_t i = 1; i < n; ++i)
     steps[i] = path.max_lateral_step * std::exp(std::min(at_least[i], at_least[i - 1]));
-  Signal px = HannMean(cx, lateral_k), py = HannMean(cy, lateral_k);
+  Signal px = HannMean(cx, k), py = HannMean(cy, k);
   SlewLimit(&px, &py, steps);
   Signal need(n);
   for (size_t i = 0; i < n; ++i)

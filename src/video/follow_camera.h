@@ -28,10 +28,11 @@ struct FollowPace {
 // The paces a following camera chooses from, gentlest first. The controller study's first
 // swing throws the arm from lying flat to upright and back in 0.3 s (LOPD+S in 0.1 s): keeping
 // that arm at a third of its tile needs a quick zoom.
-inline constexpr FollowPace kFollowPaces[] = {
-    {1, 1, 0.15}, {1.5, 1.5, 0.1}, {2, 2, 0.1}, {3, 2, 0.05}, {4, 2, 0.05}, {4, 2, 0}, {6, 3, 0}};
+inline constexpr FollowPace kFollowPaces[] = {{1, 1, 0.15}, {1.5, 1.5, 0.1}, {2, 2, 0.1},
+                                              {3, 2, 0.05}, {4, 2, 0.05},    {4, 2, 0},
+                                              {6, 3, 0},    {8, 4, 0},       {10, 5, 0}};
 // The fastest of them: what a following camera never exceeds.
-constexpr double kFollowMaxZoom = 6, kFollowMaxLateral = 3;
+constexpr double kFollowMaxZoom = 10, kFollowMaxLateral = 5;
 // A frame's ghost target is framed with its arm when that moves the closest camera back by at
 // most this factor of the arm's own distance (the ghost is near); a ghost farther off may
 // leave the view rather than shrink the arm.
