@@ -450,6 +450,11 @@ TEST_F(ClipLayout, EveryTextRowFitsFrom320x240Up) {
         o.strip = strip;
         o.camera = "front";  // the layout does not depend on the camera
         FrameRenderer r(c.tracks, o, RenderQuality::kFast);
+        const std::string clip = std::to_string(w) + "x" + std::to_string(h) + " " + c.name;
+        for (size_t i = 1; i < c.tracks.size(); ++i)  // one placement for all of a clip's tiles
+          EXPECT_EQ(static_cast<int>(r.layout(static_cast<int>(i)).placement),
+                    static_cast<int>(r.layout(0).placement))
+              << clip;
         for (size_t i = 0; i < c.tracks.size(); ++i) {
           const TileLayout l = r.layout(static_cast<int>(i));
           const std::string what = std::to_string(w) + "x" + std::to_string(h) + " " + c.name +
@@ -462,6 +467,26 @@ TEST_F(ClipLayout, EveryTextRowFitsFrom320x240Up) {
           EXPECT_GT(l.table.height, 0) << what;
         }
       }
+}
+
+// One ER3 tile's side panel, narrower caption than table: the caption takes the big font where
+// that leaves the scene exactly as large as with the normal one.
+TEST_F(ClipLayout, RoomySidePanelGetsABigCaption) {
+  Track observer = MakeTrack(false);
+  observer.columns = {"tau [N m]", "linear", "stsmo", "momentum"};
+  for (Frame& g : observer.frames) g.values.assign(model_->nq * 4, -123.456);
+  for (const auto& [w, h] : {std::pair{640, 480}, std::pair{1280, 720}}) {
+    ClipOptions o;
+    o.width = w;
+    o.height = h;
+    o.camera = "front";
+    const std::vector<Track> tracks{observer};
+    FrameRenderer r(tracks, o, RenderQuality::kFast);
+    const TileLayout l = r.layout(0);
+    EXPECT_EQ(l.placement, PanelPlacement::kSide) << w << "x" << h;
+    EXPECT_GT(l.big_lines, 0) << w << "x" << h;
+    EXPECT_TRUE(Within(l.caption, l.panel) && !Overlap(l.caption, l.table)) << w << "x" << h;
+  }
 }
 
 TEST_F(ClipLayout, BackgroundIsNotBlack) {

@@ -28,8 +28,14 @@ int TextWidth(const char* text, const mjrContext* con) {
   return width;
 }
 
+int BigTextWidth(const char* text, const mjrContext* con) {
+  int width = 0;
+  for (const char* c = text; *c; ++c) width += con->charWidthBig[static_cast<unsigned char>(*c)];
+  return width;
+}
+
 void DrawCaption(mjrRect box, const std::string& label, const std::string& subtitle, double t,
-                 const mjrContext* con) {
+                 const mjrContext* con, int big_lines) {
   char time[64];
   std::snprintf(time, sizeof(time), "t = %.3f s", t);
   const char* lines[3] = {label.c_str(), subtitle.c_str(), time};
@@ -37,28 +43,32 @@ void DrawCaption(mjrRect box, const std::string& label, const std::string& subti
   const figures::Colour& panel = figures::kPanelColour;
   mjr_rectangle(box, panel.r, panel.g, panel.b, 1);
   const float sx = 1.0f / box.width, sy = 1.0f / box.height;
-  int row = 0;
+  int row = 0, y = box.height - kPad;
   for (const char* line : lines) {
     if (!line[0]) continue;
-    const int y = box.height - kPad - (row + 1) * con->charHeight - row * kLineGap;
+    const bool big = row < big_lines;
+    y -= (big ? con->charHeightBig : con->charHeight) + (row > 0 ? kLineGap : 0);
     const float grey = row == 0 ? 1.0f : kHeaderGray;  // the label stands out
-    mjr_text(mjFONT_NORMAL, line, con, sx * kPad, sy * y, grey, grey, grey);
+    mjr_text(big ? mjFONT_BIG : mjFONT_NORMAL, line, con, sx * kPad, sy * y, grey, grey, grey);
     ++row;
   }
 }
 
 void CaptionSize(const std::string& label, const std::string& subtitle, double t_max,
-                 const mjrContext* con, int* width, int* height) {
+                 const mjrContext* con, int* width, int* height, int big_lines) {
   char time[64];
   std::snprintf(time, sizeof(time), "t = %.3f s", t_max);
-  int widest = std::max(TextWidth(label.c_str(), con), TextWidth(time, con));
-  int lines = 2;
-  if (!subtitle.empty()) {
-    widest = std::max(widest, TextWidth(subtitle.c_str(), con));
-    lines = 3;
+  const char* lines[3] = {label.c_str(), subtitle.c_str(), time};
+  int widest = 0, row = 0;
+  *height = 2 * kPad;
+  for (const char* line : lines) {
+    if (!line[0]) continue;
+    const bool big = row < big_lines;
+    widest = std::max(widest, big ? BigTextWidth(line, con) : TextWidth(line, con));
+    *height += (big ? con->charHeightBig : con->charHeight) + (row > 0 ? kLineGap : 0);
+    ++row;
   }
   *width = 2 * kPad + widest;
-  *height = 2 * kPad + lines * con->charHeight + (lines - 1) * kLineGap;
 }
 
 OverlayTable::OverlayTable(const std::vector<std::string>& columns,

@@ -13,12 +13,13 @@
 namespace armbench::video {
 
 // The caption "label / subtitle / t = 1.234 s" (an empty subtitle is left out), one line each,
-// in `box` (CaptionSize, top left of the panel). No allocation.
+// in `box` (CaptionSize, top left of the panel), its first big_lines lines in MuJoCo's big font.
+// No allocation.
 void DrawCaption(mjrRect box, const std::string& label, const std::string& subtitle, double t,
-                 const mjrContext* con);
+                 const mjrContext* con, int big_lines = 0);
 // Size [px] of the caption box for these texts, the time line measured at t_max (the widest).
 void CaptionSize(const std::string& label, const std::string& subtitle, double t_max,
-                 const mjrContext* con, int* width, int* height);
+                 const mjrContext* con, int* width, int* height, int big_lines = 0);
 // The table "   <col 1> <col 2> ... / j1 +0.123 ...". Column widths are fixed over
 // the whole clip (measured over all frames at construction), so the table does not jitter.
 class OverlayTable {

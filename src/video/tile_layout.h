@@ -29,6 +29,7 @@ struct TileLayout {
   mjrRect panel{0, 0, 0, 0};    // the panel's background (height or width 0: none)
   mjrRect caption{0, 0, 0, 0};  // inside panel
   mjrRect table{0, 0, 0, 0};    // inside panel (0 x 0: no table)
+  int big_lines = 0;            // caption lines in the big font (set by TrackView::Layout)
   // Every row of the caption and the table is inside the panel (nothing left out).
   bool complete() const {
     return placement != PanelPlacement::kCaptionOnly && placement != PanelPlacement::kNone;

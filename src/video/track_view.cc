@@ -64,6 +64,10 @@ TrackView::TrackView(const Track& track, const ModelRenderContext* context, cons
   double t_max = 0;
   for (const Frame& f : track.frames) t_max = std::max(t_max, std::fabs(f.t));
   CaptionSize(track.label, subtitle_, t_max, context->con(), &caption_.width, &caption_.height);
+  CaptionSize(track.label, subtitle_, t_max, context->con(), &caption_big_label_.width,
+              &caption_big_label_.height, 1);
+  CaptionSize(track.label, subtitle_, t_max, context->con(), &caption_all_big_.width,
+              &caption_all_big_.height, 3);
 }
 
 TrackView::~TrackView() { mjv_freeScene(&scene_); }
@@ -72,7 +76,25 @@ TileLayout TrackView::Layout(mjrRect vp) const {
   const TextBox table = table_.empty() ? TextBox{} : TextBox{table_.width(), table_.height()};
   // A strip squeezed by a small tile keeps at least kMinStripHeight.
   const int strip_max = strip_ ? std::max(kMinStripHeight, StripHeight(vp.height)) : 0;
-  return LayOutTile(vp, caption_, table, strip_ ? kMinStripHeight : 0, strip_max, placement_);
+  const int strip_min = strip_ ? kMinStripHeight : 0;
+  const TileLayout normal = LayOutTile(vp, caption_, table, strip_min, strip_max, placement_);
+  // A bigger caption where the layout keeps its placement and its scene to the pixel.
+  const auto same = [&](const TileLayout& l) {
+    return l.placement == normal.placement && l.complete() && l.scene.left == normal.scene.left &&
+           l.scene.bottom == normal.scene.bottom && l.scene.width == normal.scene.width &&
+           l.scene.height == normal.scene.height && l.strip.height == normal.strip.height;
+  };
+  if (normal.complete()) {
+    const int lines[2] = {3, 1};
+    const TextBox* boxes[2] = {&caption_all_big_, &caption_big_label_};
+    for (int k = 0; k < 2; ++k) {
+      TileLayout big = LayOutTile(vp, *boxes[k], table, strip_min, strip_max, placement_);
+      if (!same(big)) continue;
+      big.big_lines = lines[k];
+      return big;
+    }
+  }
+  return normal;
 }
 
 void TrackView::set_strip(StripKind kind, int first, int last) {
@@ -207,7 +229,7 @@ void TrackView::Draw(int index, mjrRect viewport) {
       mjr_rectangle(layout.panel, c.r, c.g, c.b, 1);
     if (strip_ && layout.strip.height > 0) strip_->Draw(layout.strip, frame.t, con);
     if (layout.caption.height > 0)
-      DrawCaption(layout.caption, track_.label, subtitle_, frame.t, con);
+      DrawCaption(layout.caption, track_.label, subtitle_, frame.t, con, layout.big_lines);
     if (layout.table.height > 0) table_.Draw(layout.table, frame.values, con);
   }
   if (viewport.left > 0)  // separator from the viewport on the left

@@ -91,7 +91,10 @@ class TrackView {
   mjvScene scene_;
   std::string subtitle_;  // the caption's second line: Track::subtitle unless the label has it
   OverlayTable table_;
-  TextBox caption_;                   // [px]
+  TextBox caption_;  // [px]
+  // The caption with its first 1 or all 3 lines in the big font, where that costs the scene
+  // nothing (a side panel whose table is wider than the caption, e.g. one ER3 tile).
+  TextBox caption_big_label_, caption_all_big_;
   std::unique_ptr<PlotStrip> strip_;  // null: no strip
   bool overlays_ = true;
   std::optional<PanelPlacement> placement_;
