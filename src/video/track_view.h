@@ -6,6 +6,7 @@
 #include <mujoco/mujoco.h>
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -63,6 +64,8 @@ class TrackView {
   // One camera per frame of the track (a camera following the arm), size frame_count().
   void set_cameras(std::vector<mjvCamera> per_frame);
   void set_overlays(bool on) { overlays_ = on; }
+  // Lays the tile out with this panel placement only (nullopt: the best for this tile alone).
+  void set_placement(std::optional<PanelPlacement> only) { placement_ = only; }
   // A plot strip of frames [first, last] between the scene and the panel (kNone: none).
   void set_strip(StripKind kind, int first, int last);
 
@@ -88,9 +91,13 @@ class TrackView {
   mjvScene scene_;
   std::string subtitle_;  // the caption's second line: Track::subtitle unless the label has it
   OverlayTable table_;
-  TextBox caption_;                   // [px]
+  TextBox caption_;  // [px]
+  // The caption with its first 1 or all 3 lines in the big font, where that costs the scene
+  // nothing (a side panel whose table is wider than the caption, e.g. one ER3 tile).
+  TextBox caption_big_label_, caption_all_big_;
   std::unique_ptr<PlotStrip> strip_;  // null: no strip
   bool overlays_ = true;
+  std::optional<PanelPlacement> placement_;
   int over_limit_column_ = -1;  // table column whose |value| > limit turns red (-1: none)
 };
 
