@@ -40,3 +40,10 @@ add_test(NAME slurm_job_array
                  ${CMAKE_SOURCE_DIR})
 set_tests_properties(slurm_job_array PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180
                      RESOURCE_LOCK slurm_cluster)
+
+# The README's GNU parallel flow (shards with --resume, then merge) == a local --jobs 2 run;
+# skipped with a message when GNU parallel (Debian package `parallel`) is not installed.
+add_test(NAME gnu_parallel_shards
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gnu_parallel/test_gnu_parallel.sh
+                 $<TARGET_FILE:armbench> ${CMAKE_SOURCE_DIR})
+set_tests_properties(gnu_parallel_shards PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)

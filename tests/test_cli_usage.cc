@@ -108,6 +108,10 @@ TEST(CliUsage, ACountThatIsNoWholeNumberSaysAnIntegerWasExpected) {
       {"calibrate scenarios/er3_table2.json --table-seeds -1",
        "--table-seeds: expected an integer 0..100000, got -1"},
       {"robustness scenarios/er3_table2.json --jobs 65", "--jobs: expected an integer 1..64"},
+      // The figure options of run (and plot, below) say so too.
+      {"run scenarios/er3_table2.json --plots --plot-width 1200.5",
+       "--plot-width: expected an integer 300..8000, got 1200.5"},
+      {"run scenarios/er3_table2.json --plots --bins 4e1", "--bins: expected an integer 1..100000"},
   };
   testing::ScratchDir dir;
   for (const Typo& t : cases) {
@@ -116,6 +120,18 @@ TEST(CliUsage, ACountThatIsNoWholeNumberSaysAnIntegerWasExpected) {
     EXPECT_EQ(r.err.rfind("armbench: command line: " + std::string(t.expected), 0), 0u) << r.err;
     EXPECT_EQ(Lines(r.err), 1u) << t.args << ": " << r.err;
     EXPECT_TRUE(std::filesystem::is_empty(dir.path())) << t.args << ": something was written";
+  }
+  // plot's own figure options: checked before any directory is read.
+  const std::pair<std::string, std::string> plot_cases[] = {
+      {"plot " + dir.path().string() + " --bins 2.5",
+       "--bins: expected an integer 1..100000, got 2.5 (see 'armbench plot --help')"},
+      {"plot " + dir.path().string() + " --plot-width 299",
+       "--plot-width: expected an integer 300..8000, got 299"}};
+  for (const auto& [args, expected] : plot_cases) {
+    CliResult r = RunArmbench(args);
+    EXPECT_EQ(r.exit_code, 2) << args;
+    EXPECT_EQ(r.err.rfind("armbench: command line: " + expected, 0), 0u) << r.err;
+    EXPECT_EQ(Lines(r.err), 1u) << args << ": " << r.err;
   }
 }
 

@@ -14,7 +14,10 @@
 #include <sstream>
 
 #include "cli_support.h"
+#include "controllers/registry.h"
 #include "figures/csv_table.h"
+#include "figures/palette.h"
+#include "observers/registry.h"
 
 namespace armbench {
 namespace {
@@ -209,20 +212,28 @@ TEST(Figures, SweepRegimeMap) {
   for (const auto& row : map)
     for (size_t c = 2; c < row.size(); c += 2)
       EXPECT_TRUE(row[c] == 1 || row[c] == 0.5 || row[c] == 0) << row[c];
-  // The ensemble figure: every sweep cell in every panel, one panel per metric with its unit on
-  // the axis, bars at the means inside their intervals; no scoring-window start.
-  ASSERT_TRUE(stems.count("ensemble_intervals"));
+  // The ensemble figure: 18 cells x 3 observers x 6 joints do not stand apart in one 1200 px
+  // panel, so one figure per joint (small multiples) from one data file; in each, every sweep
+  // cell in every panel, one panel per metric with its unit on the axis, dots at the means
+  // inside their intervals; no scoring-window start.
+  EXPECT_FALSE(stems.count("ensemble_intervals"));
+  for (int j = 1; j <= 6; ++j)
+    ASSERT_TRUE(stems.count("ensemble_intervals_joint" + std::to_string(j))) << j;
   const auto bars = ReadDat(dir / "sweep/figures/ensemble_intervals.dat");
   ASSERT_FALSE(bars.empty());
   std::map<int, std::set<int>> cells_of_panel;  // run slot (rounded x) per panel
+  std::map<std::pair<int, int>, int> dots;      // (panel, joint) -> dots
   for (const auto& row : bars) {
     cells_of_panel[static_cast<int>(row[0])].insert(static_cast<int>(std::lround(row[1])));
+    ++dots[{static_cast<int>(row[0]), static_cast<int>(row[6])}];
     EXPECT_LE(row[3], row[2]);
     EXPECT_LE(row[2], row[4]);
   }
   EXPECT_GE(cells_of_panel.size(), 4u);  // the observers' four errors at least
   for (const auto& [panel, cells] : cells_of_panel) EXPECT_EQ(cells.size(), 18u) << panel;
-  const std::string gp = ReadFile(dir / "sweep/figures/ensemble_intervals.gp");
+  for (const auto& [panel_joint, n] : dots) EXPECT_LE(n, 150) << panel_joint.first;
+  const std::string gp = ReadFile(dir / "sweep/figures/ensemble_intervals_joint2.gp");
+  EXPECT_NE(gp.find("$7==2"), std::string::npos);
   EXPECT_EQ(gp.find("metrics_from"), std::string::npos);
   EXPECT_NE(gp.find("set ylabel \"tau\\\\_error\\\\_rms [N m]\""), std::string::npos) << gp;
   EXPECT_NE(gp.find("set multiplot layout " + std::to_string(cells_of_panel.size()) + ",1"),
@@ -381,6 +392,11 @@ TEST(Report, ObserverReportOpensInChromium) {
   const std::string html = ReadFile(dir / "r/report.html");
   EXPECT_NE(html.find("not reproduced"), std::string::npos);  // the claims ledger
   EXPECT_NE(html.find("mujoco_version"), std::string::npos);
+  // Every table row with its unit: Table 2's velocity rows are rad/s, not the N m of torques.
+  EXPECT_NE(html.find(">velocity stsmo_rms_error</td><td class=\"text unit\">rad/s</td>"),
+            std::string::npos);
+  EXPECT_NE(html.find(">peak_abs_cmd</td><td class=\"text unit\">N m</td>"), std::string::npos);
+  EXPECT_NE(html.find(">tau_error_rms</td><td class=\"text unit\">N m</td>"), std::string::npos);
 }
 
 TEST(Report, ControllerReportOpensInChromium) {
@@ -417,6 +433,115 @@ TEST(Report, MissingKeysAreOmittedNotFatal) {
   EXPECT_NE(html.find("undecided"), std::string::npos);
   EXPECT_NE(html.find("armbench run x.json"), std::string::npos);
   EXPECT_NE(html.find("a=1"), std::string::npos);
+}
+
+// Every registered observer has a colour no other observer has, every controller one no other
+// controller has (the two families never share a figure), and the other lines of the observer
+// figures (truth, raw and filtered finite difference) differ from every observer's.
+TEST(Palette, EveryObserverAndEveryControllerHasItsOwnColour) {
+  std::map<std::string, std::string> observers, controllers;  // colour -> id
+  for (const auto& o : ObserverRegistry()) {
+    const std::string hex = figures::ColourOf(o.name).hex;
+    EXPECT_TRUE(observers.emplace(hex, o.name).second)
+        << o.name << " and " << observers[hex] << " share " << hex;
+  }
+  for (const char* other : {"truth", "fd_raw", "fd_filtered"})
+    EXPECT_FALSE(observers.count(figures::ColourOf(other).hex)) << other;
+  for (const auto& c : ControllerRegistry()) {
+    const std::string hex = figures::ColourOf(c.name).hex;
+    EXPECT_TRUE(controllers.emplace(hex, c.name).second)
+        << c.name << " and " << controllers[hex] << " share " << hex;
+  }
+  EXPECT_GE(observers.size(), 3u);
+  EXPECT_GE(controllers.size(), 6u);
+}
+
+// The controller table: each quantity with its unit, no row repeating the column's name.
+TEST(Report, ControllerTableHasUnitsAndNoRepeatedNames) {
+  ScratchDir dir;
+  ASSERT_EQ(
+      RunArmbench("run scenarios/arm3_sim1.json --set duration=1 --quiet --out " + (dir / "r"))
+          .exit_code,
+      0);
+  ASSERT_EQ(RunArmbench("plot " + (dir / "r") + " --quiet").exit_code, 0);
+  const std::string html = ReadFile(dir / "r/report.html");
+  const size_t table = html.find("<table class=\"runs\">");
+  ASSERT_NE(table, std::string::npos);
+  const std::string runs = html.substr(table, html.find("</table>", table) - table);
+  EXPECT_NE(runs.find("<th class=\"text\">unit</th>"), std::string::npos);
+  EXPECT_EQ(runs.find(">controller</td>"), std::string::npos) << runs;
+  EXPECT_NE(runs.find(">iae</td><td class=\"text unit\">rad s</td>"), std::string::npos) << runs;
+  EXPECT_NE(runs.find(">settling_time</td><td class=\"text unit\">s</td>"), std::string::npos);
+}
+
+// A sweep of ensembles: its page opens cleanly, the table names each cell by its axis values
+// and says each claim's verdict in words (no raw JSON), and the ensemble figure is one figure
+// per joint, every dot of each in the shared data file.
+TEST(Report, SweepReportOpensInChromium) {
+  ScratchDir dir;
+  const auto r = RunArmbench(
+      "run scenarios/er3_noise_study.json --set duration=0.6 --set ensemble.seeds=2 --jobs 2 "
+      "--set 'sweep.axes=[{\"name\":\"noise_std\",\"paths\":[\"sensors.position.noise_std\"],"
+      "\"values\":[0,0.001]},{\"name\":\"mismatch\",\"paths\":[\"observers.*.nominal.mass_"
+      "scale\"],\"values\":[1,1.2]}]' --quiet --plots --out " +
+      (dir / "r"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  CheckReportInChromium(dir / "r");
+  const std::string html = ReadFile(dir / "r/report.html");
+  const size_t sweep = html.find("<h3>Sweep");
+  ASSERT_NE(sweep, std::string::npos);
+  const std::string table = html.substr(sweep, html.find("</table>", sweep) - sweep);
+  EXPECT_EQ(table.find("{&quot;"), std::string::npos) << "raw JSON in the table: " << table;
+  // The command line on the page pastes into a shell: the JSON of --set in single quotes.
+  EXPECT_NE(html.find("--set 'sweep.axes=[{&quot;name&quot;"), std::string::npos);
+  EXPECT_NE(html.find("<th class=\"text\">noise_std</th><th class=\"text\">mismatch</th>"),
+            std::string::npos);
+  EXPECT_NE(html.find("reproduced, <span data-json=\"report.rows[0].T1.counts.undecided\">"),
+            std::string::npos);
+  EXPECT_NE(html.find("noise_std sets <code>sensors.position.noise_std</code>"), std::string::npos);
+  // 4 cells x 3 observers x 6 joints = 72 dots a panel: one figure (SweepRegimeMap: 18 cells,
+  // one figure per joint).
+  const auto stems = CheckFigures(dir / "r", 1200);
+  EXPECT_TRUE(stems.count("ensemble_intervals"));
+  EXPECT_FALSE(stems.count("ensemble_intervals_joint1"));
+  const std::string gp = ReadFile(dir / "r/figures/ensemble_intervals.gp");
+  EXPECT_NE(gp.find("(dots: joints 1-6 of each run, left to right)"), std::string::npos);
+  EXPECT_NE(gp.find("with yerrorbars lc rgb variable"), std::string::npos);
+}
+
+// results/report/index.html: both studies under their own heading, every link resolving, no
+// console errors from file://.
+TEST(Report, IndexLinksBothStudies) {
+  if (!fs::exists(kChromium)) GTEST_SKIP() << "chromium not installed (/usr/bin/chromium)";
+  ScratchDir dir, profile, io;
+  for (const char* s : {"er3_table2", "arm3_sim1"}) {
+    const auto r = RunArmbench(std::string("run scenarios/") + s +
+                               ".json --set duration=2 --quiet --plots --out " + (dir / s));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  ASSERT_EQ(RunArmbench("plot " + (dir / "er3_table2") + " " + (dir / "arm3_sim1") + " --index " +
+                        (dir / "report"))
+                .exit_code,
+            0);
+  const fs::path index = dir / "report/index.html";
+  const std::string html = ReadFile(index.string());
+  EXPECT_NE(html.find("<h2>Observer study: Table 2"), std::string::npos) << html;
+  EXPECT_NE(html.find("<h2>Controller study"), std::string::npos) << html;
+  std::regex ref(R"re(href="([^"#]+)")re");
+  int links = 0;
+  for (auto it = std::sregex_iterator(html.begin(), html.end(), ref); it != std::sregex_iterator();
+       ++it, ++links)
+    EXPECT_TRUE(fs::exists(index.parent_path() / (*it)[1].str())) << (*it)[1].str();
+  EXPECT_EQ(links, 2);
+  ASSERT_EQ(std::system((Chromium(profile, "--dump-dom file://" + fs::absolute(index).string(),
+                                  io / "err") +
+                         " >" + (io / "dom"))
+                            .c_str()),
+            0);
+  const std::string err = ReadFile(io / "err");
+  for (const char* bad : {"Uncaught", "ERR_FILE_NOT_FOUND", "Failed to load", "net::ERR"})
+    EXPECT_EQ(err.find(bad), std::string::npos) << bad << " in chromium log:\n" << err;
+  EXPECT_NE(ReadFile(io / "dom").find("arm3_sim1</a>"), std::string::npos);
 }
 
 }  // namespace

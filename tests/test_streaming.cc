@@ -211,7 +211,18 @@ TEST(RecordBound, TheCommandLineRefusesOnlyWhatKeepsARecord) {
   testing::ScratchDir dir;
   const std::string table2 = kRoot + "/scenarios/er3_table2.json";
   const std::string out = dir / "out";
+  // validate refuses what `run` with its defaults refuses (a single run writes its series)...
   auto validated = testing::RunArmbench("validate " + table2 + " --set " + kLongerThanARecord);
+  EXPECT_EQ(validated.exit_code, 2) << validated.out;
+  EXPECT_EQ(validated.err.rfind(
+                "armbench: " + table2 + ": duration: expected a run whose record fits in 4 GiB", 0),
+            0u)
+      << validated.err;
+  EXPECT_EQ(std::count(validated.err.begin(), validated.err.end(), '\n'), 1) << validated.err;
+  // ...and accepts what it runs: a sweep's children stream their metrics (no --sweep-series).
+  validated = testing::RunArmbench(
+      "validate " + table2 + " --set " + kLongerThanARecord +
+      " --set 'sweep.axes=[{\"name\":\"s\",\"paths\":[\"seed\"],\"values\":[1,2]}]'");
   EXPECT_EQ(validated.exit_code, 0) << validated.err;
   const std::string sweep =
       " --set 'sweep.axes=[{\"name\":\"s\",\"paths\":[\"seed\"],\"values\":[1,2]}]' "

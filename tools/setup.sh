@@ -11,14 +11,15 @@ cd "$(dirname "$0")/.."
 # libqhull-dev: mujoco-config.cmake names /usr/include/libqhull_r, which only it provides.
 # gnuplot-nox draws the figures (armbench plot / --plots); chromium opens report.html in tests.
 # libssl-dev: libcrypto's SHA-256 of model files; python3-jsonschema: the metrics.json schema test.
-# slurm-wlm, munge: test-only, the job-array test (tests/slurm/) starts a private one-node cluster.
+# slurm-wlm, munge: test-only, the job-array test (tests/slurm/) starts a private one-node cluster;
+# parallel: GNU parallel, the README's flow without Slurm (tests/gnu_parallel/).
 packages=(build-essential cmake pkg-config git
   libmujoco-dev libeigen3-dev libosmesa6-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev libpng-dev libqhull-dev
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
   libssl-dev python3-jsonschema libboost-dev
   gnuplot-nox chromium
-  slurm-wlm munge)
+  slurm-wlm munge parallel)
 read -r -a extra_packages <<<"${ARMBENCH_EXTRA_PACKAGES:-}"
 packages+=("${extra_packages[@]}")
 build_dir=${ARMBENCH_BUILD_DIR:-build}

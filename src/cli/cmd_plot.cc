@@ -2,9 +2,10 @@
 #include <cmath>
 
 #include "cli/commands.h"
+#include "cli/option_checks.h"
 #include "core/error.h"
-#include "studies/plot_result.h"
 #include "figures/report_page.h"
+#include "studies/plot_result.h"
 
 namespace armbench {
 
@@ -23,11 +24,11 @@ CLI::App* AddPlotCommand(CLI::App& app, PlotArgs& a) {
 
 void AddFigureOptions(CLI::App* app, FigureArgs& f) {
   app->add_option("--bins", f.bins, "Fig. 3 histogram bins per joint (default: Freedman-Diaconis)")
-      ->check(CLI::Range(1, 100000));
+      ->check(WholeNumberIn(1, 100000));
   app->add_flag("--log-density", f.log_density, "Fig. 3 density on a log scale");
   app->add_option("--zoom", f.zoom, "zoom window of Fig. 2/4: --zoom T0 T1 [s]")->expected(2);
   app->add_option("--plot-width", f.width, "figure width in pixels (default 1200)")
-      ->check(CLI::Range(300, 8000));
+      ->check(WholeNumberIn(300, 8000));
 }
 
 figures::FigureOptions ToFigureOptions(const FigureArgs& f) {

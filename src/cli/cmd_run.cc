@@ -1,4 +1,4 @@
-// `armbench run`, `armbench compare` and `armbench validate`.
+// `armbench run` and `armbench compare` (`armbench validate`: cmd_validate.cc).
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -319,16 +319,6 @@ int CommandCompare(const RunArgs& a) {
   } catch (const WriteFailed& e) {
     throw RunFailed(e.what());
   }
-}
-
-int CommandValidate(const std::string& file, const std::vector<std::string>& sets) {
-  Scenario s = LoadScenario(file, sets, RegisteredStudyCatalog());
-  std::vector<ChildSpec> children = ExpandChildren(s);
-  for (const auto& c : children) PrepareRun(ChildScenario(s, c));  // builds every plugin
-  ValidateScenarioVideo(s);
-  std::printf("%s: ok (%zu run%s, %d joints, model %s)\n", file.c_str(), children.size(),
-              children.size() == 1 ? "" : "s", s.n, s.model.c_str());
-  return 0;
 }
 
 }  // namespace armbench

@@ -66,7 +66,10 @@ std::string HelpFooter(const std::string& command) {
   if (command == "validate")
     return std::string(
                "Checks the scenario, every --set override, the model and every plugin's\n"
-               "parameters, exactly as run would, and prints one ok line; runs nothing.\n\n"
+               "parameters, exactly as run would, and prints one ok line; runs nothing.\n"
+               "The in-memory record's size is checked as run with its defaults keeps it (a\n"
+               "single run or variant writes its series; sweep children and replicates stream);\n"
+               "--video, --no-series and --sweep-series change that and run checks again.\n\n"
                "Example:\n  armbench validate scenarios/arm3_all.json --set duration=3\n\n") +
            kExitCodes + "\n" + Docs();
   if (command == "list")

@@ -1,6 +1,11 @@
 // One colour per observer and per controller, used by every figure, the report page and the
 // clips' overlays, so a reader learns it once. Okabe-Ito colours (distinguishable with the
 // common colour-vision deficiencies); the truth is black, joints within one run are neutral.
+// Okabe-Ito has seven colours besides black and there are nine ids, so the two families share
+// hues: every observer differs from every other observer, every controller from every other
+// controller (test_figures checks both), and no figure, page or clip shows observers' and
+// controllers' colours together. Observers: orange, blue, reddish purple (no blue-green next
+// to the blue: at 1 px the two read as one blue).
 #pragma once
 
 #include <cstring>
@@ -22,7 +27,7 @@ inline constexpr NamedColour kPalette[] = {
     // observers
     {"linear", {"#E69F00", 0.902f, 0.624f, 0.000f}},
     {"stsmo", {"#0072B2", 0.000f, 0.447f, 0.698f}},
-    {"momentum", {"#009E73", 0.000f, 0.620f, 0.451f}},
+    {"momentum", {"#CC79A7", 0.800f, 0.475f, 0.655f}},
     // controllers
     {"sofpd_s", {"#0072B2", 0.000f, 0.447f, 0.698f}},
     {"lopd_s", {"#D55E00", 0.835f, 0.369f, 0.000f}},
@@ -33,7 +38,7 @@ inline constexpr NamedColour kPalette[] = {
     // signals that are not an observer or controller
     {"truth", {"#000000", 0.0f, 0.0f, 0.0f}},
     {"fd_raw", {"#9A9A9A", 0.604f, 0.604f, 0.604f}},
-    {"fd_filtered", {"#CC79A7", 0.800f, 0.475f, 0.655f}},
+    {"fd_filtered", {"#D55E00", 0.835f, 0.369f, 0.000f}},  // Fig. 4 has no momentum line
 };
 
 // Lines of one run's joints (position/sync errors, torques of joint 1..n).

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <stdexcept>
@@ -22,7 +23,7 @@ constexpr const char* kStyle = R"(
 *,*::before,*::after{box-sizing:border-box}
 body{font-family:"DejaVu Sans",Helvetica,Arial,sans-serif;margin:2em auto;padding:0 1em;max-width:1250px;color:#222;background:#fff;line-height:1.4}
 h1{font-size:1.6em;margin-bottom:.2em} h2{margin-top:1.6em;border-bottom:1px solid #ccc}
-table{border-collapse:collapse;margin:.6em 0 1.2em;font-size:.9em;display:block;max-width:100%;overflow-x:auto}
+table.claims td:nth-child(2){min-width:14em} table.claims td{overflow-wrap:anywhere} table{border-collapse:collapse;margin:.6em 0 1.2em;font-size:.9em;display:block;max-width:100%;overflow-x:auto}
 th,td{border:1px solid #ccc;padding:.25em .5em;text-align:right;vertical-align:top}
 td .paper{white-space:nowrap} td.nowrap span{white-space:nowrap} .scroll{overflow-x:auto;max-width:100%}
 th{background:#f2f2f2} td.text,th.text{text-align:left}
@@ -30,7 +31,7 @@ th{background:#f2f2f2} td.text,th.text{text-align:left}
 .swatch{display:inline-block;width:.8em;height:.8em;margin-right:.35em;vertical-align:baseline;border:1px solid #444}
 figure{margin:1em 0 2em} figure img{max-width:100%;border:1px solid #ddd} figcaption{font-size:.9em;color:#444}
 code,pre{background:#f6f6f6;padding:.1em .3em;overflow-wrap:anywhere} pre{padding:.6em;overflow-x:auto;white-space:pre-wrap}
-.note{color:#555;font-size:.9em}
+.note{color:#555;font-size:.9em} li{margin:.4em 0} .counts{font-size:.9em;color:#333} td.unit{color:#555;white-space:nowrap}
 )";
 
 // Table cells show 6 significant digits; cells holding several values (one per joint) 4.
@@ -60,9 +61,40 @@ std::string Key(const std::string& parent, const std::string& key) {
   return parent.empty() ? key : parent + "." + key;
 }
 
+// The unit metrics.json's "units" lists for a quantity's path ("report.runs.sofpd_s.iae[2]"):
+// indices are dropped and a "*" of a pattern stands for one path segment. "1" (dimensionless)
+// shows as "-"; a quantity with no listed unit (a flag, a name, a count) shows nothing.
+std::string UnitOf(const json& units, const std::string& path) {
+  if (!units.is_object()) return "";
+  auto segments = [](const std::string& p) {
+    std::vector<std::string> out(1);
+    for (char c : p) {
+      if (c == '[') break;  // a per-joint index: the unit is the array's
+      if (c == '.')
+        out.emplace_back();
+      else
+        out.back() += c;
+    }
+    return out;
+  };
+  const std::vector<std::string> want = segments(path);
+  for (const auto& [pattern, unit] : units.items()) {
+    const std::vector<std::string> have = segments(pattern);
+    if (have.size() != want.size() || !unit.is_string()) continue;
+    bool match = true;
+    for (size_t i = 0; i < have.size() && match; ++i) match = have[i] == "*" || have[i] == want[i];
+    if (match) return unit.get<std::string>() == "1" ? "-" : unit.get<std::string>();
+  }
+  return "";
+}
+
+std::string UnitCell(const json& units, const std::string& path) {
+  return "<td class=\"text unit\">" + HtmlEscape(UnitOf(units, path)) + "</td>";
+}
+
 // Table 2 (or any object of per-joint arrays with a "paper" twin): one row per array, ours in
 // each joint's cell and the paper's value beside it in grey.
-std::string PaperTable(const json& t, const std::string& path) {
+std::string PaperTable(const json& t, const std::string& path, const json& units) {
   std::string h;
   size_t n = 0;
   for (const auto& [k, v] : t.items())
@@ -70,7 +102,7 @@ std::string PaperTable(const json& t, const std::string& path) {
       for (const auto& [s, a] : v.items())
         if (a.is_array()) n = std::max(n, a.size());
   if (n == 0) return "";
-  h += "<table><tr><th class=\"text\">quantity</th>";
+  h += "<table><tr><th class=\"text\">quantity</th><th class=\"text\">unit</th>";
   for (size_t j = 1; j <= n; ++j) h += "<th>joint " + std::to_string(j) + "</th>";
   h += "</tr>\n";
   const json paper = t.value("paper", json::object());
@@ -87,7 +119,8 @@ std::string PaperTable(const json& t, const std::string& path) {
       if (!a.is_array() || a.empty() || !a[0].is_number()) continue;
       std::string label = k + " " + s;
       if (t.contains(s) && t[s].is_string()) label += " (" + t[s].get<std::string>() + ")";
-      h += "<tr><td class=\"text\">" + HtmlEscape(label) + "</td>";
+      h += "<tr><td class=\"text\">" + HtmlEscape(label) + "</td>" +
+           UnitCell(units, Key(path, k + "." + s));
       const json* p = paper.contains(k) && paper[k].contains(s) ? &paper[k][s] : nullptr;
       for (size_t j = 0; j < a.size(); ++j) {
         h += NumCell(a[j], Key(path, k + "." + s) + "[" + std::to_string(j) + "]");
@@ -103,8 +136,8 @@ std::string PaperTable(const json& t, const std::string& path) {
       if (v.is_object())
         for (const auto& [s, a] : v.items())
           if (!(t.contains(k) && t[k].contains(s)) && a.is_array()) {
-            h +=
-                "<tr class=\"paper\"><td class=\"text\">paper " + HtmlEscape(k + " " + s) + "</td>";
+            h += "<tr class=\"paper\"><td class=\"text\">paper " + HtmlEscape(k + " " + s) +
+                 "</td>" + UnitCell(units, Key(path, "paper." + k + "." + s));
             for (const auto& x : a)
               h += "<td>" + (x.is_number() ? Num(x.get<double>()) : "-") + "</td>";
             h += "</tr>\n";
@@ -114,15 +147,15 @@ std::string PaperTable(const json& t, const std::string& path) {
 
 // Per-joint quantities of one object (metrics.json tracking, torque, observers.<id>): one row
 // per array (nested objects prefix their keys), one column per joint.
-void JointRows(const json& o, const std::string& label, const std::string& path, std::string& h,
-               size_t& n) {
+void JointRows(const json& o, const std::string& label, const std::string& path, const json& units,
+               std::string& h, size_t& n) {
   for (const auto& [k, v] : o.items()) {
     const std::string l = label.empty() ? k : label + " " + k, p = Key(path, k);
     if (v.is_object()) {
-      JointRows(v, l, p, h, n);
+      JointRows(v, l, p, units, h, n);
       continue;
     }
-    h += "<tr><td class=\"text\">" + HtmlEscape(l) + "</td>";
+    h += "<tr><td class=\"text\">" + HtmlEscape(l) + "</td>" + UnitCell(units, p);
     if (v.is_array()) {
       n = std::max(n, v.size());
       for (size_t j = 0; j < v.size(); ++j) h += NumCell(v[j], p + "[" + std::to_string(j) + "]");
@@ -134,11 +167,11 @@ void JointRows(const json& o, const std::string& label, const std::string& path,
   }
 }
 
-std::string JointTable(const json& o, const std::string& path) {
+std::string JointTable(const json& o, const std::string& path, const json& units) {
   std::string rows;
   size_t n = 0;
-  JointRows(o, "", path, rows, n);
-  std::string h = "<table><tr><th class=\"text\">quantity</th>";
+  JointRows(o, "", path, units, rows, n);
+  std::string h = "<table><tr><th class=\"text\">quantity</th><th class=\"text\">unit</th>";
   for (size_t j = 1; j <= n; ++j) h += "<th>joint " + std::to_string(j) + "</th>";
   return h + "</tr>\n" + rows + "</table>\n";
 }
@@ -168,33 +201,73 @@ std::string CellContent(const json& v, const std::string& p) {
   return num(v, p);
 }
 
-// Runs as columns, quantities as rows (report.runs: a few runs, many per-joint quantities).
-std::string ColumnsTable(const json& runs, const std::string& path) {
+// Runs as columns, quantities as rows (report.runs: a few runs, many per-joint quantities), with
+// each quantity's unit. The "controller" row only where a column's controller differs from its
+// name (it colours the column's swatch either way).
+std::string ColumnsTable(const json& runs, const std::string& path, const json& units) {
   std::vector<std::string> keys;
   std::set<std::string> seen;
+  bool renamed = false;
   for (const auto& [name, r] : runs.items())
-    if (r.is_object())
+    if (r.is_object()) {
+      renamed = renamed || r.value("controller", name) != name;
       for (const auto& [k, v] : r.items())
-        if (seen.insert(k).second) keys.push_back(k);
-  std::string h = "<table class=\"runs\"><tr><th class=\"text\">quantity (per joint)</th>";
+        if (seen.insert(k).second && (k != "controller" || renamed)) keys.push_back(k);
+    }
+  if (renamed && std::find(keys.begin(), keys.end(), "controller") == keys.end())
+    keys.insert(keys.begin(), "controller");
+  std::string h =
+      "<table class=\"runs\"><tr><th class=\"text\">quantity</th><th class=\"text\">unit</th>";
   for (const auto& [name, r] : runs.items())
     h += "<th class=\"text\">" + Swatch(r.is_object() ? r.value("controller", name) : name) +
          HtmlEscape(name) + "</th>";
   h += "</tr>\n";
   for (const auto& k : keys) {
-    h += "<tr><td class=\"text\">" + HtmlEscape(k) + "</td>";
+    h += "<tr><td class=\"text\">" + HtmlEscape(k) + "</td>" + UnitCell(units, Key(path, "*." + k));
     for (const auto& [name, r] : runs.items())
       h += "<td class=\"nowrap\">" +
            (r.is_object() && r.contains(k) ? CellContent(r[k], Key(path, name + "." + k)) : "") +
            "</td>";
     h += "</tr>\n";
   }
-  return h + "</table>\n";
+  return h +
+         "</table>\n<p class=\"note\">A cell with several numbers lists them joint by joint "
+         "(joint 1 first); an empty cell: the quantity does not apply to that controller.</p>\n";
+}
+
+std::string VerdictClass(const std::string& v);
+
+// A sweep-of-ensembles cell's claim: {"verdict": ..., "counts": {"reproduced": 4, ...,
+// "of": "joints"}}, shown as its verdict (coloured) and the counts in words.
+bool IsVerdictWithCounts(const json& v) {
+  return v.is_object() && v.contains("verdict") && v["verdict"].is_string() &&
+         v.contains("counts") && v["counts"].is_object();
+}
+
+std::string VerdictCountsCell(const json& v, const std::string& path) {
+  const std::string verdict = v["verdict"].get<std::string>();
+  const json& k = v["counts"];
+  std::string h = "<td class=\"text " + VerdictClass(verdict) + "\">" + HtmlEscape(verdict) +
+                  "<br><span class=\"counts\">";
+  double total = 0;
+  bool first = true;
+  for (const char* part : {"reproduced", "undecided", "contradicted"}) {
+    if (!k.contains(part) || !k[part].is_number()) continue;
+    total += k[part].get<double>();
+    h += std::string(first ? "" : ", ") + "<span data-json=\"" +
+         HtmlEscape(path + ".counts." + part) + "\">" + Num(k[part].get<double>()) + "</span> " +
+         part;
+    first = false;
+  }
+  if (k.contains("of") && k["of"].is_string())
+    h += " (of " + Num(total) + " " + HtmlEscape(k["of"].get<std::string>()) + ")";
+  return h + "</span></td>";
 }
 
 // One row per entry of an object of objects (report.runs) or of an array (report.rows); one
 // column per key (arrays shown joint by joint in one cell).
-std::string RowsTable(const json& rows, const std::string& path) {
+std::string RowsTable(const json& rows, const std::string& path,
+                      const std::vector<std::string>& axis_order = {}) {
   std::vector<std::string> cols;
   std::set<std::string> seen;
   auto add_keys = [&](const json& r) {
@@ -208,22 +281,39 @@ std::string RowsTable(const json& rows, const std::string& path) {
     for (size_t i = 0; i < rows.size(); ++i) list.push_back({std::to_string(i), &rows[i]});
   for (const auto& [name, r] : list)
     if (r->is_object()) add_keys(*r);
-  std::string h = "<table><tr><th class=\"text\">run</th>";
+  // A sweep's rows name their cell by "axes": one column per axis instead of a row number.
+  std::vector<std::string> axes = axis_order;  // the scenario's order, then any other
+  for (const auto& [name, r] : list)
+    if (r->is_object() && r->contains("axes") && (*r)["axes"].is_object())
+      for (const auto& [a, x] : (*r)["axes"].items())
+        if (std::find(axes.begin(), axes.end(), a) == axes.end()) axes.push_back(a);
+  if (!axes.empty()) cols.erase(std::find(cols.begin(), cols.end(), "axes"));
+  std::string h = "<table><tr>";
+  if (axes.empty()) h += "<th class=\"text\">run</th>";
+  for (const auto& a : axes) h += "<th class=\"text\">" + HtmlEscape(a) + "</th>";
   for (const auto& c : cols) h += "<th class=\"text\">" + HtmlEscape(c) + "</th>";
   h += "</tr>\n";
   for (const auto& [name, r] : list) {
     if (!r->is_object()) continue;
     const std::string who = r->value("controller", name);
     const std::string rp = rows.is_object() ? Key(path, name) : path + "[" + name + "]";
-    h += "<tr><td class=\"text\">" + (rows.is_object() ? Swatch(who) : "") + HtmlEscape(name) +
-         "</td>";
+    h += "<tr>";
+    if (axes.empty())
+      h += "<td class=\"text\">" + (rows.is_object() ? Swatch(who) : "") + HtmlEscape(name) +
+           "</td>";
+    for (const auto& a : axes) {
+      const json x = r->value("axes", json::object()).value(a, json());
+      h += "<td>" + HtmlEscape(x.is_string() ? x.get<std::string>() : x.dump()) + "</td>";
+    }
     for (const auto& c : cols) {
       if (!r->contains(c)) {
         h += "<td></td>";
         continue;
       }
       const json& v = (*r)[c];
-      if (v.is_array()) {
+      if (IsVerdictWithCounts(v)) {
+        h += VerdictCountsCell(v, rp + "." + c);
+      } else if (v.is_array()) {
         h += "<td>";
         for (size_t j = 0; j < v.size(); ++j)
           h += (j ? " " : "") +
@@ -263,7 +353,7 @@ std::string RowsTable(const json& rows, const std::string& path) {
 
 std::string VerdictClass(const std::string& v) {
   if (v == "reproduced") return "reproduced";
-  if (v == "not reproduced") return "notrep";
+  if (v == "not reproduced" || v == "contradicted") return "notrep";
   return "undecided";
 }
 
@@ -277,6 +367,25 @@ void FindClaims(const json& j, const std::string& path,
     else if (v.is_object() && k != "runs")
       FindClaims(v, Key(path, k), out);
   }
+}
+
+// A claim's field as text: numbers with 4 significant digits (the field is prose, metrics.json
+// has every digit), lists as [a, b, c], objects (the first failing draw) one "key: value" line
+// each; never raw JSON.
+std::string ClaimValueText(const json& v) {
+  if (v.is_string()) return HtmlEscape(v.get<std::string>());
+  if (v.is_number()) return Num(v.get<double>(), 4);
+  std::string h;
+  if (v.is_array()) {
+    for (const auto& item : v) h += (h.empty() ? "" : ", ") + ClaimValueText(item);
+    return h.empty() ? "none" : "[" + h + "]";
+  }
+  if (v.is_object()) {
+    for (const auto& [k, item] : v.items())
+      h += (h.empty() ? "" : "<br>") + HtmlEscape(k) + ": " + ClaimValueText(item);
+    return h;
+  }
+  return HtmlEscape(v.dump());
 }
 
 std::string ClaimsTable(const json& claims) {
@@ -304,7 +413,9 @@ std::string ClaimsTable(const json& claims) {
       const json& v = c[k];
       const std::string text = v.is_string() ? v.get<std::string>() : v.dump();
       const std::string cls = k == "verdict" ? " " + VerdictClass(text) : "";
-      h += "<td class=\"text" + cls + "\">" + HtmlEscape(text) + "</td>";
+      // Lists (failing replicates) and objects (the first failing draw) as text that wraps,
+      // not one unbreakable line of JSON.
+      h += "<td class=\"text" + cls + "\">" + ClaimValueText(v) + "</td>";
     }
     h += "</tr>\n";
   }
@@ -329,6 +440,17 @@ std::string ProvenanceText(const json& v) {
   return HtmlEscape(v.dump());  // a number or a boolean reads as text already
 }
 
+// An argument as a shell reads it back: as is when it is plain, else in single quotes (a --set
+// with JSON), so the command line on the page can be pasted into a shell.
+std::string ShellWord(const std::string& a) {
+  if (!a.empty() && a.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz"
+                                        "0123456789_./=:,+-@%") == std::string::npos)
+    return a;
+  std::string q = "'";
+  for (char c : a) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
 std::string Provenance(const json& scenario, const json& metrics) {
   std::string h = "<h2 id=\"provenance\">Provenance</h2>\n<table>";
   auto row = [&](const std::string& k, const std::string& v) {
@@ -345,7 +467,8 @@ std::string Provenance(const json& scenario, const json& metrics) {
     if (inv.contains("argv") && inv["argv"].is_array()) {
       std::string cmd;
       for (const auto& a : inv["argv"])
-        cmd += (cmd.empty() ? "" : " ") + (a.is_string() ? a.get<std::string>() : a.dump());
+        cmd +=
+            (cmd.empty() ? "" : " ") + ShellWord(a.is_string() ? a.get<std::string>() : a.dump());
       row("command line", "<code>" + HtmlEscape(cmd) + "</code>");
     }
     if (inv.contains("sets") && inv["sets"].is_array()) {
@@ -357,6 +480,50 @@ std::string Provenance(const json& scenario, const json& metrics) {
   }
   row("rerun", "<code>armbench run scenario.json</code> in this directory repeats the run exactly");
   return h + "</table>\n";
+}
+
+// The names of a sweep's axes in the scenario's order (the first varies slowest).
+std::vector<std::string> SweepAxes(const json& scenario) {
+  std::vector<std::string> names;
+  for (const auto& a : scenario.value("sweep", json::object()).value("axes", json::array()))
+    if (a.is_object() && a.contains("name") && a["name"].is_string())
+      names.push_back(a["name"].get<std::string>());
+  return names;
+}
+
+// Under a sweep's table: what each axis sets (its scenario paths) and what each claim column
+// states (the claims ledger of the first cell, e.g. runs.<cell>.table2_ensemble.claims).
+std::string SweepNotes(const json& scenario, const json& metrics) {
+  std::string h;
+  const json axes = scenario.value("sweep", json::object()).value("axes", json::array());
+  for (const auto& a : axes) {
+    if (!a.is_object() || !a.contains("name")) continue;
+    std::string paths;
+    for (const auto& p : a.value("paths", json::array()))
+      if (p.is_string())
+        paths += (paths.empty() ? "" : ", ") + ("<code>" + HtmlEscape(p) + "</code>");
+    h += "<li>" + HtmlEscape(a["name"].is_string() ? a["name"].get<std::string>() : "") +
+         (paths.empty() ? "" : " sets " + paths) + "</li>\n";
+  }
+  std::vector<std::pair<std::string, const json*>> ledgers;
+  if (metrics.contains("runs") && metrics["runs"].is_object() && !metrics["runs"].empty())
+    FindClaims(metrics["runs"].begin().value(), "", ledgers);
+  const json rows = metrics.value("report", json::object()).value("rows", json::array());
+  const json first = rows.empty() ? json::object() : rows[0];
+  std::set<std::string> said;  // claims the table has a column for, once each
+  for (const auto& [where, claims] : ledgers)
+    for (const auto& c : *claims)
+      if (c.is_object() && c.contains("id") && c["id"].is_string() && c.contains("claim") &&
+          c["claim"].is_string() && first.is_object() &&
+          first.contains(c["id"].get<std::string>()) &&
+          said.insert(c["id"].get<std::string>()).second)
+        h += "<li>" + HtmlEscape(c["id"].get<std::string>()) + ": " +
+             HtmlEscape(c["claim"].get<std::string>()) +
+             (c.contains("rule") && c["rule"].is_string()
+                  ? " (rule: " + HtmlEscape(c["rule"].get<std::string>()) + ")"
+                  : "") +
+             "</li>\n";
+  return h.empty() ? "" : "<ul class=\"note\">\n" + h + "</ul>\n";
 }
 
 void WriteAtomically(const fs::path& path, const std::string& content) {
@@ -414,26 +581,28 @@ void WriteReportPage(const std::string& dir, const std::vector<std::string>& cli
        "<a href=\"#figures\">figures</a> · <a href=\"#provenance\">provenance</a>. Every number "
        "comes from this directory's metrics.json; a single seed is a point estimate.</p>\n";
   b += "<h2 id=\"tables\">Tables</h2>\n";
+  const json units = metrics.value("units", json::object());
   bool any_table = false;
   if (metrics.contains("table2") && metrics["table2"].is_object()) {
-    b += "<h3>Table 2: torque estimation error [N m] and improvement [%], ours [paper]</h3>\n" +
-         PaperTable(metrics["table2"], "table2");
+    b += "<h3>Table 2: estimation errors and improvement, ours [paper]</h3>\n" +
+         PaperTable(metrics["table2"], "table2", units);
     any_table = true;
   }
   const json report = metrics.value("report", json::object());
   if (report.is_object() && report.contains("runs") && report["runs"].is_object()) {
-    b += "<h3>Controllers</h3>\n" + ColumnsTable(report["runs"], "report.runs");
+    b += "<h3>Controllers</h3>\n" + ColumnsTable(report["runs"], "report.runs", units);
     any_table = true;
   }
   if (report.is_object() && report.contains("rows") && report["rows"].is_array()) {
     b += "<h3>Sweep: one row per combination</h3>\n<div class=\"scroll\">" +
-         RowsTable(report["rows"], "report.rows") + "</div>\n";
+         RowsTable(report["rows"], "report.rows", SweepAxes(scenario)) + "</div>\n" +
+         SweepNotes(scenario, metrics);
     any_table = true;
   }
   for (const char* k : {"tracking", "torque"})
     if (metrics.contains(k) && metrics[k].is_object()) {
       b += "<h3>" + std::string(k) + " (per joint, t &gt;= metrics.from)</h3>\n" +
-           JointTable(metrics[k], k);
+           JointTable(metrics[k], k, units);
       any_table = true;
     }
   if (metrics.contains("observers") && metrics["observers"].is_object() &&
@@ -441,7 +610,7 @@ void WriteReportPage(const std::string& dir, const std::vector<std::string>& cli
     for (const auto& [id, o] : metrics["observers"].items())
       if (o.is_object())
         b += "<h3>" + Swatch(id) + "observer " + HtmlEscape(id) + " (per joint)</h3>\n" +
-             JointTable(o, "observers." + id);
+             JointTable(o, "observers." + id, units);
     any_table = true;
   }
   if (!any_table) b += "<p>No tables in metrics.json.</p>\n";
@@ -491,22 +660,57 @@ void WriteReportPage(const std::string& dir, const std::vector<std::string>& cli
 
 void WriteReportIndex(const std::string& index_dir, const std::vector<std::string>& result_dirs) {
   fs::create_directories(index_dir);
-  std::string b = "<h1>armbench: reproduction reports</h1>\n<ul>\n";
+  // Sections in the order a reader of the two papers looks for them, by scenario.json "report".
+  const std::vector<std::pair<std::string, std::string>> sections = {
+      {"observer_table2", "Observer study: Table 2 (STSMO vs linear observer on the ER3)"},
+      {"sweep", "Observer study: where the claims hold (noise x mismatch sweep)"},
+      {"controller_study",
+       "Controller study (SOFPD+S vs LOPD+S, SOPD+, SOPD+S, SOFPD+ on the 3-DOF arm)"},
+      {"collision", "Collision detection with the observers (ER3)"},
+      {"", "Other results"}};
+  std::map<std::string, std::string> items;  // section -> its list items
   for (const auto& r : result_dirs) {
     const fs::path page = fs::path(r) / "report.html";
     if (!fs::exists(page)) continue;
-    std::string name = fs::path(r).filename().string(), desc;
+    std::string name = fs::path(r).filename().string(), desc, kind;
     if (fs::exists(fs::path(r) / "scenario.json")) {
       const json s = ReadJson((fs::path(r) / "scenario.json").string());
       name = s.value("name", name);
       desc = s.value("description", "");
+      kind = s.value("report", "");
     }
-    b += "<li><a href=\"" +
-         HtmlEscape(fs::relative(fs::absolute(page), fs::absolute(index_dir)).string()) + "\">" +
-         HtmlEscape(name) + "</a> " + HtmlEscape(desc) + "</li>\n";
+    if (std::none_of(sections.begin(), sections.end(),
+                     [&](const auto& x) { return x.first == kind; }))
+      kind = "";
+    // The verdicts of the page's claims ledgers, counted, so the index says what reproduced.
+    std::map<std::string, int> verdicts;
+    if (fs::exists(fs::path(r) / "metrics.json")) {
+      std::vector<std::pair<std::string, const json*>> ledgers;
+      const json m = ReadJson((fs::path(r) / "metrics.json").string());
+      FindClaims(m, "", ledgers);
+      for (const auto& [where, claims] : ledgers)
+        for (const auto& c : *claims)
+          if (c.is_object() && c.contains("verdict") && c["verdict"].is_string())
+            ++verdicts[c["verdict"].get<std::string>()];
+    }
+    std::string tally;
+    for (const auto& [v, n] : verdicts)
+      tally += (tally.empty() ? "" : ", ") + std::string("<span class=\"") + VerdictClass(v) +
+               "\">" + std::to_string(n) + " " + HtmlEscape(v) + "</span>";
+    items[kind] += "<li><a href=\"" +
+                   HtmlEscape(fs::relative(fs::absolute(page), fs::absolute(index_dir)).string()) +
+                   "\">" + HtmlEscape(name) + "</a>" +
+                   (tally.empty() ? "" : " <span class=\"note\">(claims: " + tally + ")</span>") +
+                   "<br>" + HtmlEscape(desc) + "</li>\n";
   }
-  b += "</ul>\n<p class=\"note\">Observer study: er3_table2, er3_noise_study. Controller study: "
-       "arm3_sim1..4, arm3_all, arm3_clamped.</p>\n";
+  std::string b = "<h1>armbench: reproduction reports</h1>\n";
+  for (const auto& [kind, title] : sections)
+    if (items.count(kind))
+      b += "<h2>" + HtmlEscape(title) + "</h2>\n<ul>\n" + items[kind] + "</ul>\n";
+  if (items.empty()) b += "<p>No report.html in the directories given.</p>\n";
+  b += "<p class=\"note\">Each page shows its study's tables beside the paper's, the claims "
+       "ledger with verdicts, the figures and provenance; a single seed is a point "
+       "estimate.</p>\n";
   WriteAtomically(fs::path(index_dir) / "index.html", Page("armbench reports", b));
 }
 

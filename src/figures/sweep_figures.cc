@@ -1,10 +1,12 @@
 // Sweeps: the regime map (for each claim, its verdict in every cell of the first two sweep
 // axes, with "k of n" joints where summary.csv has the count). Ensembles: each run's statistics
 // (metrics.json runs.*.figures: a numeric "mean" and an interval, "interval"/"ci"/"ci95": [lo,
-// hi] or "lo"/"hi"), one panel per metric, bars at the means with interval bars, every run (sweep
-// cell or variant) side by side; nothing is drawn when there is none.
+// hi] or "lo"/"hi"), one panel per metric, dots at the means with interval bars, every run (sweep
+// cell or variant) side by side, one figure per joint where one would hold too many dots;
+// nothing is drawn when there is none.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
@@ -29,6 +31,17 @@ std::vector<std::string> AxisOrder(const nlohmann::json& scenario, const std::st
 }
 
 std::string Esc(const std::string& s) { return GpLabel(s); }
+
+// An axis's label: its name and what it sets ("noise_std (sensors.position.noise_std)"), so the
+// values on the axis can be looked up in the scenario with their unit.
+std::string AxisLabel(const nlohmann::json& scenario, const std::string& axis) {
+  std::string paths;
+  for (const auto& a : scenario["sweep"]["axes"])
+    if (a.value("name", "") == axis)
+      for (const auto& p : a.value("paths", nlohmann::json::array()))
+        if (p.is_string()) paths += (paths.empty() ? "" : ", ") + p.get<std::string>();
+  return paths.empty() || paths == axis ? axis : axis + " (sets " + paths + ")";
+}
 // Tic labels are format strings in gnuplot: a literal % must be %%.
 std::string TicLabel(const std::string& s) {
   std::string o;
@@ -122,14 +135,15 @@ std::string CellTic(const std::string& label, std::string* axes) {
 // else the bare id.
 std::string ClaimText(const nlohmann::json& metrics, const std::string& id) {
   if (metrics.contains("runs") && metrics["runs"].is_object())
-    for (const auto& [label, run] : metrics["runs"].items()) {
-      const nlohmann::json claims =
-          run.value("table2", nlohmann::json::object()).value("claims", nlohmann::json::array());
-      for (const auto& c : claims)
-        if (c.is_object() && c.value("id", "") == id && c.contains("claim") &&
-            c["claim"].is_string())
-          return id + ": " + c["claim"].get<std::string>();
-    }
+    for (const auto& [label, run] : metrics["runs"].items())
+      for (const char* table : {"table2", "table2_ensemble"}) {  // one seed / seeds per cell
+        const nlohmann::json claims =
+            run.value(table, nlohmann::json::object()).value("claims", nlohmann::json::array());
+        for (const auto& c : claims)
+          if (c.is_object() && c.value("id", "") == id && c.contains("claim") &&
+              c["claim"].is_string())
+            return id + ": " + c["claim"].get<std::string>();
+      }
   return id;
 }
 
@@ -216,7 +230,8 @@ void AddSweepFigures(const std::string& dir, const FigureOptions& o, FigureSet& 
   std::string gp = "set multiplot layout " + std::to_string(claims.size()) +
                    ",1 title \"Where the claims hold (green: reproduced on every joint" +
                    (three_valued ? ", grey: undecided, red: contradicted" : "") + ")\"\n" + xt +
-                   ")\n" + yt + ")\nset xlabel " + Esc(axes[0]) + "\nset ylabel " + Esc(axes[1]) +
+                   ")\n" + yt + ")\nset xlabel " + Esc(AxisLabel(scenario, axes[0])) +
+                   "\nset ylabel " + Esc(axes[1]) +
                    "\nset palette defined (0 \"#F4A582\", 0.5 \"#D9D9D9\", 1 \"#A6DBA0\")\n"
                    "set cbrange [0:1]\n"
                    "unset colorbox\nunset grid\nunset key\nset xrange [-0.5:" +
@@ -225,15 +240,25 @@ void AddSweepFigures(const std::string& dir, const FigureOptions& o, FigureSet& 
   for (size_t c = 0; c < claims.size(); ++c) {
     const std::string v = std::to_string(3 + 2 * c), k = std::to_string(4 + 2 * c);
     gp += "set title " + Esc(ClaimText(metrics, claims[c])) + "\n";
-    gp += "plot \"regime_map.dat\" using 1:2:" + v + " with image notitle, \"\" using 1:2:(valid(" +
-          k + ") ? sprintf(\"%d of " + std::to_string(n) + "\", int($" + k + ")) : ($" + v +
-          "==1 ? \"holds\" : ($" + v + "==0.5 ? \"undecided\" : \"no\"))) with labels notitle\n";
+    // The verdict in words as well as in colour (colour is never the only channel), then the
+    // joints it holds on.
+    const std::string word = "($" + v + "==1 ? \"" + (three_valued ? "reproduced" : "holds") +
+                             "\" : ($" + v + "==0.5 ? \"undecided\" : \"" +
+                             (three_valued ? "contradicted" : "no") + "\"))";
+    // Cells as filled boxes, not `with image`: a browser smooths the SVG's embedded image
+    // into gradients between cells.
+    gp += "plot \"regime_map.dat\" using 1:2:(0.5):(0.5):" + v +
+          " with boxxyerror fs solid 1.0 noborder lc palette notitle, \"\" using 1:2:(valid(" + k +
+          ") ? sprintf(\"%s\\n" + (three_valued ? "reproduced" : "holds") + " on %d of " +
+          std::to_string(n) + " joints\", " + word + ", int($" + k + ")) : " + word +
+          ") with labels notitle\n";
   }
   set.Add({"regime_map",
            "Regime map: where each claim holds",
-           "Verdict of each claim in every cell of the sweep (" + axes[0] + " x " + axes[1] +
-               "): green where it holds on every joint, red where not, with the number of joints "
-               "on which it holds" +
+           "Verdict of each claim in every cell of the sweep (" + AxisLabel(scenario, axes[0]) +
+               " x " + AxisLabel(scenario, axes[1]) +
+               "): green where it holds on every joint, red where not, written in each cell with "
+               "the number of joints on which it holds" +
                (three_valued
                     ? " (reproduced); each cell is an ensemble of seeds and its verdict comes from "
                       "the 95 % intervals of the paired differences (grey: undecided)."
@@ -290,30 +315,37 @@ void AddEnsembleFigures(const std::string& dir, const FigureOptions& o, FigureSe
   std::stable_sort(runs.begin(), runs.end(), [&](const std::string& a, const std::string& b) {
     return values_of(a) < values_of(b);
   });
-  // Within a run's slot (width 0.8), one bar per series and joint, side by side, in the colour
-  // of the series (an observer) or of the run (a controller variant).
-  std::vector<std::vector<double>> cols(8);
+  // Within a run's slot (width 0.8), one dot with its interval per series and joint, side by
+  // side, in the colour of the series (an observer) or of the run (a controller variant). More
+  // dots than a 1200 px panel shows apart (a sweep of 18 cells x 3 observers x 6 joints): one
+  // figure per joint (small multiples), each panel then holding a run's series only.
   int widest = 1;
   for (size_t p = 0; p < panels.size(); ++p)
     widest = std::max(widest, static_cast<int>(series[p].size()) * joints[p]);
+  int most_joints = 1;
+  for (int n : joints) most_joints = std::max(most_joints, n);
+  constexpr size_t kMostDotsPerPanel = 150;
+  const bool per_joint = most_joints > 1 && runs.size() * widest > kMostDotsPerPanel;
+  std::vector<std::vector<double>> cols(8);
   for (const Stat& st : stats) {
     const size_t p = index(panels, st.metric);
     if (p == panels.size()) continue;
     const std::string id = st.series == st.run ? "" : st.series;
-    const int per_run = static_cast<int>(series[p].size()) * joints[p];
-    const double slot = static_cast<double>(index(series[p], id) * joints[p] + st.joint);
-    // A sweep cell is no controller or observer: its bars are neutral grey.
+    const size_t s_index = index(series[p], id);
+    const int per_run = static_cast<int>(series[p].size()) * (per_joint ? 1 : joints[p]);
+    const double slot = static_cast<double>(per_joint ? s_index : s_index * joints[p] + st.joint);
+    // A sweep cell is no controller or observer: its dots are neutral grey.
     const std::string coloured = id.empty() ? st.run : id;
     bool known = false;
     for (const auto& e : kPalette) known = known || coloured == e.id;
-    const Colour c = known ? ColourOf(coloured) : Colour{"#9A9A9A", 0.604f, 0.604f, 0.604f};
+    const Colour c = known ? ColourOf(coloured) : Colour{"#6F6F6F", 0.435f, 0.435f, 0.435f};
     cols[0].push_back(static_cast<double>(p));
     cols[1].push_back(static_cast<double>(index(runs, st.run)) - 0.4 +
                       (slot + 0.5) * 0.8 / per_run);
     cols[2].push_back(st.mean);
     cols[3].push_back(st.lo);
     cols[4].push_back(st.hi);
-    cols[5].push_back(static_cast<double>(index(series[p], id)));
+    cols[5].push_back(static_cast<double>(s_index));
     cols[6].push_back(st.joint + 1);
     cols[7].push_back(std::round(c.r * 255) * 65536 + std::round(c.g * 255) * 256 +
                       std::round(c.b * 255));
@@ -325,68 +357,96 @@ void AddEnsembleFigures(const std::string& dir, const FigureOptions& o, FigureSe
     tics +=
         (r ? ", " : "") + std::string("\"") + CellTic(runs[r], &axes) + "\" " + std::to_string(r);
   tics += ") font \",9\"\n";
+  // Light vertical lines between runs, so a dot is read against its own run's tic.
+  std::string separators;
+  for (size_t r = 1; r < runs.size(); ++r)
+    separators += "set arrow from " + std::to_string(r - 0.5) + ", graph 0 to " +
+                  std::to_string(r - 0.5) + ", graph 1 nohead lc rgb \"#e4e4e4\" back\n";
   const nlohmann::json units = metrics.value("units", nlohmann::json::object());
-  std::string gp = "set multiplot layout " + std::to_string(panels.size()) +
-                   ",1 title \"Ensemble means with their 95 % intervals\"\n" + tics +
-                   "set xrange [-0.5:" + std::to_string(runs.size() - 0.5) +
-                   "]\nset grid ytics\nset style fill solid 0.75 "
-                   "border rgb \"#333333\"\n" +
-                   (axes.empty() ? "" : "set xlabel " + Esc(axes) + "\n");
-  for (size_t p = 0; p < panels.size(); ++p) {
-    const std::string& m = panels[p];
-    const std::string name = m.substr(m.rfind('.') + 1);
-    const std::string unit =
-        units.contains(m) && units[m].is_string() ? units[m].get<std::string>() : "";
-    const int per_run = static_cast<int>(series[p].size()) * joints[p];
-    // Means over orders of magnitude (noise levels): a log axis, where every bar is positive.
-    double lo = INFINITY, hi = 0;
-    for (size_t k = 0; k < cols[0].size(); ++k)
-      if (cols[0][k] == static_cast<double>(p)) {
-        lo = std::min(lo, cols[3][k]);
-        hi = std::max(hi, cols[4][k]);
-      }
-    const bool log = lo > 0 && hi > 100 * lo;
-    // Both x and y of other panels' rows undefined: they then stay out of the autoscaled range.
-    const std::string in = "($1==" + std::to_string(p) + " ? ";
-    const std::string when = in + "$2 : NaN):" + in + "$3 : NaN)";
-    // Which bar is which joint is said in the title; a key only where observers are coloured
-    // (a controller's colour is already its tic label; an empty key draws a stray box).
-    bool titled = false;
-    for (const std::string& id : series[p]) titled = titled || !id.empty();
-    const std::string which =
-        joints[p] > 1 ? "  (bars: joints 1-" + std::to_string(joints[p]) + ", left to right)" : "";
-    gp += std::string(titled ? "set key outside right top\n" : "unset key\n") + "set title " +
-          Esc(m + which) + "\nset ylabel " + Esc(name + (unit.empty() ? "" : " [" + unit + "]")) +
-          "\n" + (log ? "set logscale y\n" : "unset logscale y\n") + "set boxwidth " +
-          std::to_string(0.8 / per_run * 0.9) +
-          " absolute\nplot \"ensemble_intervals.dat\" using " + when + ":(" +
-          std::to_string(0.8 / per_run * 0.9) +
-          "):8 with boxes lc rgb variable notitle, \\\n     \"\" using " + when + ":" + in +
-          "$4 : NaN):" + in + "$5 : NaN) with yerrorbars lc rgb \"#000000\" pt 7 ps 0 notitle";
-    for (const std::string& id : series[p])
-      if (!id.empty())
-        gp += ", \\\n     NaN with boxes lc rgb \"" + std::string(ColourOf(id).hex) + "\" title " +
-              Esc(id);
-    gp += "\n";
-  }
-  gp += "unset multiplot\n";
   std::string shown = "every metric";
   if (all_panels > panels.size())
     shown = "the first " + std::to_string(panels.size()) + " of " + std::to_string(all_panels) +
             " metrics (all are in metrics.json)";
-  set.Add({"ensemble_intervals",
-           "Ensemble means with intervals",
-           "Per-run ensemble statistics (metrics.json runs.*.figures): " + shown +
-               ", one panel per metric with its unit on the axis (log where the means span "
-               "orders of magnitude); per run (sweep cell or variant) one bar per observer "
-               "(colour) and joint, joint 1 at the left, the bar at the mean and the 95 % "
-               "interval over the seeds as an error bar. Constant statistics and the scoring "
-               "window's start are left out" +
-               std::string(runs.size() * widest > 150 ? " (many bars: --plot-width 2400 widens it)"
-                                                      : "") +
-               ".",
-           {"ensemble_intervals.dat"}},
-          gp, o.width, 60 + 300 * static_cast<int>(panels.size()));
+  // One figure (per_joint: one per joint, joint 0 = all joints side by side).
+  for (int fig = per_joint ? 1 : 0; fig <= (per_joint ? most_joints : 0); ++fig) {
+    const std::string of_joint = fig ? ", joint " + std::to_string(fig) : "";
+    std::string gp = "set multiplot layout " + std::to_string(panels.size()) +
+                     ",1 title \"Ensemble means with their 95 % intervals" + of_joint + "\"\n" +
+                     tics + "set xrange [-0.5:" + std::to_string(runs.size() - 0.5) +
+                     "]\nunset grid\nset grid ytics lc rgb \"#dddddd\"\n" + separators +
+                     (axes.empty() ? "" : "set xlabel " + Esc(axes) + "\n");
+    for (size_t p = 0; p < panels.size(); ++p) {
+      const std::string& m = panels[p];
+      const std::string name = m.substr(m.rfind('.') + 1);
+      const std::string unit =
+          units.contains(m) && units[m].is_string() ? units[m].get<std::string>() : "";
+      // Rows of this panel (and joint): both x and y of other rows undefined keep them out of
+      // the autoscaled range.
+      std::string cond = "$1==" + std::to_string(p);
+      if (fig) cond += " && $7==" + std::to_string(fig);
+      cond = "(" + cond + " ? ";
+      // Means over orders of magnitude (noise levels): a log axis, where every value is positive.
+      double lo = INFINITY, hi = 0;
+      for (size_t k = 0; k < cols[0].size(); ++k)
+        if (cols[0][k] == static_cast<double>(p) && (!fig || cols[6][k] == fig)) {
+          lo = std::min(lo, cols[3][k]);
+          hi = std::max(hi, cols[4][k]);
+        }
+      if (!std::isfinite(lo)) lo = hi = 0;  // no dot of this joint in the panel
+      const bool log = lo > 0 && hi > 100 * lo;
+      // The range from the intervals themselves (gnuplot's autoscale follows the means and cuts
+      // bars off at the top); from 0 where nothing is negative; a constant gets a range of its
+      // own (no "empty y range" warning).
+      char range[96];
+      if (log)
+        std::snprintf(range, sizeof(range), "set yrange [%.6g:%.6g]\n", lo / 1.6, hi * 1.6);
+      else if (!(hi > lo))
+        std::snprintf(range, sizeof(range), "set yrange [%.6g:%.6g]\n", lo - 1, lo + 1);
+      else
+        std::snprintf(range, sizeof(range), "set yrange [%.6g:%.6g]\n",
+                      lo >= 0 ? 0.0 : lo - 0.06 * (hi - lo), hi + 0.08 * (hi - lo));
+      const auto col = [&](int c) { return cond + "$" + std::to_string(c) + " : NaN)"; };
+      // A key only where observers are coloured (a controller's colour is already its tic
+      // label; an empty key draws a stray box).
+      bool titled = false;
+      for (const std::string& id : series[p]) titled = titled || !id.empty();
+      const std::string which =
+          !fig && joints[p] > 1
+              ? "  (dots: joints 1-" + std::to_string(joints[p]) + " of each run, left to right)"
+              : "";
+      gp += std::string(titled ? "set key outside right top\n" : "unset key\n") + "set title " +
+            Esc(m + which) + "\nset ylabel " +
+            Esc(name + (unit.empty()  ? ""
+                        : unit == "1" ? " (dimensionless)"
+                                      : " [" + unit + "]")) +
+            "\n" +
+            (log ? "set logscale y\nset format y \"10^{%T}\"\n"
+                 : "unset logscale y\nset format y \"%g\"\n") +
+            range + "plot \"ensemble_intervals.dat\" using " + col(2) + ":" + col(3) + ":" +
+            col(4) + ":" + col(5) + ":8 with yerrorbars lc rgb variable pt 7 ps 0.7 lw 1.5 notitle";
+      for (const std::string& id : series[p])
+        if (!id.empty())
+          gp += ", \\\n     NaN with points pt 7 ps 1 lc rgb \"" + std::string(ColourOf(id).hex) +
+                "\" title " + Esc(id);
+      gp += "\n";
+    }
+    gp += "unset multiplot\n";
+    const std::string stem = "ensemble_intervals" + (fig ? "_joint" + std::to_string(fig) : "");
+    set.Add({stem,
+             "Ensemble means with intervals" + of_joint,
+             "Per-run ensemble statistics (metrics.json runs.*.figures" + of_joint + "): " + shown +
+                 ", one panel per metric with its unit on the axis (log where the means span "
+                 "orders of magnitude); per run (sweep cell or variant) one dot per observer "
+                 "(colour)" +
+                 (fig ? "" : " and joint, joint 1 at the left") +
+                 ", the dot at the mean and the 95 % interval over the seeds as its bar. "
+                 "Constant statistics and the scoring window's start are left out. Data: "
+                 "ensemble_intervals.dat (one row per dot: panel, x, mean, interval, series, "
+                 "joint, colour)" +
+                 (per_joint ? "; one figure per joint so every dot stands apart." : "."),
+             {"ensemble_intervals.dat"}},
+            gp, o.width, 60 + 300 * static_cast<int>(panels.size()));
+  }
 }
 
 }  // namespace armbench::figures

@@ -168,43 +168,8 @@ grep -q "armbench: merge: FAILED member 1 (run kp=b): " "$tmp/jobs/fshards/merge
   fail "the merge's log does not list the failed member"
 [ -f "$tmp/jobs/fmerged/kp=b/FAILED.txt" ] || fail "the merged result does not hold kp=b/FAILED.txt"
 
-# Byte for byte, all but the record of how each result was made.
-same_result() {
-  python3 - "$1" "$2" <<'PY'
-import os, sys
-
-def files(root):
-    out = {}
-    for d, _, names in os.walk(root):
-        for n in names:
-            if n == ".armbench-result":  # the commit marker: pid and time of the commit
-                continue
-            p = os.path.join(d, n)
-            text = open(p, "rb").read().decode("utf-8", "replace")
-            if n == "report.txt" and text.startswith("command:"):
-                text = text[text.index("\n\n") + 2:]
-            if n == "metrics.json":  # drop the "invocation" object (dump(2))
-                lines, keep, skipping = text.split("\n"), [], False
-                for line in lines:
-                    if line.startswith('  "invocation": {'):
-                        skipping = True
-                    elif skipping and line.startswith("  }"):
-                        skipping = False
-                    elif not skipping:
-                        keep.append(line)
-                text = "\n".join(keep)
-            out[os.path.relpath(p, root)] = text
-    return out
-
-a, b = files(sys.argv[1]), files(sys.argv[2])
-if sorted(a) != sorted(b):
-    sys.exit("FAIL: different files: %s" % sorted(set(a) ^ set(b)))
-bad = [n for n in a if a[n] != b[n]]
-if bad:
-    sys.exit("FAIL: files differ: %s" % bad)
-print("merged result of %d files identical to the local --jobs 2 run" % len(a))
-PY
-}
+# Byte for byte, all but the record of how each result was made (tests/same_result.py).
+same_result() { python3 "$src/tests/same_result.py" "$1" "$2"; }
 same_result "$tmp/local" "$tmp/jobs/merged"
 same_result "$tmp/flocal" "$tmp/jobs/fmerged"
 grep -q '"merged_from"' "$tmp/jobs/merged/metrics.json" || fail "merged metrics.json has no merged_from"
