@@ -240,6 +240,31 @@ TEST(Figures, SweepRegimeMap) {
             std::string::npos);
 }
 
+// Members of different durations are a legitimate sweep (e.g. how the errors grow with the run's
+// length): each runs its own duration, the sweep's summary, figures and page have every member.
+TEST(Figures, ASweepOverTheDurationRunsAndPlotsEveryMember) {
+  ScratchDir dir;
+  const auto r = RunArmbench(
+      "run scenarios/er3_table2.json --set "
+      "'sweep={\"axes\":[{\"name\":\"d\",\"paths\":[\"duration\"],\"values\":[1.5,2]}]}' "
+      "--seeds 2 --jobs 2 --quiet --plots --out " +
+      (dir / "r"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto summary = figures::CsvTable::Read(dir / "r/summary.csv");
+  ASSERT_EQ(summary.rows(), 2u);
+  EXPECT_EQ(summary.Col("d"), (std::vector<double>{1.5, 2}));
+  const auto stems = CheckFigures(dir / "r", 1200);
+  ASSERT_TRUE(stems.count("ensemble_intervals"));
+  std::set<int> cells;
+  for (const auto& row : ReadDat(dir / "r/figures/ensemble_intervals.dat"))
+    cells.insert(static_cast<int>(std::lround(row[1])));
+  EXPECT_EQ(cells, (std::set<int>{0, 1}));
+  const std::string html = ReadFile(dir / "r/report.html");
+  EXPECT_NE(html.find("<th class=\"text\">d</th>"), std::string::npos);
+  EXPECT_NE(html.find("<td>1.5</td>"), std::string::npos);
+  EXPECT_NE(html.find("<td>2</td>"), std::string::npos);
+}
+
 TEST(Figures, PlotOfANonResultIsBadInput) {
   ScratchDir dir;
   const auto r = RunArmbench("plot " + dir.path().string());

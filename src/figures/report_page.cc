@@ -23,7 +23,7 @@ constexpr const char* kStyle = R"(
 *,*::before,*::after{box-sizing:border-box}
 body{font-family:"DejaVu Sans",Helvetica,Arial,sans-serif;margin:2em auto;padding:0 1em;max-width:1250px;color:#222;background:#fff;line-height:1.4}
 h1{font-size:1.6em;margin-bottom:.2em} h2{margin-top:1.6em;border-bottom:1px solid #ccc}
-table.claims td:nth-child(2){min-width:14em} table.claims td{overflow-wrap:anywhere} table{border-collapse:collapse;margin:.6em 0 1.2em;font-size:.9em;display:block;max-width:100%;overflow-x:auto}
+table.claims td:nth-child(2){min-width:14em} table{border-collapse:collapse;margin:.6em 0 1.2em;font-size:.9em;display:block;max-width:100%;overflow-x:auto}
 th,td{border:1px solid #ccc;padding:.25em .5em;text-align:right;vertical-align:top}
 td .paper{white-space:nowrap} td.nowrap span{white-space:nowrap} .scroll{overflow-x:auto;max-width:100%}
 th{background:#f2f2f2} td.text,th.text{text-align:left}
@@ -381,8 +381,10 @@ std::string ClaimValueText(const json& v) {
     return h.empty() ? "none" : "[" + h + "]";
   }
   if (v.is_object()) {
+    // A string inside (a rerun command line) as code, which may wrap anywhere.
     for (const auto& [k, item] : v.items())
-      h += (h.empty() ? "" : "<br>") + HtmlEscape(k) + ": " + ClaimValueText(item);
+      h += (h.empty() ? "" : "<br>") + HtmlEscape(k) + ": " +
+           (item.is_string() ? "<code>" + ClaimValueText(item) + "</code>" : ClaimValueText(item));
     return h;
   }
   return HtmlEscape(v.dump());
