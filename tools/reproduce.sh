@@ -13,6 +13,10 @@ for s in scenarios/*.json; do
   echo "=== $s"
   build/armbench run "$s" --jobs "$jobs" --plots "$@" || status=$?
 done
+# The round-off check of Table 2 (README 'How much of it is round-off'): 8 perturbed copies.
+echo "=== round-off check: scenarios/er3_table2.json with roundoff_check.runs=8"
+build/armbench run scenarios/er3_table2.json --set roundoff_check.runs=8 --no-series \
+  --out results/runs/er3_table2_roundoff --jobs "$jobs" --plots "$@" || status=$?
 mkdir -p results/clips
 echo "=== clip: the five controllers of the controller study side by side"
 build/armbench compare scenarios/arm3_all.json --size 1280x720 \
@@ -22,6 +26,7 @@ echo "wrote results/clips/arm3_all.mp4"
 build/armbench plot results/runs/arm3_all --clip results/clips/arm3_all.mp4 --quiet || status=$?
 dirs=()
 for s in scenarios/*.json; do dirs+=("results/runs/$(basename "$s" .json)"); done
+dirs+=(results/runs/er3_table2_roundoff)
 build/armbench plot "${dirs[@]}" --index results/report --quiet || status=$?
 echo "wrote results/report/index.html"
 exit $status

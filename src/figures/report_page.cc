@@ -26,7 +26,7 @@ table{border-collapse:collapse;margin:.6em 0 1.2em;font-size:.9em;display:block;
 th,td{border:1px solid #ccc;padding:.25em .5em;text-align:right;vertical-align:top}
 td .paper{white-space:nowrap} td.nowrap span{white-space:nowrap} .scroll{overflow-x:auto;max-width:100%}
 th{background:#f2f2f2} td.text,th.text{text-align:left}
-.paper{color:#666} .reproduced{background:#d9f0d3} .notrep{background:#fbd5c8} .undecided{background:#fff2b3}
+.paper{color:#666} .reproduced{background:#d9f0d3} .notrep{background:#fbd5c8} .undecided{background:#fff2b3} .point{background:#dbe9f6}
 .swatch{display:inline-block;width:.8em;height:.8em;margin-right:.35em;vertical-align:baseline;border:1px solid #444}
 figure{margin:1em 0 2em} figure img{max-width:100%;border:1px solid #ddd} figcaption{font-size:.9em;color:#444}
 code,pre{background:#f6f6f6;padding:.1em .3em;overflow-wrap:anywhere} pre{padding:.6em;overflow-x:auto;white-space:pre-wrap}
@@ -263,7 +263,8 @@ std::string RowsTable(const json& rows, const std::string& path) {
 
 std::string VerdictClass(const std::string& v) {
   if (v == "reproduced") return "reproduced";
-  if (v == "not reproduced") return "notrep";
+  if (v == "not reproduced" || v == "contradicted") return "notrep";
+  if (v.rfind("point estimate", 0) == 0) return "point";  // one run repeated: no verdict
   return "undecided";
 }
 

@@ -69,8 +69,13 @@ void CollectRun(const nlohmann::json& figures, const std::string& run, std::vect
   if (!figures.is_object()) return;
   for (const auto& [key, v] : figures.items()) {
     double lo = 0, hi = 0;
-    if (!v.is_object() || !v.contains("mean") || !v["mean"].is_number() || !IntervalOf(v, &lo, &hi))
+    // Bit-identical replicates ("identical": one run repeated) have no interval: a bar at the
+    // value with no error bar (NaN), never a zero-width "interval".
+    const bool identical = v.is_object() && v.value("identical", false);
+    if (!v.is_object() || !v.contains("mean") || !v["mean"].is_number() ||
+        (!identical && !IntervalOf(v, &lo, &hi)))
       continue;
+    if (identical) lo = hi = NAN;
     std::string metric = key;
     int joint = 0;
     const size_t bracket = metric.find('[');
@@ -178,6 +183,7 @@ void AddSweepFigures(const std::string& dir, const FigureOptions& o, FigureSet& 
                     ? static_cast<int>(scenario["reference"]["offset"].size())
                     : 0;
   std::vector<std::vector<double>> cols(2 + 2 * claims.size());
+  bool any_point = false;
   for (const auto& r : rows) {
     const std::string x = r["axes"].value(axes[0], ""), y = r["axes"].value(axes[1], "");
     cols[0].push_back(std::find(values[0].begin(), values[0].end(), x) - values[0].begin());
@@ -187,9 +193,13 @@ void AddSweepFigures(const std::string& dir, const FigureOptions& o, FigureSet& 
           r.contains("failed") ? nlohmann::json() : r.value(claims[c], nlohmann::json());
       if (v.is_object()) {  // reproduced 1, undecided 0.5, contradicted 0; joints reproduced
         const std::string verdict = v.value("verdict", "");
+        // A point estimate (the cell's replicates identical: one run) is no verdict: -0.5.
+        const bool point = verdict.rfind("point estimate", 0) == 0;
+        any_point = any_point || point;
         cols[2 + 2 * c].push_back(verdict == "reproduced"     ? 1
                                   : verdict == "undecided"    ? 0.5
                                   : verdict == "contradicted" ? 0
+                                  : point                     ? -0.5
                                                               : NAN);
         const nlohmann::json k = v.value("counts", nlohmann::json::object());
         cols[3 + 2 * c].push_back(k.contains("reproduced") && k["reproduced"].is_number()
@@ -215,19 +225,28 @@ void AddSweepFigures(const std::string& dir, const FigureOptions& o, FigureSet& 
     yt += (i ? ", " : "") + TicLabel(values[1][i]) + " " + std::to_string(i);
   std::string gp = "set multiplot layout " + std::to_string(claims.size()) +
                    ",1 title \"Where the claims hold (green: reproduced on every joint" +
-                   (three_valued ? ", grey: undecided, red: contradicted" : "") + ")\"\n" + xt +
+                   (three_valued ? ", grey: undecided, red: contradicted" : "") +
+                   (any_point ? ", blue: ONE run, replicates identical" : "") + ")\"\n" + xt +
                    ")\n" + yt + ")\nset xlabel " + Esc(axes[0]) + "\nset ylabel " + Esc(axes[1]) +
-                   "\nset palette defined (0 \"#F4A582\", 0.5 \"#D9D9D9\", 1 \"#A6DBA0\")\n"
-                   "set cbrange [0:1]\n"
+                   (any_point ? "\nset palette defined (-0.5 \"#C6DBEF\", 0 \"#F4A582\", 0.5 "
+                                "\"#D9D9D9\", 1 \"#A6DBA0\")\nset cbrange [-0.5:1]\n"
+                              : "\nset palette defined (0 \"#F4A582\", 0.5 \"#D9D9D9\", 1 "
+                                "\"#A6DBA0\")\nset cbrange [0:1]\n") +
                    "unset colorbox\nunset grid\nunset key\nset xrange [-0.5:" +
                    std::to_string(values[0].size() - 0.5) +
                    "]\nset yrange [-0.5:" + std::to_string(values[1].size() - 0.5) + "]\n";
   for (size_t c = 0; c < claims.size(); ++c) {
     const std::string v = std::to_string(3 + 2 * c), k = std::to_string(4 + 2 * c);
     gp += "set title " + Esc(ClaimText(metrics, claims[c])) + "\n";
+    // A point-estimate cell says whose side its one run is on, marked as one run.
+    const std::string count = "sprintf(\"%d of " + std::to_string(n) + "\", int($" + k + "))";
+    const std::string shown = any_point
+                                  ? "($" + v + "==-0.5 ? sprintf(\"one run: %d of " +
+                                        std::to_string(n) + "\", int($" + k + ")) : " + count + ")"
+                                  : count;
     gp += "plot \"regime_map.dat\" using 1:2:" + v + " with image notitle, \"\" using 1:2:(valid(" +
-          k + ") ? sprintf(\"%d of " + std::to_string(n) + "\", int($" + k + ")) : ($" + v +
-          "==1 ? \"holds\" : ($" + v + "==0.5 ? \"undecided\" : \"no\"))) with labels notitle\n";
+          k + ") ? " + shown + " : ($" + v + "==1 ? \"holds\" : ($" + v +
+          "==0.5 ? \"undecided\" : \"no\"))) with labels notitle\n";
   }
   set.Add({"regime_map",
            "Regime map: where each claim holds",
@@ -235,9 +254,16 @@ void AddSweepFigures(const std::string& dir, const FigureOptions& o, FigureSet& 
                "): green where it holds on every joint, red where not, with the number of joints "
                "on which it holds" +
                (three_valued
-                    ? " (reproduced); each cell is an ensemble of seeds and its verdict comes from "
-                      "the 95 % intervals of the paired differences (grey: undecided)."
-                    : " (summary.csv). Each cell is one seed: a point estimate."),
+                    ? std::string(" (reproduced); each cell is an ensemble of seeds and its "
+                                  "verdict comes from the 95 % intervals of the paired "
+                                  "differences (grey: undecided).") +
+                          (any_point ? " Blue: a POINT ESTIMATE, no verdict: the cell's "
+                                       "replicates are bit-identical (one run repeated, e.g. no "
+                                       "sensor noise); 'one run: k of n' counts the joints on "
+                                       "the paper's side in that one run, which round-off can "
+                                       "move."
+                                     : "")
+                    : std::string(" (summary.csv). Each cell is one seed: a point estimate.")),
            {"regime_map.dat"}},
           gp, o.width, 300 * static_cast<int>(claims.size()) + 60);
 }
@@ -255,6 +281,7 @@ void AddEnsembleFigures(const std::string& dir, const FigureOptions& o, FigureSe
   // interval has no width (a constant such as tau_max) says nothing about uncertainty.
   std::vector<std::string> panels, runs;
   std::map<std::string, bool> varies;
+  bool any_identical = false;  // a shown bar without an interval (identical replicates)
   for (const Stat& st : stats) varies[st.metric] = varies[st.metric] || st.hi > st.lo;
   for (int observers_first = 1; observers_first >= 0; --observers_first)
     for (const Stat& st : stats)
@@ -310,6 +337,7 @@ void AddEnsembleFigures(const std::string& dir, const FigureOptions& o, FigureSe
     cols[0].push_back(static_cast<double>(p));
     cols[1].push_back(static_cast<double>(index(runs, st.run)) - 0.4 +
                       (slot + 0.5) * 0.8 / per_run);
+    any_identical = any_identical || std::isnan(st.lo);
     cols[2].push_back(st.mean);
     cols[3].push_back(st.lo);
     cols[4].push_back(st.hi);
@@ -342,8 +370,8 @@ void AddEnsembleFigures(const std::string& dir, const FigureOptions& o, FigureSe
     double lo = INFINITY, hi = 0;
     for (size_t k = 0; k < cols[0].size(); ++k)
       if (cols[0][k] == static_cast<double>(p)) {
-        lo = std::min(lo, cols[3][k]);
-        hi = std::max(hi, cols[4][k]);
+        lo = std::min(lo, std::isnan(cols[3][k]) ? cols[2][k] : cols[3][k]);
+        hi = std::max(hi, std::isnan(cols[4][k]) ? cols[2][k] : cols[4][k]);
       }
     const bool log = lo > 0 && hi > 100 * lo;
     // Both x and y of other panels' rows undefined: they then stay out of the autoscaled range.
@@ -380,8 +408,11 @@ void AddEnsembleFigures(const std::string& dir, const FigureOptions& o, FigureSe
                ", one panel per metric with its unit on the axis (log where the means span "
                "orders of magnitude); per run (sweep cell or variant) one bar per observer "
                "(colour) and joint, joint 1 at the left, the bar at the mean and the 95 % "
-               "interval over the seeds as an error bar. Constant statistics and the scoring "
-               "window's start are left out" +
+               "interval over the seeds as an error bar" +
+               std::string(any_identical ? " (none where a run's replicates are bit-identical: "
+                                           "one run repeated, a point estimate)"
+                                         : "") +
+               ". Constant statistics and the scoring window's start are left out" +
                std::string(runs.size() * widest > 150 ? " (many bars: --plot-width 2400 widens it)"
                                                       : "") +
                ".",

@@ -10,6 +10,7 @@
 #include "observers/registry.h"
 #include "runner/control_trampoline.h"
 #include "runner/encoder_model.h"
+#include "runner/initial_perturbation.h"
 
 namespace armbench {
 namespace {
@@ -317,6 +318,7 @@ RunOutput ExecuteRun(PreparedRun& run, const ExecuteOptions& options) {
   } else {
     for (int j = 0; j < s.n; ++j) d->qpos[j] = s.q0[j], d->qvel[j] = s.qd0[j];
   }
+  PerturbInitialAngles(s, d->qpos);  // initial.perturbation; nothing at its default 0
   RunOutput out;
   out.record.layout = run.record_layout;
   if (options.keep_record) {

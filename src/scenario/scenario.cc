@@ -231,6 +231,12 @@ void ParseEnsembleAndPair(const json& doc, const std::string& file, int n, Scena
     throw InputError(file, "ensemble.setpoints.draws",
                      "expected reference.kind \"setpoint\" for setpoint draws, got \"" +
                          s.reference.kind + "\"");
+  ParseSection(&s, "roundoff_check", Section(doc, "roundoff_check", file, "roundoff_check"), n,
+               file, "roundoff_check");
+  if (s.roundoff_size > kMaxInitialPerturbation)
+    throw InputError(file, "roundoff_check.size",
+                     "expected a number > 0 and <= 1e-06 (a round-off-sized offset [rad]), got " +
+                         json(s.roundoff_size).dump());
   const json pair = Section(doc, "pair", file, "pair");
   ParseSection(&s, "pair", pair, n, file, "pair");
   for (const char* role : {"baseline", "proposed"}) {  // an explicit id must exist
@@ -323,6 +329,10 @@ Scenario ParseScenario(const json& doc, const std::string& file,
   const int n = s.n = layout.n;
 
   ParseSection(&s, "initial", Section(doc, "initial", file, "initial"), n, file, "initial");
+  if (s.initial_perturbation > kMaxInitialPerturbation)
+    throw InputError(file, "initial.perturbation",
+                     "expected a number >= 0 and <= 1e-06 (a round-off-sized offset [rad]), got " +
+                         json(s.initial_perturbation).dump());
   json plant = Section(doc, "plant", file, "plant");
   ParseSection(&s, "plant", plant, n, file, "plant", {"friction"});
   ParseSection(&s, "plant.friction", Section(plant, "friction", file, "plant.friction"), n, file,
@@ -428,6 +438,10 @@ Scenario ParseScenario(const json& doc, const std::string& file,
   }
   if (!s.variants.is_null() && !s.sweep.is_null())
     throw InputError(file, "sweep", "expected either variants or sweep, not both");
+  if (s.roundoff_runs > 0 && (s.ensemble || !s.variants.is_null() || !s.sweep.is_null()))
+    throw InputError(file, "roundoff_check.runs",
+                     "expected 0 here: the round-off check repeats a single run; an ensemble, "
+                     "variants or a sweep gets its spread from initial.perturbation instead");
   s.studies->CheckAccepts(s, file);  // the study's own rule (src/studies/)
   // The record's size is not a property of the scenario: a run keeps its record only for a
   // written series, a clip or a study that reads it, and ExecuteRun checks it then

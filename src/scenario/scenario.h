@@ -100,6 +100,14 @@ struct Scenario {
   int control_period_steps = 1;
   Eigen::VectorXd q0, qd0;
   bool start_on_reference = false;
+  // initial.perturbation (runner/initial_perturbation.h): q(0) += this x N(0, 1) per joint,
+  // from a generator of its own seeded by (seed, perturbation_draw); 0 = off, bit for bit.
+  double initial_perturbation = 0;  // [rad]
+  int perturbation_draw = 0;
+  // roundoff_check (studies/roundoff_check.h): a single run repeated `runs` times with
+  // initial.perturbation = size and perturbation_draw 1..runs; 0 = off.
+  int roundoff_runs = 0;
+  double roundoff_size = 1e-12;  // [rad]
   // plant
   std::string torque_limit = "clamp";  // "clamp" | "ignore"
   FrictionParams friction;
@@ -169,6 +177,14 @@ struct Scenario {
     a->Visit("qd", &qd0, Rule(), "initial joint velocities [rad/s]");
     a->Visit("on_reference", &start_on_reference, Rule(),
              "start on the reference (q = q_ref(0), qd = qd_ref(0)); overrides q and qd");
+    a->Visit("perturbation", &initial_perturbation, Rule(R::kNonNegative).OmitDefault(),
+             "std [rad] of a seeded round-off-sized offset added to each initial joint angle, at "
+             "most 1e-6 (generator seeded by seed and perturbation_draw, not the sensor's); 0 = "
+             "off");
+    a->Visit("perturbation_draw", &perturbation_draw,
+             Rule(R::kNonNegativeInt).Max(kMaxPerturbationDraw).OmitDefault(),
+             "which draw of the perturbation generator for this seed (the round-off check's "
+             "copy i uses draw i)");
     a->Section("plant", "the simulated arm beyond its MJCF");
     a->Visit("torque_limit", &torque_limit, OneOf({"clamp", "ignore"}),
              "clamp: actuators saturate at the MJCF ctrlrange; ignore: limits are only recorded");
@@ -252,6 +268,14 @@ struct Scenario {
     a->Visit("q0_high", &d.q0_high, Rule().Fill(kPiRad), "upper bound of q0 [rad]");
     a->Visit("qd_low", &d.qd_low, Rule().Fill(-kPiRad), "lower bound of q_d [rad]");
     a->Visit("qd_high", &d.qd_high, Rule().Fill(kPiRad), "upper bound of q_d [rad]");
+    a->Section("roundoff_check",
+               "round-off sensitivity of a single run: the run repeated with seeded last-bits "
+               "perturbations of its initial angles, the spread reported beside every figure");
+    a->Visit("runs", &roundoff_runs, Rule(R::kNonNegativeInt).Max(kMaxRoundoffRuns).OmitDefault(),
+             "perturbed copies of the run (same seed, initial.perturbation = size, "
+             "perturbation_draw 1..runs); 0 = off; single runs only");
+    a->Visit("size", &roundoff_size, Rule(R::kPositive).OmitDefault(),
+             "std [rad] of each copy's initial-angle perturbation, at most 1e-6");
     a->Section("pair",
                "the observer pair compared with the paper (Table 2, T1-T4), by observer id");
     a->Visit("baseline", &pair_baseline, Rule(),

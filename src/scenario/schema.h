@@ -18,6 +18,11 @@ constexpr double kMaxSeed = 9007199254740991.0;       // 2^53 - 1: every integer
 constexpr double kMaxRecordBytes = 4.0 * (1u << 30);  // 4 GiB: the in-memory record of one run
 constexpr size_t kMaxObservers = 32;
 constexpr size_t kMaxRuns = 100000;  // variants, or sweep combinations (product of axis sizes)
+// initial.perturbation / roundoff_check.size [rad]: round-off, not a physical offset (the
+// ER3's encoder count is 4e-7 rad); above this it would be a different initial state.
+constexpr double kMaxInitialPerturbation = 1e-6;
+constexpr double kMaxPerturbationDraw = 1e6;
+constexpr double kMaxRoundoffRuns = 64;  // copies of a round-off check
 
 struct SchemaSection {
   std::string path;  // "" (top level), "plant", "sensors.position", ...

@@ -23,6 +23,21 @@ double SampleSd(const std::vector<double>& x) {
   return std::sqrt(ss / static_cast<double>(x.size() - 1));
 }
 
+bool AllIdentical(const std::vector<double>& x) {
+  if (x.size() < 2) return false;
+  for (double v : x)
+    if (!(v == x[0])) return false;
+  return true;
+}
+
+Interval AsOneRun(Interval i) {
+  i.low = i.high = i.estimate;
+  i.se = 0;
+  i.defined = false;
+  i.identical = true;
+  return i;
+}
+
 namespace {
 
 double TQuantile(double level, int n) {

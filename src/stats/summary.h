@@ -11,17 +11,28 @@ double Mean(const std::vector<double>& x);
 double SampleSd(const std::vector<double>& x);
 
 // A two-sided interval around a point estimate. `defined` is false when the data cannot give
-// one (a single replicate): then low = high = estimate and the estimate is a point estimate.
+// one: a single replicate, or replicates that are one run repeated (`identical`, AsOneRun:
+// e.g. every seed of a noise-free run is bit-identical, so n copies are evidence of one sample,
+// not of n, and their zero-width "interval" would present round-off as a decided result). Then
+// low = high = estimate and the estimate is a point estimate.
 struct Interval {
   double estimate = 0;
   double low = 0, high = 0;
   double se = 0;  // standard error of the estimate (0 when undefined)
   int n = 0;
   bool defined = false;
+  bool identical = false;  // the replicates are one run repeated: a point estimate
 };
 
+// True when x has at least two values and every one equals the first exactly.
+bool AllIdentical(const std::vector<double>& x);
+
+// `i` as the point estimate of one run repeated: identical, no interval, no standard error.
+Interval AsOneRun(Interval i);
+
 // Student-t interval for the mean of x at confidence `level` (e.g. 0.95):
-// mean +- t_{1-(1-level)/2, n-1} * sd / sqrt(n).
+// mean +- t_{1-(1-level)/2, n-1} * sd / sqrt(n) (zero width when every value is the same:
+// whether that is one run repeated only the caller knows, AsOneRun).
 Interval MeanInterval(const std::vector<double>& x, double level = 0.95);
 
 // Paired difference a_k - b_k (same replicate k): the Student-t interval of its mean.

@@ -1,5 +1,7 @@
 #include "stats/verdict.h"
 
+#include "core/error.h"
+
 namespace armbench::stats {
 
 const char* VerdictName(Verdict v) {
@@ -8,6 +10,8 @@ const char* VerdictName(Verdict v) {
       return "reproduced";
     case Verdict::kContradicted:
       return "contradicted";
+    case Verdict::kPointEstimate:
+      return "point estimate (replicates identical)";
     case Verdict::kUndecided:
       break;
   }
@@ -15,6 +19,7 @@ const char* VerdictName(Verdict v) {
 }
 
 Verdict BelowBoundary(const Interval& i, double boundary) {
+  if (i.identical) return Verdict::kPointEstimate;
   if (!i.defined) return Verdict::kUndecided;
   if (i.high < boundary) return Verdict::kReproduced;
   if (i.low > boundary) return Verdict::kContradicted;
@@ -22,19 +27,44 @@ Verdict BelowBoundary(const Interval& i, double boundary) {
 }
 
 Verdict InsideBand(const Interval& i, double low, double high) {
+  if (i.identical) return Verdict::kPointEstimate;
   if (!i.defined) return Verdict::kUndecided;
   if (i.low >= low && i.high <= high) return Verdict::kReproduced;
   if (i.high < low || i.low > high) return Verdict::kContradicted;
   return Verdict::kUndecided;
 }
 
+Verdict PointSide(const Interval& i, double boundary) {
+  if (i.estimate < boundary) return Verdict::kReproduced;
+  if (i.estimate > boundary) return Verdict::kContradicted;
+  return Verdict::kUndecided;
+}
+
+Verdict PointInsideBand(const Interval& i, double low, double high) {
+  return i.estimate >= low && i.estimate <= high ? Verdict::kReproduced : Verdict::kContradicted;
+}
+
+void VerdictCounts::AddPoint(Verdict side) {
+  Add(side);
+  ++point_estimates;
+}
+
+void VerdictCounts::Add(Verdict v, Verdict side) {
+  if (v == Verdict::kPointEstimate)
+    AddPoint(side);
+  else
+    Add(v);
+}
+
 void VerdictCounts::Add(Verdict v) {
+  ARMBENCH_DEMAND(v != Verdict::kPointEstimate);  // AddPoint: a point is counted by its side
   if (v == Verdict::kReproduced) ++reproduced;
   if (v == Verdict::kUndecided) ++undecided;
   if (v == Verdict::kContradicted) ++contradicted;
 }
 
 Verdict VerdictCounts::Overall() const {
+  if (point_estimates > 0) return Verdict::kPointEstimate;
   if (contradicted > 0) return Verdict::kContradicted;
   if (reproduced == Total() && Total() > 0) return Verdict::kReproduced;
   return Verdict::kUndecided;

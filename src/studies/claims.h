@@ -6,7 +6,10 @@
 // Verdicts over replicates are three-valued (stats/verdict.h): "reproduced" when the 95 %
 // interval of the paired difference lies wholly on the paper's side, "contradicted" when it lies
 // wholly on the other side, "undecided" otherwise; a claim over several joints is reproduced when
-// every joint is, contradicted when any joint is, undecided otherwise.
+// every joint is, contradicted when any joint is, undecided otherwise. Items whose replicates
+// are bit-identical (one run repeated) are point estimates: counted by the side their one run
+// lies on, with "point_estimates" saying how many, and the claim's verdict is then
+// "point estimate (replicates identical)", never a decided one.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -32,6 +35,8 @@ struct ClaimRecord {
                      {"undecided", counts.undecided},
                      {"contradicted", counts.contradicted},
                      {"of", counted}};
+    if (has_counts && counts.point_estimates > 0)
+      j["counts"]["point_estimates"] = counts.point_estimates;
     return j;
   }
 };
@@ -64,7 +69,7 @@ inline nlohmann::json CountedClaim(const std::string& id, const std::string& tex
 inline std::string FormatClaims(const nlohmann::json& claims) {
   std::string s;
   bool counted = false;
-  int r = 0, u = 0, c = 0, other = 0;
+  int r = 0, u = 0, c = 0, p = 0, other = 0;
   for (const auto& e : claims) {
     const std::string verdict = e["verdict"].get<std::string>();
     s += "  " + e["id"].get<std::string>() + " [" + verdict + "] " + e["claim"].get<std::string>() +
@@ -78,17 +83,27 @@ inline std::string FormatClaims(const nlohmann::json& claims) {
       s += "      " + k["of"].get<std::string>() + ": " +
            std::to_string(k["reproduced"].get<int>()) + " reproduced, " +
            std::to_string(k["undecided"].get<int>()) + " undecided, " +
-           std::to_string(k["contradicted"].get<int>()) + " contradicted\n";
+           std::to_string(k["contradicted"].get<int>()) + " contradicted" +
+           (k.contains("point_estimates")
+                ? " (" + std::to_string(k["point_estimates"].get<int>()) +
+                      " of them point estimates: identical replicates are ONE run, counted by "
+                      "the side it lies on, not decided)"
+                : std::string()) +
+           "\n";
     }
     r += verdict == "reproduced";
     u += verdict == "undecided";
     c += verdict == "contradicted";
-    other += verdict != "reproduced" && verdict != "undecided" && verdict != "contradicted";
+    p += verdict == stats::VerdictName(stats::Verdict::kPointEstimate);
+    other += verdict != "reproduced" && verdict != "undecided" && verdict != "contradicted" &&
+             verdict != stats::VerdictName(stats::Verdict::kPointEstimate);
   }
   if (counted)
-    s += "  claims: " + std::to_string(r) + " reproduced, " + std::to_string(u) + " undecided, " +
-         std::to_string(c) + " contradicted" +
-         (other ? ", " + std::to_string(other) + " other" : std::string()) + "\n";
+    s +=
+        "  claims: " + std::to_string(r) + " reproduced, " + std::to_string(u) + " undecided, " +
+        std::to_string(c) + " contradicted" +
+        (p ? ", " + std::to_string(p) + " point estimates (replicates identical)" : std::string()) +
+        (other ? ", " + std::to_string(other) + " other" : std::string()) + "\n";
   return s;
 }
 

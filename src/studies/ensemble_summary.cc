@@ -45,19 +45,31 @@ FigureTable CollectFigures(const std::vector<json>& metrics) {
   return t;
 }
 
-json SummarizeFigures(const FigureTable& figures) {
+json SummarizeFigures(const FigureTable& figures, bool one_run) {
   json out = json::object();
   for (const auto& [path, vals] : figures) {
     std::vector<double> x;
     for (double v : vals)
       if (std::isfinite(v)) x.push_back(v);
-    const stats::Interval i = stats::MeanInterval(x);
+    const stats::Interval i =
+        one_run ? stats::AsOneRun(stats::MeanInterval(x)) : stats::MeanInterval(x);
     json f{{"mean", i.estimate}, {"sd", stats::SampleSd(x)}, {"se", i.se}, {"n", i.n}};
     f["ci95"] = i.defined ? json{i.low, i.high} : json(nullptr);
+    if (i.identical) f["identical"] = true;
     if (x.size() != vals.size()) f["missing"] = vals.size() - x.size();
     out[path] = f;
   }
   return out;
+}
+
+bool AllReplicatesIdentical(const EnsembleRun& run) {
+  if (run.metrics.size() < 2) return false;
+  for (const auto& m : run.metrics)
+    if (m.is_null()) return false;
+  for (const auto& [path, vals] : CollectFigures(run.metrics))
+    for (double v : vals)  // NaN (a figure missing in both) counts as equal
+      if (!(v == vals[0]) && !(std::isnan(v) && std::isnan(vals[0]))) return false;
+  return true;
 }
 
 std::string EnsembleCsv(const std::vector<EnsembleRun>& runs, const std::vector<Replicate>& reps) {
@@ -112,7 +124,7 @@ std::string EnsembleReport(const Scenario& parent, const EnsembleResult& e, cons
   json per_run = json::object();
   for (const auto& r : runs) {
     json m;
-    m["figures"] = SummarizeFigures(CollectFigures(r.metrics));
+    m["figures"] = SummarizeFigures(CollectFigures(r.metrics), AllReplicatesIdentical(r));
     if (study.ensemble_run) {
       const std::string tt = study.ensemble_run(r, m);
       if (parent.sweep.is_null() && !tt.empty())  // a sweep's cells: the study's summary below

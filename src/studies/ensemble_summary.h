@@ -21,8 +21,14 @@ namespace armbench {
 using FigureTable = std::map<std::string, std::vector<double>>;
 FigureTable CollectFigures(const std::vector<nlohmann::json>& metrics);
 
-// {path: {mean, sd, se, ci95: [low, high], n}} over the finite values of each figure.
-nlohmann::json SummarizeFigures(const FigureTable& figures);
+// {path: {mean, sd, se, ci95: [low, high], n}} over the finite values of each figure; with
+// `one_run` (the replicates are one run repeated, AllReplicatesIdentical) every figure has
+// ci95 null and "identical": true: a point estimate (studies/interval_json.h).
+nlohmann::json SummarizeFigures(const FigureTable& figures, bool one_run = false);
+
+// True when the run has at least two replicates and every figure of every replicate equals the
+// first replicate's exactly (e.g. seeds of a noise-free run): the ensemble is one run repeated.
+bool AllReplicatesIdentical(const EnsembleRun& run);
 
 // run,replicate,seed,draw,figure,value: one row per replicate and figure.
 std::string EnsembleCsv(const std::vector<EnsembleRun>& runs, const std::vector<Replicate>& reps);

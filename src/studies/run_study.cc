@@ -3,6 +3,7 @@
 #include "core/error.h"
 #include "runner/ensemble.h"
 #include "studies/ensemble_summary.h"
+#include "studies/roundoff_check.h"
 #include "studies/study.h"
 
 namespace armbench {
@@ -28,6 +29,13 @@ StudyResult RunStudy(const Scenario& s, BatchOptions options, ResultTree& out) {
   }
   BatchResult b = RunBatch(s, options, out);
   if (shard) return {};
+  if (s.roundoff_runs > 0 && b.children.size() == 1 && b.children[0].failure.empty()) {
+    BatchOptions copies = options;  // the copies get the study's analysis only (no clip hooks)
+    copies.post_run.clear();
+    if (study.analysis) copies.post_run.push_back(study.analysis(s));
+    copies.member_done = nullptr;
+    b.metrics["roundoff_check"] = RunRoundoffCheck(s, copies, b.metrics);
+  }
   return ReportBatch(s, std::move(b), out);
 }
 
@@ -49,6 +57,8 @@ StudyResult ReportBatch(const Scenario& s, BatchResult b, ResultTree& out) {
   // A single run that failed has no report (its metrics say "failed").
   if (study.report && !(single && !b.children[0].failure.empty()))
     result.report = study.report(s, b.children, result.metrics, out);
+  if (result.metrics.contains("roundoff_check"))
+    result.report += FormatRoundoffCheck(result.metrics["roundoff_check"]);
   result.children = std::move(b.children);
   result.any_failed = b.any_failed;
   return result;

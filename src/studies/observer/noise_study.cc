@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "studies/ensemble_summary.h"
 #include "studies/observer/mismatch_note.h"
 #include "studies/observer/observer_study.h"
 #include "studies/study.h"
@@ -35,7 +36,7 @@ std::string NoiseStudyEnsembleReport(const Scenario& parent, const EnsembleResul
   const char* claims[] = {"T1", "T2", "T4"};
   std::ostringstream csv;  // a file of the result tree (runner/result_tree.h)
   for (const auto& a : axes) csv << a << ",";
-  csv << "replicates";
+  csv << "replicates,identical_replicates";
   std::vector<std::string> ids;
   for (const auto& o : parent.observers) ids.push_back(o.id);
   for (const auto& id : ids)
@@ -57,6 +58,7 @@ std::string NoiseStudyEnsembleReport(const Scenario& parent, const EnsembleResul
   }
   text += "  T1 r/u/c  T2 r/u/c  T4 r/u/c\n";
   json rows = json::array();
+  bool any_identical = false;
   for (const auto& r : runs) {
     const json& m = per_run[r.spec.label];
     json row{{"axes", r.spec.axis_values}};
@@ -73,7 +75,10 @@ std::string NoiseStudyEnsembleReport(const Scenario& parent, const EnsembleResul
       continue;
     }
     const json& t = m["table2_ensemble"];
-    csv << t["replicates"].get<size_t>();
+    const bool identical = AllReplicatesIdentical(r);  // one run repeated: point estimates
+    any_identical |= identical;
+    csv << t["replicates"].get<size_t>() << "," << (identical ? 1 : 0);
+    if (identical) row["identical_replicates"] = true;
     for (const auto& id : ids) {
       const double mx = MeanOverJoints(t["max_error"][id]), rm = MeanOverJoints(t["rms_error"][id]);
       std::snprintf(buf, sizeof(buf), " %8.3f / %-8.3f", mx, rm);
@@ -86,8 +91,10 @@ std::string NoiseStudyEnsembleReport(const Scenario& parent, const EnsembleResul
       const std::string id = c["id"];
       if (id != "T1" && id != "T2" && id != "T4") continue;
       const json& k = c["counts"];
-      std::snprintf(buf, sizeof(buf), "  %d/%d/%d   ", k["reproduced"].get<int>(),
-                    k["undecided"].get<int>(), k["contradicted"].get<int>());
+      const bool point = k.contains("point_estimates");
+      std::snprintf(buf, sizeof(buf), point ? "  %d/%d/%d pt" : "  %d/%d/%d   ",
+                    k["reproduced"].get<int>(), k["undecided"].get<int>(),
+                    k["contradicted"].get<int>());
       text += buf;
       csv << "," << k["reproduced"].get<int>() << "," << k["undecided"].get<int>() << ","
           << k["contradicted"].get<int>();
@@ -101,6 +108,12 @@ std::string NoiseStudyEnsembleReport(const Scenario& parent, const EnsembleResul
       "(T1/T2: sliding-mode max/RMS torque error below the linear one; T4: STSMO velocity "
       "smoother than\n the finite difference; verdicts from 95% intervals of the paired "
       "difference over the cell's replicates)\n";
+  if (any_identical)
+    text +=
+        "pt: POINT ESTIMATE. The cell's replicates are bit-identical (sensor noise 0 and no "
+        "replicate_perturbation:\n every seed is the same run), so its figures are ONE run, "
+        "not a mean over independent replicates, and\n its r/u/c only count the side that one "
+        "run lies on: no interval, no verdict (round-off can move it).\n";
   text += RealisedMismatchNote(runs);
   report["rows"] = rows;
   metrics["report"] = report;

@@ -26,6 +26,12 @@ PostRunHook Table2Hook();
 // Table 2 and the claims ledger as printed text, from metrics["table2"].
 std::string FormatObserverTable2(const nlohmann::json& table2);
 
+// Table 2 of one run beside its round-off check (metrics["roundoff_check"], studies/
+// roundoff_check.h): the printed spread block; re-judges claims T1-T4 in `table2` so that an
+// item counts only when every run agrees (verdict "undecided (inside the round-off spread)"
+// otherwise; the single run's own verdict kept as verdict_unperturbed).
+std::string Table2RoundoffReport(nlohmann::json& table2, const nlohmann::json& check);
+
 // Table 2 over the replicates of one run: per cell mean and 95 % interval beside the paper,
 // paired differences against the baseline for every other observer, improvements with
 // intervals, claims T1-T4 with per-joint verdict counts. Null table when the pair is absent.

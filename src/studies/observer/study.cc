@@ -30,8 +30,15 @@ PostRunHook Analysis(const Scenario&) { return Table2Hook(); }
 std::string Report(const Scenario& parent, const std::vector<ChildResult>& runs, json& metrics,
                    ResultTree& out) {
   if (!parent.sweep.is_null()) return SweepSummary(parent, runs, metrics, out);
-  if (runs.size() == 1 && runs[0].spec.label.empty())
-    return metrics.contains("table2") ? FormatObserverTable2(metrics["table2"]) : "";
+  if (runs.size() == 1 && runs[0].spec.label.empty()) {
+    if (!metrics.contains("table2")) return "";
+    // The round-off check re-judges the claims first, so the ledger prints those verdicts.
+    const std::string spread =
+        metrics.contains("roundoff_check")
+            ? Table2RoundoffReport(metrics["table2"], metrics["roundoff_check"])
+            : "";
+    return FormatObserverTable2(metrics["table2"]) + spread;
+  }
   std::string text;
   for (const auto& c : runs)
     if (c.failure.empty() && c.metrics.contains("table2"))

@@ -8,6 +8,8 @@
 #include "stats/summary.h"
 #include "stats/verdict.h"
 #include "studies/claims.h"
+#include "studies/ensemble_summary.h"
+#include "studies/interval_json.h"
 #include "studies/observer/observer_pair.h"
 #include "studies/observer/observer_study.h"
 #include "studies/observer/paper_values.h"
@@ -27,15 +29,12 @@ std::vector<double> Column(const std::vector<json>& ms, const Get& get) {
   return v;
 }
 
-json Cell(const Interval& i) {
-  json c{{"mean", i.estimate}, {"se", i.se}, {"n", i.n}};
-  c["ci95"] = i.defined ? json{i.low, i.high} : json(nullptr);
-  return c;
-}
+json Cell(const Interval& i) { return IntervalCell(i); }
 
 std::string Show(const Interval& i, const char* fmt) {
   char a[64], b[64];
   std::snprintf(a, sizeof(a), fmt, i.estimate);
+  if (i.identical) return std::string(a) + " (one run)";
   if (!i.defined) return std::string(a) + " (no CI)";
   std::snprintf(b, sizeof(b), fmt, (i.high - i.low) / 2);
   return std::string(a) + "±" + b;
@@ -43,7 +42,9 @@ std::string Show(const Interval& i, const char* fmt) {
 
 std::string ShowRange(const Interval& i) {
   char buf[96];
-  if (!i.defined)
+  if (i.identical)
+    std::snprintf(buf, sizeof(buf), "%+.3f (one run)", i.estimate);
+  else if (!i.defined)
     std::snprintf(buf, sizeof(buf), "%+.3f", i.estimate);
   else
     std::snprintf(buf, sizeof(buf), "%+.3f [%+.3f, %+.3f]", i.estimate, i.low, i.high);
@@ -74,6 +75,16 @@ std::string ObserverTable2Ensemble(const EnsembleRun& run, json& table) {
     });
   };
   const size_t reps = Column(ms, [](const json&) { return 0.0; }).size();
+  // Replicates that are one run repeated (no sensor noise, no initial.perturbation) give point
+  // estimates: no interval, no verdict (stats::AsOneRun).
+  const bool one_run = AllReplicatesIdentical(run);
+  auto mean = [one_run](const std::vector<double>& x) {
+    return one_run ? stats::AsOneRun(stats::MeanInterval(x)) : stats::MeanInterval(x);
+  };
+  auto paired = [one_run](const std::vector<double>& a, const std::vector<double>& b) {
+    const Interval d = stats::PairedDifferenceInterval(a, b);
+    return one_run ? stats::AsOneRun(d) : d;
+  };
   table = json::object();
   table["baseline"] = bid;
   table["proposed"] = pid;
@@ -87,6 +98,13 @@ std::string ObserverTable2Ensemble(const EnsembleRun& run, json& table) {
                 reps, paper ? ", [paper]" : "", bid.c_str(), pid.c_str());
   text += buf;
   if (reps < 2) text += "(fewer than 2 replicates: point estimates, no interval)\n";
+  const size_t wide = one_run ? 7 : 0;  // room for " (one run)" in the cells
+  if (one_run)
+    text += "(every replicate is bit-identical to the first: one run repeated " +
+            std::to_string(reps) +
+            " times (e.g. no sensor noise), so every figure is ONE run's point estimate, with no "
+            "interval and no verdict from replicates; initial.perturbation makes the seeds "
+            "differ)\n";
 
   stats::VerdictCounts t1, t2, t3, t4;
   std::string diff_text[2];  // the proposed - baseline interval per joint, max and RMS
@@ -98,7 +116,7 @@ std::string ObserverTable2Ensemble(const EnsembleRun& run, json& table) {
     json block = json::object();
     text += std::string("\n") + (is_max ? "max error" : "RMS error") + "\njoint  ";
     for (const auto& o : s.observers)
-      text += Pad(o.id, paper && (o.id == bid || o.id == pid) ? 24 : 15);
+      text += Pad(o.id, (paper && (o.id == bid || o.id == pid) ? 24 : 15) + wide);
     for (const auto& o : s.observers)
       if (o.id != bid) text += Pad("diff " + o.id, 32);
     text += Pad("improvement % [paper]", 26) + "verdict\n";
@@ -106,21 +124,21 @@ std::string ObserverTable2Ensemble(const EnsembleRun& run, json& table) {
       std::snprintf(buf, sizeof(buf), "%-7d", j + 1);
       text += buf;
       for (const auto& o : s.observers) {
-        const Interval i = stats::MeanInterval(err(o.id, stat, j));
+        const Interval i = mean(err(o.id, stat, j));
         block[o.id].push_back(Cell(i));
         std::string cell = Show(i, "%.3f");
         if (paper && (o.id == bid || o.id == pid)) {
           std::snprintf(buf, sizeof(buf), " [%.3f]", (o.id == bid ? pb : pp)[j]);
           cell += buf;
-          text += Pad(cell, 24);
+          text += Pad(cell, 24 + wide);
         } else {
-          text += Pad(cell, 15);
+          text += Pad(cell, 15 + wide);
         }
       }
       Interval d_proposed;
       for (const auto& o : s.observers) {
         if (o.id == bid) continue;
-        const Interval d = stats::PairedDifferenceInterval(err(o.id, stat, j), err(bid, stat, j));
+        const Interval d = paired(err(o.id, stat, j), err(bid, stat, j));
         block["difference"][o.id].push_back(Cell(d));
         if (o.id == pid) d_proposed = d;
         text += Pad(ShowRange(d), 32);
@@ -130,20 +148,20 @@ std::string ObserverTable2Ensemble(const EnsembleRun& run, json& table) {
       std::vector<double> imp(eb.size());
       for (size_t k = 0; k < eb.size(); ++k)
         imp[k] = eb[k] > 0 ? 100.0 * (eb[k] - ep[k]) / eb[k] : 0.0;
-      const Interval ii = stats::MeanInterval(imp);
+      const Interval ii = mean(imp);
       block["improvement_percent"].push_back(Cell(ii));
       std::string cell = Show(ii, "%.1f");
       if (paper) {
         const double pi = 100.0 * (pb[j] - pp[j]) / pb[j];
         std::snprintf(buf, sizeof(buf), " [%.1f]", pi);
         cell += buf;
-        const stats::Verdict v3 = stats::InsideBand(ii, pi - 10, pi + 10);
-        t3.Add(v3);
+        t3.Add(stats::InsideBand(ii, pi - 10, pi + 10),
+               stats::PointInsideBand(ii, pi - 10, pi + 10));
       }
       text += Pad(cell, 26);
       diff_text[is_max ? 0 : 1] += (j ? "; " : "") + ShowRange(d_proposed);
       const stats::Verdict v = stats::BelowBoundary(d_proposed);
-      (is_max ? t1 : t2).Add(v);
+      (is_max ? t1 : t2).Add(v, stats::PointSide(d_proposed));
       block["verdict"].push_back(stats::VerdictName(v));
       text += std::string(stats::VerdictName(v)) + "\n";
     }
@@ -157,9 +175,8 @@ std::string ObserverTable2Ensemble(const EnsembleRun& run, json& table) {
       return Column(ms,
                     [&](const json& m) { return m["table2"]["velocity"][key][j].get<double>(); });
     };
-    const Interval d = stats::PairedDifferenceInterval(rough("stsmo_roughness"),
-                                                       rough("finite_difference_roughness"));
-    t4.Add(stats::BelowBoundary(d));
+    const Interval d = paired(rough("stsmo_roughness"), rough("finite_difference_roughness"));
+    t4.Add(stats::BelowBoundary(d), stats::PointSide(d));
     t4_cells.push_back(Cell(d));
     t4_text += (j ? "; " : "") + ShowRange(d);
   }
@@ -190,13 +207,7 @@ std::string ObserverTable2Ensemble(const EnsembleRun& run, json& table) {
     for (const char* stat : {"max", "rms"}) {
       stats::VerdictCounts c;
       for (const auto& v : table[std::string(stat) + "_error"]["difference"][o.id])
-        c.Add(stats::BelowBoundary([&] {
-          Interval i;
-          i.estimate = v["mean"];
-          i.defined = !v["ci95"].is_null();
-          if (i.defined) i.low = v["ci95"][0], i.high = v["ci95"][1];
-          return i;
-        }()));
+        c.Add(stats::BelowBoundary(IntervalFromCell(v)), stats::PointSide(IntervalFromCell(v)));
       claims.push_back(CountedClaim(
           o.id + "." + stat, o.id + " " + stat + " error below " + bid + " on every joint",
           "per joint: 95% CI of (" + o.id + " - " + bid + ") below 0", "(not in the paper)",

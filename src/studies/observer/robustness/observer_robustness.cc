@@ -11,6 +11,7 @@
 #include "runner/parallel_for.h"
 #include "runner/runner.h"
 #include "stats/verdict.h"
+#include "studies/interval_json.h"
 #include "studies/observer/observer_study.h"
 
 namespace armbench::robustness {
@@ -61,11 +62,7 @@ std::vector<std::pair<std::string, std::string>> Items(const json& table, int n)
   for (int j = 0; j < n; ++j) {
     items.emplace_back("T1 joint " + std::to_string(j + 1), table["max_error"]["verdict"][j]);
     items.emplace_back("T2 joint " + std::to_string(j + 1), table["rms_error"]["verdict"][j]);
-    const json& d = table["velocity_roughness_difference"][j];
-    stats::Interval i;
-    i.estimate = d["mean"];
-    i.defined = !d["ci95"].is_null();
-    if (i.defined) i.low = d["ci95"][0], i.high = d["ci95"][1];
+    const stats::Interval i = IntervalFromCell(table["velocity_roughness_difference"][j]);
     items.emplace_back("T4 joint " + std::to_string(j + 1),
                        stats::VerdictName(stats::BelowBoundary(i)));
   }
