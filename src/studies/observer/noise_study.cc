@@ -78,7 +78,7 @@ std::string NoiseStudyEnsembleReport(const Scenario& parent, const EnsembleResul
     const bool identical = AllReplicatesIdentical(r);  // one run repeated: point estimates
     any_identical |= identical;
     csv << t["replicates"].get<size_t>() << "," << (identical ? 1 : 0);
-    if (identical) row["identical_replicates"] = true;
+    if (identical) row["identical_replicates"] = 1;  // a number: booleans are claims to figures
     for (const auto& id : ids) {
       const double mx = MeanOverJoints(t["max_error"][id]), rm = MeanOverJoints(t["rms_error"][id]);
       std::snprintf(buf, sizeof(buf), " %8.3f / %-8.3f", mx, rm);
@@ -111,7 +111,7 @@ std::string NoiseStudyEnsembleReport(const Scenario& parent, const EnsembleResul
   if (any_identical)
     text +=
         "pt: POINT ESTIMATE. The cell's replicates are bit-identical (sensor noise 0 and no "
-        "replicate_perturbation:\n every seed is the same run), so its figures are ONE run, "
+        "initial.perturbation:\n every seed is the same run), so its figures are ONE run, "
         "not a mean over independent replicates, and\n its r/u/c only count the side that one "
         "run lies on: no interval, no verdict (round-off can move it).\n";
   text += RealisedMismatchNote(runs);
