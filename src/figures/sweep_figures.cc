@@ -82,8 +82,13 @@ void CollectRun(const nlohmann::json& figures, const std::string& run, std::vect
   if (!figures.is_object()) return;
   for (const auto& [key, v] : figures.items()) {
     double lo = 0, hi = 0;
-    if (!v.is_object() || !v.contains("mean") || !v["mean"].is_number() || !IntervalOf(v, &lo, &hi))
+    // Bit-identical replicates ("identical": one run repeated) have no interval: a bar at the
+    // value with no error bar (NaN), never a zero-width "interval".
+    const bool identical = v.is_object() && v.value("identical", false);
+    if (!v.is_object() || !v.contains("mean") || !v["mean"].is_number() ||
+        (!identical && !IntervalOf(v, &lo, &hi)))
       continue;
+    if (identical) lo = hi = NAN;
     std::string metric = key;
     int joint = 0;
     const size_t bracket = metric.find('[');
@@ -192,6 +197,7 @@ void AddSweepFigures(const std::string& dir, const FigureOptions& o, FigureSet& 
                     ? static_cast<int>(scenario["reference"]["offset"].size())
                     : 0;
   std::vector<std::vector<double>> cols(2 + 2 * claims.size());
+  bool any_point = false;
   for (const auto& r : rows) {
     const std::string x = r["axes"].value(axes[0], ""), y = r["axes"].value(axes[1], "");
     cols[0].push_back(std::find(values[0].begin(), values[0].end(), x) - values[0].begin());
@@ -201,9 +207,13 @@ void AddSweepFigures(const std::string& dir, const FigureOptions& o, FigureSet& 
           r.contains("failed") ? nlohmann::json() : r.value(claims[c], nlohmann::json());
       if (v.is_object()) {  // reproduced 1, undecided 0.5, contradicted 0; joints reproduced
         const std::string verdict = v.value("verdict", "");
+        // A point estimate (the cell's replicates identical: one run) is no verdict: -0.5.
+        const bool point = verdict.rfind("point estimate", 0) == 0;
+        any_point = any_point || point;
         cols[2 + 2 * c].push_back(verdict == "reproduced"     ? 1
                                   : verdict == "undecided"    ? 0.5
                                   : verdict == "contradicted" ? 0
+                                  : point                     ? -0.5
                                                               : NAN);
         const nlohmann::json k = v.value("counts", nlohmann::json::object());
         cols[3 + 2 * c].push_back(k.contains("reproduced") && k["reproduced"].is_number()
@@ -229,11 +239,14 @@ void AddSweepFigures(const std::string& dir, const FigureOptions& o, FigureSet& 
     yt += (i ? ", " : "") + TicLabel(values[1][i]) + " " + std::to_string(i);
   std::string gp = "set multiplot layout " + std::to_string(claims.size()) +
                    ",1 title \"Where the claims hold (green: reproduced on every joint" +
-                   (three_valued ? ", grey: undecided, red: contradicted" : "") + ")\"\n" + xt +
+                   (three_valued ? ", grey: undecided, red: contradicted" : "") +
+                   (any_point ? ", blue: ONE run, replicates identical" : "") + ")\"\n" + xt +
                    ")\n" + yt + ")\nset xlabel " + Esc(AxisLabel(scenario, axes[0])) +
                    "\nset ylabel " + Esc(axes[1]) +
-                   "\nset palette defined (0 \"#F4A582\", 0.5 \"#D9D9D9\", 1 \"#A6DBA0\")\n"
-                   "set cbrange [0:1]\n"
+                   (any_point ? "\nset palette defined (-0.5 \"#C6DBEF\", 0 \"#F4A582\", 0.5 "
+                                "\"#D9D9D9\", 1 \"#A6DBA0\")\nset cbrange [-0.5:1]\n"
+                              : "\nset palette defined (0 \"#F4A582\", 0.5 \"#D9D9D9\", 1 "
+                                "\"#A6DBA0\")\nset cbrange [0:1]\n") +
                    "unset colorbox\nunset grid\nunset key\nset xrange [-0.5:" +
                    std::to_string(values[0].size() - 0.5) +
                    "]\nset yrange [-0.5:" + std::to_string(values[1].size() - 0.5) + "]\n";
@@ -241,10 +254,12 @@ void AddSweepFigures(const std::string& dir, const FigureOptions& o, FigureSet& 
     const std::string v = std::to_string(3 + 2 * c), k = std::to_string(4 + 2 * c);
     gp += "set title " + Esc(ClaimText(metrics, claims[c])) + "\n";
     // The verdict in words as well as in colour (colour is never the only channel), then the
-    // joints it holds on.
+    // joints it holds on; a point-estimate cell (-0.5: its replicates are bit-identical) is
+    // marked as one run, with the joints on the paper's side in that one run.
     const std::string word = "($" + v + "==1 ? \"" + (three_valued ? "reproduced" : "holds") +
-                             "\" : ($" + v + "==0.5 ? \"undecided\" : \"" +
-                             (three_valued ? "contradicted" : "no") + "\"))";
+                             "\" : ($" + v + "==0.5 ? \"undecided\" : ($" + v +
+                             "==-0.5 ? \"one run\" : \"" + (three_valued ? "contradicted" : "no") +
+                             "\")))";
     // Cells as filled boxes, not `with image`: a browser smooths the SVG's embedded image
     // into gradients between cells.
     gp += "plot \"regime_map.dat\" using 1:2:(0.5):(0.5):" + v +
@@ -260,9 +275,16 @@ void AddSweepFigures(const std::string& dir, const FigureOptions& o, FigureSet& 
                "): green where it holds on every joint, red where not, written in each cell with "
                "the number of joints on which it holds" +
                (three_valued
-                    ? " (reproduced); each cell is an ensemble of seeds and its verdict comes from "
-                      "the 95 % intervals of the paired differences (grey: undecided)."
-                    : " (summary.csv). Each cell is one seed: a point estimate."),
+                    ? std::string(" (reproduced); each cell is an ensemble of seeds and its "
+                                  "verdict comes from the 95 % intervals of the paired "
+                                  "differences (grey: undecided).") +
+                          (any_point ? " Blue: a POINT ESTIMATE, no verdict: the cell's "
+                                       "replicates are bit-identical (one run repeated, e.g. no "
+                                       "sensor noise); 'one run: k of n' counts the joints on "
+                                       "the paper's side in that one run, which round-off can "
+                                       "move."
+                                     : "")
+                    : std::string(" (summary.csv). Each cell is one seed: a point estimate.")),
            {"regime_map.dat"}},
           gp, o.width, 300 * static_cast<int>(claims.size()) + 60);
 }
@@ -280,6 +302,7 @@ void AddEnsembleFigures(const std::string& dir, const FigureOptions& o, FigureSe
   // interval has no width (a constant such as tau_max) says nothing about uncertainty.
   std::vector<std::string> panels, runs;
   std::map<std::string, bool> varies;
+  bool any_identical = false;  // a shown bar without an interval (identical replicates)
   for (const Stat& st : stats) varies[st.metric] = varies[st.metric] || st.hi > st.lo;
   for (int observers_first = 1; observers_first >= 0; --observers_first)
     for (const Stat& st : stats)
@@ -342,6 +365,7 @@ void AddEnsembleFigures(const std::string& dir, const FigureOptions& o, FigureSe
     cols[0].push_back(static_cast<double>(p));
     cols[1].push_back(static_cast<double>(index(runs, st.run)) - 0.4 +
                       (slot + 0.5) * 0.8 / per_run);
+    any_identical = any_identical || std::isnan(st.lo);
     cols[2].push_back(st.mean);
     cols[3].push_back(st.lo);
     cols[4].push_back(st.hi);
@@ -389,8 +413,9 @@ void AddEnsembleFigures(const std::string& dir, const FigureOptions& o, FigureSe
       double lo = INFINITY, hi = 0;
       for (size_t k = 0; k < cols[0].size(); ++k)
         if (cols[0][k] == static_cast<double>(p) && (!fig || cols[6][k] == fig)) {
-          lo = std::min(lo, cols[3][k]);
-          hi = std::max(hi, cols[4][k]);
+          // A run whose replicates are identical has no interval (NaN): its mean counts.
+          lo = std::min(lo, std::isnan(cols[3][k]) ? cols[2][k] : cols[3][k]);
+          hi = std::max(hi, std::isnan(cols[4][k]) ? cols[2][k] : cols[4][k]);
         }
       if (!std::isfinite(lo)) lo = hi = 0;  // no dot of this joint in the panel
       const bool log = lo > 0 && hi > 100 * lo;
@@ -406,6 +431,10 @@ void AddEnsembleFigures(const std::string& dir, const FigureOptions& o, FigureSe
         std::snprintf(range, sizeof(range), "set yrange [%.6g:%.6g]\n",
                       lo >= 0 ? 0.0 : lo - 0.06 * (hi - lo), hi + 0.08 * (hi - lo));
       const auto col = [&](int c) { return cond + "$" + std::to_string(c) + " : NaN)"; };
+      // No interval (identical replicates): a bar of no width at the mean, so the dot stays.
+      const auto bound = [&](int c) {
+        return cond + "(valid(" + std::to_string(c) + ") ? $" + std::to_string(c) + " : $3) : NaN)";
+      };
       // A key only where observers are coloured (a controller's colour is already its tic
       // label; an empty key draws a stray box).
       bool titled = false;
@@ -423,7 +452,8 @@ void AddEnsembleFigures(const std::string& dir, const FigureOptions& o, FigureSe
             (log ? "set logscale y\nset format y \"10^{%T}\"\n"
                  : "unset logscale y\nset format y \"%g\"\n") +
             range + "plot \"ensemble_intervals.dat\" using " + col(2) + ":" + col(3) + ":" +
-            col(4) + ":" + col(5) + ":8 with yerrorbars lc rgb variable pt 7 ps 0.7 lw 1.5 notitle";
+            bound(4) + ":" + bound(5) +
+            ":8 with yerrorbars lc rgb variable pt 7 ps 0.7 lw 1.5 notitle";
       for (const std::string& id : series[p])
         if (!id.empty())
           gp += ", \\\n     NaN with points pt 7 ps 1 lc rgb \"" + std::string(ColourOf(id).hex) +
@@ -439,7 +469,11 @@ void AddEnsembleFigures(const std::string& dir, const FigureOptions& o, FigureSe
                  "orders of magnitude); per run (sweep cell or variant) one dot per observer "
                  "(colour)" +
                  (fig ? "" : " and joint, joint 1 at the left") +
-                 ", the dot at the mean and the 95 % interval over the seeds as its bar. "
+                 ", the dot at the mean and the 95 % interval over the seeds as its bar" +
+                 std::string(any_identical ? " (no bar where a run's replicates are "
+                                             "bit-identical: one run repeated, a point estimate)"
+                                           : "") +
+                 ". "
                  "Constant statistics and the scoring window's start are left out. Data: "
                  "ensemble_intervals.dat (one row per dot: panel, x, mean, interval, series, "
                  "joint, colour)" +
