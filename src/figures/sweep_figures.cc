@@ -264,8 +264,8 @@ void AddSweepFigures(const std::string& dir, const FigureOptions& o, FigureSet& 
     // into gradients between cells.
     gp += "plot \"regime_map.dat\" using 1:2:(0.5):(0.5):" + v +
           " with boxxyerror fs solid 1.0 noborder lc palette notitle, \"\" using 1:2:(valid(" + k +
-          ") ? sprintf(\"%s\\n" + (three_valued ? "reproduced" : "holds") + " on %d of " +
-          std::to_string(n) + " joints\", " + word + ", int($" + k + ")) : " + word +
+          ") ? sprintf(\"%s\\n%d of " + std::to_string(n) + " " +
+          (three_valued ? "reproduced" : "hold") + "\", " + word + ", int($" + k + ")) : " + word +
           ") with labels notitle\n";
   }
   set.Add({"regime_map",
