@@ -6,11 +6,14 @@
 // fields are one line naming the file and field, exit 2.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "build_info.h"
 #include "cli_support.h"
+#include "figures/report_page.h"
 #include "runner/initial_perturbation.h"
 #include "stats/summary.h"
 #include "stats/verdict.h"
@@ -179,6 +182,20 @@ TEST(RoundoffCheck, ReportsSpreadBesideTheValueAndRejudgesClaims) {
   }
   EXPECT_NE(r.out.find("Round-off spread of Table 2"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find(" ±"), std::string::npos);
+  // report.html shows the same ± beside each Table 2 cell: the largest deviation of a copy.
+  figures::WriteReportPage(dir / "c", {});
+  const std::string html = ReadFile(dir / "c/report.html");
+  const std::string cell = "table2.rms_error.improvement_percent[2]";
+  const json& f = c["figures"][cell];
+  const double dev = std::max(f["max"].get<double>() - f["value"].get<double>(),
+                              f["value"].get<double>() - f["min"].get<double>());
+  char want[64];
+  std::snprintf(want, sizeof(want), "<span class=\"spread\">&plusmn;%.2g</span>", dev);
+  const size_t at = html.find("data-json=\"" + cell + "\">");
+  ASSERT_NE(at, std::string::npos);
+  const size_t open = html.find('>', at) + 1;
+  const std::string shown = html.substr(open, html.find("</td>", at) - open);
+  EXPECT_NE(shown.find(want), std::string::npos) << want << " in " << shown;
   // Deterministic for any --jobs.
   auto one = RunArmbench("run " + kEr3 + kShort +
                          " --no-series --set roundoff_check.runs=3 --jobs 1 --out " + (dir / "o"));

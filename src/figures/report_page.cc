@@ -27,7 +27,7 @@ table.claims td:nth-child(2){min-width:14em} table{border-collapse:collapse;marg
 th,td{border:1px solid #ccc;padding:.25em .5em;text-align:right;vertical-align:top}
 td .paper{white-space:nowrap} td.nowrap span{white-space:nowrap} .scroll{overflow-x:auto;max-width:100%}
 th{background:#f2f2f2} td.text,th.text{text-align:left}
-.paper{color:#666} .reproduced{background:#d9f0d3} .notrep{background:#fbd5c8} .undecided{background:#fff2b3} .point{background:#dbe9f6}
+.paper{color:#666} .spread{color:#6a3d9a;white-space:nowrap} .reproduced{background:#d9f0d3} .notrep{background:#fbd5c8} .undecided{background:#fff2b3} .point{background:#dbe9f6}
 .swatch{display:inline-block;width:.8em;height:.8em;margin-right:.35em;vertical-align:baseline;border:1px solid #444}
 figure{margin:1em 0 2em} figure img{max-width:100%;border:1px solid #ddd} figcaption{font-size:.9em;color:#444}
 code,pre{background:#f6f6f6;padding:.1em .3em;overflow-wrap:anywhere} pre{padding:.6em;overflow-x:auto;white-space:pre-wrap}
@@ -93,8 +93,11 @@ std::string UnitCell(const json& units, const std::string& path) {
 }
 
 // Table 2 (or any object of per-joint arrays with a "paper" twin): one row per array, ours in
-// each joint's cell and the paper's value beside it in grey.
-std::string PaperTable(const json& t, const std::string& path, const json& units) {
+// each joint's cell and the paper's value beside it in grey. With a round-off check
+// (metrics.json roundoff_check.figures, keyed "<path>.<row>.<series>[j]"), each cell also shows
+// ± the largest deviation of a perturbed copy from the value, as report.txt prints it.
+std::string PaperTable(const json& t, const std::string& path, const json& units,
+                       const json& roundoff = json::object()) {
   std::string h;
   size_t n = 0;
   for (const auto& [k, v] : t.items())
@@ -123,7 +126,15 @@ std::string PaperTable(const json& t, const std::string& path, const json& units
            UnitCell(units, Key(path, k + "." + s));
       const json* p = paper.contains(k) && paper[k].contains(s) ? &paper[k][s] : nullptr;
       for (size_t j = 0; j < a.size(); ++j) {
-        h += NumCell(a[j], Key(path, k + "." + s) + "[" + std::to_string(j) + "]");
+        const std::string cell = Key(path, k + "." + s) + "[" + std::to_string(j) + "]";
+        h += NumCell(a[j], cell);
+        const json* r = roundoff.contains(cell) ? &roundoff[cell] : nullptr;
+        if (r && r->is_object() && r->value("value", json()).is_number() &&
+            r->value("min", json()).is_number() && r->value("max", json()).is_number()) {
+          const double v = (*r)["value"], lo = (*r)["min"], hi = (*r)["max"];
+          h.insert(h.size() - 5, " <span class=\"spread\">&plusmn;" +
+                                     Num(std::max(hi - v, v - lo), 2) + "</span>");
+        }
         if (p && j < p->size() && (*p)[j].is_number())
           h.insert(h.size() - 5,
                    " <span class=\"paper\">[" + Num((*p)[j].get<double>()) + "]</span>");
@@ -142,7 +153,14 @@ std::string PaperTable(const json& t, const std::string& path, const json& units
               h += "<td>" + (x.is_number() ? Num(x.get<double>()) : "-") + "</td>";
             h += "</tr>\n";
           }
-  return h + "</table>\n<p class=\"note\">Ours in each cell, the paper's value in [grey].</p>\n";
+  return h + "</table>\n<p class=\"note\">Ours in each cell, the paper's value in [grey]" +
+         (roundoff.empty()
+              ? std::string(".")
+              : std::string("; ± the largest deviation of a round-off copy (same seed, "
+                            "initial angles offset by a seeded tiny amount; "
+                            "roundoff_check in metrics.json), a lower bound on "
+                            "round-off sensitivity.")) +
+         "</p>\n";
 }
 
 // Per-joint quantities of one object (metrics.json tracking, torque, observers.<id>): one row
@@ -587,8 +605,14 @@ void WriteReportPage(const std::string& dir, const std::vector<std::string>& cli
   const json units = metrics.value("units", json::object());
   bool any_table = false;
   if (metrics.contains("table2") && metrics["table2"].is_object()) {
+    const json roundoff = metrics.contains("roundoff_check") &&
+                                  metrics["roundoff_check"].is_object() &&
+                                  metrics["roundoff_check"].contains("figures") &&
+                                  metrics["roundoff_check"]["figures"].is_object()
+                              ? metrics["roundoff_check"]["figures"]
+                              : json::object();
     b += "<h3>Table 2: estimation errors and improvement, ours [paper]</h3>\n" +
-         PaperTable(metrics["table2"], "table2", units);
+         PaperTable(metrics["table2"], "table2", units, roundoff);
     any_table = true;
   }
   const json report = metrics.value("report", json::object());
