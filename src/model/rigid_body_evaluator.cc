@@ -33,7 +33,9 @@ void CholeskyFactor(const double* M, int n, double* l) {
       double s = M[i * n + j];
       for (int k = 0; k < j; ++k) s -= l[i * n + k] * l[j * n + k];
       if (i == j) {
-        ARMBENCH_DEMAND(s > 0);  // M of a physical model is positive definite
+        // M of a physical model is positive definite; a NaN (from a non-finite state) passes
+        // on to the run's divergence checks instead of aborting.
+        ARMBENCH_DEMAND(!(s <= 0));
         l[i * n + i] = std::sqrt(s);
       } else {
         l[i * n + j] = s / l[j * n + j];

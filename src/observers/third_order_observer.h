@@ -57,6 +57,10 @@ struct ThirdOrderGains {
 std::vector<ParamSpec> ThirdOrderParams(double k1, double k2, double k3, double n_sat);
 ThirdOrderGains ThirdOrderGainsFrom(const ParamValues& params);
 
+// Refuses (InputError naming the gains and the bound on k3) linear-observer gains of joint i
+// whose explicit-Euler error dynamics at period dt are unstable.
+void CheckLinearErrorStable(const ThirdOrderGains& gains, int i, double dt);
+
 class ThirdOrderObserver final : public Observer {
  public:
   ThirdOrderObserver(PluginSetup setup, Injection injection, ThirdOrderGains gains);

@@ -25,7 +25,9 @@ struct ReferenceInfo {
   const char* name;
   const char* summary;
   std::vector<ParamSpec> (*params)();
-  std::unique_ptr<Reference> (*make)(int n, const ParamValues& params);
+  // control_period [s]: the controller samples the reference once per period, so a reference
+  // may refuse what that sampling cannot represent (InputError naming the field).
+  std::unique_ptr<Reference> (*make)(int n, double control_period, const ParamValues& params);
 };
 
 // The one table of reference kinds, sorted by name.

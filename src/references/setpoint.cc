@@ -27,10 +27,11 @@ std::vector<ParamSpec> Params() {
 }  // namespace
 
 const ReferenceInfo& SetpointInfo() {
-  static const ReferenceInfo info{"setpoint", "constant joint setpoint q_d", &Params,
-                                  [](int, const ParamValues& p) -> std::unique_ptr<Reference> {
-                                    return std::make_unique<Setpoint>(p.Vector("q"));
-                                  }};
+  static const ReferenceInfo info{
+      "setpoint", "constant joint setpoint q_d", &Params,
+      [](int, double, const ParamValues& p) -> std::unique_ptr<Reference> {
+        return std::make_unique<Setpoint>(p.Vector("q"));
+      }};
   return info;
 }
 

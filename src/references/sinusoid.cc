@@ -2,6 +2,7 @@
 //   q_i(t) = offset_i + sum_k amplitude_ik sin(2 pi frequency_ik t + phase_ik),
 // with exact first and second derivatives.
 #include <cmath>
+#include <cstdio>
 
 #include "core/error.h"
 #include "references/reference.h"
@@ -56,7 +57,10 @@ std::vector<ParamSpec> Params() {
   };
 }
 
-std::unique_ptr<Reference> Make(int, const ParamValues& p) {
+// A frequency at or above half the control rate is not a trajectory the controller can follow:
+// sampled once per period it is indistinguishable from a slower one (aliasing), and its
+// derivatives (amplitude x (2 pi f)^2) overflow long before f reaches the largest double.
+std::unique_ptr<Reference> Make(int, double control_period, const ParamValues& p) {
   const auto& a = p.Table("amplitude");
   const auto& f = p.Table("frequency_hz");
   const auto& ph = p.Table("phase");
@@ -66,6 +70,17 @@ std::unique_ptr<Reference> Make(int, const ParamValues& p) {
         "terms per joint (" +
         std::to_string(a.cols()) + ", " + std::to_string(f.cols()) + ", " +
         std::to_string(ph.cols()) + ")");
+  const double nyquist = 0.5 / control_period;
+  for (Eigen::Index i = 0; i < f.rows(); ++i)
+    for (Eigen::Index k = 0; k < f.cols(); ++k)
+      if (!(f(i, k) < nyquist)) {
+        char buf[240];
+        std::snprintf(buf, sizeof(buf),
+                      "reference.frequency_hz[%ld][%ld]: expected a frequency below half the "
+                      "control rate (< %.6g Hz at a control period of %.6g s), got %.6g",
+                      static_cast<long>(i), static_cast<long>(k), nyquist, control_period, f(i, k));
+        throw InputError(buf);
+      }
   return std::make_unique<Sinusoid>(p.Vector("offset"), a, f, ph);
 }
 

@@ -48,6 +48,7 @@ MetricsAccumulator::MetricsAccumulator(const PreparedRun& run)
   tracking_ = sums();
   tau_error_.assign(L_.observer_ids.size(), sums());
   qd_error_.assign(L_.observer_ids.size(), sums());
+  diverged_at_.assign(L_.observer_ids.size(), std::nan(""));
   lag_ring_.setZero(static_cast<long>(lag_ + 1) * n_);
   prev_ref_.setZero(n_);
   last_ref_sign_.assign(n_, 0);
@@ -93,12 +94,16 @@ void MetricsAccumulator::Add(long k, const double* row) {
   }
   for (int j = 0; j < n_; ++j) prev_ref_[j] = row[L_.ref + j];
 
+  // The runner writes NaN into a diverged observer's columns from the row it diverged on.
+  for (size_t i = 0; i < L_.observer_ids.size(); ++i)
+    if (std::isnan(diverged_at_[i]) && std::isnan(row[L_.tau_hat[i]])) diverged_at_[i] = row[L_.t];
   if (k >= from_) {
     AddError(tracking_, row + L_.q, row + L_.ref);
     const bool excluded = k < skip_until_;
     const bool scored = k >= lag_ && !excluded;
     const double* tau_lagged = lag_ring_.data() + (scored ? (k - lag_) % (lag_ + 1) : 0) * n_;
     for (size_t i = 0; i < L_.observer_ids.size(); ++i) {
+      if (!std::isnan(diverged_at_[i])) continue;
       // tau_hat of row k has consumed q(t_k); the last torque that q(t_k) can reveal is the
       // one applied over [t_{k-1}, t_k], i.e. tau of row k - 1 (kObserverTorqueLag, the
       // default of metrics.torque_lag).
@@ -161,12 +166,15 @@ json MetricsAccumulator::Finish() const {
                  {"fraction_cmd_above_limit", Vec(above_ / std::max<double>(1.0, rows_))}};
   json obs = json::object();
   for (size_t i = 0; i < L_.observer_ids.size(); ++i)
-    obs[L_.observer_ids[i]] = {
-        {"kind", s.observers[i].kind},
-        {"tau_error_max", Vec(tau_error_[i].max_abs)},
-        {"tau_error_rms", Vec(Rms(tau_error_[i].sum_sq, tau_error_[i].count))},
-        {"qd_error_max", Vec(qd_error_[i].max_abs)},
-        {"qd_error_rms", Vec(Rms(qd_error_[i].sum_sq, qd_error_[i].count))}};
+    if (!std::isnan(diverged_at_[i]))  // no figures: they would measure the blow-up
+      obs[L_.observer_ids[i]] = {{"kind", s.observers[i].kind}, {"diverged_at_s", diverged_at_[i]}};
+    else
+      obs[L_.observer_ids[i]] = {
+          {"kind", s.observers[i].kind},
+          {"tau_error_max", Vec(tau_error_[i].max_abs)},
+          {"tau_error_rms", Vec(Rms(tau_error_[i].sum_sq, tau_error_[i].count))},
+          {"qd_error_max", Vec(qd_error_[i].max_abs)},
+          {"qd_error_rms", Vec(Rms(qd_error_[i].sum_sq, qd_error_[i].count))}};
   m["observers"] = obs;
   if (!setpoint_) return m;
 

@@ -53,6 +53,7 @@ class MetricsAccumulator final : public RowAccumulator {
   long rows_ = 0;
   ErrorSums tracking_;
   std::vector<ErrorSums> tau_error_, qd_error_;  // per observer
+  std::vector<double> diverged_at_;              // per observer: t of its first NaN row, or NaN
   Eigen::VectorXd lag_ring_;                     // (lag + 1) x n applied torques
   Eigen::VectorXd prev_ref_;
   std::vector<int> last_ref_sign_;

@@ -105,7 +105,8 @@ PreparedRun PrepareRun(const Scenario& s) {
   const ReferenceInfo* rinfo = FindReference(s.reference.kind);
   ARMBENCH_DEMAND(rinfo);
   run.reference =
-      rinfo->make(s.n, ParseParams(rinfo->params(), s.reference.params, s.n, s.file, "reference"));
+      rinfo->make(s.n, s.timestep * s.control_period_steps,
+                  ParseParams(rinfo->params(), s.reference.params, s.n, s.file, "reference"));
   if (!s.disturbances.empty()) {
     run.disturbances = DisturbanceSet::Build(s, run.model.get());
     Eigen::VectorXd q0 = s.q0, qd(s.n), qdd(s.n);
@@ -134,6 +135,15 @@ PreparedRun PrepareRun(const Scenario& s) {
 
 namespace {
 
+// Past these an observer's estimate is no estimate of the arm's torque or velocity: the
+// observer has diverged (RunContext stops updating it and writes NaN into its columns from that
+// row on; metrics.json's observers.<id>.diverged_at_s). 100 times the drive's torque limit
+// (1e6 N m on a joint without one) and 1000 rad/s, orders of magnitude past any estimate of
+// the studies (tens of N m, a few rad/s) and far below where doubles overflow.
+constexpr double kDivergedTorqueFactor = 100;
+constexpr double kDivergedTorqueWithoutLimit = 1e6;
+constexpr double kDivergedVelocity = 1e3;
+
 // Per-run state driven by the control trampoline. Everything is sized in the constructor.
 class RunContext final : public ControlHook {
  public:
@@ -158,6 +168,16 @@ class RunContext final : public ControlHook {
     ext_.setZero(n_);
     for (int w = 0; w < mjNWARNING; ++w) warnings_[w] = d->warning[w].number;
     if (!keep_record_) scratch_.assign(L_.cols, 0.0);
+    diverged_.assign(run.observers.size(), false);
+    observer_of_column_.assign(L_.cols, -1);
+    for (size_t i = 0; i < run.observers.size(); ++i)
+      for (int c : {L_.tau_hat[i], L_.qd_hat[i], external_ ? L_.tau_ext_hat[i] : -1})
+        for (int j = 0; c >= 0 && j < n_; ++j) observer_of_column_[c + j] = static_cast<int>(i);
+    torque_bound_.resize(n_);
+    for (int j = 0; j < n_; ++j)
+      torque_bound_[j] = std::isfinite(run.layout.tau_max[j])
+                             ? kDivergedTorqueFactor * run.layout.tau_max[j]
+                             : kDivergedTorqueWithoutLimit;
   }
 
   void Start() {
@@ -216,6 +236,7 @@ class RunContext final : public ControlHook {
     for (size_t k = 0; k < L_.signal.size(); ++k)
       std::memcpy(row + L_.signal[k], run_.controller->Signal(static_cast<int>(k)).data(),
                   n_ * sizeof(double));
+    MarkDivergedObservers(row);
     for (int w = 0; w < mjNWARNING; ++w) {
       if (d_->warning[w].number != warnings_[w]) {
         *why = std::string("MuJoCo warning: ") + mju_warningText(w, d_->warning[w].lastinfo) +
@@ -224,7 +245,7 @@ class RunContext final : public ControlHook {
       }
     }
     for (int c = 0; c < L_.cols; ++c) {
-      if (!std::isfinite(row[c])) {
+      if (!std::isfinite(row[c]) && observer_of_column_[c] < 0) {
         *why = "non-finite value in " + L_.names[c];
         return false;
       }
@@ -257,6 +278,28 @@ class RunContext final : public ControlHook {
     }
   }
 
+  // An observer whose estimate is not finite or past the bound has diverged: from this row on
+  // its columns are NaN (metrics, tables and pages then show "diverged at t", never a number),
+  // it is no longer updated, and the run and the other observers go on.
+  void MarkDivergedObservers(double* row) {
+    for (size_t i = 0; i < run_.observers.size(); ++i) {
+      if (!diverged_[i]) {
+        const double* tau_hat = row + L_.tau_hat[i];
+        const double* qd_hat = row + L_.qd_hat[i];
+        bool ok = true;
+        for (int j = 0; j < n_; ++j)
+          ok = ok && std::fabs(tau_hat[j]) <= torque_bound_[j] &&
+               std::fabs(qd_hat[j]) <= kDivergedVelocity;
+        if (external_)
+          for (int j = 0; j < n_; ++j) ok = ok && std::isfinite(row[L_.tau_ext_hat[i] + j]);
+        diverged_[i] = !ok;
+      }
+      if (!diverged_[i]) continue;
+      for (int c : {L_.tau_hat[i], L_.qd_hat[i], external_ ? L_.tau_ext_hat[i] : -1})
+        for (int j = 0; c >= 0 && j < n_; ++j) row[c + j] = std::nan("");
+    }
+  }
+
   void Tick(double t) {
     encoder_.Measure(d_->qpos, q_meas_);
     run_.reference->Evaluate(t, q_ref_, qd_ref_, qdd_ref_);
@@ -271,6 +314,7 @@ class RunContext final : public ControlHook {
     oin.q_meas = &q_meas_;
     oin.tau_applied = &tau_applied_;  // what the drive delivered over the last period
     for (size_t i = 0; i < run_.observers.size(); ++i) {
+      if (diverged_[i]) continue;  // its state is meaningless (and may be Inf or NaN)
       const UpdateStatus status = run_.observers[i]->Update(oin);
       if (!status.ok() && !failure_)
         failure_ = status.why(), failed_observer_ = static_cast<int>(i);
@@ -301,8 +345,11 @@ class RunContext final : public ControlHook {
   const bool external_ = L_.tau_ext >= 0;  // the run has disturbances
   Eigen::VectorXd ext_applied_, ext_;      // applied part / total of the ground truth tau_ext
   int warnings_[mjNWARNING];
-  const char* failure_ = nullptr;  // UpdateStatus::why() of the first plugin that failed
-  int failed_observer_ = -1;       // its observer index; -1 = the controller
+  std::vector<bool> diverged_;           // per observer
+  std::vector<int> observer_of_column_;  // the observer a record column belongs to, or -1
+  Eigen::VectorXd torque_bound_;         // |tau_hat_j| beyond it = diverged [N m]
+  const char* failure_ = nullptr;        // UpdateStatus::why() of the first plugin that failed
+  int failed_observer_ = -1;             // its observer index; -1 = the controller
 };
 
 }  // namespace

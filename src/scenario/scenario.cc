@@ -23,6 +23,7 @@
 #include "scenario/json_text.h"
 #include "scenario/model_files.h"
 #include "scenario/names.h"
+#include "scenario/reference_check.h"
 #include "scenario/schema.h"
 
 namespace armbench {
@@ -270,6 +271,38 @@ bool ParseVideoSize(const std::string& text, int* width, int* height) {
 
 }  // namespace
 
+namespace {
+
+// timestep and control period (timestep x control_period_steps) [s], at most ten times the
+// studies' 1 ms (docs/scenario.md, "Bounds").
+constexpr double kMaxPeriod = 0.01;
+
+void CheckPeriods(const Scenario& s, const std::string& file) {
+  // Both studies sample at 1 kHz and integrate at 1 ms; their observers and controllers are
+  // discretised for that period (the linear observer's explicit Euler is unstable past 3.4 ms
+  // at the paper's gains). 10 ms (100 Hz), ten times the papers' period and the slowest rate of
+  // an industrial joint loop, is the largest period whose results the studies can mean.
+  char buf[240];
+  if (!(s.timestep <= kMaxPeriod)) {
+    std::snprintf(buf, sizeof(buf),
+                  "expected a physics step <= %g s (the studies use 1 ms; past 10 ms their "
+                  "discretisations mean nothing), got %.6g",
+                  kMaxPeriod, s.timestep);
+    throw InputError(file, "timestep", buf);
+  }
+  const double period = s.timestep * s.control_period_steps;
+  if (!(period <= kMaxPeriod)) {
+    std::snprintf(buf, sizeof(buf),
+                  "expected a control period (timestep x control_period_steps) <= %g s (the "
+                  "studies sample at 1 kHz; past 10 ms their discretisations mean nothing), got "
+                  "%.6g s",
+                  kMaxPeriod, period);
+    throw InputError(file, "control_period_steps", buf);
+  }
+}
+
+}  // namespace
+
 void CheckRecordFits(const Scenario& s, long columns) {
   const double bytes = static_cast<double>(s.steps) * columns * sizeof(double);
   if (bytes <= kMaxRecordBytes) return;
@@ -323,6 +356,7 @@ Scenario ParseScenario(const json& doc, const std::string& file,
     }
     s.steps = std::lround(steps);
   }
+  CheckPeriods(s, file);
 
   const ArmLayout layout = ResolveArm(s.models->Get(s.model, file + ": model").get(),
                                       file + ": model '" + tv.String("model") + "'");
@@ -351,11 +385,15 @@ Scenario ParseScenario(const json& doc, const std::string& file,
       throw InputError(file, "reference.kind",
                        "unknown reference '" + kind + "'; expected one of: " + ReferenceNames());
     ParamValues rv = ParseParams(info->params(), r, n, file, "reference", {"kind"});
+    const double control_period = s.timestep * s.control_period_steps;
+    std::unique_ptr<Reference> reference;
     try {
-      info->make(n, rv);
+      reference = info->make(n, control_period, rv);
     } catch (const InputError& e) {
       throw InputError(file + ": " + e.what());
     }
+    CheckReferenceOnPlant(*reference, s.models->Get(s.model, file + ": model").get(),
+                          layout.joint_names, s.steps * s.timestep, control_period, file);
     s.reference = {kind, rv.Resolved()};
   }
   // controller
@@ -418,6 +456,11 @@ Scenario ParseScenario(const json& doc, const std::string& file,
   }
   ParseEnsembleAndPair(doc, file, n, s);
   const mjModel* plant_model = s.models->Get(s.model, file + ": model").get();
+  if (s.setpoint_draws.draws > 0)
+    for (const auto& [bound, path] :
+         {std::pair{&s.setpoint_draws.qd_low, "ensemble.setpoints.qd_low"},
+          std::pair{&s.setpoint_draws.qd_high, "ensemble.setpoints.qd_high"}})
+      CheckInsideJointRanges(*bound, plant_model, layout.joint_names, file, path);
   s.disturbances = ParseDisturbances(doc, file, plant_model, s.steps * s.timestep, s.metrics_from);
   s.detection = ParseDetection(doc, file, n);
   if (s.disturbances.empty() && doc.contains("detection"))

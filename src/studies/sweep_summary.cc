@@ -1,7 +1,9 @@
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 
+#include "core/number_text.h"
 #include "studies/sweep_summary.h"
 
 namespace armbench {
@@ -13,6 +15,16 @@ double Mean(const json& v) {
   double s = 0;
   for (const auto& x : v) s += x.get<double>();
   return v.empty() ? 0 : s / v.size();
+}
+
+// The metrics of observer `id` in a run's metrics.json, or nullptr when the run has none.
+const json* ObserverMetrics(const json& metrics, const std::string& id) {
+  const auto obs = metrics.find("observers");
+  if (obs == metrics.end() || !obs->is_object()) return nullptr;
+  const auto m = obs->find(id);
+  if (m == obs->end() || !m->contains("tau_error_max") || !m->contains("tau_error_rms"))
+    return nullptr;
+  return &*m;
 }
 
 }  // namespace
@@ -27,8 +39,12 @@ std::string SweepSummary(const Scenario& parent, const std::vector<ChildResult>&
   char buf[256];
   std::ostringstream csv;  // a file of the result tree (runner/result_tree.h)
   // CSV header: axes, then per observer and joint tau_error_max / tau_error_rms, then T1, T2.
+  // Every observer of any combination, in order of first appearance: an axis may change the
+  // observer list itself (a combination without observers has empty cells in its row).
   std::vector<std::string> obs_ids;
-  for (const auto& o : runs.front().scenario.observers) obs_ids.push_back(o.id);
+  for (const auto& c : runs)
+    for (const auto& o : c.scenario.observers)
+      if (std::find(obs_ids.begin(), obs_ids.end(), o.id) == obs_ids.end()) obs_ids.push_back(o.id);
   const int n = parent.n;
   for (const auto& a : axes) csv << a << ",";
   csv << "status";
@@ -64,16 +80,31 @@ std::string SweepSummary(const Scenario& parent, const std::vector<ChildResult>&
     }
     csv << "ok";
     for (const auto& id : obs_ids) {
-      const json& m = c.metrics["observers"][id];
-      std::snprintf(buf, sizeof(buf), " %9.4f / %-10.4f", Mean(m["tau_error_max"]),
-                    Mean(m["tau_error_rms"]));
+      const json* m = ObserverMetrics(c.metrics, id);
+      if (!m) {  // this combination does not run this observer, or it diverged
+        const json* obs = c.metrics.contains("observers") ? &c.metrics["observers"] : nullptr;
+        const bool diverged =
+            obs && obs->is_object() && obs->contains(id) && obs->at(id).contains("diverged_at_s");
+        std::string cell = "-";
+        if (diverged)
+          cell = "diverged at " + FormatForReading(obs->at(id)["diverged_at_s"].get<double>(), 3) +
+                 " s";
+        std::snprintf(buf, sizeof(buf), " %-22s", cell.c_str());
+        text += buf;
+        for (int k = 0; k < 2 * n; ++k) csv << ",";
+        continue;
+      }
+      std::snprintf(buf, sizeof(buf), " %9s / %-10s",
+                    FormatForReading(Mean(m->at("tau_error_max")), 4).c_str(),
+                    FormatForReading(Mean(m->at("tau_error_rms")), 4).c_str());
       text += buf;
       for (const char* st : {"tau_error_max", "tau_error_rms"})
-        for (const auto& x : m[st]) {
+        for (const auto& x : m->at(st)) {
           std::snprintf(buf, sizeof(buf), ",%.17g", x.get<double>());
           csv << buf;
         }
-      row[id] = {{"tau_error_max", m["tau_error_max"]}, {"tau_error_rms", m["tau_error_rms"]}};
+      row[id] = {{"tau_error_max", m->at("tau_error_max")},
+                 {"tau_error_rms", m->at("tau_error_rms")}};
     }
     if (c.metrics.contains("table2")) {
       const json& held = c.metrics["table2"]["joints_holding"];

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/number_text.h"
+
 namespace armbench {
 namespace {
 
@@ -26,9 +28,7 @@ void ErrorSummary(const json& o, double* mx, double* rms) {
 
 std::string Cell(double v, const char* fmt) {
   if (!std::isfinite(v)) return "-";
-  char b[48];
-  std::snprintf(b, sizeof(b), fmt, v);
-  return b;
+  return ReadableNumber(fmt, v);
 }
 
 const char* kHeader =

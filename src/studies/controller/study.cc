@@ -10,6 +10,7 @@
 #include <mutex>
 
 #include "core/error.h"
+#include "core/number_text.h"
 #include "math/synchronization.h"
 #include "model/gravity_bound.h"
 #include "scenario/json_path.h"
@@ -25,9 +26,7 @@ namespace {
 
 std::string Fmt(const json& v, const char* fmt = "%.3f") {
   if (v.is_null()) return "never";
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), fmt, v.get<double>());
-  return buf;
+  return ReadableNumber(fmt, v.get<double>());
 }
 
 std::string FmtVec(const json& v, const char* fmt = "%.3f") {

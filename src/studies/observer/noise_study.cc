@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/number_text.h"
 #include "studies/ensemble_summary.h"
 #include "studies/observer/mismatch_note.h"
 #include "studies/observer/observer_study.h"
@@ -81,7 +82,8 @@ std::string NoiseStudyEnsembleReport(const Scenario& parent, const EnsembleResul
     if (identical) row["identical_replicates"] = 1;  // a number: booleans are claims to figures
     for (const auto& id : ids) {
       const double mx = MeanOverJoints(t["max_error"][id]), rm = MeanOverJoints(t["rms_error"][id]);
-      std::snprintf(buf, sizeof(buf), " %8.3f / %-8.3f", mx, rm);
+      std::snprintf(buf, sizeof(buf), " %s / %s", ReadableNumber("%8.3f", mx).c_str(),
+                    ReadableNumber("%-8.3f", rm).c_str());
       text += buf;
       std::snprintf(buf, sizeof(buf), ",%.17g,%.17g", mx, rm);
       csv << buf;

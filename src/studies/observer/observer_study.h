@@ -25,6 +25,9 @@ void AnalyzeTable2Run(const RunView& run, RunAnalysis& out);
 PostRunHook Table2Hook();
 // Table 2 and the claims ledger as printed text, from metrics["table2"].
 std::string FormatObserverTable2(const nlohmann::json& table2);
+// A run whose pair had an observer diverge gets metrics["table2_diverged"] instead: which
+// observers diverged when, and claims T1-T4 with the verdict "diverged". As printed text:
+std::string FormatDivergedTable2(const nlohmann::json& table2_diverged);
 
 // Table 2 of one run beside its round-off check (metrics["roundoff_check"], studies/
 // roundoff_check.h): the printed spread block; re-judges claims T1-T4 in `table2` so that an

@@ -31,6 +31,8 @@ std::string Report(const Scenario& parent, const std::vector<ChildResult>& runs,
                    ResultTree& out) {
   if (!parent.sweep.is_null()) return SweepSummary(parent, runs, metrics, out);
   if (runs.size() == 1 && runs[0].spec.label.empty()) {
+    if (metrics.contains("table2_diverged"))
+      return FormatDivergedTable2(metrics["table2_diverged"]);
     if (!metrics.contains("table2")) return "";
     // The round-off check re-judges the claims first, so the ledger prints those verdicts.
     const std::string spread =
@@ -43,6 +45,8 @@ std::string Report(const Scenario& parent, const std::vector<ChildResult>& runs,
   for (const auto& c : runs)
     if (c.failure.empty() && c.metrics.contains("table2"))
       text += "== " + c.spec.label + "\n" + FormatObserverTable2(c.metrics["table2"]);
+    else if (c.failure.empty() && c.metrics.contains("table2_diverged"))
+      text += "== " + c.spec.label + "\n" + FormatDivergedTable2(c.metrics["table2_diverged"]);
   return text;
 }
 

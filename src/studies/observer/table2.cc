@@ -8,6 +8,7 @@
 #include <memory>
 #include <sstream>
 
+#include "core/number_text.h"
 #include "studies/claims.h"
 #include "studies/observer/observer_pair.h"
 #include "studies/observer/observer_study.h"
@@ -29,11 +30,7 @@ std::vector<double> FromArray(const double* a, int n) { return std::vector<doubl
 
 std::string Join(const std::vector<double>& v, const char* fmt) {
   std::string s;
-  char buf[64];
-  for (double x : v) {
-    std::snprintf(buf, sizeof(buf), fmt, x);
-    s += (s.empty() ? "" : " ") + std::string(buf);
-  }
+  for (double x : v) s += (s.empty() ? "" : " ") + ReadableNumber(fmt, x);
   return s;
 }
 
@@ -165,6 +162,52 @@ void FigureData(const RunView& run, long from, int sliding,
 
 }  // namespace
 
+namespace {
+
+// Table 2 compares the pair: with either of them diverged it has no numbers, and each claim's
+// verdict is "diverged" (the observers' own figures, where they have any, are in
+// metrics.json's observers).
+json DivergedTable2(const Scenario& s, const json& metrics, int lin, int sl) {
+  json t;
+  t["linear"] = s.observers[lin].id;
+  t["sliding"] = s.observers[sl].id;
+  json diverged = json::object();
+  std::string ours;
+  for (const auto& o : s.observers) {
+    const json& m = metrics["observers"][o.id];
+    if (!m.contains("diverged_at_s")) continue;
+    diverged[o.id] = m["diverged_at_s"];
+    char buf[160];
+    std::snprintf(buf, sizeof(buf), "%sobserver '%s' diverged at t = %.6g s",
+                  ours.empty() ? "" : "; ", o.id.c_str(), m["diverged_at_s"].get<double>());
+    ours += buf;
+  }
+  t["diverged"] = diverged;
+  json claims = json::array();
+  for (const char* id : {"T1", "T2", "T3", "T4"}) {
+    json c = Claim(id, "Table 2 / Fig. 4 claim (not judged: an observer of the pair diverged)",
+                   "see the paper", ours, false);
+    c["verdict"] = "diverged";
+    claims.push_back(c);
+  }
+  t["claims"] = claims;
+  return t;
+}
+
+}  // namespace
+
+std::string FormatDivergedTable2(const json& t) {
+  std::string s = "Table 2: linear observer '" + t["linear"].get<std::string>() +
+                  "' vs sliding-mode observer '" + t["sliding"].get<std::string>() +
+                  "': no numbers, an observer diverged\n";
+  for (const auto& [id, at] : t["diverged"].items()) {
+    char buf[160];
+    std::snprintf(buf, sizeof(buf), "  %s: diverged at t = %.6g s\n", id.c_str(), at.get<double>());
+    s += buf;
+  }
+  return s + "Claims:\n" + FormatClaims(t["claims"]);
+}
+
 void AnalyzeTable2Run(const RunView& run, RunAnalysis& out) {
   const Record& r = run.record;
   const json& metrics = run.metrics;
@@ -176,6 +219,10 @@ void AnalyzeTable2Run(const RunView& run, RunAnalysis& out) {
   const long from = std::min<long>(r.rows, std::lround(s.metrics_from / s.timestep));
   const json& ml = metrics["observers"][s.observers[lin].id];
   const json& ms = metrics["observers"][s.observers[sl].id];
+  if (ml.contains("diverged_at_s") || ms.contains("diverged_at_s")) {
+    out.metrics["table2_diverged"] = DivergedTable2(s, metrics, lin, sl);
+    return;
+  }
   json t;
   t["linear"] = s.observers[lin].id;
   t["sliding"] = s.observers[sl].id;
@@ -188,7 +235,8 @@ void AnalyzeTable2Run(const RunView& run, RunAnalysis& out) {
   // Every other observer of the run, for its own rows of the table.
   json others = json::object();
   for (size_t i = 0; i < s.observers.size(); ++i)
-    if (static_cast<int>(i) != lin && static_cast<int>(i) != sl)
+    if (static_cast<int>(i) != lin && static_cast<int>(i) != sl &&
+        !metrics["observers"][s.observers[i].id].contains("diverged_at_s"))
       others[s.observers[i].id] = {
           {"max_error", metrics["observers"][s.observers[i].id]["tau_error_max"]},
           {"rms_error", metrics["observers"][s.observers[i].id]["tau_error_rms"]}};
@@ -304,14 +352,14 @@ std::string FormatObserverTable2(const json& t) {
     std::snprintf(buf, sizeof(buf), "%-30s", label.c_str());
     s += buf;
     for (size_t j = 0; j < n; ++j) {
+      const double v = ours[j].get<double>();
       if (theirs)
-        std::snprintf(buf, sizeof(buf), pct ? " %7.2f%% [%6.2f%%]" : " %8.4f [%7.4f]",
-                      ours[j].get<double>(), (*theirs)[j].get<double>());
+        s += ReadableNumber(pct ? " %7.2f%%" : " %8.4f", v) +
+             ReadableNumber(pct ? " [%6.2f%%]" : " [%7.4f]", (*theirs)[j].get<double>());
       else if (paper)  // keep the columns of the rows with the paper's number
-        std::snprintf(buf, sizeof(buf), " %8.4f          ", ours[j].get<double>());
+        s += ReadableNumber(" %8.4f          ", v);
       else
-        std::snprintf(buf, sizeof(buf), pct ? " %7.2f%%" : " %8.4f", ours[j].get<double>());
-      s += buf;
+        s += ReadableNumber(pct ? " %7.2f%%" : " %8.4f", v);
     }
     s += "\n";
   };

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/number_text.h"
 #include "stats/summary.h"
 #include "stats/verdict.h"
 #include "studies/claims.h"
@@ -32,22 +33,22 @@ std::vector<double> Column(const std::vector<json>& ms, const Get& get) {
 json Cell(const Interval& i) { return IntervalCell(i); }
 
 std::string Show(const Interval& i, const char* fmt) {
-  char a[64], b[64];
-  std::snprintf(a, sizeof(a), fmt, i.estimate);
-  if (i.identical) return std::string(a) + " (one run)";
-  if (!i.defined) return std::string(a) + " (no CI)";
-  std::snprintf(b, sizeof(b), fmt, (i.high - i.low) / 2);
-  return std::string(a) + "±" + b;
+  const std::string a = ReadableNumber(fmt, i.estimate);
+  if (i.identical) return a + " (one run)";
+  if (!i.defined) return a + " (no CI)";
+  return a + "±" + ReadableNumber(fmt, (i.high - i.low) / 2);
 }
 
 std::string ShowRange(const Interval& i) {
-  char buf[96];
+  char buf[160];
+  const std::string e = ReadableNumber("%+.3f", i.estimate);
   if (i.identical)
-    std::snprintf(buf, sizeof(buf), "%+.3f (one run)", i.estimate);
+    std::snprintf(buf, sizeof(buf), "%s (one run)", e.c_str());
   else if (!i.defined)
-    std::snprintf(buf, sizeof(buf), "%+.3f", i.estimate);
+    std::snprintf(buf, sizeof(buf), "%s", e.c_str());
   else
-    std::snprintf(buf, sizeof(buf), "%+.3f [%+.3f, %+.3f]", i.estimate, i.low, i.high);
+    std::snprintf(buf, sizeof(buf), "%s [%s, %s]", e.c_str(),
+                  ReadableNumber("%+.3f", i.low).c_str(), ReadableNumber("%+.3f", i.high).c_str());
   return buf;
 }
 
@@ -71,7 +72,9 @@ std::string ObserverTable2Ensemble(const EnsembleRun& run, json& table) {
   const bool paper = n == 6;
   auto err = [&](const std::string& id, const char* stat, int j) {
     return Column(ms, [&](const json& m) {
-      return m["observers"][id][std::string("tau_error_") + stat][j].get<double>();
+      const json& o = m["observers"][id];  // a diverged observer has no figures: NaN
+      const std::string key = std::string("tau_error_") + stat;
+      return o.contains(key) ? o[key][j].get<double>() : std::nan("");
     });
   };
   const size_t reps = Column(ms, [](const json&) { return 0.0; }).size();
@@ -128,8 +131,7 @@ std::string ObserverTable2Ensemble(const EnsembleRun& run, json& table) {
         block[o.id].push_back(Cell(i));
         std::string cell = Show(i, "%.3f");
         if (paper && (o.id == bid || o.id == pid)) {
-          std::snprintf(buf, sizeof(buf), " [%.3f]", (o.id == bid ? pb : pp)[j]);
-          cell += buf;
+          cell += " [" + ReadableNumber("%.3f", (o.id == bid ? pb : pp)[j]) + "]";
           text += Pad(cell, 24 + wide);
         } else {
           text += Pad(cell, 15 + wide);

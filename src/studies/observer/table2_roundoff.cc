@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <functional>
 
+#include "core/number_text.h"
 #include "studies/observer/observer_study.h"
 #include "studies/roundoff_check.h"
 
@@ -37,10 +38,9 @@ std::string Deviation(const json& check, const std::string& p, int j, double val
   double dev = 0;
   for (double x : Runs(check, p, j, value))
     if (std::isfinite(x)) dev = std::max(dev, std::fabs(x - value));
-  char a[48], b[48];
-  std::snprintf(a, sizeof(a), fmt, value);
+  char b[48];
   std::snprintf(b, sizeof(b), "%.2g", dev);
-  return std::string(a) + " ±" + b;
+  return ReadableNumber(fmt, value) + " ±" + b;
 }
 
 }  // namespace
