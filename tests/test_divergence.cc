@@ -5,6 +5,7 @@
 #include "build_info.h"
 
 #include <cmath>
+#include <cstdlib>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -60,6 +61,12 @@ TEST(Divergence, StsmoBesideOthers) {
   ASSERT_TRUE(m.contains("table2_diverged"));
   for (const auto& c : m["table2_diverged"]["claims"]) EXPECT_EQ(c["verdict"], "diverged");
   ExpectNoNull(m, "metrics.json");
+  const std::string src = ARMBENCH_SOURCE_DIR;
+  EXPECT_EQ(std::system(("/usr/bin/python3 " + src + "/tests/validate_metrics_schema.py " + src +
+                         "/docs/metrics.schema.json top:" + (dir / "out/metrics.json"))
+                            .c_str()),
+            0)
+      << "metrics.json does not match docs/metrics.schema.json";
   const std::string report = ReadFile(dir / "out/report.txt");
   EXPECT_THAT(report, HasSubstr("stsmo: diverged at t = "));
   EXPECT_THAT(report, ::testing::Not(HasSubstr("inf")));
