@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "model/contact_free.h"
+#include "model/model_cache.h"
 #include "runner/runner.h"
 #include "scenario/scenario.h"
 #include "studies/study.h"
@@ -27,6 +29,14 @@ namespace armbench {
 // BareSteps (before 2026-12-14 it was made outside, and only the runner side paid for it).
 // Plugin construction (PrepareRun) is outside both.
 __attribute__((noinline)) double BareSteps(const mjModel* m, long steps) {
+  MjDataPtr d(mj_makeData(m));
+  for (long k = 0; k < steps; ++k) mj_step(m, d.get());
+  return d->qpos[0];
+}
+
+// The same bare loop on a plant whose collision detection is switched off where nothing can
+// collide, as the runner's plant is (model/contact_free.h): the second measure of the ratio.
+__attribute__((noinline)) double BareStepsContactFree(const mjModel* m, long steps) {
   MjDataPtr d(mj_makeData(m));
   for (long k = 0; k < steps; ++k) mj_step(m, d.get());
   return d->qpos[0];
@@ -52,6 +62,9 @@ int main(int argc, char** argv) {
   MjModelPtr m = LoadMjcf(root + "/models/" + argv[1] + ".xml", "bench");
   // As bench_step: at rest from the reference pose.
   const double bare_last = BareSteps(m.get(), run.steps);
+  MjModelPtr contact_free = CopyModel(m.get());
+  DisableCollisionWhereNothingCollides(contact_free.get());
+  BareStepsContactFree(contact_free.get(), run.steps);
   const double last = RunnerSteps(run);
   std::printf("steps %ld (bare and runner), last values %g %g\n", run.steps, bare_last, last);
   return 0;

@@ -17,10 +17,12 @@ measure() {  # name model scenario sets...
     2>/dev/null | awk '/^steps/ {print $2}')
   callgrind_annotate --inclusive=yes "$out" 2>/dev/null | awk -v name="$name" -v steps="$steps" '
     function count(s) { gsub(",", "", s); return s + 0 }
-    /armbench::BareSteps/ { bare = count($1) }
+    /armbench::BareSteps\(/ { bare = count($1) }
+    /armbench::BareStepsContactFree/ { bare_free = count($1) }
     /armbench::RunnerSteps/ { runner = count($1) }
-    END { printf "%-14s bare %7.0f instr/step  runner %7.0f instr/step  ratio %.2f\n",
-          name, bare / steps, runner / steps, runner / bare }'
+    END { printf "%-14s bare %7.0f instr/step  runner %7.0f instr/step  ratio %.2f" \
+          "  (bare without collision detection %7.0f: ratio %.2f)\n",
+          name, bare / steps, runner / steps, runner / bare, bare_free / steps, runner / bare_free }'
 }
 measure er3_table2 er3 er3_table2 duration=2
 measure er3_pd_only er3 er3_table2 duration=2 'observers=[]' report=none

@@ -6,7 +6,9 @@
 # Extra arguments go to every run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash tools/setup.sh
+# Only the program: the tests and benchmarks are tools/test.sh's, so a fresh machine builds
+# far less for the main job.
+ARMBENCH_BUILD_TARGETS=armbench bash tools/setup.sh
 jobs=$(nproc 2>/dev/null || echo 2)
 status=0
 for s in scenarios/*.json; do

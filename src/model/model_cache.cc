@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "core/error.h"
+#include "model/contact_free.h"
 
 namespace armbench {
 
@@ -62,6 +63,7 @@ std::shared_ptr<const mjModel> ModelCache::Get(const std::string& path, const st
   if (variant.ignore_limits)
     for (int a = 0; a < m->nu; ++a) m->actuator_ctrllimited[a] = m->actuator_forcelimited[a] = 0;
   if (variant.dynamics_only) StripToDynamics(m.get());
+  if (variant.skip_impossible_contacts) DisableCollisionWhereNothingCollides(m.get());
   return models_.emplace(key, std::shared_ptr<const mjModel>(std::move(m))).first->second;
 }
 

@@ -35,10 +35,12 @@ struct ModelVariant {
   double timestep = 0;          // opt.timestep; 0 = as compiled
   int integrator = -1;          // opt.integrator (mjtIntegrator); -1 = as compiled
   bool ignore_limits = false;   // actuator ctrl/force limits switched off
+  // mjDSBL_CONTACT where no geom pair can ever collide (model/contact_free.h): the plant.
+  bool skip_impossible_contacts = false;
 
   auto Key() const {
     return std::make_tuple(mass_scale, armature_scale, dynamics_only, timestep, integrator,
-                           ignore_limits);
+                           ignore_limits, skip_impossible_contacts);
   }
 };
 

@@ -100,6 +100,7 @@ PreparedRun PrepareRun(const Scenario& s) {
     plant.timestep = s.timestep;
     plant.integrator = s.integrator == "implicit" ? mjINT_IMPLICIT : mjINT_EULER;
     plant.ignore_limits = s.torque_limit == "ignore";
+    plant.skip_impossible_contacts = true;  // results bit for bit the same (contact_free.h)
     run.model = models.Get(s.model, s.file + ": model", plant);
   }
   const ReferenceInfo* rinfo = FindReference(s.reference.kind);
