@@ -20,6 +20,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
 pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
+pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)  # armbench model import (MJCF DOM)
 find_package(OpenSSL 3 REQUIRED)  # libcrypto: SHA-256 of the model files a result used
 
 # Version string baked into every scenario.json a run writes.
@@ -41,7 +42,7 @@ list(FILTER ARMBENCH_ENGINE_SOURCES EXCLUDE REGEX "/src/(cli/|video/|studies/|fi
 add_library(armbench_engine STATIC ${ARMBENCH_ENGINE_SOURCES})
 target_include_directories(armbench_engine PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(armbench_engine PUBLIC mujoco::mujoco Eigen3::Eigen nlohmann_json::nlohmann_json
-                      OpenSSL::Crypto Boost::headers)
+                      OpenSSL::Crypto Boost::headers PkgConfig::TINYXML2)
 # Build facts live in one generated header, not on every compile line, so that a new commit or a
 # second checkout does not change the command line of every translation unit (ccache-friendly).
 file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/generated/build_info.h CONTENT

@@ -73,40 +73,52 @@ TEST(ArmLayout, RejectsSlideJoint) {
       Model(std::string("<body><joint name='rail' type='slide' axis='1 0 0'/>") + kLink + "</body>",
             "<motor joint='rail'/>"));
   EXPECT_THAT(why, HasSubstr("inline.xml"));
-  EXPECT_THAT(why, HasSubstr("not a hinge"));
+  // 1-based and named, as every model message.
+  EXPECT_THAT(why, HasSubstr("joint 1 'rail' is a slide joint, not a hinge"));
 }
 
 TEST(ArmLayout, RejectsFreeJoint) {
   const std::string why =
       Rejection(Model(std::string("<body><freejoint name='float'/>") + kLink + "</body>", ""));
   EXPECT_THAT(why, HasSubstr("inline.xml"));
-  EXPECT_THAT(why, HasSubstr("expected only hinge joints"));
-  EXPECT_THAT(why, HasSubstr("nq=7 nv=6"));
+  EXPECT_THAT(why, HasSubstr("joint 1 'float' is a free joint (floating base), not a hinge"));
 }
 
 TEST(ArmLayout, RejectsMissingActuator) {
   const std::string why = Rejection(Model(TwoHinges(), "<motor joint='j1'/>"));
   EXPECT_THAT(why, HasSubstr("inline.xml"));
   EXPECT_THAT(why, HasSubstr("one motor actuator per joint (2), got 1"));
+  EXPECT_THAT(why, HasSubstr("without one: joint 2 'j2'"));
 }
 
 TEST(ArmLayout, RejectsGearOtherThanOne) {
   const std::string why =
       Rejection(Model(TwoHinges(), "<motor joint='j1'/><motor joint='j2' gear='100'/>"));
-  EXPECT_THAT(why, HasSubstr("actuator 1"));
-  EXPECT_THAT(why, HasSubstr("gear != 1"));
+  EXPECT_THAT(why, HasSubstr("actuator 2 (unnamed) on joint 2 'j2' has gear 100"));
 }
 
 TEST(ArmLayout, RejectsTwoActuatorsOnOneJoint) {
   const std::string why = Rejection(Model(TwoHinges(), "<motor joint='j1'/><motor joint='j1'/>"));
   EXPECT_THAT(why, HasSubstr("inline.xml"));
-  EXPECT_THAT(why, HasSubstr("joint j1 has two actuators"));
+  EXPECT_THAT(why, HasSubstr("joint 1 'j1' has 2 actuators"));
 }
 
 TEST(ArmLayout, RejectsPositionServo) {
   const std::string why =
       Rejection(Model(TwoHinges(), "<motor joint='j1'/><position joint='j2' kp='10'/>"));
-  EXPECT_THAT(why, HasSubstr("actuator 1 is not a plain motor"));
+  EXPECT_THAT(why, HasSubstr("actuator 2 (unnamed) on joint 2 'j2' is a servo"));
+  EXPECT_THAT(why, HasSubstr("armbench model import"));
+}
+
+// Every reason at once, on one line: a slide joint and a servo are both named.
+TEST(ArmLayout, ListsEveryReasonAtOnce) {
+  const std::string why = Rejection(
+      Model(std::string("<body><joint name='rail' type='slide'/>") + kLink +
+                "<body><joint name='j2'/>" + kLink + "</body></body>",
+            "<motor joint='rail'/><position joint='j2' kp='10'/>"));
+  EXPECT_THAT(why, HasSubstr("joint 1 'rail' is a slide joint"));
+  EXPECT_THAT(why, HasSubstr("actuator 2 (unnamed) on joint 2 'j2' is a servo"));
+  EXPECT_EQ(why.find('\n'), std::string::npos);
 }
 
 }  // namespace

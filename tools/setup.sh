@@ -11,13 +11,14 @@ cd "$(dirname "$0")/.."
 # libqhull-dev: mujoco-config.cmake names /usr/include/libqhull_r, which only it provides.
 # gnuplot-nox draws the figures (armbench plot / --plots); chromium opens report.html in tests.
 # libssl-dev: libcrypto's SHA-256 of model files; python3-jsonschema: the metrics.json schema test.
+# libtinyxml2-dev: the MJCF DOM of armbench model import.
 # slurm-wlm, munge: test-only, the job-array test (tests/slurm/) starts a private one-node cluster;
 # parallel: GNU parallel, the README's flow without Slurm (tests/gnu_parallel/).
 packages=(build-essential cmake pkg-config git
   libmujoco-dev libeigen3-dev libosmesa6-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev libpng-dev libqhull-dev
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
-  libssl-dev python3-jsonschema libboost-dev
+  libssl-dev python3-jsonschema libboost-dev libtinyxml2-dev
   gnuplot-nox chromium
   slurm-wlm munge parallel)
 read -r -a extra_packages <<<"${ARMBENCH_EXTRA_PACKAGES:-}"

@@ -10,6 +10,8 @@
 #include <optional>
 
 #include "cli/cmd_calibrate.h"
+#include "cli/cmd_init.h"
+#include "cli/cmd_model.h"
 #include "cli/commands.h"
 #include "cli/help_text.h"
 #include "cli/suggest.h"
@@ -77,8 +79,18 @@ std::optional<std::string> MisspelledWord(CLI::App& app, const std::vector<std::
   }
   CLI::App* sub = FindSubcommand(app, first);
   if (!sub) return UnknownCommand(app, first);
+  size_t from = 1;
+  if (!sub->get_subcommands({}).empty() && args.size() > 1 && args[1][0] != '-') {
+    // A command of commands (model import|check): its subcommand's options count.
+    CLI::App* inner = FindSubcommand(*sub, args[1]);
+    if (!inner)
+      return "unknown command '" + first + " " + args[1] + "';" +
+             DidYouMean(args[1], SubcommandNames(*sub)) + SeeHelp(first);
+    sub = inner;
+    from = 2;
+  }
   const std::vector<std::string> known = OptionNames(*sub);
-  for (size_t i = 1; i < args.size(); ++i) {
+  for (size_t i = from; i < args.size(); ++i) {
     if (args[i] == "--") break;
     if (args[i].rfind("--", 0) != 0) continue;
     const std::string name = args[i].substr(0, args[i].find('='));
@@ -165,6 +177,11 @@ int RunCli(int argc, char** argv) {
   AddMergeOptions(merge, merge_args);
   merge->footer(HelpFooter("merge"));
 
+  ModelArgs model_args;
+  const ModelCommands model = AddModelCommands(app, model_args);
+  InitArgs init_args;
+  CLI::App* init = AddInitCommand(app, init_args);
+
   std::string help_topic;
   CLI::App* help = app.add_subcommand("help", "this help, or a command's: armbench help COMMAND");
   help->add_option("command", help_topic, CommandNames(app, "or"));
@@ -206,10 +223,16 @@ int RunCli(int argc, char** argv) {
     if (*calibrate) return CommandCalibrate(calibrate_args);
     if (*robustness) return CommandRobustness(robustness_args);
     if (*plot) return CommandPlot(plot_args);
+    if (*model.import) return CommandModelImport(model_args);
+    if (*model.check) return CommandModelCheck(model_args);
+    if (*init) return CommandInit(init_args);
   } catch (const InputError& e) {
     std::fprintf(stderr, "armbench: %s\n", e.what());
     return kExitBadInput;
   } catch (const RunFailed& e) {
+    std::fprintf(stderr, "armbench: %s\n", e.what());
+    return kExitRunFailed;
+  } catch (const WriteFailed& e) {
     std::fprintf(stderr, "armbench: %s\n", e.what());
     return kExitRunFailed;
   } catch (const std::exception& e) {

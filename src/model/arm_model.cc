@@ -3,6 +3,7 @@
 #include <sys/stat.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 
@@ -52,36 +53,117 @@ MjModelPtr LoadMjcfString(const std::string& xml) {
   return MjModelPtr(m);
 }
 
+std::string JointLabel(const mjModel* m, int j) {
+  const char* name = mj_id2name(m, mjOBJ_JOINT, j);
+  return "joint " + std::to_string(j + 1) + (name ? std::string(" '") + name + "'" : " (unnamed)");
+}
+
+std::string ActuatorLabel(const mjModel* m, int a) {
+  const char* name = mj_id2name(m, mjOBJ_ACTUATOR, a);
+  return "actuator " + std::to_string(a + 1) +
+         (name ? std::string(" '") + name + "'" : " (unnamed)");
+}
+
+namespace {
+
+const char* JointTypeName(int type) {
+  switch (type) {
+    case mjJNT_FREE:
+      return "a free joint (floating base)";
+    case mjJNT_BALL:
+      return "a ball joint";
+    case mjJNT_SLIDE:
+      return "a slide joint";
+    default:
+      return "a hinge";
+  }
+}
+
+// What a non-motor actuator is, in the words of its MJCF form.
+std::string ActuatorForm(const mjModel* m, int a) {
+  if (m->actuator_dyntype[a] != mjDYN_NONE) return "an actuator with activation dynamics";
+  if (m->actuator_biastype[a] == mjBIAS_AFFINE)
+    return "a servo (gain/bias: gainprm/biasprm, as <position> or <general biastype=\"affine\">)";
+  if (m->actuator_gaintype[a] != mjGAIN_FIXED) return "an actuator with a non-fixed gain";
+  return "a motor of gain " + std::to_string(m->actuator_gainprm[a * mjNGAIN]);
+}
+
+}  // namespace
+
+std::vector<std::string> ArmRefusals(const mjModel* m) {
+  std::vector<std::string> why;
+  if (m->njnt < 1) {
+    why.push_back("model has no joints; expected n hinge joints");
+    return why;
+  }
+  bool importable = false;  // a reason 'armbench model import' removes
+  for (int j = 0; j < m->njnt; ++j)
+    if (m->jnt_type[j] != mjJNT_HINGE) {
+      why.push_back(JointLabel(m, j) + " is " + JointTypeName(m->jnt_type[j]) +
+                    ", not a hinge; expected hinge joints only");
+      importable |= m->jnt_type[j] == mjJNT_SLIDE;
+    }
+  std::vector<int> actuators_of(m->njnt, 0);
+  for (int a = 0; a < m->nu; ++a) {
+    if (m->actuator_trntype[a] != mjTRN_JOINT) {
+      why.push_back(ActuatorLabel(m, a) + " does not act on a joint (tendon, site or body)");
+      importable = true;
+      continue;
+    }
+    const int j = m->actuator_trnid[a * 2];
+    const std::string on = " on " + JointLabel(m, j);
+    ++actuators_of[j];
+    if (m->actuator_dyntype[a] != mjDYN_NONE || m->actuator_gaintype[a] != mjGAIN_FIXED ||
+        m->actuator_biastype[a] != mjBIAS_NONE || m->actuator_gainprm[a * mjNGAIN] != 1.0) {
+      why.push_back(ActuatorLabel(m, a) + on + " is " + ActuatorForm(m, a) +
+                    ", not a plain motor (gain 1, no bias, no dynamics)");
+      importable = true;
+    }
+    if (m->actuator_gear[a * 6] != 1.0) {
+      char buf[64];
+      std::snprintf(buf, sizeof(buf), "%g", m->actuator_gear[a * 6]);
+      why.push_back(ActuatorLabel(m, a) + on + " has gear " + buf +
+                    " (gear != 1); express torques at the joint");
+      importable = true;
+    }
+  }
+  for (int j = 0; j < m->njnt; ++j)
+    if (actuators_of[j] > 1) {
+      why.push_back(JointLabel(m, j) + " has " + std::to_string(actuators_of[j]) +
+                    " actuators; expected one motor per joint");
+      importable = true;
+    }
+  if (m->nu != m->njnt) {
+    std::string missing;
+    for (int j = 0; j < m->njnt; ++j)
+      if (actuators_of[j] == 0) missing += (missing.empty() ? "" : ", ") + JointLabel(m, j);
+    why.push_back("expected one motor actuator per joint (" + std::to_string(m->njnt) + "), got " +
+                  std::to_string(m->nu) + " actuators" +
+                  (missing.empty() ? "" : " (without one: " + missing + ")"));
+    importable = true;
+  }
+  if (importable)
+    why.push_back("'armbench model import FILE.xml -o OUT.xml' writes a torque-driven copy");
+  return why;
+}
+
 ArmLayout ResolveArm(const mjModel* m, const std::string& origin) {
-  auto fail = [&](const std::string& what) { throw InputError(origin + ": " + what); };
-  if (m->njnt < 1) fail("model has no joints; expected n hinge joints");
-  if (m->nq != m->njnt || m->nv != m->njnt)
-    fail("expected only hinge joints (nq == nv == njnt), got nq=" + std::to_string(m->nq) +
-         " nv=" + std::to_string(m->nv) + " njnt=" + std::to_string(m->njnt));
+  const std::vector<std::string> why = ArmRefusals(m);
+  if (!why.empty()) {
+    std::string line;
+    for (const std::string& w : why) line += (line.empty() ? "" : "; ") + w;
+    throw InputError(origin + ": " + line);
+  }
   ArmLayout L;
   L.n = m->njnt;
   L.actuator_of_joint.assign(L.n, -1);
   L.tau_max = Eigen::VectorXd::Constant(L.n, std::numeric_limits<double>::infinity());
   for (int j = 0; j < L.n; ++j) {
-    if (m->jnt_type[j] != mjJNT_HINGE)
-      fail("joint " + std::to_string(j) + " is not a hinge; expected hinge joints only");
     const char* name = mj_id2name(m, mjOBJ_JOINT, j);
     L.joint_names.push_back(name ? name : "joint" + std::to_string(j + 1));
   }
-  if (m->nu != L.n)
-    fail("expected one motor actuator per joint (" + std::to_string(L.n) + "), got " +
-         std::to_string(m->nu) + " actuators");
   for (int a = 0; a < m->nu; ++a) {
-    if (m->actuator_trntype[a] != mjTRN_JOINT)
-      fail("actuator " + std::to_string(a) + " does not act on a joint");
-    if (m->actuator_dyntype[a] != mjDYN_NONE || m->actuator_gaintype[a] != mjGAIN_FIXED ||
-        m->actuator_biastype[a] != mjBIAS_NONE || m->actuator_gainprm[a * mjNGAIN] != 1.0)
-      fail("actuator " + std::to_string(a) +
-           " is not a plain motor (gain 1, no bias, no dynamics)");
-    if (m->actuator_gear[a * 6] != 1.0)
-      fail("actuator " + std::to_string(a) + " has gear != 1; express torques at the joint");
-    int j = m->actuator_trnid[a * 2];
-    if (L.actuator_of_joint[j] != -1) fail("joint " + L.joint_names[j] + " has two actuators");
+    const int j = m->actuator_trnid[a * 2];
     L.actuator_of_joint[j] = a;
     double lim = std::numeric_limits<double>::infinity();
     if (m->actuator_ctrllimited[a])

@@ -36,8 +36,17 @@ struct ArmLayout {
 };
 
 // Checks the model has the armbench shape and resolves the layout. Throws InputError naming
-// `origin` and what is wrong.
+// `origin` and every reason the model is refused (ArmRefusals), on one line.
 ArmLayout ResolveArm(const mjModel* m, const std::string& origin);
+
+// Every reason armbench would refuse the model, one entry each (empty: usable). Joints and
+// actuators are named by 1-based index and name, as in every model message.
+std::vector<std::string> ArmRefusals(const mjModel* m);
+
+// "joint 3 'elbow'" / "joint 3 (unnamed)": joint j (0-based) as model messages name it.
+std::string JointLabel(const mjModel* m, int j);
+// "actuator 2 'shoulder'" / "actuator 2 (unnamed)".
+std::string ActuatorLabel(const mjModel* m, int a);
 
 // Scales every body's mass and rotational inertia by `scale` (model mismatch studies).
 // Armature (reflected motor inertia) is not a link property and is left unchanged.

@@ -1,0 +1,18 @@
+// `armbench init --model FILE.xml [--study observer|controller] [-o OUT.json]`: a starting
+// scenario for an arm, sized to it (cli/arm_sizing.h), that `armbench run` accepts as is.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <string>
+
+namespace armbench {
+
+struct InitArgs {
+  std::string model, study = "observer", out;
+  double speed_limit = 1.0;  // [rad/s], peak joint speed of the excitation trajectory
+};
+
+CLI::App* AddInitCommand(CLI::App& app, InitArgs& args);
+int CommandInit(const InitArgs& args);
+
+}  // namespace armbench

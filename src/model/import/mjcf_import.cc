@@ -1,0 +1,348 @@
+#include "model/import/mjcf_import.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <limits>
+#include <set>
+#include <sstream>
+
+#include "core/error.h"
+#include "model/import/arm_chain.h"
+#include "model/import/mjcf_compat.h"
+#include "model/import/mjcf_defaults.h"
+
+namespace armbench {
+namespace {
+
+namespace fs = std::filesystem;
+using tinyxml2::XMLElement;
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+bool Is(const XMLElement* e, const char* tag) { return std::strcmp(e->Name(), tag) == 0; }
+
+std::string Str(const char* s) { return s ? s : ""; }
+
+std::string Num(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof(buf), "%.17g", v);
+  return buf;
+}
+
+std::vector<double> Numbers(const char* text) {
+  std::vector<double> out;
+  std::istringstream in(Str(text));
+  for (double v; in >> v;) out.push_back(v);
+  return out;
+}
+
+// |tau| limit of a "lo hi" range: the smaller magnitude (as ResolveArm reads ctrlrange).
+double RangeLimit(const char* range) {
+  const std::vector<double> r = Numbers(range);
+  if (r.size() != 2) return kInf;
+  return std::min(std::fabs(r[0]), std::fabs(r[1]));
+}
+
+std::vector<XMLElement*> Children(XMLElement* root, const char* section) {
+  std::vector<XMLElement*> out;
+  for (XMLElement* s = root->FirstChildElement(section); s; s = s->NextSiblingElement(section))
+    for (XMLElement* c = s->FirstChildElement(); c; c = c->NextSiblingElement()) out.push_back(c);
+  return out;
+}
+
+void AllDefaults(XMLElement* d, std::vector<XMLElement*>* out) {
+  out->push_back(d);
+  for (XMLElement* c = d->FirstChildElement("default"); c; c = c->NextSiblingElement("default"))
+    AllDefaults(c, out);
+}
+
+// One dof layout entry per joint element, in MuJoCo's compile order (bodies depth first).
+struct JointSlot {
+  const XMLElement* joint;
+  int qpos_width, qvel_width;
+};
+
+void Layout(XMLElement* body, const MjcfDefaults& defaults, std::vector<JointSlot>* out) {
+  for (XMLElement* j : BodyJoints(body)) {
+    const std::string t = JointType(j, defaults);
+    out->push_back({j,
+                    t == "free"   ? 7
+                    : t == "ball" ? 4
+                                  : 1,
+                    t == "free"   ? 6
+                    : t == "ball" ? 3
+                                  : 1});
+  }
+  for (XMLElement* c = body->FirstChildElement("body"); c; c = c->NextSiblingElement("body"))
+    Layout(c, defaults, out);
+}
+
+std::string ActuatorKind(const XMLElement* a, const MjcfDefaults& defaults) {
+  const std::string bias = Str(defaults.Attribute(a, "biastype"));
+  if (Is(a, "position")) return "position servo";
+  if (Is(a, "velocity")) return "velocity servo";
+  if (Is(a, "general") && bias == "affine") return "position servo through gainprm/biasprm";
+  return Str(a->Name());
+}
+
+struct TorqueLimit {
+  double value = kInf;
+  std::string source;
+};
+
+TorqueLimit FindTorqueLimit(XMLElement* joint, const std::string& name,
+                            const std::vector<XMLElement*>& actuators, const MjcfDefaults& defaults,
+                            const ImportOptions& options) {
+  if (auto it = options.torque_limits.find(name); it != options.torque_limits.end())
+    return {it->second, "given by --torque-limit"};
+  if (Str(defaults.Attribute(joint, "actuatorfrclimited")) != "false")
+    if (const char* r = defaults.Attribute(joint, "actuatorfrcrange"); r && RangeLimit(r) < kInf)
+      return {RangeLimit(r), std::string("from the joint's actuatorfrcrange ") + r};
+  for (size_t a = 0; a < actuators.size(); ++a) {
+    const XMLElement* act = actuators[a];
+    if (Str(act->Attribute("joint")) != name) continue;
+    const std::string label = "actuator " + std::to_string(a + 1) + " " + ElementName(act);
+    if (Str(defaults.Attribute(act, "forcelimited")) != "false")
+      if (const char* r = defaults.Attribute(act, "forcerange"); r && RangeLimit(r) < kInf)
+        return {RangeLimit(r), "from the forcerange " + Str(r) + " of " + label};
+    if (Is(act, "motor") && Str(defaults.Attribute(act, "ctrllimited")) != "false")
+      if (const char* r = defaults.Attribute(act, "ctrlrange"); r && RangeLimit(r) < kInf) {
+        const std::vector<double> gear = Numbers(defaults.Attribute(act, "gear"));
+        const double g = gear.empty() ? 1.0 : std::fabs(gear[0]);
+        return {RangeLimit(r) * g, "from the ctrlrange " + Str(r) + " x gear of " + label};
+      }
+  }
+  return {kInf, "no torque limit in the model: unlimited (give --torque-limit " + name + "=N_m)"};
+}
+
+}  // namespace
+
+ImportResult ImportMjcf(const std::string& in_path, const std::string& out_path,
+                        const ImportOptions& options) {
+  tinyxml2::XMLDocument doc;
+  if (doc.LoadFile(in_path.c_str()) != tinyxml2::XML_SUCCESS)
+    throw InputError(in_path + ": cannot read as XML: " + Str(doc.ErrorStr()));
+  XMLElement* root = doc.RootElement();
+  if (!root || !Is(root, "mujoco"))
+    throw InputError(in_path + ": expected an MJCF model (root element <mujoco>), got <" +
+                     Str(root ? root->Name() : "nothing") + ">");
+  ImportResult result;
+  std::vector<std::string>& changes = result.changes;
+  XMLElement* worldbody = root->FirstChildElement("worldbody");
+  if (!worldbody) {
+    result.refusals.push_back("no <worldbody>: the model has no bodies");
+    return result;
+  }
+  const MjcfDefaults defaults(root);
+  ArmChain chain = FindArmChain(worldbody, defaults);
+  if (!chain.refusals.empty()) {
+    result.refusals = chain.refusals;
+    return result;
+  }
+  std::vector<JointSlot> slots;
+  Layout(worldbody, defaults, &slots);
+
+  // Names: every arm joint gets one (a motor refers to it).
+  std::vector<std::string> arm_names;
+  for (size_t k = 0; k < chain.arm_joints.size(); ++k) {
+    XMLElement* j = chain.arm_joints[k];
+    if (!j->Attribute("name")) {
+      const std::string name = "arm_joint" + std::to_string(k + 1);
+      j->SetAttribute("name", name.c_str());
+      changes.push_back("joint " + std::to_string(k + 1) + ": unnamed, named '" + name + "'");
+    }
+    arm_names.push_back(j->Attribute("name"));
+  }
+  for (const auto& [name, limit] : options.torque_limits) {
+    if (std::find(arm_names.begin(), arm_names.end(), name) != arm_names.end()) continue;
+    std::string known;
+    for (const std::string& n : arm_names) known += (known.empty() ? "" : ", ") + n;
+    throw InputError("--torque-limit " + name + "=" + Num(limit) + ": no arm joint named '" + name +
+                     "'; arm joints: " + known);
+  }
+  const std::vector<XMLElement*> actuators = Children(root, "actuator");
+  std::vector<TorqueLimit> limits;
+  for (size_t k = 0; k < chain.arm_joints.size(); ++k)
+    limits.push_back(
+        FindTorqueLimit(chain.arm_joints[k], arm_names[k], actuators, defaults, options));
+
+  // Keyframes need the original layout and every joint still in place.
+  std::vector<bool> keep_slot;
+  int nq = 0, nv = 0;
+  for (const JointSlot& s : slots) {
+    keep_slot.push_back(std::count(chain.arm_joints.begin(), chain.arm_joints.end(), s.joint) > 0);
+    nq += s.qpos_width;
+    nv += s.qvel_width;
+  }
+  for (XMLElement* key : Children(root, "keyframe")) {
+    const std::string label = "keyframe " + ElementName(key);
+    for (const char* attr : {"ctrl", "act"})
+      if (key->Attribute(attr)) {
+        changes.push_back(label + ": " + attr + " dropped (the actuators were replaced)");
+        key->DeleteAttribute(attr);
+      }
+    for (const bool pos : {true, false}) {
+      const char* attr = pos ? "qpos" : "qvel";
+      if (!key->Attribute(attr)) continue;
+      const std::vector<double> v = Numbers(key->Attribute(attr));
+      if (static_cast<int>(v.size()) != (pos ? nq : nv)) {
+        changes.push_back(label + ": " + attr + " dropped (" + std::to_string(v.size()) +
+                          " values for " + std::to_string(pos ? nq : nv) + " coordinates)");
+        key->DeleteAttribute(attr);
+        continue;
+      }
+      std::string kept;
+      size_t at = 0;
+      for (size_t s = 0; s < slots.size(); ++s) {
+        const int w = pos ? slots[s].qpos_width : slots[s].qvel_width;
+        if (keep_slot[s]) kept += (kept.empty() ? "" : " ") + Num(v[at]);
+        at += w;
+      }
+      if (slots.size() != chain.arm_joints.size())
+        changes.push_back(label + ": " + attr + " kept for the " +
+                          std::to_string(chain.arm_joints.size()) +
+                          " arm joints, the welded joints' entries dropped");
+      key->SetAttribute(attr, kept.c_str());
+    }
+  }
+
+  // Weld the end effector: its joints go, its bodies (and mass) stay.
+  std::set<std::string> removed_joints;
+  for (XMLElement* j : chain.welded_joints) {
+    const std::string type = JointType(j, defaults);
+    const XMLElement* body = j->Parent()->ToElement();
+    changes.push_back("joint " + ElementName(j) + " (" + type + ", body " + ElementName(body) +
+                      "): welded, end effector beyond the arm (body and mass kept)");
+    if (j->Attribute("name")) removed_joints.insert(j->Attribute("name"));
+    j->Parent()->DeleteChild(j);
+  }
+  std::set<std::string> end_effector_bodies;
+  for (const XMLElement* b : chain.end_effector_bodies)
+    if (b->Attribute("name")) end_effector_bodies.insert(b->Attribute("name"));
+
+  // Actuators: all replaced by one motor per arm joint, named after the actuator that drove it.
+  std::vector<std::string> motor_names = arm_names;
+  std::vector<bool> named(arm_names.size(), false);
+  for (size_t a = 0; a < actuators.size(); ++a) {
+    XMLElement* act = actuators[a];
+    const std::string label = "actuator " + std::to_string(a + 1) + " " + ElementName(act) + " (" +
+                              ActuatorKind(act, defaults) + ")";
+    const std::string joint = Str(act->Attribute("joint"));
+    const auto it = std::find(arm_names.begin(), arm_names.end(), joint);
+    if (it != arm_names.end()) {
+      const size_t k = it - arm_names.begin();
+      const std::string target = "joint " + std::to_string(k + 1) + " '" + joint + "'";
+      if (!named[k] && act->Attribute("name")) {
+        motor_names[k] = act->Attribute("name");
+        named[k] = true;
+        changes.push_back(label + " on " + target + ": replaced by a motor of the same name");
+      } else {
+        changes.push_back(label + " on " + target + ": removed (one motor per joint)");
+      }
+    } else {
+      const std::string on = !joint.empty() ? "welded joint '" + joint + "'"
+                             : act->Attribute("tendon")
+                                 ? "tendon '" + Str(act->Attribute("tendon")) + "'"
+                                 : "no arm joint";
+      changes.push_back(label + " on " + on + ": removed (drives the end effector)");
+    }
+    act->Parent()->DeleteChild(act);
+  }
+  if (XMLElement* top = root->FirstChildElement("default")) {
+    std::vector<XMLElement*> all;
+    AllDefaults(top, &all);
+    for (XMLElement* d : all) {
+      std::vector<XMLElement*> gone;
+      for (XMLElement* c = d->FirstChildElement(); c; c = c->NextSiblingElement())
+        if (MjcfDefaults::IsActuatorTag(c->Name())) gone.push_back(c);
+      for (XMLElement* c : gone) {
+        changes.push_back("default class '" +
+                          Str(d->Attribute("class") ? d->Attribute("class") : "main") +
+                          "': removed its <" + c->Name() +
+                          "> actuator default (the motors set every attribute they need)");
+        d->DeleteChild(c);
+      }
+    }
+  }
+  XMLElement* actuator_section = root->FirstChildElement("actuator");
+  if (!actuator_section)
+    actuator_section = root->InsertEndChild(doc.NewElement("actuator"))->ToElement();
+  for (size_t k = 0; k < arm_names.size(); ++k) {
+    XMLElement* m = doc.NewElement("motor");
+    m->SetAttribute("name", motor_names[k].c_str());
+    m->SetAttribute("joint", arm_names[k].c_str());
+    m->SetAttribute("gear", "1");
+    const double lim = limits[k].value;
+    m->SetAttribute("ctrllimited", lim < kInf ? "true" : "false");
+    if (lim < kInf) m->SetAttribute("ctrlrange", (Num(-lim) + " " + Num(lim)).c_str());
+    actuator_section->InsertEndChild(m);
+    char buf[64];
+    std::snprintf(buf, sizeof(buf), "|tau| <= %g N m", lim);
+    changes.push_back("joint " + std::to_string(k + 1) + " '" + arm_names[k] + "': motor '" +
+                      motor_names[k] + "', gear 1, " + (lim < kInf ? buf : "no limit") + " (" +
+                      limits[k].source + ")");
+  }
+
+  // Fixed tendons over removed joints, then equality constraints, then sensors.
+  std::set<std::string> removed_tendons;
+  for (XMLElement* t : Children(root, "tendon")) {
+    if (!Is(t, "fixed")) continue;
+    bool uses_removed = false;
+    for (XMLElement* c = t->FirstChildElement("joint"); c; c = c->NextSiblingElement("joint"))
+      uses_removed |= removed_joints.count(Str(c->Attribute("joint"))) > 0;
+    if (!uses_removed) continue;
+    changes.push_back("tendon " + ElementName(t) + " (fixed): dropped, couples welded joints");
+    if (t->Attribute("name")) removed_tendons.insert(t->Attribute("name"));
+    t->Parent()->DeleteChild(t);
+  }
+  for (XMLElement* e : Children(root, "equality")) {
+    bool drop = false;
+    if (Is(e, "joint"))
+      drop = removed_joints.count(Str(e->Attribute("joint1"))) ||
+             removed_joints.count(Str(e->Attribute("joint2")));
+    else if (Is(e, "tendon"))
+      drop = removed_tendons.count(Str(e->Attribute("tendon1"))) ||
+             removed_tendons.count(Str(e->Attribute("tendon2")));
+    else if (Is(e, "connect") || Is(e, "weld"))
+      drop = end_effector_bodies.count(Str(e->Attribute("body1"))) &&
+             end_effector_bodies.count(Str(e->Attribute("body2")));
+    if (!drop) continue;
+    changes.push_back("equality " + ElementName(e) + " (" + e->Name() +
+                      "): dropped, refers to the welded end effector");
+    e->Parent()->DeleteChild(e);
+  }
+  const std::set<std::string> motors(motor_names.begin(), motor_names.end());
+  for (XMLElement* s : Children(root, "sensor")) {
+    const char* why = nullptr;
+    if (removed_joints.count(Str(s->Attribute("joint"))))
+      why = "a welded joint";
+    else if (removed_tendons.count(Str(s->Attribute("tendon"))))
+      why = "a dropped tendon";
+    else if (s->Attribute("actuator") && !motors.count(s->Attribute("actuator")))
+      why = "a removed actuator";
+    if (!why) continue;
+    changes.push_back("sensor " + ElementName(s) + " (" + s->Name() + "): dropped, reads " + why);
+    s->Parent()->DeleteChild(s);
+  }
+
+  TranslateForMujoco22(root, &changes);
+  const fs::path in_dir = fs::absolute(in_path).parent_path();
+  const fs::path out_dir = fs::absolute(out_path).parent_path();
+  RebaseAssetPaths(root, in_dir.string(), out_dir.string(), &changes);
+
+  std::string note = " Written by armbench model import from " +
+                     fs::path(in_path).filename().string() +
+                     ": a torque-driven copy, one motor per arm joint. Changes:\n";
+  for (const std::string& c : changes) note += "  " + c + "\n";
+  for (size_t p; (p = note.find("--")) != std::string::npos;) note.replace(p, 2, "- -");
+  doc.InsertFirstChild(doc.NewComment(note.c_str()));
+  tinyxml2::XMLPrinter printer;
+  doc.Print(&printer);
+  result.xml = printer.CStr();
+  return result;
+}
+
+}  // namespace armbench
