@@ -99,21 +99,27 @@ json SyncErrorMax(const RunView& run) {
   return replay.Max();
 }
 
-// kappa_g of eq. (8) of each plant of the batch, computed once (n <= 3: a dense grid, exact at
-// this density; empty otherwise) on a copy of the run's plant model.
+// kappa_g of eq. (8) of each plant of the batch, computed once on a copy of the run's plant
+// model: n <= 3 on the dense grid of 73 points per joint (exact at this density), a larger arm
+// on the densest grid of at most kMaxGridPoints points (at least 4 per joint) then the compass
+// refinement of GravityBounds: a sampled maximum over [-pi, pi)^n, which contains every
+// joint's range, so the bound is at least the sup over the ranges.
+constexpr double kMaxGridPoints = 3e5;
+
+int GravityGridSamples(int n) {
+  if (n <= 3) return 73;
+  return std::max(4, static_cast<int>(std::floor(std::pow(kMaxGridPoints, 1.0 / n))));
+}
+
 class GravityBoundsOnce {
  public:
   Eigen::VectorXd Get(const RunView& run) {
     std::lock_guard<std::mutex> lock(mutex_);
     auto it = done_.find(run.scenario.model);
     if (it != done_.end()) return it->second;
-    Eigen::VectorXd kappa;
-    if (run.scenario.n <= 3) {
-      NominalDynamics plant(MjModelPtr(mj_copyModel(nullptr, run.plant.get())),
-                            FrictionParams::Zero(run.scenario.n));
-      kappa = GravityBounds(plant, 73);
-    }
-    return done_[run.scenario.model] = kappa;
+    NominalDynamics plant(MjModelPtr(mj_copyModel(nullptr, run.plant.get())),
+                          FrictionParams::Zero(run.scenario.n));
+    return done_[run.scenario.model] = GravityBounds(plant, GravityGridSamples(run.scenario.n));
   }
 
  private:
@@ -217,6 +223,16 @@ json C1(const Ledger& l, const ChildResult* sofpd_s) {
   for (int j = 0; j < l.n; ++j)
     in_limits = in_limits && row["peak_abs_tau_cmd"][j].get<double>() <= sofpd_s->layout.tau_max[j];
   const bool held = row.value("bound_eq22_held", false);
+  if (!row.contains("bound_eq22") || row["bound_eq22"].is_null()) {
+    // Without kappa_g there is no bound to hold: the claim is not evaluated, not failed.
+    ClaimRecord c;
+    c.id = "C1";
+    c.claim = "SOFPD+S keeps |tau_i| <= tau_max_i and within bound (22) at all times";
+    c.paper = "inside tau_max = " + PaperTauMax() + " N m";
+    c.ours = "peak |tau| " + FmtVec(row["peak_abs_tau_cmd"], "%.2f") + " N m; bound (22) n/a";
+    c.verdict = "not evaluated";
+    return c.ToJson();
+  }
   return Claim(
       "C1", "SOFPD+S keeps |tau_i| <= tau_max_i and within bound (22) at all times",
       "inside tau_max = " + PaperTauMax() + " N m",
@@ -333,7 +349,7 @@ json Claims(const Scenario& parent, const std::vector<ChildResult>& runs, const 
   return claims;
 }
 
-// The plant's kappa_g as the runs' analysis found it (null when none succeeded or n > 3).
+// The plant's kappa_g as the runs' analysis found it (null when none succeeded).
 json KappaOf(const std::vector<ChildResult>& runs) {
   for (const auto& c : runs)
     if (c.failure.empty() && c.study.contains("kappa_g")) return c.study["kappa_g"];
@@ -367,7 +383,9 @@ std::string ControllerStudyReport(const Scenario& parent, const std::vector<Chil
   char buf[512];
   text += "Controller study: " + parent.name + " (torque limits: " + parent.torque_limit + ")\n";
   if (!kappa.is_null())
-    text += "kappa_g (max |g_i(q)|, dense grid): " + FmtVec(kappa, "%.4f") + " N m\n";
+    text += std::string("kappa_g (max |g_i(q)|, ") +
+            (n <= 3 ? "dense grid" : "sampled grid + local refinement") +
+            "): " + FmtVec(kappa, "%.4f") + " N m\n";
   text += "settling = first time after which |e_i| stays within " +
           Fmt(json(100 * parent.settle_tolerance), "%.0f") + "% of |e_i(0)|\n\n";
   std::snprintf(buf, sizeof(buf), "%-10s %-23s %-7s %-19s %-9s %-9s %-23s %-8s %-23s %-5s\n", "run",
