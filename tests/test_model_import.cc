@@ -227,6 +227,22 @@ TEST(Init, WritesRunnableScenariosSizedToTheArm) {
   }
 }
 
+// The 6-joint Table 2 scenario on the imported 4-joint arm: every per-joint field sized for
+// the other arm in one line, not one per attempt.
+TEST(ModelImport, ScenarioForAnotherArmListsEveryWrongLength) {
+  ScratchDir dir;
+  ASSERT_EQ(Import("gripper_arm.xml", dir).exit_code, 0);
+  const auto r = testing::RunArmbench(
+      "validate " + Quote(std::string(ARMBENCH_SOURCE_DIR) + "/scenarios/er3_table2.json") +
+      " --set model=" + Quote(dir / "imported.xml"));
+  EXPECT_EQ(r.exit_code, 2);
+  ExpectAll(r.err,
+            {"model's 4", "plant.friction.coulomb (6 values)", "plant.friction.offset (6 values)",
+             "reference.offset (6 values)", "reference.amplitude (6 rows)",
+             "reference.phase (6 rows)", "controller.kp (6 values)", "controller.kd (6 values)"});
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+}
+
 // Structures that cannot become one serial chain of hinges: one line each, nothing written.
 struct Refusal {
   const char* label;

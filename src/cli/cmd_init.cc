@@ -34,7 +34,7 @@ CLI::App* AddInitCommand(CLI::App& app, InitArgs& a) {
   init->add_option("--model", a.model, "MJCF of the arm (armbench model check passes)")->required();
   init->add_option("--study", a.study, "observer (Table 2 style) or controller (setpoint)")
       ->check(CLI::IsMember({"observer", "controller"}));
-  init->add_option("-o,--out", a.out, "scenario file to write; default <model>_<study>.json");
+  init->add_option("-o,--output", a.out, "scenario file to write; default <model>_<study>.json");
   init->add_option("--speed-limit", a.speed_limit,
                    "peak joint speed of the excitation trajectory [rad/s]")
       ->check(CLI::PositiveNumber);

@@ -41,7 +41,7 @@ ModelCommands AddModelCommands(CLI::App& app, ModelArgs& a) {
   c.import = c.model->add_subcommand(
       "import", "write a torque-driven copy of a robot model (one motor per arm joint)");
   c.import->add_option("model", a.in, "MJCF file to convert")->required();
-  c.import->add_option("-o,--out", a.out, "MJCF file to write")->required();
+  c.import->add_option("-o,--output", a.out, "MJCF file to write")->required();
   c.import->add_option("--torque-limit", a.torque_limits,
                        "JOINT=N_m: the motor's torque limit (repeatable; overrides the model's)");
   c.import->footer(

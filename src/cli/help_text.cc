@@ -137,6 +137,12 @@ void TidyHelp(CLI::App* app) {
       {"--target", "paper|NUMBER"},
       {"--bracket", "LOW,HIGH"},
       {"--table-seeds", "N (0-100000)"},
+      {"model", "FILE.xml"},
+      {"--model", "FILE.xml"},
+      {"--output", "FILE"},
+      {"--torque-limit", "JOINT=N_m"},
+      {"--study", "observer|controller"},
+      {"--speed-limit", "RAD_PER_S"},
   };
   app->get_formatter()->column_width(30);
   app->get_formatter()->label("SUBCOMMAND", "COMMAND");

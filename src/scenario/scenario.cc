@@ -250,6 +250,57 @@ void ParseEnsembleAndPair(const json& doc, const std::string& file, int n, Scena
   }
 }
 
+// Every per-joint field (a vector or a table of rows) given with another length than the arm's
+// n joints, as "path (K values)": collected over the whole document so that a scenario written
+// for another arm is reported in one message, not one field per attempt.
+void CollectWrongLengths(const std::vector<ParamSpec>& specs, const json& object, int n,
+                         const std::string& path, std::vector<std::string>* out) {
+  if (!object.is_object()) return;
+  for (const ParamSpec& spec : specs) {
+    if (spec.kind != ParamKind::kVector && spec.kind != ParamKind::kTable) continue;
+    if (!object.contains(spec.name) || !object.at(spec.name).is_array()) continue;
+    const size_t k = object.at(spec.name).size();
+    if (static_cast<int>(k) == n) continue;
+    out->push_back((path.empty() ? "" : path + ".") + spec.name + " (" + std::to_string(k) +
+                   (spec.kind == ParamKind::kTable ? " rows)" : " values)"));
+  }
+}
+
+std::vector<std::string> WrongLengthFields(const json& doc, int n) {
+  std::vector<std::string> out;
+  auto section = [&](const std::string& path) -> json {
+    json node = doc;
+    size_t start = 0;
+    while (start <= path.size()) {
+      const size_t dot = path.find('.', start);
+      const std::string key =
+          path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+      if (!node.is_object() || !node.contains(key)) return json();
+      node = node.at(key);
+      if (dot == std::string::npos) break;
+      start = dot + 1;
+    }
+    return node;
+  };
+  for (const char* path : {"initial", "plant.friction", "sensors.position", "ensemble.setpoints"})
+    CollectWrongLengths(SchemaFor(path).fields, section(path), n, path, &out);
+  const json ref = section("reference");
+  if (ref.is_object() && ref.contains("kind") && ref.at("kind").is_string())
+    if (const ReferenceInfo* info = FindReference(ref.at("kind").get<std::string>()))
+      CollectWrongLengths(info->params(), ref, n, "reference", &out);
+  const json ctl = section("controller");
+  if (ctl.is_object() && ctl.contains("kind") && ctl.at("kind").is_string())
+    if (const ControllerInfo* info = FindController(ctl.at("kind").get<std::string>()))
+      CollectWrongLengths(info->params(), ctl, n, "controller", &out);
+  const json obs = section("observers");
+  for (size_t i = 0; obs.is_array() && i < obs.size(); ++i)
+    if (obs[i].is_object() && obs[i].contains("kind") && obs[i].at("kind").is_string())
+      if (const ObserverInfo* info = FindObserver(obs[i].at("kind").get<std::string>()))
+        CollectWrongLengths(info->params(), obs[i], n, "observers[" + std::to_string(i) + "]",
+                            &out);
+  return out;
+}
+
 }  // namespace
 
 namespace {
@@ -327,6 +378,15 @@ Scenario ParseScenario(const json& doc, const std::string& file,
   const ArmLayout layout = ResolveArm(s.models->Get(s.model, file + ": model").get(),
                                       file + ": model '" + tv.String("model") + "'");
   const int n = s.n = layout.n;
+  // Two or more: all in one message (one alone gets its field's own message below).
+  if (const std::vector<std::string> wrong = WrongLengthFields(doc, n); wrong.size() > 1) {
+    std::string list;
+    for (const std::string& w : wrong) list += (list.empty() ? "" : ", ") + w;
+    throw InputError(
+        file, "",
+        "expected one value (or row) per joint of the model's " + std::to_string(n) +
+            " (or one scalar where a scalar is allowed); sized for another arm: " + list);
+  }
 
   ParseSection(&s, "initial", Section(doc, "initial", file, "initial"), n, file, "initial");
   if (s.initial_perturbation > kMaxInitialPerturbation)
