@@ -146,6 +146,12 @@ TEST(ModelImport, GripperArmWeldsTheFingers) {
   EXPECT_THAT(c.out, HasSubstr("collidable body pairs: 0"));  // welded fingers: one body
   EXPECT_THAT(c.out, HasSubstr("MuJoCo's own stages"));       // bodies without joints
   ExpectStudiesRun(dir, 4);
+  // kappa_g is computed for a 4-joint arm too, so C1 (bound (22)) is evaluated, not n/a.
+  const json metrics = json::parse(testing::ReadFile(dir / "controller_out/metrics.json"));
+  ASSERT_EQ(metrics["report"]["kappa_g"].size(), 4u);
+  EXPECT_GT(metrics["report"]["kappa_g"][1].get<double>(), 0.0);
+  for (const json& claim : metrics["report"]["claims"])
+    if (claim["id"] == "C1") EXPECT_THAT(claim["ours"].get<std::string>(), Not(HasSubstr("n/a")));
 }
 
 // model check on a model MuJoCo 2.2 loads but armbench cannot drive (slide-joint fingers, a
