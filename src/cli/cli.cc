@@ -1,10 +1,13 @@
 // The armbench command line. Every failure ends here as one line on stderr and an exit code:
 // 0 success, 1 internal error, 2 bad input (command line, scenario, model), 3 run failed,
-// 4 regression (armbench check: a figure outside its golden tolerance).
+// 4 regression (armbench check: a figure outside its golden tolerance). A write error of any
+// command (WriteFailed, stdout included) is exit 3, mapped here once.
 #include "cli/cli.h"
 
 #include <CLI/CLI.hpp>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 #include <filesystem>
 #include <optional>
@@ -12,9 +15,10 @@
 #include "cli/cmd_calibrate.h"
 #include "cli/commands.h"
 #include "cli/help_text.h"
-#include "cli/suggest.h"
+#include "core/suggest.h"
 #include "core/error.h"
 #include "core/mujoco_hooks.h"
+#include "studies/golden.h"
 
 namespace armbench {
 namespace {
@@ -96,9 +100,17 @@ int UsageError(const std::string& what) {
   return kExitBadInput;
 }
 
-}  // namespace
+// The report on stdout is an output like any file: a write error there (a full disk under
+// '> report.txt', /dev/full) is exit 3, not a success with a truncated report.
+int CheckStdout(int code) {
+  errno = 0;
+  if (std::fflush(stdout) == 0 && !std::ferror(stdout)) return code;
+  std::fprintf(stderr, "armbench: standard output: cannot write: %s\n",
+               errno != 0 ? std::strerror(errno) : "write error");
+  return code == kExitOk || code == kExitRegression ? kExitRunFailed : code;
+}
 
-int RunCli(int argc, char** argv) {
+int Dispatch(int argc, char** argv) {
   InstallMujocoHooks();
   const std::vector<std::string> args(argv + 1, argv + argc);
   CLI::App app{"armbench: joint-torque observer and position-controller benchmarks on MuJoCo",
@@ -212,11 +224,18 @@ int RunCli(int argc, char** argv) {
   } catch (const RunFailed& e) {
     std::fprintf(stderr, "armbench: %s\n", e.what());
     return kExitRunFailed;
+  } catch (const WriteFailed& e) {  // any command's output: "<file>: cannot write: <reason>"
+    std::fprintf(stderr, "armbench: %s\n", e.what());
+    return kExitRunFailed;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "armbench: internal error: %s\n", e.what());
     return kExitInternal;
   }
   return kExitInternal;
 }
+
+}  // namespace
+
+int RunCli(int argc, char** argv) { return CheckStdout(Dispatch(argc, argv)); }
 
 }  // namespace armbench

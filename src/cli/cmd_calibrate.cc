@@ -45,7 +45,8 @@ void AddCalibrateOptions(CLI::App* app, CalibrateArgs& a) {
       "    mean over joints, equals the paper's (3.631 N m); then Table 2 at the fit over\n"
       "    32 seeds with the STSMO (never fitted) against the paper.\n\n"
       "Exit codes: 0 ok, 2 bad input (unknown parameter or statistic, a bracket that does not\n"
-      "contain the target; nothing written), 3 a run failed.\n");
+      "contain the target; nothing written), 3 a run failed or an output could not be\n"
+      "written (the file is named), 1 internal error.\n");
 }
 
 int CommandCalibrate(const CalibrateArgs& a) {

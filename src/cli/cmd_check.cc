@@ -1,12 +1,16 @@
 // `armbench check RESULT_DIR --against GOLDEN.json`: every figure of the result outside its
-// golden tolerance, one line each (path, old, new, tolerance); exit 4 (kExitRegression) when
-// any is. `--write GOLDEN.json` writes the golden file from the result instead (what
+// golden tolerance, one line each (path, old, new, relative change, tolerance); exit 4
+// (kExitRegression) when any is; a result of another scenario, study or seed count than the
+// golden file's is bad input (exit 2), not a list of differences. `--write GOLDEN.json` writes the golden file from the result instead (what
 // tools/regen_golden.sh does, on purpose only).
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
 #include "cli/commands.h"
+#include "core/atomic_output.h"
 #include "core/error.h"
 #include "studies/golden.h"
 
@@ -18,7 +22,7 @@ namespace {
 
 json ReadJson(const std::string& path, const std::string& what) {
   std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open " + what);
+  if (!in) throw InputError(path + ": cannot open " + what + ": " + std::strerror(errno));
   json j = json::parse(in, nullptr, /*allow_exceptions=*/false);
   if (j.is_discarded()) throw InputError(path + ": " + what + ": invalid JSON");
   return j;
@@ -42,14 +46,13 @@ void AddCheckOptions(CLI::App* app, CheckArgs& a) {
 int CommandCheck(const CheckArgs& a) {
   const std::string metrics_path = (fs::path(a.result_dir) / "metrics.json").string();
   const json metrics = ReadJson(metrics_path, "result metrics");
+  // The study a result belongs to is its scenario's "report" (a result always has scenario.json;
+  // without it the golden file's scenario and seed count are still checked).
+  const std::string scenario_path = (fs::path(a.result_dir) / "scenario.json").string();
+  const json identity = GoldenIdentity(
+      metrics, fs::exists(scenario_path) ? ReadJson(scenario_path, "result scenario") : json());
   if (!a.write.empty()) {
-    const std::string tmp = a.write + ".tmp";
-    {
-      std::ofstream out(tmp);
-      if (!out) throw InputError("--write " + a.write + ": cannot write");
-      out << MakeGolden(metrics, a.about).dump(2) << "\n";
-    }
-    fs::rename(tmp, a.write);
+    WriteFileAtomically(a.write, MakeGolden(metrics, a.about, identity).dump(2) + "\n");
     std::printf("wrote %s\n", a.write.c_str());
     return kExitOk;
   }
@@ -57,7 +60,7 @@ int CommandCheck(const CheckArgs& a) {
   std::vector<std::string> notes;
   std::vector<std::string> diffs;
   try {
-    diffs = CheckGolden(golden, metrics, &notes);
+    diffs = CheckGolden(golden, metrics, identity, &notes);
   } catch (const InputError& e) {
     throw InputError(a.against + ": " + e.what());
   }

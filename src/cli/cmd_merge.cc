@@ -85,11 +85,7 @@ int MergeOrFail(const MergeArgs& a) {
 
 int CommandMerge(const MergeArgs& a) {
   InstallSignalCleanup();
-  try {
-    return MergeOrFail(a);
-  } catch (const WriteFailed& e) {
-    throw RunFailed(e.what());
-  }
+  return MergeOrFail(a);
 }
 
 }  // namespace armbench

@@ -23,7 +23,8 @@ void AddRobustnessOptions(CLI::App* app, RobustnessArgs& a) {
   app->footer(
       "Example:\n"
       "  armbench robustness scenarios/er3_table2.json --seeds 32 --jobs 2\n\n"
-      "Exit codes: 0 ok, 2 bad input (nothing written), 3 a run failed.\n");
+      "Exit codes: 0 ok, 2 bad input (nothing written), 3 a run failed or an output could not\n"
+      "be written (the file is named), 1 internal error.\n");
 }
 
 int CommandRobustness(const RobustnessArgs& a) {

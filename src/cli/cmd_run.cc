@@ -184,7 +184,7 @@ void CheckCamera(const VideoPlan& plan, const RunArgs& a, const std::vector<Scen
   if (!plan.wanted) return;
   for (const Scenario& s : all) {
     video::ValidateClipOptions(plan.options, {s.models->Get(s.model, s.file + ": model").get()},
-                               a.video.empty() ? "--frame" : "--video");
+                               plan.origins);
   }
 }
 
@@ -305,20 +305,12 @@ int CompareOrFail(const RunArgs& a) {
 
 int CommandRun(const RunArgs& a) {
   InstallSignalCleanup();
-  try {
-    return RunOrFail(a);
-  } catch (const WriteFailed& e) {
-    throw RunFailed(e.what());
-  }
+  return RunOrFail(a);
 }
 
 int CommandCompare(const RunArgs& a) {
   InstallSignalCleanup();
-  try {
-    return CompareOrFail(a);
-  } catch (const WriteFailed& e) {
-    throw RunFailed(e.what());
-  }
+  return CompareOrFail(a);
 }
 
 }  // namespace armbench

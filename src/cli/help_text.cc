@@ -20,7 +20,8 @@ namespace {
 const char* kExitCodes =
     "Exit codes: 0 success; 2 bad input (command line, scenario, model: one line on stderr\n"
     "  naming the file, the field and what was expected; nothing is written); 3 the run failed\n"
-    "  (NaN/Inf state or a MuJoCo warning); 1 internal error.\n";
+    "  (NaN/Inf state or a MuJoCo warning) or an output could not be written (disk full: the\n"
+    "  file is named); 1 internal error.\n";
 
 std::string Docs() {
   return std::string("Docs: README.md and docs/ in the armbench source tree (") +
@@ -91,6 +92,21 @@ std::string HelpFooter(const std::string& command) {
                "    --out /tmp/shard$k; done\n"
                "  armbench merge /tmp/noise /tmp/shard1 /tmp/shard2 /tmp/shard3 /tmp/shard4\n\n") +
            kExitCodes + "\n" + Docs();
+  if (command == "check")
+    return std::string(
+               "Compares RESULT_DIR/metrics.json with a golden file written by --write: every\n"
+               "pinned figure within its tolerance, every verdict exactly. A golden file pins one\n"
+               "scenario, study and seed count; a result of another is refused, not compared.\n\n"
+               "Examples:\n"
+               "  armbench run scenarios/arm3_sim1.json --out /tmp/sim1\n"
+               "  armbench check /tmp/sim1 --against results/golden/arm3_sim1.json\n"
+               "  armbench check /tmp/sim1 --write my_golden.json --about \"sim1 defaults\"\n\n"
+               "Exit codes: 0 every pinned figure within tolerance (or --write done); 2 bad input\n"
+               "  (no metrics.json, a golden file that is not one, or one of another scenario,\n"
+               "  study or seed count: one line); 3 --write could not write the golden file;\n"
+               "  4 a figure outside its tolerance or a verdict changed (each listed with its\n"
+               "  relative change); 1 internal error.\n\n") +
+           Docs();
   if (command == "help") return "Example:\n  armbench help run\n";
   return std::string(
              "Examples:\n"

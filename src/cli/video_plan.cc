@@ -81,10 +81,10 @@ VideoPlan PlanVideo(const RunArgs& a, const std::vector<const Scenario*>& scenar
   if (!(o.t_from >= 0) || !(o.t_to > o.t_from))
     throw InputError("--from/--to: expected 0 <= from < to in seconds of simulated time");
   // Sizes, fps and the GL limit now (the camera needs the models: RunOne checks it).
-  const std::string origin = !a.size.empty()  ? "--size " + a.size
-                             : !a.fps.empty() ? "--fps " + a.fps
-                                              : s.file + ": video";
-  video::ValidateClipOptions(o, {}, origin);
+  plan.origins = {a.size.empty() ? s.file + ": video.size" : "--size " + a.size,
+                  a.fps.empty() ? s.file + ": video.fps" : "--fps " + a.fps,
+                  a.camera.empty() ? s.file + ": video.camera" : "--camera " + a.camera};
+  video::ValidateClipOptions(o, {}, plan.origins);
   if (!a.video.empty()) {
     if (video::ContainerForPath(a.video).empty())
       throw InputError("--video " + a.video +
@@ -118,7 +118,8 @@ void ValidateScenarioVideo(const Scenario& s) {
   o.height = s.video.height;
   o.camera = s.video.camera;
   video::ValidateClipOptions(o, {s.models->Get(s.model, s.file + ": model").get()},
-                             s.file + ": video");
+                             {s.file + ": video.size", s.file + ": video.fps",
+                              s.file + ": video.camera"});
 }
 
 }  // namespace armbench

@@ -14,6 +14,7 @@ namespace armbench {
 struct VideoPlan {
   bool wanted = false;
   video::ClipOptions options;
+  video::ClipOrigins origins;  // the option or scenario field each of size, fps, camera came from
   double still_t = 0;
   std::string still_path;
 };

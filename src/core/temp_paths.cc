@@ -64,6 +64,8 @@ std::string CreateTemporaryDir(const std::string& final_path) {
       RegisterTemporary(tmp);
       return tmp;
     }
+    if (errno == ENOSPC || errno == EDQUOT || errno == EIO)  // a write error, not bad input
+      throw WriteFailed(final_path + ": cannot write: " + std::strerror(errno));
     if (errno != EEXIST) throw InputError(final_path + ": cannot write: " + std::strerror(errno));
   }
   throw InputError(final_path + ": cannot write: no free temporary name");

@@ -10,7 +10,8 @@
 namespace armbench {
 
 // Creates and registers (temp_registry.h) a fresh directory "P.tmp-<pid>-<random>" next to
-// `final_path`, mode 0777 & ~umask. Throws InputError "<final_path>: cannot write: <reason>".
+// `final_path`, mode 0777 & ~umask. Throws InputError "<final_path>: cannot write: <reason>"
+// (WriteFailed when the file system is full).
 std::string CreateTemporaryDir(const std::string& final_path);
 
 // Removes the siblings "P.tmp-<pid>..." (and the legacy "P.old-<pid>") whose process is no

@@ -4,7 +4,9 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -49,6 +51,12 @@ std::string ReadAll(const std::string& path) {
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+// A write error shows at the latest when the file is closed (its buffer flushed).
+void CloseOrThrow(std::ofstream& f, const fs::path& path) {
+  if (f.is_open()) f.close();
+  if (!f) throw WriteFailed(path.string() + ": cannot write: " + std::strerror(errno));
 }
 
 }  // namespace
@@ -108,13 +116,13 @@ void FigureSet::WriteData(const std::string& name, const std::vector<std::string
     }
     f << "\n";
   }
-  if (!f) throw std::runtime_error("figures: cannot write " + (fs::path(dir_) / name).string());
+  CloseOrThrow(f, fs::path(dir_) / name);
 }
 
 void FigureSet::WriteText(const std::string& name, const std::string& content) const {
   std::ofstream f(fs::path(dir_) / name);
   f << content;
-  if (!f) throw std::runtime_error("figures: cannot write " + (fs::path(dir_) / name).string());
+  CloseOrThrow(f, fs::path(dir_) / name);
 }
 
 void FigureSet::Add(Figure figure, const std::string& body, int width, int height) {
@@ -165,7 +173,7 @@ void FigureSet::DrawAll() const {
     running.emplace_back(StartGnuplot(dir_, f.stem + ".gp"), f.stem + ".gp");
   }
   while (!running.empty()) wait_one();
-  if (!failures.empty()) throw std::runtime_error(failures);
+  if (!failures.empty()) throw RunFailed(failures);  // exit 3: the figures could not be drawn
 
   nlohmann::json list = nlohmann::json::array();
   for (const auto& f : figures_)

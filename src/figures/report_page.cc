@@ -10,6 +10,8 @@
 #include <set>
 #include <stdexcept>
 
+#include "core/atomic_output.h"
+#include "core/error.h"
 #include "figures/palette.h"
 #include "figures/series.h"
 
@@ -547,16 +549,6 @@ std::string SweepNotes(const json& scenario, const json& metrics) {
   return h.empty() ? "" : "<ul class=\"note\">\n" + h + "</ul>\n";
 }
 
-void WriteAtomically(const fs::path& path, const std::string& content) {
-  const fs::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream f(tmp);
-    f << content;
-    if (!f) throw std::runtime_error("report: cannot write " + tmp.string());
-  }
-  fs::rename(tmp, path);
-}
-
 std::string Page(const std::string& title, const std::string& body) {
   return "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>" +
          HtmlEscape(title) + "</title>\n<style>" + kStyle + "</style></head>\n<body>\n" + body +
@@ -682,11 +674,13 @@ void WriteReportPage(const std::string& dir, const std::vector<std::string>& cli
            HtmlEscape(v) + "\">" + HtmlEscape(v) + "</a></p>\n";
   }
   b += Provenance(scenario, metrics);
-  WriteAtomically(d / "report.html", Page("armbench: " + name, b));
+  WriteFileAtomically((d / "report.html").string(), Page("armbench: " + name, b));
 }
 
 void WriteReportIndex(const std::string& index_dir, const std::vector<std::string>& result_dirs) {
-  fs::create_directories(index_dir);
+  std::error_code ec;
+  fs::create_directories(index_dir, ec);
+  if (ec) throw WriteFailed(index_dir + ": cannot create directory: " + ec.message());
   // Sections in the order a reader of the two papers looks for them, by scenario.json "report".
   const std::vector<std::pair<std::string, std::string>> sections = {
       {"observer_table2", "Observer study: Table 2 (STSMO vs linear observer on the ER3)"},
@@ -738,7 +732,7 @@ void WriteReportIndex(const std::string& index_dir, const std::vector<std::strin
   b += "<p class=\"note\">Each page shows its study's tables beside the paper's, the claims "
        "ledger with verdicts, the figures and provenance; a single seed is a point "
        "estimate.</p>\n";
-  WriteAtomically(fs::path(index_dir) / "index.html", Page("armbench reports", b));
+  WriteFileAtomically((fs::path(index_dir) / "index.html").string(), Page("armbench reports", b));
 }
 
 }  // namespace armbench::figures

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "core/error.h"
+#include "core/suggest.h"
 
 namespace armbench {
 namespace {
@@ -135,10 +136,10 @@ ParamValues ParseParams(const std::vector<ParamSpec>& specs, const nlohmann::jso
     bool known =
         std::any_of(specs.begin(), specs.end(), [&](const ParamSpec& s) { return s.name == key; });
     if (!known) {
-      std::string valid;
-      for (const auto& s : specs) valid += (valid.empty() ? "" : ", ") + s.name;
-      for (const auto& k : ignore_keys) valid += (valid.empty() ? "" : ", ") + k;
-      throw InputError(file, prefix + key, "unknown field; expected one of: " + valid);
+      std::vector<std::string> valid;
+      for (const auto& s : specs) valid.push_back(s.name);
+      valid.insert(valid.end(), ignore_keys.begin(), ignore_keys.end());
+      throw InputError(file, prefix + key, "unknown field; " + ExpectedOneOf(key, valid));
     }
   }
   ParamValues out;
@@ -212,7 +213,10 @@ ParamValues ParseParams(const std::vector<ParamSpec>& specs, const nlohmann::jso
             std::find(s.choices.begin(), s.choices.end(), str) == s.choices.end()) {
           std::string valid;
           for (const auto& c : s.choices) valid += (valid.empty() ? "" : ", ") + c;
-          throw InputError(file, p, "expected one of: " + valid + "; got " + Dump(v));
+          const std::string hint = DidYouMean(str, s.choices);
+          throw InputError(file, p,
+                           "expected one of: " + valid + "; got " + Dump(v) +
+                               (hint.empty() ? "" : ";" + hint));
         }
         out.strings_[s.name] = str;
         out.resolved_[s.name] = v;

@@ -16,6 +16,7 @@
 #include "core/error.h"
 #include "core/temp_paths.h"
 #include "core/temp_registry.h"
+#include "core/write_file.h"
 
 namespace armbench {
 namespace fs = std::filesystem;
@@ -150,22 +151,7 @@ std::string OutputDir::Path(const std::string& name) const {
 }
 
 void OutputDir::WriteText(const std::string& name, const std::string& content) const {
-  const std::string path = Path(name);
-  const std::string shown = final_ + "/" + name;
-  const int fd = open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
-  if (fd < 0) throw WriteFailed(shown + ": cannot write: " + Errno());
-  size_t done = 0;
-  while (done < content.size()) {
-    const ssize_t n = write(fd, content.data() + done, content.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      const std::string why = n < 0 ? Errno() : "short write";
-      close(fd);
-      throw WriteFailed(shown + ": cannot write: " + why);
-    }
-    done += static_cast<size_t>(n);
-  }
-  if (close(fd) != 0) throw WriteFailed(shown + ": cannot write: " + Errno());
+  WriteNewFile(Path(name), final_ + "/" + name, content);
 }
 
 std::string OutputDir::NameOutputs(std::string message) const {

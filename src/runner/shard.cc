@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "core/atomic_output.h"
 #include "core/error.h"
 #include "core/temp_registry.h"
 #include "runner/ensemble.h"
@@ -25,31 +26,6 @@ int Number(const std::string& text) {
   if (text.empty() || text.size() > 9 || text.find_first_not_of("0123456789") != std::string::npos)
     return -1;
   return std::stoi(text);
-}
-
-// Writes `content` to dir/name through a registered temporary renamed into place, so a reader
-// (or an interrupt) sees the old file or the whole new one. Throws WriteFailed.
-void WriteAtomically(const std::string& dir, const std::string& name, const std::string& content) {
-  const std::string path = (fs::path(dir) / name).string();
-  const std::string tmp =
-      (fs::path(path).parent_path() /
-       ("." + fs::path(path).filename().string() + ".tmp-" + std::to_string(::getpid())))
-          .string();
-  RegisterTemporary(tmp);
-  std::FILE* f = std::fopen(tmp.c_str(), "wb");
-  bool ok = f && std::fwrite(content.data(), 1, content.size(), f) == content.size();
-  ok = f && std::fflush(f) == 0 && ok;
-  const int error = errno;
-  if (f) ok = std::fclose(f) == 0 && ok;
-  if (!ok) {
-    std::error_code ec;
-    fs::remove(tmp, ec);
-    ReleaseTemporary(tmp);
-    throw WriteFailed(path + ": cannot write: " + std::strerror(error));
-  }
-  std::error_code rename_error;
-  ReleaseTemporary(tmp, [&] { fs::rename(tmp, path, rename_error); });
-  if (rename_error) throw WriteFailed(path + ": cannot write: " + rename_error.message());
 }
 
 }  // namespace
@@ -179,7 +155,7 @@ ShardWriter::ShardWriter(const std::string& dir, const Scenario& s, const ShardS
   // process writes a shard directory at a time, so none of them is in use.
   for (const auto& e : fs::directory_iterator(fs::path(dir) / "members", ec))
     if (e.path().filename().string().rfind(".m", 0) == 0) fs::remove(e.path(), ec);
-  WriteAtomically(dir, "shard.json", manifest.dump(2) + "\n");
+  WriteFileAtomically((fs::path(dir) / "shard.json").string(), manifest.dump(2) + "\n");
 }
 
 void ShardWriter::Keep(const MemberDone& done) {
@@ -192,7 +168,7 @@ void ShardWriter::Keep(const MemberDone& done) {
                  {"metrics", done.metrics},
                  {"study", done.study}};
   if (!done.failure.empty()) record["failed"] = done.failure;
-  WriteAtomically(dir_, MemberFileName(done.member), record.dump(2) + "\n");
+  WriteFileAtomically((fs::path(dir_) / MemberFileName(done.member)).string(), record.dump(2) + "\n");
   std::lock_guard<std::mutex> lock(mutex_);
   ++written_;
   if (!done.failure.empty())

@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "core/error.h"
+#include "core/suggest.h"
 #include "plugins/params.h"
 #include "scenario/field_archives.h"
 
@@ -46,14 +47,14 @@ int JointIndex(const mjModel* m, const std::string& name, const std::string& fil
                const std::string& path) {
   const int id = name.empty() ? -1 : mj_name2id(m, mjOBJ_JOINT, name.c_str());
   if (id < 0) {
-    std::string names;
-    for (int j = 0; j < m->njnt; ++j)
-      names += (j ? ", " : "") + [&] {
-        const char* s = mj_id2name(m, mjOBJ_JOINT, j);
-        return std::string(s ? s : "?");
-      }();
+    std::vector<std::string> names;
+    for (int j = 0; j < m->njnt; ++j) {
+      const char* s = mj_id2name(m, mjOBJ_JOINT, j);
+      names.push_back(s ? s : "?");
+    }
     throw InputError(file, path,
-                     "unknown joint '" + name + "' in the plant model; expected one of: " + names);
+                     "unknown joint '" + name + "' in the plant model; " +
+                         ExpectedOneOf(name, names));
   }
   return m->jnt_dofadr[id];
 }
@@ -74,10 +75,9 @@ DisturbanceConfig ParseOne(const json& e, const std::string& file, const std::st
   const std::vector<std::string> allowed = FieldNamesOfKind<DisturbanceConfig>(KindName(c.kind));
   for (auto it = e.begin(); it != e.end(); ++it)
     if (std::find(allowed.begin(), allowed.end(), it.key()) == allowed.end()) {
-      std::string list;
-      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
       throw InputError(file, path + "." + it.key(),
-                       "not a field of kind " + v.String("kind") + "; expected one of: " + list);
+                       "not a field of kind " + v.String("kind") + "; " +
+                           ExpectedOneOf(it.key(), allowed));
     }
   const bool scheduled =
       c.kind == DisturbanceKind::kJointTorque || c.kind == DisturbanceKind::kWrench;

@@ -13,23 +13,55 @@ namespace {
 
 // Thrown from inside the parser callback; turned into an InputError by the caller.
 struct StrictnessViolation {
+  std::string path;  // the field path where it happened ("" at the top level)
   std::string what;
 };
 
+// Where the parser is: one frame per open object or array.
+struct Frame {
+  bool array = false;
+  long next_index = 0;  // arrays: the index of the next element
+  std::string key;      // objects: the last key read
+};
+
+std::string PathOf(const std::vector<Frame>& stack) {
+  std::string path;
+  for (const Frame& f : stack) {
+    if (f.array)
+      path += "[" + std::to_string(f.next_index - 1) + "]";
+    else if (!f.key.empty())
+      path += (path.empty() ? "" : ".") + f.key;
+  }
+  return path;
+}
+
 json Parse(const std::string& text, bool allow_exceptions) {
   std::vector<std::set<std::string>> keys;  // one set per open object
-  json::parser_callback_t check = [&keys](int depth, json::parse_event_t event, json& parsed) {
+  std::vector<Frame> stack;
+  json::parser_callback_t check = [&](int depth, json::parse_event_t event, json& parsed) {
+    using E = json::parse_event_t;
+    const bool starts = event == E::object_start || event == E::array_start;
+    if ((starts || event == E::value) && !stack.empty() && stack.back().array)
+      ++stack.back().next_index;
     if (depth > kMaxJsonDepth)
-      throw StrictnessViolation{"nesting deeper than " + std::to_string(kMaxJsonDepth) + " levels"};
-    if (event == json::parse_event_t::object_start) keys.emplace_back();
-    if (event == json::parse_event_t::object_end && !keys.empty()) keys.pop_back();
-    if (event == json::parse_event_t::key && !keys.empty() &&
-        !keys.back().insert(parsed.get<std::string>()).second)
-      throw StrictnessViolation{"duplicate key \"" + parsed.get<std::string>() +
-                                "\" in one object"};
+      throw StrictnessViolation{
+          PathOf(stack), "nesting deeper than " + std::to_string(kMaxJsonDepth) + " levels"};
+    if (starts) stack.push_back({event == E::array_start, 0, ""});
+    if ((event == E::object_end || event == E::array_end) && !stack.empty()) stack.pop_back();
+    if (event == E::object_start) keys.emplace_back();
+    if (event == E::object_end && !keys.empty()) keys.pop_back();
+    if (event == E::key && !stack.empty()) stack.back().key = parsed.get<std::string>();
+    if (event == E::key && !keys.empty() && !keys.back().insert(parsed.get<std::string>()).second)
+      throw StrictnessViolation{PathOf(stack),
+                                "duplicate key \"" + parsed.get<std::string>() + "\" in one object"};
     return true;
   };
   return json::parse(text, check, allow_exceptions, /*ignore_comments=*/true);
+}
+
+// "<origin>: <path>: invalid JSON: <what>" (no path at the top level).
+InputError Violation(const std::string& origin, const StrictnessViolation& v) {
+  return InputError(origin + (v.path.empty() ? "" : ": " + v.path) + ": invalid JSON: " + v.what);
 }
 
 }  // namespace
@@ -38,7 +70,7 @@ json ParseJsonStrict(const std::string& text, const std::string& origin) {
   try {
     return Parse(text, true);
   } catch (const StrictnessViolation& v) {
-    throw InputError(origin + ": invalid JSON: " + v.what);
+    throw Violation(origin, v);
   } catch (const json::exception& e) {
     // "[json.exception.parse_error.101] parse error at line 1, column 9: ..." without the tag,
     // and without bytes that would break the one-line message.
@@ -57,7 +89,7 @@ std::optional<json> TryParseJsonStrict(const std::string& text, const std::strin
     if (v.is_discarded()) return std::nullopt;
     return v;
   } catch (const StrictnessViolation& v) {
-    throw InputError(origin + ": invalid JSON: " + v.what);
+    throw Violation(origin, v);
   } catch (const json::exception&) {
     return std::nullopt;
   }

@@ -5,6 +5,7 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -15,6 +16,7 @@
 #include "build_info.h"
 #include "controllers/registry.h"
 #include "core/error.h"
+#include "core/suggest.h"
 #include "model/arm_model.h"
 #include "observers/registry.h"
 #include "references/reference.h"
@@ -30,6 +32,10 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
+
+// What armbench writes into scenario.json's provenance (ResolvedScenarioJson); nothing else is accepted.
+const std::vector<std::string> kProvenanceFields = {"armbench_version", "mujoco_version",
+                                                    "model_sha256"};
 
 // The object at doc[key], or an empty object when absent. Anything else is an error.
 json Section(const json& doc, const std::string& key, const std::string& file,
@@ -112,7 +118,8 @@ void CheckVariants(const json& doc, const std::string& file) {
       throw InputError(file, p, "expected an object {name, set}, got " + v.dump());
     for (auto it = v.begin(); it != v.end(); ++it)
       if (it.key() != "name" && it.key() != "set")
-        throw InputError(file, p + "." + it.key(), "unknown field; expected one of: name, set");
+        throw InputError(file, p + "." + it.key(),
+                         "unknown field; " + ExpectedOneOf(it.key(), std::vector<std::string>{"name", "set"}));
     if (!v.contains("name") || !v["name"].is_string())
       throw InputError(file, p + ".name", "expected a string (the run's directory name)");
     const std::string name = v["name"];
@@ -139,7 +146,8 @@ void CheckSweep(const json& doc, const std::string& file) {
   if (!sw.is_object()) throw InputError(file, "sweep", "expected an object {axes: [...]}");
   for (auto it = sw.begin(); it != sw.end(); ++it)
     if (it.key() != "axes")
-      throw InputError(file, "sweep." + it.key(), "unknown field; expected one of: axes");
+      throw InputError(file, "sweep." + it.key(),
+                       "unknown field; " + ExpectedOneOf(it.key(), std::vector<std::string>{"axes"}));
   if (!sw.contains("axes") || !sw["axes"].is_array() || sw["axes"].empty())
     throw InputError(file, "sweep.axes", "expected a non-empty array of {name, paths, values}");
   std::set<std::string> axis_names;
@@ -151,7 +159,9 @@ void CheckSweep(const json& doc, const std::string& file) {
     for (auto it = a.begin(); it != a.end(); ++it)
       if (it.key() != "name" && it.key() != "paths" && it.key() != "values" && it.key() != "labels")
         throw InputError(file, p + "." + it.key(),
-                         "unknown field; expected one of: name, paths, values, labels");
+                         "unknown field; " +
+                             ExpectedOneOf(it.key(), std::vector<std::string>{"name", "paths",
+                                                                              "values", "labels"}));
     if (!a.contains("name") || !a["name"].is_string())
       throw InputError(file, p + ".name", "expected a string");
     CheckName(a["name"].get<std::string>(), file, p + ".name");
@@ -305,6 +315,12 @@ Scenario ParseScenario(const json& doc, const std::string& file,
                      "expected an object (written by armbench into scenario.json; its content is "
                      "informational and ignored on load), got " +
                          doc.at("provenance").dump().substr(0, 60));
+  if (doc.contains("provenance"))  // its fields are informational, but only armbench's own
+    for (auto it = doc.at("provenance").begin(); it != doc.at("provenance").end(); ++it)
+      if (std::find(kProvenanceFields.begin(), kProvenanceFields.end(), it.key()) ==
+          kProvenanceFields.end())
+        throw InputError(file, "provenance." + it.key(),
+                         "unknown field; " + ExpectedOneOf(it.key(), kProvenanceFields));
   s.model = ResolvePath(file, s.model);
   {
     const double steps = s.duration / s.timestep;  // as the runner rounds it: lround
@@ -349,7 +365,7 @@ Scenario ParseScenario(const json& doc, const std::string& file,
     const ReferenceInfo* info = FindReference(kind);
     if (!info)
       throw InputError(file, "reference.kind",
-                       "unknown reference '" + kind + "'; expected one of: " + ReferenceNames());
+                       "unknown reference '" + kind + "'; " + ExpectedOneOf(kind, ReferenceNames()));
     ParamValues rv = ParseParams(info->params(), r, n, file, "reference", {"kind"});
     try {
       info->make(n, rv);
@@ -365,7 +381,8 @@ Scenario ParseScenario(const json& doc, const std::string& file,
     const ControllerInfo* info = FindController(kind);
     if (!info)
       throw InputError(file, "controller.kind",
-                       "unknown controller '" + kind + "'; expected one of: " + ControllerNames());
+                       "unknown controller '" + kind + "'; " +
+                           ExpectedOneOf(kind, ControllerNames()));
     s.controller = ParsePlugin(c, info, n, file, "controller", {"kind", "nominal"}, *s.models);
     s.controller.id = kind;
   }
@@ -387,7 +404,7 @@ Scenario ParseScenario(const json& doc, const std::string& file,
       const ObserverInfo* info = FindObserver(kind);
       if (!info)
         throw InputError(file, p + ".kind",
-                         "unknown observer '" + kind + "'; expected one of: " + ObserverNames());
+                         "unknown observer '" + kind + "'; " + ExpectedOneOf(kind, ObserverNames()));
       PluginConfig oc = ParsePlugin(obs[i], info, n, file, p, {"kind", "id", "nominal"}, *s.models);
       ParamValues idv =
           ParseParams({SchemaFor("observers[]").fields[1]},
@@ -550,7 +567,7 @@ json ReadScenarioFile(const std::string& file) {
   if (stat(file.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
     throw InputError(file, "", "expected a scenario file, got a directory");
   std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file, "", "cannot open scenario file");
+  if (!in) throw InputError(file, "", std::string("cannot open scenario file: ") + std::strerror(errno));
   std::string text;
   char buf[1 << 16];
   while (in.read(buf, sizeof(buf)) || in.gcount() > 0) {
@@ -653,9 +670,9 @@ json ResolvedScenarioJson(const Scenario& s) {
   if (!has_observer(s.pair_baseline) || !has_observer(s.pair_proposed)) j.erase("pair");
   if (!s.variants.is_null()) j["variants"] = s.variants;
   if (!s.sweep.is_null()) j["sweep"] = s.sweep;
-  j["provenance"] = {{"armbench_version", ARMBENCH_VERSION},
-                     {"mujoco_version", mj_versionString()},
-                     {"model_sha256", ModelHashes(s)}};
+  j["provenance"] = {{kProvenanceFields[0], ARMBENCH_VERSION},
+                     {kProvenanceFields[1], mj_versionString()},
+                     {kProvenanceFields[2], ModelHashes(s)}};
   return j;
 }
 

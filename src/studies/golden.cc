@@ -84,31 +84,100 @@ std::string Num(double x) {
   return buf;
 }
 
+// "+3.2 %" of the old value; "from 0" when the old value is zero.
+std::string RelativeChange(double old_value, double new_value) {
+  if (old_value == 0) return "from 0";
+  char buf[40];
+  std::snprintf(buf, sizeof(buf), "%+.3g %%", 100 * (new_value - old_value) / std::fabs(old_value));
+  return buf;
+}
+
+std::string Describe(const json& id) {
+  const auto text = [&id](const char* key) {
+    return id.contains(key) && id[key].is_string() ? id[key].get<std::string>() : std::string("?");
+  };
+  const int seeds = id.value("seeds", 0);
+  return "'" + text("scenario") + "' (study " + text("study") + ", " + std::to_string(seeds) +
+         (seeds == 1 ? " seed" : " seeds") + ")";
+}
+
+void CheckIdentity(const json& golden, const json& metrics, const json& identity) {
+  if (golden.contains("identity") && golden["identity"].is_object()) {
+    const json& pinned = golden["identity"];
+    for (const char* key : {"scenario", "study", "seeds", "replicates"})
+      if (pinned.contains(key) && identity.contains(key) && pinned[key] != identity[key])
+        throw InputError(std::string("golden file: pins ") + Describe(pinned) +
+                         ", the result is " + Describe(identity) + " (" + key +
+                         " differs); compare with the golden file of that run");
+    return;
+  }
+  // An older golden file: no identity, so judge by what it pins.
+  const json& exact = golden["exact"];
+  if (exact.contains("ensemble.replicates") && exact["ensemble.replicates"] != identity["replicates"])
+    throw InputError("golden file: pins " + exact["ensemble.replicates"].dump() +
+                     " replicates, the result has " + identity["replicates"].dump() +
+                     "; compare with the golden file of that run");
+  const json fresh = MakeGolden(metrics, "");
+  size_t absent = 0, pinned = 0;
+  for (const char* part : {"figures", "exact"})
+    for (auto it = golden[part].begin(); it != golden[part].end(); ++it, ++pinned)
+      absent += fresh[part].contains(it.key()) ? 0 : 1;
+  if (pinned > 0 && 2 * absent > pinned)
+    throw InputError("golden file: " + std::to_string(absent) + " of " + std::to_string(pinned) +
+                     " pinned figures are absent from the result '" +
+                     identity.value("scenario", std::string("?")) +
+                     "': a golden file of another study or scenario");
+}
+
 }  // namespace
 
-json MakeGolden(const json& metrics, const std::string& about) {
+json GoldenIdentity(const json& metrics, const json& scenario) {
+  json id = json::object();
+  if (metrics.contains("name") && metrics["name"].is_string()) id["scenario"] = metrics["name"];
+  if (scenario.is_object() && scenario.contains("report") && scenario["report"].is_string())
+    id["study"] = scenario["report"];
+  const json ensemble = metrics.is_object() ? metrics.value("ensemble", json()) : json();
+  const bool counted = ensemble.is_object() && ensemble.contains("seeds") &&
+                       ensemble["seeds"].is_number_integer() &&
+                       ensemble.contains("replicates") && ensemble["replicates"].is_number_integer();
+  id["seeds"] = counted ? ensemble["seeds"].get<int>() : 1;
+  id["replicates"] = counted ? ensemble["replicates"].get<int>() : 1;
+  return id;
+}
+
+
+json MakeGolden(const json& metrics, const std::string& about, const json& identity) {
   json figures = json::object(), exact = json::object();
   const bool ensemble = metrics.contains("ensemble");
   if (ensemble)
     WalkEnsemble(metrics, "", figures, exact);
   else
     WalkSingle(metrics, "", figures, exact);
-  return {{"format", 2},
+  json golden = {{"format", 2},
           {"about", about},
           {"kind", ensemble ? "ensemble" : "single"},
           {"tolerance_rule", ensemble ? "max(4 SE, 1e-6 |mean|, floor) per figure mean"
                                       : "max(1e-6 |value|, floor) per figure"},
           {"figures", figures},
           {"exact", exact}};
+  if (!identity.is_null()) golden["identity"] = identity;
+  return golden;
 }
 
 std::vector<std::string> CheckGolden(const json& golden, const json& metrics,
-                                     std::vector<std::string>* notes) {
+                                     const json& identity, std::vector<std::string>* notes) {
   if (!golden.is_object() || golden.value("format", 0) != 2 || !golden.contains("figures") ||
-      !golden.contains("exact"))
+      !golden["figures"].is_object() || !golden.contains("exact") || !golden["exact"].is_object())
     throw InputError(
         "golden file: expected format 2 with figures and exact (write one with "
         "armbench check RESULT_DIR --write GOLDEN.json)");
+  for (auto it = golden["figures"].begin(); it != golden["figures"].end(); ++it)
+    if (!it.value().is_object() || !it.value().contains("value") ||
+        !it.value()["value"].is_number() || !it.value().contains("tolerance") ||
+        !it.value()["tolerance"].is_number())
+      throw InputError("golden file: figures." + it.key() +
+                       ": expected {\"value\": number, \"tolerance\": number}");
+  CheckIdentity(golden, metrics, identity);
   const json fresh = MakeGolden(metrics, "");
   std::vector<std::string> diffs;
   const json& old_f = golden["figures"];
@@ -121,7 +190,8 @@ std::vector<std::string> CheckGolden(const json& golden, const json& metrics,
     const double a = it.value()["value"], b = new_f[it.key()]["value"],
                  tol = it.value()["tolerance"];
     if (!(std::fabs(a - b) <= tol))
-      diffs.push_back(it.key() + ": old " + Num(a) + ", new " + Num(b) + ", tolerance " + Num(tol));
+      diffs.push_back(it.key() + ": old " + Num(a) + ", new " + Num(b) + " (" +
+                      RelativeChange(a, b) + "), tolerance " + Num(tol));
   }
   for (auto it = golden["exact"].begin(); it != golden["exact"].end(); ++it) {
     const json& now = fresh["exact"].contains(it.key()) ? fresh["exact"][it.key()] : json();

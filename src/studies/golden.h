@@ -21,12 +21,23 @@ inline constexpr int kExitRegression = 4;
 inline constexpr double kGoldenStandardErrors = 4.0;
 inline constexpr double kGoldenRelativeFloor = 1e-6;
 
-// The golden document for a result's metrics.json.
-nlohmann::json MakeGolden(const nlohmann::json& metrics, const std::string& about);
+// What a golden file pins, so that a result of something else is refused instead of compared
+// figure by figure: {"scenario": name, "study": the scenario's report (from the result's
+// scenario.json, when given), "seeds": seeds per run (1 without an ensemble), "replicates"}.
+nlohmann::json GoldenIdentity(const nlohmann::json& metrics, const nlohmann::json& scenario);
 
-// Every difference, one line each: "<path>: old <v>, new <v>, tolerance <t>" (or "missing",
-// "verdict ..."). Empty when the result matches.
+// The golden document for a result's metrics.json; `identity` from GoldenIdentity.
+nlohmann::json MakeGolden(const nlohmann::json& metrics, const std::string& about,
+                          const nlohmann::json& identity = nlohmann::json());
+
+
+// Every difference, one line each: "<path>: old <v>, new <v> (<relative change>), tolerance
+// <t>" (or "missing", "verdict ..."). Empty when the result matches. Throws InputError (one
+// line, both sides named) when the result is not one the golden file can judge: another
+// scenario, study or seed count than its `identity` (GoldenIdentity), or, for golden files
+// written without an identity, most of the pinned figures absent from the result.
 std::vector<std::string> CheckGolden(const nlohmann::json& golden, const nlohmann::json& metrics,
+                                     const nlohmann::json& identity,
                                      std::vector<std::string>* notes = nullptr);
 
 }  // namespace armbench

@@ -9,7 +9,7 @@
 #include <thread>
 
 #include "core/error.h"
-#include "video/atomic_output.h"
+#include "core/atomic_output.h"
 #include "video/camera.h"
 #include "video/frame_queue.h"
 #include "video/frame_renderer.h"
@@ -89,24 +89,28 @@ void RenderAndEncode(FrameRenderer& renderer, Mp4Encoder& encoder, ProgressBar& 
 }  // namespace
 
 void ValidateClipOptions(const ClipOptions& options, const std::vector<const mjModel*>& models,
-                         const std::string& origin) {
-  const std::string at = origin.empty() ? "" : origin + ": ";
+                         const ClipOrigins& origins) {
+  const auto prefix = [](const std::string& o) { return o.empty() ? o : o + ": "; };
+  std::string at = prefix(origins.size);
   const std::string size = SizeText(options.width, options.height);
   if (options.width <= 0 || options.height <= 0)
     throw InputError(at + "expected a positive width and height, got " + size);
   if (options.width % 2 != 0 || options.height % 2 != 0)
     throw InputError(at + "expected even width and height (H.264 yuv420p), got " + size);
+  at = prefix(origins.fps);
   if (!(options.fps >= kMinFps) || !std::isfinite(options.fps) || options.fps > kMaxFps) {
     char fps[64];
     std::snprintf(fps, sizeof(fps), "%g", options.fps);
     throw InputError(
         at + "expected a frame rate in [0.01, 1000] frames per simulated second, got " + fps);
   }
+  at = prefix(origins.size);
   if (static_cast<long>(options.width) * options.height > kMaxPixels)
     throw InputError(at + "expected at most 7680x4320 = 33177600 pixels, got " + size);
   const GlLimits& limits = MachineGlLimits();
   if (options.width > limits.max_width || options.height > limits.max_height)
     throw InputError(at + "expected a size of at most " + limits.Describe() + ", got " + size);
+  at = prefix(origins.camera);
   if (!options.camera.empty()) {
     for (const mjModel* m : models) {
       if (!m || mj_name2id(m, mjOBJ_CAMERA, options.camera.c_str()) >= 0) continue;
@@ -118,6 +122,11 @@ void ValidateClipOptions(const ClipOptions& options, const std::vector<const mjM
                                       : "valid cameras: " + names));
     }
   }
+}
+
+void ValidateClipOptions(const ClipOptions& options, const std::vector<const mjModel*>& models,
+                         const std::string& origin) {
+  ValidateClipOptions(options, models, ClipOrigins{origin, origin, origin});
 }
 
 void WriteClip(const std::vector<Track>& tracks, const ClipOptions& options,

@@ -48,8 +48,17 @@ struct ClipOptions {
   bool progress = false;  // progress bar with ETA on stderr (the CLI sets it when stderr is a tty)
 };
 
+// Where each checked option came from, prefixed to its error: "--size 641x480",
+// "scenarios/x.json: video.fps", ... (empty: no prefix).
+struct ClipOrigins {
+  std::string size, fps, camera;
+};
+
 // Validates options for these models: even sizes > 0, fps > 0, camera exists in every model.
-// `origin` prefixes messages ("--size", "video.fps", ...). Throws armbench::InputError.
+// Each message names the option's origin. Throws armbench::InputError.
+void ValidateClipOptions(const ClipOptions& options, const std::vector<const mjModel*>& models,
+                         const ClipOrigins& origins);
+// The same with one origin for all three ("--video").
 void ValidateClipOptions(const ClipOptions& options, const std::vector<const mjModel*>& models,
                          const std::string& origin);
 

@@ -1,4 +1,4 @@
-#include "cli/suggest.h"
+#include "core/suggest.h"
 
 #include <algorithm>
 
@@ -33,7 +33,11 @@ std::vector<std::string> NearestWords(const std::string& typed,
   size_t best = limit + 1;
   std::vector<std::string> nearest;
   for (const std::string& k : known) {
-    const size_t d = EditDistance(t, WithoutDashes(k));
+    const std::string w = WithoutDashes(k);
+    // The distance is at least the difference in length: no quadratic table for a word that
+    // cannot be near (a fuzzer's megabyte-long key).
+    if ((t.size() > w.size() ? t.size() - w.size() : w.size() - t.size()) > limit) continue;
+    const size_t d = EditDistance(t, w);
     if (d < best) {
       best = d;
       nearest.clear();
@@ -51,6 +55,23 @@ std::string DidYouMean(const std::string& typed, const std::vector<std::string>&
   for (size_t i = 0; i < near.size(); ++i)
     s += (i == 0 ? "" : (i + 1 == near.size() ? " or " : ", ")) + ("'" + near[i] + "'");
   return s + "?";
+}
+
+std::string ExpectedOneOf(const std::string& typed, const std::vector<std::string>& known) {
+  std::string list;
+  for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
+  const std::string hint = DidYouMean(typed, known);
+  return "expected one of: " + list + (hint.empty() ? "" : ";" + hint);
+}
+
+std::string ExpectedOneOf(const std::string& typed, const std::string& joined_names) {
+  std::vector<std::string> known;
+  for (size_t from = 0; from <= joined_names.size();) {
+    const size_t comma = std::min(joined_names.find(", ", from), joined_names.size());
+    if (comma > from) known.push_back(joined_names.substr(from, comma - from));
+    from = comma + 2;
+  }
+  return ExpectedOneOf(typed, known);
 }
 
 }  // namespace armbench

@@ -1,4 +1,4 @@
-// "Did you mean ...?" for a misspelled subcommand or option.
+// "Did you mean ...?" for a misspelled command, option, field name, plugin kind or choice.
 #pragma once
 
 #include <string>
@@ -17,5 +17,10 @@ std::vector<std::string> NearestWords(const std::string& typed,
 
 // " did you mean 'x'?" / " did you mean 'x' or 'y'?", or "" when nothing is near.
 std::string DidYouMean(const std::string& typed, const std::vector<std::string>& known);
+
+// "expected one of: a, b, c" and, when `typed` reads as a typo of one, "; did you mean 'b'?".
+std::string ExpectedOneOf(const std::string& typed, const std::vector<std::string>& known);
+// The same for a list already joined as "a, b, c" (the plugin tables' names).
+std::string ExpectedOneOf(const std::string& typed, const std::string& joined_names);
 
 }  // namespace armbench

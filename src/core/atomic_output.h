@@ -1,4 +1,5 @@
-// Writing an output file atomically and safely: the file is written as
+// Writing an output file atomically and safely, the one way armbench writes a single file
+// outside a results directory (clips, stills, golden files, shard records, report pages): the file is written as
 // "<path>.tmp-<pid>-<random>/<name>", inside a private directory created exclusively next to
 // <path> (so no planted file or symlink can be followed, whatever the writer library opens),
 // registered for cleanup on SIGINT/SIGTERM (core/temp_registry.h), and renamed to <path> only
@@ -9,13 +10,13 @@
 
 #include <string>
 
-namespace armbench::video {
+namespace armbench {
 
 class AtomicOutput {
  public:
   // Creates the temporary directory now, so an unwritable destination is reported before any
-  // work: throws armbench::InputError "<path>: cannot write: <reason>"; an existing <path>
-  // must be a regular file.
+  // work: throws InputError "<path>: cannot write: <reason>" (an existing <path> must be a
+  // regular file), or WriteFailed when the file system is full.
   explicit AtomicOutput(const std::string& path);
   ~AtomicOutput();  // removes the temporary unless committed
   AtomicOutput(const AtomicOutput&) = delete;
@@ -32,4 +33,9 @@ class AtomicOutput {
   bool committed_ = false;
 };
 
-}  // namespace armbench::video
+// Writes `content` to `path` through an AtomicOutput: a reader (or an interrupt) sees the old
+// file or the whole new one. Throws WriteFailed "<path>: cannot write: <reason>" (disk full),
+// InputError when <path> cannot be a file (a directory, a missing parent).
+void WriteFileAtomically(const std::string& path, const std::string& content);
+
+}  // namespace armbench

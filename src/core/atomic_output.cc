@@ -1,4 +1,4 @@
-#include "video/atomic_output.h"
+#include "core/atomic_output.h"
 
 #include <sys/stat.h>
 #include <unistd.h>
@@ -11,8 +11,9 @@
 #include "core/error.h"
 #include "core/temp_paths.h"
 #include "core/temp_registry.h"
+#include "core/write_file.h"
 
-namespace armbench::video {
+namespace armbench {
 namespace {
 
 [[noreturn]] void CannotWrite(const std::string& path, const std::string& reason) {
@@ -55,4 +56,10 @@ void AtomicOutput::Commit() {
   rmdir(temp_dir_.c_str());
 }
 
-}  // namespace armbench::video
+void WriteFileAtomically(const std::string& path, const std::string& content) {
+  AtomicOutput output(path);
+  WriteNewFile(output.temp_path(), path, content);
+  output.Commit();
+}
+
+}  // namespace armbench
