@@ -47,3 +47,10 @@ add_test(NAME gnu_parallel_shards
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gnu_parallel/test_gnu_parallel.sh
                  $<TARGET_FILE:armbench> ${CMAKE_SOURCE_DIR})
 set_tests_properties(gnu_parallel_shards PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
+
+# Every command that writes, on a full file system (a small tmpfs filled to the last byte):
+# exit 3 naming the file, nothing left behind. Needs root to mount; skipped otherwise.
+add_test(NAME full_disk_every_command
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/full_disk/test_full_disk.sh
+                 $<TARGET_FILE:armbench> ${CMAKE_SOURCE_DIR})
+set_tests_properties(full_disk_every_command PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)

@@ -59,10 +59,16 @@ void WritePng(const std::string& path, int width, int height, const unsigned cha
   }
   FILE* file = std::fopen(path.c_str(), "wb");
   if (!file) throw std::runtime_error(path + ": cannot write: " + std::strerror(errno));
+  errno = 0;
   const char* error = WritePngStream(file, width, height, rows.data());
+  const int write_errno = errno;  // libpng writes with fwrite: the reason of its "Write Error"
   const bool closed = std::fclose(file) == 0;
   // Every failure after the file opened is a failure to write it (libpng: "Write Error").
-  if (error) throw WriteFailed(path + ": cannot write: " + error);
+  if (error)
+    throw WriteFailed(path + ": cannot write: " +
+                      (write_errno != 0 ? std::string(std::strerror(write_errno)) + " (libpng: " +
+                                              error + ")"
+                                        : std::string(error)));
   if (!closed) throw WriteFailed(path + ": cannot write: " + std::strerror(errno));
 }
 
