@@ -13,5 +13,5 @@ if(ARMBENCH_FUZZ)
     target_link_options(${name} PRIVATE -fsanitize=fuzzer)
   endforeach()
   add_executable(fuzz_dict fuzz_dict.cc)  # prints the dictionary tools/fuzz.sh passes
-  target_link_libraries(fuzz_dict PRIVATE armbench_studies)
+  target_link_libraries(fuzz_dict PRIVATE armbench_fuzz_harness)  # ExtremeNumbers()
 endif()

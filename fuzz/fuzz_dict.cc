@@ -6,6 +6,7 @@
 #include <string>
 
 #include "controllers/registry.h"
+#include "fuzz_harness.h"
 #include "observers/registry.h"
 #include "references/reference.h"
 #include "scenario/schema.h"
@@ -41,8 +42,12 @@ int main() {
   AddFamily(armbench::ControllerRegistry(), tokens);
   AddFamily(armbench::ObserverRegistry(), tokens);
   AddFamily(armbench::ReferenceRegistry(), tokens);
-  for (const char* t : {"\n--set ", "[*]", ".*.", "[0]", "=", "1e308", "-1", "0", "null", "true"})
+  for (const char* t : {"\n--set ", "[*]", ".*.", "[0]", "=", "-1", "0", "null", "true", "[]", "{}",
+                        "\"sweep\": {\"axes\": [{\"name\": \"a\", \"paths\": [\"seed\"], \"values\": [1, 2]}]}",
+                        "\"variants\": [{\"name\": \"a\", \"set\": {\"observers\": []}}]",
+                        "\"observers\": []"})
     tokens.insert(t);
+  for (const std::string& n : armbench::fuzz::ExtremeNumbers()) tokens.insert(n);
   for (const auto& t : tokens) {
     std::string escaped;
     for (char c : t) {

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <stdexcept>
 
 #include "build_info.h"
@@ -170,6 +171,85 @@ Outcome ShortRunTarget(const std::string& bytes) {
     WriteResultTree(files, out);
     return Outcome::kAccepted;
   });
+}
+
+const std::vector<std::string>& ExtremeNumbers() {
+  static const std::vector<std::string> numbers = {
+      "1e308", "-1e308", "1.7976931348623157e308", "5e-324", "-0", "-0.0", "1e-300",
+      "18446744073709551615", "18446744073709551616", "-9223372036854775808",
+      "99999999999999999999999999", "2147483648", "4294967296", "1e19"};
+  return numbers;
+}
+
+namespace {
+
+// The numeric leaves of `v`: their --set path ("controller.kp[1]") and JSON pointer.
+struct Leaf {
+  std::string path, pointer;
+};
+void NumericLeaves(const nlohmann::json& v, const Leaf& at, std::vector<Leaf>& out) {
+  if (v.is_number()) {
+    out.push_back(at);
+  } else if (v.is_object()) {
+    for (auto it = v.begin(); it != v.end(); ++it) {
+      if (it.key().find_first_of("~/.[]") != std::string::npos) continue;  // not a --set path
+      NumericLeaves(it.value(),
+                    {at.path.empty() ? it.key() : at.path + "." + it.key(), at.pointer + "/" + it.key()},
+                    out);
+    }
+  } else if (v.is_array()) {
+    for (size_t i = 0; i < v.size(); ++i)
+      NumericLeaves(v[i], {at.path + "[" + std::to_string(i) + "]", at.pointer + "/" + std::to_string(i)},
+                    out);
+  }
+}
+
+nlohmann::json Extreme(std::mt19937& pick) {
+  const auto& numbers = ExtremeNumbers();
+  return nlohmann::json::parse(numbers[pick() % numbers.size()], nullptr, false);
+}
+
+}  // namespace
+
+std::string MutateStructure(const std::string& bytes, unsigned seed) {
+  using nlohmann::json;
+  static const std::string kMarker = "\n--set ";
+  const size_t sets_at = bytes.find(kMarker);
+  json doc = json::parse(bytes.substr(0, sets_at), nullptr, /*allow_exceptions=*/false,
+                         /*ignore_comments=*/true);
+  if (doc.is_discarded() || !doc.is_object()) return "";
+  std::mt19937 pick(seed);
+  std::vector<Leaf> leaves;
+  NumericLeaves(doc, {"", ""}, leaves);
+  const Leaf leaf = leaves.empty() ? Leaf{"duration", "/duration"} : leaves[pick() % leaves.size()];
+  switch (pick() % 5) {
+    case 0: {  // a sweep axis over a numeric field, extreme values
+      json values = json::array({Extreme(pick), Extreme(pick)});
+      doc["sweep"] = {{"axes", json::array({{{"name", "x"}, {"paths", {leaf.path}}, {"values", values}}})}};
+      doc.erase("variants");
+      break;
+    }
+    case 1: {  // a sweep whose second combination has no observers
+      const json observers = doc.value("observers", json::array({{{"kind", "linear"}}}));
+      doc["sweep"] = {{"axes", json::array({{{"name", "o"},
+                                             {"paths", {"observers"}},
+                                             {"values", json::array({observers, json::array()})}}})}};
+      doc.erase("variants");
+      break;
+    }
+    case 2:  // variants, the second without observers
+      doc["variants"] = json::array({{{"name", "a"}, {"set", json::object()}},
+                                     {{"name", "b"}, {"set", {{"observers", json::array()}}}}});
+      doc.erase("sweep");
+      break;
+    case 3:  // one numeric leaf at an edge
+      doc[nlohmann::json::json_pointer(leaf.pointer)] = Extreme(pick);
+      break;
+    default:  // no observers at all
+      doc.erase("observers");
+      break;
+  }
+  return doc.dump(1) + (sets_at == std::string::npos ? "" : bytes.substr(sets_at));
 }
 
 }  // namespace armbench::fuzz

@@ -52,6 +52,17 @@ Outcome ValidateTarget(const std::string& bytes);
 // sandbox and never committed. Simulated time is capped at 0.05 s and 500 steps per run.
 Outcome ShortRunTarget(const std::string& bytes);
 
+// Numbers at the edges of double and of the integers JSON can spell: the dictionary's and the
+// structural mutator's, so that gains, times and sizes meet overflow, underflow and -0.
+const std::vector<std::string>& ExtremeNumbers();
+
+// A structural mutation of an input whose document is a JSON object (the --set lines are
+// kept): a sweep axis over a field with extreme or empty values, variants of which one runs
+// without observers, a numeric leaf replaced by an extreme number, the observers removed. The
+// choice follows `seed`. Empty when the document is not a JSON object (libFuzzer then mutates
+// the bytes).
+std::string MutateStructure(const std::string& bytes, unsigned seed);
+
 // Inputs the targets skip because their cost grows without bound (more than 8 runs or 8
 // observers): the validator does not bound them yet (issue 13, item 5), and a target that
 // spends minutes on one input finds nothing else.

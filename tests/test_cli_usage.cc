@@ -6,7 +6,7 @@
 
 #include <filesystem>
 
-#include "cli/suggest.h"
+#include "core/suggest.h"
 #include "cli_support.h"
 
 namespace armbench {
@@ -14,6 +14,8 @@ namespace {
 
 using armbench::testing::CliResult;
 using armbench::testing::RunArmbench;
+using armbench::testing::ReadFile;
+using armbench::testing::ScratchDir;
 using ::testing::HasSubstr;
 using ::testing::Not;
 
@@ -53,6 +55,26 @@ TEST(CliUsage, HelpOfEachCommandIsFreeOfLibraryArtefacts) {
   EXPECT_THAT(run.out, HasSubstr("--jobs N (1-64)"));
   EXPECT_THAT(run.out, HasSubstr("--set PATH=JSON"));
   EXPECT_THAT(run.out, HasSubstr("Exit codes:"));
+}
+
+// check has an exit code of its own (4): its help lists every code it can return.
+TEST(CliUsage, CheckHelpListsEveryExitCode) {
+  CliResult r = RunArmbench("help check");
+  EXPECT_EQ(r.exit_code, 0);
+  for (const char* code : {"Exit codes: 0 ", "; 2 bad input", "another scenario,", "; 3 --write",
+                           "4 a figure outside its tolerance", "1 internal error"})
+    EXPECT_THAT(r.out, HasSubstr(code));
+}
+
+// Writing is part of every command: a write error is exit 3 naming what could not be written,
+// stdout included (the full-disk test of every command: tests/full_disk/).
+TEST(CliUsage, StdoutWriteErrorIsExit3) {
+  ScratchDir dir;
+  // The harness redirects stdout last: the command ends before, with its own redirections.
+  CliResult r = RunArmbench("list >/dev/full 2>" + (dir / "err") + "; exit $?");
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_EQ(ReadFile(dir / "err"),
+            "armbench: standard output: cannot write: No space left on device\n");
 }
 
 TEST(CliUsage, CompareHelpSaysVideoOrFrameIsRequired) {

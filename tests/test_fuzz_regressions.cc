@@ -40,6 +40,32 @@ TEST_F(FuzzRegressions, InputFormatSplitsOverrideLines) {
 
 // The seeds are valid, so the targets reach validation and the run, not only the JSON parser
 // (er3_noise_study, an 18-run sweep, is beyond the harness bounds and skipped after loading).
+// The structural mutator reaches what byte mutations rarely do: a sweep over a field with
+// extreme values, a sweep or variants of which one runs without observers, an extreme number in
+// a field; every mutant is a JSON document that keeps the input's --set lines, and each goes
+// through the validate target as an outcome, never an escaping exception.
+TEST_F(FuzzRegressions, StructuralMutationsAreJsonAndOutcomes) {
+  const std::string seed = WithSets("er3_table2.json", {"duration=0.02"});
+  bool sweep = false, no_observers = false, extreme = false;
+  for (unsigned k = 0; k < 40; ++k) {
+    const std::string mutant = MutateStructure(seed, k);
+    ASSERT_FALSE(mutant.empty()) << k;
+    const FuzzInput in = SplitFuzzInput(mutant);
+    ASSERT_EQ(in.sets, std::vector<std::string>{"duration=0.02"}) << k;
+    const nlohmann::json doc = nlohmann::json::parse(in.document);
+    sweep = sweep || doc.contains("sweep");
+    no_observers = no_observers || !doc.contains("observers") ||
+                   in.document.find("\"observers\": []") != std::string::npos;
+    for (const std::string& n : ExtremeNumbers())
+      extreme = extreme || in.document.find(n.substr(0, 6)) != std::string::npos;
+    EXPECT_NO_THROW(ValidateTarget(mutant)) << mutant.substr(0, 400);
+  }
+  EXPECT_TRUE(sweep);
+  EXPECT_TRUE(no_observers);
+  EXPECT_TRUE(extreme);
+  EXPECT_EQ(MutateStructure("not json\n--set duration=1", 3), "");
+}
+
 TEST_F(FuzzRegressions, EverySeedScenarioIsAcceptedByBothTargets) {
   int accepted = 0;
   for (const auto& e : fs::directory_iterator(fs::path(ARMBENCH_SOURCE_DIR) / "scenarios")) {

@@ -7,8 +7,10 @@
 // same command tools/regen_golden.sh writes the files with.
 //
 // Regenerate on purpose only (say why, with old and new numbers): tools/regen_golden.sh
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cctype>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -23,6 +25,7 @@ namespace {
 using armbench::testing::ReadFile;
 using armbench::testing::RunArmbench;
 using armbench::testing::ScratchDir;
+using armbench::testing::WriteFile;
 
 struct GoldenRun {
   std::string golden, scenario, args;
@@ -96,6 +99,104 @@ TEST(Golden, AControllerGainChangeIsCaught) {
   auto c = RunAndCheck(sim1, "--set variants[0].set.controller.kp=[10.5,6,6]", dir);
   EXPECT_EQ(c.exit_code, 4) << c.out.substr(0, 2000);
   EXPECT_NE(c.out.find("settling_time"), std::string::npos) << c.out.substr(0, 2000);
+  // Each failing figure with its relative change: IAE of joint 1 moves by a few percent.
+  EXPECT_THAT(c.out, ::testing::ContainsRegex("report\\.runs\\.sofpd_s\\.iae\\[0\\]: old [0-9.]+, "
+                                              "new [0-9.]+ \\([-+][0-9.]+ %\\), tolerance"))
+      << c.out.substr(0, 2000);
+}
+
+GoldenRun Entry(const std::string& golden) {
+  for (const auto& g : Manifest())
+    if (g.golden == golden) return g;
+  ADD_FAILURE() << golden << " not in the manifest";
+  return {};
+}
+
+// A result the golden file was not written for is refused in one line (exit 2), not compared
+// figure by figure: another scenario of the same study, another study, another seed count.
+TEST(Golden, CheckRefusesAGoldenOfAnotherScenario) {
+  ScratchDir dir;
+  auto c = RunAndCheck(Entry("arm3_sim1.json"), "", dir);
+  ASSERT_EQ(c.exit_code, 0) << c.out.substr(0, 2000);
+  const std::string src = ARMBENCH_SOURCE_DIR;
+  for (const char* other : {"arm3_sim2.json", "er3_table2.json"}) {
+    auto r = RunArmbench("check " + (dir / "result") + " --against " + src + "/results/golden/" +
+                         other);
+    EXPECT_EQ(r.exit_code, 2) << other << ": " << r.out.substr(0, 2000) << r.err;
+    EXPECT_EQ(r.out, "") << other;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find("the result is 'arm3_sim1' (study controller_study, 1 seed)"),
+              std::string::npos)
+        << r.err;
+  }
+}
+
+// A short ER3 run (1 s) with `args` into dir/result, checked against `golden`.
+armbench::testing::CliResult ShortEr3Against(const ScratchDir& dir, const std::string& args,
+                                             const std::string& golden) {
+  const std::string src = ARMBENCH_SOURCE_DIR;
+  auto run = RunArmbench("run " + src + "/scenarios/er3_table2.json --set duration=1 " + args +
+                         " --out " + (dir / "result") + " --quiet --jobs 2");
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  return RunArmbench("check " + (dir / "result") + " --against " + golden);
+}
+
+TEST(Golden, CheckRefusesAnotherSeedCount) {
+  ScratchDir dir;
+  auto r = ShortEr3Against(dir, "--seeds 2",
+                           std::string(ARMBENCH_SOURCE_DIR) + "/results/golden/er3_table2.json");
+  EXPECT_EQ(r.exit_code, 2) << r.out.substr(0, 2000) << r.err;
+  EXPECT_NE(r.err.find("pins 'er3_table2' (study observer_table2, 16 seeds), the result is "
+                       "'er3_table2' (study observer_table2, 2 seeds) (seeds differs)"),
+            std::string::npos)
+      << r.err;
+}
+
+// A golden file written before it recorded what it pins is judged by its figures: one of
+// another study pins figures the result does not have.
+TEST(Golden, CheckRefusesAnOldGoldenOfAnotherStudy) {
+  ScratchDir dir;
+  const std::string src = ARMBENCH_SOURCE_DIR;
+  for (const char* old : {"arm3_sim1.json", "er3_table2.json"}) {
+    std::ifstream in(src + "/results/golden/" + old);
+    nlohmann::json golden = nlohmann::json::parse(in);
+    golden.erase("identity");
+    WriteFile(dir / "old.json", golden.dump());
+    auto r = ShortEr3Against(dir, "", dir / "old.json");
+    EXPECT_EQ(r.exit_code, 2) << old << ": " << r.out.substr(0, 2000) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    // The controller golden pins figures an observer result lacks; the ensemble golden pins 16
+    // replicates of a single run.
+    EXPECT_NE(r.err.find(old == std::string("arm3_sim1.json")
+                             ? "a golden file of another study or scenario"
+                             : "pins 16 replicates, the result has 1"),
+              std::string::npos)
+        << r.err;
+  }
+}
+
+TEST(Golden, WrittenGoldenRecordsWhatItPins) {
+  ScratchDir dir;
+  auto c = RunAndCheck(Entry("arm3_sim1.json"), "", dir);
+  ASSERT_EQ(c.exit_code, 0);
+  auto w = RunArmbench("check " + (dir / "result") + " --write " + (dir / "g.json"));
+  ASSERT_EQ(w.exit_code, 0) << w.err;
+  std::ifstream in(dir / "g.json");
+  const nlohmann::json g = nlohmann::json::parse(in);
+  EXPECT_EQ(g["identity"], nlohmann::json({{"scenario", "arm3_sim1"},
+                                           {"study", "controller_study"},
+                                           {"seeds", 1},
+                                           {"replicates", 1}}));
+}
+
+TEST(Golden, CheckRefusesAMalformedGoldenFile) {
+  ScratchDir dir;
+  auto c = RunAndCheck(Entry("arm3_sim1.json"), "", dir);
+  ASSERT_EQ(c.exit_code, 0);
+  WriteFile(dir / "bad.json", R"({"format": 2, "figures": {"a": 1}, "exact": {}})");
+  auto r = RunArmbench("check " + (dir / "result") + " --against " + (dir / "bad.json"));
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("figures.a: expected {\"value\": number"), std::string::npos) << r.err;
 }
 
 TEST(Golden, CheckRejectsBadInput) {

@@ -23,7 +23,7 @@ extern "C" {
 
 #include "core/error.h"
 #include "model/arm_model.h"
-#include "video/atomic_output.h"
+#include "core/atomic_output.h"
 #include "video/camera.h"
 #include "video/clip.h"
 #include "video/layout.h"
