@@ -204,6 +204,12 @@ INSTANTIATE_TEST_SUITE_P(
              "--frame 0.1 $DIR/f.png", "x.json: video.camera: camera 'nope' not found in model"},
         Case{"option_size_named", Scenario(kCtl), "--frame 0.1 $DIR/f.png --size 641x480",
              "--size 641x480: expected even width and height"},
+        // Found by the structural mutator: an integer beyond its member's type was converted
+        // (2147483648 draws became -2147483648) instead of refused.
+        Case{"draws_beyond_int",
+             Scenario(kCtl + ", \"ensemble\": {\"setpoints\": {\"draws\": 2147483648}}"), "",
+             "x.json: ensemble.setpoints.draws: expected an integer in [0, 2147483647], got "
+             "2147483648"},
         Case{"bad_jobs", Scenario(kCtl), "--jobs 0", "command line: --jobs"},
         Case{"unknown_flag", Scenario(kCtl), "--speed 3", "command line:"},
         Case{"diverged_run",

@@ -104,6 +104,17 @@ TEST_F(FuzzRegressions, LogEveryBeyondIntIsBadInput) {
   EXPECT_EQ(ValidateTarget(WithSets("arm3_sim1.json", {"log.every=3e9"})), Outcome::kBadInput);
 }
 
+// Found by the structural mutator (an extreme integer in arm3_random_setpoints): any integer
+// field beyond its member's type, here draws = 2^31, is bad input at load (the schema bounds
+// every int member by its type), not a wrapped -2147483648. src/scenario/field_archives.h.
+TEST_F(FuzzRegressions, IntegerFieldBeyondItsTypeIsBadInput) {
+  EXPECT_EQ(ValidateTarget(WithSets("arm3_random_setpoints.json",
+                                    {"ensemble.setpoints.draws=2147483648"})),
+            Outcome::kBadInput);
+  EXPECT_EQ(ValidateTarget(WithSets("er3_table2.json", {"ensemble={\"seeds\": 3e9}"})),
+            Outcome::kBadInput);
+}
+
 // control_period_steps = 3e9 likewise. src/scenario.
 TEST_F(FuzzRegressions, ControlPeriodBeyondIntIsBadInput) {
   EXPECT_EQ(ValidateTarget(WithSets("arm3_sim1.json", {"control_period_steps=3e9"})),

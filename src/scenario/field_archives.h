@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -128,6 +129,10 @@ class SchemaArchive {
   template <class T>
   void Visit(const char* name, T* member, const FieldRule& r, const char* meaning) {
     ParamSpec spec = Spec(name, field_detail::KindOf<T>(), r, meaning);
+    // An integer member holds no more than its type can: a larger value is bad input, never
+    // an out-of-range conversion (draws = 2147483648 into an int).
+    if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>)
+      spec.max = std::min(spec.max, static_cast<double>(std::numeric_limits<T>::max()));
     if constexpr (field_detail::IsOptional<T>::value || field_detail::kOwnerChecked<T>) {
       spec.optional = true;  // absent unless given (an owner-checked value: the owner says)
     } else if (!r.required && !r.derived) {
