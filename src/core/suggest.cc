@@ -60,7 +60,9 @@ std::string DidYouMean(const std::string& typed, const std::vector<std::string>&
 std::string ExpectedOneOf(const std::string& typed, const std::vector<std::string>& known) {
   std::string list;
   for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
-  const std::string hint = DidYouMean(typed, known);
+  // A guess among three or more ("k4": k1, k2 or k3) says nothing the list does not.
+  const std::string hint =
+      NearestWords(typed, known).size() <= 2 ? DidYouMean(typed, known) : std::string();
   return "expected one of: " + list + (hint.empty() ? "" : ";" + hint);
 }
 

@@ -18,7 +18,8 @@ std::vector<std::string> NearestWords(const std::string& typed,
 // " did you mean 'x'?" / " did you mean 'x' or 'y'?", or "" when nothing is near.
 std::string DidYouMean(const std::string& typed, const std::vector<std::string>& known);
 
-// "expected one of: a, b, c" and, when `typed` reads as a typo of one, "; did you mean 'b'?".
+// "expected one of: a, b, c" and, when `typed` reads as a typo of one or two of them,
+// "; did you mean 'b'?".
 std::string ExpectedOneOf(const std::string& typed, const std::vector<std::string>& known);
 // The same for a list already joined as "a, b, c" (the plugin tables' names).
 std::string ExpectedOneOf(const std::string& typed, const std::string& joined_names);
