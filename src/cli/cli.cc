@@ -154,7 +154,8 @@ int RunCli(int argc, char** argv) {
   RobustnessArgs robustness_args;
   robustness_args.common = calibrate_args.common;
   CLI::App* robustness = app.add_subcommand(
-      "robustness", "which observer verdicts survive every scoring choice the paper leaves open");
+      "robustness",
+      "which observer or controller verdicts survive every scoring choice the paper leaves open");
   AddRobustnessOptions(robustness, robustness_args);
 
   MergeArgs merge_args;

@@ -24,7 +24,7 @@ int CommandCalibrate(const CalibrateArgs& args);
 
 struct RobustnessArgs {
   RunArgs common;
-  int seeds = 32;
+  int seeds = 0;  // 0: not given (the observer study's default, 32)
 };
 void AddRobustnessOptions(CLI::App* app, RobustnessArgs& args);
 int CommandRobustness(const RobustnessArgs& args);

@@ -28,6 +28,9 @@ const nlohmann::json& MetricUnits() {
       {"setpoint.iae", "rad s"},
       {"setpoint.final_error", "rad"},
       {"setpoint.sync_error_max", "rad"},
+      {"setpoint.settling_matched.settling_time", "s"},
+      {"setpoint.settling_matched.settling_time_all", "s"},
+      {"setpoint.settling_matched.settling_spread", "s"},
   };
   return units;
 }

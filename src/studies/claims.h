@@ -50,6 +50,16 @@ inline nlohmann::json Claim(const std::string& id, const std::string& text,
   return c.ToJson();
 }
 
+// A single-run claim whose rule is stated apart from the claim (which numbers are the paper's
+// and which armbench's).
+inline nlohmann::json Claim(const std::string& id, const std::string& text,
+                            const std::string& rule, const std::string& paper,
+                            const std::string& ours, bool holds) {
+  nlohmann::json j = Claim(id, text, paper, ours, holds);
+  j["rule"] = rule;
+  return j;
+}
+
 // A claim judged item by item with three-valued verdicts; the verdict is counts.Overall().
 inline nlohmann::json CountedClaim(const std::string& id, const std::string& text,
                                    const std::string& rule, const std::string& paper,

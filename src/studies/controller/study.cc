@@ -10,12 +10,13 @@
 #include <mutex>
 
 #include "core/error.h"
-#include "math/synchronization.h"
 #include "model/gravity_bound.h"
 #include "scenario/json_path.h"
 #include "studies/claims.h"
+#include "studies/controller/claim_rules.h"
 #include "studies/controller/controller_study.h"
 #include "studies/controller/paper_values.h"
+#include "studies/controller/regulation_measures.h"
 #include "studies/study.h"
 
 namespace armbench {
@@ -69,34 +70,13 @@ void Accepts(const Scenario& s, const std::string& file) {
 
 // ---- per run ----------------------------------------------------------------------------
 
-// max_t |E_i(t)| of the synchronization error E = T e, eq. (11), accumulated row by row.
-class SyncErrorStream final : public RowAccumulator {
- public:
-  explicit SyncErrorStream(const RecordLayout& L)
-      : col_(L.e),
-        T_(SynchronizationMatrix(L.n)),
-        e_(L.n),
-        E_(L.n),
-        emax_(Eigen::VectorXd::Zero(L.n)) {}
-  void Add(long, const double* row) override {
-    for (int j = 0; j < e_.size(); ++j) e_[j] = row[col_ + j];
-    E_.noalias() = T_ * e_;
-    emax_ = emax_.cwiseMax(E_.cwiseAbs());
-  }
-  json Max() const { return Vec(emax_); }
-
- private:
-  const int col_;
-  const Eigen::MatrixXd T_;
-  Eigen::VectorXd e_, E_, emax_;
-};
-
-// From the stream made for the run, else from its kept record.
-json SyncErrorMax(const RunView& run) {
-  if (const auto* stream = dynamic_cast<const SyncErrorStream*>(run.stream)) return stream->Max();
-  SyncErrorStream replay(run.record.layout);
-  for (long k = 0; k < run.record.rows; ++k) replay.Add(k, run.record.Row(k));
-  return replay.Max();
+// The synchronization error and the headline settling criterion (studies/controller/
+// regulation_measures.h): from the stream made for the run, else from its kept record.
+json MeasuresOf(const RunView& run) {
+  if (const auto* stream = dynamic_cast<const RegulationMeasures*>(run.stream))
+    return stream->Finish();
+  return RegulationMeasures::Of(run.record, run.scenario.timestep, {PaperMatchedBand()},
+                                claim_rules::kCoupledErrorLambda);
 }
 
 // kappa_g of eq. (8) of each plant of the batch, computed once (n <= 3: a dense grid, exact at
@@ -125,7 +105,16 @@ PostRunHook Analysis(const Scenario&) {
   auto bounds = std::make_shared<GravityBoundsOnce>();
   PostRunHook hook([bounds](const RunView& run, RunAnalysis& out) {
     const int n = run.scenario.n;
-    if (run.setpoint && n >= 2) out.metrics["setpoint"]["sync_error_max"] = SyncErrorMax(run);
+    if (run.setpoint && n >= 2) {
+      const json m = MeasuresOf(run);
+      const json& band = m["bands"][0];
+      out.metrics["setpoint"]["sync_error_max"] = m["sync_error_max"];
+      out.metrics["setpoint"]["settling_matched"] = {
+          {"criterion", "|e_i| <= " + band["label"].get<std::string>()},
+          {"settling_time", band["settling_time"]},
+          {"settling_time_all", band["settling_time_all"]},
+          {"settling_spread", band["settling_spread"]}};
+    }
     const Eigen::VectorXd kappa = bounds->Get(run);
     out.study["kappa_g"] = kappa.size() == n ? Vec(kappa) : json(nullptr);
     std::optional<Eigen::VectorXd> bound;
@@ -135,7 +124,9 @@ PostRunHook Analysis(const Scenario&) {
   hook.needs_record = false;  // the synchronization error streams
   hook.stream = [](const PreparedRun& run) -> std::unique_ptr<RowAccumulator> {
     if (!run.reference->IsSetpoint() || run.scenario.n < 2) return nullptr;
-    return std::make_unique<SyncErrorStream>(run.record_layout);
+    return std::make_unique<RegulationMeasures>(run.record_layout, run.scenario.timestep,
+                                                std::vector<SettleBand>{PaperMatchedBand()},
+                                                claim_rules::kCoupledErrorLambda);
   };
   return hook;
 }
@@ -152,6 +143,7 @@ json TableRow(const ChildResult& c, std::string& text) {
   row["settling_time"] = sp["settling_time"];
   row["settling_spread"] = sp["settling_spread"];
   row["settling_time_all"] = sp["settling_time_all"];
+  row["settling_matched"] = sp.value("settling_matched", json(nullptr));
   row["precision_time"] = sp["precision_time"];
   row["overshoot_percent"] = sp["overshoot_percent"];
   row["iae"] = sp["iae"];
@@ -184,6 +176,52 @@ json TableRow(const ChildResult& c, std::string& text) {
   return row;
 }
 
+// ---- settling times under the headline criterion -----------------------------------------
+
+// What the paper says of each controller's arrival at q_d (section 4), in its own terms.
+std::string PaperArrival(const std::string& kind) {
+  if (kind == "sofpd_s") return "all three joints at q_d at about 0.8 s (sim. 2, 3)";
+  if (kind == "sopd") return "joints at q_d at about 2, 2.4 and 3 s (sim. 2)";
+  if (kind == "sopd_s") return "all three at about 1 s (sim. 3)";
+  if (kind == "lopd_s") return "convergence speed similar to SOFPD+S (sim. 1; no seconds)";
+  if (kind == "sofpd") return "slower response than SOFPD+S (sim. 4; no seconds)";
+  return "-";
+}
+
+// The headline row (criterion matched to how the paper reads its figures) and the 2 % row of
+// every successful run.
+std::string SettlingSection(const Scenario& parent, const std::vector<ChildResult>& runs) {
+  const SettleBand headline = PaperMatchedBand();
+  std::string text =
+      "\nSettling times. Headline criterion: |e_i| <= " + headline.label +
+      ", chosen to match how the paper reads \"reaches q_d\"\noff error plots spanning pi rad "
+      "(1e-2 rad is where such a curve meets its zero line). Second row:\nwithin " +
+      Fmt(json(100 * parent.settle_tolerance), "%.0f") +
+      "% of |e_i(0)|, the criterion of the table above and of the claims.\n";
+  char buf[512];
+  std::snprintf(buf, sizeof(buf), "%-10s %-9s %-23s %-8s %s\n", "run", "criterion",
+                "settling j1..n [s]", "all [s]", "paper's wording");
+  text += buf;
+  for (const auto& c : runs) {
+    if (!c.failure.empty()) continue;
+    const json& sp = c.metrics["setpoint"];
+    if (sp.contains("settling_matched")) {
+      const json& m = sp["settling_matched"];
+      std::snprintf(buf, sizeof(buf), "%-10s %-9s %-23s %-8s %s\n", c.spec.label.c_str(),
+                    headline.label.c_str(), FmtVec(m["settling_time"]).c_str(),
+                    Fmt(m["settling_time_all"]).c_str(),
+                    PaperArrival(c.scenario.controller.kind).c_str());
+      text += buf;
+    }
+    const std::string band = Fmt(json(100 * parent.settle_tolerance), "%.0f") + "%";
+    std::snprintf(buf, sizeof(buf), "%-10s %-9s %-23s %s\n",
+                  sp.contains("settling_matched") ? "" : c.spec.label.c_str(), band.c_str(),
+                  FmtVec(sp["settling_time"]).c_str(), Fmt(sp["settling_time_all"]).c_str());
+    text += buf;
+  }
+  return text;
+}
+
 // ---- the claims (data; formatted last) ----------------------------------------------------
 
 struct Ledger {
@@ -199,11 +237,18 @@ struct Ledger {
 json SettleAll(const ChildResult* c) { return c->metrics["setpoint"]["settling_time_all"]; }
 json Spread(const ChildResult* c) { return c->metrics["setpoint"]["settling_spread"]; }
 json SettleEach(const ChildResult* c) { return c->metrics["setpoint"]["settling_time"]; }
-// a slower than b (never settling is slowest)
-bool Slower(const json& a, const json& b) {
-  if (a.is_null()) return !b.is_null();
-  return !b.is_null() && a.get<double>() > b.get<double>();
+// "; at |e_i| <= 1e-2 rad: t1 t2 t3 s" (the headline criterion) of c, and "vs t1 t2 t3 s" of
+// `versus` when given; "" without it.
+std::string AtHeadline(const ChildResult* c, const ChildResult* versus = nullptr) {
+  const json& sp = c->metrics["setpoint"];
+  if (!sp.contains("settling_matched")) return "";
+  std::string s = "; at " + sp["settling_matched"]["criterion"].get<std::string>() + ": " +
+                  FmtVec(sp["settling_matched"]["settling_time"]) + " s";
+  if (versus && versus->metrics["setpoint"].contains("settling_matched"))
+    s += " vs " + FmtVec(versus->metrics["setpoint"]["settling_matched"]["settling_time"]) + " s";
+  return s;
 }
+bool Slower(const json& a, const json& b) { return claim_rules::Worse(a, b); }
 std::string Seconds(double t) { return Fmt(json(t), "%g"); }
 std::string PaperTauMax() {
   std::string s;
@@ -227,14 +272,14 @@ json C1(const Ledger& l, const ChildResult* sofpd_s) {
 
 json C3(const ChildResult* sofpd_s) {
   const json ts = SettleAll(sofpd_s), sp = Spread(sofpd_s);
-  const bool together =
-      !ts.is_null() && !sp.is_null() && sp.get<double>() <= 0.25 * ts.get<double>();
-  return Claim("C3",
-               "SOFPD+S brings all joints to q_d together (rule: spread <= 25% of the "
-               "slowest joint's settling time)",
+  return Claim("C3", "SOFPD+S brings all joints to q_d together",
+               "spread of the joints' settling times (2% band) <= 25% of the slowest joint's; "
+               "the paper gives no tolerance for \"together\": 25% and the 2% band are "
+               "armbench's",
                "all three at about " + Seconds(paper::kSofpdSSettle) + " s",
-               "settling " + FmtVec(SettleEach(sofpd_s)) + " s, spread " + Fmt(sp) + " s",
-               together);
+               "settling " + FmtVec(SettleEach(sofpd_s)) + " s, spread " + Fmt(sp) + " s" +
+                   AtHeadline(sofpd_s),
+               claim_rules::SettlesTogether(sp, ts));
 }
 
 json C2(const Ledger& l, const ChildResult* lopd_s, const ChildResult* sofpd_s) {
@@ -245,14 +290,15 @@ json C2(const Ledger& l, const ChildResult* lopd_s, const ChildResult* sofpd_s) 
     const double a = lopd_s->metrics["torque"]["peak_abs_cmd"][j],
                  b = sofpd_s->metrics["torque"]["peak_abs_cmd"][j];
     const double ratio = b > 0 ? a / b : INFINITY;
-    twice = twice && ratio >= 2.0;
+    twice = twice && ratio >= claim_rules::kC2TorqueFactor;
     exceeds = exceeds || a > lopd_s->layout.tau_max[j];
     std::snprintf(buf, sizeof(buf), "%s%.2f", ratios.empty() ? "" : " ", ratio);
     ratios += buf;
   }
-  return Claim("C2",
-               "LOPD+S needs more than about twice the SOFPD+S torque and exceeds "
-               "tau_max (rule: peak ratio >= 2 on every joint, tau_max exceeded)",
+  return Claim("C2", "LOPD+S needs more than about twice the SOFPD+S torque and exceeds tau_max",
+               "ratio of the peaks |tau_cmd| over the run >= 2 on every joint, and LOPD+S above "
+               "tau_max; \"about 2 times or more\" is the paper's, reading it as >= 2 and "
+               "comparing peaks (LOPD+S's at t = 0, SOFPD+S's later) are armbench's",
                "more than 2x, far above tau_max",
                "peak ratio LOPD+S/SOFPD+S per joint " + ratios + "; LOPD+S peak " +
                    FmtVec(lopd_s->metrics["torque"]["peak_abs_cmd"], "%.1f") + " N m",
@@ -264,25 +310,30 @@ json C4(const ChildResult* sopd, const ChildResult* sofpd_s) {
   for (double t : paper::kSopdSettle) paper += (paper.empty() ? "" : ", ") + Seconds(t);
   return Claim(
       "C4", "SOPD+ is slower and less synchronized than SOFPD+S",
+      "SOPD+'s slowest joint settles later and its settling spread is larger (2% band); "
+      "measuring synchronization by the spread, not by E of eq. (11), is armbench's",
       "SOPD+ joints at about " + paper + " s vs " + Seconds(paper::kSofpdSSettle) + " s",
       "SOPD+ settling " + FmtVec(SettleEach(sopd)) + " s (spread " + Fmt(Spread(sopd)) +
           ") vs SOFPD+S " + FmtVec(SettleEach(sofpd_s)) + " s (spread " + Fmt(Spread(sofpd_s)) +
-          ")",
+          ")" + AtHeadline(sopd, sofpd_s),
       Slower(SettleAll(sopd), SettleAll(sofpd_s)) && Slower(Spread(sopd), Spread(sofpd_s)));
 }
 
 json C5(const ChildResult* sopd_s, const ChildResult* sofpd_s) {
   return Claim(
       "C5", "SOPD+S reaches q_d later than SOFPD+S",
+      "SOPD+S's slowest joint settles later (2% band; the band is armbench's)",
       "about " + Seconds(paper::kSopdSSettle) + " s vs " + Seconds(paper::kSofpdSSettle) + " s",
       "SOPD+S all joints by " + Fmt(SettleAll(sopd_s)) + " s vs SOFPD+S " +
-          Fmt(SettleAll(sofpd_s)) + " s",
+          Fmt(SettleAll(sofpd_s)) + " s" + AtHeadline(sopd_s, sofpd_s),
       Slower(SettleAll(sopd_s), SettleAll(sofpd_s)));
 }
 
 json C6(const ChildResult* sofpd, const ChildResult* sofpd_s) {
   return Claim(
       "C6", "SOFPD+ is slower or less synchronized than SOFPD+S with the same gains",
+      "SOFPD+'s slowest joint settles later or its settling spread is larger (2% band; the "
+      "band and the spread as the measure are armbench's)",
       "faster response and better synchronization with the sync term",
       "SOFPD+ all by " + Fmt(SettleAll(sofpd)) + " s (spread " + Fmt(Spread(sofpd)) +
           ") vs SOFPD+S " + Fmt(SettleAll(sofpd_s)) + " s (spread " + Fmt(Spread(sofpd_s)) + ")",
@@ -386,11 +437,18 @@ std::string ControllerStudyReport(const Scenario& parent, const std::vector<Chil
     table[c.spec.label] = TableRow(c, text);
   }
   report["runs"] = table;
+  report["settling_headline"] = {
+      {"criterion", "|e_i| <= " + PaperMatchedBand().label},
+      {"why",
+       "the paper reads \"reaches q_d\" off error plots spanning pi rad; the 2% band of the "
+       "table and the claims stays in settling_time"}};
+  text += SettlingSection(parent, runs);
   const json claims = Claims(parent, runs, Ledger{n, by_kind, table});
   report["claims"] = claims;
   text +=
       "\nClaims ledger (controller paper; times depend on the unpublished inertia, ordering is "
-      "judged):\n";
+      "judged;\n`armbench robustness` scores C2-C6 under the settling, synchronization and "
+      "torque choices\nthe paper leaves open):\n";
   text += FormatClaims(claims);
   return text;
 }
