@@ -23,7 +23,8 @@ void AddRobustnessOptions(CLI::App* app, RobustnessArgs& a) {
       ->expected(1);
   app->add_option("--seeds", a.seeds,
                   "observer study: replicates (default 32); a controller study's draws come from "
-                  "its scenario")->check(WholeNumberIn(1, 100000));
+                  "its scenario")
+      ->check(WholeNumberIn(1, 100000));
   AddStudyOptions(app, a.common, "robustness", "replicates in parallel threads");
   app->footer(
       "Example:\n"
@@ -42,11 +43,13 @@ int ControllerRobustnessCommand(const RobustnessArgs& a, const Scenario& s) {
   robustness::CheckControllerRobustnessScenario(s);
   std::unique_ptr<OutputDir> out = OpenStudyOutput(a.common, s, "robustness");
   if (!a.common.quiet)
-    std::fprintf(stderr, "armbench: robustness: controller claims under settling band x "
-                         "synchronization measure x torque instants...\n");
+    std::fprintf(stderr,
+                 "armbench: robustness: controller claims under settling band x "
+                 "synchronization measure x torque instants...\n");
   json metrics;
   metrics["name"] = s.name;
-  const std::string text = robustness::ControllerRobustness(s, a.common.jobs, metrics["robustness"]);
+  const std::string text =
+      robustness::ControllerRobustness(s, a.common.jobs, metrics["robustness"]);
   return FinishStudyOutput(*out, a.common, "metrics.json", metrics, text);
 }
 

@@ -412,7 +412,7 @@ std::string ClaimValueText(const json& v) {
 std::string ClaimsTable(const json& claims) {
   std::vector<std::string> cols;
   std::set<std::string> seen;
-  for (const char* k : {"id", "claim", "paper", "ours", "verdict"}) {
+  for (const char* k : {"id", "claim", "rule", "paper", "ours", "verdict"}) {
     for (const auto& c : claims)
       if (c.is_object() && c.contains(k) && seen.insert(k).second) cols.push_back(k);
   }

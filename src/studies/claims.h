@@ -52,9 +52,8 @@ inline nlohmann::json Claim(const std::string& id, const std::string& text,
 
 // A single-run claim whose rule is stated apart from the claim (which numbers are the paper's
 // and which armbench's).
-inline nlohmann::json Claim(const std::string& id, const std::string& text,
-                            const std::string& rule, const std::string& paper,
-                            const std::string& ours, bool holds) {
+inline nlohmann::json Claim(const std::string& id, const std::string& text, const std::string& rule,
+                            const std::string& paper, const std::string& ours, bool holds) {
   nlohmann::json j = Claim(id, text, paper, ours, holds);
   j["rule"] = rule;
   return j;

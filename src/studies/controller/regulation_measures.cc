@@ -82,8 +82,8 @@ void RegulationMeasures::Add(long k, const double* row) {
     for (int j = 0; j < n_; ++j) {
       const size_t i = b * n_ + j;
       if (k == 0)
-        band_[i] = bands_[b].fraction > 0 ? bands_[b].fraction * std::fabs(e_[j])
-                                          : bands_[b].absolute;
+        band_[i] =
+            bands_[b].fraction > 0 ? bands_[b].fraction * std::fabs(e_[j]) : bands_[b].absolute;
       if (std::fabs(e_[j]) > band_[i])
         out_e_[i] = k;
       else if (out_e_[i] == k - 1)

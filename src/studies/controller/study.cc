@@ -143,7 +143,11 @@ json TableRow(const ChildResult& c, std::string& text) {
   row["settling_time"] = sp["settling_time"];
   row["settling_spread"] = sp["settling_spread"];
   row["settling_time_all"] = sp["settling_time_all"];
-  row["settling_matched"] = sp.value("settling_matched", json(nullptr));
+  if (sp.contains("settling_matched")) {  // the headline criterion, flat: one page row each
+    row["settling_time_matched"] = sp["settling_matched"]["settling_time"];
+    row["settling_time_all_matched"] = sp["settling_matched"]["settling_time_all"];
+    row["settling_spread_matched"] = sp["settling_matched"]["settling_spread"];
+  }
   row["precision_time"] = sp["precision_time"];
   row["overshoot_percent"] = sp["overshoot_percent"];
   row["iae"] = sp["iae"];

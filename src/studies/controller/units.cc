@@ -18,9 +18,9 @@ void ControllerStudyUnits(const nlohmann::json&, nlohmann::json& units) {
       {"report.runs.*.peak_abs_tau_cmd", "N m"},
       {"report.runs.*.fraction_cmd_above_limit", "1"},
       {"report.runs.*.sync_error_max", "rad"},
-      {"report.runs.*.settling_matched.settling_time", "s"},
-      {"report.runs.*.settling_matched.settling_time_all", "s"},
-      {"report.runs.*.settling_matched.settling_spread", "s"},
+      {"report.runs.*.settling_time_matched", "s"},
+      {"report.runs.*.settling_time_all_matched", "s"},
+      {"report.runs.*.settling_spread_matched", "s"},
       {"report.runs.*.bound_eq22", "N m"},
       // Setpoint draws (draws.cc): claims as fractions of draws.
       {"report.claims.*.draws", "count"},

@@ -49,7 +49,11 @@ const std::vector<ClaimSpec>& ClaimSpecs() {
   return c;
 }
 const char* Needs(const std::string& id) {
-  return id == "C2" ? "lopd_s" : id == "C4" ? "sopd" : id == "C5" ? "sopd_s" : id == "C6" ? "sofpd" : "sofpd_s";
+  return id == "C2"   ? "lopd_s"
+         : id == "C4" ? "sopd"
+         : id == "C5" ? "sopd_s"
+         : id == "C6" ? "sofpd"
+                      : "sofpd_s";
 }
 
 struct Choice {
@@ -79,8 +83,8 @@ std::string Label(const ClaimSpec& c, const Choice& x) {
 
 struct Member {
   bool ok = false;
-  json measures;               // RegulationMeasures over the bands of SettleBands()
-  std::vector<double> tau;     // |tau_cmd|, rows x n (kept for lopd_s and sofpd_s only)
+  json measures;            // RegulationMeasures over the bands of SettleBands()
+  std::vector<double> tau;  // |tau_cmd|, rows x n (kept for lopd_s and sofpd_s only)
   std::vector<double> tau_max;
   long rows = 0;
   int n = 0;
@@ -95,14 +99,17 @@ json SyncValue(const Member& m, int band, int sync) {
     return x;
   };
   switch (sync) {
-    case 0: return b["settling_spread"];
-    case 1: return max_of(m.measures["sync_error_max"]);
+    case 0:
+      return b["settling_spread"];
+    case 1:
+      return max_of(m.measures["sync_error_max"]);
     case 2: {
       double s = 0;
       for (const auto& e : m.measures["sync_error_iae"]) s += e.get<double>();
       return s;
     }
-    case 3: return b["sync_error_settle_all"];
+    case 3:
+      return b["sync_error_settle_all"];
     default: {
       double s = 0;
       for (const auto& e : m.measures["coupled_error_iae"]) s += e.get<double>();
@@ -149,8 +156,7 @@ Scored ScoreC2(const Member& L, const Member& S, int torque) {
   return r;
 }
 
-Scored Score(const std::string& id, const std::map<std::string, Member>& by_kind,
-             const Choice& x) {
+Scored Score(const std::string& id, const std::map<std::string, Member>& by_kind, const Choice& x) {
   Scored r;
   auto get = [&](const char* kind) -> const Member* {
     auto it = by_kind.find(kind);
@@ -166,11 +172,12 @@ Scored Score(const std::string& id, const std::map<std::string, Member>& by_kind
   if (id == "C3") {
     const json& b = S->measures["bands"][x.band];
     r.holds = claim_rules::SettlesTogether(b["settling_spread"], b["settling_time_all"]);
-    r.ours = "spread " + Num(b["settling_spread"]) + " s, allowed " +
-             (b["settling_time_all"].is_null()
-                  ? std::string("-")
-                  : Num(json(claim_rules::kC3SpreadFraction * b["settling_time_all"].get<double>()))) +
-             " s";
+    r.ours =
+        "spread " + Num(b["settling_spread"]) + " s, allowed " +
+        (b["settling_time_all"].is_null()
+             ? std::string("-")
+             : Num(json(claim_rules::kC3SpreadFraction * b["settling_time_all"].get<double>()))) +
+        " s";
     return r;
   }
   const bool slower = claim_rules::Worse(SlowestOf(*other, x.band), SlowestOf(*S, x.band));
@@ -223,7 +230,8 @@ bool IsControllerStudy(const Scenario& s) { return s.report == "controller_study
 
 void CheckControllerRobustnessScenario(const Scenario& s) {
   bool has = false;
-  for (const ChildSpec& c : ExpandChildren(s)) has = has || ChildScenario(s, c).controller.kind == "sofpd_s";
+  for (const ChildSpec& c : ExpandChildren(s))
+    has = has || ChildScenario(s, c).controller.kind == "sofpd_s";
   if (!has)
     throw InputError(s.file, "variants",
                      "robustness of the controller claims needs a variant with controller "
@@ -246,8 +254,7 @@ std::string ControllerRobustness(const Scenario& s, int jobs, json& result) {
   std::vector<std::vector<std::vector<Scored>>> scored(reps.size());
   ParallelFor(reps.size(), jobs, [&](size_t k) {
     std::vector<Scenario> members;
-    for (const Scenario& c : children)
-      members.push_back(draws ? ReplicateScenario(c, reps[k]) : c);
+    for (const Scenario& c : children) members.push_back(draws ? ReplicateScenario(c, reps[k]) : c);
     const std::map<std::string, Member> by_kind = RunReplicate(members);
     for (const ClaimSpec* c : claims) {
       std::vector<Scored> v;
@@ -277,15 +284,17 @@ std::string ControllerRobustness(const Scenario& s, int jobs, json& result) {
 
   std::string text;
   char buf[640];
-  text += "Robustness of the controller claims of " + s.name + " (" +
-          (draws ? std::to_string(R) + " setpoint draws" : std::string("one run per controller: point estimates")) +
-          ") to the choices the paper leaves open:\n"
-          "  band: settling within 2% (the study's), 1%, 5% of |e_i(0)|, or 1e-2, 1e-3 rad\n"
-          "  sync: settling spread (the study's); peak |E|, integral |E| (sum over joints), time\n"
-          "        |E| enters the band, with E = T e of eq. (11); integral |eps| of eq. (12), lambda " +
-          Num(json(claim_rules::kCoupledErrorLambda), "%g") +
-          "\n  torque (C2): peaks over the run (the study's), or LOPD+S at the row of SOFPD+S's "
-          "peak |tau_i|\nC1 and S depend on none of these choices.\n";
+  text +=
+      "Robustness of the controller claims of " + s.name + " (" +
+      (draws ? std::to_string(R) + " setpoint draws"
+             : std::string("one run per controller: point estimates")) +
+      ") to the choices the paper leaves open:\n"
+      "  band: settling within 2% (the study's), 1%, 5% of |e_i(0)|, or 1e-2, 1e-3 rad\n"
+      "  sync: settling spread (the study's); peak |E|, integral |E| (sum over joints), time\n"
+      "        |E| enters the band, with E = T e of eq. (11); integral |eps| of eq. (12), lambda " +
+      Num(json(claim_rules::kCoupledErrorLambda), "%g") +
+      "\n  torque (C2): peaks over the run (the study's), or LOPD+S at the row of SOFPD+S's "
+      "peak |tau_i|\nC1 and S depend on none of these choices.\n";
   json out_claims = json::array();
   int surviving = 0;
   for (size_t ci = 0; ci < claims.size(); ++ci) {
@@ -354,7 +363,8 @@ std::string ControllerRobustness(const Scenario& s, int jobs, json& result) {
                     e["verdict"].get<std::string>().c_str(), e["ours"].get<std::string>().c_str());
       text += buf;
     }
-    std::snprintf(buf, sizeof(buf), "  => %s (the study's choice: %s; same verdict under %d of %zu)\n",
+    std::snprintf(buf, sizeof(buf),
+                  "  => %s (the study's choice: %s; same verdict under %d of %zu)\n",
                   survives ? "survives every choice" : "does NOT survive every choice",
                   verdicts[0].c_str(), same, verdicts.size());
     text += buf;
