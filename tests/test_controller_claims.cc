@@ -70,7 +70,8 @@ TEST(ControllerClaims, BandSweepFlipsC3Between4p5And8p5Percent) {
 TEST(ControllerClaims, BandChoiceChangesOnlyTheSettlingFigures) {
   const KeptRun r = RunVariant("sopd");
   const json metrics = ComputeMetrics(r.run, r.record);
-  const json a = RegulationMeasures::Of(r.record, r.scenario.timestep, SettleBands(), 0.2);
+  const json a = RegulationMeasures::Of(r.record, r.scenario.timestep,
+                                        SettleBands(r.scenario.settle_tolerance), 0.2);
   const json b = RegulationMeasures::Of(r.record, r.scenario.timestep, {PaperMatchedBand()}, 0.2);
   ASSERT_EQ(a["bands"][0]["label"], "2%");
   EXPECT_EQ(a["bands"][0]["settling_time"], metrics["setpoint"]["settling_time"]);

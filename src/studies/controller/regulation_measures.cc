@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "math/synchronization.h"
 
@@ -34,12 +35,18 @@ void AllAndSpread(const json& times, json& all, json& spread) {
 
 }  // namespace
 
-std::vector<SettleBand> SettleBands() {
-  return {{"2%", 0.02, 0.0},
-          {"1%", 0.01, 0.0},
-          {"5%", 0.05, 0.0},
-          {"1e-2 rad", 0.0, 1e-2},
-          {"1e-3 rad", 0.0, 1e-3}};
+std::vector<SettleBand> SettleBands(double study_tolerance) {
+  char label[32];
+  std::snprintf(label, sizeof(label), "%g%%", 100 * study_tolerance);
+  std::vector<SettleBand> bands{{label, study_tolerance, 0.0}};
+  for (double f : {0.01, 0.02, 0.05})
+    if (std::fabs(f - study_tolerance) > 1e-12) {
+      std::snprintf(label, sizeof(label), "%g%%", 100 * f);
+      bands.push_back({label, f, 0.0});
+    }
+  bands.push_back({"1e-2 rad", 0.0, 1e-2});
+  bands.push_back({"1e-3 rad", 0.0, 1e-3});
+  return bands;
 }
 
 SettleBand PaperMatchedBand() { return {"1e-2 rad", 0.0, 1e-2}; }

@@ -27,9 +27,9 @@ struct SettleBand {
   double absolute = 0.0;  // else band = absolute [rad]
 };
 
-// The bands the robustness table scores: 2 % of the step first (the study's own criterion,
-// scenario settle_tolerance), then 1 %, 5 %, 1e-2 rad and 1e-3 rad.
-std::vector<SettleBand> SettleBands();
+// The bands the robustness table scores: the study's own first (metrics.settle_tolerance of
+// the step, 2 % by default), then those of 1 %, 2 %, 5 % it is not, then 1e-2 rad and 1e-3 rad.
+std::vector<SettleBand> SettleBands(double study_tolerance);
 // The headline criterion of the report: |e_i| <= 1e-2 rad. The paper reads "reaches q_d"
 // off error plots spanning pi rad; 1e-2 rad is where such a curve meets its zero line.
 SettleBand PaperMatchedBand();

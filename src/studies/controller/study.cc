@@ -252,6 +252,9 @@ std::string AtHeadline(const ChildResult* c, const ChildResult* versus = nullptr
     s += " vs " + FmtVec(versus->metrics["setpoint"]["settling_matched"]["settling_time"]) + " s";
   return s;
 }
+std::string Percent(double fraction) { return Fmt(json(100 * fraction), "%g") + "%"; }
+// The run's settling band as the rules name it ("2%"): metrics.settle_tolerance.
+std::string Band(const ChildResult* c) { return Percent(c->scenario.settle_tolerance); }
 bool Slower(const json& a, const json& b) { return claim_rules::Worse(a, b); }
 std::string Seconds(double t) { return Fmt(json(t), "%g"); }
 std::string PaperTauMax() {
@@ -277,9 +280,11 @@ json C1(const Ledger& l, const ChildResult* sofpd_s) {
 json C3(const ChildResult* sofpd_s) {
   const json ts = SettleAll(sofpd_s), sp = Spread(sofpd_s);
   return Claim("C3", "SOFPD+S brings all joints to q_d together",
-               "spread of the joints' settling times (2% band) <= 25% of the slowest joint's; "
-               "the paper gives no tolerance for \"together\": 25% and the 2% band are "
-               "armbench's",
+               "spread of the joints' settling times (" + Band(sofpd_s) +
+                   " band) <= " + Percent(claim_rules::kC3SpreadFraction) +
+                   " of the slowest joint's; the paper gives no tolerance for \"together\": " +
+                   Percent(claim_rules::kC3SpreadFraction) + " and the " + Band(sofpd_s) +
+                   " band are armbench's",
                "all three at about " + Seconds(paper::kSofpdSSettle) + " s",
                "settling " + FmtVec(SettleEach(sofpd_s)) + " s, spread " + Fmt(sp) + " s" +
                    AtHeadline(sofpd_s),
@@ -300,9 +305,12 @@ json C2(const Ledger& l, const ChildResult* lopd_s, const ChildResult* sofpd_s) 
     ratios += buf;
   }
   return Claim("C2", "LOPD+S needs more than about twice the SOFPD+S torque and exceeds tau_max",
-               "ratio of the peaks |tau_cmd| over the run >= 2 on every joint, and LOPD+S above "
-               "tau_max; \"about 2 times or more\" is the paper's, reading it as >= 2 and "
-               "comparing peaks (LOPD+S's at t = 0, SOFPD+S's later) are armbench's",
+               "ratio of the peaks |tau_cmd| over the run >= " +
+                   Fmt(json(claim_rules::kC2TorqueFactor), "%g") +
+                   " on every joint, and LOPD+S above tau_max; \"about 2 times or more\" is the "
+                   "paper's, reading it as >= " +
+                   Fmt(json(claim_rules::kC2TorqueFactor), "%g") +
+                   " and comparing peaks (LOPD+S's at t = 0, SOFPD+S's later) are armbench's",
                "more than 2x, far above tau_max",
                "peak ratio LOPD+S/SOFPD+S per joint " + ratios + "; LOPD+S peak " +
                    FmtVec(lopd_s->metrics["torque"]["peak_abs_cmd"], "%.1f") + " N m",
@@ -314,8 +322,8 @@ json C4(const ChildResult* sopd, const ChildResult* sofpd_s) {
   for (double t : paper::kSopdSettle) paper += (paper.empty() ? "" : ", ") + Seconds(t);
   return Claim(
       "C4", "SOPD+ is slower and less synchronized than SOFPD+S",
-      "SOPD+'s slowest joint settles later and its settling spread is larger (2% band); "
-      "measuring synchronization by the spread, not by E of eq. (11), is armbench's",
+      "SOPD+'s slowest joint settles later and its settling spread is larger (" + Band(sofpd_s) +
+          " band); measuring synchronization by the spread, not by E of eq. (11), is armbench's",
       "SOPD+ joints at about " + paper + " s vs " + Seconds(paper::kSofpdSSettle) + " s",
       "SOPD+ settling " + FmtVec(SettleEach(sopd)) + " s (spread " + Fmt(Spread(sopd)) +
           ") vs SOFPD+S " + FmtVec(SettleEach(sofpd_s)) + " s (spread " + Fmt(Spread(sofpd_s)) +
@@ -326,7 +334,7 @@ json C4(const ChildResult* sopd, const ChildResult* sofpd_s) {
 json C5(const ChildResult* sopd_s, const ChildResult* sofpd_s) {
   return Claim(
       "C5", "SOPD+S reaches q_d later than SOFPD+S",
-      "SOPD+S's slowest joint settles later (2% band; the band is armbench's)",
+      "SOPD+S's slowest joint settles later (" + Band(sofpd_s) + " band; the band is armbench's)",
       "about " + Seconds(paper::kSopdSSettle) + " s vs " + Seconds(paper::kSofpdSSettle) + " s",
       "SOPD+S all joints by " + Fmt(SettleAll(sopd_s)) + " s vs SOFPD+S " +
           Fmt(SettleAll(sofpd_s)) + " s" + AtHeadline(sopd_s, sofpd_s),
@@ -336,8 +344,8 @@ json C5(const ChildResult* sopd_s, const ChildResult* sofpd_s) {
 json C6(const ChildResult* sofpd, const ChildResult* sofpd_s) {
   return Claim(
       "C6", "SOFPD+ is slower or less synchronized than SOFPD+S with the same gains",
-      "SOFPD+'s slowest joint settles later or its settling spread is larger (2% band; the "
-      "band and the spread as the measure are armbench's)",
+      "SOFPD+'s slowest joint settles later or its settling spread is larger (" + Band(sofpd_s) +
+          " band; the band and the spread as the measure are armbench's)",
       "faster response and better synchronization with the sync term",
       "SOFPD+ all by " + Fmt(SettleAll(sofpd)) + " s (spread " + Fmt(Spread(sofpd)) +
           ") vs SOFPD+S " + Fmt(SettleAll(sofpd_s)) + " s (spread " + Fmt(Spread(sofpd_s)) + ")",

@@ -60,8 +60,8 @@ struct Choice {
   int band = 0, sync = 0, torque = 0;  // 0 = the study's own
 };
 
-std::vector<Choice> ChoicesOf(const ClaimSpec& c) {
-  const int nb = c.band ? static_cast<int>(SettleBands().size()) : 1;
+std::vector<Choice> ChoicesOf(const ClaimSpec& c, const std::vector<SettleBand>& bands) {
+  const int nb = c.band ? static_cast<int>(bands.size()) : 1;
   const int ns = c.sync ? static_cast<int>(SyncMeasures().size()) : 1;
   const int nt = c.torque ? static_cast<int>(TorqueInstants().size()) : 1;
   std::vector<Choice> v;
@@ -71,9 +71,9 @@ std::vector<Choice> ChoicesOf(const ClaimSpec& c) {
   return v;
 }
 
-std::string Label(const ClaimSpec& c, const Choice& x) {
+std::string Label(const ClaimSpec& c, const Choice& x, const std::vector<SettleBand>& bands) {
   std::string s;
-  if (c.band) s += "band " + SettleBands()[x.band].label;
+  if (c.band) s += "band " + bands[x.band].label;
   if (c.sync) s += (s.empty() ? "" : ", ") + std::string("sync ") + SyncMeasures()[x.sync];
   if (c.torque) s += (s.empty() ? "" : ", ") + std::string("torque ") + TorqueInstants()[x.torque];
   return s;
@@ -83,7 +83,7 @@ std::string Label(const ClaimSpec& c, const Choice& x) {
 
 struct Member {
   bool ok = false;
-  json measures;            // RegulationMeasures over the bands of SettleBands()
+  json measures;            // RegulationMeasures over the bands of the robustness
   std::vector<double> tau;  // |tau_cmd|, rows x n (kept for lopd_s and sofpd_s only)
   std::vector<double> tau_max;
   long rows = 0;
@@ -196,7 +196,8 @@ Scored Score(const std::string& id, const std::map<std::string, Member>& by_kind
   return r;
 }
 
-std::map<std::string, Member> RunReplicate(const std::vector<Scenario>& children) {
+std::map<std::string, Member> RunReplicate(const std::vector<Scenario>& children,
+                                           const std::vector<SettleBand>& bands) {
   std::map<std::string, Member> by_kind;
   for (const Scenario& c : children) {
     Member m;
@@ -204,8 +205,8 @@ std::map<std::string, Member> RunReplicate(const std::vector<Scenario>& children
     try {
       PreparedRun run = PrepareRun(c);
       const RunOutput o = ExecuteRun(run);
-      m.measures = RegulationMeasures::Of(o.record, c.timestep, SettleBands(),
-                                          claim_rules::kCoupledErrorLambda);
+      m.measures =
+          RegulationMeasures::Of(o.record, c.timestep, bands, claim_rules::kCoupledErrorLambda);
       m.tau_max.assign(run.layout.tau_max.data(), run.layout.tau_max.data() + c.n);
       const std::string& kind = c.controller.kind;
       if (kind == "lopd_s" || kind == "sofpd_s") {
@@ -243,6 +244,8 @@ std::string ControllerRobustness(const Scenario& s, int jobs, json& result) {
   std::vector<Scenario> children;
   for (const ChildSpec& c : ExpandChildren(s)) children.push_back(ChildScenario(s, c));
   const bool draws = s.ensemble;
+  // The study's own band first: the scenario's metrics.settle_tolerance (an override counts).
+  const std::vector<SettleBand> band_list = SettleBands(s.settle_tolerance);
   const std::vector<Replicate> reps = draws ? ExpandReplicates(s) : std::vector<Replicate>(1);
   std::map<std::string, bool> present;
   for (const Scenario& c : children) present[c.controller.kind] = true;
@@ -255,17 +258,17 @@ std::string ControllerRobustness(const Scenario& s, int jobs, json& result) {
   ParallelFor(reps.size(), jobs, [&](size_t k) {
     std::vector<Scenario> members;
     for (const Scenario& c : children) members.push_back(draws ? ReplicateScenario(c, reps[k]) : c);
-    const std::map<std::string, Member> by_kind = RunReplicate(members);
+    const std::map<std::string, Member> by_kind = RunReplicate(members, band_list);
     for (const ClaimSpec* c : claims) {
       std::vector<Scored> v;
-      for (const Choice& x : ChoicesOf(*c)) v.push_back(Score(c->id, by_kind, x));
+      for (const Choice& x : ChoicesOf(*c, band_list)) v.push_back(Score(c->id, by_kind, x));
       scored[k].push_back(std::move(v));
     }
   });
 
   const int R = static_cast<int>(reps.size());
   json bands = json::array();
-  for (const SettleBand& b : SettleBands()) bands.push_back(b.label);
+  for (const SettleBand& b : band_list) bands.push_back(b.label);
   result = {{"mode", draws ? "setpoint draws" : "single runs"},
             {"replicates", R},
             {"axes",
@@ -288,8 +291,9 @@ std::string ControllerRobustness(const Scenario& s, int jobs, json& result) {
       "Robustness of the controller claims of " + s.name + " (" +
       (draws ? std::to_string(R) + " setpoint draws"
              : std::string("one run per controller: point estimates")) +
-      ") to the choices the paper leaves open:\n"
-      "  band: settling within 2% (the study's), 1%, 5% of |e_i(0)|, or 1e-2, 1e-3 rad\n"
+      ") to the choices the paper leaves open:\n  band: settling within " + band_list[0].label +
+      " of |e_i(0)| (the study's), " + band_list[1].label + ", " + band_list[2].label +
+      " of |e_i(0)|, or 1e-2, 1e-3 rad\n"
       "  sync: settling spread (the study's); peak |E|, integral |E| (sum over joints), time\n"
       "        |E| enters the band, with E = T e of eq. (11); integral |eps| of eq. (12), lambda " +
       Num(json(claim_rules::kCoupledErrorLambda), "%g") +
@@ -299,12 +303,12 @@ std::string ControllerRobustness(const Scenario& s, int jobs, json& result) {
   int surviving = 0;
   for (size_t ci = 0; ci < claims.size(); ++ci) {
     const ClaimSpec& c = *claims[ci];
-    const std::vector<Choice> choices = ChoicesOf(c);
+    const std::vector<Choice> choices = ChoicesOf(c, band_list);
     json entries = json::array();
     std::vector<std::string> verdicts;
     for (size_t x = 0; x < choices.size(); ++x) {
-      json e{{"label", Label(c, choices[x])}};
-      if (c.band) e["band"] = SettleBands()[choices[x].band].label;
+      json e{{"label", Label(c, choices[x], band_list)}};
+      if (c.band) e["band"] = band_list[choices[x].band].label;
       if (c.sync) e["sync"] = SyncMeasures()[choices[x].sync];
       if (c.torque) e["torque"] = TorqueInstants()[choices[x].torque];
       std::string verdict;
@@ -340,7 +344,8 @@ std::string ControllerRobustness(const Scenario& s, int jobs, json& result) {
     for (size_t x = 0; x < verdicts.size(); ++x) {
       same += verdicts[x] == verdicts[0];
       if (verdicts[x] != verdicts[0])
-        changed += (changed.empty() ? "" : "; ") + Label(c, choices[x]) + ": " + verdicts[x];
+        changed +=
+            (changed.empty() ? "" : "; ") + Label(c, choices[x], band_list) + ": " + verdicts[x];
     }
     const bool survives = same == static_cast<int>(verdicts.size());
     surviving += survives;
