@@ -50,7 +50,9 @@ int ControllerRobustnessCommand(const RobustnessArgs& a, const Scenario& s) {
   metrics["name"] = s.name;
   const std::string text =
       robustness::ControllerRobustness(s, a.common.jobs, metrics["robustness"]);
-  return FinishStudyOutput(*out, a.common, "metrics.json", metrics, text);
+  const int rc = FinishStudyOutput(*out, a.common, "metrics.json", metrics, text);
+  // Every run's verdicts are written; a run that failed makes the command fail (exit 3).
+  return rc == kExitOk && !metrics["robustness"]["failed_runs"].empty() ? kExitRunFailed : rc;
 }
 
 }  // namespace

@@ -88,6 +88,7 @@ struct Member {
   std::vector<double> tau_max;
   long rows = 0;
   int n = 0;
+  std::string failure;  // RunFailed message when !ok
 };
 
 // Less synchronized by measure `sync` at band `band` (null = never in band = worst).
@@ -217,8 +218,9 @@ std::map<std::string, Member> RunReplicate(const std::vector<Scenario>& children
             m.tau[k * c.n + j] = std::fabs(o.record.At(k, o.record.layout.tau_cmd + j));
       }
       m.ok = true;
-    } catch (const RunFailed&) {
-      m.ok = false;
+    } catch (const RunFailed& e) {
+      m.ok = false;  // its claims do not hold on this replicate; the failure is reported
+      m.failure = e.what();
     }
     by_kind.emplace(c.controller.kind, std::move(m));
   }
@@ -255,10 +257,13 @@ std::string ControllerRobustness(const Scenario& s, int jobs, json& result) {
 
   // scored[replicate][claim][choice]
   std::vector<std::vector<std::vector<Scored>>> scored(reps.size());
+  std::vector<std::vector<std::string>> failures(reps.size());  // "<kind>: <message>"
   ParallelFor(reps.size(), jobs, [&](size_t k) {
     std::vector<Scenario> members;
     for (const Scenario& c : children) members.push_back(draws ? ReplicateScenario(c, reps[k]) : c);
     const std::map<std::string, Member> by_kind = RunReplicate(members, band_list);
+    for (const auto& [kind, m] : by_kind)
+      if (!m.ok) failures[k].push_back(kind + ": " + m.failure);
     for (const ClaimSpec* c : claims) {
       std::vector<Scored> v;
       for (const Choice& x : ChoicesOf(*c, band_list)) v.push_back(Score(c->id, by_kind, x));
@@ -376,6 +381,14 @@ std::string ControllerRobustness(const Scenario& s, int jobs, json& result) {
   }
   result["claims"] = out_claims;
   result["surviving"] = surviving;
+  // A failed run is never dropped: named here, and its claims count as not holding.
+  json failed = json::array();
+  for (int k = 0; k < R; ++k)
+    for (const std::string& f : failures[k]) {
+      failed.push_back({{"replicate", k + 1}, {"failure", f}});
+      text += "FAILED run (replicate " + std::to_string(k + 1) + ") " + f + "\n";
+    }
+  result["failed_runs"] = failed;
   std::snprintf(buf, sizeof(buf), "\n%d of %zu claims survive every choice.\n", surviving,
                 claims.size());
   text += buf;
