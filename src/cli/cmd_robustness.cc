@@ -28,15 +28,10 @@ void AddRobustnessOptions(CLI::App* app, RobustnessArgs& a) {
   AddStudyOptions(app, a.common, "robustness", "replicates in parallel threads");
   app->footer(
       "Example:\n"
-      "  armbench robustness scenarios/er3_table2.json --seeds 32 --jobs 2
-"
-      "  armbench robustness scenarios/arm3_all.json
-
-"
-      "Exit codes: 0 ok, 2 bad input (nothing written), 3 a run failed or an output could not
-"
-      "be written (the file is named), 1 internal error.
-");
+      "  armbench robustness scenarios/er3_table2.json --seeds 32 --jobs 2\n"
+      "  armbench robustness scenarios/arm3_all.json\n\n"
+      "Exit codes: 0 ok, 2 bad input (nothing written), 3 a run failed or an output could not\n"
+      "be written (the file is named), 1 internal error.\n");
 }
 
 namespace {
