@@ -17,6 +17,7 @@
 #include "controllers/registry.h"
 #include "figures/csv_table.h"
 #include "figures/palette.h"
+#include "figures/result_table.h"
 #include "observers/registry.h"
 
 namespace armbench {
@@ -229,7 +230,7 @@ TEST(Figures, SweepRegimeMap) {
     EXPECT_LE(row[3], row[2]);
     EXPECT_LE(row[2], row[4]);
   }
-  EXPECT_GE(cells_of_panel.size(), 4u);  // the observers' four errors at least
+  EXPECT_EQ(cells_of_panel.size(), 2u);  // the study's headline: Table 2's max and RMS error
   for (const auto& [panel, cells] : cells_of_panel) EXPECT_EQ(cells.size(), 18u) << panel;
   for (const auto& [panel_joint, n] : dots) EXPECT_LE(n, 150) << panel_joint.first;
   const std::string gp = ReadFile(dir / "sweep/figures/ensemble_intervals_joint2.gp");
@@ -285,24 +286,9 @@ std::string Chromium(const ScratchDir& profile, const std::string& args, const s
          profile.path().string() + " " + args + " 2>" + err;
 }
 
-// Value at a path like "table2.max_error.linear[0]" or "report.runs.sofpd_s.iae[2]".
-const json* At(const json& root, const std::string& path) {
-  const json* j = &root;
-  std::regex part(R"re(([^.\[\]]+)|\[(\d+)\])re");
-  for (auto it = std::sregex_iterator(path.begin(), path.end(), part); it != std::sregex_iterator();
-       ++it) {
-    const std::smatch& m = *it;
-    if (m[1].matched) {
-      if (!j->is_object() || !j->contains(m[1].str())) return nullptr;
-      j = &(*j)[m[1].str()];
-    } else {
-      const size_t i = std::stoul(m[2].str());
-      if (!j->is_array() || i >= j->size()) return nullptr;
-      j = &(*j)[i];
-    }
-  }
-  return j;
-}
+// Value at a path like "table2.max_error.linear[0]" or "report.runs.sofpd_s.iae[2]"; a key
+// holding dots is quoted: "runs.sopd.figures['setpoint.iae[0]'].mean".
+const json* At(const json& root, const std::string& path) { return figures::JsonAt(root, path); }
 
 // The page at 1200 px width has no horizontal scrollbar: a copy of it (beside it, so its
 // figures resolve) with a probe script that writes the scrolling element's scrollWidth and
@@ -373,7 +359,7 @@ void CheckReportInChromium(const fs::path& dir) {
   for (const auto& f : figs)
     EXPECT_NE(dom.find("src=\"figures/" + f["svg"].get<std::string>() + "\""), std::string::npos)
         << f["stem"];
-  // Every number shown equals metrics.json (shown with 6 significant digits).
+  // Every number shown equals metrics.json (4 significant digits).
   const json metrics = ReadJsonFile((dir / "metrics.json").string());
   std::regex cell(R"re(data-json="([^"]+)">([^<]+)<)re");
   int numbers = 0;
@@ -384,7 +370,7 @@ void CheckReportInChromium(const fs::path& dir) {
     ASSERT_NE(v, nullptr) << path;
     ASSERT_TRUE(v->is_number()) << path;
     const double shown = std::strtod((*it)[2].str().c_str(), nullptr), value = v->get<double>();
-    // 6 significant digits in single-value cells, 4 where a cell holds one value per joint.
+    // 4 significant digits, as a paper prints them.
     EXPECT_NEAR(shown, value, 5e-4 * std::fabs(value) + 1e-300) << path;
     ++numbers;
   }
@@ -418,10 +404,11 @@ TEST(Report, ObserverReportOpensInChromium) {
   EXPECT_NE(html.find("not reproduced"), std::string::npos);  // the claims ledger
   EXPECT_NE(html.find("mujoco_version"), std::string::npos);
   // Every table row with its unit: Table 2's velocity rows are rad/s, not the N m of torques.
-  EXPECT_NE(html.find(">velocity stsmo_rms_error</td><td class=\"text unit\">rad/s</td>"),
+  EXPECT_NE(html.find(">velocity, stsmo RMS error</td><td class=\"text unit\">rad/s</td>"),
             std::string::npos);
-  EXPECT_NE(html.find(">peak_abs_cmd</td><td class=\"text unit\">N m</td>"), std::string::npos);
-  EXPECT_NE(html.find(">tau_error_rms</td><td class=\"text unit\">N m</td>"), std::string::npos);
+  EXPECT_NE(html.find(">peak absolute command</td><td class=\"text unit\">N m</td>"),
+            std::string::npos);
+  EXPECT_NE(html.find(">tau error RMS</td><td class=\"text unit\">N m</td>"), std::string::npos);
 }
 
 TEST(Report, ControllerReportOpensInChromium) {
@@ -433,15 +420,95 @@ TEST(Report, ControllerReportOpensInChromium) {
   CheckReportInChromium(dir / "r");
 }
 
-// Five controllers side by side: the widest table of any page still fits 1200 px.
-TEST(Report, FiveControllerPageHasNoHorizontalScrollbar) {
-  if (!fs::exists(kChromium)) GTEST_SKIP() << "chromium not installed (/usr/bin/chromium)";
-  ScratchDir dir, profile, io;
+// Five controllers side by side (a variants run): the widest table of any page still fits
+// 1200 px, and every number shown is metrics.json's.
+TEST(Report, FiveControllerPageOpensInChromium) {
+  ScratchDir dir;
   ASSERT_EQ(RunArmbench("run scenarios/arm3_all.json --set duration=1 --quiet --plots --out " +
                         (dir / "r"))
                 .exit_code,
             0);
-  ExpectNoHorizontalOverflow(dir / "r", profile, io);
+  CheckReportInChromium(dir / "r");
+}
+
+// Table 2 over seeds: the page shows the study's tables (mean, interval, paper, paired
+// difference, verdict per joint; every number metrics.json's), the paper's claims apart from the
+// comparisons of the further observer, and the ensemble figure's panels are Table 2's two
+// statistics with their unit.
+TEST(Report, ObserverEnsemblePageShowsTable2WithIntervals) {
+  ScratchDir dir;
+  const auto r = RunArmbench(
+      "run scenarios/er3_table2.json --seeds 3 --set duration=1 --jobs 2 --quiet --plots --out " +
+      (dir / "r"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  CheckReportInChromium(dir / "r");
+  const std::string html = ReadFile(dir / "r/report.html");
+  for (const char* t : {"table2_max_error", "table2_rms_error", "table2_velocity"})
+    EXPECT_NE(html.find(std::string("id=\"table-") + t + "\""), std::string::npos) << t;
+  EXPECT_EQ(html.find("No tables in metrics.json"), std::string::npos);
+  EXPECT_NE(html.find("data-json=\"table2_ensemble.max_error.linear[0].ci95[0]\""),
+            std::string::npos);
+  EXPECT_NE(html.find("data-json=\"table2_ensemble.paper.max_error.baseline[0]\""),
+            std::string::npos);
+  const size_t ledger = html.find("Claims ledger: the paper's claims"),
+               beyond = html.find("Comparisons beyond the paper");
+  ASSERT_NE(ledger, std::string::npos);
+  ASSERT_NE(beyond, std::string::npos);
+  EXPECT_GT(html.find(">momentum.max<"), beyond);
+  EXPECT_NE(html.find("intervals are 95 % over the 3 replicates"), std::string::npos);
+  const std::string gp = ReadFile(dir / "r/figures/ensemble_intervals.gp");
+  EXPECT_NE(gp.find("set multiplot layout 2,1"), std::string::npos) << gp;
+  EXPECT_NE(gp.find("tau\\\\_error\\\\_max [N m]"), std::string::npos) << gp;
+  EXPECT_NE(gp.find("tau\\\\_error\\\\_rms [N m]"), std::string::npos) << gp;
+}
+
+// The controller draws: the claims' rates with their Wilson intervals and each controller's
+// headline metrics on the page; the ensemble figure shows the study's headline metrics (the
+// settling time, not the drawn initial error).
+TEST(Report, ControllerDrawsPageShowsRatesAndHeadline) {
+  ScratchDir dir;
+  const auto r = RunArmbench(
+      "run scenarios/arm3_random_setpoints.json --set ensemble.setpoints.draws=3 --set "
+      "duration=3 --jobs 2 --quiet --plots --out " +
+      (dir / "r"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  CheckReportInChromium(dir / "r");
+  const std::string html = ReadFile(dir / "r/report.html");
+  EXPECT_NE(html.find("id=\"table-claims_over_draws\""), std::string::npos);
+  EXPECT_NE(html.find("id=\"table-controllers_over_draws\""), std::string::npos);
+  EXPECT_NE(html.find("data-json=\"report.claims[0].wilson95[1]\""), std::string::npos);
+  const std::string gp = ReadFile(dir / "r/figures/ensemble_intervals.gp");
+  EXPECT_NE(gp.find("settling\\\\_time [s]"), std::string::npos) << gp;
+  EXPECT_EQ(gp.find("initial\\\\_error"), std::string::npos) << gp;
+  EXPECT_NE(gp.find("set multiplot layout 4,1"), std::string::npos) << gp;
+}
+
+// A user's own observer: its dots and its key entry in the ensemble figure come from one colour
+// lookup (every dot colour is a key colour, no grey dots beside an olive key).
+TEST(Figures, UserObserverDotsAndKeyShareOneColour) {
+  ScratchDir dir;
+  const auto r = RunArmbench(
+      "run scenarios/er3_table2.json --seeds 2 --set duration=1 --jobs 2 --set "
+      "'observers=[{\"kind\":\"linear\",\"id\":\"linear\"},{\"kind\":\"stsmo\",\"id\":"
+      "\"stsmo\"},{\"kind\":\"linear\",\"id\":\"mine\"}]' "
+      "--quiet --plots --out " +
+      (dir / "r"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string gp = ReadFile(dir / "r/figures/ensemble_intervals.gp");
+  std::set<long> keys;
+  const std::regex key(R"re(lc rgb "#([0-9A-Fa-f]{6})" title "([^"]+)")re");
+  std::map<std::string, long> colour_of;
+  for (auto it = std::sregex_iterator(gp.begin(), gp.end(), key); it != std::sregex_iterator();
+       ++it) {
+    keys.insert(std::stol((*it)[1].str(), nullptr, 16));
+    colour_of[(*it)[2].str()] = std::stol((*it)[1].str(), nullptr, 16);
+  }
+  ASSERT_TRUE(colour_of.count("mine")) << gp;
+  EXPECT_EQ(colour_of["mine"], std::stol(std::string(figures::ColourOf("mine").hex + 1), nullptr, 16));
+  std::set<long> dots;
+  for (const auto& row : ReadDat(dir / "r/figures/ensemble_intervals.dat"))
+    dots.insert(std::lround(row[7]));
+  EXPECT_EQ(dots, keys);
 }
 
 TEST(Report, MissingKeysAreOmittedNotFatal) {
@@ -495,8 +562,8 @@ TEST(Report, ControllerTableHasUnitsAndNoRepeatedNames) {
   const std::string runs = html.substr(table, html.find("</table>", table) - table);
   EXPECT_NE(runs.find("<th class=\"text\">unit</th>"), std::string::npos);
   EXPECT_EQ(runs.find(">controller</td>"), std::string::npos) << runs;
-  EXPECT_NE(runs.find(">iae</td><td class=\"text unit\">rad s</td>"), std::string::npos) << runs;
-  EXPECT_NE(runs.find(">settling_time</td><td class=\"text unit\">s</td>"), std::string::npos);
+  EXPECT_NE(runs.find(">IAE</td><td class=\"text unit\">rad s</td>"), std::string::npos) << runs;
+  EXPECT_NE(runs.find(">settling time</td><td class=\"text unit\">s</td>"), std::string::npos);
 }
 
 // A sweep of ensembles: its page opens cleanly, the table names each cell by its axis values
@@ -567,6 +634,42 @@ TEST(Report, IndexLinksBothStudies) {
   for (const char* bad : {"Uncaught", "ERR_FILE_NOT_FOUND", "Failed to load", "net::ERR"})
     EXPECT_EQ(err.find(bad), std::string::npos) << bad << " in chromium log:\n" << err;
   EXPECT_NE(ReadFile(io / "dom").find("arm3_sim1</a>"), std::string::npos);
+}
+
+// The index lists a result once however often it is given, says what it is over (seeds or one
+// seed) and counts the paper's claims of an ensemble by their three-valued verdicts.
+TEST(Report, IndexListsEachResultOnceWithEnsembleVerdicts) {
+  ScratchDir dir;
+  ASSERT_EQ(RunArmbench("run scenarios/er3_table2.json --seeds 3 --set duration=1 --jobs 2 "
+                        "--quiet --plots --out " + (dir / "ens"))
+                .exit_code,
+            0);
+  ASSERT_EQ(RunArmbench("run scenarios/er3_table2.json --set duration=1 --set "
+                        "description=one_seed_series --quiet --plots --out " + (dir / "one"))
+                .exit_code,
+            0);
+  ASSERT_EQ(RunArmbench("plot " + (dir / "ens") + " " + (dir / "one") + " " + (dir / "ens") +
+                        " --index " + (dir / "report") + " --quiet")
+                .exit_code,
+            0);
+  const std::string html = ReadFile(dir / "report/index.html");
+  int links = 0;
+  for (size_t at = html.find("href="); at != std::string::npos; at = html.find("href=", at + 1))
+    ++links;
+  EXPECT_EQ(links, 2) << html;
+  const size_t ens = html.find("../ens/report.html"), one = html.find("../one/report.html");
+  ASSERT_NE(ens, std::string::npos);
+  ASSERT_NE(one, std::string::npos);
+  const std::string ens_item = html.substr(ens, html.find("</li>", ens) - ens);
+  EXPECT_NE(ens_item.find("(3 seeds; the paper's claims: "), std::string::npos) << ens_item;
+  EXPECT_TRUE(ens_item.find("contradicted") != std::string::npos ||
+              ens_item.find("undecided") != std::string::npos ||
+              ens_item.find("reproduced") != std::string::npos)
+      << ens_item;
+  EXPECT_EQ(ens_item.find("not reproduced"), std::string::npos) << ens_item;
+  const std::string one_item = html.substr(one, html.find("</li>", one) - one);
+  EXPECT_NE(one_item.find("(one seed"), std::string::npos) << one_item;
+  EXPECT_NE(one_item.find("one_seed_series"), std::string::npos) << one_item;
 }
 
 }  // namespace

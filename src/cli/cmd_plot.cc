@@ -6,8 +6,20 @@
 #include "core/error.h"
 #include "figures/report_page.h"
 #include "studies/plot_result.h"
+#include "studies/study.h"
 
 namespace armbench {
+namespace {
+
+// The index's sections: each study's own heading, in the study table's order.
+std::vector<std::pair<std::string, std::string>> IndexSections() {
+  std::vector<std::pair<std::string, std::string>> sections;
+  for (const StudyInfo& s : StudyRegistry())
+    if (s.index_heading) sections.push_back({s.name, s.index_heading});
+  return sections;
+}
+
+}  // namespace
 
 CLI::App* AddPlotCommand(CLI::App& app, PlotArgs& a) {
   CLI::App* plot = app.add_subcommand(
@@ -47,7 +59,7 @@ figures::FigureOptions ToFigureOptions(const FigureArgs& f) {
 
 int CommandPlot(const PlotArgs& a) {
   if (!a.index.empty()) {
-    figures::WriteReportIndex(a.index, a.dirs);
+    figures::WriteReportIndex(a.index, a.dirs, IndexSections());
     return kExitOk;
   }
   const figures::FigureOptions o = ToFigureOptions(a.figures);

@@ -72,7 +72,8 @@ void AddRunOptions(CLI::App* app, RunArgs& a, bool compare) {
                   "video frames per simulated second (default: video.fps of the scenario, 30)");
   app->add_option("--size", a.size, "video size WIDTHxHEIGHT, both even (default 640x480)");
   app->add_option("--camera", a.camera,
-                  "MJCF camera name (default: a free camera framing the arm)");
+                  "MJCF camera name, or 'shared': one free camera framing every run, the "
+                  "same in every tile (default: each tile's camera follows its own arm)");
   app->add_option("--frame", a.frame,
                   "write one frame at simulated time T as PNG: --frame T out.png")
       ->expected(2);

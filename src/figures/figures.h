@@ -22,6 +22,8 @@ struct FigureOptions {
 
 // Per kind of result directory (each adds its figures to `set`).
 void AddSweepFigures(const std::string& dir, const FigureOptions& options, FigureSet& set);
-void AddEnsembleFigures(const std::string& dir, const FigureOptions& options, FigureSet& set);
+// `headline`: the study's metrics to show (StudyInfo::headline); empty: every metric that varies.
+void AddEnsembleFigures(const std::string& dir, const FigureOptions& options, FigureSet& set,
+                        const std::vector<std::string>& headline = {});
 
 }  // namespace armbench::figures

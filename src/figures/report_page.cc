@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "figures/palette.h"
+#include "figures/result_table.h"
 #include "figures/series.h"
 
 namespace armbench::figures {
@@ -31,11 +32,11 @@ th{background:#f2f2f2} td.text,th.text{text-align:left}
 .swatch{display:inline-block;width:.8em;height:.8em;margin-right:.35em;vertical-align:baseline;border:1px solid #444}
 figure{margin:1em 0 2em} figure img{max-width:100%;border:1px solid #ddd} figcaption{font-size:.9em;color:#444}
 code,pre{background:#f6f6f6;padding:.1em .3em;overflow-wrap:anywhere} pre{padding:.6em;overflow-x:auto;white-space:pre-wrap}
-.note{color:#555;font-size:.9em} li{margin:.4em 0} .counts{font-size:.9em;color:#333} td.unit{color:#555;white-space:nowrap}
+.ci{white-space:nowrap} table.study caption{text-align:left;font-weight:bold;padding:.2em 0} .note{color:#555;font-size:.9em} li{margin:.4em 0} .counts{font-size:.9em;color:#333} td.unit{color:#555;white-space:nowrap}
 )";
 
-// Table cells show 6 significant digits; cells holding several values (one per joint) 4.
-std::string Num(double v, int digits = 6) {
+// Table cells show 4 significant digits, as a paper prints them (metrics.json has every digit).
+std::string Num(double v, int digits = 4) {
   char b[32];
   if (!std::isfinite(v)) return std::isnan(v) ? "NaN" : (v > 0 ? "inf" : "-inf");
   std::snprintf(b, sizeof(b), "%.*g", digits, v);
@@ -59,6 +60,33 @@ std::string Swatch(const std::string& id) {
 
 std::string Key(const std::string& parent, const std::string& key) {
   return parent.empty() ? key : parent + "." + key;
+}
+
+// A metrics.json field name as a label: words, not identifiers ("rms_error" -> "RMS error",
+// "improvement_percent_from_rows" -> "improvement % from rows").
+std::string Label(const std::string& field) {
+  std::string out, word;
+  auto flush = [&] {
+    if (word.empty()) return;
+    const std::string w = word == "rms"       ? "RMS"
+                          : word == "iae"     ? "IAE"
+                          : word == "percent" ? "%"
+                          : word == "abs"     ? "absolute"
+                          : word == "cmd"     ? "command"
+                          : word == "fd"      ? "finite difference"
+                                              : word;
+    out += (out.empty() ? "" : " ") + w;
+    word.clear();
+  };
+  for (char c : field) {
+    if (c == '_' || c == ' ') {
+      flush();
+    } else {
+      word += c;
+    }
+  }
+  flush();
+  return out;
 }
 
 // The unit metrics.json's "units" lists for a quantity's path ("report.runs.sofpd_s.iae[2]"):
@@ -120,8 +148,9 @@ std::string PaperTable(const json& t, const std::string& path, const json& units
     for (const std::string& s : subs) {
       const json& a = v[s];
       if (!a.is_array() || a.empty() || !a[0].is_number()) continue;
-      std::string label = k + " " + s;
-      if (t.contains(s) && t[s].is_string()) label += " (" + t[s].get<std::string>() + ")";
+      std::string label = Label(k) + ", " + Label(s);
+      if (t.contains(s) && t[s].is_string() && t[s].get<std::string>() != s)
+        label += " (" + t[s].get<std::string>() + ")";
       h += "<tr><td class=\"text\">" + HtmlEscape(label) + "</td>" +
            UnitCell(units, Key(path, k + "." + s));
       const json* p = paper.contains(k) && paper[k].contains(s) ? &paper[k][s] : nullptr;
@@ -147,7 +176,8 @@ std::string PaperTable(const json& t, const std::string& path, const json& units
       if (v.is_object())
         for (const auto& [s, a] : v.items())
           if (!(t.contains(k) && t[k].contains(s)) && a.is_array()) {
-            h += "<tr class=\"paper\"><td class=\"text\">paper " + HtmlEscape(k + " " + s) +
+            h += "<tr class=\"paper\"><td class=\"text\">paper: " +
+                 HtmlEscape(Label(k) + ", " + Label(s)) +
                  "</td>" + UnitCell(units, Key(path, "paper." + k + "." + s));
             for (const auto& x : a)
               h += "<td>" + (x.is_number() ? Num(x.get<double>()) : "-") + "</td>";
@@ -168,11 +198,12 @@ std::string PaperTable(const json& t, const std::string& path, const json& units
 void JointRows(const json& o, const std::string& label, const std::string& path, const json& units,
                std::string& h, size_t& n) {
   for (const auto& [k, v] : o.items()) {
-    const std::string l = label.empty() ? k : label + " " + k, p = Key(path, k);
+    const std::string l = label.empty() ? Label(k) : label + " " + Label(k), p = Key(path, k);
     if (v.is_object()) {
       JointRows(v, l, p, units, h, n);
       continue;
     }
+    if (v.is_string()) continue;  // a name (an observer's kind) is in the table's heading
     h += "<tr><td class=\"text\">" + HtmlEscape(l) + "</td>" + UnitCell(units, p);
     if (v.is_array()) {
       n = std::max(n, v.size());
@@ -241,7 +272,8 @@ std::string ColumnsTable(const json& runs, const std::string& path, const json& 
          HtmlEscape(name) + "</th>";
   h += "</tr>\n";
   for (const auto& k : keys) {
-    h += "<tr><td class=\"text\">" + HtmlEscape(k) + "</td>" + UnitCell(units, Key(path, "*." + k));
+    h += "<tr><td class=\"text\">" + HtmlEscape(Label(k)) + "</td>" +
+         UnitCell(units, Key(path, "*." + k));
     for (const auto& [name, r] : runs.items())
       h += "<td class=\"nowrap\">" +
            (r.is_object() && r.contains(k) ? CellContent(r[k], Key(path, name + "." + k)) : "") +
@@ -376,15 +408,17 @@ std::string VerdictClass(const std::string& v) {
   return "undecided";
 }
 
-// Every claims array anywhere in metrics.json, as a ledger.
+// Every claims array anywhere in metrics.json, as a ledger (`name` "comparisons": the
+// comparisons beyond the paper, kept apart).
 void FindClaims(const json& j, const std::string& path,
-                std::vector<std::pair<std::string, const json*>>& out) {
+                std::vector<std::pair<std::string, const json*>>& out,
+                const std::string& name = "claims") {
   if (!j.is_object()) return;
   for (const auto& [k, v] : j.items()) {
-    if (k == "claims" && v.is_array())
+    if (k == name && v.is_array())
       out.push_back({Key(path, k), &v});
     else if (v.is_object() && k != "runs")
-      FindClaims(v, Key(path, k), out);
+      FindClaims(v, Key(path, k), out, name);
   }
 }
 
@@ -588,7 +622,8 @@ std::string HtmlEscape(const std::string& s) {
   return o;
 }
 
-void WriteReportPage(const std::string& dir, const std::vector<std::string>& clips) {
+void WriteReportPage(const std::string& dir, const std::vector<std::string>& clips,
+                     const std::vector<ResultTable>& tables) {
   const fs::path d(dir);
   const json metrics = ReadJson((d / "metrics.json").string());
   const json scenario =
@@ -597,13 +632,28 @@ void WriteReportPage(const std::string& dir, const std::vector<std::string>& cli
   std::string b = "<h1>armbench: " + HtmlEscape(name) + "</h1>\n";
   if (scenario.contains("description") && scenario["description"].is_string())
     b += "<p>" + HtmlEscape(scenario["description"].get<std::string>()) + "</p>\n";
+  const json ensemble = metrics.value("ensemble", json::object());
+  const std::string uncertainty =
+      ensemble.contains("replicates") && ensemble["replicates"].is_number()
+          ? "intervals are 95 % over the " + ensemble["replicates"].dump() +
+                " replicates (metrics.json ensemble)"
+          : "a single seed is a point estimate";
   b += "<p class=\"note\">Contents: <a href=\"#tables\">tables</a> · <a "
        "href=\"#claims\">claims</a> · "
        "<a href=\"#figures\">figures</a> · <a href=\"#provenance\">provenance</a>. Every number "
-       "comes from this directory's metrics.json; a single seed is a point estimate.</p>\n";
+       "comes from this directory's metrics.json; " +
+       uncertainty + ".</p>\n";
   b += "<h2 id=\"tables\">Tables</h2>\n";
   const json units = metrics.value("units", json::object());
-  bool any_table = false;
+  bool any_table = !tables.empty();
+  for (const ResultTable& t : tables) {
+    b += TableHtml(t);
+    if (fs::exists(d / "tables" / (t.id + ".csv")))
+      b += "<p class=\"note\">For a paper: <a href=\"tables/" + HtmlEscape(t.id) +
+           ".csv\">" + HtmlEscape(t.id) + ".csv</a> (every digit), <a href=\"tables/" +
+           HtmlEscape(t.id) + ".tex\">" + HtmlEscape(t.id) +
+           ".tex</a> (LaTeX booktabs, 4 significant digits).</p>\n";
+  }
   if (metrics.contains("table2") && metrics["table2"].is_object()) {
     const json roundoff = metrics.contains("roundoff_check") &&
                                   metrics["roundoff_check"].is_object() &&
@@ -636,18 +686,31 @@ void WriteReportPage(const std::string& dir, const std::vector<std::string>& cli
       !metrics["observers"].empty()) {
     for (const auto& [id, o] : metrics["observers"].items())
       if (o.is_object())
-        b += "<h3>" + Swatch(id) + "observer " + HtmlEscape(id) + " (per joint)</h3>\n" +
+        b += "<h3>" + Swatch(id) + "observer " + HtmlEscape(id) +
+             (o.contains("kind") && o["kind"].is_string() && o["kind"].get<std::string>() != id
+                  ? " (kind " + HtmlEscape(o["kind"].get<std::string>()) + ")"
+                  : "") +
+             ", per joint</h3>\n" +
              JointTable(o, "observers." + id, units);
     any_table = true;
   }
   if (!any_table) b += "<p>No tables in metrics.json.</p>\n";
 
-  std::vector<std::pair<std::string, const json*>> ledgers;
+  std::vector<std::pair<std::string, const json*>> ledgers, comparisons;
   FindClaims(metrics, "", ledgers);
-  b += "<h2 id=\"claims\">Claims ledger</h2>\n";
+  FindClaims(metrics, "", comparisons, "comparisons");
+  b += "<h2 id=\"claims\">Claims ledger: the paper's claims</h2>\n";
   if (ledgers.empty()) b += "<p>No claims for this result.</p>\n";
   for (const auto& [path, claims] : ledgers)
     b += "<p class=\"note\">metrics.json → " + HtmlEscape(path) + "</p>\n" + ClaimsTable(*claims);
+  if (!comparisons.empty()) {
+    b += "<h2 id=\"comparisons\">Comparisons beyond the paper</h2>\n<p class=\"note\">Further "
+         "observers or controllers against the paper's baseline, judged by the same rule; not "
+         "claims of the paper and not counted with them.</p>\n";
+    for (const auto& [path, claims] : comparisons)
+      b += "<p class=\"note\">metrics.json → " + HtmlEscape(path) + "</p>\n" +
+           ClaimsTable(*claims);
+  }
 
   b += "<h2 id=\"figures\">Figures</h2>\n";
   const fs::path fj = d / "figures" / "figures.json";
@@ -685,20 +748,15 @@ void WriteReportPage(const std::string& dir, const std::vector<std::string>& cli
   WriteAtomically(d / "report.html", Page("armbench: " + name, b));
 }
 
-void WriteReportIndex(const std::string& index_dir, const std::vector<std::string>& result_dirs) {
+void WriteReportIndex(const std::string& index_dir, const std::vector<std::string>& result_dirs,
+                      std::vector<std::pair<std::string, std::string>> sections) {
   fs::create_directories(index_dir);
-  // Sections in the order a reader of the two papers looks for them, by scenario.json "report".
-  const std::vector<std::pair<std::string, std::string>> sections = {
-      {"observer_table2", "Observer study: Table 2 (STSMO vs linear observer on the ER3)"},
-      {"sweep", "Observer study: where the claims hold (noise x mismatch sweep)"},
-      {"controller_study",
-       "Controller study (SOFPD+S vs LOPD+S, SOPD+, SOPD+S, SOFPD+ on the 3-DOF arm)"},
-      {"collision", "Collision detection with the observers (ER3)"},
-      {"", "Other results"}};
+  sections.push_back({"", "Other results"});
   std::map<std::string, std::string> items;  // section -> its list items
+  std::set<std::string> listed;              // each result directory once
   for (const auto& r : result_dirs) {
     const fs::path page = fs::path(r) / "report.html";
-    if (!fs::exists(page)) continue;
+    if (!fs::exists(page) || !listed.insert(fs::weakly_canonical(r).string()).second) continue;
     std::string name = fs::path(r).filename().string(), desc, kind;
     if (fs::exists(fs::path(r) / "scenario.json")) {
       const json s = ReadJson((fs::path(r) / "scenario.json").string());
@@ -711,9 +769,18 @@ void WriteReportIndex(const std::string& index_dir, const std::vector<std::strin
       kind = "";
     // The verdicts of the page's claims ledgers, counted, so the index says what reproduced.
     std::map<std::string, int> verdicts;
+    std::string over = "one seed";
     if (fs::exists(fs::path(r) / "metrics.json")) {
       std::vector<std::pair<std::string, const json*>> ledgers;
       const json m = ReadJson((fs::path(r) / "metrics.json").string());
+      const json e = m.value("ensemble", json::object());
+      if (e.contains("setpoint_draws") && e["setpoint_draws"].is_number() &&
+          e["setpoint_draws"].get<int>() > 0)
+        over = e["setpoint_draws"].dump() + " setpoint draws";
+      else if (e.contains("replicates") && e["replicates"].is_number())
+        over = e["replicates"].dump() + " seeds";
+      if (m.contains("report") && m["report"].is_object() && m["report"].contains("rows"))
+        over = "a sweep";
       FindClaims(m, "", ledgers);
       for (const auto& [where, claims] : ledgers)
         for (const auto& c : *claims)
@@ -727,7 +794,8 @@ void WriteReportIndex(const std::string& index_dir, const std::vector<std::strin
     items[kind] += "<li><a href=\"" +
                    HtmlEscape(fs::relative(fs::absolute(page), fs::absolute(index_dir)).string()) +
                    "\">" + HtmlEscape(name) + "</a>" +
-                   (tally.empty() ? "" : " <span class=\"note\">(claims: " + tally + ")</span>") +
+                   " <span class=\"note\">(" + over +
+                   (tally.empty() ? "" : "; the paper's claims: " + tally) + ")</span>" +
                    "<br>" + HtmlEscape(desc) + "</li>\n";
   }
   std::string b = "<h1>armbench: reproduction reports</h1>\n";
@@ -736,8 +804,9 @@ void WriteReportIndex(const std::string& index_dir, const std::vector<std::strin
       b += "<h2>" + HtmlEscape(title) + "</h2>\n<ul>\n" + items[kind] + "</ul>\n";
   if (items.empty()) b += "<p>No report.html in the directories given.</p>\n";
   b += "<p class=\"note\">Each page shows its study's tables beside the paper's, the claims "
-       "ledger with verdicts, the figures and provenance; a single seed is a point "
-       "estimate.</p>\n";
+       "ledger with verdicts, the figures and provenance. Over seeds or draws the verdicts are "
+       "three-valued (reproduced, undecided, contradicted, from 95 % intervals); a result of one "
+       "seed is a point estimate.</p>\n";
   WriteAtomically(fs::path(index_dir) / "index.html", Page("armbench reports", b));
 }
 

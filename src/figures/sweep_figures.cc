@@ -289,7 +289,8 @@ void AddSweepFigures(const std::string& dir, const FigureOptions& o, FigureSet& 
           gp, o.width, 300 * static_cast<int>(claims.size()) + 60);
 }
 
-void AddEnsembleFigures(const std::string& dir, const FigureOptions& o, FigureSet& set) {
+void AddEnsembleFigures(const std::string& dir, const FigureOptions& o, FigureSet& set,
+                        const std::vector<std::string>& headline) {
   const nlohmann::json metrics = ReadJson((fs::path(dir) / "metrics.json").string());
   std::vector<Stat> stats;
   if (metrics.contains("runs") && metrics["runs"].is_object()) {
@@ -304,7 +305,13 @@ void AddEnsembleFigures(const std::string& dir, const FigureOptions& o, FigureSe
   std::map<std::string, bool> varies;
   bool any_identical = false;  // a shown bar without an interval (identical replicates)
   for (const Stat& st : stats) varies[st.metric] = varies[st.metric] || st.hi > st.lo;
-  for (int observers_first = 1; observers_first >= 0; --observers_first)
+  // The study's headline metrics, in its order, where the result has them; else every metric
+  // that varies.
+  for (const std::string& m : headline)
+    if (std::any_of(stats.begin(), stats.end(), [&](const Stat& st) { return st.metric == m; }))
+      panels.push_back(m);
+  const bool from_headline = !panels.empty();
+  for (int observers_first = 1; observers_first >= 0 && !from_headline; --observers_first)
     for (const Stat& st : stats)
       if (varies[st.metric] && (st.metric.rfind("observers.", 0) == 0) == (observers_first == 1) &&
           std::find(panels.begin(), panels.end(), st.metric) == panels.end())
@@ -357,11 +364,11 @@ void AddEnsembleFigures(const std::string& dir, const FigureOptions& o, FigureSe
     const size_t s_index = index(series[p], id);
     const int per_run = static_cast<int>(series[p].size()) * (per_joint ? 1 : joints[p]);
     const double slot = static_cast<double>(per_joint ? s_index : s_index * joints[p] + st.joint);
-    // A sweep cell is no controller or observer: its dots are neutral grey.
-    const std::string coloured = id.empty() ? st.run : id;
-    bool known = false;
-    for (const auto& e : kPalette) known = known || coloured == e.id;
-    const Colour c = known ? ColourOf(coloured) : Colour{"#6F6F6F", 0.435f, 0.435f, 0.435f};
+    // One lookup for dots and key alike: an observer's (or a variant's) colour from ColourOf,
+    // a user's own plugin included; a sweep cell ("name=value") is no plugin: neutral grey.
+    const bool cell = id.empty() && st.run.find('=') != std::string::npos;
+    const Colour c = cell ? Colour{"#6F6F6F", 0.435f, 0.435f, 0.435f}
+                          : ColourOf(id.empty() ? st.run : id);
     cols[0].push_back(static_cast<double>(p));
     cols[1].push_back(static_cast<double>(index(runs, st.run)) - 0.4 +
                       (slot + 0.5) * 0.8 / per_run);
@@ -387,8 +394,10 @@ void AddEnsembleFigures(const std::string& dir, const FigureOptions& o, FigureSe
     separators += "set arrow from " + std::to_string(r - 0.5) + ", graph 0 to " +
                   std::to_string(r - 0.5) + ", graph 1 nohead lc rgb \"#e4e4e4\" back\n";
   const nlohmann::json units = metrics.value("units", nlohmann::json::object());
-  std::string shown = "every metric";
-  if (all_panels > panels.size())
+  std::string shown = from_headline ? "the study's headline metrics (the others are in "
+                                      "metrics.json)"
+                                    : "every metric";
+  if (!from_headline && all_panels > panels.size())
     shown = "the first " + std::to_string(panels.size()) + " of " + std::to_string(all_panels) +
             " metrics (all are in metrics.json)";
   // One figure (per_joint: one per joint, joint 0 = all joints side by side).
@@ -398,7 +407,8 @@ void AddEnsembleFigures(const std::string& dir, const FigureOptions& o, FigureSe
                      ",1 title \"Ensemble means with their 95 % intervals" + of_joint + "\"\n" +
                      tics + "set xrange [-0.5:" + std::to_string(runs.size() - 0.5) +
                      "]\nunset grid\nset grid ytics lc rgb \"#dddddd\"\n" + separators +
-                     (axes.empty() ? "" : "set xlabel " + Esc(axes) + "\n");
+                     "set xlabel " +
+                     Esc(axes.empty() ? (runs.size() > 1 ? "variant" : "run") : axes) + "\n";
     for (size_t p = 0; p < panels.size(); ++p) {
       const std::string& m = panels[p];
       const std::string name = m.substr(m.rfind('.') + 1);

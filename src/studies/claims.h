@@ -65,8 +65,9 @@ inline nlohmann::json CountedClaim(const std::string& id, const std::string& tex
 }
 
 // "  T1 [reproduced] claim\n      rule: ...\n      paper: ...\n      ours:  ...\n" per entry,
-// and, when any entry carries counts, a closing line with the number of claims per verdict.
-inline std::string FormatClaims(const nlohmann::json& claims) {
+// and, when any entry carries counts, a closing line with the number of claims per verdict
+// (`tally` names what is counted: the paper's "claims", or "comparisons" beyond the paper).
+inline std::string FormatClaims(const nlohmann::json& claims, const std::string& tally = "claims") {
   std::string s;
   bool counted = false;
   int r = 0, u = 0, c = 0, p = 0, other = 0;
@@ -100,7 +101,7 @@ inline std::string FormatClaims(const nlohmann::json& claims) {
   }
   if (counted)
     s +=
-        "  claims: " + std::to_string(r) + " reproduced, " + std::to_string(u) + " undecided, " +
+        "  " + tally + ": " + std::to_string(r) + " reproduced, " + std::to_string(u) + " undecided, " +
         std::to_string(c) + " contradicted" +
         (p ? ", " + std::to_string(p) + " point estimates (replicates identical)" : std::string()) +
         (other ? ", " + std::to_string(other) + " other" : std::string()) + "\n";

@@ -20,7 +20,9 @@ const StudyInfo& NoStudyInfo() {
                               nullptr, &Report,
                               nullptr, nullptr,
                               nullptr, nullptr,
-                              {},      {}};
+                              nullptr, {},
+                              {},      {},
+                              nullptr};
   return info;
 }
 

@@ -7,6 +7,8 @@
 
 #include "core/error.h"
 #include "figures/report_page.h"
+#include "figures/series.h"
+#include "studies/result_tables.h"
 
 namespace armbench::figures {
 namespace {
@@ -42,7 +44,8 @@ void PlotResult(const std::string& dir, const FigureOptions& options,
   const std::vector<std::string> shown = clips.empty() ? RememberedClips(dir) : clips;
   const std::vector<Figure> figs = DrawFigures(dir, options);
   if (!shown.empty()) RememberClips(dir, shown);
-  WriteReportPage(dir, shown);
+  WriteReportPage(dir, shown,
+                  StudyTables(ReadJson((fs::path(dir) / "metrics.json").string())));
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!quiet)
     std::fprintf(stderr, "armbench: %zu figure%s in %s/figures, report %s/report.html (%.1f s)\n",

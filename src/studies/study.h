@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "figures/figures.h"
+#include "figures/result_table.h"
 #include "runner/batch.h"
 #include "runner/ensemble.h"
 #include "runner/result_tree.h"
@@ -51,9 +52,18 @@ struct StudyInfo {
   // Adds the units of this study's figures to metrics.json's "units" map (the engine's own
   // come from runner/metric_units.h); every study is asked, given the result's metrics.
   void (*units)(const nlohmann::json& metrics, nlohmann::json& units);
+  // The tables of a result directory as a paper prints them (metrics.json given, every study
+  // asked): shown on report.html and written to DIR/tables/ as CSV and LaTeX.
+  void (*tables)(const nlohmann::json& metrics, std::vector<figures::ResultTable>& out);
 
   std::vector<std::string> scenarios;  // committed scenarios/*.json of this study
   std::vector<std::string> golden;     // its golden files in results/golden/
+
+  // The ensemble figure's panels: the metrics the paper judges, keyed as metrics.json's units
+  // key them ("observers.*.tau_error_rms", "setpoint.settling_time"); empty: every metric.
+  std::vector<std::string> headline;
+  // The heading of this study's results on results/report/index.html; null: "Other results".
+  const char* index_heading;
 };
 
 // In table order (the order of `report` choices and of the figures of a directory).

@@ -107,7 +107,7 @@ void ValidateClipOptions(const ClipOptions& options, const std::vector<const mjM
   const GlLimits& limits = MachineGlLimits();
   if (options.width > limits.max_width || options.height > limits.max_height)
     throw InputError(at + "expected a size of at most " + limits.Describe() + ", got " + size);
-  if (!options.camera.empty()) {
+  if (!options.camera.empty() && options.camera != kSharedCamera) {
     for (const mjModel* m : models) {
       if (!m || mj_name2id(m, mjOBJ_CAMERA, options.camera.c_str()) >= 0) continue;
       const std::string names = CameraNames(m);

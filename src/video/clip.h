@@ -36,11 +36,17 @@ struct Track {
 // Plot strip under each tile (plot_strip.h): none, tracking/estimation error, or torque.
 enum class StripKind { kNone, kError, kTorque };
 
+// --camera shared: one camera framing all runs, the same in every tile.
+inline constexpr const char* kSharedCamera = "shared";
+
 struct ClipOptions {
   int width = 640;     // whole clip width [px], even
   int height = 480;    // whole clip height [px], even
   double fps = 30;     // frames per simulated second
-  std::string camera;  // "" = free camera framing the whole arm; else an MJCF camera name
+  // "" = per tile a free camera following its own arm; kSharedCamera = one free camera for
+  // every tile, framing every arm over the whole clip (tiles compare by eye); else an MJCF
+  // camera name.
+  std::string camera;
   double t_from = 0;   // clip covers recorded frames with t_from <= t <= t_to [s]
   double t_to = 1e300;
   bool overlays = true;  // caption and table in the panel under each tile (off: panel empty)

@@ -54,6 +54,28 @@ std::vector<mjvCamera> TrackCameras(const Track& track, int first, int last, con
   return cameras;
 }
 
+// One free camera for every tile (--camera shared): from the default view direction, the
+// closest camera that frames every arm in every frame of every track (and their ghosts) in the
+// narrowest of the tiles' scenes, so one scale and one view hold across the tiles.
+mjvCamera SharedCamera(const std::vector<Track>& tracks, const std::vector<const mjModel*>& models,
+                       const std::vector<int>& first, const std::vector<int>& count,
+                       double aspect) {
+  std::vector<Sphere> balls;
+  for (size_t i = 0; i < tracks.size(); ++i) {
+    MjDataPtr d(mj_makeData(models[i]));
+    ARMBENCH_DEMAND(d != nullptr);
+    for (int f = first[i]; f < first[i] + count[i]; ++f) {
+      TrackView::Pose(models[i], d.get(), tracks[i].frames[f].qpos.data());
+      AddArmSpheres(models[i], d.get(), &balls);
+    }
+    if (!tracks[i].ghost_qpos.empty()) {
+      TrackView::Pose(models[i], d.get(), tracks[i].ghost_qpos.data());
+      AddArmSpheres(models[i], d.get(), &balls);
+    }
+  }
+  return FramingCamera(balls, models[0]->vis.global.fovy, aspect);
+}
+
 // One panel placement for every tile of a clip (five 426x360 tiles mixed side and under
 // panels by a few pixels of caption width): of the placements some tile would pick for itself
 // and in which every tile shows its text whole, the one whose smallest scene square is the
@@ -182,12 +204,25 @@ FrameRenderer::FrameRenderer(const std::vector<Track>& tracks, const ClipOptions
   // arm by its own first swing.
   size_t largest_viewport = 0;
   paths_.resize(tracks.size());
+  mjvCamera shared{};
+  if (options.camera == kSharedCamera && !tracks.empty()) {
+    std::vector<const mjModel*> models;
+    double aspect = 1e300;
+    for (size_t i = 0; i < tracks.size(); ++i) {
+      models.push_back(contexts_[context_of_track_[i]]->model());
+      const mjrRect scene = views_[i]->SceneRect(viewports_[i]);
+      aspect = std::min(aspect, static_cast<double>(scene.width) / scene.height);
+    }
+    shared = SharedCamera(tracks, models, first_frame_, frame_count_, aspect);
+  }
   for (size_t i = 0; i < tracks.size(); ++i) {
     const ModelRenderContext* context = contexts_[context_of_track_[i]].get();
     const mjrRect& vp = viewports_[i];
     const mjrRect scene = views_[i]->SceneRect(vp);  // the camera frames the 3D part
     const int first = first_frame_[i], last = first + frame_count_[i] - 1;
-    if (options.camera.empty()) {
+    if (options.camera == kSharedCamera) {
+      views_[i]->set_camera(shared);
+    } else if (options.camera.empty()) {
       views_[i]->set_cameras(TrackCameras(tracks[i], first, last, context->model(),
                                           static_cast<double>(scene.width) / scene.height,
                                           ArmShareOfScene(vp, scene), &paths_[i]));

@@ -62,8 +62,11 @@ const StudyInfo& CollisionStudyInfo() {
       nullptr,
       nullptr,
       &CollisionUnits,
+      nullptr,
       {"scenarios/er3_collision.json", "scenarios/er3_external_steps.json"},
-      {}};
+      {},
+      {},
+      "Collision detection with the observers (ER3)"};
   return info;
 }
 

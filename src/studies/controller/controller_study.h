@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "figures/figures.h"
+#include "figures/result_table.h"
 #include "runner/batch.h"
 #include "runner/ensemble.h"
 #include "runner/result_tree.h"
@@ -28,6 +29,20 @@ std::string ControllerDrawsReport(const Scenario& parent, const EnsembleResult& 
 
 // Adds the units of the study's figures (report.*) to `units`.
 void ControllerStudyUnits(const nlohmann::json& metrics, nlohmann::json& units);
+
+// The metrics the paper judges its controllers by (Table 1, Figs. 5-8: settling, synchrony,
+// effort, torque), as metrics.json's units key them: the ensemble figure's panels and the
+// columns of the table over draws.
+inline const std::vector<std::string>& ControllerHeadline() {
+  static const std::vector<std::string> m{"setpoint.settling_time", "setpoint.sync_error_max",
+                                          "setpoint.iae", "torque.peak_abs_cmd"};
+  return m;
+}
+
+// Over setpoint draws (studies/controller/tables.cc): each claim's rate with its Wilson
+// interval, the first failing and the worst draw; each controller's headline metrics per joint
+// with their 95 % intervals.
+void ControllerTables(const nlohmann::json& metrics, std::vector<figures::ResultTable>& out);
 
 namespace figures {
 // Fig. 1-10 per controller and a comparison of all (studies/controller/figures.cc).

@@ -407,11 +407,14 @@ const StudyInfo& ControllerStudyInfo() {
       &ControllerDrawsReport,
       &Figures,
       &ControllerStudyUnits,
+      &ControllerTables,
       {"scenarios/arm3_sim1.json", "scenarios/arm3_sim2.json", "scenarios/arm3_sim3.json",
        "scenarios/arm3_sim4.json", "scenarios/arm3_all.json", "scenarios/arm3_clamped.json",
        "scenarios/arm3_random_setpoints.json"},
       {"arm3_sim1.json", "arm3_sim2.json", "arm3_sim3.json", "arm3_sim4.json",
-       "arm3_clamped.json"}};
+       "arm3_clamped.json"},
+      ControllerHeadline(),
+      "Controller study (SOFPD+S vs LOPD+S, SOPD+, SOPD+S, SOFPD+ on the 3-DOF arm)"};
   return info;
 }
 

@@ -109,24 +109,40 @@ void AddFig2(const ObserverRun& r, const FigureOptions& o, FigureSet& set, bool 
   std::snprintf(range, sizeof(range), "set xrange [%.6g:%.6g]\n", w.from, w.to);
   gp += range;
   gp += "set key horizontal width 2 at screen 0.5, screen 0.955 center top noopaque nobox\n";
+  // Per joint the roughest estimate (a sliding-mode observer's chatter band) is drawn first and
+  // the smoothest last, so no band hides a smoother estimate; the truth is drawn on top.
+  const auto roughness = [&](size_t i, int j) {
+    const auto& x = r.ts.Col(r.ids[i] + ".tau_hat" + J(j));
+    double sum = 0;
+    for (size_t k = std::max<size_t>(b, 1); k < e; ++k) sum += std::fabs(x[k] - x[k - 1]);
+    return sum;
+  };
   for (int j = 0; j < r.n; ++j) {
     gp += "set title \"joint " + J(j) + "\"\n";
     const int base = 2 + j * per;
+    std::vector<size_t> order(r.ids.size());
+    for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::vector<double> rough(order.size());
+    for (size_t i = 0; i < order.size(); ++i) rough[i] = roughness(i, j);
+    std::stable_sort(order.begin(), order.end(),
+                     [&](size_t a, size_t c) { return rough[a] > rough[c]; });
     gp += "plot ";
-    for (size_t i = 0; i < r.ids.size(); ++i)  // estimates first, the truth drawn on top
-      gp += std::string(i ? ", " : "") + "\"" + stem +
+    for (size_t n = 0; n < order.size(); ++n) {
+      const size_t i = order[n];
+      gp += std::string(n ? ", " : "") + "\"" + stem +
             ".dat\" using 1:" + std::to_string(base + 1 + static_cast<int>(i)) +
             " with lines lw 1 lc rgb \"" + ColourOf(r.kinds[i]).hex + "\" title " +
             (j ? "\"\"" : GpLabel(r.ids[i]));
+    }
     gp += ", \"\" using 1:" + std::to_string(base) + " with lines lw 1.5 lc rgb \"" +
           ColourOf("truth").hex + "\" title " + (j ? "\"\"" : "\"true {/Symbol t}\"") + "\n";
   }
-  char cap[400];
+  char cap[600];
   std::snprintf(
       cap, sizeof(cap),
       "True joint torque (black: applied over the previous 1 ms, the torque each estimate "
-      "is scored against) and each observer's estimate, %s. %s One seed: a point "
-      "estimate.",
+      "is scored against) and each observer's estimate, %s, the roughest drawn first so "
+      "its band hides no smoother estimate. %s One seed: a point estimate.",
       zoom ? "zoom window" : "whole run",
       zoom ? "Every sample drawn."
            : "Drawn as a min/max envelope per ~13 ms (chatter shows as a band).");

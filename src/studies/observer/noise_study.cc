@@ -156,8 +156,11 @@ const StudyInfo& NoiseStudyInfo() {
       &NoiseStudyEnsembleReport,
       &RegimeMap,
       &ObserverStudyUnits,
+      nullptr,  // its cells' rows are the sweep table of every sweep
       {"scenarios/er3_noise_study.json"},
-      {}};
+      {},
+      ObserverHeadline(),
+      "Observer study: where the claims hold (noise x mismatch sweep)"};
   return info;
 }
 

@@ -5,9 +5,11 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "figures/figure_set.h"
 #include "figures/figures.h"
+#include "figures/result_table.h"
 #include "runner/ensemble.h"
 #include "runner/result_tree.h"
 #include "runner/run_view.h"
@@ -46,6 +48,17 @@ std::string NoiseStudyEnsembleReport(const Scenario& parent, const EnsembleResul
 
 // Adds the units of the study's figures (table2*, the sweep's rows) to `units`.
 void ObserverStudyUnits(const nlohmann::json& metrics, nlohmann::json& units);
+
+// Table 2's two statistics of the torque estimation error: the ensemble figure's panels.
+inline const std::vector<std::string>& ObserverHeadline() {
+  static const std::vector<std::string> m{"observers.*.tau_error_max", "observers.*.tau_error_rms"};
+  return m;
+}
+
+// Table 2 as a paper prints it (studies/observer/tables.cc): of one run (metrics["table2"])
+// ours beside the paper's; over replicates (metrics["table2_ensemble"]) mean, 95 % interval,
+// paired differences, improvement and verdict per joint, and the velocity roughness.
+void ObserverTables(const nlohmann::json& metrics, std::vector<figures::ResultTable>& out);
 
 namespace figures {
 // Fig. 2, 3, 4 of a run with metrics["table2"] (studies/observer/figures.cc).

@@ -65,8 +65,11 @@ const StudyInfo& ObserverTable2StudyInfo() {
       &NoiseStudyEnsembleReport,  // a sweep of replicates: its cells' claims
       &Figures,
       &ObserverStudyUnits,
+      &ObserverTables,
       {"scenarios/er3_table2.json", "scenarios/er3_table2_paper_regime.json"},
-      {"er3_table2.json"}};
+      {"er3_table2.json"},
+      ObserverHeadline(),
+      "Observer study: Table 2 (STSMO vs linear observer on the ER3)"};
   return info;
 }
 

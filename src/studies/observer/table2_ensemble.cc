@@ -153,6 +153,11 @@ std::string ObserverTable2Ensemble(const EnsembleRun& run, json& table) {
       std::string cell = Show(ii, "%.1f");
       if (paper) {
         const double pi = 100.0 * (pb[j] - pp[j]) / pb[j];
+        // The paper's cells beside ours, so every number a table shows is in metrics.json.
+        json& pj = table["paper"][std::string(stat) + "_error"];
+        pj["baseline"].push_back(pb[j]);
+        pj["proposed"].push_back(pp[j]);
+        pj["improvement_percent"].push_back(pi);
         std::snprintf(buf, sizeof(buf), " [%.1f]", pi);
         cell += buf;
         t3.Add(stats::InsideBand(ii, pi - 10, pi + 10),
@@ -201,23 +206,29 @@ std::string ObserverTable2Ensemble(const EnsembleRun& run, json& table) {
       "T4", "STSMO velocity estimate smoother than the finite difference",
       "per joint: 95% CI of (STSMO roughness - finite-difference roughness) below 0",
       "smoother (Fig. 4)", "roughness difference per joint " + t4_text + " rad/s", t4, "joints"));
-  // Every other observer against the baseline, judged the same way.
+  // Every other observer against the baseline, judged the same way: comparisons beyond the
+  // paper, kept apart from its claims (a user's observer adds none to the paper's tally).
+  json comparisons = json::array();
   for (const auto& o : s.observers) {
     if (o.id == bid || o.id == pid) continue;
     for (const char* stat : {"max", "rms"}) {
       stats::VerdictCounts c;
       for (const auto& v : table[std::string(stat) + "_error"]["difference"][o.id])
         c.Add(stats::BelowBoundary(IntervalFromCell(v)), stats::PointSide(IntervalFromCell(v)));
-      claims.push_back(CountedClaim(
+      comparisons.push_back(CountedClaim(
           o.id + "." + stat, o.id + " " + stat + " error below " + bid + " on every joint",
           "per joint: 95% CI of (" + o.id + " - " + bid + ") below 0", "(not in the paper)",
           "column 'diff " + o.id + "' of Table 2 above", c, "joints"));
     }
   }
   table["claims"] = claims;
+  if (!comparisons.empty()) table["comparisons"] = comparisons;
   text += "\nClaims ledger (observer paper, over " + std::to_string(reps) + " replicates):\n";
   text += VerdictRuleText();
   text += FormatClaims(claims);
+  if (!comparisons.empty())
+    text += "\nComparisons beyond the paper (other observers against '" + bid +
+            "', not the paper's claims):\n" + FormatClaims(comparisons, "comparisons");
   return text;
 }
 

@@ -33,6 +33,10 @@ void ObserverStudyUnits(const nlohmann::json&, nlohmann::json& units) {
       {"table2_ensemble.max_error.improvement_percent", "%"},
       {"table2_ensemble.rms_error.improvement_percent", "%"},
       {"table2_ensemble.velocity_roughness_difference", "rad/s"},
+      {"table2_ensemble.paper.*.baseline", "N m"},
+      {"table2_ensemble.paper.*.proposed", "N m"},
+      {"table2_ensemble.paper.*.improvement_percent", "%"},
+      {"table2_ensemble.comparisons.*.counts.*", "count"},
       // Sweeps of ensembles (noise_study.cc): joints per three-valued verdict.
       {"report.rows.*.*.counts.*", "count"},
   };
