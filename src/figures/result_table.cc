@@ -71,8 +71,12 @@ TableCell WithPaper(TableCell c, const json& metrics, const std::string& path) {
 
 std::string Significant(double v, int digits) {
   if (!std::isfinite(v)) return std::isnan(v) ? "NaN" : (v > 0 ? "inf" : "-inf");
-  // Trailing zeros kept ("12.10", as a table prints its digits), a bare trailing point not.
   char b[40];
+  if (v == std::floor(v) && std::fabs(v) < 1e6) {  // a count or a whole number as itself
+    std::snprintf(b, sizeof(b), "%.0f", v);
+    return std::string(b) == "-0" ? "0" : b;
+  }
+  // Trailing zeros kept ("12.10", as a table prints its digits), a bare trailing point not.
   std::snprintf(b, sizeof(b), "%#.*g", digits, v);
   std::string s = b;
   const size_t e = s.find('e');
