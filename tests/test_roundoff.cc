@@ -82,8 +82,13 @@ TEST(PointEstimate, NoiseFreeEnsembleIsLabelledOneRun) {
     EXPECT_EQ(v, "point estimate (replicates identical)");
   EXPECT_TRUE(t["rms_error"]["difference"]["stsmo"][0]["ci95"].is_null());
   EXPECT_NE(r.out.find("one run repeated 3 times"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("claims: 0 reproduced, 0 undecided, 0 contradicted, 6 point estimates"),
+  // The paper's four claims, then the momentum observer's two comparisons beyond the paper.
+  EXPECT_NE(r.out.find("claims: 0 reproduced, 0 undecided, 0 contradicted, 4 point estimates"),
             std::string::npos)
+      << r.out;
+  EXPECT_NE(
+      r.out.find("comparisons: 0 reproduced, 0 undecided, 0 contradicted, 2 point estimates"),
+      std::string::npos)
       << r.out;
 }
 
