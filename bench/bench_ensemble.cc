@@ -1,7 +1,7 @@
-// Throughput of ensembles (issue 8 Speed, issue 11 item 4): wall time of
+// Throughput of ensembles (docs/speed.md, "Throughput"): wall time of
 //   (a) the 32-seed Table 2 (er3_table2, 20 s each, metrics only), and
 //   (b) a Monte Carlo of er3_table2 at 10 s each, metrics only: ARMBENCH_MC_RUNS runs (default
-//       100; 1000 is the issue's figure, ~1 min per --jobs value on 2 cores),
+//       100; 1000 is the target's figure (docs/speed.md), ~1 min per --jobs value on 2 cores),
 // each with --jobs 1 and --jobs 2, as `armbench run` does them (RunStudy, no files written).
 // Counters: per_run_s (wall / runs), cpu_per_run_s (process CPU, all threads / runs: nearly
 // load-independent), runs_per_s, efficiency (jobs 2 only: T(jobs 1) /

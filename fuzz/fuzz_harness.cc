@@ -110,7 +110,7 @@ constexpr double kMaxDuration = 0.05;  // [s] simulated, per run
 constexpr double kMaxSteps = 500;      // per run (a tiny timestep must not make it slow)
 
 // Labels become output subdirectories. Escaping the output directory is a known finding
-// (issue 13, "Why" 3, fixed in the validator); the run target must not write outside its
+// (fixed in the validator); the run target must not write outside its
 // sandbox meanwhile, so it leaves such inputs to the validate target.
 bool IsPlainPathComponent(const std::string& label) {
   return !label.empty() && label != "." && label != ".." && label.find('/') == std::string::npos;

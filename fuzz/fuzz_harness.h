@@ -53,8 +53,8 @@ Outcome ValidateTarget(const std::string& bytes);
 Outcome ShortRunTarget(const std::string& bytes);
 
 // Inputs the targets skip because their cost grows without bound (more than 8 runs or 8
-// observers): the validator does not bound them yet (issue 13, item 5), and a target that
-// spends minutes on one input finds nothing else.
+// observers): the validator's bounds (32 observers, 100 000 runs) allow inputs that take
+// minutes each, and a target that spends minutes on one input finds nothing else.
 bool WithinHarnessBounds(const Scenario& s);
 
 }  // namespace armbench::fuzz

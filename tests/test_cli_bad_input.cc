@@ -366,7 +366,7 @@ TEST(BadModel, NotAnArm) {
   EXPECT_THAT(r.err, HasSubstr("hinge"));
 }
 
-// The reports on committed scenarios: a report the scenario's shape cannot feed is one
+// Reports on committed scenarios: a report the scenario's shape cannot feed is one
 // line and exit 2 (was exit 1, and exit 0 printing nothing), before anything runs.
 TEST(CommittedScenarios, ReportMustMatchTheShape) {
   const std::string dir = std::string(ARMBENCH_SOURCE_DIR) + "/scenarios/";

@@ -131,7 +131,7 @@ TEST(Runner, RunsOfOneScenarioShareOneCompiledModel) {
   EXPECT_EQ(ExecuteRun(a).record.data, ExecuteRun(b).record.data);
 }
 
-// Issue 9 measured 127 opens of er3.xml for the 18-run noise study; now every child of the
+// Each child used to open er3.xml again (127 opens for the 18-run noise study); every child of the
 // scenario, every run prepared from it and any other scenario the process loads share the one
 // compilation of each file (ProcessModelCache).
 TEST(Runner, NoiseStudyCompilesEachModelOnce) {

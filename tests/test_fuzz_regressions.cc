@@ -63,11 +63,11 @@ TEST_F(FuzzRegressions, BadInputIsAnOutcomeNotAnException) {
   EXPECT_EQ(ValidateTarget(WithSets("arm3_sim2.json", {"duration=-1"})), Outcome::kBadInput);
 }
 
-// --- Findings of the first fuzz runs, each fixed by the hardening of issue 13 (exact input in
+// --- Findings of the first fuzz runs, each fixed in the validator or the runner (exact input in
 // each case); they stay as regressions.
 
 // A run of zero steps passes validation, then the setpoint metrics index an empty record
-// (SIGSEGV). Expected: bad input at load (issue 13, item 5). src/scenario, src/runner/metrics.
+// (SIGSEGV). Expected: bad input at load. src/scenario, src/runner/metrics.
 TEST_F(FuzzRegressions, ZeroStepRunIsBadInput) {
   EXPECT_EQ(ShortRunTarget(WithSets("arm3_sim2.json", {"duration=1e-4"})), Outcome::kBadInput);
 }

@@ -1,4 +1,4 @@
-// Overrides compose (issue 13, item 1): every override merges (objects key by key, anything
+// Overrides compose: every override merges (objects key by key, anything
 // else replaces), a variant's `set` merges into the base, and the command line wins over a
 // variant's own set, saying so in one line. Children are named "<parent>.<label>", one path
 // component, so rerunning a child's scenario.json gets its own default output directory.

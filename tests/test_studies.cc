@@ -105,7 +105,8 @@ TEST(Studies, EveryGoldenFileIsListedByTheStudyOfItsScenario) {
   EXPECT_GT(lines, 0);
 }
 
-// The study's rule, at load, one line (the two failures of issue 9).
+// The study's rule, at load, one line: a report given the wrong kind of scenario, or a variant
+// the study cannot read.
 TEST(Studies, AStudyRejectsAScenarioItCannotRead) {
   struct Case {
     const char* scenario;

@@ -30,7 +30,7 @@ namespace armbench {
 // How a cached model differs from the MJCF as compiled. The default is the MJCF itself.
 struct ModelVariant {
   double mass_scale = 1.0;      // ScaleLinkMasses (a nominal model's mismatch)
-  double armature_scale = 1.0;  // dof_armature x this (a nominal model's mismatch, issue 8)
+  double armature_scale = 1.0;  // dof_armature x this (a nominal model's mismatch)
   bool dynamics_only = false;   // geoms and sites dropped (RigidBodyEvaluator)
   double timestep = 0;          // opt.timestep; 0 = as compiled
   int integrator = -1;          // opt.integrator (mjtIntegrator); -1 = as compiled

@@ -32,7 +32,7 @@ MetricsAccumulator::MetricsAccumulator(const PreparedRun& run)
       lag_(run.scenario.torque_lag),
       // metrics.exclude_after_torque_steps: the rows within `window` seconds after a friction
       // torque step, i.e. after a sign change of any joint's reference velocity (PD+
-      // feedforward switches its Coulomb term with sgn of the reference velocity, issue 8),
+      // feedforward switches its Coulomb term with sgn of the reference velocity),
       // taken as the sign of the reference's step-to-step difference.
       exclude_width_(run.scenario.exclude_after_torque_steps > 0
                          ? std::max<long>(1, std::lround(run.scenario.exclude_after_torque_steps /

@@ -1,5 +1,5 @@
 // Figures computed while a run steps, one completed record row at a time, so that they need no
-// full-rate record: a run's memory then does not depend on its duration (issue 11). The
+// full-rate record: a run's memory then does not depend on its duration. The
 // generic metrics (runner/metrics.h) and the studies' per-run analyses are such accumulators;
 // replaying a kept record row by row through the same accumulator gives the same numbers.
 #pragma once

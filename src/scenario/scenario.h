@@ -34,7 +34,7 @@ void SerializeFriction(Archive* a, FrictionParams* f) {
 struct NominalConfig {
   std::string model;                       // MJCF path (resolved); "" = the plant's model
   double mass_scale = 1.0;                 // link masses and inertias x this
-  double armature_scale = 1.0;             // joint armature x this (issue 8: honest mismatch)
+  double armature_scale = 1.0;             // joint armature x this (mismatch of the whole M(q))
   double friction_scale = 1.0;             // friction parameters x this
   std::optional<FrictionParams> friction;  // eq. (2) parameters; unset = the plant's
 

@@ -1,4 +1,4 @@
-// `armbench calibrate` as a study step (issue 8, item 4): fits one nuisance parameter so that a
+// `armbench calibrate` as a study step: fits one nuisance parameter so that a
 // statistic of the baseline observer matches a target (the paper's Table 2 row by default),
 // then Table 2 at the fitted value with the held-out observer against the paper. The CLI
 // (cli/cmd_calibrate.cc) only parses options and writes the result directory.
