@@ -28,6 +28,18 @@ TEST(CliUsage, VersionNamesArmbenchMujocoAndBuildType) {
   EXPECT_THAT(r.out, HasSubstr("build type: "));
 }
 
+// The version line is the semantic version of CMakeLists' project(VERSION) and the commit it was
+// built from, and CITATION.cff cites that same version.
+TEST(CliUsage, VersionIsSemanticWithCommit) {
+  CliResult r = RunArmbench("--version");
+  EXPECT_THAT(r.out, ::testing::MatchesRegex(
+                         "armbench [0-9]+\\.[0-9]+\\.[0-9]+ \\(([0-9a-f]{7,}(-dirty)?|unknown "
+                         "commit)\\)\n(.|\n)*"));
+  EXPECT_THAT(r.out, HasSubstr(std::string("armbench ") + ARMBENCH_SEMVER + " ("));
+  const std::string citation = armbench::testing::ReadFile(ARMBENCH_SOURCE_DIR "/CITATION.cff");
+  EXPECT_THAT(citation, HasSubstr(std::string("\nversion: ") + ARMBENCH_SEMVER + "\n"));
+}
+
 TEST(CliUsage, HelpHasExamplesExitCodesOutputsAndDocs) {
   for (const char* args : {"--help", "help", "-h"}) {
     CliResult r = RunArmbench(args);

@@ -7,7 +7,7 @@
 
 namespace armbench {
 
-// "armbench <git describe>\nMuJoCo <version> (mj_version() = N)\nbuild type: ...\n".
+// "armbench <semantic version> (<commit>)\nMuJoCo <version> (mj_version() = N)\nbuild type: ...\n".
 std::string VersionText();
 
 // The footer of the top-level help and of each subcommand's help ("run", "compare",
