@@ -47,6 +47,10 @@ Sandbox::Sandbox() {
   fs::create_directory(fs::path(root_) / "scenarios");
   fs::create_directory_symlink(fs::path(ARMBENCH_SOURCE_DIR) / "models",
                                fs::path(root_) / "models");
+  // The committed scenarios beside the input, so a seed that names a `base` finds it.
+  for (const auto& e : fs::directory_iterator(fs::path(ARMBENCH_SOURCE_DIR) / "scenarios"))
+    if (e.path().extension() == ".json")
+      fs::create_symlink(e.path(), fs::path(root_) / "scenarios" / e.path().filename());
 }
 
 Sandbox::~Sandbox() {

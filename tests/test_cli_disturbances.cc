@@ -9,6 +9,7 @@
 
 #include "build_info.h"
 #include "cli_support.h"
+#include "scenario/json_path.h"
 
 namespace armbench {
 namespace {
@@ -23,9 +24,14 @@ using ::testing::HasSubstr;
 
 const std::string kScenarios = std::string(ARMBENCH_SOURCE_DIR) + "/scenarios";
 
-// er3_collision with `disturbances` replaced, model path made absolute.
+// er3_collision (its differences merged into its base, so it can be written anywhere) with
+// `disturbances` replaced, model path made absolute.
 std::string Collision(const json& disturbances, double duration = 2.0) {
-  json doc = json::parse(armbench::testing::ReadFile(kScenarios + "/er3_collision.json"));
+  json derived = json::parse(armbench::testing::ReadFile(kScenarios + "/er3_collision.json"));
+  json doc = json::parse(
+      armbench::testing::ReadFile(kScenarios + "/" + derived["base"].get<std::string>()));
+  derived.erase("base");
+  MergeJson(doc, derived);
   doc["model"] = std::string(ARMBENCH_SOURCE_DIR) + "/models/er3.xml";
   doc["duration"] = duration;
   if (!disturbances.is_null()) doc["disturbances"] = disturbances;

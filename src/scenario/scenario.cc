@@ -563,9 +563,39 @@ json ReadScenarioFile(const std::string& file) {
   return ParseJsonStrict(text, file);
 }
 
+// A scenario that names a `base` holds only its differences from it: the base file (a plain
+// file name, read from the same directory, itself possibly derived) is read first and the
+// derived document merged into it by the one override rule (MergeJson: objects key by key, null
+// removes, anything else replaces), so `"base": "er3_table2.json"` + a patch is the same
+// document a --set of each difference would give. The result has no `base`: every run's
+// scenario.json is the full scenario.
+json WithBase(json doc, const std::string& file, int depth = 0) {
+  if (!doc.is_object() || !doc.contains("base")) return doc;
+  constexpr int kMaxBaseDepth = 8;
+  const json& name = doc["base"];
+  const std::string expected =
+      "expected the file name of a scenario in the same directory, e.g. \"er3_table2.json\"";
+  if (!name.is_string()) throw InputError(file, "base", expected + ", got " + name.dump());
+  const std::string base_name = name.get<std::string>();
+  if (base_name.empty() || base_name.find('/') != std::string::npos || base_name == "." ||
+      base_name == "..")
+    throw InputError(file, "base", expected + ", got \"" + base_name + "\"");
+  if (depth >= kMaxBaseDepth)
+    throw InputError(file, "base",
+                     "expected at most " + std::to_string(kMaxBaseDepth) +
+                         " levels of base scenarios (is there a cycle?)");
+  const std::string base_file = (fs::path(file).parent_path() / base_name).string();
+  if (!fs::is_regular_file(base_file))
+    throw InputError(file, "base", "no scenario file \"" + base_name + "\" next to this one");
+  json merged = WithBase(ReadScenarioFile(base_file), base_file, depth + 1);
+  doc.erase("base");
+  MergeJson(merged, doc);
+  return merged;
+}
+
 Scenario LoadScenarioOrThrow(const std::string& file, const std::vector<std::string>& overrides,
                              const std::shared_ptr<const StudyCatalog>& studies) {
-  json doc = ReadScenarioFile(file);
+  json doc = WithBase(ReadScenarioFile(file), file);
   if (overrides.empty()) return ParseScenario(doc, file, studies);
   json base = doc;
   std::vector<Override> wins;
