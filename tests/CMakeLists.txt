@@ -3,7 +3,7 @@ include(GoogleTest)
 
 # One executable per tests/test_*.cc, each discovered by ctest.
 # Per-test timeout: 60 s for every case in a plain build (the long studies are split into one
-# case per scenario, manifest entry or README command, and the README's clip commands run
+# case per scenario, manifest entry or example command, and the examples' clip commands run
 # shortened: tests/test_readme_examples.cc says how). A sanitizer build (ASan + UBSan at -O1)
 # runs the same tests 3-5x slower, so it gets 5x the budget rather than a list of exclusions.
 if(ARMBENCH_SANITIZE)
@@ -16,7 +16,7 @@ foreach(src ${ARMBENCH_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   # The engine's own test links the engine library alone: a link error here is an arrow from
-  # the engine up to the studies, figures, video or CLI (issue 9).
+  # the engine up to the studies, figures, video or CLI.
   set(layer armbench_cli)
   if(name STREQUAL "test_engine")
     set(layer armbench_engine)
@@ -41,7 +41,7 @@ add_test(NAME slurm_job_array
 set_tests_properties(slurm_job_array PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180
                      RESOURCE_LOCK slurm_cluster)
 
-# The README's GNU parallel flow (shards with --resume, then merge) == a local --jobs 2 run;
+# The GNU parallel flow of docs/many-machines.md (shards with --resume, then merge) == a local --jobs 2 run;
 # skipped with a message when GNU parallel (Debian package `parallel`) is not installed.
 add_test(NAME gnu_parallel_shards
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gnu_parallel/test_gnu_parallel.sh

@@ -104,7 +104,7 @@ TEST(TimeProfile, Shapes) {
 // constant, so the linear observer and the momentum residual (both linear, with zero
 // steady-state error for a constant input) converge to A: the bound is 1 % of A, what is left
 // of the settling motion. The STSMO's discrete sign term keeps tau_hat chattering by about
-// M k3 Ts = 0.102 x 1800 x 1e-3 = 0.18 N m per sample (README, observer study); the limit cycle
+// M k3 Ts = 0.102 x 1800 x 1e-3 = 0.18 N m per sample (docs/observer-study.md); the limit cycle
 // of the sign term can leave th3~ anywhere in a band of twice that around the true value, so its
 // bound is 2 M k3 Ts plus 1 %, and its time average (the chatter is symmetric) within 1 % + 1/10
 // of M k3 Ts.

@@ -1,7 +1,7 @@
 // Honest model mismatch: nominal.mass_scale scales link masses and inertias
 // but not the joint armature, so on the ER3 (armature-dominated distal joints) it moves the
 // diagonal of M(q0) by far less than its value; nominal.armature_scale set to the same value
-// scales the whole M(q0). Prints the realised change of each M_ii (quoted in the README).
+// scales the whole M(q0). Prints the realised change of each M_ii (quoted in docs/observer-study.md).
 #include <gtest/gtest.h>
 
 #include <cstdio>

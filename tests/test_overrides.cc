@@ -86,7 +86,7 @@ TEST(Names, Utf8) {
   EXPECT_FALSE(IsValidUtf8("\xed\xa0\x80"));  // surrogate
 }
 
-// The README's own example must change kp in every run.
+// The CLI page's own example (docs/cli.md) must change kp in every run.
 TEST(Overrides, ReadmeExampleChangesKpInEveryVariant) {
   ScratchDir dir;
   CliResult kp12 = RunArmbench("run " + kScenarios + "arm3_sim1.json --set duration=3 --set " +

@@ -1,14 +1,20 @@
-// The README's "Using it" block runs and does what it says: every command of its first ```sh
-// block is parsed from README.md (so the test cannot drift from the page), run in a scratch
-// directory laid out like the checkout (build/armbench, scenarios/, models/; "/tmp/" in a
-// command becomes the scratch directory's tmp/), and checked for the effect its comment claims.
-// A command this test has no check for fails, so a new example needs a new check.
+// The commands the front page and the docs show run and do what they say. The README's "Quick
+// start" block and docs/cli.md's "Examples" block are parsed from the pages (so the test cannot
+// drift from them), each command run in a scratch directory laid out like the checkout
+// (build/armbench, scenarios/, models/; "/tmp/" in a command becomes the scratch directory's
+// tmp/), and checked for the effect its comment claims. A command this test has no check for
+// fails, so a new example needs a new check. Every other command line in a fenced block of
+// README.md or docs/*.md (the long runs, the usage lines) is checked without running it: its
+// command and options exist, the committed files it names exist, and its --set overrides load.
+// Every relative link of those pages names a file that exists.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <regex>
+#include <set>
 
 #include "build_info.h"
 #include "cli_support.h"
@@ -21,6 +27,7 @@ namespace {
 
 using armbench::testing::CliResult;
 using armbench::testing::ReadFile;
+using armbench::testing::RunArmbench;
 using armbench::testing::ScratchDir;
 using nlohmann::json;
 using ::testing::HasSubstr;
@@ -28,19 +35,14 @@ namespace fs = std::filesystem;
 
 const std::string kSource = ARMBENCH_SOURCE_DIR;
 
-// The commands of the first ```sh block after "## Using it", continuation lines joined and
-// trailing comments removed.
-std::vector<std::string> UsingItCommands() {
-  const std::string readme = ReadFile(kSource + "/README.md");
-  const size_t section = readme.find("\n## Using it\n");
-  const size_t begin = readme.find("```sh\n", section);
-  const size_t end = readme.find("\n```", begin + 6);
-  if (section == std::string::npos || begin == std::string::npos) return {};
-  std::stringstream block(readme.substr(begin + 6, end - begin - 6));
+// The lines of `block` as commands: continuation lines joined, trailing comments removed.
+std::vector<std::string> Commands(const std::string& block) {
+  std::stringstream in(block);
   std::vector<std::string> commands;
   std::string pending;
-  for (std::string line; std::getline(block, line);) {
+  for (std::string line; std::getline(in, line);) {
     line = std::regex_replace(line, std::regex("\\s+#.*$"), "");  // a comment after the command
+    if (line.rfind("#", 0) == 0) line.clear();                    // a comment line
     const bool continued = !line.empty() && line.back() == '\\';
     if (continued) line.pop_back();
     pending += std::regex_replace(line, std::regex("^\\s+|\\s+$"), "") + " ";
@@ -50,6 +52,29 @@ std::vector<std::string> UsingItCommands() {
     pending.clear();
   }
   return commands;
+}
+
+// The commands of the first ```sh block after `heading` in the page `page`.
+std::vector<std::string> BlockAfter(const std::string& page, const std::string& heading) {
+  const std::string text = ReadFile(kSource + "/" + page);
+  const size_t section = text.find("\n" + heading + "\n");
+  if (section == std::string::npos) return {};
+  const size_t begin = text.find("```sh\n", section);
+  if (begin == std::string::npos) return {};
+  const size_t end = text.find("\n```", begin + 6);
+  return Commands(text.substr(begin + 6, end - begin - 6));
+}
+
+std::vector<std::string> QuickStartCommands() { return BlockAfter("README.md", "## Quick start"); }
+std::vector<std::string> CliExampleCommands() { return BlockAfter("docs/cli.md", "## Examples"); }
+
+// The quick start and the CLI examples, each command once.
+std::vector<std::string> UsingItCommands() {
+  std::vector<std::string> all;
+  for (const auto& list : {QuickStartCommands(), CliExampleCommands()})
+    for (const auto& c : list)
+      if (std::find(all.begin(), all.end(), c) == all.end()) all.push_back(c);
+  return all;
 }
 
 // Runs `command` with /bin/sh in `dir`, which gets build/armbench, scenarios/ and models/.
@@ -94,7 +119,11 @@ std::string WithinTheTimeout(const std::string& cmd) {
 
 class ReadmeUsingIt : public ::testing::TestWithParam<std::string> {};
 
-TEST(ReadmeUsingItBlock, IsThere) { EXPECT_GE(UsingItCommands().size(), 8u); }
+// The front page shows a quick start and docs/cli.md the full set of examples.
+TEST(ReadmeUsingItBlock, IsThere) {
+  EXPECT_GE(QuickStartCommands().size(), 4u);
+  EXPECT_GE(CliExampleCommands().size(), 8u);
+}
 
 TEST_P(ReadmeUsingIt, RunsAndDoesWhatItSays) {
   const std::string cmd = GetParam();
@@ -176,7 +205,7 @@ TEST_P(ReadmeUsingIt, RunsAndDoesWhatItSays) {
     EXPECT_THAT(r.out, HasSubstr("T1 ["));
     EXPECT_TRUE(ReadJson(runs + "er3_table2/metrics.json").contains("table2"));
   } else {
-    FAIL() << "no check for this README command; add one to " << __FILE__ << ": " << cmd;
+    FAIL() << "no check for this example command; add one to " << __FILE__ << ": " << cmd;
   }
 }
 
@@ -189,6 +218,129 @@ std::string Label(const ::testing::TestParamInfo<std::string>& info) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Commands, ReadmeUsingIt, ::testing::ValuesIn(UsingItCommands()), Label);
+
+// README.md and every page of docs/, relative to the source tree.
+std::vector<std::string> Pages() {
+  std::vector<std::string> pages = {"README.md"};
+  for (const auto& e : fs::directory_iterator(kSource + "/docs"))
+    if (e.path().extension() == ".md") pages.push_back("docs/" + e.path().filename().string());
+  std::sort(pages.begin() + 1, pages.end());
+  return pages;
+}
+
+struct DocCommand {
+  std::string page, command;
+};
+void PrintTo(const DocCommand& c, std::ostream* os) { *os << c.page << ": " << c.command; }
+
+// The command lines of every fenced block of the pages that are not run above: lines that start
+// with build/armbench, armbench or tools/.
+std::vector<DocCommand> DocCommands() {
+  const std::vector<std::string> run = UsingItCommands();
+  std::vector<DocCommand> commands;
+  for (const std::string& page : Pages()) {
+    std::stringstream in(ReadFile(kSource + "/" + page));
+    std::string block;
+    bool inside = false;
+    for (std::string line; std::getline(in, line);) {
+      if (line.rfind("```", 0) != 0) {
+        if (inside) block += line + "\n";
+        continue;
+      }
+      if (inside)
+        for (const std::string& c : Commands(block))
+          if (std::regex_search(c, std::regex("^(build/armbench |armbench |tools/)")) &&
+              std::find(run.begin(), run.end(), c) == run.end())
+            commands.push_back({page, c});
+      inside = !inside;
+      block.clear();
+    }
+  }
+  return commands;
+}
+
+std::vector<std::string> Words(const std::string& command) {
+  std::stringstream in(command);
+  std::vector<std::string> words;
+  for (std::string w; in >> w;) words.push_back(std::regex_replace(w, std::regex("^\\[|\\]$"), ""));
+  return words;
+}
+
+// `armbench help [COMMAND]`, asked once per command.
+const std::string& HelpOf(const std::string& command) {
+  static std::map<std::string, std::string> help;
+  if (!help.count(command)) help[command] = RunArmbench("help " + command).out;
+  return help[command];
+}
+
+class DocsCommandBlocks : public ::testing::TestWithParam<DocCommand> {};
+
+// A command line shown in the docs names a command and options armbench has, files that exist,
+// and overrides that load; a tool it names exists and is executable.
+TEST_P(DocsCommandBlocks, NamesWhatExists) {
+  const DocCommand& doc = GetParam();
+  SCOPED_TRACE(doc.page + ": " + doc.command);
+  const std::vector<std::string> words = Words(doc.command);
+  if (words[0].rfind("tools/", 0) == 0) {
+    const fs::path tool = kSource + "/" + words[0];
+    ASSERT_TRUE(fs::exists(tool)) << tool;
+    EXPECT_NE(fs::status(tool).permissions() & fs::perms::owner_exec, fs::perms::none) << tool;
+    return;
+  }
+  ASSERT_GE(words.size(), 2u);
+  const std::string& command = words[1];
+  if (command.rfind("--", 0) != 0) {
+    ASSERT_TRUE(std::regex_search(HelpOf(""), std::regex("\n  " + command + " ")))
+        << "armbench has no command '" << command << "'";
+  }
+  const std::string& help = HelpOf(command.rfind("--", 0) == 0 ? "" : command);
+  std::string sets;
+  for (size_t i = 1; i < words.size(); ++i) {
+    const std::string& w = words[i];
+    if (w.rfind("--", 0) == 0) {
+      const std::string option = w.substr(0, w.find('='));
+      EXPECT_TRUE(std::regex_search(help, std::regex("[ ,]" + option + "[ \n]")))
+          << "armbench " << command << " has no option " << option;
+      if (option == "--set" && i + 1 < words.size()) sets += " --set " + words[i + 1];
+    }
+    if (std::regex_search(w, std::regex("^(scenarios|models|results/golden)/[^*{]+$"))) {
+      EXPECT_TRUE(fs::exists(kSource + "/" + w)) << w << " does not exist";
+    }
+  }
+  const bool loads_a_scenario =
+      std::set<std::string>{"run", "validate", "calibrate", "robustness"}.count(command) > 0;
+  if (loads_a_scenario && !sets.empty() && words.size() > 2 &&
+      words[2].rfind("scenarios/", 0) == 0) {
+    const CliResult r = RunArmbench("validate " + kSource + "/" + words[2] + sets);
+    EXPECT_EQ(r.exit_code, 0) << "the overrides do not load: " << r.err;
+  }
+}
+
+std::string DocLabel(const ::testing::TestParamInfo<DocCommand>& info) {
+  std::string label = std::to_string(info.index) + "_";
+  const std::string page = fs::path(info.param.page).stem().string();
+  for (char c : page) label += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+  return label;
+}
+
+INSTANTIATE_TEST_SUITE_P(Docs, DocsCommandBlocks, ::testing::ValuesIn(DocCommands()), DocLabel);
+
+// The docs show command lines (so the check above has something to check).
+TEST(DocsCommandBlocksList, IsThere) { EXPECT_GE(DocCommands().size(), 10u); }
+
+// Every relative link of README.md and docs/*.md names a file of the source tree.
+TEST(DocsLinks, NameFilesThatExist) {
+  const std::regex link("\\]\\(([^)#\\s]+)(#[^)]*)?\\)");
+  for (const std::string& page : Pages()) {
+    const std::string text = ReadFile(kSource + "/" + page);
+    for (std::sregex_iterator m(text.begin(), text.end(), link), end; m != end; ++m) {
+      const std::string target = (*m)[1];
+      if (std::regex_search(target, std::regex("^[a-z]+:"))) continue;  // https:, mailto:
+      const fs::path file = fs::path(kSource) / fs::path(page).parent_path() / target;
+      EXPECT_TRUE(fs::exists(file)) << page << " links to " << target << ", which does not exist";
+    }
+  }
+}
 
 }  // namespace
 }  // namespace armbench

@@ -34,7 +34,10 @@ TEST(Registry, SortedUniqueAndUnknownIsNull) {
   EXPECT_EQ(FindController("nope"), nullptr);
   EXPECT_EQ(FindObserver("nope"), nullptr);
   EXPECT_EQ(FindReference("nope"), nullptr);
-  EXPECT_EQ(ObserverNames(), "linear, momentum, stsmo");
+  std::string names;  // the names in messages: the table's, in its order, no hand-kept list
+  for (const auto& info : ObserverRegistry())
+    names += (names.empty() ? "" : ", ") + std::string(info.name);
+  EXPECT_EQ(ObserverNames(), names);
 }
 
 TEST(Registry, EveryControllerRunsAndMovesTowardTheSetpoint) {

@@ -13,7 +13,7 @@ for s in scenarios/*.json; do
   echo "=== $s"
   build/armbench run "$s" --jobs "$jobs" --plots "$@" || status=$?
 done
-# The round-off check of Table 2 (README 'How much of it is round-off'): 8 perturbed copies.
+# The round-off check of Table 2 (docs/observer-study.md, 'How much of it is round-off'): 8 perturbed copies.
 echo "=== round-off check: scenarios/er3_table2.json with roundoff_check.runs=8"
 build/armbench run scenarios/er3_table2.json --set roundoff_check.runs=8 \
   --out results/runs/er3_table2_roundoff --jobs "$jobs" --plots "$@" || status=$?

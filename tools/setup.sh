@@ -12,7 +12,7 @@ cd "$(dirname "$0")/.."
 # gnuplot-nox draws the figures (armbench plot / --plots); chromium opens report.html in tests.
 # libssl-dev: libcrypto's SHA-256 of model files; python3-jsonschema: the metrics.json schema test.
 # slurm-wlm, munge: test-only, the job-array test (tests/slurm/) starts a private one-node cluster;
-# parallel: GNU parallel, the README's flow without Slurm (tests/gnu_parallel/).
+# parallel: GNU parallel, the flow without Slurm of docs/many-machines.md (tests/gnu_parallel/).
 packages=(build-essential cmake pkg-config git
   libmujoco-dev libeigen3-dev libosmesa6-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev libpng-dev libqhull-dev

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Usage: test_gnu_parallel.sh ARMBENCH_EXE SOURCE_DIR
-# The README's "Without Slurm" flow, as written there: its two command lines (GNU parallel
-# running the shards with --resume, then armbench merge) are taken from README.md and run on a
+# The "Without Slurm" flow of docs/many-machines.md, as written there: its two command lines (GNU parallel
+# running the shards with --resume, then armbench merge) are taken from that page and run on a
 # small copy of the noise sweep (2 x 2 cells x 2 seeds, 0.6 s); the merged result must equal a
 # local `--jobs 2` run byte for byte (tests/same_result.py), and rerunning the parallel line
 # (--resume) must recompute nothing, leaving every member's file as it was. Exit 77 (ctest: skipped)
@@ -20,21 +20,31 @@ fail() {
   exit 1
 }
 
-# The README block: the line starting "parallel armbench run" (with its continuation) and the
+# The page's block: the line starting "parallel armbench run" (with its continuation) and the
 # "armbench merge" line after it.
 block=$(awk '/^\*\*Without Slurm\*\*/{on=1} on&&/^```$/{n++; if(n==2) exit; next} on&&n==1' \
-  "$src/README.md")
+  "$src/docs/many-machines.md")
 run_line=$(printf '%s\n' "$block" | sed -n '/^parallel armbench run/,/[^\\]$/p' | sed 's/\\$//' | tr '\n' ' ')
 merge_line=$(printf '%s\n' "$block" | grep '^armbench merge ')
-[ -n "$run_line" ] || fail "README.md has no 'parallel armbench run' line under **Without Slurm**"
-[ -n "$merge_line" ] || fail "README.md has no 'armbench merge' line under **Without Slurm**"
-echo "README: $run_line"
-echo "README: $merge_line"
+[ -n "$run_line" ] || fail "docs/many-machines.md has no 'parallel armbench run' line under **Without Slurm**"
+[ -n "$merge_line" ] || fail "docs/many-machines.md has no 'armbench merge' line under **Without Slurm**"
+echo "docs: $run_line"
+echo "docs: $merge_line"
 
-# A small copy of the README's sweep (same fields, absolute model path).
+# A small copy of the page's sweep (same fields, absolute model path).
 python3 - "$src/scenarios/er3_noise_study.json" "$tmp/small.json" <<'PY'
 import json, os, sys
+def merged(target, patch):  # the override rule: objects merge key by key, null removes
+    if not isinstance(patch, dict) or not isinstance(target, dict): return patch
+    out = dict(target)
+    for k, v in patch.items():
+        if v is None: out.pop(k, None)
+        else: out[k] = merged(out.get(k), v)
+    return out
 s = json.load(open(sys.argv[1]))
+if "base" in s:  # a derived scenario: its base (same directory) with its differences
+    base = json.load(open(os.path.join(os.path.dirname(sys.argv[1]), s.pop("base"))))
+    s = merged(base, s)
 s["model"] = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(sys.argv[1])), s["model"]))
 s["duration"] = 0.6
 s["ensemble"]["seeds"] = 2
@@ -46,21 +56,21 @@ json.dump(s, open(sys.argv[2], "w"), indent=2)
 PY
 
 cd "$tmp"
-# The README's lines with this build's binary and the small scenario in place of the study.
+# The page's lines with this build's binary and the small scenario in place of the study.
 readme_cmd() {
   printf '%s' "$1" | sed -e "s#armbench #$exe #g" \
     -e "s#scenarios/er3_noise_study.json#$tmp/small.json#g"
 }
-eval "$(readme_cmd "$run_line")" || fail "the README's parallel line failed"
+eval "$(readme_cmd "$run_line")" || fail "the page's parallel line failed"
 ls -d shards/* >/dev/null || fail "no shards written"
 # Members' files (shards/K/members/): what a rerun must not recompute (shard.json, the
 # shard's manifest, is rewritten by every run).
 stamp=$(find shards -path '*/members/*' -type f -printf '%p %T@\n' | sort)
 [ -n "$stamp" ] || fail "no member files under shards/*/members/"
-eval "$(readme_cmd "$run_line")" || fail "rerunning the README's parallel line (--resume) failed"
+eval "$(readme_cmd "$run_line")" || fail "rerunning the page's parallel line (--resume) failed"
 [ "$(find shards -path '*/members/*' -type f -printf '%p %T@\n' | sort)" = "$stamp" ] ||
   fail "--resume rewrote the files of complete members"
-eval "$(readme_cmd "$merge_line")" || fail "the README's merge line failed"
+eval "$(readme_cmd "$merge_line")" || fail "the page's merge line failed"
 merged=$(printf '%s' "$merge_line" | awk '{print $3}')
 [ -d "$merged" ] || fail "the merge wrote no $merged"
 "$exe" run small.json --jobs 2 --quiet --out local >/dev/null
