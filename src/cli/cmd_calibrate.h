@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `armbench calibrate SCENARIO` (studies/observer/calibration/calibrate.h) and `armbench
 // robustness SCENARIO` (studies/observer/robustness/observer_robustness.h): options only.
 #pragma once

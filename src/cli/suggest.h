@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // "Did you mean ...?" for a misspelled subcommand or option.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "video/atomic_output.h"
 
 #include <sys/stat.h>

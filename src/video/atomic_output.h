@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Writing an output file atomically and safely: the file is written as
 // "<path>.tmp-<pid>-<random>/<name>", inside a private directory created exclusively next to
 // <path> (so no planted file or symlink can be followed, whatever the writer library opens),

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Collision-detection and external-torque figures of one run with disturbances
 // (metrics.json -> "collision"; docs/outputs.md "Collision metrics").
 //
