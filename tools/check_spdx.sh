@@ -13,15 +13,9 @@ if [ "${1:-}" = "--fix" ]; then
 fi
 cd "${1:-$(dirname "$0")/..}"
 tag="SPDX-License-Identifier: MIT"
-# One awk pass over every file: those without the line in their first two lines.
-mapfile -d '' files < <(find src tests bench tools fuzz -type f \( -name '*.cc' -o -name '*.h' \
-  -o -name '*.sh' -o -name '*.py' -o -name 'CMakeLists.txt' -o -name '*.cmake' -o -name '*.supp' \) \
-  -print0 | sort -z)
-mapfile -t lacking < <(awk -v tag="$tag" 'FNR == 1 { if (NR > 1 && !ok) print prev; ok = 0; prev = FILENAME }
-  FNR <= 2 && index($0, tag) { ok = 1 }
-  END { if (NR > 0 && !ok) print prev }' "${files[@]}")
 missing=0
-for f in "${lacking[@]}"; do
+while IFS= read -r -d '' f; do
+  if head -n 2 "$f" | grep -q "$tag"; then continue; fi
   case "$f" in
   *.cc | *.h) line="// $tag" ;;
   *) line="# $tag" ;;
@@ -37,7 +31,8 @@ for f in "${lacking[@]}"; do
     echo "no '$tag' in the first lines of $f"
     missing=$((missing + 1))
   fi
-done
+done < <(find src tests bench tools fuzz -type f \( -name '*.cc' -o -name '*.h' -o -name '*.sh' \
+  -o -name '*.py' -o -name 'CMakeLists.txt' -o -name '*.cmake' -o -name '*.supp' \) -print0 | sort -z)
 if [ "$missing" -gt 0 ]; then
   echo "$missing file(s) without a licence line; tools/check_spdx.sh --fix adds it"
   exit 1
