@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "fuzz_harness.h"
 
 #include <unistd.h>

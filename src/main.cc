@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include <malloc.h>
 
 #include "cli/cli.h"

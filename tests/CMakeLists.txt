@@ -1,4 +1,3 @@
-# SPDX-License-Identifier: MIT
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -48,6 +47,3 @@ add_test(NAME gnu_parallel_shards
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gnu_parallel/test_gnu_parallel.sh
                  $<TARGET_FILE:armbench> ${CMAKE_SOURCE_DIR})
 set_tests_properties(gnu_parallel_shards PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
-
-# Every source file names its licence in its first lines (tools/check_spdx.sh --fix adds it).
-add_test(NAME spdx_headers COMMAND bash ${CMAKE_SOURCE_DIR}/tools/check_spdx.sh ${CMAKE_SOURCE_DIR})

@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 // Test cases derived from the plugin registries, so that adding a plugin (or a mode switch of
 // one) adds cases instead of breaking a hand-kept list.
 #pragma once

@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 // armbench calibrate (calibration/fit.h): the fit finds a noise level it was generated from,
 // and bad input (unknown parameter or statistic, a bracket that misses the target) is one line,
 // exit 2, nothing written. Also metrics.exclude_after_torque_steps / metrics.torque_lag.

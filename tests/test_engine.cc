@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 // The runner: one update per control tick counted in steps, sample-and-hold, invariance to
 // extra mj_forward calls, determinism, divergence detection, the sensor and friction models.
 #include <gmock/gmock.h>

@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 // The layering of src/, checked on the includes themselves (a grep-able rule): the engine
 // (runner/) reaches nothing above it (studies/, reports/, video/, figures/, cli/), scenario/
 // nothing above it either (it is handed a StudyCatalog), and no two top-level folders of src/

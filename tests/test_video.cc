@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 // Headless clips: write MP4s and PNGs of synthetic tracks, decode them back with
 // libavformat/libavcodec and libpng, and check what a viewer would see.
 #include <gtest/gtest.h>

@@ -1,5 +1,4 @@
 #!/usr/bin/env bash
-# SPDX-License-Identifier: MIT
 # The main job: set up and build, then run every scenario in scenarios/ (both studies), printing
 # each study's table and claims ledger. Results land in results/runs/<scenario>/ (the clip's
 # runs in results/compare/arm3_all/) and the five-controller clip in results/clips/arm3_all.mp4;

@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 // The armbench command line: run, validate, list, compare. Returns the process exit code.
 #pragma once
 

@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 // `armbench calibrate SCENARIO` (studies/observer/calibration/calibrate.h): fits one nuisance
 // parameter so that a statistic of the baseline observer matches a target (the paper's Table 2 row
 // by default), then Table 2 at the fitted value with the held-out observer against the paper.

@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 // `armbench calibrate SCENARIO` (studies/observer/calibration/calibrate.h) and `armbench
 // robustness SCENARIO` (studies/observer/robustness/observer_robustness.h): options only.
 #pragma once

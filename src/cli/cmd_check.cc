@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 // `armbench check RESULT_DIR --against GOLDEN.json`: every figure of the result outside its
 // golden tolerance, one line each (path, old, new, tolerance); exit 4 (kExitRegression) when
 // any is. `--write GOLDEN.json` writes the golden file from the result instead (what

@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 // `armbench list`: every registered controller, observer and reference kind with its
 // parameters, defaults and meaning; `--schema`: every scenario field.
 #include <cstdio>

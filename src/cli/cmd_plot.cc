@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 // `armbench plot DIR...`: figures and report.html for existing result directories.
 #include <cmath>
 

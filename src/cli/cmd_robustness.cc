@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 // `armbench robustness SCENARIO`: which observer verdicts survive every scoring choice the
 // paper does not fix (studies/observer/robustness/observer_robustness.h). Writes metrics.json and
 // report.txt into --out (default results/robustness/<scenario name>/).

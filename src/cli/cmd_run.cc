@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 // `armbench run` and `armbench compare` (`armbench validate`: cmd_validate.cc).
 #include <cstdio>
 #include <filesystem>

@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 // The subcommands behind the CLI. Each throws InputError / RunFailed; RunCli maps them to
 // exit codes.
 #pragma once

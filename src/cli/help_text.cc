@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "cli/help_text.h"
 
 #include <mujoco/mujoco.h>

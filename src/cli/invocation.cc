@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "cli/invocation.h"
 
 namespace armbench {

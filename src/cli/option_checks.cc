@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "cli/option_checks.h"
 
 #include <string>

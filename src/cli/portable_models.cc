@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "cli/portable_models.h"
 
 #include <algorithm>

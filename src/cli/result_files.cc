@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "cli/result_files.h"
 
 #include "cli/portable_models.h"

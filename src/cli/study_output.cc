@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "cli/study_output.h"
 
 #include <cstdio>

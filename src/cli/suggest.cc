@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "cli/suggest.h"
 
 #include <algorithm>

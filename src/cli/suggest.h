@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 // "Did you mean ...?" for a misspelled subcommand or option.
 #pragma once
 

@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "cli/video_plan.h"
 
 #include <unistd.h>

@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 // What `run` / `compare` will render, from --video/--frame/--fps/--size/--camera and the
 // scenario's video.* fields, checked completely before anything runs.
 #pragma once

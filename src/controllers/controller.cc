@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "controllers/controller.h"
 
 #include "core/error.h"

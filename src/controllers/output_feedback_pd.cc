@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "controllers/output_feedback_pd.h"
 
 #include "core/error.h"

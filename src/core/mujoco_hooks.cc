@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "core/mujoco_hooks.h"
 
 #include <mujoco/mujoco.h>

@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "core/temp_paths.h"
 
 #include <signal.h>

@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "disturbances/disturbance_set.h"
 
 #include <algorithm>

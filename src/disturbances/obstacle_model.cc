@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "disturbances/obstacle_model.h"
 
 #include <cstdio>

@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "figures/csv_table.h"
 
 #include <cmath>

@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "figures/figure_set.h"
 
 #include <sys/wait.h>

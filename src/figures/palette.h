@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 // One colour per observer and per controller, used by every figure, the report page and the
 // clips' overlays, so a reader learns it once. Okabe-Ito colours (distinguishable with the
 // common colour-vision deficiencies); the truth is black, joints within one run are neutral.

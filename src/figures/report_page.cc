@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "figures/report_page.h"
 
 #include <algorithm>

@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "figures/series.h"
 
 #include <algorithm>

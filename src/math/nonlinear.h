@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 // Stateless nonlinear functions of both papers, as free functions of one scalar (callers apply
 // them joint by joint).
 #pragma once

@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "math/synchronization.h"
 
 #include "core/error.h"

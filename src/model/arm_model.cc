@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "model/arm_model.h"
 
 #include <sys/stat.h>

@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "model/dh.h"
 
 #include "core/error.h"

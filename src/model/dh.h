@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 // Denavit-Hartenberg forward kinematics in both conventions, used to build and check the MJCF
 // arm models (models/er3.xml) against the parameter table they come from.
 //

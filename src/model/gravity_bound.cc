@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "model/gravity_bound.h"
 
 #include <cmath>

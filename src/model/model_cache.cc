@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "model/model_cache.h"
 
 #include <filesystem>

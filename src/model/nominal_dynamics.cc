@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "model/nominal_dynamics.h"
 
 #include "core/error.h"

@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "model/rigid_body_evaluator.h"
 
 #include <cmath>

@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "model/serial_chain_dynamics.h"
 
 #include <Eigen/Geometry>

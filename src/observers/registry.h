@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 // The one table of observer plugins. Add an observer: one file in observers/, one line in
 // registry.cc.
 #pragma once

@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "observers/third_order_observer.h"
 
 #include <utility>

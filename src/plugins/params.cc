@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "plugins/params.h"
 
 #include <algorithm>

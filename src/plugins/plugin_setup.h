@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 // What the engine hands a plugin when it builds it, once, at load time.
 #pragma once
 

@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 // Reference trajectories q_ref(t) with their first two derivatives. Evaluated once per control
 // tick; no allocation.
 #pragma once

@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 // The reference-kind table, sorted by name.
 
 #include "references/reference.h"

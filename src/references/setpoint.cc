@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 // A constant joint setpoint q_d (the controller paper's regulation task).
 #include "references/reference.h"
 

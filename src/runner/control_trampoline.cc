@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "runner/control_trampoline.h"
 
 #include <mutex>

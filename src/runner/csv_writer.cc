@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "runner/csv_writer.h"
 
 #include <fcntl.h>

@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "runner/encoder_model.h"
 
 #include <cmath>

@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 // The joint-angle sensor: q_meas = quantise(q + n), n ~ N(0, noise_std^2) per joint and
 // sample, quantise(x) = resolution * round(x / resolution) (an incremental encoder's count).
 // Randomness comes only from this object's own generator, seeded by the scenario's seed: the

@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "runner/ensemble.h"
 
 #include <cstdio>

@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "runner/initial_perturbation.h"
 
 #include "runner/encoder_model.h"

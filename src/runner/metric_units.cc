@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "runner/metric_units.h"
 
 namespace armbench {

@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "runner/output_dir.h"
 
 #include <fcntl.h>

@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "runner/result_tree.h"
 
 #include "runner/csv_writer.h"

@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "runner/shard.h"
 
 #include <unistd.h>

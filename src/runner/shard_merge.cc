@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "runner/shard_merge.h"
 
 #include <filesystem>

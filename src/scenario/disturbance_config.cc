@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "scenario/disturbance_config.h"
 
 #include <mujoco/mujoco.h>

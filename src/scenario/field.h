@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 // One list per field (Drake's Serialize(Archive*) pattern). Each config struct declares its
 // scenario fields once, in a member template
 //

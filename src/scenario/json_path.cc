@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "scenario/json_path.h"
 
 #include <vector>

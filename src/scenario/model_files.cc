@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "scenario/model_files.h"
 
 #include <openssl/evp.h>

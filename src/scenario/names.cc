@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "scenario/names.h"
 
 #include <cstdio>

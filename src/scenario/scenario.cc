@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "scenario/scenario.h"
 
 #include <mujoco/mujoco.h>

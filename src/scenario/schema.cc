@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "scenario/schema.h"
 
 #include "core/error.h"

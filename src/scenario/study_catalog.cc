@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "scenario/study_catalog.h"
 
 #include "core/error.h"

@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "stats/summary.h"
 
 #include <boost/math/distributions/normal.hpp>

@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "stats/verdict.h"
 
 #include "core/error.h"

@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "studies/draw_figures.h"
 
 #include <filesystem>

@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 // Figures over replicates, ensemble.csv, and the study's tables over replicates.
 #include "studies/ensemble_summary.h"
 

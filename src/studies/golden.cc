@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "studies/golden.h"
 
 #include <cmath>

@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "studies/plot_result.h"
 
 #include <chrono>

@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "studies/roundoff_check.h"
 
 #include <algorithm>

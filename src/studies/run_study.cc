@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "studies/run_study.h"
 
 #include "core/error.h"

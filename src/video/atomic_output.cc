@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "video/atomic_output.h"
 
 #include <sys/stat.h>

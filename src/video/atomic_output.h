@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 // Writing an output file atomically and safely: the file is written as
 // "<path>.tmp-<pid>-<random>/<name>", inside a private directory created exclusively next to
 // <path> (so no planted file or symlink can be followed, whatever the writer library opens),

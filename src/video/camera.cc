@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "video/camera.h"
 
 #include <algorithm>

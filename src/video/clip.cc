@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 // WriteClip / WriteStill: validation, atomic output, and the two-thread render -> encode
 // pipeline (the render thread owns the GL context; the encoder thread converts and encodes).
 #include "video/clip.h"

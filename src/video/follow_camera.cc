@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "video/follow_camera.h"
 
 #include <algorithm>

@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "video/frame_queue.h"
 
 namespace armbench::video {

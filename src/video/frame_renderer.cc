@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "video/frame_renderer.h"
 
 #include <algorithm>

@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "video/framing.h"
 
 #include <algorithm>

@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 // Where each track's viewport sits in the frame.
 #pragma once
 

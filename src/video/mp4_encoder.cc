@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "video/mp4_encoder.h"
 
 extern "C" {

@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "video/overlay.h"
 
 #include <algorithm>

@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "video/plot_strip.h"
 
 #include <algorithm>

@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "video/png_writer.h"
 
 #include <png.h>

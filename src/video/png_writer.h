@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 // RGB24 image to PNG with libpng.
 #pragma once
 

@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 // One-line progress bar with ETA on stderr, redrawn in place ('\r') a few times per second.
 #pragma once
 

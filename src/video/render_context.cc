@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "video/render_context.h"
 
 #include <algorithm>

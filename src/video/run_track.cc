@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "video/run_track.h"
 
 #include <cmath>

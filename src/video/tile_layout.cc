@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "video/tile_layout.h"
 
 #include <algorithm>

@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "video/track_view.h"
 
 #include <algorithm>

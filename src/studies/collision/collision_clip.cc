@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "studies/collision/collision_clip.h"
 
 #include <cmath>

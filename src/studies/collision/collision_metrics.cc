@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "studies/collision/collision_metrics.h"
 
 #include <algorithm>

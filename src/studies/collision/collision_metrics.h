@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 // Collision-detection and external-torque figures of one run with disturbances
 // (metrics.json -> "collision"; docs/outputs.md "Collision metrics").
 //

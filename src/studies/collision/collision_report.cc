@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "studies/collision/collision_report.h"
 
 #include <cmath>

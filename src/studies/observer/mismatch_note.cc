@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "studies/observer/mismatch_note.h"
 
 #include <cstdio>

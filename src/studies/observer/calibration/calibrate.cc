@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "studies/observer/calibration/calibrate.h"
 
 #include <cmath>

@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "studies/observer/calibration/fit.h"
 
 #include <boost/math/tools/toms748_solve.hpp>

@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "studies/observer/calibration/held_out_table.h"
 
 #include <cstdio>

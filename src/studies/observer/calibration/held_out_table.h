@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 // Table 2 at a calibrated parameter value: the baseline observer's cells (the one fitted, so
 // only its mean over joints is forced to match) and the held-out observer's cells (never
 // fitted: the test of the calibration) against the paper, per cell: mean over seeds, the

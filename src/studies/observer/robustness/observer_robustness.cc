@@ -1,4 +1,3 @@
-// SPDX-License-Identifier: MIT
 #include "studies/observer/robustness/observer_robustness.h"
 
 #include <cstdio>
