@@ -22,7 +22,7 @@ inline constexpr int kObserverTorqueLag = 1;
 // Tracking error, torque peaks and limit use, each observer's torque/velocity error over the
 // metrics window, and for setpoint runs the regulation figures (settling, overshoot, IAE,
 // final error). A study adds its own figures (e.g. the controller study's synchronization
-// error) through a post-run hook. Layout documented in the README.
+// error) through a post-run hook. Layout documented in docs/outputs.md.
 //
 // Memory is fixed at construction: running max and sum of squares per joint, a ring of the
 // last torque_lag + 1 applied torques for the scoring lag, the end of the current

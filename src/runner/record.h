@@ -1,6 +1,6 @@
 // The full-rate record of a run: one row per physics step, preallocated before the run so the
 // step loop only writes doubles. timeseries.csv is this table, every log.every-th row.
-// Column order (joints numbered from 1) is the output contract documented in the README:
+// Column order (joints numbered from 1) is the output contract documented in docs/outputs.md:
 //   t, q1..n, qd1..n, q_meas1..n, tau1..n, ref1..n,
 //   then per observer X: X.tau_hat1..n, X.qd_hat1..n,
 //   then tau_cmd1..n, e1..n (e = q - ref), then controller signals ctrl.<name>1..n,
