@@ -48,6 +48,10 @@ Sandbox::Sandbox() {
   fs::create_directory(fs::path(root_) / "scenarios");
   fs::create_directory_symlink(fs::path(ARMBENCH_SOURCE_DIR) / "models",
                                fs::path(root_) / "models");
+  // The committed scenarios beside the input, so a seed that names a `base` finds it.
+  for (const auto& e : fs::directory_iterator(fs::path(ARMBENCH_SOURCE_DIR) / "scenarios"))
+    if (e.path().extension() == ".json")
+      fs::create_symlink(e.path(), fs::path(root_) / "scenarios" / e.path().filename());
 }
 
 Sandbox::~Sandbox() {
@@ -111,7 +115,7 @@ constexpr double kMaxDuration = 0.05;  // [s] simulated, per run
 constexpr double kMaxSteps = 500;      // per run (a tiny timestep must not make it slow)
 
 // Labels become output subdirectories. Escaping the output directory is a known finding
-// (issue 13, "Why" 3, fixed in the validator); the run target must not write outside its
+// (fixed in the validator); the run target must not write outside its
 // sandbox meanwhile, so it leaves such inputs to the validate target.
 bool IsPlainPathComponent(const std::string& label) {
   return !label.empty() && label != "." && label != ".." && label.find('/') == std::string::npos;

@@ -1,4 +1,4 @@
-// Overrides compose (issue 13, item 1): every override merges (objects key by key, anything
+// Overrides compose: every override merges (objects key by key, anything
 // else replaces), a variant's `set` merges into the base, and the command line wins over a
 // variant's own set, saying so in one line. Children are named "<parent>.<label>", one path
 // component, so rerunning a child's scenario.json gets its own default output directory.
@@ -86,7 +86,7 @@ TEST(Names, Utf8) {
   EXPECT_FALSE(IsValidUtf8("\xed\xa0\x80"));  // surrogate
 }
 
-// The README's own example must change kp in every run.
+// The CLI page's own example (docs/cli.md) must change kp in every run.
 TEST(Overrides, ReadmeExampleChangesKpInEveryVariant) {
   ScratchDir dir;
   CliResult kp12 = RunArmbench("run " + kScenarios + "arm3_sim1.json --set duration=3 --set " +

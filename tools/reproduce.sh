@@ -29,15 +29,15 @@ headline=(er3_table2 er3_table2_paper_regime er3_table2_one_seed er3_table2_roun
 run er3_table2 scenarios/er3_table2.json --seeds "$seeds" --set "description=Observer paper, \
 Table 2 over $seeds seeds (the headline): STSMO (eq. 5) vs linear observer (eq. 40), plus the \
 generalized-momentum observer, on paired replicates of the ER3 run (seed k = replicate k); every \
-cell with its 95 % interval, claims T1-T4 three-valued. Encoder-grade sensor, see README \
-'Observer study'."
+cell with its 95 % interval, claims T1-T4 three-valued. Encoder-grade sensor, see \
+docs/observer-study.md."
 run er3_table2_paper_regime scenarios/er3_table2_paper_regime.json --seeds "$seeds" \
   --set "description=Observer paper, Table 2 over $seeds seeds in the paper's regime (sensor \
 noise fitted by armbench calibrate): the same claims T1-T4 with 95 % intervals."
 run er3_table2_one_seed scenarios/er3_table2.json --set "description=Observer paper, Table 2 \
 on ONE seed (seed 1), a point estimate: the time series behind Figs. 2-4 (whole run, error \
 histograms, velocity estimate). The verdicts are er3_table2's, over $seeds seeds."
-# The round-off check of the one-seed Table 2 (README 'How much of it is round-off').
+# The round-off check of the one-seed Table 2 (docs/observer-study.md, 'How much of it is round-off').
 run er3_table2_roundoff scenarios/er3_table2.json --set roundoff_check.runs=8 \
   --set "description=Round-off check of the one-seed Table 2: 8 copies of seed 1 with the \
 initial angles offset by a seeded tiny amount; each cell's largest deviation is a lower bound \
