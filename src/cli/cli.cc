@@ -165,6 +165,21 @@ int RunCli(int argc, char** argv) {
   AddMergeOptions(merge, merge_args);
   merge->footer(HelpFooter("merge"));
 
+  ExportArgs export_args;
+  CLI::App* export_cmd = app.add_subcommand(
+      "export", "write a run's inputs (t, measured angles, torque, reference) for an observer "
+                "computed elsewhere");
+  AddExportOptions(export_cmd, export_args);
+  export_cmd->footer(HelpFooter("export"));
+
+  ScoreArgs score_args;
+  score_args.argv = run_args.argv;
+  score_args.cwd = run_args.cwd;
+  CLI::App* score = app.add_subcommand(
+      "score", "score an estimate computed elsewhere against a run's ground truth, as a built-in");
+  AddScoreOptions(score, score_args);
+  score->footer(HelpFooter("score"));
+
   std::string help_topic;
   CLI::App* help = app.add_subcommand("help", "this help, or a command's: armbench help COMMAND");
   help->add_option("command", help_topic, CommandNames(app, "or"));
@@ -192,6 +207,8 @@ int RunCli(int argc, char** argv) {
     if (*run) return CommandRun(run_args);
     if (*compare) return CommandCompare(cmp_args);
     if (*merge) return CommandMerge(merge_args);
+    if (*export_cmd) return CommandExport(export_args);
+    if (*score) return CommandScore(score_args);
     if (*validate) return CommandValidate(validate_file, validate_sets);
     if (*list) return CommandList(list_schema);
     if (*help) {

@@ -64,6 +64,19 @@ struct MergeArgs {
   std::string cwd;
 };
 
+struct ExportArgs {
+  std::string result_dir, out;
+  bool force = false, quiet = false;
+};
+
+struct ScoreArgs {
+  std::string result_dir, estimates, out;
+  std::string name = "external";
+  bool force = false, quiet = false;
+  std::vector<std::string> argv;  // as RunArgs: recorded in metrics.json and report.txt
+  std::string cwd;
+};
+
 struct CheckArgs {
   std::string result_dir, against, write, about;
 };
@@ -79,6 +92,10 @@ int CommandValidate(const std::string& file, const std::vector<std::string>& set
 int CommandList(bool schema);
 void AddCheckOptions(CLI::App* app, CheckArgs& args);
 int CommandCheck(const CheckArgs& args);
+void AddExportOptions(CLI::App* app, ExportArgs& args);
+int CommandExport(const ExportArgs& args);
+void AddScoreOptions(CLI::App* app, ScoreArgs& args);
+int CommandScore(const ScoreArgs& args);
 CLI::App* AddPlotCommand(CLI::App& app, PlotArgs& args);
 void AddFigureOptions(CLI::App* app, FigureArgs& args);
 int CommandPlot(const PlotArgs& args);

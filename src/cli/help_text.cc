@@ -77,6 +77,25 @@ std::string HelpFooter(const std::string& command) {
                "Examples:\n  armbench list            # plugins and their parameters\n"
                "  armbench list --schema   # every scenario field\n\n") +
            Docs();
+  if (command == "export")
+    return std::string(
+               "Writes the inputs an observer computed elsewhere needs, one row per physics step\n"
+               "of the run: t, q_meas1..n, tau1..n, ref1..n (docs/offline-scoring.md). The run is\n"
+               "executed again from DIR/scenario.json and must reproduce DIR/metrics.json bit for\n"
+               "bit. A --seeds result exports a directory of replicate_<k>.csv.\n\n"
+               "Example:\n  armbench export results/runs/er3_table2 -o inputs.csv\n\n") +
+           kExitCodes + "\n" + Docs();
+  if (command == "score")
+    return std::string(
+               "Scores an estimate computed elsewhere (CSV: t, tau_hat1..n and optionally\n"
+               "qd_hat1..n, one row per exported row) against the run's ground truth with the\n"
+               "code that scores a built-in observer: window, lag, Table 2 and its ledger; a\n"
+               "--seeds result takes a directory of replicate_<k>.csv and reports intervals and\n"
+               "paired differences. Missing or extra columns, a wrong row count, a non-finite\n"
+               "cell or another run's time base: one line, exit 2, nothing written.\n\n"
+               "Example:\n  armbench score results/runs/er3_table2 --estimates mine.csv --name "
+               "mine\n\n") +
+           kExitCodes + "\n" + Docs();
   if (command == "merge")
     return std::string(
                "Combines the shard directories of one sweep, variants or ensemble (armbench run\n"
