@@ -68,7 +68,8 @@ json ReadJson(const std::string& path) { return json::parse(ReadFile(path)); }
 // are unchanged, so the baseline is the same run's.
 TEST(OfflineScoring, BuiltinsOwnEstimatesGiveItsTable2RowBitForBit) {
   ScratchDir d;
-  CliResult run = RunArmbench("run " + kTable2 + " --set duration=1.2 --quiet --out " + (d / "run"));
+  CliResult run =
+      RunArmbench("run " + kTable2 + " --set duration=1.2 --quiet --out " + (d / "run"));
   ASSERT_EQ(run.exit_code, 0) << run.err;
   WriteFile(d / "est.csv", EstimatesOf(d / "run/timeseries.csv", "linear"));
   CliResult score = RunArmbench("score " + (d / "run") + " --estimates " + (d / "est.csv") +
@@ -95,9 +96,9 @@ TEST(OfflineScoring, BuiltinsOwnEstimatesGiveItsTable2RowBitForBit) {
 // Claim: exported inputs are the run's logged columns t, q_meas, tau, ref at every step.
 TEST(OfflineScoring, ExportWritesTheRunsInputColumns) {
   ScratchDir d;
-  ASSERT_EQ(RunArmbench("run " + kTable2 + " --set duration=0.6 --quiet --out " + (d / "run"))
-                .exit_code,
-            0);
+  ASSERT_EQ(
+      RunArmbench("run " + kTable2 + " --set duration=0.6 --quiet --out " + (d / "run")).exit_code,
+      0);
   CliResult ex = RunArmbench("export " + (d / "run") + " --quiet -o " + (d / "in.csv"));
   ASSERT_EQ(ex.exit_code, 0) << ex.err;
   const auto in = ReadCsv(d / "in.csv"), ts = ReadCsv(d / "run/timeseries.csv");
@@ -111,7 +112,8 @@ TEST(OfflineScoring, ExportWritesTheRunsInputColumns) {
     size_t t = 0;
     while (t < ts[0].size() && ts[0][t] != in[0][c]) ++t;
     ASSERT_LT(t, ts[0].size()) << in[0][c];
-    for (size_t k = 1; k < in.size(); ++k) ASSERT_EQ(in[k][c], ts[k][t]) << in[0][c] << " row " << k;
+    for (size_t k = 1; k < in.size(); ++k)
+      ASSERT_EQ(in[k][c], ts[k][t]) << in[0][c] << " row " << k;
   }
 }
 
@@ -147,8 +149,17 @@ TEST(OfflineScoring, EnsembleScoredOfflineEqualsInRunIntervals) {
     ++compared;
   }
   EXPECT_EQ(compared, 4 * 6);  // tau/qd error max/rms per joint
-  // The run's own table is unchanged beside the new rows.
-  EXPECT_EQ(after["table2_ensemble"]["claims"], before["table2_ensemble"]["claims"]);
+  // The run's own claims are unchanged; the estimate's paired difference against the baseline
+  // (itself) is zero with a zero-width interval, and it gets its own ledger lines.
+  const json& claims = before["table2_ensemble"]["claims"];
+  for (size_t i = 0; i < claims.size(); ++i)
+    EXPECT_EQ(after["table2_ensemble"]["claims"][i], claims[i]) << i;
+  EXPECT_EQ(after["table2_ensemble"]["claims"].back()["id"], "lin2.rms");
+  for (const char* stat : {"max_error", "rms_error"})
+    for (const json& cell : after["table2_ensemble"][stat]["difference"]["lin2"]) {
+      EXPECT_EQ(cell["mean"], 0.0);
+      EXPECT_EQ(cell["ci95"], json({0.0, 0.0}));
+    }
   EXPECT_THAT(score.out, HasSubstr("lin2"));
 }
 
@@ -158,7 +169,7 @@ class OfflineBadInput : public ::testing::Test {
   static void SetUpTestSuite() {
     dir_ = new ScratchDir;
     CliResult r =
-        RunArmbench("run " + kTable2 + " --set duration=0.3 --quiet --out " + (*dir_ / "run"));
+        RunArmbench("run " + kTable2 + " --set duration=0.6 --quiet --out " + (*dir_ / "run"));
     ASSERT_EQ(r.exit_code, 0) << r.err;
     good_ = EstimatesOf(*dir_ / "run/timeseries.csv", "linear");
   }
@@ -172,9 +183,9 @@ class OfflineBadInput : public ::testing::Test {
                             const std::string& result = "", const std::string& extra = "") {
     ScratchDir d;
     WriteFile(d / "est.csv", estimates);
-    CliResult r = RunArmbench("score " + (result.empty() ? *dir_ / "run" : result) +
-                              " --estimates " + (d / "est.csv") + " --quiet --out " + (d / "out") +
-                              extra);
+    CliResult r =
+        RunArmbench("score " + (result.empty() ? *dir_ / "run" : result) + " --estimates " +
+                    (d / "est.csv") + " --quiet --out " + (d / "out") + extra);
     EXPECT_EQ(r.exit_code, 2) << r.err;
     EXPECT_THAT(r.err, HasSubstr(expected));
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
@@ -227,7 +238,8 @@ TEST_F(OfflineBadInput, MissingOrExtraColumns) {
   {
     std::stringstream in(good_);
     bool header = true;
-    for (std::string l; std::getline(in, l); header = false) extra += l + (header ? ",foo\n" : ",1\n");
+    for (std::string l; std::getline(in, l); header = false)
+      extra += l + (header ? ",foo\n" : ",1\n");
   }
   ExpectRefused(extra, "header: unexpected column 'foo'");
   ExpectRefused(EditLine(0, [](std::string l) { return l.replace(0, 1, "tau_hat1"); }),
@@ -240,10 +252,15 @@ TEST_F(OfflineBadInput, RowsThatAreNotOneFiniteNumberPerColumn) {
                 "line 6: expected 13 cells (as the header), got 14");
   ExpectRefused(EditLine(7, [](std::string l) { return l.substr(0, l.rfind(',')) + ",nan"; }),
                 "line 8: column 'qd_hat6': expected a finite number, got 'nan'");
-  ExpectRefused(EditLine(9, [](const std::string&) { return std::string(); }),
-                "expected 300 rows (one per step of the run");
+  ExpectRefused(EditLine(600, [](const std::string&) { return std::string(); }),
+                "expected 600 rows (one per step of the run: t = 0 .. 0.599 s every 0.001 s), "
+                "got 599");
   ExpectRefused(good_ + EditLine(0, [](const std::string&) { return std::string(); }),
-                "line 302: t = ");
+                "expected 600 rows (one per step of the run: t = 0 .. 0.599 s every 0.001 s), "
+                "got 1200");
+  // A row left out in the middle: the next row's time is not the run's.
+  ExpectRefused(EditLine(9, [](const std::string&) { return std::string(); }),
+                "line 10: t = 0.009: expected 0.008");
 }
 
 // Claim: estimates on another time base (another timestep: t doubled) are refused at the
@@ -269,7 +286,8 @@ TEST_F(OfflineBadInput, AnotherRunsTimeBase) {
 // run, are refused before anything runs.
 TEST_F(OfflineBadInput, NotARunOrAClashingName) {
   ScratchDir empty;
-  ExpectRefused(good_, "scenario.json: missing; expected the --out directory", empty.path().string());
+  ExpectRefused(good_, "scenario.json: missing; expected the --out directory",
+                empty.path().string());
   ScratchDir no_metrics;
   fs::copy_file(*dir_ / "run/scenario.json", no_metrics / "scenario.json");
   ExpectRefused(good_, "metrics.json: not an armbench run result", no_metrics.path().string());
@@ -287,8 +305,7 @@ TEST_F(OfflineBadInput, AResultTheRerunDoesNotReproduce) {
   json m = ReadJson(d / "run/metrics.json");
   m["tracking"]["rms_error"][0] = m["tracking"]["rms_error"][0].get<double>() * 1.5;
   WriteFile(d / "run/metrics.json", m.dump(2));
-  ExpectRefused(good_, "metrics.json: tracking: the rerun from scenario.json gives",
-                (d / "run"));
+  ExpectRefused(good_, "metrics.json: tracking: the rerun from scenario.json gives", (d / "run"));
 }
 
 }  // namespace

@@ -34,9 +34,8 @@ Record InputColumns(const Record& r) {
     from.push_back(col);
   };
   add("t", L.t);
-  for (const auto& [prefix, first] : {std::pair<const char*, int>{"q_meas", L.q_meas},
-                                      {"tau", L.tau},
-                                      {"ref", L.ref}})
+  for (const auto& [prefix, first] :
+       {std::pair<const char*, int>{"q_meas", L.q_meas}, {"tau", L.tau}, {"ref", L.ref}})
     for (int j = 0; j < n; ++j) add(prefix + std::to_string(j + 1), first + j);
   out.layout.cols = static_cast<int>(from.size());
   out.rows = r.rows;
@@ -91,7 +90,8 @@ int ExportOrFail(const ExportArgs& a) {
       const Record record = RerunMember(r, k, metrics[k]);
       WriteInputs(record, out.Path(ReplicateFileName(k)),
                   (fs::path(target) / ReplicateFileName(k)).string());
-      if (!a.quiet) std::fprintf(stderr, "\rarmbench: export: replicate %zu of %zu", k + 1, members);
+      if (!a.quiet)
+        std::fprintf(stderr, "\rarmbench: export: replicate %zu of %zu", k + 1, members);
     }
     if (!a.quiet) std::fprintf(stderr, "\n");
     CheckRerunReproduces(r, metrics, ObserverIds(s));

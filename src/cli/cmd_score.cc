@@ -31,7 +31,8 @@ namespace {
 void CheckEstimateName(const std::string& name, const Scenario& s) {
   const std::string problem = NameProblem(name);
   if (!problem.empty())
-    throw InputError("--name", "", "'" + name + "': " + problem + " (it becomes a CSV column prefix)");
+    throw InputError("--name", "",
+                     "'" + name + "': " + problem + " (it becomes a CSV column prefix)");
   for (const auto& o : s.observers)
     if (o.id == name)
       throw InputError("--name", "",
@@ -57,15 +58,16 @@ std::vector<std::string> EstimateFiles(const RunResult& r, const std::string& es
   for (size_t k = 0; k < MemberCount(r); ++k) {
     const std::string f = (fs::path(estimates) / ReplicateFileName(k)).string();
     if (!fs::exists(f, ec))
-      throw InputError(f, "", "missing: the result has " + std::to_string(MemberCount(r)) +
-                                  " replicates, one estimates file each");
+      throw InputError(f, "",
+                       "missing: the result has " + std::to_string(MemberCount(r)) +
+                           " replicates, one estimates file each");
     files.push_back(f);
   }
   const std::string extra = (fs::path(estimates) / ReplicateFileName(MemberCount(r))).string();
   if (fs::exists(extra, ec))
-    throw InputError(extra, "", "unexpected: the result has only " +
-                                    std::to_string(MemberCount(r)) +
-                                    " replicates (estimates of another ensemble?)");
+    throw InputError(extra, "",
+                     "unexpected: the result has only " + std::to_string(MemberCount(r)) +
+                         " replicates (estimates of another ensemble?)");
   return files;
 }
 
@@ -156,9 +158,10 @@ int ScoreOrFail(const ScoreArgs& a) {
       {"result", fs::absolute(r.dir).lexically_normal().string()},
       {"observer", a.name},
       {"estimates", provenance},
-      {"note", "scored offline: the run was executed again from the result's scenario.json (its "
-               "figures reproduced bit for bit) and the estimate scored as observer '" +
-                   a.name + "' by the code that scores a built-in; no round-off check rerun"}};
+      {"note",
+       "scored offline: the run was executed again from the result's scenario.json (its "
+       "figures reproduced bit for bit) and the estimate scored as observer '" +
+           a.name + "' by the code that scores a built-in; no round-off check rerun"}};
   RunArgs how;
   how.argv = a.argv;
   how.cwd = a.cwd;

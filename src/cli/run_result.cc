@@ -36,11 +36,11 @@ std::string Dump(const json& j) { return j.dump(); }
 
 [[noreturn]] void NotReproduced(const RunResult& r, const std::string& field, const json& stored,
                                 const json& rerun) {
-  throw InputError((fs::path(r.dir) / "metrics.json").string(), field,
-                   "the rerun from scenario.json gives " + Dump(rerun) + ", the result holds " +
-                       Dump(stored) +
-                       "; the model, the build or armbench changed since the result was made, so "
-                       "its ground truth cannot be recovered (rerun the scenario and export again)");
+  throw InputError(
+      (fs::path(r.dir) / "metrics.json").string(), field,
+      "the rerun from scenario.json gives " + Dump(rerun) + ", the result holds " + Dump(stored) +
+          "; the model, the build or armbench changed since the result was made, so "
+          "its ground truth cannot be recovered (rerun the scenario and export again)");
 }
 
 }  // namespace
@@ -50,7 +50,8 @@ RunResult LoadRunResult(const std::string& dir) {
   r.dir = dir;
   const fs::path d(dir);
   std::error_code ec;
-  if (!fs::is_directory(d, ec)) throw InputError(dir, "", std::string("not a directory; ") + kExpected);
+  if (!fs::is_directory(d, ec))
+    throw InputError(dir, "", std::string("not a directory; ") + kExpected);
   if (fs::exists(d / "shard.json", ec))
     throw InputError(dir, "", "a shard directory; combine the shards with 'armbench merge' first");
   if (fs::exists(d / "FAILED.txt", ec))
@@ -62,11 +63,11 @@ RunResult LoadRunResult(const std::string& dir) {
   r.scenario = LoadScenario(scenario_file, {}, RegisteredStudyCatalog());
   const Scenario& s = r.scenario;
   if (!s.variants.is_null() || !s.sweep.is_null())
-    throw InputError(scenario_file, s.variants.is_null() ? "sweep" : "variants",
-                     "export and score read one run (or its --seeds ensemble); " +
-                         std::string(s.variants.is_null()
-                                         ? "a sweep cell reruns alone with --set"
-                                         : "use a variant's own directory DIR/<variant>/"));
+    throw InputError(
+        scenario_file, s.variants.is_null() ? "sweep" : "variants",
+        "export and score read one run (or its --seeds ensemble); " +
+            std::string(s.variants.is_null() ? "a sweep cell reruns alone with --set"
+                                             : "use a variant's own directory DIR/<variant>/"));
   if (!s.disturbances.empty())
     throw InputError(scenario_file, "disturbances",
                      "offline scoring covers runs without disturbances (Table 2 and the generic "
@@ -79,9 +80,7 @@ Scenario MemberScenario(const RunResult& r, size_t k) {
   return r.scenario.ensemble ? ReplicateScenario(r.scenario, r.replicates.at(k)) : r.scenario;
 }
 
-size_t MemberCount(const RunResult& r) {
-  return r.scenario.ensemble ? r.replicates.size() : 1;
-}
+size_t MemberCount(const RunResult& r) { return r.scenario.ensemble ? r.replicates.size() : 1; }
 
 std::vector<std::string> ObserverIds(const Scenario& s) {
   std::vector<std::string> ids;
@@ -98,9 +97,10 @@ void CheckRerunReproduces(const RunResult& r, const std::vector<json>& rerun,
     if (r.metrics.value("tracking", json()) != now["tracking"])
       NotReproduced(r, "tracking", r.metrics.value("tracking", json()), now["tracking"]);
     for (const std::string& id : ids) {
-      const json stored = r.metrics.contains("observers") ? r.metrics["observers"].value(id, json())
-                                                          : json();
-      if (stored != now["observers"][id]) NotReproduced(r, "observers." + id, stored, now["observers"][id]);
+      const json stored =
+          r.metrics.contains("observers") ? r.metrics["observers"].value(id, json()) : json();
+      if (stored != now["observers"][id])
+        NotReproduced(r, "observers." + id, stored, now["observers"][id]);
     }
     return;
   }
@@ -110,7 +110,8 @@ void CheckRerunReproduces(const RunResult& r, const std::vector<json>& rerun,
   for (auto it = now.begin(); it != now.end(); ++it) {
     if (!OwnFigure(it.key(), ids)) continue;
     const json was = stored.contains(it.key()) ? stored[it.key()].value("mean", json()) : json();
-    if (was != it.value()["mean"]) NotReproduced(r, "figures." + it.key() + ".mean", was, it.value()["mean"]);
+    if (was != it.value()["mean"])
+      NotReproduced(r, "figures." + it.key() + ".mean", was, it.value()["mean"]);
   }
 }
 

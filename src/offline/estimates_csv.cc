@@ -44,8 +44,8 @@ std::string Number(double x) {
 }
 
 // Where each header column goes: 0 = t, 1..n = tau_hat, n+1..2n = qd_hat.
-std::vector<int> HeaderSlots(const std::vector<std::string>& header, int n,
-                             const std::string& path, bool& has_qd) {
+std::vector<int> HeaderSlots(const std::vector<std::string>& header, int n, const std::string& path,
+                             bool& has_qd) {
   auto name_of = [n](int slot) {
     if (slot == 0) return std::string("t");
     return (slot <= n ? "tau_hat" : "qd_hat") + std::to_string(slot <= n ? slot : slot - n);
@@ -64,7 +64,8 @@ std::vector<int> HeaderSlots(const std::vector<std::string>& header, int n,
   has_qd = false;
   for (int k = n + 1; k <= 2 * n; ++k) has_qd |= seen[k] != 0;
   for (int k = 0; k <= (has_qd ? 2 * n : n); ++k)
-    if (!seen[k]) throw InputError(path, "header", "missing column '" + name_of(k) + "'" + expected);
+    if (!seen[k])
+      throw InputError(path, "header", "missing column '" + name_of(k) + "'" + expected);
   return slots;
 }
 

@@ -13,9 +13,9 @@
 namespace armbench {
 
 struct EstimatesTimeBase {
-  long rows = 0;          // the run's rows (one per physics step)
-  double timestep = 0;    // h [s]
-  int joints = 0;         // n
+  long rows = 0;        // the run's rows (one per physics step)
+  double timestep = 0;  // h [s]
+  int joints = 0;       // n
 };
 
 struct ExternalEstimates {

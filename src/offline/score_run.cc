@@ -55,8 +55,8 @@ Record AppendExternalObserver(PreparedRun& run, const Record& record, const std:
 }
 
 ScoredRun ScoreExternalEstimates(const Scenario& s, const std::vector<PostRunHook>& hooks,
-                                 const std::string& id, const ExternalEstimates& est,
-                                 size_t index, bool keeps_files) {
+                                 const std::string& id, const ExternalEstimates& est, size_t index,
+                                 bool keeps_files) {
   PreparedRun run = PrepareRun(s);
   RunOutput o = ExecuteRun(run);
   ScoredRun scored;

@@ -31,16 +31,16 @@ Record AppendExternalObserver(PreparedRun& run, const Record& record, const std:
                               const ExternalEstimates& est);
 
 struct ScoredRun {
-  Scenario scenario;       // the run's, with observer `id` (kind "external") appended
-  ArmLayout layout;        // as the MJCF declares it
-  AnalyzedRun analysis;    // metrics, study, files, as ExecuteAndAnalyze gives them
+  Scenario scenario;     // the run's, with observer `id` (kind "external") appended
+  ArmLayout layout;      // as the MJCF declares it
+  AnalyzedRun analysis;  // metrics, study, files, as ExecuteAndAnalyze gives them
 };
 
 // Executes `s`, appends `est` as observer `id` and scores it: MetricsAccumulator over the
 // record, then `hooks` (index, label, keeps_files as for ExecuteAndAnalyze). An estimate
 // without qd_hat has no qd_error_* figures. Throws RunFailed when the rerun fails.
 ScoredRun ScoreExternalEstimates(const Scenario& s, const std::vector<PostRunHook>& hooks,
-                                 const std::string& id, const ExternalEstimates& est,
-                                 size_t index, bool keeps_files);
+                                 const std::string& id, const ExternalEstimates& est, size_t index,
+                                 bool keeps_files);
 
 }  // namespace armbench
