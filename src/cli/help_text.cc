@@ -156,6 +156,9 @@ void TidyHelp(CLI::App* app) {
       {"--target", "paper|NUMBER"},
       {"--bracket", "LOW,HIGH"},
       {"--table-seeds", "N (0-100000)"},
+      {"--estimates", "FILE.csv|DIR"},
+      {"--output", "FILE.csv|DIR"},
+      {"--name", "ID"},
   };
   app->get_formatter()->column_width(30);
   app->get_formatter()->label("SUBCOMMAND", "COMMAND");
