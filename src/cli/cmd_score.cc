@@ -107,6 +107,8 @@ int ScoreOrFail(const ScoreArgs& a) {
   if (!s.ensemble) {
     ScoredRun scored = ScoreExternalEstimates(s, hooks, a.name, estimates[0], 0, true);
     for (auto& [name, content] : scored.analysis.files) tree.Add(name, std::move(content));
+    // The series with the estimate's columns, as the run writes its own (figures read it).
+    tree.AddTimeseries("timeseries.csv", scored.analysis.record, s.log_every);
     BatchResult b;
     ChildResult c;
     c.scenario = scored.scenario;

@@ -1,6 +1,7 @@
 #include "offline/score_run.h"
 
 #include <map>
+#include <memory>
 #include <utility>
 
 #include "core/error.h"
@@ -60,13 +61,14 @@ ScoredRun ScoreExternalEstimates(const Scenario& s, const std::vector<PostRunHoo
   PreparedRun run = PrepareRun(s);
   RunOutput o = ExecuteRun(run);
   ScoredRun scored;
-  const Record record = AppendExternalObserver(run, o.record, id, est);
+  auto record = std::make_shared<const Record>(AppendExternalObserver(run, o.record, id, est));
   AnalyzedRun& a = scored.analysis;
-  a.metrics = ComputeMetrics(run, record);
+  a.metrics = ComputeMetrics(run, *record);
   if (!est.has_qd_hat())
     for (const char* k : {"qd_error_max", "qd_error_rms"}) a.metrics["observers"][id].erase(k);
-  RunPostRunHooks(hooks, MakeRunView(run, index, "", keeps_files, record, a.metrics), a.metrics,
+  RunPostRunHooks(hooks, MakeRunView(run, index, "", keeps_files, *record, a.metrics), a.metrics,
                   a.study, a.files);
+  if (keeps_files) a.record = std::move(record);
   scored.scenario = run.scenario;
   scored.layout = run.layout;
   return scored;

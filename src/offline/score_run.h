@@ -37,7 +37,8 @@ struct ScoredRun {
 };
 
 // Executes `s`, appends `est` as observer `id` and scores it: MetricsAccumulator over the
-// record, then `hooks` (index, label, keeps_files as for ExecuteAndAnalyze). An estimate
+// record, then `hooks` (index, label, keeps_files as for ExecuteAndAnalyze; with keeps_files
+// the record, external columns included, is kept in analysis.record). An estimate
 // without qd_hat has no qd_error_* figures. Throws RunFailed when the rerun fails.
 ScoredRun ScoreExternalEstimates(const Scenario& s, const std::vector<PostRunHook>& hooks,
                                  const std::string& id, const ExternalEstimates& est, size_t index,
