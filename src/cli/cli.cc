@@ -194,6 +194,20 @@ int Dispatch(int argc, char** argv) {
   const ModelCommands model = AddModelCommands(app, model_args);
   InitArgs init_args;
   CLI::App* init = AddInitCommand(app, init_args);
+  ExportArgs export_args;
+  CLI::App* export_cmd = app.add_subcommand(
+      "export", "write a run's inputs (t, measured angles, torque, reference) for an observer "
+                "computed elsewhere");
+  AddExportOptions(export_cmd, export_args);
+  export_cmd->footer(HelpFooter("export"));
+
+  ScoreArgs score_args;
+  score_args.argv = run_args.argv;
+  score_args.cwd = run_args.cwd;
+  CLI::App* score = app.add_subcommand(
+      "score", "score an estimate computed elsewhere against a run's ground truth, as a built-in");
+  AddScoreOptions(score, score_args);
+  score->footer(HelpFooter("score"));
 
   std::string help_topic;
   CLI::App* help = app.add_subcommand("help", "this help, or a command's: armbench help COMMAND");
@@ -222,6 +236,8 @@ int Dispatch(int argc, char** argv) {
     if (*run) return CommandRun(run_args);
     if (*compare) return CommandCompare(cmp_args);
     if (*merge) return CommandMerge(merge_args);
+    if (*export_cmd) return CommandExport(export_args);
+    if (*score) return CommandScore(score_args);
     if (*validate) return CommandValidate(validate_file, validate_sets);
     if (*list) return CommandList(list_schema);
     if (*help) {
