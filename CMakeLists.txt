@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.18)
-project(armbench VERSION 0.1.0 LANGUAGES CXX)
+project(armbench VERSION 0.1.0 LANGUAGES CXX C)  # C: the pure-C plugin example and test fixtures
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -39,9 +39,10 @@ endif()
 file(GLOB_RECURSE ARMBENCH_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cc)
 list(FILTER ARMBENCH_ENGINE_SOURCES EXCLUDE REGEX "/src/(cli/|video/|studies/|figures/|stats/|main.cc)")
 add_library(armbench_engine STATIC ${ARMBENCH_ENGINE_SOURCES})
-target_include_directories(armbench_engine PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_include_directories(armbench_engine PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}/include)
+# ${CMAKE_DL_LIBS}: plugin libraries are opened with dlopen (src/plugin_host/).
 target_link_libraries(armbench_engine PUBLIC mujoco::mujoco Eigen3::Eigen nlohmann_json::nlohmann_json
-                      OpenSSL::Crypto Boost::headers)
+                      OpenSSL::Crypto Boost::headers ${CMAKE_DL_LIBS})
 # Build facts live in one generated header, not on every compile line, so that a new commit or a
 # second checkout does not change the command line of every translation unit (ccache-friendly).
 file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/generated/build_info.h CONTENT
@@ -85,3 +86,4 @@ add_subdirectory(tests)
 if(NOT ARMBENCH_SANITIZE)
   add_subdirectory(bench)  # timings of an instrumented build mean nothing
 endif()
+include(cmake/install.cmake)

@@ -47,3 +47,33 @@ add_test(NAME gnu_parallel_shards
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gnu_parallel/test_gnu_parallel.sh
                  $<TARGET_FILE:armbench> ${CMAKE_SOURCE_DIR})
 set_tests_properties(gnu_parallel_shards PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
+
+# Plugin libraries the plugin tests load (tests/test_plugins.cc): the two examples built in
+# tree, and one misbehaving fixture per rule the loader enforces.
+add_library(example_c_linear MODULE ${CMAKE_SOURCE_DIR}/examples/plugins/c_linear_observer/c_linear.c)
+add_library(example_my_pd MODULE ${CMAKE_SOURCE_DIR}/examples/plugins/cpp_pd_controller/my_pd.cc)
+set(ARMBENCH_TEST_PLUGINS example_c_linear example_my_pd)
+foreach(fixture FAILS_AT_RUN NAN CLASH OTHER_ABI NO_ENTRY CREATE_FAILS)
+  string(TOLOWER fixture_${fixture} target)
+  add_library(${target} MODULE ${CMAKE_CURRENT_SOURCE_DIR}/plugins/fixture_plugin.c)
+  target_compile_definitions(${target} PRIVATE FIXTURE_${fixture})
+  list(APPEND ARMBENCH_TEST_PLUGINS ${target})
+endforeach()
+foreach(target ${ARMBENCH_TEST_PLUGINS})
+  target_include_directories(${target} PRIVATE ${CMAKE_SOURCE_DIR}/include)
+  # As armbench_add_plugin builds them (cmake/package/armbenchConfig.cmake.in): ISO C/C++.
+  set_target_properties(${target} PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF
+                        LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/test_plugins)
+endforeach()
+foreach(test test_plugins test_step_allocations)
+  add_dependencies(${test} ${ARMBENCH_TEST_PLUGINS})
+  target_compile_definitions(${test} PRIVATE
+                             ARMBENCH_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/test_plugins")
+endforeach()
+
+# The installed SDK end to end: cmake --install into a temporary prefix, both examples built
+# out of tree against it, run by the installed program (tests/plugin_sdk/test_installed_sdk.sh).
+add_test(NAME installed_plugin_sdk
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plugin_sdk/test_installed_sdk.sh ${CMAKE_BINARY_DIR}
+                 ${CMAKE_SOURCE_DIR})
+set_tests_properties(installed_plugin_sdk PROPERTIES TIMEOUT ${ARMBENCH_TEST_TIMEOUT})

@@ -14,6 +14,7 @@
 #include "cli_support.h"
 #include "controllers/registry.h"
 #include "observers/registry.h"
+#include "plugin_host/catalog.h"
 #include "references/reference.h"
 
 namespace armbench {
@@ -145,8 +146,8 @@ INSTANTIATE_TEST_SUITE_P(
              Scenario(kCtl + ", \"sensors\": {\"position\": {\"noise_std\": -1}}"), "",
              "x.json: sensors.position.noise_std: expected a number >= 0, got -1"},
         Case{"unknown_observer", Scenario(kCtl + ", \"observers\": [{\"kind\": \"kalman\"}]"), "",
-             "x.json: observers[0].kind: unknown observer 'kalman'; expected one of: linear, "
-             "momentum, stsmo"},
+             "x.json: observers[0].kind: unknown observer 'kalman'; expected one of: " +
+                 PluginCatalog::Builtins()->ObserverNames()},
         Case{"duplicate_observer_id",
              Scenario(kCtl + ", \"observers\": [{\"kind\": \"stsmo\"}, {\"kind\": \"stsmo\"}]"), "",
              "x.json: observers[1].id: duplicate observer id \"stsmo\""},

@@ -7,6 +7,7 @@
 
 #include "controllers/registry.h"
 #include "observers/registry.h"
+#include "plugin_host/catalog.h"
 #include "references/reference.h"
 #include "runner/runner.h"
 #include "studies/study.h"
@@ -34,7 +35,11 @@ TEST(Registry, SortedUniqueAndUnknownIsNull) {
   EXPECT_EQ(FindController("nope"), nullptr);
   EXPECT_EQ(FindObserver("nope"), nullptr);
   EXPECT_EQ(FindReference("nope"), nullptr);
-  EXPECT_EQ(ObserverNames(), "linear, momentum, stsmo");
+  // The names in messages are the table's, in its order (no list kept by hand).
+  std::string names;
+  for (const auto& info : ObserverRegistry()) names += (names.empty() ? "" : ", ") + std::string(info.name);
+  EXPECT_EQ(ObserverNames(), names);
+  EXPECT_EQ(PluginCatalog::Builtins()->ObserverNames(), names);
 }
 
 TEST(Registry, EveryControllerRunsAndMovesTowardTheSetpoint) {

@@ -7,6 +7,7 @@
 #include "controllers/registry.h"
 #include "malloc_counter.h"
 #include "observers/registry.h"
+#include "plugin_host/catalog.h"
 #include "runner/runner.h"
 #include "studies/study.h"
 
@@ -17,8 +18,9 @@ using nlohmann::json;
 const std::string kFile = std::string(ARMBENCH_SOURCE_DIR) + "/scenarios/inline_test.json";
 
 // Mallocs during steps 3 .. end (the first steps may warm lazily-initialised libraries).
-long MallocsDuringSteps(const json& doc) {
-  PreparedRun run = PrepareRun(ParseScenario(doc, kFile, RegisteredStudyCatalog()));
+long MallocsDuringSteps(const json& doc,
+                        std::shared_ptr<const StudyCatalog> catalog = RegisteredStudyCatalog()) {
+  PreparedRun run = PrepareRun(ParseScenario(doc, kFile, std::move(catalog)));
   long step = 0, total = 0;
   ExecuteRun(run, [&](const mjModel*, mjData*) {
     g_count_mallocs = false;
@@ -71,6 +73,22 @@ TEST(StepAllocations, EveryDisturbanceKindOnEr3) {
       {"kind": "impacts", "count": 2, "duration": 0.02, "amplitude": 3, "from": 0.0},
       {"kind": "obstacle", "geom": "sphere", "pos": [0.45, -0.02, 0.64], "size": [0.05]}]})");
   EXPECT_EQ(MallocsDuringSteps(doc), 0);
+}
+
+// Kinds loaded from libraries (the examples, through the C ABI and its dynamics callbacks)
+// allocate nothing per step either.
+TEST(StepAllocations, PluginObserverAndControllerOnEr3) {
+  const std::string dir = ARMBENCH_TEST_PLUGIN_DIR;
+  auto catalog = std::make_shared<StudyCatalog>(*RegisteredStudyCatalog());
+  catalog->plugins = PluginCatalog::WithLibraries(
+      PluginCatalog::Builtins(), {dir + "/libexample_c_linear.so", dir + "/libexample_my_pd.so"},
+      {"test", "test"});
+  json doc = json::parse(
+      R"({"model": "../models/er3.xml", "duration": 0.2, "initial": {"on_reference": true},
+    "reference": {"kind": "sinusoid", "offset": 0.2, "amplitude": [[0.2], [0.2], [0.2], [0.2], [0.2], [0.2]],
+      "frequency_hz": [[0.5], [0.5], [0.5], [0.5], [0.5], [0.5]], "phase": [[0], [1], [2], [3], [4], [5]]},
+    "controller": {"kind": "my_pd"}, "observers": [{"kind": "c_linear"}]})");
+  EXPECT_EQ(MallocsDuringSteps(doc, catalog), 0);
 }
 
 TEST(StepAllocations, CounterSeesAllocations) {  // the test above is not vacuous

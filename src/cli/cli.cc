@@ -11,6 +11,8 @@
 
 #include "cli/cmd_calibrate.h"
 #include "cli/commands.h"
+#include "cli/plugin_options.h"
+#include "cli/shipped_scenarios.h"
 #include "cli/help_text.h"
 #include "cli/suggest.h"
 #include "core/error.h"
@@ -128,6 +130,8 @@ int RunCli(int argc, char** argv) {
       app.add_subcommand("validate", "check a scenario and the model it names without running it");
   validate->add_option("scenario", validate_file, "scenario JSON file")->required();
   validate->add_option("--set", validate_sets, "override a field: PATH=JSON (repeatable)");
+  std::vector<std::string> validate_plugins, list_plugins;
+  AddPluginOption(validate, validate_plugins);
   validate->footer(HelpFooter("validate"));
 
   PlotArgs plot_args;
@@ -137,6 +141,7 @@ int RunCli(int argc, char** argv) {
   CLI::App* list = app.add_subcommand(
       "list", "list controllers, observers and reference kinds with their parameters");
   list->add_flag("--schema", list_schema, "list every scenario field instead");
+  AddPluginOption(list, list_plugins);
   list->footer(HelpFooter("list"));
 
   CheckArgs check_args;
@@ -189,11 +194,21 @@ int RunCli(int argc, char** argv) {
     return UsageError(e.what() + SeeHelp(known ? args[0] : ""));
   }
   try {
+    for (auto* list : {&run_args.scenarios, &cmp_args.scenarios, &calibrate_args.common.scenarios,
+                       &robustness_args.common.scenarios})
+      for (std::string& file : *list) file = ShippedScenarioPath(file);
+    validate_file = ShippedScenarioPath(validate_file);
+    // Every --plugin is opened once here, before any scenario is read.
+    run_args.catalog = CatalogWithPlugins(run_args.plugins);
+    cmp_args.catalog = CatalogWithPlugins(cmp_args.plugins);
+    calibrate_args.common.catalog = CatalogWithPlugins(calibrate_args.common.plugins);
+    robustness_args.common.catalog = CatalogWithPlugins(robustness_args.common.plugins);
     if (*run) return CommandRun(run_args);
     if (*compare) return CommandCompare(cmp_args);
     if (*merge) return CommandMerge(merge_args);
-    if (*validate) return CommandValidate(validate_file, validate_sets);
-    if (*list) return CommandList(list_schema);
+    if (*validate)
+      return CommandValidate(validate_file, validate_sets, CatalogWithPlugins(validate_plugins));
+    if (*list) return CommandList(list_schema, CatalogWithPlugins(list_plugins));
     if (*help) {
       // The formatter directly: App::help() would describe the selected subcommand, "help".
       CLI::App* topic = help_topic.empty() ? &app : FindSubcommand(app, help_topic);

@@ -53,7 +53,7 @@ int CommandCalibrate(const CalibrateArgs& a) {
         std::isfinite(a.bracket[1])))
     throw InputError("--bracket: expected LOW,HIGH with 0 < LOW < HIGH");
   const Scenario s =
-      LoadScenario(a.common.scenarios.at(0), a.common.sets, RegisteredStudyCatalog());
+      LoadScenario(a.common.scenarios.at(0), a.common.sets, a.common.catalog);
   calibration::CalibrateRequest r;
   r.parameter = a.parameter;
   r.statistic = a.statistic;

@@ -3,8 +3,6 @@
 #include <cstdio>
 
 #include "cli/commands.h"
-#include "controllers/registry.h"
-#include "observers/registry.h"
 #include "references/reference.h"
 #include "scenario/schema.h"
 #include "studies/study.h"
@@ -29,11 +27,14 @@ void PrintParams(const std::vector<ParamSpec>& params) {
   }
 }
 
+// `kinds` says which library a kind came from (a built-in: none).
 template <class Table>
-void PrintFamily(const char* title, const Table& table) {
+void PrintFamily(const char* title, const Table& table, const PluginCatalog& kinds) {
   std::printf("%s:\n", title);
   for (const auto& info : table) {
-    std::printf("  %s: %s\n", info.name, info.summary);
+    const PluginLibrary* lib = kinds.LibraryOf(info.name);
+    std::printf("  %s: %s%s\n", info.name, info.summary,
+                lib ? (" [plugin " + lib->path + ", version " + lib->version + "]").c_str() : "");
     PrintParams(info.params());
   }
   std::printf("\n");
@@ -41,9 +42,9 @@ void PrintFamily(const char* title, const Table& table) {
 
 }  // namespace
 
-int CommandList(bool schema) {
+int CommandList(bool schema, const std::shared_ptr<const StudyCatalog>& catalog) {
   if (schema) {
-    for (const auto& s : ScenarioSchema(RegisteredStudyCatalog())) {
+    for (const auto& s : ScenarioSchema(catalog)) {
       std::printf("%s  (%s)\n", s.path.empty() ? "<top level>" : s.path.c_str(), s.meaning.c_str());
       PrintParams(s.fields);
       for (const auto& sub : s.subsections) std::printf("    %-22s (section)\n", sub.c_str());
@@ -51,9 +52,11 @@ int CommandList(bool schema) {
     return 0;
   }
   std::printf("parameter              default        meaning; type\n\n");
-  PrintFamily("controllers (controller.kind)", ControllerRegistry());
-  PrintFamily("observers (observers[].kind)", ObserverRegistry());
-  PrintFamily("references (reference.kind)", ReferenceRegistry());
+  const std::shared_ptr<const PluginCatalog> kinds =
+      catalog->plugins ? catalog->plugins : PluginCatalog::Builtins();
+  PrintFamily("controllers (controller.kind)", kinds->controllers(), *kinds);
+  PrintFamily("observers (observers[].kind)", kinds->observers(), *kinds);
+  PrintFamily("references (reference.kind)", ReferenceRegistry(), *kinds);
   std::printf("Every scenario field: armbench list --schema (documented in docs/scenario.md)\n");
   return 0;
 }

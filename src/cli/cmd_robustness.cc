@@ -27,7 +27,7 @@ void AddRobustnessOptions(CLI::App* app, RobustnessArgs& a) {
 }
 
 int CommandRobustness(const RobustnessArgs& a) {
-  Scenario s = LoadScenario(a.common.scenarios.at(0), a.common.sets, RegisteredStudyCatalog());
+  Scenario s = LoadScenario(a.common.scenarios.at(0), a.common.sets, a.common.catalog);
   robustness::CheckRobustnessScenario(s);
   std::unique_ptr<OutputDir> out = OpenStudyOutput(a.common, s, "robustness");
   robustness::RobustnessSpec spec;

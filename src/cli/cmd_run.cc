@@ -8,6 +8,7 @@
 #include "cli/commands.h"
 #include "cli/invocation.h"
 #include "cli/option_checks.h"
+#include "cli/plugin_options.h"
 #include "cli/result_files.h"
 #include "cli/video_plan.h"
 #include "core/error.h"
@@ -42,6 +43,7 @@ void AddRunOptions(CLI::App* app, RunArgs& a, bool compare) {
                 "current directory or its ancestors)");
   app->add_option("--set", a.sets,
                   "override a field: PATH=JSON, e.g. controller.kp=[10,6,6] (repeatable)");
+  AddPluginOption(app, a.plugins);
   app->add_flag("--quiet", a.quiet, "no progress messages");
   app->add_option("--jobs", a.jobs,
                   "runs of a sweep/variants in parallel threads (results do not depend on it)")
@@ -240,7 +242,7 @@ int RunOrFail(const RunArgs& a) {
   if (a.plots) ToFigureOptions(a.figures);  // bad figure options fail before the run
   std::vector<std::string> sets = a.sets;
   if (a.seeds > 0) sets.push_back("ensemble.seeds=" + std::to_string(a.seeds));
-  Scenario s = LoadScenario(a.scenarios.at(0), sets, RegisteredStudyCatalog());
+  Scenario s = LoadScenario(a.scenarios.at(0), sets, a.catalog);
   if (!a.shard.empty() || a.resume) return RunShard(a, std::move(s));
   const VideoPlan plan = PlanVideo(a, {&s});
   CheckCamera(plan, a, {s});
@@ -267,7 +269,7 @@ int CompareOrFail(const RunArgs& a) {
   if (a.plots) ToFigureOptions(a.figures);
   std::vector<Scenario> scenarios;
   for (const auto& f : a.scenarios)
-    scenarios.push_back(LoadScenario(f, a.sets, RegisteredStudyCatalog()));
+    scenarios.push_back(LoadScenario(f, a.sets, a.catalog));
   std::vector<const Scenario*> pointers;
   for (const auto& s : scenarios) pointers.push_back(&s);
   const VideoPlan plan = PlanVideo(a, pointers);

@@ -29,8 +29,9 @@ bool DefaultRunKeepsRecord(const Scenario& parent) {
 
 }  // namespace
 
-int CommandValidate(const std::string& file, const std::vector<std::string>& sets) {
-  Scenario s = LoadScenario(file, sets, RegisteredStudyCatalog());
+int CommandValidate(const std::string& file, const std::vector<std::string>& sets,
+                    const std::shared_ptr<const StudyCatalog>& catalog) {
+  Scenario s = LoadScenario(file, sets, catalog);
   std::vector<ChildSpec> children = ExpandChildren(s);
   const bool keeps_record = DefaultRunKeepsRecord(s);
   for (const auto& c : children) {

@@ -53,6 +53,10 @@ struct RunArgs {
   double to = std::numeric_limits<double>::quiet_NaN();
   std::string shard;    // --shard K/N: run one slice of the members (cli/cmd_run_shard.cc)
   bool resume = false;  // --resume: keep the members a shard directory already holds
+  std::vector<std::string> plugins;  // --plugin PATH (cli/plugin_options.h)
+  // Studies and kinds every scenario of the command is loaded against; set after parsing
+  // (CatalogWithPlugins(plugins)).
+  std::shared_ptr<const StudyCatalog> catalog;
 };
 
 struct MergeArgs {
@@ -75,8 +79,9 @@ int CommandCompare(const RunArgs& args);
 int RunShard(const RunArgs& args, Scenario s);
 void AddMergeOptions(CLI::App* app, MergeArgs& args);
 int CommandMerge(const MergeArgs& args);
-int CommandValidate(const std::string& file, const std::vector<std::string>& sets);
-int CommandList(bool schema);
+int CommandValidate(const std::string& file, const std::vector<std::string>& sets,
+                    const std::shared_ptr<const StudyCatalog>& catalog);
+int CommandList(bool schema, const std::shared_ptr<const StudyCatalog>& catalog);
 void AddCheckOptions(CLI::App* app, CheckArgs& args);
 int CommandCheck(const CheckArgs& args);
 CLI::App* AddPlotCommand(CLI::App& app, PlotArgs& args);

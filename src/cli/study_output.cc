@@ -4,6 +4,7 @@
 
 #include "cli/invocation.h"
 #include "cli/option_checks.h"
+#include "cli/plugin_options.h"
 #include "core/error.h"
 
 namespace armbench {
@@ -11,6 +12,7 @@ namespace armbench {
 void AddStudyOptions(CLI::App* app, RunArgs& common, const std::string& kind,
                      const std::string& jobs_help) {
   app->add_option("--set", common.sets, "override a field: PATH=JSON (repeatable)");
+  AddPluginOption(app, common.plugins);
   app->add_option("--out", common.out,
                   "results directory (default results/" + kind + "/<scenario name>)");
   app->add_option("--jobs", common.jobs, jobs_help)->check(WholeNumberIn(1, 64));

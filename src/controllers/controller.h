@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -46,8 +47,10 @@ class Controller {
 struct ControllerInfo {
   const char* name;     // scenario "controller.kind"
   const char* summary;  // one line for `armbench list`
-  std::vector<ParamSpec> (*params)();
-  std::unique_ptr<Controller> (*make)(PluginSetup setup, const ParamValues& params);
+  // Built-ins point at functions of their own file; a loaded library's kinds capture it
+  // (plugin_host/). Called at load time only, never per tick.
+  std::function<std::vector<ParamSpec>()> params;
+  std::function<std::unique_ptr<Controller>(PluginSetup setup, const ParamValues& params)> make;
 };
 
 }  // namespace armbench

@@ -51,6 +51,16 @@ void NominalDynamics::MassMatrix(const Eigen::Ref<const Eigen::VectorXd>& q,
   rigid_body_->CopyM(M.data());
 }
 
+void NominalDynamics::SolveMass(const Eigen::Ref<const Eigen::VectorXd>& q,
+                                const Eigen::Ref<const Eigen::VectorXd>& y,
+                                Eigen::Ref<Eigen::VectorXd> x) {
+  ARMBENCH_DEMAND(y.size() == n_ && x.size() == n_);
+  AtPosition(q);
+  EnsureFactor();
+  for (int i = 0; i < n_; ++i) work_[i] = y[i];  // y and x may be the same array
+  rigid_body_->SolveM(work_.data(), x.data());
+}
+
 void NominalDynamics::Bias(const Eigen::Ref<const Eigen::VectorXd>& q,
                            const Eigen::Ref<const Eigen::VectorXd>& qd,
                            Eigen::Ref<Eigen::VectorXd> bias) {

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -42,8 +43,10 @@ class Observer {
 struct ObserverInfo {
   const char* name;     // scenario "observers[i].kind"
   const char* summary;  // one line for `armbench list`
-  std::vector<ParamSpec> (*params)();
-  std::unique_ptr<Observer> (*make)(PluginSetup setup, const ParamValues& params);
+  // Built-ins point at functions of their own file; a loaded library's kinds capture it
+  // (plugin_host/). Called at load time only, never per tick.
+  std::function<std::vector<ParamSpec>()> params;
+  std::function<std::unique_ptr<Observer>(PluginSetup setup, const ParamValues& params)> make;
 };
 
 }  // namespace armbench

@@ -3,11 +3,10 @@
 #include <cmath>
 #include <cstring>
 
-#include "controllers/registry.h"
 #include "core/error.h"
 #include "disturbances/obstacle_model.h"
 #include "model/friction.h"
-#include "observers/registry.h"
+#include "plugin_host/catalog.h"
 #include "runner/control_trampoline.h"
 #include "runner/encoder_model.h"
 #include "runner/initial_perturbation.h"
@@ -113,13 +112,15 @@ PreparedRun PrepareRun(const Scenario& s) {
     CheckObstaclesClear(s, run.model.get(), q0);
   }
   EvaluatorCache evaluators;
-  const ControllerInfo* cinfo = FindController(s.controller.kind);
+  const std::shared_ptr<const PluginCatalog> plugins =
+      s.plugins ? s.plugins : PluginCatalog::Builtins();
+  const ControllerInfo* cinfo = plugins->FindController(s.controller.kind);
   ARMBENCH_DEMAND(cinfo);
   run.controller = MakePlugin(cinfo, MakeSetup(run, s.controller.nominal, evaluators), s.controller,
                               s, "controller");
   std::vector<std::string> ids;
   for (size_t i = 0; i < s.observers.size(); ++i) {
-    const ObserverInfo* oinfo = FindObserver(s.observers[i].kind);
+    const ObserverInfo* oinfo = plugins->FindObserver(s.observers[i].kind);
     ARMBENCH_DEMAND(oinfo);
     run.observers.push_back(MakePlugin(oinfo, MakeSetup(run, s.observers[i].nominal, evaluators),
                                        s.observers[i], s, "observers[" + std::to_string(i) + "]"));

@@ -11,7 +11,7 @@ namespace {
 
 struct Segment {
   std::string key;  // object key; empty for an index segment
-  long index = -1;  // array index; -2 = wildcard "*"
+  long index = -1;  // array index; -2 = wildcard "*"; -3 = append "+"
 };
 
 std::vector<Segment> SplitPath(const std::string& path, const std::string& origin) {
@@ -29,6 +29,8 @@ std::vector<Segment> SplitPath(const std::string& path, const std::string& origi
       Segment s;
       if (inner == "*") {
         s.index = -2;
+      } else if (inner == "+") {
+        s.index = -3;
       } else {
         if (inner.empty() || inner.find_first_not_of("0123456789") != std::string::npos)
           bad("index '" + inner + "' is not a non-negative integer");
@@ -66,6 +68,15 @@ void SetAt(nlohmann::json& node, const std::vector<Segment>& segs, size_t k,
     if (!node.is_array()) throw InputError(origin + ": " + done + ": '*' needs an array here");
     for (size_t j = 0; j < node.size(); ++j)
       SetAt(node[j], segs, k + 1, value, done + "[" + std::to_string(j) + "]", origin);
+    return;
+  }
+  if (s.index == -3) {
+    if (node.is_null()) node = nlohmann::json::array();
+    if (!node.is_array())
+      throw InputError(origin + ": " + done + ": not an array, cannot append [+]");
+    node.push_back(nlohmann::json());
+    SetAt(node.back(), segs, k + 1, value, done + "[" + std::to_string(node.size() - 1) + "]",
+          origin);
     return;
   }
   if (s.index >= 0) {

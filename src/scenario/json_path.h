@@ -1,7 +1,8 @@
 // Dotted JSON paths for --set overrides, scenario variants and sweeps:
 //   "duration", "controller.kp", "controller.kp[2]", "observers[0].k1",
 //   "observers.*.nominal.mass_scale"
-// A "*" (or "[*]") segment applies the assignment to every element of an array.
+// A "*" (or "[*]") segment applies the assignment to every element of an array; a "[+]"
+// segment appends a new element and assigns to it ("observers[+]={\"kind\":\"my_obs\"}").
 #pragma once
 
 #include <nlohmann/json.hpp>

@@ -3,6 +3,7 @@
 #include <openssl/evp.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 
@@ -95,6 +96,36 @@ void WarnIfModelsChanged(const Scenario& s) {
                    "(sha256 %.12s..., recorded %.12s...); the rerun may not reproduce it\n",
                    s.file.c_str(), f.path.c_str(), path.c_str(), now.c_str(),
                    recorded.get<std::string>().c_str());
+  }
+}
+
+json PluginHashes(const Scenario& s) {
+  json out = json::array();
+  if (!s.plugins) return out;
+  for (const auto& lib : s.plugins->libraries())
+    out.push_back({{"path", lib->path},
+                   {"sha256", Sha256OfFile(lib->path, s.file + ": plugin")},
+                   {"version", lib->version}});
+  return out;
+}
+
+void WarnIfPluginsChanged(const Scenario& s) {
+  const json::json_pointer where("/provenance/plugins");
+  if (!s.raw.contains(where) || !s.raw.at(where).is_array()) return;
+  for (const json& rec : s.raw.at(where)) {
+    if (!rec.is_object() || !rec.value("path", json()).is_string() ||
+        !rec.value("sha256", json()).is_string())
+      continue;
+    const std::string path = rec["path"].get<std::string>();
+    const std::string recorded = rec["sha256"].get<std::string>();
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) continue;  // not loaded by this rerun
+    const std::string now = Sha256OfFile(path, s.file + ": provenance.plugins");
+    if (now != recorded)
+      std::fprintf(stderr,
+                   "armbench: warning: %s: plugin %s changed since this result was made "
+                   "(sha256 %.12s..., recorded %.12s...); the rerun may not reproduce it\n",
+                   s.file.c_str(), path.c_str(), now.c_str(), recorded.c_str());
   }
 }
 

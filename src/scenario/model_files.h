@@ -39,4 +39,12 @@ nlohmann::json ModelHashes(const Scenario& s);
 // what must not happen is that the change goes unnoticed.
 void WarnIfModelsChanged(const Scenario& s);
 
+// The plugin libraries `s` loaded, for provenance.plugins: [{path, sha256, version}] in load
+// order.
+nlohmann::json PluginHashes(const Scenario& s);
+
+// The same warning as WarnIfModelsChanged for each library of provenance.plugins whose file
+// no longer has the recorded SHA-256: "armbench: warning: FILE: plugin PATH changed ...".
+void WarnIfPluginsChanged(const Scenario& s);
+
 }  // namespace armbench

@@ -13,10 +13,8 @@
 #include <sstream>
 
 #include "build_info.h"
-#include "controllers/registry.h"
 #include "core/error.h"
 #include "model/arm_model.h"
-#include "observers/registry.h"
 #include "references/reference.h"
 #include "scenario/field_archives.h"
 #include "scenario/json_path.h"
@@ -44,6 +42,29 @@ std::string ResolvePath(const std::string& file, const std::string& rel) {
   fs::path p(rel);
   if (p.is_relative()) p = fs::path(file).parent_path() / p;
   return fs::absolute(p).lexically_normal().string();
+}
+
+// The catalog a scenario names kinds from: the loader's (built-ins + --plugin libraries) plus
+// the libraries of its own `plugins` field (paths relative to the scenario file).
+std::shared_ptr<const PluginCatalog> ScenarioPlugins(const json& doc, const std::string& file,
+                                                     const StudyCatalog& studies) {
+  std::shared_ptr<const PluginCatalog> base =
+      studies.plugins ? studies.plugins : PluginCatalog::Builtins();
+  if (!doc.contains("plugins")) return base;
+  const json& list = doc.at("plugins");
+  if (!list.is_array())
+    throw InputError(file, "plugins",
+                     "expected an array of plugin library paths, got " + list.dump().substr(0, 60));
+  std::vector<std::string> paths, origins;
+  for (size_t i = 0; i < list.size(); ++i) {
+    const std::string p = "plugins[" + std::to_string(i) + "]";
+    if (!list[i].is_string() || list[i].get<std::string>().empty())
+      throw InputError(file, p,
+                       "expected a path to a shared library, got " + list[i].dump().substr(0, 60));
+    paths.push_back(ResolvePath(file, list[i].get<std::string>()));
+    origins.push_back(file + ": " + p);
+  }
+  return PluginCatalog::WithLibraries(base, paths, origins);
 }
 
 // Validates the object of schema section `section` (at document path `path`) and copies its
@@ -306,6 +327,7 @@ Scenario ParseScenario(const json& doc, const std::string& file,
                      "informational and ignored on load), got " +
                          doc.at("provenance").dump().substr(0, 60));
   s.model = ResolvePath(file, s.model);
+  s.plugins = ScenarioPlugins(doc, file, *s.studies);
   {
     const double steps = s.duration / s.timestep;  // as the runner rounds it: lround
     char buf[160];
@@ -362,10 +384,11 @@ Scenario ParseScenario(const json& doc, const std::string& file,
   {
     json c = Section(doc, "controller", file, "controller");
     const std::string kind = KindOf(c, file, "controller");
-    const ControllerInfo* info = FindController(kind);
+    const ControllerInfo* info = s.plugins->FindController(kind);
     if (!info)
       throw InputError(file, "controller.kind",
-                       "unknown controller '" + kind + "'; expected one of: " + ControllerNames());
+                       "unknown controller '" + kind +
+                           "'; expected one of: " + s.plugins->ControllerNames());
     s.controller = ParsePlugin(c, info, n, file, "controller", {"kind", "nominal"}, *s.models);
     s.controller.id = kind;
   }
@@ -384,10 +407,11 @@ Scenario ParseScenario(const json& doc, const std::string& file,
       if (!obs[i].is_object())
         throw InputError(file, p, "expected an object, got " + obs[i].dump());
       const std::string kind = KindOf(obs[i], file, p);
-      const ObserverInfo* info = FindObserver(kind);
+      const ObserverInfo* info = s.plugins->FindObserver(kind);
       if (!info)
         throw InputError(file, p + ".kind",
-                         "unknown observer '" + kind + "'; expected one of: " + ObserverNames());
+                         "unknown observer '" + kind +
+                             "'; expected one of: " + s.plugins->ObserverNames());
       PluginConfig oc = ParsePlugin(obs[i], info, n, file, p, {"kind", "id", "nominal"}, *s.models);
       ParamValues idv =
           ParseParams({SchemaFor("observers[]").fields[1]},
@@ -572,7 +596,9 @@ Scenario LoadScenarioOrThrow(const std::string& file, const std::vector<std::str
   for (const std::string& o : overrides) {
     auto [path, value] = ParseAssignment(o, "--set " + o);
     SetJsonPath(doc, path, value, "--set " + o);
-    if (ShapesRuns(path)) continue;
+    // An append ("observers[+]=...") happens once, to the document the variants start from;
+    // applied again after each variant's own set it would append a second copy.
+    if (ShapesRuns(path) || path.find("[+]") != std::string::npos) continue;
     // A later --set of the same path supersedes an earlier one (it is not a variant's doing).
     wins.erase(std::remove_if(wins.begin(), wins.end(),
                               [&path = path](const Override& w) { return w.path == path; }),
@@ -604,6 +630,7 @@ Scenario LoadScenario(const std::string& file, const std::vector<std::string>& o
   try {
     Scenario s = LoadScenarioOrThrow(file, overrides, studies);
     WarnIfModelsChanged(s);
+    WarnIfPluginsChanged(s);
     return s;
   } catch (const json::exception& e) {
     // A JSON value the validator did not expect (e.g. a string that cannot be written back):
@@ -653,9 +680,17 @@ json ResolvedScenarioJson(const Scenario& s) {
   if (!has_observer(s.pair_baseline) || !has_observer(s.pair_proposed)) j.erase("pair");
   if (!s.variants.is_null()) j["variants"] = s.variants;
   if (!s.sweep.is_null()) j["sweep"] = s.sweep;
+  // Every library loaded for it (--plugin or `plugins`), absolute: the result reruns alone.
+  j.erase("plugins");
+  if (s.plugins && !s.plugins->libraries().empty()) {
+    j["plugins"] = json::array();
+    for (const auto& lib : s.plugins->libraries()) j["plugins"].push_back(lib->path);
+  }
   j["provenance"] = {{"armbench_version", ARMBENCH_VERSION},
                      {"mujoco_version", mj_versionString()},
                      {"model_sha256", ModelHashes(s)}};
+  if (s.plugins && !s.plugins->libraries().empty())
+    j["provenance"]["plugins"] = PluginHashes(s);
   return j;
 }
 

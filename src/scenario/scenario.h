@@ -142,6 +142,9 @@ struct Scenario {
   // The studies it was loaded against (scenario/study_catalog.h); its children are parsed
   // against the same. Null in a default-constructed scenario: `report` then has no choices.
   std::shared_ptr<const StudyCatalog> studies;
+  // The observer and controller kinds it may name: the catalog's plus its `plugins` field's
+  // libraries (plugin_host/catalog.h). Null in a default-constructed scenario: the built-ins.
+  std::shared_ptr<const PluginCatalog> plugins;
 
   // Every field of the document, once. Sections are declared in document order; a section's
   // fields are parsed (ParseParams) and copied in (ReadArchive) by ParseScenario, which adds
@@ -172,6 +175,10 @@ struct Scenario {
     const std::string report_meaning =
         "study report printed after the run: " + catalog.NamesText(" | ");
     a->Visit("report", &report, OneOf(catalog.Names()), report_meaning.c_str());
+    a->Visit("plugins", DocOnly{K::kJson}, Rule(),
+             "array of plugin library paths (shared libraries built against "
+             "include/armbench/plugin.h), relative to the scenario file; their observer and "
+             "controller kinds may be named like built-ins (docs/plugins-sdk.md)");
     a->Section("initial", "initial state of the plant");
     a->Visit("q", &q0, Rule(), "initial joint angles [rad]");
     a->Visit("qd", &qd0, Rule(), "initial joint velocities [rad/s]");

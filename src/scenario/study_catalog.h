@@ -5,8 +5,11 @@
 // runner/ neither name a study nor need the studies to link (dependency injection).
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
+
+#include "plugin_host/catalog.h"
 
 namespace armbench {
 
@@ -23,6 +26,9 @@ struct StudyCatalog {
     std::string child_report;
   };
   std::vector<Entry> studies;  // in table order, "none" first
+  // The observer and controller kinds a scenario may name (built-ins plus the libraries given
+  // with --plugin); null = the built-ins. A scenario's own `plugins` field adds to these.
+  std::shared_ptr<const PluginCatalog> plugins;
 
   // The valid values of `report`, in table order.
   std::vector<std::string> Names() const;
