@@ -2,6 +2,9 @@
 # (armbenchConfig.cmake with armbench_add_plugin), a pkg-config file, and the models, scenarios
 # and docs under P/share/armbench (an installed armbench finds its scenarios there by name).
 # `cpack -G DEB` in the build directory packs the same tree.
+# Installing (and cpack) packs what `cmake --build build` built, without first building every
+# test and benchmark of the tree ("all").
+set(CMAKE_SKIP_INSTALL_ALL_DEPENDENCY ON)
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 

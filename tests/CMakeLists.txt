@@ -76,4 +76,5 @@ endforeach()
 add_test(NAME installed_plugin_sdk
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plugin_sdk/test_installed_sdk.sh ${CMAKE_BINARY_DIR}
                  ${CMAKE_SOURCE_DIR})
-set_tests_properties(installed_plugin_sdk PROPERTIES TIMEOUT ${ARMBENCH_TEST_TIMEOUT})
+# Two CMake projects configured and built: minutes on a loaded machine, not seconds.
+set_tests_properties(installed_plugin_sdk PROPERTIES TIMEOUT 300)

@@ -21,6 +21,12 @@ for f in bin/armbench include/armbench/plugin.h include/armbench/plugin.hpp \
   [ -e "$prefix/$f" ] || fail "install is missing $f"
 done
 
+# The Debian package holds the same tree (under /usr).
+(cd "$build" && cpack -G DEB -B "$tmp/deb" >"$tmp/cpack.log" 2>&1) || { cat "$tmp/cpack.log"; fail "cpack -G DEB"; }
+dpkg-deb -c "$tmp"/deb/*.deb | awk '$1 !~ /^d/ {print $6}' | sed 's|^\./usr/||' | sort >"$tmp/deb.txt"
+(cd "$prefix" && find . -type f | sed 's|^\./||' | sort) >"$tmp/tree.txt"
+diff "$tmp/tree.txt" "$tmp/deb.txt" >/dev/null || fail "the .deb differs from the installed tree: $(diff "$tmp/tree.txt" "$tmp/deb.txt" | head -5)"
+
 # Out of tree: copies of the examples, configured against the prefix only.
 for ex in c_linear_observer cpp_pd_controller; do
   cp -r "$src/examples/plugins/$ex" "$tmp/$ex"
