@@ -2,7 +2,9 @@
 // sample/testspeed.cc): (a) a bare mj_step loop, (b) the full runner step (plant friction,
 // sensors, controller, observers, logging) of the committed scenarios, reported as time per
 // step and as the ratio b/a; (c) one update of each observer on the ER3, alone and as a share
-// of the full er3_table2 step.
+// of the full er3_table2 step, and the built-in `linear` against its port to the plugin C ABI
+// (examples/plugins/c_linear_observer/c_linear.c loaded from its shared library: C function
+// pointers for the update and every nominal-dynamics call, a finiteness check of the outputs).
 // Times are the thread's CPU time (CLOCK_THREAD_CPUTIME_ID), not wall time: on a shared machine
 // wall time counts the other processes' turns on the core; on a quiet one the two agree. Run
 // with repetitions and read the medians; tools/callgrind_step.sh gives the same ratios in
@@ -17,7 +19,7 @@
 
 #include "model/model_cache.h"
 #include "model/rigid_body_evaluator.h"
-#include "observers/registry.h"
+#include "plugin_host/catalog.h"
 #include "runner/runner.h"
 #include "scenario/scenario.h"
 #include "studies/study.h"
@@ -142,7 +144,9 @@ void BM_ObserverUpdate(benchmark::State& state, const std::string& kind) {
   MjModelPtr m = LoadMjcf(s.model, "bench");
   setup.layout = ResolveArm(m.get(), "bench");
   setup.nominal = BuildNominal(NominalConfig{}, s);
-  const ObserverInfo* info = FindObserver(kind);
+  const auto catalog = PluginCatalog::WithLibraries(PluginCatalog::Builtins(),
+                                                    {ARMBENCH_BENCH_C_LINEAR}, {"bench"});
+  const ObserverInfo* info = catalog->FindObserver(kind);
   auto obs = info->make(std::move(setup),
                         ParseParams(info->params(), nlohmann::json::object(), s.n, "bench", kind));
   Eigen::VectorXd q = Eigen::VectorXd::Constant(s.n, 0.3),
@@ -168,6 +172,7 @@ void BM_ObserverUpdate(benchmark::State& state, const std::string& kind) {
 BENCHMARK_CAPTURE(BM_ObserverUpdate, stsmo, std::string("stsmo"));
 BENCHMARK_CAPTURE(BM_ObserverUpdate, linear, std::string("linear"));
 BENCHMARK_CAPTURE(BM_ObserverUpdate, momentum, std::string("momentum"));
+BENCHMARK_CAPTURE(BM_ObserverUpdate, c_linear_plugin, std::string("c_linear"));
 
 // One full rigid-body evaluation of the ER3 at a new state (placement, M, factorisation, bias,
 // M^-1 y: what a third-order observer needs per tick) by each backend, MuJoCo's stages and the
