@@ -144,8 +144,8 @@ void BM_ObserverUpdate(benchmark::State& state, const std::string& kind) {
   MjModelPtr m = LoadMjcf(s.model, "bench");
   setup.layout = ResolveArm(m.get(), "bench");
   setup.nominal = BuildNominal(NominalConfig{}, s);
-  const auto catalog = PluginCatalog::WithLibraries(PluginCatalog::Builtins(),
-                                                    {ARMBENCH_BENCH_C_LINEAR}, {"bench"});
+  const auto catalog =
+      PluginCatalog::WithLibraries(PluginCatalog::Builtins(), {ARMBENCH_BENCH_C_LINEAR}, {"bench"});
   const ObserverInfo* info = catalog->FindObserver(kind);
   auto obs = info->make(std::move(setup),
                         ParseParams(info->params(), nlohmann::json::object(), s.n, "bench", kind));

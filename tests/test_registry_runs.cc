@@ -37,7 +37,8 @@ TEST(Registry, SortedUniqueAndUnknownIsNull) {
   EXPECT_EQ(FindReference("nope"), nullptr);
   // The names in messages are the table's, in its order (no list kept by hand).
   std::string names;
-  for (const auto& info : ObserverRegistry()) names += (names.empty() ? "" : ", ") + std::string(info.name);
+  for (const auto& info : ObserverRegistry())
+    names += (names.empty() ? "" : ", ") + std::string(info.name);
   EXPECT_EQ(ObserverNames(), names);
   EXPECT_EQ(PluginCatalog::Builtins()->ObserverNames(), names);
 }

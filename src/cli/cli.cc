@@ -11,9 +11,9 @@
 
 #include "cli/cmd_calibrate.h"
 #include "cli/commands.h"
+#include "cli/help_text.h"
 #include "cli/plugin_options.h"
 #include "cli/shipped_scenarios.h"
-#include "cli/help_text.h"
 #include "cli/suggest.h"
 #include "core/error.h"
 #include "core/mujoco_hooks.h"

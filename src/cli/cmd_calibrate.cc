@@ -52,8 +52,7 @@ int CommandCalibrate(const CalibrateArgs& a) {
   if (!(a.bracket.size() == 2 && a.bracket[0] > 0 && a.bracket[1] > a.bracket[0] &&
         std::isfinite(a.bracket[1])))
     throw InputError("--bracket: expected LOW,HIGH with 0 < LOW < HIGH");
-  const Scenario s =
-      LoadScenario(a.common.scenarios.at(0), a.common.sets, a.common.catalog);
+  const Scenario s = LoadScenario(a.common.scenarios.at(0), a.common.sets, a.common.catalog);
   calibration::CalibrateRequest r;
   r.parameter = a.parameter;
   r.statistic = a.statistic;

@@ -268,8 +268,7 @@ int RunOrFail(const RunArgs& a) {
 int CompareOrFail(const RunArgs& a) {
   if (a.plots) ToFigureOptions(a.figures);
   std::vector<Scenario> scenarios;
-  for (const auto& f : a.scenarios)
-    scenarios.push_back(LoadScenario(f, a.sets, a.catalog));
+  for (const auto& f : a.scenarios) scenarios.push_back(LoadScenario(f, a.sets, a.catalog));
   std::vector<const Scenario*> pointers;
   for (const auto& s : scenarios) pointers.push_back(&s);
   const VideoPlan plan = PlanVideo(a, pointers);

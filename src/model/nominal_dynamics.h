@@ -41,8 +41,8 @@ class NominalDynamics {
   // M(q), dense n x n, including armature. M must be n x n.
   void MassMatrix(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Ref<Eigen::MatrixXd> M);
   // x = M(q)^-1 y, by the factorisation of M(q) (computed at most once per position).
-  void SolveMass(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& y,
-                 Eigen::Ref<Eigen::VectorXd> x);
+  void SolveMass(const Eigen::Ref<const Eigen::VectorXd>& q,
+                 const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Ref<Eigen::VectorXd> x);
   // G(q): gravity torque (the bias at zero velocity).
   void Gravity(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Ref<Eigen::VectorXd> g);
   // C(q, qd) qd + G(q): MuJoCo's qfrc_bias.

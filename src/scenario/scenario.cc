@@ -386,9 +386,9 @@ Scenario ParseScenario(const json& doc, const std::string& file,
     const std::string kind = KindOf(c, file, "controller");
     const ControllerInfo* info = s.plugins->FindController(kind);
     if (!info)
-      throw InputError(file, "controller.kind",
-                       "unknown controller '" + kind +
-                           "'; expected one of: " + s.plugins->ControllerNames());
+      throw InputError(
+          file, "controller.kind",
+          "unknown controller '" + kind + "'; expected one of: " + s.plugins->ControllerNames());
     s.controller = ParsePlugin(c, info, n, file, "controller", {"kind", "nominal"}, *s.models);
     s.controller.id = kind;
   }
@@ -409,9 +409,9 @@ Scenario ParseScenario(const json& doc, const std::string& file,
       const std::string kind = KindOf(obs[i], file, p);
       const ObserverInfo* info = s.plugins->FindObserver(kind);
       if (!info)
-        throw InputError(file, p + ".kind",
-                         "unknown observer '" + kind +
-                             "'; expected one of: " + s.plugins->ObserverNames());
+        throw InputError(
+            file, p + ".kind",
+            "unknown observer '" + kind + "'; expected one of: " + s.plugins->ObserverNames());
       PluginConfig oc = ParsePlugin(obs[i], info, n, file, p, {"kind", "id", "nominal"}, *s.models);
       ParamValues idv =
           ParseParams({SchemaFor("observers[]").fields[1]},
@@ -689,8 +689,7 @@ json ResolvedScenarioJson(const Scenario& s) {
   j["provenance"] = {{"armbench_version", ARMBENCH_VERSION},
                      {"mujoco_version", mj_versionString()},
                      {"model_sha256", ModelHashes(s)}};
-  if (s.plugins && !s.plugins->libraries().empty())
-    j["provenance"]["plugins"] = PluginHashes(s);
+  if (s.plugins && !s.plugins->libraries().empty()) j["provenance"]["plugins"] = PluginHashes(s);
   return j;
 }
 
