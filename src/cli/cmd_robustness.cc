@@ -59,7 +59,7 @@ int ControllerRobustnessCommand(const RobustnessArgs& a, const Scenario& s) {
 }  // namespace
 
 int CommandRobustness(const RobustnessArgs& a) {
-  Scenario s = LoadScenario(a.common.scenarios.at(0), a.common.sets, RegisteredStudyCatalog());
+  Scenario s = LoadScenario(a.common.scenarios.at(0), a.common.sets, a.common.catalog);
   if (robustness::IsControllerStudy(s)) return ControllerRobustnessCommand(a, s);
   robustness::CheckRobustnessScenario(s);
   std::unique_ptr<OutputDir> out = OpenStudyOutput(a.common, s, "robustness");

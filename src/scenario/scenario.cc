@@ -14,11 +14,9 @@
 #include <sstream>
 
 #include "build_info.h"
-#include "controllers/registry.h"
 #include "core/error.h"
 #include "core/suggest.h"
 #include "model/arm_model.h"
-#include "observers/registry.h"
 #include "references/reference.h"
 #include "scenario/field_archives.h"
 #include "scenario/json_path.h"
@@ -36,7 +34,7 @@ namespace {
 
 // What armbench writes into scenario.json's provenance (ResolvedScenarioJson); nothing else is accepted.
 const std::vector<std::string> kProvenanceFields = {"armbench_version", "mujoco_version",
-                                                    "model_sha256"};
+                                                    "model_sha256", "plugins"};
 
 // The object at doc[key], or an empty object when absent. Anything else is an error.
 json Section(const json& doc, const std::string& key, const std::string& file,
@@ -51,6 +49,29 @@ std::string ResolvePath(const std::string& file, const std::string& rel) {
   fs::path p(rel);
   if (p.is_relative()) p = fs::path(file).parent_path() / p;
   return fs::absolute(p).lexically_normal().string();
+}
+
+// The catalog a scenario names kinds from: the loader's (built-ins + --plugin libraries) plus
+// the libraries of its own `plugins` field (paths relative to the scenario file).
+std::shared_ptr<const PluginCatalog> ScenarioPlugins(const json& doc, const std::string& file,
+                                                     const StudyCatalog& studies) {
+  std::shared_ptr<const PluginCatalog> base =
+      studies.plugins ? studies.plugins : PluginCatalog::Builtins();
+  if (!doc.contains("plugins")) return base;
+  const json& list = doc.at("plugins");
+  if (!list.is_array())
+    throw InputError(file, "plugins",
+                     "expected an array of plugin library paths, got " + list.dump().substr(0, 60));
+  std::vector<std::string> paths, origins;
+  for (size_t i = 0; i < list.size(); ++i) {
+    const std::string p = "plugins[" + std::to_string(i) + "]";
+    if (!list[i].is_string() || list[i].get<std::string>().empty())
+      throw InputError(file, p,
+                       "expected a path to a shared library, got " + list[i].dump().substr(0, 60));
+    paths.push_back(ResolvePath(file, list[i].get<std::string>()));
+    origins.push_back(file + ": " + p);
+  }
+  return PluginCatalog::WithLibraries(base, paths, origins);
 }
 
 // Validates the object of schema section `section` (at document path `path`) and copies its
@@ -406,6 +427,7 @@ Scenario ParseScenario(const json& doc, const std::string& file,
         throw InputError(file, "provenance." + it.key(),
                          "unknown field; " + ExpectedOneOf(it.key(), kProvenanceFields));
   s.model = ResolvePath(file, s.model);
+  s.plugins = ScenarioPlugins(doc, file, *s.studies);
   {
     const double steps = s.duration / s.timestep;  // as the runner rounds it: lround
     char buf[160];
@@ -476,11 +498,11 @@ Scenario ParseScenario(const json& doc, const std::string& file,
   {
     json c = Section(doc, "controller", file, "controller");
     const std::string kind = KindOf(c, file, "controller");
-    const ControllerInfo* info = FindController(kind);
+    const ControllerInfo* info = s.plugins->FindController(kind);
     if (!info)
       throw InputError(file, "controller.kind",
                        "unknown controller '" + kind + "'; " +
-                           ExpectedOneOf(kind, ControllerNames()));
+                           ExpectedOneOf(kind, s.plugins->ControllerNames()));
     s.controller = ParsePlugin(c, info, n, file, "controller", {"kind", "nominal"}, *s.models);
     s.controller.id = kind;
   }
@@ -499,10 +521,11 @@ Scenario ParseScenario(const json& doc, const std::string& file,
       if (!obs[i].is_object())
         throw InputError(file, p, "expected an object, got " + obs[i].dump());
       const std::string kind = KindOf(obs[i], file, p);
-      const ObserverInfo* info = FindObserver(kind);
+      const ObserverInfo* info = s.plugins->FindObserver(kind);
       if (!info)
         throw InputError(file, p + ".kind",
-                         "unknown observer '" + kind + "'; " + ExpectedOneOf(kind, ObserverNames()));
+                         "unknown observer '" + kind + "'; " +
+                             ExpectedOneOf(kind, s.plugins->ObserverNames()));
       PluginConfig oc = ParsePlugin(obs[i], info, n, file, p, {"kind", "id", "nominal"}, *s.models);
       ParamValues idv =
           ParseParams({SchemaFor("observers[]").fields[1]},
@@ -722,7 +745,9 @@ Scenario LoadScenarioOrThrow(const std::string& file, const std::vector<std::str
   for (const std::string& o : overrides) {
     auto [path, value] = ParseAssignment(o, "--set " + o);
     SetJsonPath(doc, path, value, "--set " + o);
-    if (ShapesRuns(path)) continue;
+    // An append ("observers[+]=...") happens once, to the document the variants start from;
+    // applied again after each variant's own set it would append a second copy.
+    if (ShapesRuns(path) || path.find("[+]") != std::string::npos) continue;
     // A later --set of the same path supersedes an earlier one (it is not a variant's doing).
     wins.erase(std::remove_if(wins.begin(), wins.end(),
                               [&path = path](const Override& w) { return w.path == path; }),
@@ -754,6 +779,7 @@ Scenario LoadScenario(const std::string& file, const std::vector<std::string>& o
   try {
     Scenario s = LoadScenarioOrThrow(file, overrides, studies);
     WarnIfModelsChanged(s);
+    WarnIfPluginsChanged(s);
     return s;
   } catch (const json::exception& e) {
     // A JSON value the validator did not expect (e.g. a string that cannot be written back):
@@ -803,9 +829,17 @@ json ResolvedScenarioJson(const Scenario& s) {
   if (!has_observer(s.pair_baseline) || !has_observer(s.pair_proposed)) j.erase("pair");
   if (!s.variants.is_null()) j["variants"] = s.variants;
   if (!s.sweep.is_null()) j["sweep"] = s.sweep;
+  // Every library loaded for it (--plugin or `plugins`), absolute: the result reruns alone.
+  j.erase("plugins");
+  if (s.plugins && !s.plugins->libraries().empty()) {
+    j["plugins"] = json::array();
+    for (const auto& lib : s.plugins->libraries()) j["plugins"].push_back(lib->path);
+  }
   j["provenance"] = {{kProvenanceFields[0], ARMBENCH_VERSION},
                      {kProvenanceFields[1], mj_versionString()},
                      {kProvenanceFields[2], ModelHashes(s)}};
+  if (s.plugins && !s.plugins->libraries().empty())
+    j["provenance"][kProvenanceFields[3]] = PluginHashes(s);
   return j;
 }
 
