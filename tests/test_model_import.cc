@@ -150,8 +150,11 @@ TEST(ModelImport, GripperArmWeldsTheFingers) {
   const json metrics = json::parse(testing::ReadFile(dir / "controller_out/metrics.json"));
   ASSERT_EQ(metrics["report"]["kappa_g"].size(), 4u);
   EXPECT_GT(metrics["report"]["kappa_g"][1].get<double>(), 0.0);
-  for (const json& claim : metrics["report"]["claims"])
-    if (claim["id"] == "C1") EXPECT_THAT(claim["ours"].get<std::string>(), Not(HasSubstr("n/a")));
+  for (const json& claim : metrics["report"]["claims"]) {
+    if (claim["id"] == "C1") {
+      EXPECT_THAT(claim["ours"].get<std::string>(), Not(HasSubstr("n/a")));
+    }
+  }
 }
 
 // model check on a model MuJoCo 2.2 loads but armbench cannot drive (slide-joint fingers, a

@@ -14,7 +14,7 @@
 #include "runner/metrics.h"
 #include "runner/output_dir.h"
 #include "runner/runner.h"
-#include "video/atomic_output.h"
+#include "core/atomic_output.h"
 
 namespace armbench {
 namespace fs = std::filesystem;
@@ -76,7 +76,7 @@ int ExportOrFail(const ExportArgs& a) {
   if (!ensemble) {
     if (fs::is_directory(target))
       throw InputError("-o " + target, "", "is a directory; expected a CSV file to write");
-    video::AtomicOutput out(target);
+    AtomicOutput out(target);
     const Record record = RerunMember(r, 0, metrics[0]);
     CheckRerunReproduces(r, metrics, ObserverIds(s));
     WriteInputs(record, out.temp_path(), target);

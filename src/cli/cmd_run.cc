@@ -183,7 +183,7 @@ ScenarioRun RunOne(Scenario scenario, const RunArgs& a, const VideoPlan& plan, O
 }
 
 // Video options need the models for the camera: checked before anything runs.
-void CheckCamera(const VideoPlan& plan, const RunArgs& a, const std::vector<Scenario>& all) {
+void CheckCamera(const VideoPlan& plan, const std::vector<Scenario>& all) {
   if (!plan.wanted) return;
   for (const Scenario& s : all) {
     video::ValidateClipOptions(plan.options, {s.models->Get(s.model, s.file + ": model").get()},
@@ -246,7 +246,7 @@ int RunOrFail(const RunArgs& a) {
   Scenario s = LoadScenario(a.scenarios.at(0), sets, a.catalog);
   if (!a.shard.empty() || a.resume) return RunShard(a, std::move(s));
   const VideoPlan plan = PlanVideo(a, {&s});
-  CheckCamera(plan, a, {s});
+  CheckCamera(plan, {s});
   std::string dir = a.out;
   if (dir.empty()) {
     CheckPathComponent(s.name, s.file + ": name");  // the default path stays in results/runs/
@@ -273,7 +273,7 @@ int CompareOrFail(const RunArgs& a) {
   std::vector<const Scenario*> pointers;
   for (const auto& s : scenarios) pointers.push_back(&s);
   const VideoPlan plan = PlanVideo(a, pointers);
-  CheckCamera(plan, a, scenarios);
+  CheckCamera(plan, scenarios);
   for (const auto& s : scenarios) ExpandChildren(s);  // every scenario valid before any runs
   OutputPolicy policy;
   policy.force = a.force;

@@ -298,7 +298,7 @@ void CollectWrongLengths(const std::vector<ParamSpec>& specs, const json& object
   }
 }
 
-std::vector<std::string> WrongLengthFields(const json& doc, int n) {
+std::vector<std::string> WrongLengthFields(const json& doc, int n, const PluginCatalog& plugins) {
   std::vector<std::string> out;
   auto section = [&](const std::string& path) -> json {
     json node = doc;
@@ -322,12 +322,12 @@ std::vector<std::string> WrongLengthFields(const json& doc, int n) {
       CollectWrongLengths(info->params(), ref, n, "reference", &out);
   const json ctl = section("controller");
   if (ctl.is_object() && ctl.contains("kind") && ctl.at("kind").is_string())
-    if (const ControllerInfo* info = FindController(ctl.at("kind").get<std::string>()))
+    if (const ControllerInfo* info = plugins.FindController(ctl.at("kind").get<std::string>()))
       CollectWrongLengths(info->params(), ctl, n, "controller", &out);
   const json obs = section("observers");
   for (size_t i = 0; obs.is_array() && i < obs.size(); ++i)
     if (obs[i].is_object() && obs[i].contains("kind") && obs[i].at("kind").is_string())
-      if (const ObserverInfo* info = FindObserver(obs[i].at("kind").get<std::string>()))
+      if (const ObserverInfo* info = plugins.FindObserver(obs[i].at("kind").get<std::string>()))
         CollectWrongLengths(info->params(), obs[i], n, "observers[" + std::to_string(i) + "]",
                             &out);
   return out;
@@ -451,7 +451,7 @@ Scenario ParseScenario(const json& doc, const std::string& file,
                                       file + ": model '" + tv.String("model") + "'");
   const int n = s.n = layout.n;
   // Two or more: all in one message (one alone gets its field's own message below).
-  if (const std::vector<std::string> wrong = WrongLengthFields(doc, n); wrong.size() > 1) {
+  if (const std::vector<std::string> wrong = WrongLengthFields(doc, n, *s.plugins); wrong.size() > 1) {
     std::string list;
     for (const std::string& w : wrong) list += (list.empty() ? "" : ", ") + w;
     throw InputError(
