@@ -41,8 +41,11 @@ json ObserverScenario(const std::string& model, int n) {
   return {{"model", model},
           {"duration", 2.0},
           {"initial", {{"on_reference", true}}},
+          // Around -0.5 rad: inside every joint range of the synthetic arms (the gripper arm's
+          // wrist joint ranges over [-3, 0], so a reference around 0 would leave it).
           {"reference",
            {{"kind", "sinusoid"},
+            {"offset", std::vector<double>(n, -0.5)},
             {"amplitude", Rows(n, {0.2, 0.1})},
             {"frequency_hz", Rows(n, {0.2, 0.4})},
             {"phase", Rows(n, {0.0, 1.0})}}},

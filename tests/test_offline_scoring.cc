@@ -149,12 +149,14 @@ TEST(OfflineScoring, EnsembleScoredOfflineEqualsInRunIntervals) {
     ++compared;
   }
   EXPECT_EQ(compared, 4 * 6);  // tau/qd error max/rms per joint
-  // The run's own claims are unchanged; the estimate's paired difference against the baseline
-  // (itself) is zero with a zero-width interval, and it gets its own ledger lines.
-  const json& claims = before["table2_ensemble"]["claims"];
-  for (size_t i = 0; i < claims.size(); ++i)
-    EXPECT_EQ(after["table2_ensemble"]["claims"][i], claims[i]) << i;
-  EXPECT_EQ(after["table2_ensemble"]["claims"].back()["id"], "lin2.rms");
+  // The paper's claims are unchanged; the estimate's paired difference against the baseline
+  // (itself) is zero with a zero-width interval, and it gets its own comparison lines (apart
+  // from the paper's claims, as any extra observer's).
+  EXPECT_EQ(after["table2_ensemble"]["claims"], before["table2_ensemble"]["claims"]);
+  const json& comparisons = before["table2_ensemble"]["comparisons"];
+  for (size_t i = 0; i < comparisons.size(); ++i)
+    EXPECT_EQ(after["table2_ensemble"]["comparisons"][i], comparisons[i]) << i;
+  EXPECT_EQ(after["table2_ensemble"]["comparisons"].back()["id"], "lin2.rms");
   for (const char* stat : {"max_error", "rms_error"})
     for (const json& cell : after["table2_ensemble"][stat]["difference"]["lin2"]) {
       EXPECT_EQ(cell["mean"], 0.0);

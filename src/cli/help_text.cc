@@ -174,13 +174,13 @@ void TidyHelp(CLI::App* app) {
       {"--table-seeds", "N (0-100000)"},
       {"model", "FILE.xml"},
       {"--model", "FILE.xml"},
-      {"--output", "FILE"},
+      {"--output", "FILE"},  // init: a scenario; export: a CSV, or a directory of them
       {"--torque-limit", "JOINT=N_m"},
       {"--study", "observer|controller"},
       {"--speed-limit", "RAD_PER_S"},
       {"--estimates", "FILE.csv|DIR"},
-      {"--output", "FILE.csv|DIR"},
       {"--name", "ID"},
+      {"--plugin", "LIB.so"},
   };
   app->get_formatter()->column_width(30);
   app->get_formatter()->label("SUBCOMMAND", "COMMAND");

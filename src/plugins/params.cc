@@ -61,7 +61,9 @@ std::string RuleText(ParamRule rule) {
 std::string RuleText(ParamRule rule, double max) {
   if (!std::isfinite(max)) return RuleText(rule);
   char buf[32];
-  std::snprintf(buf, sizeof(buf), "%.17g", max);
+  // Integer bounds whole (2^64 printed as its digits, not 1.8446744073709552e+19).
+  const bool integer = rule == ParamRule::kPositiveInt || rule == ParamRule::kNonNegativeInt;
+  std::snprintf(buf, sizeof(buf), integer ? "%.0f" : "%.17g", max);
   if (rule == ParamRule::kPositiveInt) return std::string("an integer in [1, ") + buf + "]";
   if (rule == ParamRule::kNonNegativeInt) return std::string("an integer in [0, ") + buf + "]";
   return RuleText(rule) + " and <= " + buf;
