@@ -136,6 +136,21 @@ TEST(LoadBounds, SweepCombinationWithoutObservers) {
   EXPECT_THAT(r.out + ReadFile(dir / "out/report.txt"), HasSubstr(" -"));
 }
 
+// The noise study's ensemble over a sweep whose second cell has no observers (a fuzz finding:
+// its mismatch note read the first observer of every cell) runs and reports, no crash.
+TEST(LoadBounds, NoiseStudyCellWithoutObservers) {
+  ScratchDir dir;
+  const std::string sweep =
+      R"(sweep={"axes":[{"name":"o","paths":["observers"],"values":[[{"kind":"linear"},)"
+      R"({"kind":"stsmo"}],[]]}]})";
+  CliResult r = RunArmbench("run " + std::string(ARMBENCH_SOURCE_DIR) +
+                            "/scenarios/er3_noise_study.json --set '" + sweep +
+                            "' --set duration=0.05 --set metrics.from=0 --quiet --out " +
+                            (dir / "out"));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(dir / "out/metrics.json"));
+}
+
 // Past the fixed-point limit a table cell keeps its width in %g style, 4+ significant digits.
 TEST(LoadBounds, NumbersForReading) {
   EXPECT_EQ(ReadableNumber(" %8.4f", 22.289), "  22.2890");

@@ -25,6 +25,7 @@ std::string RealisedMismatchNote(const std::vector<EnsembleRun>& runs) {
   BuildNominal(NominalConfig{}, s0)->MassMatrix(q, M0);
   char buf[96];
   for (const EnsembleRun& r : runs) {
+    if (r.scenario.observers.empty()) continue;  // a cell without observers has no nominal
     const NominalConfig& c = r.scenario.observers.front().nominal;
     if (!seen.insert({c.mass_scale, c.armature_scale}).second) continue;
     BuildNominal(c, r.scenario)->MassMatrix(q, M);

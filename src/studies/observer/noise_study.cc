@@ -2,6 +2,7 @@
 // joint by joint over the cell's replicates (T1, T2, T4), the joints reproduced / undecided /
 // contradicted, and the mean over joints of each observer's torque errors. summary.csv has
 // numeric columns only besides the axis labels.
+#include <algorithm>
 #include <cstdio>
 #include <sstream>
 
@@ -38,8 +39,11 @@ std::string NoiseStudyEnsembleReport(const Scenario& parent, const EnsembleResul
   std::ostringstream csv;  // a file of the result tree (runner/result_tree.h)
   for (const auto& a : axes) csv << a << ",";
   csv << "replicates,identical_replicates";
+  // Every observer of any cell, first seen first: a sweep may give cells different observers.
   std::vector<std::string> ids;
-  for (const auto& o : parent.observers) ids.push_back(o.id);
+  for (const auto& r : runs)
+    for (const auto& o : r.scenario.observers)
+      if (std::find(ids.begin(), ids.end(), o.id) == ids.end()) ids.push_back(o.id);
   for (const auto& id : ids)
     csv << "," << id << ".tau_error_max_mean," << id << ".tau_error_rms_mean";
   for (const char* c : claims)
@@ -81,6 +85,12 @@ std::string NoiseStudyEnsembleReport(const Scenario& parent, const EnsembleResul
     csv << t["replicates"].get<size_t>() << "," << (identical ? 1 : 0);
     if (identical) row["identical_replicates"] = 1;  // a number: booleans are claims to figures
     for (const auto& id : ids) {
+      if (!t["max_error"].contains(id) || !t["rms_error"].contains(id)) {  // not in this cell
+        std::snprintf(buf, sizeof(buf), " %-19s", "-");
+        text += buf;
+        csv << ",,";
+        continue;
+      }
       const double mx = MeanOverJoints(t["max_error"][id]), rm = MeanOverJoints(t["rms_error"][id]);
       std::snprintf(buf, sizeof(buf), " %s / %s", ReadableNumber("%8.3f", mx).c_str(),
                     ReadableNumber("%-8.3f", rm).c_str());
