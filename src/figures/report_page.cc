@@ -751,10 +751,14 @@ void WriteReportIndex(const std::string& index_dir, const std::vector<std::strin
   for (const auto& r : result_dirs) {
     const fs::path page = fs::path(r) / "report.html";
     if (!fs::exists(page) || !listed.insert(fs::weakly_canonical(r).string()).second) continue;
-    std::string name = fs::path(r).filename().string(), desc, kind;
+    const std::string dir_name = fs::path(r).filename().string();
+    std::string name = dir_name, desc, kind;
     if (fs::exists(fs::path(r) / "scenario.json")) {
       const json s = ReadJson((fs::path(r) / "scenario.json").string());
       name = s.value("name", name);
+      // Two results of one scenario (the one-seed run beside its round-off check) differ by
+      // directory: the link says which.
+      if (name != dir_name) name = dir_name + " (" + name + ")";
       desc = s.value("description", "");
       kind = s.value("report", "");
     }
