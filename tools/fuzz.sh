@@ -15,7 +15,7 @@ shift || true
 source tools/sanitizer_env.sh
 ARMBENCH_BUILD_DIR=build-fuzz ARMBENCH_BUILD_TYPE=RelWithDebInfo \
   ARMBENCH_EXTRA_PACKAGES="clang libclang-rt-14-dev" \
-  ARMBENCH_CMAKE_ARGS="-DCMAKE_CXX_COMPILER=clang++ -DARMBENCH_SANITIZE=address,undefined -DARMBENCH_FUZZ=ON" \
+  ARMBENCH_CMAKE_ARGS="-DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DARMBENCH_SANITIZE=address,undefined -DARMBENCH_FUZZ=ON" \
   ARMBENCH_BUILD_TARGETS="fuzz_scenario fuzz_run fuzz_dict" bash tools/setup.sh
 
 if [ "$seconds" = 0 ]; then exit 0; fi
