@@ -131,6 +131,7 @@ void BM_EncodeOnly(benchmark::State& state) {
   }
   const std::string path = TempPath("encode.mp4");
   int64_t frames = 0;
+  const double cpu = ProcessCpuMs();
   {
     Mp4Encoder encoder(path, kWidth, kHeight, kFps);
     for (auto _ : state) {
@@ -142,12 +143,14 @@ void BM_EncodeOnly(benchmark::State& state) {
   }
   std::remove(path.c_str());
   SetFps(state, frames);
+  SetCpuPerFrame(state, cpu, frames);
 }
 
 // The whole WriteClip (set-up, render thread + encoder thread, MP4 trailer, rename) of a clip
 // of state.range(0) frames with state.range(1) tracks side by side, with ghosts if
 // state.range(2): /1/0 is the observer study's clip (ER3, no ghost), /1/1 the ER3 with a ghost
-// and its outline, heavier than any shipped setpoint clip (those are of the 3-DOF arm).
+// and its outline, heavier than any shipped setpoint clip (those are of the 3-DOF arm), /5/1
+// five tiles with ghosts, the layout of a five-controller comparison (arm3_all).
 void BM_WriteClip(benchmark::State& state) {
   const int frames = static_cast<int>(state.range(0));
   std::vector<Track> tracks;
@@ -177,6 +180,7 @@ BENCHMARK(BM_WriteClip)
     ->Args({150, 1, 0})
     ->Args({150, 1, 1})
     ->Args({150, 2, 1})
+    ->Args({150, 5, 1})
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
