@@ -12,6 +12,9 @@ namespace {
 
 void ReduceQuality(mjModel* m) {
   m->vis.quality.offsamples = 0;
+  // A reflective floor costs mjr_render a second, mirrored scene pass (the shipped floors'
+  // reflectance of 0.05 shows the arm at a twentieth of its brightness).
+  for (int i = 0; i < m->nmat; ++i) m->mat_reflectance[i] = 0;
   m->vis.quality.shadowsize = std::min(m->vis.quality.shadowsize, kFastShadowSize);
   bool shadow_kept = false;
   for (int i = 0; i < m->nlight; ++i) {

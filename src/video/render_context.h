@@ -15,8 +15,8 @@ namespace armbench::video {
 // no MSAA ~60 ms; no MSAA and one shadow-casting light at 1024^2 ~22 ms; no shadows ~12 ms.
 enum class RenderQuality {
   kModel,  // as the model asks (stills: one frame, speed does not matter)
-  kFast,   // clips: no multisampling, only the first shadow-casting light keeps its shadow,
-           // shadow map at most kFastShadowSize; reflections stay
+  kFast,   // clips: no multisampling, no floor reflection, only the first shadow-casting
+           // light keeps its shadow, shadow map at most kFastShadowSize
 };
 constexpr int kFastShadowSize = 1024;
 
