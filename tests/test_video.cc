@@ -28,6 +28,7 @@ extern "C" {
 #include "video/clip.h"
 #include "video/layout.h"
 #include "video/progress.h"
+#include "video/render_context.h"
 
 namespace armbench::video {
 namespace {
@@ -497,6 +498,18 @@ TEST(Layout, TilesTheFrame) {
   EXPECT_EQ(five[3].left, 16);                  // (3 - 2) * 100 / 6
   EXPECT_EQ(five[4].left + five[4].width, 82);  // 16 + 2 * 100 / 3
   EXPECT_EQ(five[3].left + five[3].width, five[4].left);
+}
+
+// A clip's shadow map keeps a single 640x480 tile's texels per pixel of a tile: smaller tiles
+// (five in a 640x480 clip are 213x240) get a smaller map, larger ones no larger than 1024.
+TEST(RenderContext, ShadowMapFollowsTheTileSize) {
+  EXPECT_EQ(FastShadowSize(640), kFastShadowSize);
+  EXPECT_EQ(FastShadowSize(1280), kFastShadowSize);
+  EXPECT_EQ(FastShadowSize(480), 1024);  // two or three tiles side by side
+  EXPECT_EQ(FastShadowSize(240), 512);   // five tiles
+  EXPECT_EQ(FastShadowSize(150), 256);
+  for (int side : {100, 213, 240, 333, 480, 640})
+    EXPECT_GE(FastShadowSize(side), kShadowTexelsPerPixel * side) << side;
 }
 
 TEST(Camera, FramingDistanceFitsTheBoxCorners) {

@@ -155,18 +155,20 @@ FrameRenderer::FrameRenderer(const std::vector<Track>& tracks, const ClipOptions
     throw InputError("expected a size of at most " + limits_.Describe() + ", got " +
                      std::to_string(width_) + "x" + std::to_string(height_));
 
+  viewports_ = TileViewports(static_cast<int>(tracks.size()), width_, height_);
+  int tile_side = 0;
+  for (const mjrRect& r : viewports_) tile_side = std::max({tile_side, r.width, r.height});
+
   // One render context per distinct model (an mjrContext holds one model's assets).
   const int fontscale = FontScaleForHeight(height_);
   for (const Track& t : tracks) {
     int c = 0;
     while (c < static_cast<int>(contexts_.size()) && contexts_[c]->source() != t.model) ++c;
     if (c == static_cast<int>(contexts_.size()))
-      contexts_.push_back(
-          std::make_unique<ModelRenderContext>(t.model, width_, height_, fontscale, quality));
+      contexts_.push_back(std::make_unique<ModelRenderContext>(
+          t.model, width_, height_, fontscale, quality, FastShadowSize(tile_side)));
     context_of_track_.push_back(c);
   }
-
-  viewports_ = TileViewports(static_cast<int>(tracks.size()), width_, height_);
 
   // --from/--to: the frames of each track inside [t_from, t_to].
   for (const Track& t : tracks) {

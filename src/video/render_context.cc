@@ -10,12 +10,12 @@ namespace armbench::video {
 
 namespace {
 
-void ReduceQuality(mjModel* m) {
+void ReduceQuality(mjModel* m, int shadow_size) {
   m->vis.quality.offsamples = 0;
   // A reflective floor costs mjr_render a second, mirrored scene pass (the shipped floors'
   // reflectance of 0.05 shows the arm at a twentieth of its brightness).
   for (int i = 0; i < m->nmat; ++i) m->mat_reflectance[i] = 0;
-  m->vis.quality.shadowsize = std::min(m->vis.quality.shadowsize, kFastShadowSize);
+  m->vis.quality.shadowsize = std::min(m->vis.quality.shadowsize, shadow_size);
   bool shadow_kept = false;
   for (int i = 0; i < m->nlight; ++i) {
     if (!m->light_castshadow[i]) continue;
@@ -27,14 +27,14 @@ void ReduceQuality(mjModel* m) {
 }  // namespace
 
 ModelRenderContext::ModelRenderContext(const mjModel* model, int width, int height, int fontscale,
-                                       RenderQuality quality)
+                                       RenderQuality quality, int fast_shadow_size)
     : source_(model) {
   InstallMujocoHooks();
   copy_.reset(mj_copyModel(nullptr, model));
   if (!copy_) throw std::runtime_error("headless rendering: cannot copy the model");
   copy_->vis.global.offwidth = width;
   copy_->vis.global.offheight = height;
-  if (quality == RenderQuality::kFast) ReduceQuality(copy_.get());
+  if (quality == RenderQuality::kFast) ReduceQuality(copy_.get(), fast_shadow_size);
   mjr_defaultContext(&con_);
   try {
     mjr_makeContext(copy_.get(), &con_, fontscale);
@@ -56,6 +56,12 @@ void ModelRenderContext::Select() { mjr_setBuffer(mjFB_OFFSCREEN, &con_); }
 
 void ModelRenderContext::SetFontScale(int fontscale) {
   if (con_.fontScale != fontscale) mjr_changeFont(fontscale, &con_);
+}
+
+int FastShadowSize(int tile_side) {
+  int size = 1;
+  while (size < kFastShadowSize && size < kShadowTexelsPerPixel * tile_side) size *= 2;
+  return size;
 }
 
 int FontScaleForHeight(int height) {

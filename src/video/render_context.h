@@ -16,18 +16,26 @@ namespace armbench::video {
 enum class RenderQuality {
   kModel,  // as the model asks (stills: one frame, speed does not matter)
   kFast,   // clips: no multisampling, no floor reflection, only the first shadow-casting
-           // light keeps its shadow, shadow map at most kFastShadowSize
+           // light keeps its shadow, shadow map at most kFastShadowSize (FastShadowSize)
 };
 constexpr int kFastShadowSize = 1024;
+// Texels of the shadow map per pixel of a tile's longer side that kFast keeps: a 640x480 tile's
+// with kFastShadowSize (the shadow's edges look the same in a small tile and a large one).
+constexpr double kShadowTexelsPerPixel = 1024.0 / 640;
+
+// The shadow map size for clips whose largest tile has this longer side [px]: the smallest
+// power of two with kShadowTexelsPerPixel, at most kFastShadowSize. Five tiles of a 640x480
+// clip get 512: the depth pass of every tile fills a quarter of the texels.
+int FastShadowSize(int tile_side);
 
 class ModelRenderContext {
  public:
   // Needs a current GL context (OsMesaContext). Copies `model` (the caller's stays untouched)
   // with its offscreen buffer sized width x height and the visual quality reduced as asked,
-  // makes the mjrContext and selects the offscreen buffer. fontscale is an mjtFontScale.
-  // Throws std::runtime_error.
+  // makes the mjrContext and selects the offscreen buffer. fontscale is an mjtFontScale;
+  // kFast maps shadows at most fast_shadow_size. Throws std::runtime_error.
   ModelRenderContext(const mjModel* model, int width, int height, int fontscale,
-                     RenderQuality quality);
+                     RenderQuality quality, int fast_shadow_size = kFastShadowSize);
   ~ModelRenderContext();
   ModelRenderContext(const ModelRenderContext&) = delete;
   ModelRenderContext& operator=(const ModelRenderContext&) = delete;
