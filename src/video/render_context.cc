@@ -15,6 +15,7 @@ void ReduceQuality(mjModel* m, int shadow_size) {
   // A reflective floor costs mjr_render a second, mirrored scene pass (the shipped floors'
   // reflectance of 0.05 shows the arm at a twentieth of its brightness).
   for (int i = 0; i < m->nmat; ++i) m->mat_reflectance[i] = 0;
+  m->vis.quality.numstacks = std::min(m->vis.quality.numstacks, kFastStacks);
   m->vis.quality.shadowsize = std::min(m->vis.quality.shadowsize, shadow_size);
   bool shadow_kept = false;
   for (int i = 0; i < m->nlight; ++i) {

@@ -16,9 +16,16 @@ namespace armbench::video {
 enum class RenderQuality {
   kModel,  // as the model asks (stills: one frame, speed does not matter)
   kFast,   // clips: no multisampling, no floor reflection, only the first shadow-casting
-           // light keeps its shadow, shadow map at most kFastShadowSize (FastShadowSize)
+           // light keeps its shadow, shadow map at most kFastShadowSize (FastShadowSize),
+           // spheres, capsules and cylinders of at most kFastStacks stacks
 };
 constexpr int kFastShadowSize = 1024;
+// Stacks (rings along the axis) of MuJoCo's built-in spheres, capsules and cylinders in clips:
+// half of MuJoCo's default 16, which the vertex work per frame grows with (on llvmpipe, on the
+// render thread). The ER3 at 640x480 changes in ~130 of 307200 pixels by more than 8 levels
+// (the poles of its spheres and caps); the slices around the axis, which shape the outlines,
+// stay.
+constexpr int kFastStacks = 8;
 // Texels of the shadow map per pixel of a tile's longer side that kFast keeps: a 640x480 tile's
 // with kFastShadowSize (the shadow's edges look the same in a small tile and a large one).
 constexpr double kShadowTexelsPerPixel = 1024.0 / 640;
