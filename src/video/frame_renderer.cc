@@ -239,11 +239,17 @@ FrameRenderer::FrameRenderer(const std::vector<Track>& tracks, const ClipOptions
   full_frame_tiled_ = covered == static_cast<long>(width_) * height_;
   if (contexts_.size() > 1) scratch_.resize(largest_viewport);
   for (const auto& v : views_) any_ghost_ = any_ghost_ || v->has_ghost();
-  if (any_ghost_) ghost_mask_.resize(frame_bytes());
+  if (any_ghost_) {
+    ghost_mask_.resize(frame_bytes());
+    for (const auto& c : contexts_)  // the masks draw no text: the smallest font
+      mask_contexts_.push_back(std::make_unique<ModelRenderContext>(
+          c->source(), width_, height_, mjFONTSCALE_50, quality, FastShadowSize(tile_side)));
+  }
 }
 
 FrameRenderer::~FrameRenderer() {
   views_.clear();
+  mask_contexts_.clear();
   contexts_.clear();  // free the mjrContexts while the GL context still exists
 }
 
@@ -251,16 +257,16 @@ void FrameRenderer::Render() {
   bool stale = false;  // a mask pass only when some ghost's mask may have changed
   for (size_t i = 0; i < views_.size() && any_ghost_ && !stale; ++i)
     stale = views_[i]->has_ghost() && views_[i]->GhostMaskStale(frame_of_track_[i]);
-  if (stale) {  // the ghosts' masks, read back before the frame is drawn over them
-    for (size_t c = 0; c < contexts_.size(); ++c) {
-      contexts_[c]->Select();
+  if (stale) {  // the ghosts' masks, read back with the frame (ReadPixels)
+    for (size_t c = 0; c < mask_contexts_.size(); ++c) {
+      mask_contexts_[c]->Select();
       if (!full_frame_tiled_) mjr_rectangle(mjrRect{0, 0, width_, height_}, 0, 0, 0, 1);
       for (size_t i = 0; i < views_.size(); ++i)
         if (context_of_track_[i] == static_cast<int>(c))
-          views_[i]->DrawGhostMask(frame_of_track_[i], viewports_[i]);
+          views_[i]->DrawGhostMask(frame_of_track_[i], viewports_[i], *mask_contexts_[c]);
     }
-    ReadRaw(ghost_mask_.data());
   }
+  mask_drawn_ = mask_drawn_ || stale;
   // Whatever no viewport covers (beside a centred last row) is cleared to black here and
   // painted with the background on readback.
   if (!full_frame_tiled_)
@@ -297,7 +303,9 @@ void FrameRenderer::PaintBackground(unsigned char* rgb) const {
 }
 
 void FrameRenderer::ReadPixels(unsigned char* rgb) {
-  ReadRaw(rgb);
+  ReadRaw(contexts_, rgb);
+  if (mask_drawn_) ReadRaw(mask_contexts_, ghost_mask_.data());
+  mask_drawn_ = false;
   PaintBackground(rgb);
   if (any_ghost_) OutlineGhosts(rgb);
 }
@@ -334,9 +342,11 @@ void FrameRenderer::OutlineGhosts(unsigned char* rgb) const {
   }
 }
 
-void FrameRenderer::ReadRaw(unsigned char* rgb) {
-  if (contexts_.size() == 1) {
-    mjr_readPixels(rgb, nullptr, mjrRect{0, 0, width_, height_}, contexts_[0]->con());
+void FrameRenderer::ReadRaw(const std::vector<std::unique_ptr<ModelRenderContext>>& from,
+                            unsigned char* rgb) {
+  if (from.size() == 1) {
+    from[0]->Select();
+    mjr_readPixels(rgb, nullptr, mjrRect{0, 0, width_, height_}, from[0]->con());
     return;
   }
   // Each context drew its tracks into its own framebuffer: read each viewport from the
@@ -344,7 +354,9 @@ void FrameRenderer::ReadRaw(unsigned char* rgb) {
   if (!full_frame_tiled_) std::memset(rgb, 0, frame_bytes());  // gaps: background on readback
   for (size_t i = 0; i < views_.size(); ++i) {
     const mjrRect& vp = viewports_[i];
-    mjr_readPixels(scratch_.data(), nullptr, vp, contexts_[context_of_track_[i]]->con());
+    ModelRenderContext& context = *from[context_of_track_[i]];
+    context.Select();
+    mjr_readPixels(scratch_.data(), nullptr, vp, context.con());
     const size_t row = static_cast<size_t>(vp.width) * 3;
     for (int y = 0; y < vp.height; ++y)
       std::memcpy(rgb + (static_cast<size_t>(vp.bottom + y) * width_ + vp.left) * 3,
@@ -368,7 +380,7 @@ std::vector<unsigned char> FrameRenderer::ArmMask(int k) {
         views_[i]->DrawArmMask(frame_of_track_[i], viewports_[i]);
   }
   std::vector<unsigned char> rgb(frame_bytes());
-  ReadRaw(rgb.data());
+  ReadRaw(contexts_, rgb.data());
   std::vector<unsigned char> mask(static_cast<size_t>(width_) * height_);
   for (size_t p = 0; p < mask.size(); ++p)
     mask[p] = (rgb[3 * p] | rgb[3 * p + 1] | rgb[3 * p + 2]) != 0;

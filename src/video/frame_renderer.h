@@ -57,7 +57,8 @@ class FrameRenderer {
   bool MakeViews(const std::vector<Track>& tracks, const ClipOptions& options, int fontscale,
                  int* smallest_square);
   void Render();  // draws frame_of_track_ (the ghosts' masks first, then the frame)
-  void ReadRaw(unsigned char* rgb);
+  // Reads the frame as the contexts' buffers hold it (contexts_ or mask_contexts_).
+  void ReadRaw(const std::vector<std::unique_ptr<ModelRenderContext>>& from, unsigned char* rgb);
   void PaintBackground(unsigned char* rgb) const;
   // Darkens the rim of each ghost's visible part (ghost_mask_) in the read-back frame.
   void OutlineGhosts(unsigned char* rgb) const;
@@ -75,6 +76,11 @@ class FrameRenderer {
   bool full_frame_tiled_ = true;
   std::vector<unsigned char> scratch_;  // one viewport, when several contexts share a frame
   bool any_ghost_ = false;
+  // With ghosts, mask_contexts_[c] holds the masks of contexts_[c]'s tracks: a buffer of its
+  // own, so the software rasterizer draws the masks while the frame is set up, and both are
+  // read back once it is drawn (one wait per frame, not two).
+  std::vector<std::unique_ptr<ModelRenderContext>> mask_contexts_;
+  bool mask_drawn_ = false;                // the last Render drew masks, not read back yet
   std::vector<unsigned char> ghost_mask_;  // RGB, rows bottom-up: non-black where a ghost shows
 };
 

@@ -182,7 +182,7 @@ bool TrackView::GhostMaskStale(int index) const {
   return moved;
 }
 
-void TrackView::DrawGhostMask(int index, mjrRect viewport) {
+void TrackView::DrawGhostMask(int index, mjrRect viewport, const ModelRenderContext& into) {
   if (!ghost_) {
     mjr_rectangle(viewport, 0, 0, 0, 1);
     return;
@@ -211,7 +211,7 @@ void TrackView::DrawGhostMask(int index, mjrRect viewport) {
                 skybox = scene_.flags[mjRND_SKYBOX];
   scene_.flags[mjRND_SHADOW] = scene_.flags[mjRND_REFLECTION] = scene_.flags[mjRND_SKYBOX] = 0;
   scene_.flags[mjRND_SEGMENT] = scene_.flags[mjRND_IDCOLOR] = 1;
-  mjr_render(SceneRect(viewport), &scene_, context_->con());
+  mjr_render(SceneRect(viewport), &scene_, into.con());
   scene_.flags[mjRND_SEGMENT] = scene_.flags[mjRND_IDCOLOR] = 0;
   scene_.flags[mjRND_SHADOW] = shadow;
   scene_.flags[mjRND_REFLECTION] = reflection;

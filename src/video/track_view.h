@@ -44,8 +44,9 @@ class TrackView {
   // for tests that measure where the arm is.
   void DrawArmMask(int index, mjrRect viewport);
   // Where the ghost is visible (not behind the arm or the floor): non-black on black in
-  // SceneRect(viewport), for the ghost's outline. Draws nothing but black without a ghost.
-  void DrawGhostMask(int index, mjrRect viewport);
+  // SceneRect(viewport) of `into`'s offscreen buffer (selected; a context of the same model),
+  // for the ghost's outline. Draws nothing but black without a ghost.
+  void DrawGhostMask(int index, mjrRect viewport, const ModelRenderContext& into);
   bool has_ghost() const { return ghost_ != nullptr; }
   // Whether the ghost's mask of frame `index` may differ from the last one DrawGhostMask drew:
   // the arm (which hides the ghost) or the camera moved by more than a small fraction of a
