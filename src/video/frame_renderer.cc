@@ -241,9 +241,10 @@ FrameRenderer::FrameRenderer(const std::vector<Track>& tracks, const ClipOptions
   for (const auto& v : views_) any_ghost_ = any_ghost_ || v->has_ghost();
   if (any_ghost_) {
     ghost_mask_.resize(frame_bytes());
-    for (const auto& c : contexts_)  // the masks draw no text: the smallest font
+    for (const auto& c : contexts_)  // the masks draw no text nor shadows
       mask_contexts_.push_back(std::make_unique<ModelRenderContext>(
-          c->source(), width_, height_, mjFONTSCALE_50, quality, FastShadowSize(tile_side)));
+          c->source(), width_, height_, mjFONTSCALE_50, quality, kUnusedShadowSize,
+          /*draws_shadows=*/false));
   }
 }
 

@@ -28,7 +28,8 @@ void ReduceQuality(mjModel* m, int shadow_size) {
 }  // namespace
 
 ModelRenderContext::ModelRenderContext(const mjModel* model, int width, int height, int fontscale,
-                                       RenderQuality quality, int fast_shadow_size)
+                                       RenderQuality quality, int fast_shadow_size,
+                                       bool draws_shadows)
     : source_(model) {
   InstallMujocoHooks();
   copy_.reset(mj_copyModel(nullptr, model));
@@ -36,6 +37,8 @@ ModelRenderContext::ModelRenderContext(const mjModel* model, int width, int heig
   copy_->vis.global.offwidth = width;
   copy_->vis.global.offheight = height;
   if (quality == RenderQuality::kFast) ReduceQuality(copy_.get(), fast_shadow_size);
+  if (!draws_shadows)
+    copy_->vis.quality.shadowsize = std::min(copy_->vis.quality.shadowsize, kUnusedShadowSize);
   mjr_defaultContext(&con_);
   try {
     mjr_makeContext(copy_.get(), &con_, fontscale);

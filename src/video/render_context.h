@@ -34,15 +34,20 @@ constexpr double kShadowTexelsPerPixel = 1024.0 / 640;
 // power of two with kShadowTexelsPerPixel, at most kFastShadowSize. Five tiles of a 640x480
 // clip get 512: the depth pass of every tile fills a quarter of the texels.
 int FastShadowSize(int tile_side);
+// The shadow map of a context that draws no shadows.
+constexpr int kUnusedShadowSize = 64;
 
 class ModelRenderContext {
  public:
   // Needs a current GL context (OsMesaContext). Copies `model` (the caller's stays untouched)
   // with its offscreen buffer sized width x height and the visual quality reduced as asked,
   // makes the mjrContext and selects the offscreen buffer. fontscale is an mjtFontScale;
-  // kFast maps shadows at most fast_shadow_size. Throws std::runtime_error.
+  // kFast maps shadows at most fast_shadow_size. A context that never draws shadows (the ghost
+  // masks) keeps only a token shadow map (kUnusedShadowSize): at the model's quality a full one
+  // is 4096^2 depth texels. Throws std::runtime_error.
   ModelRenderContext(const mjModel* model, int width, int height, int fontscale,
-                     RenderQuality quality, int fast_shadow_size = kFastShadowSize);
+                     RenderQuality quality, int fast_shadow_size = kFastShadowSize,
+                     bool draws_shadows = true);
   ~ModelRenderContext();
   ModelRenderContext(const ModelRenderContext&) = delete;
   ModelRenderContext& operator=(const ModelRenderContext&) = delete;
