@@ -45,12 +45,16 @@ Record InputColumns(const Record& r) {
   return out;
 }
 
-// A write error (disk full) is a failed write: exit 3, naming the file as the user sees it.
+// A write error (disk full) is a failed write: exit 3, naming the file as the user sees it
+// (the temporary's path replaced by it).
 void WriteInputs(const Record& record, const std::string& temp_path, const std::string& shown) {
   try {
     WriteTimeseriesCsv(InputColumns(record), 1, temp_path);
-  } catch (const std::runtime_error& e) {
-    throw RunFailed(shown + ": cannot write: " + e.what());
+  } catch (const WriteFailed& e) {
+    std::string why = e.what();
+    for (size_t p; (p = why.find(temp_path)) != std::string::npos;)
+      why.replace(p, temp_path.size(), shown);
+    throw WriteFailed(why);
   }
 }
 

@@ -3,9 +3,10 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 
+#include "core/atomic_output.h"
 #include "core/error.h"
+#include "core/temp_registry.h"
 #include "studies/arm_sizing.h"
 #include "studies/study.h"
 
@@ -49,6 +50,7 @@ CLI::App* AddInitCommand(CLI::App& app, InitArgs& a) {
 }
 
 int CommandInit(const InitArgs& a) {
+  InstallSignalCleanup();  // an interrupt removes the temporary scenario
   MjModelPtr m = LoadMjcf(a.model, "--model");
   const ArmLayout layout = ResolveArm(m.get(), "--model " + a.model);
   const ArmEnvelope env = EnvelopeAroundHome(m.get(), layout, kInitExcursion);
@@ -65,13 +67,7 @@ int CommandInit(const InitArgs& a) {
   for (const StudyInfo* study : InitStudies())
     if (a.study == study->init.choice)
       s.update(study->init.scenario(InitArm{stem, layout, env, a.speed_limit}));
-  const std::string tmp = out + ".tmp";
-  {
-    std::ofstream f(tmp);
-    f << s.dump(2) << "\n";
-    if (!f.flush()) throw WriteFailed(out + ": cannot write");
-  }
-  fs::rename(tmp, out);
+  WriteFileAtomically(out, s.dump(2) + "\n");
   std::printf("wrote %s (%s study, %d joints); next: armbench validate %s\n", out.c_str(),
               a.study.c_str(), layout.n, out.c_str());
   return kExitOk;

@@ -1,21 +1,17 @@
 #include "cli/cmd_model.h"
 
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 
+#include "core/atomic_output.h"
 #include "core/error.h"
+#include "core/temp_registry.h"
 #include "model/arm_model.h"
 #include "model/arm_report.h"
 #include "model/import/mjcf_import.h"
 
 namespace armbench {
 namespace {
-
-namespace fs = std::filesystem;
 
 ImportOptions ParseImportOptions(const ModelArgs& a) {
   ImportOptions o;
@@ -55,35 +51,27 @@ ModelCommands AddModelCommands(CLI::App& app, ModelArgs& a) {
 }
 
 int CommandModelImport(const ModelArgs& a) {
+  InstallSignalCleanup();  // an interrupt removes the temporary model
   const ImportResult r = ImportMjcf(a.in, a.out, ParseImportOptions(a));
   if (!r.refusals.empty()) {
     for (const std::string& why : r.refusals)
       std::fprintf(stderr, "armbench: %s: cannot import: %s\n", a.in.c_str(), why.c_str());
     return kExitBadInput;
   }
-  // Written next to the output (so relative asset paths resolve as they will), loaded and
+  // Written beside the output (so relative asset paths resolve as they will), loaded and
   // checked, then renamed: a model that does not load is never left at OUT.
-  const std::string tmp = a.out + ".tmp" + std::to_string(getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out << r.xml;
-    if (!out.flush()) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw WriteFailed(a.out + ": cannot write");
-    }
-  }
+  AtomicOutput out(a.out, AtomicOutput::Temporary::kBesidePath);
+  out.Write(r.xml);
   try {
-    ResolveArm(LoadMjcf(tmp, a.in + ": converted model").get(), a.in + ": converted model");
+    ResolveArm(LoadMjcf(out.temp_path(), a.in + ": converted model").get(),
+               a.in + ": converted model");
   } catch (const InputError& e) {
-    std::error_code ec;
-    fs::remove(tmp, ec);
     std::string why = e.what();
-    const size_t at = why.find(tmp);
-    if (at != std::string::npos) why.replace(at, tmp.size(), a.out);
+    const size_t at = why.find(out.temp_path());
+    if (at != std::string::npos) why.replace(at, out.temp_path().size(), a.out);
     throw InputError(why + " (nothing written)");
   }
-  fs::rename(tmp, a.out);
+  out.Commit();
   for (const std::string& c : r.changes) std::printf("%s\n", c.c_str());
   std::printf("wrote %s (%zu changes); next: armbench model check %s\n", a.out.c_str(),
               r.changes.size(), a.out.c_str());

@@ -22,7 +22,7 @@ namespace {
 
 }  // namespace
 
-AtomicOutput::AtomicOutput(const std::string& path) : path_(path) {
+AtomicOutput::AtomicOutput(const std::string& path, Temporary temporary) : path_(path) {
   if (path.empty()) CannotWrite("<output>", "empty path");
   const std::string name = std::filesystem::path(path).filename().string();
   if (name.empty() || name == "." || name == "..") CannotWrite(path, "is a directory");
@@ -32,8 +32,9 @@ AtomicOutput::AtomicOutput(const std::string& path) : path_(path) {
     if (!S_ISREG(st.st_mode)) CannotWrite(path, "exists and is not a regular file");
   }
   RemoveStaleTemporaries(path);
-  temp_dir_ = CreateTemporaryDir(path);
-  temp_path_ = temp_dir_ + "/" + name;
+  beside_ = temporary == Temporary::kBesidePath;
+  temp_dir_ = beside_ ? CreateTemporaryFile(path) : CreateTemporaryDir(path);
+  temp_path_ = beside_ ? temp_dir_ : temp_dir_ + "/" + name;
 }
 
 AtomicOutput::~AtomicOutput() {
@@ -53,12 +54,19 @@ void AtomicOutput::Commit() {
     throw WriteFailed(path_ + ": cannot write: " + std::strerror(err));
   }
   committed_ = true;
-  rmdir(temp_dir_.c_str());
+  if (!beside_) rmdir(temp_dir_.c_str());
+}
+
+void AtomicOutput::Write(const std::string& content) const {
+  if (beside_)
+    WriteCreatedFile(temp_path_, path_, content);
+  else
+    WriteNewFile(temp_path_, path_, content);
 }
 
 void WriteFileAtomically(const std::string& path, const std::string& content) {
   AtomicOutput output(path);
-  WriteNewFile(output.temp_path(), path, content);
+  output.Write(content);
   output.Commit();
 }
 

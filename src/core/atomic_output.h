@@ -14,10 +14,19 @@ namespace armbench {
 
 class AtomicOutput {
  public:
-  // Creates the temporary directory now, so an unwritable destination is reported before any
-  // work: throws InputError "<path>: cannot write: <reason>" (an existing <path> must be a
-  // regular file), or WriteFailed when the file system is full.
-  explicit AtomicOutput(const std::string& path);
+  // kPrivateDirectory: the temporary is "<path>.tmp-<pid>-<random>/<name>" (any writer library).
+  // kBesidePath: the temporary is the file "<path>.tmp-<pid>-<random>" itself, in <path>'s own
+  // directory, for a file that is read back before Commit where relative paths inside it must
+  // resolve as they will at <path> (an MJCF model naming its meshes). Only for content written
+  // with WriteNewFile (exclusive creation, never through a symlink).
+  enum class Temporary { kPrivateDirectory, kBesidePath };
+
+  // Creates the temporary directory now (kBesidePath: the empty temporary file), so an unwritable
+  // destination is reported before any work: throws InputError "<path>: cannot write:
+  // <reason>" (an existing <path> must be a regular file), or WriteFailed when the file system
+  // is full.
+  explicit AtomicOutput(const std::string& path,
+                        Temporary temporary = Temporary::kPrivateDirectory);
   ~AtomicOutput();  // removes the temporary unless committed
   AtomicOutput(const AtomicOutput&) = delete;
   AtomicOutput& operator=(const AtomicOutput&) = delete;
@@ -25,11 +34,14 @@ class AtomicOutput {
   const std::string& path() const { return path_; }
   // Where the writer writes; same file name (and extension) as path().
   const std::string& temp_path() const { return temp_path_; }
+  // Writes `content` as the whole temporary file (a failure: WriteFailed naming path()).
+  void Write(const std::string& content) const;
   // Renames the finished temporary to path(). Throws WriteFailed "<path>: cannot write: ...".
   void Commit();
 
  private:
-  std::string path_, temp_dir_, temp_path_;
+  std::string path_, temp_dir_, temp_path_;  // kBesidePath: temp_dir_ == temp_path_
+  bool beside_ = false;
   bool committed_ = false;
 };
 

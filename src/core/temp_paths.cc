@@ -1,5 +1,6 @@
 #include "core/temp_paths.h"
 
+#include <fcntl.h>
 #include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -7,6 +8,7 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <functional>
 #include <random>
 
 #include "core/error.h"
@@ -55,12 +57,17 @@ bool IsArmbenchResult(const std::string& dir) {
   return lstat(marker.c_str(), &st) == 0 && S_ISREG(st.st_mode);
 }
 
-std::string CreateTemporaryDir(const std::string& final_path) {
+namespace {
+
+// Creates a fresh "P.tmp-<pid>-<random>" with `create` (0 or -1 with errno, EEXIST for a name
+// taken) and registers it.
+std::string CreateTemporary(const std::string& final_path,
+                            const std::function<int(const std::string&)>& create) {
   if (CleanupInProgress()) throw InputError(final_path + ": interrupted");
   const std::string prefix = final_path + ".tmp-" + std::to_string(getpid()) + "-";
   for (int attempt = 0; attempt < 100; ++attempt) {
     const std::string tmp = prefix + RandomSuffix();
-    if (mkdir(tmp.c_str(), 0777) == 0) {
+    if (create(tmp) == 0) {
       RegisterTemporary(tmp);
       return tmp;
     }
@@ -69,6 +76,19 @@ std::string CreateTemporaryDir(const std::string& final_path) {
     if (errno != EEXIST) throw InputError(final_path + ": cannot write: " + std::strerror(errno));
   }
   throw InputError(final_path + ": cannot write: no free temporary name");
+}
+
+}  // namespace
+
+std::string CreateTemporaryDir(const std::string& final_path) {
+  return CreateTemporary(final_path, [](const std::string& p) { return mkdir(p.c_str(), 0777); });
+}
+
+std::string CreateTemporaryFile(const std::string& final_path) {
+  return CreateTemporary(final_path, [](const std::string& p) {
+    const int fd = open(p.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
+    return fd < 0 ? -1 : close(fd);
+  });
 }
 
 void RemoveStaleTemporaries(const std::string& final_path) {

@@ -13,6 +13,8 @@ namespace armbench {
 // `final_path`, mode 0777 & ~umask. Throws InputError "<final_path>: cannot write: <reason>"
 // (WriteFailed when the file system is full).
 std::string CreateTemporaryDir(const std::string& final_path);
+// The same for an empty file "P.tmp-<pid>-<random>" (O_EXCL, never through a symlink).
+std::string CreateTemporaryFile(const std::string& final_path);
 
 // Removes the siblings "P.tmp-<pid>..." (and the legacy "P.old-<pid>") whose process is no
 // longer alive, that belong to this user and are not a committed armbench result.

@@ -10,11 +10,15 @@
 
 namespace armbench {
 
-void WriteNewFile(const std::string& path, const std::string& shown, const std::string& content) {
+namespace {
+
+// Opens `path` with `flags` and writes all of `content`, every write and the close checked.
+void WriteWhole(const std::string& path, int flags, const std::string& shown,
+                const std::string& content) {
   const auto fail = [&shown](const std::string& why) {
     throw WriteFailed(shown + ": cannot write: " + why);
   };
-  const int fd = open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
+  const int fd = open(path.c_str(), O_WRONLY | O_NOFOLLOW | O_CLOEXEC | flags, 0666);
   if (fd < 0) fail(std::strerror(errno));
   for (size_t done = 0; done < content.size();) {
     const ssize_t n = write(fd, content.data() + done, content.size() - done);
@@ -27,6 +31,17 @@ void WriteNewFile(const std::string& path, const std::string& shown, const std::
     done += static_cast<size_t>(n);
   }
   if (close(fd) != 0) fail(std::strerror(errno));
+}
+
+}  // namespace
+
+void WriteNewFile(const std::string& path, const std::string& shown, const std::string& content) {
+  WriteWhole(path, O_CREAT | O_EXCL, shown, content);
+}
+
+void WriteCreatedFile(const std::string& path, const std::string& shown,
+                      const std::string& content) {
+  WriteWhole(path, O_TRUNC, shown, content);
 }
 
 }  // namespace armbench

@@ -10,4 +10,9 @@ namespace armbench {
 // the name the user knows the file by (the final path of a temporary).
 void WriteNewFile(const std::string& path, const std::string& shown, const std::string& content);
 
+// The same into the empty file `path` this process created exclusively (CreateTemporaryFile),
+// opened without following a symlink.
+void WriteCreatedFile(const std::string& path, const std::string& shown,
+                      const std::string& content);
+
 }  // namespace armbench

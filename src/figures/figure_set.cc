@@ -13,7 +13,11 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/directory_commit.h"
 #include "core/error.h"
+#include "core/temp_paths.h"
+#include "core/temp_registry.h"
+#include "core/write_file.h"
 
 namespace armbench::figures {
 namespace fs = std::filesystem;
@@ -53,12 +57,6 @@ std::string ReadAll(const std::string& path) {
   return ss.str();
 }
 
-// A write error shows at the latest when the file is closed (its buffer flushed).
-void CloseOrThrow(std::ofstream& f, const fs::path& path) {
-  if (f.is_open()) f.close();
-  if (!f) throw WriteFailed(path.string() + ": cannot write: " + std::strerror(errno));
-}
-
 }  // namespace
 
 std::string GpQuote(const std::string& s) {
@@ -87,23 +85,27 @@ std::string GpLabel(const std::string& s) {
 
 FigureSet::FigureSet(const std::string& result_dir)
     : dir_((fs::path(result_dir) / "figures").string()) {
+  RemoveStaleTemporaries(dir_);
+  tmp_ = CreateTemporaryDir(dir_);
+}
+
+FigureSet::~FigureSet() {
+  if (committed_) return;
   std::error_code ec;
-  fs::remove_all(dir_, ec);
-  fs::create_directories(dir_, ec);
-  if (ec) throw InputError(dir_, "", "cannot create the figures directory: " + ec.message());
+  fs::remove_all(tmp_, ec);
+  ReleaseTemporary(tmp_);
 }
 
 void FigureSet::WriteData(const std::string& name, const std::vector<std::string>& header,
                           const std::vector<std::vector<double>>& columns, int block_column) const {
-  std::ofstream f(fs::path(dir_) / name);
-  f << "#";
-  for (const auto& h : header) f << " " << h;
-  f << "\n";
+  std::string f = "#";
+  for (const auto& h : header) f += " " + h;
+  f += "\n";
   const size_t rows = columns.empty() ? 0 : columns[0].size();
   char buf[40];
   for (size_t r = 0; r < rows; ++r) {
     if (block_column >= 0 && r > 0 && columns[block_column][r] != columns[block_column][r - 1])
-      f << "\n\n";
+      f += "\n\n";
     for (size_t c = 0; c < columns.size(); ++c) {
       const double v = columns[c][r];
       if (std::isnan(v))
@@ -112,17 +114,16 @@ void FigureSet::WriteData(const std::string& name, const std::vector<std::string
         std::snprintf(buf, sizeof(buf), "%.0f", v);
       else
         std::snprintf(buf, sizeof(buf), "%.10g", v);
-      f << (c ? " " : "") << buf;
+      f += (c ? " " : "");
+      f += buf;
     }
-    f << "\n";
+    f += "\n";
   }
-  CloseOrThrow(f, fs::path(dir_) / name);
+  WriteText(name, f);
 }
 
 void FigureSet::WriteText(const std::string& name, const std::string& content) const {
-  std::ofstream f(fs::path(dir_) / name);
-  f << content;
-  CloseOrThrow(f, fs::path(dir_) / name);
+  WriteNewFile((fs::path(tmp_) / name).string(), (fs::path(dir_) / name).string(), content);
 }
 
 void FigureSet::Add(Figure figure, const std::string& body, int width, int height) {
@@ -158,7 +159,7 @@ void FigureSet::DrawAll() const {
       if (running[i].first != pid) continue;
       const std::string script = running[i].second;
       running.erase(running.begin() + static_cast<long>(i));
-      const std::string log = (fs::path(dir_) / (script + ".log")).string();
+      const std::string log = (fs::path(tmp_) / (script + ".log")).string();
       if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
         failures += "figures: gnuplot " + script + " failed: " + ReadAll(log);
       } else {
@@ -170,7 +171,7 @@ void FigureSet::DrawAll() const {
   };
   for (const auto& f : figures_) {
     while (static_cast<int>(running.size()) >= kParallelGnuplots) wait_one();
-    running.emplace_back(StartGnuplot(dir_, f.stem + ".gp"), f.stem + ".gp");
+    running.emplace_back(StartGnuplot(tmp_, f.stem + ".gp"), f.stem + ".gp");
   }
   while (!running.empty()) wait_one();
   if (!failures.empty()) throw RunFailed(failures);  // exit 3: the figures could not be drawn
@@ -185,6 +186,11 @@ void FigureSet::DrawAll() const {
                     {"script", f.stem + ".gp"},
                     {"data", f.data}});
   WriteText("figures.json", list.dump(2) + "\n");
+}
+
+void FigureSet::Commit() {
+  CommitDirectory(tmp_, dir_);
+  committed_ = true;
 }
 
 }  // namespace armbench::figures

@@ -2,6 +2,9 @@
 // DIR/figures/, then drawn by gnuplot as <stem>.png and <stem>.svg beside them, so a user can
 // restyle a figure by editing <stem>.gp and running `gnuplot <stem>.gp` in that directory.
 // DIR/figures/figures.json lists every figure (stem, title, caption, files) for the report page.
+// Everything is written into a temporary "DIR/figures.tmp-<pid>-<random>" that Commit() puts
+// in place of DIR/figures (core/directory_commit.h): a failed drawing (a full disk, a gnuplot
+// error) leaves the earlier figures as they were.
 #pragma once
 
 #include <string>
@@ -18,8 +21,12 @@ struct Figure {
 
 class FigureSet {
  public:
-  // Creates dir/figures (replacing stale figures from an earlier drawing).
+  // Creates the temporary (InputError naming DIR/figures when it cannot, WriteFailed on a
+  // full disk).
   explicit FigureSet(const std::string& result_dir);
+  ~FigureSet();  // removes the temporary unless committed
+  FigureSet(const FigureSet&) = delete;
+  FigureSet& operator=(const FigureSet&) = delete;
 
   // Writes a whitespace-separated data file: one comment line naming the columns, then rows.
   // columns[c][r]; all columns the same length. Numbers with 10 significant digits, except
@@ -38,12 +45,16 @@ class FigureSet {
   // std::runtime_error with gnuplot's message when a script fails, InputError when gnuplot is
   // not installed.
   void DrawAll() const;
+  // Replaces DIR/figures with the drawn figures (RunFailed when they cannot be moved there).
+  void Commit();
 
   const std::vector<Figure>& figures() const { return figures_; }
   const std::string& dir() const { return dir_; }
 
  private:
-  std::string dir_;
+  std::string dir_;  // DIR/figures, as the user sees it
+  std::string tmp_;  // where the files are written until Commit
+  bool committed_ = false;
   std::vector<Figure> figures_;
 };
 

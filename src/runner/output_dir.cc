@@ -1,7 +1,6 @@
 #include "runner/output_dir.h"
 
 #include <fcntl.h>
-#include <stdio.h>  // renameat2 (glibc >= 2.28)
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -13,6 +12,7 @@
 #include <system_error>
 
 #include "build_info.h"
+#include "core/directory_commit.h"
 #include "core/error.h"
 #include "core/temp_paths.h"
 #include "core/temp_registry.h"
@@ -55,8 +55,6 @@ void MakeSubdirs(const std::string& root, const fs::path& rel, const std::string
       throw WriteFailed(shown + ": cannot create directory: " + Errno());
   }
 }
-
-bool NotSupported(int err) { return err == EINVAL || err == ENOSYS || err == ENOTSUP; }
 
 std::string MarkerLine() {
   char time[32] = "";
@@ -169,52 +167,7 @@ void OutputDir::Commit() {
     throw RunFailed(final_ +
                     ": appeared during the run and is not an armbench result; results "
                     "not written");
-  const std::string moved = final_ + ": cannot move the results into place: ";
-  if (replace) {
-    int err = 0;
-    ReleaseTemporary(tmp_, [&] {
-      if (renameat2(AT_FDCWD, tmp_.c_str(), AT_FDCWD, final_.c_str(), RENAME_EXCHANGE) != 0)
-        err = errno;
-    });
-    if (err != 0 && NotSupported(err)) {
-      // No atomic exchange on this file system: two renames, with a short window without DIR.
-      RegisterTemporary(tmp_);
-      const std::string old = tmp_ + "-old";
-      RegisterTemporary(old);
-      if (rename(final_.c_str(), old.c_str()) != 0) throw RunFailed(moved + Errno());
-      ReleaseTemporary(tmp_, [&] {
-        if (rename(tmp_.c_str(), final_.c_str()) != 0)
-          err = errno;
-        else
-          err = 0;
-      });
-      if (err != 0) throw RunFailed(moved + std::strerror(err));
-      unlink((old + "/" + ResultMarkerName()).c_str());
-      std::error_code ec;
-      fs::remove_all(old, ec);
-      ReleaseTemporary(old);
-    } else if (err != 0) {
-      RegisterTemporary(tmp_);
-      throw RunFailed(moved + std::strerror(err));
-    } else {
-      // tmp_ now holds the old result: drop its marker first, so that if this removal is cut
-      // short the leftover is recognised as a stale temporary by the next run.
-      unlink((tmp_ + "/" + ResultMarkerName()).c_str());
-      std::error_code ec;
-      fs::remove_all(tmp_, ec);
-    }
-  } else {
-    int err = 0;
-    ReleaseTemporary(tmp_, [&] {
-      if (renameat2(AT_FDCWD, tmp_.c_str(), AT_FDCWD, final_.c_str(), RENAME_NOREPLACE) != 0)
-        err = errno;
-      if (err != 0 && NotSupported(err)) err = rename(tmp_.c_str(), final_.c_str()) ? errno : 0;
-    });
-    if (err != 0) {
-      RegisterTemporary(tmp_);
-      throw RunFailed(moved + std::strerror(err));
-    }
-  }
+  CommitDirectory(tmp_, final_);
   committed_ = true;
 }
 

@@ -20,6 +20,7 @@ std::vector<Figure> DrawFigures(const std::string& dir, const FigureOptions& opt
       fs::exists(scenario, ec) ? FindStudy(ReadJson(scenario.string()).value("report", "")) : nullptr;
   AddEnsembleFigures(dir, options, set, study ? study->headline : std::vector<std::string>{});
   set.DrawAll();
+  set.Commit();
   return set.figures();
 }
 

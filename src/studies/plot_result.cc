@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "core/atomic_output.h"
 #include "core/error.h"
 #include "figures/report_page.h"
 #include "figures/series.h"
@@ -28,9 +29,9 @@ std::vector<std::string> RememberedClips(const std::string& dir) {
 }
 
 void RememberClips(const std::string& dir, const std::vector<std::string>& clips) {
-  std::ofstream out(ClipList(dir));
-  for (const auto& c : clips) out << fs::absolute(c).lexically_normal().string() << "\n";
-  if (!out) throw WriteFailed(ClipList(dir).string() + ": cannot write");
+  std::string list;
+  for (const auto& c : clips) list += fs::absolute(c).lexically_normal().string() + "\n";
+  WriteFileAtomically(ClipList(dir).string(), list);
 }
 
 }  // namespace

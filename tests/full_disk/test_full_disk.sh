@@ -29,6 +29,12 @@ short="--set duration=0.6 --quiet"
 echo "<html></html>" >"$work/sim1/report.html"  # a page for the index to list
 "$exe" run "$src/scenarios/arm3_all.json" $short --shard 1/1 --out "$work/shard1" >/dev/null ||
   { echo "setup shard failed"; exit 1; }
+# An observer run, its exported inputs and an estimate (the true torque) for score.
+"$exe" run "$er3" $short --out "$work/er3" >/dev/null || { echo "setup er3 run failed"; exit 1; }
+"$exe" export "$work/er3" -o "$work/inputs.csv" --quiet || { echo "setup export failed"; exit 1; }
+awk -F, 'NR == 1 { printf "t"; for (j = 1; j <= 6; ++j) printf ",tau_hat%d", j; print ""; next }
+  { printf "%s", $1; for (j = 8; j <= 13; ++j) printf ",%s", $j; print "" }' "$work/inputs.csv" \
+  >"$work/estimates.csv"
 
 # Fills the file system: after this, writing one byte fails with ENOSPC.
 fill() {
@@ -41,6 +47,8 @@ fill() {
 # The files on the full file system beside the result copied there (which plot may change),
 # and any temporary (empty directories do not look like a result).
 listing() { (cd "$full" && find . -path ./result -prune -o \( -type f -o -name '*.tmp-*' \) -print | sort); }
+# Everything, the result copied there included (for a command that must leave it as it was).
+listing_all() { (cd "$full" && find . | sort); }
 
 # expect NAME FILE_NAMED COMMAND...: exit 3, one line on stderr naming FILE_NAMED with the
 # reason, and nothing new on the full file system.
@@ -48,11 +56,11 @@ expect() {
   local name=$1 named=$2
   shift 2
   fill
-  local before after code ok=1
-  before=$(listing)
+  local before after code ok=1 list=${LISTING:-listing}
+  before=$($list)
   "$@" >/dev/null 2>"$work/err"
   code=$?
-  after=$(listing)
+  after=$($list)
   [ "$code" = 3 ] || ok=0
   [ "$(grep -c . "$work/err")" = 1 ] || ok=0
   grep -qF -- "$named" "$work/err" || ok=0
@@ -83,11 +91,22 @@ expect calibrate "$full/cal/" "$exe" calibrate "$er3" --set duration=0.6 --seeds
 expect robustness "$full/rob/" "$exe" robustness "$er3" --set duration=0.6 --seeds 2 --quiet \
   --out "$full/rob"
 expect check_write "$full/golden.json" "$exe" check "$work/sim1" --write "$full/golden.json"
-expect plot "$full/result/figures/" "$exe" plot "$full/result" --quiet
+# The figures are committed as a directory: a failed drawing leaves the result as it was.
+LISTING=listing_all expect plot "$full/result/figures" "$exe" plot "$full/result" --quiet
 expect plot_index "$full/index/index.html" "$exe" plot --index "$full/index" "$work/sim1"
+expect model_import "$full/er3_torque.xml" "$exe" model import "$src/models/er3.xml" \
+  -o "$full/er3_torque.xml"
+expect init "$full/init.json" "$exe" init --model "$src/models/er3.xml" --study observer \
+  -o "$full/init.json"
+expect export "$full/inputs.csv" "$exe" export "$work/er3" -o "$full/inputs.csv" --quiet
+expect score "$full/scored/" "$exe" score "$work/er3" --estimates "$work/estimates.csv" \
+  --out "$full/scored" --quiet
+expect compare_video "$full/cmp.mp4" "$exe" compare "$sim1" "$sim1" $short --out "$work/cmp2" \
+  --force --video "$full/cmp.mp4" --size 320x240 --to 0.3
 # The report on stdout is an output too.
 expect stdout_list "standard output" sh -c "'$exe' list > /dev/full"
 expect stdout_run "standard output" sh -c "'$exe' run '$sim1' --set duration=0.6 --out '$work/r4' --force --quiet > /dev/full"
+expect stdout_validate "standard output" sh -c "'$exe' validate '$sim1' > /dev/full"
 
 if [ $failures -gt 0 ]; then
   echo "$failures command(s) did not report the full disk as exit 3 naming the file"
