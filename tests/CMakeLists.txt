@@ -55,6 +55,9 @@ add_test(NAME full_disk_every_command
                  $<TARGET_FILE:armbench> ${CMAKE_SOURCE_DIR})
 set_tests_properties(full_disk_every_command PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
 
+# Code checks (a second): no function over 80 lines beyond the pending list, no tracker ids.
+add_test(NAME code_checks COMMAND bash ${CMAKE_SOURCE_DIR}/tools/check_function_size.sh)
+
 # Plugin libraries the plugin tests load (tests/test_plugins.cc): the two examples built in
 # tree, and one misbehaving fixture per rule the loader enforces.
 add_library(example_c_linear MODULE ${CMAKE_SOURCE_DIR}/examples/plugins/c_linear_observer/c_linear.c)

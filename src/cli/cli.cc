@@ -19,9 +19,9 @@
 #include "cli/help_text.h"
 #include "cli/plugin_options.h"
 #include "cli/shipped_scenarios.h"
-#include "core/suggest.h"
 #include "core/error.h"
 #include "core/mujoco_hooks.h"
+#include "core/suggest.h"
 #include "studies/golden.h"
 
 namespace armbench {
@@ -124,6 +124,147 @@ int CheckStdout(int code) {
   return code == kExitOk || code == kExitRegression ? kExitRunFailed : code;
 }
 
+// Every command's options, bound by CLI11 to these fields (so they outlive the parse).
+struct Commands {
+  RunArgs run_args, cmp_args;
+  std::string validate_file;
+  std::vector<std::string> validate_sets, validate_plugins, list_plugins;
+  PlotArgs plot_args;
+  bool list_schema = false;
+  CheckArgs check_args;
+  CalibrateArgs calibrate_args;
+  RobustnessArgs robustness_args;
+  MergeArgs merge_args;
+  ModelArgs model_args;
+  InitArgs init_args;
+  ExportArgs export_args;
+  ScoreArgs score_args;
+  std::string help_topic;
+  CLI::App *run = nullptr, *compare = nullptr, *validate = nullptr, *plot = nullptr,
+           *list = nullptr, *check = nullptr, *calibrate = nullptr, *robustness = nullptr,
+           *merge = nullptr, *init = nullptr, *export_cmd = nullptr, *score = nullptr,
+           *help = nullptr;
+  ModelCommands model;
+};
+
+// run, compare, validate, plot, list: running scenarios and looking at what can run.
+void AddRunCommands(CLI::App& app, Commands& c) {
+  c.run = app.add_subcommand("run", "run a scenario and write its results");
+  AddRunOptions(c.run, c.run_args, /*compare=*/false);
+  c.run->footer(HelpFooter("run"));
+
+  c.compare = app.add_subcommand(
+      "compare", "render several scenarios side by side (needs --video or --frame)");
+  AddRunOptions(c.compare, c.cmp_args, /*compare=*/true);
+  c.compare->footer(HelpFooter("compare"));
+
+  c.validate =
+      app.add_subcommand("validate", "check a scenario and the model it names without running it");
+  c.validate->add_option("scenario", c.validate_file, "scenario JSON file")->required();
+  c.validate->add_option("--set", c.validate_sets, "override a field: PATH=JSON (repeatable)");
+  AddPluginOption(c.validate, c.validate_plugins);
+  c.validate->footer(HelpFooter("validate"));
+
+  c.plot = AddPlotCommand(app, c.plot_args);
+
+  c.list = app.add_subcommand(
+      "list", "list controllers, observers and reference kinds with their parameters");
+  c.list->add_flag("--schema", c.list_schema, "list every scenario field instead");
+  AddPluginOption(c.list, c.list_plugins);
+  c.list->footer(HelpFooter("list"));
+}
+
+// check, calibrate, robustness, merge: commands over results and the studies' scoring.
+void AddResultCommands(CLI::App& app, Commands& c) {
+  c.check = app.add_subcommand(
+      "check", "compare a result with a golden file (exit 4 when a figure is outside tolerance)");
+  AddCheckOptions(c.check, c.check_args);
+  c.check->footer(HelpFooter("check"));
+
+  c.calibrate_args.common.argv = c.run_args.argv;
+  c.calibrate_args.common.cwd = c.run_args.cwd;
+  c.calibrate = app.add_subcommand(
+      "calibrate",
+      "fit nuisance parameters (e.g. the angle noise, per joint) to the paper's Table 2");
+  AddCalibrateOptions(c.calibrate, c.calibrate_args);
+  c.robustness_args.common = c.calibrate_args.common;
+  c.robustness = app.add_subcommand(
+      "robustness",
+      "which observer or controller verdicts survive every scoring choice the paper leaves open");
+  AddRobustnessOptions(c.robustness, c.robustness_args);
+
+  c.merge_args.argv = c.run_args.argv;
+  c.merge_args.cwd = c.run_args.cwd;
+  c.merge = app.add_subcommand(
+      "merge", "combine shard directories (run --shard K/N) into the result one run writes");
+  AddMergeOptions(c.merge, c.merge_args);
+  c.merge->footer(HelpFooter("merge"));
+}
+
+// model, init, export, score, help: bringing a robot or an estimate computed elsewhere.
+void AddOtherCommands(CLI::App& app, Commands& c) {
+  c.model = AddModelCommands(app, c.model_args);
+  c.init = AddInitCommand(app, c.init_args);
+  c.export_cmd = app.add_subcommand(
+      "export",
+      "write a run's inputs (t, measured angles, torque, reference) for an observer "
+      "computed elsewhere");
+  AddExportOptions(c.export_cmd, c.export_args);
+  c.export_cmd->footer(HelpFooter("export"));
+
+  c.score_args.argv = c.run_args.argv;
+  c.score_args.cwd = c.run_args.cwd;
+  c.score = app.add_subcommand(
+      "score", "score an estimate computed elsewhere against a run's ground truth, as a built-in");
+  AddScoreOptions(c.score, c.score_args);
+  c.score->footer(HelpFooter("score"));
+
+  c.help = app.add_subcommand("help", "this help, or a command's: armbench help COMMAND");
+  c.help->add_option("command", c.help_topic, CommandNames(app, "or"));
+  c.help->footer(HelpFooter("help"));
+}
+
+// The help text of the command `help` names (the formatter directly: App::help() would
+// describe the selected subcommand, "help").
+int PrintHelp(CLI::App& app, const std::string& help_topic) {
+  CLI::App* topic = help_topic.empty() ? &app : FindSubcommand(app, help_topic);
+  const std::string name = help_topic.empty() ? "armbench" : "armbench " + help_topic;
+  std::fputs(topic->get_formatter()->make_help(topic, name, CLI::AppFormatMode::Normal).c_str(),
+             stdout);
+  return kExitOk;
+}
+
+// Runs the parsed command; throws InputError, RunFailed, WriteFailed (Dispatch maps them).
+int RunCommand(CLI::App& app, Commands& c) {
+  for (auto* list : {&c.run_args.scenarios, &c.cmp_args.scenarios,
+                     &c.calibrate_args.common.scenarios, &c.robustness_args.common.scenarios})
+    for (std::string& file : *list) file = ShippedScenarioPath(file);
+  c.validate_file = ShippedScenarioPath(c.validate_file);
+  // Every --plugin is opened once here, before any scenario is read.
+  c.run_args.catalog = CatalogWithPlugins(c.run_args.plugins);
+  c.cmp_args.catalog = CatalogWithPlugins(c.cmp_args.plugins);
+  c.calibrate_args.common.catalog = CatalogWithPlugins(c.calibrate_args.common.plugins);
+  c.robustness_args.common.catalog = CatalogWithPlugins(c.robustness_args.common.plugins);
+  if (*c.run) return CommandRun(c.run_args);
+  if (*c.compare) return CommandCompare(c.cmp_args);
+  if (*c.merge) return CommandMerge(c.merge_args);
+  if (*c.export_cmd) return CommandExport(c.export_args);
+  if (*c.score) return CommandScore(c.score_args);
+  if (*c.validate)
+    return CommandValidate(c.validate_file, c.validate_sets,
+                           CatalogWithPlugins(c.validate_plugins));
+  if (*c.list) return CommandList(c.list_schema, CatalogWithPlugins(c.list_plugins));
+  if (*c.help) return PrintHelp(app, c.help_topic);
+  if (*c.check) return CommandCheck(c.check_args);
+  if (*c.calibrate) return CommandCalibrate(c.calibrate_args);
+  if (*c.robustness) return CommandRobustness(c.robustness_args);
+  if (*c.plot) return CommandPlot(c.plot_args);
+  if (*c.model.import) return CommandModelImport(c.model_args);
+  if (*c.model.check) return CommandModelCheck(c.model_args);
+  if (*c.init) return CommandInit(c.init_args);
+  return kExitInternal;
+}
+
 int Dispatch(int argc, char** argv) {
   InstallMujocoHooks();
   const std::vector<std::string> args(argv + 1, argv + argc);
@@ -134,91 +275,14 @@ int Dispatch(int argc, char** argv) {
   app.add_flag("--version", "print the armbench and MuJoCo versions and the build type");
   app.footer(HelpFooter(""));
 
-  RunArgs run_args;
-  run_args.argv.assign(argv, argv + argc);
+  Commands c;
+  c.run_args.argv.assign(argv, argv + argc);
   std::error_code ec;
-  run_args.cwd = std::filesystem::current_path(ec).string();
-  RunArgs cmp_args = run_args;
-  CLI::App* run = app.add_subcommand("run", "run a scenario and write its results");
-  AddRunOptions(run, run_args, /*compare=*/false);
-  run->footer(HelpFooter("run"));
-
-  CLI::App* compare = app.add_subcommand(
-      "compare", "render several scenarios side by side (needs --video or --frame)");
-  AddRunOptions(compare, cmp_args, /*compare=*/true);
-  compare->footer(HelpFooter("compare"));
-
-  std::string validate_file;
-  std::vector<std::string> validate_sets;
-  CLI::App* validate =
-      app.add_subcommand("validate", "check a scenario and the model it names without running it");
-  validate->add_option("scenario", validate_file, "scenario JSON file")->required();
-  validate->add_option("--set", validate_sets, "override a field: PATH=JSON (repeatable)");
-  std::vector<std::string> validate_plugins, list_plugins;
-  AddPluginOption(validate, validate_plugins);
-  validate->footer(HelpFooter("validate"));
-
-  PlotArgs plot_args;
-  CLI::App* plot = AddPlotCommand(app, plot_args);
-
-  bool list_schema = false;
-  CLI::App* list = app.add_subcommand(
-      "list", "list controllers, observers and reference kinds with their parameters");
-  list->add_flag("--schema", list_schema, "list every scenario field instead");
-  AddPluginOption(list, list_plugins);
-  list->footer(HelpFooter("list"));
-
-  CheckArgs check_args;
-  CLI::App* check = app.add_subcommand(
-      "check", "compare a result with a golden file (exit 4 when a figure is outside tolerance)");
-  AddCheckOptions(check, check_args);
-  check->footer(HelpFooter("check"));
-
-  CalibrateArgs calibrate_args;
-  calibrate_args.common.argv = run_args.argv;
-  calibrate_args.common.cwd = run_args.cwd;
-  CLI::App* calibrate = app.add_subcommand(
-      "calibrate",
-      "fit nuisance parameters (e.g. the angle noise, per joint) to the paper's Table 2");
-  AddCalibrateOptions(calibrate, calibrate_args);
-  RobustnessArgs robustness_args;
-  robustness_args.common = calibrate_args.common;
-  CLI::App* robustness = app.add_subcommand(
-      "robustness",
-      "which observer or controller verdicts survive every scoring choice the paper leaves open");
-  AddRobustnessOptions(robustness, robustness_args);
-
-  MergeArgs merge_args;
-  merge_args.argv = run_args.argv;
-  merge_args.cwd = run_args.cwd;
-  CLI::App* merge = app.add_subcommand(
-      "merge", "combine shard directories (run --shard K/N) into the result one run writes");
-  AddMergeOptions(merge, merge_args);
-  merge->footer(HelpFooter("merge"));
-
-  ModelArgs model_args;
-  const ModelCommands model = AddModelCommands(app, model_args);
-  InitArgs init_args;
-  CLI::App* init = AddInitCommand(app, init_args);
-  ExportArgs export_args;
-  CLI::App* export_cmd = app.add_subcommand(
-      "export", "write a run's inputs (t, measured angles, torque, reference) for an observer "
-                "computed elsewhere");
-  AddExportOptions(export_cmd, export_args);
-  export_cmd->footer(HelpFooter("export"));
-
-  ScoreArgs score_args;
-  score_args.argv = run_args.argv;
-  score_args.cwd = run_args.cwd;
-  CLI::App* score = app.add_subcommand(
-      "score", "score an estimate computed elsewhere against a run's ground truth, as a built-in");
-  AddScoreOptions(score, score_args);
-  score->footer(HelpFooter("score"));
-
-  std::string help_topic;
-  CLI::App* help = app.add_subcommand("help", "this help, or a command's: armbench help COMMAND");
-  help->add_option("command", help_topic, CommandNames(app, "or"));
-  help->footer(HelpFooter("help"));
+  c.run_args.cwd = std::filesystem::current_path(ec).string();
+  c.cmp_args = c.run_args;
+  AddRunCommands(app, c);
+  AddResultCommands(app, c);
+  AddOtherCommands(app, c);
   TidyHelp(&app);
 
   if (args.size() == 1 && args[0] == "--version") {
@@ -239,38 +303,7 @@ int Dispatch(int argc, char** argv) {
     return UsageError(e.what() + SeeHelp(known ? args[0] : ""));
   }
   try {
-    for (auto* list : {&run_args.scenarios, &cmp_args.scenarios, &calibrate_args.common.scenarios,
-                       &robustness_args.common.scenarios})
-      for (std::string& file : *list) file = ShippedScenarioPath(file);
-    validate_file = ShippedScenarioPath(validate_file);
-    // Every --plugin is opened once here, before any scenario is read.
-    run_args.catalog = CatalogWithPlugins(run_args.plugins);
-    cmp_args.catalog = CatalogWithPlugins(cmp_args.plugins);
-    calibrate_args.common.catalog = CatalogWithPlugins(calibrate_args.common.plugins);
-    robustness_args.common.catalog = CatalogWithPlugins(robustness_args.common.plugins);
-    if (*run) return CommandRun(run_args);
-    if (*compare) return CommandCompare(cmp_args);
-    if (*merge) return CommandMerge(merge_args);
-    if (*export_cmd) return CommandExport(export_args);
-    if (*score) return CommandScore(score_args);
-    if (*validate)
-      return CommandValidate(validate_file, validate_sets, CatalogWithPlugins(validate_plugins));
-    if (*list) return CommandList(list_schema, CatalogWithPlugins(list_plugins));
-    if (*help) {
-      // The formatter directly: App::help() would describe the selected subcommand, "help".
-      CLI::App* topic = help_topic.empty() ? &app : FindSubcommand(app, help_topic);
-      const std::string name = help_topic.empty() ? "armbench" : "armbench " + help_topic;
-      std::fputs(topic->get_formatter()->make_help(topic, name, CLI::AppFormatMode::Normal).c_str(),
-                 stdout);
-      return kExitOk;
-    }
-    if (*check) return CommandCheck(check_args);
-    if (*calibrate) return CommandCalibrate(calibrate_args);
-    if (*robustness) return CommandRobustness(robustness_args);
-    if (*plot) return CommandPlot(plot_args);
-    if (*model.import) return CommandModelImport(model_args);
-    if (*model.check) return CommandModelCheck(model_args);
-    if (*init) return CommandInit(init_args);
+    return RunCommand(app, c);
   } catch (const InputError& e) {
     std::fprintf(stderr, "armbench: %s\n", e.what());
     return kExitBadInput;
@@ -284,7 +317,6 @@ int Dispatch(int argc, char** argv) {
     std::fprintf(stderr, "armbench: internal error: %s\n", e.what());
     return kExitInternal;
   }
-  return kExitInternal;
 }
 
 }  // namespace

@@ -71,6 +71,78 @@ std::vector<std::string> EstimateFiles(const RunResult& r, const std::string& es
   return files;
 }
 
+// One run's estimate scored: its analysis files and series in `tree`, the study's report.
+StudyResult ScoreOneRun(const RunResult& r, const std::vector<PostRunHook>& hooks,
+                        const std::string& name, const ExternalEstimates& estimates,
+                        ResultTree& tree) {
+  const Scenario& s = r.scenario;
+  std::vector<json> rerun;  // the member's metrics, for the reproduction check
+  ScoredRun scored = ScoreExternalEstimates(s, hooks, name, estimates, 0, true);
+  for (auto& [file, content] : scored.analysis.files) tree.Add(file, std::move(content));
+  // The series with the estimate's columns, as the run writes its own (figures read it).
+  tree.AddTimeseries("timeseries.csv", scored.analysis.record, s.log_every);
+  BatchResult b;
+  ChildResult c;
+  c.scenario = scored.scenario;
+  c.layout = scored.layout;
+  c.metrics = scored.analysis.metrics;
+  c.study = std::move(scored.analysis.study);
+  rerun.push_back(c.metrics);
+  b.metrics = c.metrics;
+  b.children.push_back(std::move(c));
+  CheckRerunReproduces(r, rerun, ObserverIds(s));
+  const Scenario scored_scenario = b.children[0].scenario;  // b is moved into the report
+  return ReportBatch(scored_scenario, std::move(b), tree);
+}
+
+// Every replicate's estimate scored; a replicate that fails is left out of the summary and
+// named, as in the run.
+StudyResult ScoreEnsemble(const RunResult& r, const std::vector<PostRunHook>& hooks,
+                          const ScoreArgs& a, const std::vector<ExternalEstimates>& estimates,
+                          ResultTree& tree) {
+  const Scenario& s = r.scenario;
+  EnsembleRun er;
+  const size_t R = MemberCount(r);
+  er.metrics.assign(R, nullptr);
+  er.study.assign(R, nullptr);
+  er.failures.assign(R, "");
+  for (size_t k = 0; k < R; ++k) {
+    try {
+      ScoredRun scored =
+          ScoreExternalEstimates(MemberScenario(r, k), hooks, a.name, estimates[k], 0, false);
+      if (k == 0) er.layout = scored.layout;
+      er.metrics[k] = std::move(scored.analysis.metrics);
+      er.study[k] = std::move(scored.analysis.study);
+    } catch (const RunFailed& e) {
+      er.failures[k] = e.what();  // as in the run: the replicate is left out of the summary
+    }
+    if (!a.quiet) std::fprintf(stderr, "\rarmbench: score: replicate %zu of %zu", k + 1, R);
+  }
+  if (!a.quiet) std::fprintf(stderr, "\n");
+  CheckRerunReproduces(r, er.metrics, ObserverIds(s));
+  er.scenario = WithExternalObserver(s, a.name);
+  EnsembleResult e;
+  e.replicates = r.replicates;
+  ChildResult c;
+  c.scenario = er.scenario;
+  c.layout = er.layout;
+  for (size_t k = 0; k < R && c.failure.empty(); ++k)
+    if (!er.failures[k].empty())
+      c.failure = "replicate " + std::to_string(k + 1) + ": " + er.failures[k];
+  e.any_failed = !c.failure.empty();
+  e.children.push_back(std::move(c));
+  e.runs.push_back(std::move(er));
+  const Scenario scored_scenario = e.runs[0].scenario;
+  return ReportEnsemble(scored_scenario, std::move(e), tree);
+}
+
+// Where the scored result goes: --out, else results/scored/<scenario>+<name>.
+std::string ScoredDir(const ScoreArgs& a, const Scenario& s) {
+  if (!a.out.empty()) return a.out;
+  CheckPathComponent(s.name, s.file + ": name");
+  return "results/scored/" + s.name + "+" + a.name;
+}
+
 int ScoreOrFail(const ScoreArgs& a) {
   const RunResult r = LoadRunResult(a.result_dir);
   const Scenario& s = r.scenario;
@@ -84,17 +156,12 @@ int ScoreOrFail(const ScoreArgs& a) {
     provenance.push_back({{"file", fs::absolute(files[k]).lexically_normal().string()},
                           {"sha256", Sha256OfFile(files[k], files[k])}});
   }
-  std::string dir = a.out;
-  if (dir.empty()) {
-    CheckPathComponent(s.name, s.file + ": name");
-    dir = "results/scored/" + s.name + "+" + a.name;
-  }
   OutputPolicy policy;
   policy.force = a.force;
   policy.inputs = files;
   policy.inputs.push_back(s.file);
   policy.inputs.push_back(s.model);
-  OutputDir out(dir, policy);
+  OutputDir out(ScoredDir(a, s), policy);
 
   const StudyInfo* study = FindStudy(s.report);
   ARMBENCH_DEMAND(study);  // the schema checked the choice
@@ -102,60 +169,8 @@ int ScoreOrFail(const ScoreArgs& a) {
   if (study->analysis) hooks.push_back(study->analysis(s));
   ResultTree tree;
   tree.Add("scenario.json", ResolvedScenarioJson(s).dump(2) + "\n");  // reruns the run itself
-  StudyResult result;
-  std::vector<json> rerun;  // each member's metrics, for the reproduction check
-  if (!s.ensemble) {
-    ScoredRun scored = ScoreExternalEstimates(s, hooks, a.name, estimates[0], 0, true);
-    for (auto& [name, content] : scored.analysis.files) tree.Add(name, std::move(content));
-    // The series with the estimate's columns, as the run writes its own (figures read it).
-    tree.AddTimeseries("timeseries.csv", scored.analysis.record, s.log_every);
-    BatchResult b;
-    ChildResult c;
-    c.scenario = scored.scenario;
-    c.layout = scored.layout;
-    c.metrics = scored.analysis.metrics;
-    c.study = std::move(scored.analysis.study);
-    rerun.push_back(c.metrics);
-    b.metrics = c.metrics;
-    b.children.push_back(std::move(c));
-    CheckRerunReproduces(r, rerun, ObserverIds(s));
-    const Scenario scored_scenario = b.children[0].scenario;  // b is moved into the report
-    result = ReportBatch(scored_scenario, std::move(b), tree);
-  } else {
-    EnsembleRun er;
-    const size_t R = MemberCount(r);
-    er.metrics.assign(R, nullptr);
-    er.study.assign(R, nullptr);
-    er.failures.assign(R, "");
-    for (size_t k = 0; k < R; ++k) {
-      try {
-        ScoredRun scored =
-            ScoreExternalEstimates(MemberScenario(r, k), hooks, a.name, estimates[k], 0, false);
-        if (k == 0) er.layout = scored.layout;
-        er.metrics[k] = std::move(scored.analysis.metrics);
-        er.study[k] = std::move(scored.analysis.study);
-      } catch (const RunFailed& e) {
-        er.failures[k] = e.what();  // as in the run: the replicate is left out of the summary
-      }
-      if (!a.quiet) std::fprintf(stderr, "\rarmbench: score: replicate %zu of %zu", k + 1, R);
-    }
-    if (!a.quiet) std::fprintf(stderr, "\n");
-    CheckRerunReproduces(r, er.metrics, ObserverIds(s));
-    er.scenario = WithExternalObserver(s, a.name);
-    EnsembleResult e;
-    e.replicates = r.replicates;
-    ChildResult c;
-    c.scenario = er.scenario;
-    c.layout = er.layout;
-    for (size_t k = 0; k < R && c.failure.empty(); ++k)
-      if (!er.failures[k].empty())
-        c.failure = "replicate " + std::to_string(k + 1) + ": " + er.failures[k];
-    e.any_failed = !c.failure.empty();
-    e.children.push_back(std::move(c));
-    e.runs.push_back(std::move(er));
-    const Scenario scored_scenario = e.runs[0].scenario;
-    result = ReportEnsemble(scored_scenario, std::move(e), tree);
-  }
+  StudyResult result = s.ensemble ? ScoreEnsemble(r, hooks, a, estimates, tree)
+                                  : ScoreOneRun(r, hooks, a.name, estimates[0], tree);
   result.metrics["offline_score"] = {
       {"result", fs::absolute(r.dir).lexically_normal().string()},
       {"observer", a.name},

@@ -243,6 +243,45 @@ std::string VerdictCountsCell(const json& v, const std::string& path) {
   return h + "</span></td>";
 }
 
+// One cell of RowsTable: a verdict with its counts, numbers joint by joint (an object's
+// entries one a line), text, or a number; `at` its path in metrics.json.
+std::string RowCell(const json& v, const std::string& at) {
+  std::string h;
+  if (IsVerdictWithCounts(v)) {
+    h += VerdictCountsCell(v, at);
+  } else if (v.is_array()) {
+    h += "<td>";
+    for (size_t j = 0; j < v.size(); ++j)
+      h += (j ? " " : "") + (v[j].is_number() ? "<span data-json=\"" +
+                                                    HtmlEscape(at + "[" + std::to_string(j) + "]") +
+                                                    "\">" + Num(v[j].get<double>()) + "</span>"
+                                              : HtmlEscape(v[j].dump()));
+    h += "</td>";
+  } else if (v.is_object()) {
+    h += "<td class=\"text\">";
+    for (const auto& [k2, v2] : v.items()) {
+      h += HtmlEscape(k2) + ": ";
+      if (v2.is_array()) {
+        for (size_t j = 0; j < v2.size(); ++j)
+          h += (j ? " " : "") +
+               (v2[j].is_number() ? "<span data-json=\"" +
+                                        HtmlEscape(at + "." + k2 + "[" + std::to_string(j) + "]") +
+                                        "\">" + Num(v2[j].get<double>()) + "</span>"
+                                  : HtmlEscape(v2[j].dump()));
+      } else {
+        h += HtmlEscape(v2.is_string() ? v2.get<std::string>() : v2.dump());
+      }
+      h += "<br>";
+    }
+    h += "</td>";
+  } else if (v.is_string()) {
+    h += "<td class=\"text\">" + HtmlEscape(v.get<std::string>()) + "</td>";
+  } else {
+    h += NumCell(v, at);
+  }
+  return h;
+}
+
 // One row per entry of an object of objects (report.runs) or of an array (report.rows); one
 // column per key (arrays shown joint by joint in one cell).
 std::string RowsTable(const json& rows, const std::string& path,
@@ -284,47 +323,7 @@ std::string RowsTable(const json& rows, const std::string& path,
       const json x = r->value("axes", json::object()).value(a, json());
       h += "<td>" + HtmlEscape(x.is_string() ? x.get<std::string>() : x.dump()) + "</td>";
     }
-    for (const auto& c : cols) {
-      if (!r->contains(c)) {
-        h += "<td></td>";
-        continue;
-      }
-      const json& v = (*r)[c];
-      if (IsVerdictWithCounts(v)) {
-        h += VerdictCountsCell(v, rp + "." + c);
-      } else if (v.is_array()) {
-        h += "<td>";
-        for (size_t j = 0; j < v.size(); ++j)
-          h += (j ? " " : "") +
-               (v[j].is_number() ? "<span data-json=\"" +
-                                       HtmlEscape(rp + "." + c + "[" + std::to_string(j) + "]") +
-                                       "\">" + Num(v[j].get<double>()) + "</span>"
-                                 : HtmlEscape(v[j].dump()));
-        h += "</td>";
-      } else if (v.is_object()) {
-        h += "<td class=\"text\">";
-        for (const auto& [k2, v2] : v.items()) {
-          h += HtmlEscape(k2) + ": ";
-          if (v2.is_array()) {
-            for (size_t j = 0; j < v2.size(); ++j)
-              h += (j ? " " : "") +
-                   (v2[j].is_number()
-                        ? "<span data-json=\"" +
-                              HtmlEscape(rp + "." + c + "." + k2 + "[" + std::to_string(j) + "]") +
-                              "\">" + Num(v2[j].get<double>()) + "</span>"
-                        : HtmlEscape(v2[j].dump()));
-          } else {
-            h += HtmlEscape(v2.is_string() ? v2.get<std::string>() : v2.dump());
-          }
-          h += "<br>";
-        }
-        h += "</td>";
-      } else if (v.is_string()) {
-        h += "<td class=\"text\">" + HtmlEscape(v.get<std::string>()) + "</td>";
-      } else {
-        h += NumCell(v, rp + "." + c);
-      }
-    }
+    for (const auto& c : cols) h += r->contains(c) ? RowCell((*r)[c], rp + "." + c) : "<td></td>";
     h += "</tr>\n";
   }
   return h + "</table>\n";
@@ -541,13 +540,10 @@ std::string HtmlEscape(const std::string& s) {
   return o;
 }
 
-void WriteReportPage(const std::string& dir, const std::vector<std::string>& clips,
-                     const std::vector<ResultTable>& tables) {
-  const fs::path d(dir);
-  const json metrics = ReadJson((d / "metrics.json").string());
-  const json scenario =
-      fs::exists(d / "scenario.json") ? ReadJson((d / "scenario.json").string()) : json::object();
-  const std::string name = scenario.value("name", metrics.value("name", d.filename().string()));
+namespace {
+
+// The page's title, the scenario's description, a table of contents and how to read intervals.
+std::string PageIntro(const std::string& name, const json& scenario, const json& metrics) {
   std::string b = "<h1>armbench: " + HtmlEscape(name) + "</h1>\n";
   if (scenario.contains("description") && scenario["description"].is_string())
     b += "<p>" + HtmlEscape(scenario["description"].get<std::string>()) + "</p>\n";
@@ -562,16 +558,21 @@ void WriteReportPage(const std::string& dir, const std::vector<std::string>& cli
        "<a href=\"#figures\">figures</a> · <a href=\"#provenance\">provenance</a>. Every number "
        "comes from this directory's metrics.json; " +
        uncertainty + ".</p>\n";
-  b += "<h2 id=\"tables\">Tables</h2>\n";
+  return b;
+}
+
+// The study's tables, then report.runs, report.rows, tracking, torque and every observer.
+std::string TablesSection(const fs::path& d, const json& scenario, const json& metrics,
+                          const std::vector<ResultTable>& tables) {
+  std::string b = "<h2 id=\"tables\">Tables</h2>\n";
   const json units = metrics.value("units", json::object());
   bool any_table = !tables.empty();
   for (const ResultTable& t : tables) {
     b += TableHtml(t);
     if (fs::exists(d / "tables" / (t.id + ".csv")))
-      b += "<p class=\"note\">For a paper: <a href=\"tables/" + HtmlEscape(t.id) +
-           ".csv\">" + HtmlEscape(t.id) + ".csv</a> (every digit), <a href=\"tables/" +
-           HtmlEscape(t.id) + ".tex\">" + HtmlEscape(t.id) +
-           ".tex</a> (LaTeX booktabs, 4 significant digits).</p>\n";
+      b += "<p class=\"note\">For a paper: <a href=\"tables/" + HtmlEscape(t.id) + ".csv\">" +
+           HtmlEscape(t.id) + ".csv</a> (every digit), <a href=\"tables/" + HtmlEscape(t.id) +
+           ".tex\">" + HtmlEscape(t.id) + ".tex</a> (LaTeX booktabs, 4 significant digits).</p>\n";
   }
   const json report = metrics.value("report", json::object());
   if (report.is_object() && report.contains("runs") && report["runs"].is_object()) {
@@ -598,16 +599,19 @@ void WriteReportPage(const std::string& dir, const std::vector<std::string>& cli
              (o.contains("kind") && o["kind"].is_string() && o["kind"].get<std::string>() != id
                   ? " (kind " + HtmlEscape(o["kind"].get<std::string>()) + ")"
                   : "") +
-             ", per joint</h3>\n" +
-             JointTable(o, "observers." + id, units);
+             ", per joint</h3>\n" + JointTable(o, "observers." + id, units);
     any_table = true;
   }
   if (!any_table) b += "<p>No tables in metrics.json.</p>\n";
+  return b;
+}
 
+// The paper's claims, then the comparisons beyond the paper, kept apart.
+std::string ClaimsSection(const json& metrics) {
   std::vector<std::pair<std::string, const json*>> ledgers, comparisons;
   FindClaims(metrics, "", ledgers);
   FindClaims(metrics, "", comparisons, "comparisons");
-  b += "<h2 id=\"claims\">Claims ledger: the paper's claims</h2>\n";
+  std::string b = "<h2 id=\"claims\">Claims ledger: the paper's claims</h2>\n";
   if (ledgers.empty()) b += "<p>No claims for this result.</p>\n";
   for (const auto& [path, claims] : ledgers)
     b += "<p class=\"note\">metrics.json → " + HtmlEscape(path) + "</p>\n" + ClaimsTable(*claims);
@@ -616,43 +620,65 @@ void WriteReportPage(const std::string& dir, const std::vector<std::string>& cli
          "observers or controllers against the paper's baseline, judged by the same rule; not "
          "claims of the paper and not counted with them.</p>\n";
     for (const auto& [path, claims] : comparisons)
-      b += "<p class=\"note\">metrics.json → " + HtmlEscape(path) + "</p>\n" +
-           ClaimsTable(*claims);
+      b += "<p class=\"note\">metrics.json → " + HtmlEscape(path) + "</p>\n" + ClaimsTable(*claims);
   }
+  return b;
+}
 
-  b += "<h2 id=\"figures\">Figures</h2>\n";
+// Every figure of figures/figures.json with its caption and files.
+std::string FiguresSection(const fs::path& d, const std::string& dir) {
+  std::string b = "<h2 id=\"figures\">Figures</h2>\n";
   const fs::path fj = d / "figures" / "figures.json";
-  if (!fs::exists(fj)) {
-    b += "<p>No figures drawn (run <code>armbench plot " + HtmlEscape(dir) + "</code>).</p>\n";
-  } else {
-    for (const auto& f : ReadJson(fj.string())) {
-      const std::string stem = f.value("stem", "");
-      b += "<figure id=\"fig-" + HtmlEscape(stem) + "\"><h3>" + HtmlEscape(f.value("title", stem)) +
-           "</h3>\n<img src=\"figures/" + HtmlEscape(f.value("svg", stem + ".svg")) + "\" alt=\"" +
-           HtmlEscape(f.value("title", stem)) + "\">\n<figcaption>" +
-           HtmlEscape(f.value("caption", "")) + " Files: <a href=\"figures/" +
-           HtmlEscape(f.value("png", "")) + "\">PNG</a>, <a href=\"figures/" +
-           HtmlEscape(f.value("svg", "")) + "\">SVG</a>, <a href=\"figures/" +
-           HtmlEscape(f.value("script", "")) + "\">gnuplot script</a>";
-      for (const auto& dat : f.value("data", json::array()))
-        b += ", <a href=\"figures/" + HtmlEscape(dat.get<std::string>()) + "\">" +
-             HtmlEscape(dat.get<std::string>()) + "</a>";
-      b += ".</figcaption></figure>\n";
-    }
+  if (!fs::exists(fj))
+    return b + "<p>No figures drawn (run <code>armbench plot " + HtmlEscape(dir) +
+           "</code>).</p>\n";
+  for (const auto& f : ReadJson(fj.string())) {
+    const std::string stem = f.value("stem", "");
+    b += "<figure id=\"fig-" + HtmlEscape(stem) + "\"><h3>" + HtmlEscape(f.value("title", stem)) +
+         "</h3>\n<img src=\"figures/" + HtmlEscape(f.value("svg", stem + ".svg")) + "\" alt=\"" +
+         HtmlEscape(f.value("title", stem)) + "\">\n<figcaption>" +
+         HtmlEscape(f.value("caption", "")) + " Files: <a href=\"figures/" +
+         HtmlEscape(f.value("png", "")) + "\">PNG</a>, <a href=\"figures/" +
+         HtmlEscape(f.value("svg", "")) + "\">SVG</a>, <a href=\"figures/" +
+         HtmlEscape(f.value("script", "")) + "\">gnuplot script</a>";
+    for (const auto& dat : f.value("data", json::array()))
+      b += ", <a href=\"figures/" + HtmlEscape(dat.get<std::string>()) + "\">" +
+           HtmlEscape(dat.get<std::string>()) + "</a>";
+    b += ".</figcaption></figure>\n";
   }
+  return b;
+}
+
+// The result's own MP4 files and the clips given, those that exist.
+std::string ClipsSection(const fs::path& d, const std::vector<std::string>& clips) {
   std::vector<std::string> videos;
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(d, ec))
     if (e.path().extension() == ".mp4") videos.push_back(e.path().filename().string());
   for (const auto& c : clips)
-    if (fs::exists(c, ec)) videos.push_back(fs::relative(fs::absolute(c), fs::absolute(d)).string());
-  if (!videos.empty()) {
-    b += "<h2 id=\"clips\">Clips</h2>\n";
-    for (const auto& v : videos)
-      b += "<p><video controls width=\"960\" src=\"" + HtmlEscape(v) + "\"></video><br><a href=\"" +
-           HtmlEscape(v) + "\">" + HtmlEscape(v) + "</a></p>\n";
-  }
-  b += Provenance(scenario, metrics);
+    if (fs::exists(c, ec))
+      videos.push_back(fs::relative(fs::absolute(c), fs::absolute(d)).string());
+  if (videos.empty()) return "";
+  std::string b = "<h2 id=\"clips\">Clips</h2>\n";
+  for (const auto& v : videos)
+    b += "<p><video controls width=\"960\" src=\"" + HtmlEscape(v) + "\"></video><br><a href=\"" +
+         HtmlEscape(v) + "\">" + HtmlEscape(v) + "</a></p>\n";
+  return b;
+}
+
+}  // namespace
+
+void WriteReportPage(const std::string& dir, const std::vector<std::string>& clips,
+                     const std::vector<ResultTable>& tables) {
+  const fs::path d(dir);
+  const json metrics = ReadJson((d / "metrics.json").string());
+  const json scenario =
+      fs::exists(d / "scenario.json") ? ReadJson((d / "scenario.json").string()) : json::object();
+  const std::string name = scenario.value("name", metrics.value("name", d.filename().string()));
+  const std::string b = PageIntro(name, scenario, metrics) +
+                        TablesSection(d, scenario, metrics, tables) + ClaimsSection(metrics) +
+                        FiguresSection(d, dir) + ClipsSection(d, clips) +
+                        Provenance(scenario, metrics);
   WriteFileAtomically((d / "report.html").string(), Page("armbench: " + name, b));
 }
 
@@ -714,10 +740,9 @@ void WriteReportIndex(const std::string& index_dir, const std::vector<std::strin
                "\">" + std::to_string(n) + " " + HtmlEscape(v) + "</span>";
     items[kind] += "<li><a href=\"" +
                    HtmlEscape(fs::relative(fs::absolute(page), fs::absolute(index_dir)).string()) +
-                   "\">" + HtmlEscape(name) + "</a>" +
-                   " <span class=\"note\">(" + over +
-                   (tally.empty() ? "" : "; the paper's claims: " + tally) + ")</span>" +
-                   "<br>" + HtmlEscape(desc) + "</li>\n";
+                   "\">" + HtmlEscape(name) + "</a>" + " <span class=\"note\">(" + over +
+                   (tally.empty() ? "" : "; the paper's claims: " + tally) + ")</span>" + "<br>" +
+                   HtmlEscape(desc) + "</li>\n";
   }
   std::string b = "<h1>armbench: reproduction reports</h1>\n";
   for (const auto& [kind, title] : sections)

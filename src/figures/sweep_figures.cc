@@ -165,17 +165,11 @@ std::string ClaimText(const nlohmann::json& metrics, const std::string& id) {
   return id;
 }
 
-}  // namespace
-
-void AddSweepFigures(const std::string& dir, const FigureOptions& o, FigureSet& set) {
-  const nlohmann::json metrics = ReadJson((fs::path(dir) / "metrics.json").string());
-  const nlohmann::json scenario = ReadJson((fs::path(dir) / "scenario.json").string());
-  const nlohmann::json& rows = metrics["report"]["rows"];
-  if (!rows.is_array() || rows.empty() || !scenario.contains("sweep")) return;
-  std::vector<std::string> axes;
-  for (const auto& a : scenario["sweep"]["axes"]) axes.push_back(a.value("name", ""));
-  if (axes.size() < 2) return;  // a map needs two axes
-  // Cell labels in sweep order.
+// The first two sweep axes' cell labels in sweep order (the scenario's labels, else the order
+// the rows give).
+std::vector<std::vector<std::string>> CellOrder(const nlohmann::json& scenario,
+                                                const nlohmann::json& rows,
+                                                const std::vector<std::string>& axes) {
   std::vector<std::vector<std::string>> values(2);
   for (int a = 0; a < 2; ++a) {
     values[a] = AxisOrder(scenario, axes[a]);
@@ -186,31 +180,41 @@ void AddSweepFigures(const std::string& dir, const FigureOptions& o, FigureSet& 
           values[a].push_back(v);
       }
   }
-  // A claim of a row is a boolean (one seed per cell) or, for a sweep of ensembles, an object
-  // with a three-valued verdict and the counts of joints reproduced / undecided / contradicted.
-  std::vector<std::string> claims;
-  for (const auto& [k, v] : rows[0].items())
-    if (v.is_boolean() || (v.is_object() && v.contains("verdict"))) claims.push_back(k);
-  const bool three_valued = !claims.empty() && rows[0][claims[0]].is_object();
-  if (claims.empty()) return;
-  // Joint counts per cell from summary.csv (<claim>_joints), when present.
+  return values;
+}
+
+// Joint counts per cell from summary.csv (<claim>_joints), when present.
+std::map<std::pair<std::string, std::string>, std::vector<double>> JointCounts(
+    const std::string& dir, const std::vector<std::string>& axes,
+    const std::vector<std::string>& claims) {
   std::map<std::pair<std::string, std::string>, std::vector<double>> counts;
   const fs::path summary = fs::path(dir) / "summary.csv";
-  if (fs::exists(summary)) {
-    const CsvTable t = CsvTable::Read(summary.string());
-    if (t.Has(axes[0]) && t.Has(axes[1]))
-      for (size_t r = 0; r < t.rows(); ++r) {
-        std::vector<double> c;
-        for (const auto& id : claims)
-          c.push_back(t.Has(id + "_joints") ? t.Col(id + "_joints")[r] : NAN);
-        counts[{t.Text(axes[0])[r], t.Text(axes[1])[r]}] = c;
-      }
-  }
-  const int n = scenario.value("reference", nlohmann::json::object()).contains("offset")
-                    ? static_cast<int>(scenario["reference"]["offset"].size())
-                    : 0;
-  std::vector<std::vector<double>> cols(2 + 2 * claims.size());
-  bool any_point = false;
+  if (!fs::exists(summary)) return counts;
+  const CsvTable t = CsvTable::Read(summary.string());
+  if (t.Has(axes[0]) && t.Has(axes[1]))
+    for (size_t r = 0; r < t.rows(); ++r) {
+      std::vector<double> c;
+      for (const auto& id : claims)
+        c.push_back(t.Has(id + "_joints") ? t.Col(id + "_joints")[r] : NAN);
+      counts[{t.Text(axes[0])[r], t.Text(axes[1])[r]}] = c;
+    }
+  return counts;
+}
+
+// regime_map.dat's columns: the cell's two axis indices, then per claim its verdict as a number
+// and the joints it holds on.
+struct RegimeData {
+  std::vector<std::vector<double>> cols;
+  bool any_point = false;  // a cell whose replicates are identical (a point estimate)
+};
+
+RegimeData RegimeColumns(
+    const nlohmann::json& rows, const std::vector<std::string>& axes,
+    const std::vector<std::vector<std::string>>& values, const std::vector<std::string>& claims,
+    const std::map<std::pair<std::string, std::string>, std::vector<double>>& counts) {
+  RegimeData d;
+  std::vector<std::vector<double>>& cols = d.cols;
+  cols.resize(2 + 2 * claims.size());
   for (const auto& r : rows) {
     const std::string x = r["axes"].value(axes[0], ""), y = r["axes"].value(axes[1], "");
     cols[0].push_back(std::find(values[0].begin(), values[0].end(), x) - values[0].begin());
@@ -222,7 +226,7 @@ void AddSweepFigures(const std::string& dir, const FigureOptions& o, FigureSet& 
         const std::string verdict = v.value("verdict", "");
         // A point estimate (the cell's replicates identical: one run) is no verdict: -0.5.
         const bool point = verdict.rfind("point estimate", 0) == 0;
-        any_point = any_point || point;
+        d.any_point = d.any_point || point;
         cols[2 + 2 * c].push_back(verdict == "reproduced"     ? 1
                                   : verdict == "undecided"    ? 0.5
                                   : verdict == "contradicted" ? 0
@@ -239,12 +243,19 @@ void AddSweepFigures(const std::string& dir, const FigureOptions& o, FigureSet& 
       cols[3 + 2 * c].push_back(it == counts.end() ? NAN : it->second[c]);
     }
   }
-  std::vector<std::string> header{axes[0] + "_index", axes[1] + "_index"};
-  for (const auto& c : claims) {
-    header.push_back(c + ".holds(1/0)");
-    header.push_back(c + ".joints");
-  }
-  set.WriteData("regime_map.dat", header, cols);
+  return d;
+}
+
+// The regime map's gnuplot commands: one panel per claim, cells as coloured boxes labelled with
+// the verdict in words and the joint count.
+std::string RegimeScript(const nlohmann::json& metrics, const nlohmann::json& scenario,
+                         const std::vector<std::string>& axes,
+                         const std::vector<std::vector<std::string>>& values,
+                         const std::vector<std::string>& claims, bool three_valued,
+                         bool any_point) {
+  const int n = scenario.value("reference", nlohmann::json::object()).contains("offset")
+                    ? static_cast<int>(scenario["reference"]["offset"].size())
+                    : 0;
   std::string xt = "set xtics (", yt = "set ytics (";
   for (size_t i = 0; i < values[0].size(); ++i)
     xt += (i ? ", " : "") + TicLabel(values[0][i]) + " " + std::to_string(i);
@@ -281,30 +292,64 @@ void AddSweepFigures(const std::string& dir, const FigureOptions& o, FigureSet& 
           (three_valued ? "reproduced" : "hold") + "\", " + word + ", int($" + k + ")) : " + word +
           ") with labels notitle\n";
   }
-  set.Add({"regime_map",
-           "Regime map: where each claim holds",
-           "Verdict of each claim in every cell of the sweep (" + AxisLabel(scenario, axes[0]) +
-               " x " + AxisLabel(scenario, axes[1]) +
-               "): green where it holds on every joint, red where not, written in each cell with "
-               "the number of joints on which it holds" +
-               (three_valued
-                    ? std::string(" (reproduced); each cell is an ensemble of seeds and its "
-                                  "verdict comes from the 95 % intervals of the paired "
-                                  "differences (grey: undecided).") +
-                          (any_point ? " Blue: a POINT ESTIMATE, no verdict: the cell's "
-                                       "replicates are bit-identical (one run repeated, e.g. no "
-                                       "sensor noise); 'one run: k of n' counts the joints on "
-                                       "the paper's side in that one run, which round-off can "
-                                       "move."
-                                     : "")
-                    : std::string(" (summary.csv). Each cell is one seed: a point estimate.")),
-           {"regime_map.dat"}},
-          gp, o.width, 300 * static_cast<int>(claims.size()) + 60);
+  return gp;
 }
 
-void AddEnsembleFigures(const std::string& dir, const FigureOptions& o, FigureSet& set,
-                        const std::vector<std::string>& headline) {
+std::string RegimeCaption(const nlohmann::json& scenario, const std::vector<std::string>& axes,
+                          bool three_valued, bool any_point) {
+  return "Verdict of each claim in every cell of the sweep (" + AxisLabel(scenario, axes[0]) +
+         " x " + AxisLabel(scenario, axes[1]) +
+         "): green where it holds on every joint, red where not, written in each cell with "
+         "the number of joints on which it holds" +
+         (three_valued ? std::string(" (reproduced); each cell is an ensemble of seeds and its "
+                                     "verdict comes from the 95 % intervals of the paired "
+                                     "differences (grey: undecided).") +
+                             (any_point ? " Blue: a POINT ESTIMATE, no verdict: the cell's "
+                                          "replicates are bit-identical (one run repeated, e.g. no "
+                                          "sensor noise); 'one run: k of n' counts the joints on "
+                                          "the paper's side in that one run, which round-off can "
+                                          "move."
+                                        : "")
+                       : std::string(" (summary.csv). Each cell is one seed: a point estimate."));
+}
+
+}  // namespace
+
+void AddSweepFigures(const std::string& dir, const FigureOptions& o, FigureSet& set) {
   const nlohmann::json metrics = ReadJson((fs::path(dir) / "metrics.json").string());
+  const nlohmann::json scenario = ReadJson((fs::path(dir) / "scenario.json").string());
+  const nlohmann::json& rows = metrics["report"]["rows"];
+  if (!rows.is_array() || rows.empty() || !scenario.contains("sweep")) return;
+  std::vector<std::string> axes;
+  for (const auto& a : scenario["sweep"]["axes"]) axes.push_back(a.value("name", ""));
+  if (axes.size() < 2) return;  // a map needs two axes
+  const std::vector<std::vector<std::string>> values = CellOrder(scenario, rows, axes);
+  // A claim of a row is a boolean (one seed per cell) or, for a sweep of ensembles, an object
+  // with a three-valued verdict and the counts of joints reproduced / undecided / contradicted.
+  std::vector<std::string> claims;
+  for (const auto& [k, v] : rows[0].items())
+    if (v.is_boolean() || (v.is_object() && v.contains("verdict"))) claims.push_back(k);
+  const bool three_valued = !claims.empty() && rows[0][claims[0]].is_object();
+  if (claims.empty()) return;
+  const RegimeData data = RegimeColumns(rows, axes, values, claims, JointCounts(dir, axes, claims));
+  std::vector<std::string> header{axes[0] + "_index", axes[1] + "_index"};
+  for (const auto& c : claims) {
+    header.push_back(c + ".holds(1/0)");
+    header.push_back(c + ".joints");
+  }
+  set.WriteData("regime_map.dat", header, data.cols);
+  set.Add({"regime_map",
+           "Regime map: where each claim holds",
+           RegimeCaption(scenario, axes, three_valued, data.any_point),
+           {"regime_map.dat"}},
+          RegimeScript(metrics, scenario, axes, values, claims, three_valued, data.any_point),
+          o.width, 300 * static_cast<int>(claims.size()) + 60);
+}
+
+namespace {
+
+// Every run's ensemble statistics (metrics.json runs.*.figures, or a single run's figures).
+std::vector<Stat> CollectStats(const nlohmann::json& metrics) {
   std::vector<Stat> stats;
   if (metrics.contains("runs") && metrics["runs"].is_object()) {
     for (const auto& [run, r] : metrics["runs"].items())
@@ -312,40 +357,58 @@ void AddEnsembleFigures(const std::string& dir, const FigureOptions& o, FigureSe
   } else if (metrics.contains("figures")) {
     CollectRun(metrics["figures"], metrics.value("name", std::string("run")), stats);
   }
-  // Panels: one per metric (so one unit per axis), the observers' first; a metric whose every
-  // interval has no width (a constant such as tau_max) says nothing about uncertainty.
-  std::vector<std::string> panels, runs;
+  return stats;
+}
+
+size_t IndexIn(const std::vector<std::string>& v, const std::string& x) {
+  return static_cast<size_t>(std::find(v.begin(), v.end(), x) - v.begin());
+}
+
+// What the ensemble figure shows and where each dot goes.
+struct EnsembleLayout {
+  std::vector<std::string> panels;               // one metric each
+  size_t all_panels = 0;                         // before the cap
+  bool from_headline = false;                    // the study's headline metrics
+  std::vector<std::string> runs;                 // in axis-value order
+  std::vector<std::vector<std::string>> series;  // per panel: observers ("" for the run itself)
+  std::vector<int> joints;                       // per panel
+  int most_joints = 1;
+  bool per_joint = false;  // one figure per joint
+};
+
+// Panels: one per metric (so one unit per axis), the observers' first; a metric whose every
+// interval has no width (a constant such as tau_max) says nothing about uncertainty. The
+// study's headline metrics, in its order, where the result has them; else every metric that
+// varies.
+void ChoosePanels(const std::vector<Stat>& stats, const std::vector<std::string>& headline,
+                  EnsembleLayout& l) {
   std::map<std::string, bool> varies;
-  bool any_identical = false;  // a shown bar without an interval (identical replicates)
   for (const Stat& st : stats) varies[st.metric] = varies[st.metric] || st.hi > st.lo;
-  // The study's headline metrics, in its order, where the result has them; else every metric
-  // that varies.
   for (const std::string& m : headline)
     if (std::any_of(stats.begin(), stats.end(), [&](const Stat& st) { return st.metric == m; }))
-      panels.push_back(m);
-  const bool from_headline = !panels.empty();
-  for (int observers_first = 1; observers_first >= 0 && !from_headline; --observers_first)
+      l.panels.push_back(m);
+  l.from_headline = !l.panels.empty();
+  for (int observers_first = 1; observers_first >= 0 && !l.from_headline; --observers_first)
     for (const Stat& st : stats)
       if (varies[st.metric] && (st.metric.rfind("observers.", 0) == 0) == (observers_first == 1) &&
-          std::find(panels.begin(), panels.end(), st.metric) == panels.end())
-        panels.push_back(st.metric);
-  if (panels.empty()) return;
+          std::find(l.panels.begin(), l.panels.end(), st.metric) == l.panels.end())
+        l.panels.push_back(st.metric);
   constexpr size_t kMaxPanels = 6;
-  const size_t all_panels = panels.size();
-  if (panels.size() > kMaxPanels) panels.resize(kMaxPanels);
-  const auto index = [](const std::vector<std::string>& v, const std::string& x) {
-    return static_cast<size_t>(std::find(v.begin(), v.end(), x) - v.begin());
-  };
-  // Per panel: its series (observers, or each run alone) and joints.
-  std::vector<std::vector<std::string>> series(panels.size());
-  std::vector<int> joints(panels.size(), 1);
+  l.all_panels = l.panels.size();
+  if (l.panels.size() > kMaxPanels) l.panels.resize(kMaxPanels);
+}
+
+// Per panel: its series (observers, or each run alone) and joints; the runs in order.
+void PlaceSeries(const std::vector<Stat>& stats, EnsembleLayout& l) {
+  l.series.assign(l.panels.size(), {});
+  l.joints.assign(l.panels.size(), 1);
   for (const Stat& st : stats) {
-    const size_t p = index(panels, st.metric);
-    if (p == panels.size()) continue;
-    if (index(runs, st.run) == runs.size()) runs.push_back(st.run);
+    const size_t p = IndexIn(l.panels, st.metric);
+    if (p == l.panels.size()) continue;
+    if (IndexIn(l.runs, st.run) == l.runs.size()) l.runs.push_back(st.run);
     const std::string id = st.series == st.run ? "" : st.series;
-    if (index(series[p], id) == series[p].size()) series[p].push_back(id);
-    joints[p] = std::max(joints[p], st.joint + 1);
+    if (IndexIn(l.series[p], id) == l.series[p].size()) l.series[p].push_back(id);
+    l.joints[p] = std::max(l.joints[p], st.joint + 1);
   }
   // Sweep cells in the order of their axis values (0, 1e-05, 0.0001, ...; metrics.json sorts
   // them as text), the first axis slowest; variants keep their order.
@@ -355,7 +418,7 @@ void AddEnsembleFigures(const std::string& dir, const FigureOptions& o, FigureSe
       v.push_back(std::strtod(label.c_str() + eq + 1, nullptr));
     return v;
   };
-  std::stable_sort(runs.begin(), runs.end(), [&](const std::string& a, const std::string& b) {
+  std::stable_sort(l.runs.begin(), l.runs.end(), [&](const std::string& a, const std::string& b) {
     return values_of(a) < values_of(b);
   });
   // Within a run's slot (width 0.8), one dot with its interval per series and joint, side by
@@ -363,29 +426,34 @@ void AddEnsembleFigures(const std::string& dir, const FigureOptions& o, FigureSe
   // dots than a 1200 px panel shows apart (a sweep of 18 cells x 3 observers x 6 joints): one
   // figure per joint (small multiples), each panel then holding a run's series only.
   int widest = 1;
-  for (size_t p = 0; p < panels.size(); ++p)
-    widest = std::max(widest, static_cast<int>(series[p].size()) * joints[p]);
-  int most_joints = 1;
-  for (int n : joints) most_joints = std::max(most_joints, n);
+  for (size_t p = 0; p < l.panels.size(); ++p)
+    widest = std::max(widest, static_cast<int>(l.series[p].size()) * l.joints[p]);
+  for (int n : l.joints) l.most_joints = std::max(l.most_joints, n);
   constexpr size_t kMostDotsPerPanel = 150;
-  const bool per_joint = most_joints > 1 && runs.size() * widest > kMostDotsPerPanel;
+  l.per_joint = l.most_joints > 1 && l.runs.size() * widest > kMostDotsPerPanel;
+}
+
+// ensemble_intervals.dat's columns: panel, x, mean, low, high, series, joint, rgb.
+std::vector<std::vector<double>> DotColumns(const std::vector<Stat>& stats, const EnsembleLayout& l,
+                                            bool* any_identical) {
   std::vector<std::vector<double>> cols(8);
   for (const Stat& st : stats) {
-    const size_t p = index(panels, st.metric);
-    if (p == panels.size()) continue;
+    const size_t p = IndexIn(l.panels, st.metric);
+    if (p == l.panels.size()) continue;
     const std::string id = st.series == st.run ? "" : st.series;
-    const size_t s_index = index(series[p], id);
-    const int per_run = static_cast<int>(series[p].size()) * (per_joint ? 1 : joints[p]);
-    const double slot = static_cast<double>(per_joint ? s_index : s_index * joints[p] + st.joint);
+    const size_t s_index = IndexIn(l.series[p], id);
+    const int per_run = static_cast<int>(l.series[p].size()) * (l.per_joint ? 1 : l.joints[p]);
+    const double slot =
+        static_cast<double>(l.per_joint ? s_index : s_index * l.joints[p] + st.joint);
     // One lookup for dots and key alike: an observer's (or a variant's) colour from ColourOf,
     // a user's own plugin included; a sweep cell ("name=value") is no plugin: neutral grey.
     const bool cell = id.empty() && st.run.find('=') != std::string::npos;
-    const Colour c = cell ? Colour{"#6F6F6F", 0.435f, 0.435f, 0.435f}
-                          : ColourOf(id.empty() ? st.run : id);
+    const Colour c =
+        cell ? Colour{"#6F6F6F", 0.435f, 0.435f, 0.435f} : ColourOf(id.empty() ? st.run : id);
     cols[0].push_back(static_cast<double>(p));
-    cols[1].push_back(static_cast<double>(index(runs, st.run)) - 0.4 +
+    cols[1].push_back(static_cast<double>(IndexIn(l.runs, st.run)) - 0.4 +
                       (slot + 0.5) * 0.8 / per_run);
-    any_identical = any_identical || std::isnan(st.lo);
+    *any_identical = *any_identical || std::isnan(st.lo);
     cols[2].push_back(st.mean);
     cols[3].push_back(st.lo);
     cols[4].push_back(st.hi);
@@ -394,115 +462,155 @@ void AddEnsembleFigures(const std::string& dir, const FigureOptions& o, FigureSe
     cols[7].push_back(std::round(c.r * 255) * 65536 + std::round(c.g * 255) * 256 +
                       std::round(c.b * 255));
   }
-  set.WriteData("ensemble_intervals.dat",
-                {"panel", "x", "mean", "low", "high", "series", "joint", "rgb"}, cols);
-  std::string axes, tics = "set xtics (";
+  return cols;
+}
+
+// The y range of panel p (and joint fig, 0: all) from the intervals themselves (gnuplot's
+// autoscale follows the means and cuts bars off at the top); from 0 where nothing is negative;
+// a constant gets a range of its own (no "empty y range" warning). Means over orders of
+// magnitude (noise levels): a log axis, where every value is positive.
+std::string PanelRange(const std::vector<std::vector<double>>& cols, size_t p, int fig, bool* log) {
+  double lo = INFINITY, hi = 0;
+  for (size_t k = 0; k < cols[0].size(); ++k)
+    if (cols[0][k] == static_cast<double>(p) && (!fig || cols[6][k] == fig)) {
+      // A run whose replicates are identical has no interval (NaN): its mean counts.
+      lo = std::min(lo, std::isnan(cols[3][k]) ? cols[2][k] : cols[3][k]);
+      hi = std::max(hi, std::isnan(cols[4][k]) ? cols[2][k] : cols[4][k]);
+    }
+  if (!std::isfinite(lo)) lo = hi = 0;  // no dot of this joint in the panel
+  *log = lo > 0 && hi > 100 * lo;
+  char range[96];
+  if (*log)
+    std::snprintf(range, sizeof(range), "set yrange [%.6g:%.6g]\n", lo / 1.6, hi * 1.6);
+  else if (!(hi > lo))
+    std::snprintf(range, sizeof(range), "set yrange [%.6g:%.6g]\n", lo - 1, lo + 1);
+  else
+    std::snprintf(range, sizeof(range), "set yrange [%.6g:%.6g]\n",
+                  lo >= 0 ? 0.0 : lo - 0.06 * (hi - lo), hi + 0.08 * (hi - lo));
+  return range;
+}
+
+// The gnuplot commands of panel p in figure fig (0: every joint side by side).
+std::string PanelCommands(const EnsembleLayout& l, const std::vector<std::vector<double>>& cols,
+                          const nlohmann::json& units, size_t p, int fig) {
+  const std::string& m = l.panels[p];
+  const std::string name = m.substr(m.rfind('.') + 1);
+  const std::string unit =
+      units.contains(m) && units[m].is_string() ? units[m].get<std::string>() : "";
+  // Rows of this panel (and joint): both x and y of other rows undefined keep them out of
+  // the autoscaled range.
+  std::string cond = "$1==" + std::to_string(p);
+  if (fig) cond += " && $7==" + std::to_string(fig);
+  cond = "(" + cond + " ? ";
+  bool log = false;
+  const std::string range = PanelRange(cols, p, fig, &log);
+  const auto col = [&](int c) { return cond + "$" + std::to_string(c) + " : NaN)"; };
+  // No interval (identical replicates): a bar of no width at the mean, so the dot stays.
+  const auto bound = [&](int c) {
+    return cond + "(valid(" + std::to_string(c) + ") ? $" + std::to_string(c) + " : $3) : NaN)";
+  };
+  // A key only where observers are coloured (a controller's colour is already its tic
+  // label; an empty key draws a stray box).
+  bool titled = false;
+  for (const std::string& id : l.series[p]) titled = titled || !id.empty();
+  const std::string which =
+      !fig && l.joints[p] > 1
+          ? "  (dots: joints 1-" + std::to_string(l.joints[p]) + " of each run, left to right)"
+          : "";
+  std::string gp = std::string(titled ? "set key outside right top\n" : "unset key\n") +
+                   "set title " + Esc(m + which) + "\nset ylabel " +
+                   Esc(name + (unit.empty()  ? ""
+                               : unit == "1" ? " (dimensionless)"
+                                             : " [" + unit + "]")) +
+                   "\n" +
+                   (log ? "set logscale y\nset format y \"10^{%T}\"\n"
+                        : "unset logscale y\nset format y \"%g\"\n") +
+                   range + "plot \"ensemble_intervals.dat\" using " + col(2) + ":" + col(3) + ":" +
+                   bound(4) + ":" + bound(5) +
+                   ":8 with yerrorbars lc rgb variable pt 7 ps 0.7 lw 1.5 notitle";
+  for (const std::string& id : l.series[p])
+    if (!id.empty())
+      gp += ", \\\n     NaN with points pt 7 ps 1 lc rgb \"" + std::string(ColourOf(id).hex) +
+            "\" title " + Esc(id);
+  return gp + "\n";
+}
+
+// The x tics: one per run, a sweep cell's values one per line; `axes` gets the cells' axis names.
+std::string RunTics(const std::vector<std::string>& runs, std::string* axes) {
+  std::string tics = "set xtics (";
   for (size_t r = 0; r < runs.size(); ++r)
     tics +=
-        (r ? ", " : "") + std::string("\"") + CellTic(runs[r], &axes) + "\" " + std::to_string(r);
-  tics += ") font \",9\"\n";
-  // Light vertical lines between runs, so a dot is read against its own run's tic.
+        (r ? ", " : "") + std::string("\"") + CellTic(runs[r], axes) + "\" " + std::to_string(r);
+  return tics + ") font \",9\"\n";
+}
+
+// Light vertical lines between runs, so a dot is read against its own run's tic.
+std::string RunSeparators(size_t runs) {
   std::string separators;
-  for (size_t r = 1; r < runs.size(); ++r)
+  for (size_t r = 1; r < runs; ++r)
     separators += "set arrow from " + std::to_string(r - 0.5) + ", graph 0 to " +
                   std::to_string(r - 0.5) + ", graph 1 nohead lc rgb \"#e4e4e4\" back\n";
-  const nlohmann::json units = metrics.value("units", nlohmann::json::object());
-  std::string shown = from_headline ? "the study's headline metrics (the others are in "
-                                      "metrics.json)"
-                                    : "every metric";
-  if (!from_headline && all_panels > panels.size())
-    shown = "the first " + std::to_string(panels.size()) + " of " + std::to_string(all_panels) +
+  return separators;
+}
+
+std::string EnsembleCaption(const EnsembleLayout& l, const std::string& of_joint, int fig,
+                            bool any_identical) {
+  std::string shown = l.from_headline ? "the study's headline metrics (the others are in "
+                                        "metrics.json)"
+                                      : "every metric";
+  if (!l.from_headline && l.all_panels > l.panels.size())
+    shown = "the first " + std::to_string(l.panels.size()) + " of " + std::to_string(l.all_panels) +
             " metrics (all are in metrics.json)";
+  return "Per-run ensemble statistics (metrics.json runs.*.figures" + of_joint + "): " + shown +
+         ", one panel per metric with its unit on the axis (log where the means span "
+         "orders of magnitude); per run (sweep cell or variant) one dot per observer "
+         "(colour)" +
+         (fig ? "" : " and joint, joint 1 at the left") +
+         ", the dot at the mean and the 95 % interval over the seeds as its bar" +
+         std::string(any_identical ? " (no bar where a run's replicates are "
+                                     "bit-identical: one run repeated, a point estimate)"
+                                   : "") +
+         ". "
+         "Constant statistics and the scoring window's start are left out. Data: "
+         "ensemble_intervals.dat (one row per dot: panel, x, mean, interval, series, "
+         "joint, colour)" +
+         (l.per_joint ? "; one figure per joint so every dot stands apart." : ".");
+}
+
+}  // namespace
+
+void AddEnsembleFigures(const std::string& dir, const FigureOptions& o, FigureSet& set,
+                        const std::vector<std::string>& headline) {
+  const nlohmann::json metrics = ReadJson((fs::path(dir) / "metrics.json").string());
+  const std::vector<Stat> stats = CollectStats(metrics);
+  EnsembleLayout l;
+  ChoosePanels(stats, headline, l);
+  if (l.panels.empty()) return;
+  PlaceSeries(stats, l);
+  bool any_identical = false;  // a shown bar without an interval (identical replicates)
+  const std::vector<std::vector<double>> cols = DotColumns(stats, l, &any_identical);
+  set.WriteData("ensemble_intervals.dat",
+                {"panel", "x", "mean", "low", "high", "series", "joint", "rgb"}, cols);
+  std::string axes;
+  const std::string tics = RunTics(l.runs, &axes), separators = RunSeparators(l.runs.size());
+  const nlohmann::json units = metrics.value("units", nlohmann::json::object());
   // One figure (per_joint: one per joint, joint 0 = all joints side by side).
-  for (int fig = per_joint ? 1 : 0; fig <= (per_joint ? most_joints : 0); ++fig) {
+  for (int fig = l.per_joint ? 1 : 0; fig <= (l.per_joint ? l.most_joints : 0); ++fig) {
     const std::string of_joint = fig ? ", joint " + std::to_string(fig) : "";
-    std::string gp = "set multiplot layout " + std::to_string(panels.size()) +
+    std::string gp = "set multiplot layout " + std::to_string(l.panels.size()) +
                      ",1 title \"Ensemble means with their 95 % intervals" + of_joint + "\"\n" +
-                     tics + "set xrange [-0.5:" + std::to_string(runs.size() - 0.5) +
+                     tics + "set xrange [-0.5:" + std::to_string(l.runs.size() - 0.5) +
                      "]\nunset grid\nset grid ytics lc rgb \"#dddddd\"\n" + separators +
                      "set xlabel " +
-                     Esc(axes.empty() ? (runs.size() > 1 ? "variant" : "run") : axes) + "\n";
-    for (size_t p = 0; p < panels.size(); ++p) {
-      const std::string& m = panels[p];
-      const std::string name = m.substr(m.rfind('.') + 1);
-      const std::string unit =
-          units.contains(m) && units[m].is_string() ? units[m].get<std::string>() : "";
-      // Rows of this panel (and joint): both x and y of other rows undefined keep them out of
-      // the autoscaled range.
-      std::string cond = "$1==" + std::to_string(p);
-      if (fig) cond += " && $7==" + std::to_string(fig);
-      cond = "(" + cond + " ? ";
-      // Means over orders of magnitude (noise levels): a log axis, where every value is positive.
-      double lo = INFINITY, hi = 0;
-      for (size_t k = 0; k < cols[0].size(); ++k)
-        if (cols[0][k] == static_cast<double>(p) && (!fig || cols[6][k] == fig)) {
-          // A run whose replicates are identical has no interval (NaN): its mean counts.
-          lo = std::min(lo, std::isnan(cols[3][k]) ? cols[2][k] : cols[3][k]);
-          hi = std::max(hi, std::isnan(cols[4][k]) ? cols[2][k] : cols[4][k]);
-        }
-      if (!std::isfinite(lo)) lo = hi = 0;  // no dot of this joint in the panel
-      const bool log = lo > 0 && hi > 100 * lo;
-      // The range from the intervals themselves (gnuplot's autoscale follows the means and cuts
-      // bars off at the top); from 0 where nothing is negative; a constant gets a range of its
-      // own (no "empty y range" warning).
-      char range[96];
-      if (log)
-        std::snprintf(range, sizeof(range), "set yrange [%.6g:%.6g]\n", lo / 1.6, hi * 1.6);
-      else if (!(hi > lo))
-        std::snprintf(range, sizeof(range), "set yrange [%.6g:%.6g]\n", lo - 1, lo + 1);
-      else
-        std::snprintf(range, sizeof(range), "set yrange [%.6g:%.6g]\n",
-                      lo >= 0 ? 0.0 : lo - 0.06 * (hi - lo), hi + 0.08 * (hi - lo));
-      const auto col = [&](int c) { return cond + "$" + std::to_string(c) + " : NaN)"; };
-      // No interval (identical replicates): a bar of no width at the mean, so the dot stays.
-      const auto bound = [&](int c) {
-        return cond + "(valid(" + std::to_string(c) + ") ? $" + std::to_string(c) + " : $3) : NaN)";
-      };
-      // A key only where observers are coloured (a controller's colour is already its tic
-      // label; an empty key draws a stray box).
-      bool titled = false;
-      for (const std::string& id : series[p]) titled = titled || !id.empty();
-      const std::string which =
-          !fig && joints[p] > 1
-              ? "  (dots: joints 1-" + std::to_string(joints[p]) + " of each run, left to right)"
-              : "";
-      gp += std::string(titled ? "set key outside right top\n" : "unset key\n") + "set title " +
-            Esc(m + which) + "\nset ylabel " +
-            Esc(name + (unit.empty()  ? ""
-                        : unit == "1" ? " (dimensionless)"
-                                      : " [" + unit + "]")) +
-            "\n" +
-            (log ? "set logscale y\nset format y \"10^{%T}\"\n"
-                 : "unset logscale y\nset format y \"%g\"\n") +
-            range + "plot \"ensemble_intervals.dat\" using " + col(2) + ":" + col(3) + ":" +
-            bound(4) + ":" + bound(5) +
-            ":8 with yerrorbars lc rgb variable pt 7 ps 0.7 lw 1.5 notitle";
-      for (const std::string& id : series[p])
-        if (!id.empty())
-          gp += ", \\\n     NaN with points pt 7 ps 1 lc rgb \"" + std::string(ColourOf(id).hex) +
-                "\" title " + Esc(id);
-      gp += "\n";
-    }
+                     Esc(axes.empty() ? (l.runs.size() > 1 ? "variant" : "run") : axes) + "\n";
+    for (size_t p = 0; p < l.panels.size(); ++p) gp += PanelCommands(l, cols, units, p, fig);
     gp += "unset multiplot\n";
     const std::string stem = "ensemble_intervals" + (fig ? "_joint" + std::to_string(fig) : "");
     set.Add({stem,
              "Ensemble means with intervals" + of_joint,
-             "Per-run ensemble statistics (metrics.json runs.*.figures" + of_joint + "): " + shown +
-                 ", one panel per metric with its unit on the axis (log where the means span "
-                 "orders of magnitude); per run (sweep cell or variant) one dot per observer "
-                 "(colour)" +
-                 (fig ? "" : " and joint, joint 1 at the left") +
-                 ", the dot at the mean and the 95 % interval over the seeds as its bar" +
-                 std::string(any_identical ? " (no bar where a run's replicates are "
-                                             "bit-identical: one run repeated, a point estimate)"
-                                           : "") +
-                 ". "
-                 "Constant statistics and the scoring window's start are left out. Data: "
-                 "ensemble_intervals.dat (one row per dot: panel, x, mean, interval, series, "
-                 "joint, colour)" +
-                 (per_joint ? "; one figure per joint so every dot stands apart." : "."),
+             EnsembleCaption(l, of_joint, fig, any_identical),
              {"ensemble_intervals.dat"}},
-            gp, o.width, 60 + 300 * static_cast<int>(panels.size()));
+            gp, o.width, 60 + 300 * static_cast<int>(l.panels.size()));
   }
 }
 

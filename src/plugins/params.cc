@@ -127,11 +127,13 @@ const std::string& ParamValues::String(const std::string& name) const {
   return it->second;
 }
 
-ParamValues ParseParams(const std::vector<ParamSpec>& specs, const nlohmann::json& object, int n,
-                        const std::string& file, const std::string& path,
-                        const std::vector<std::string>& ignore_keys) {
-  const std::string prefix = path.empty() ? "" : path + ".";
-  if (!object.is_object()) throw InputError(file, path, "expected an object, got " + Dump(object));
+namespace {
+
+// Every key of `object` is a parameter (or one of ignore_keys): a typo is bad input, never
+// ignored.
+void CheckKnownKeys(const std::vector<ParamSpec>& specs, const nlohmann::json& object,
+                    const std::string& file, const std::string& prefix,
+                    const std::vector<std::string>& ignore_keys) {
   for (auto it = object.begin(); it != object.end(); ++it) {
     const std::string& key = it.key();
     if (std::find(ignore_keys.begin(), ignore_keys.end(), key) != ignore_keys.end()) continue;
@@ -144,6 +146,77 @@ ParamValues ParseParams(const std::vector<ParamSpec>& specs, const nlohmann::jso
       throw InputError(file, prefix + key, "unknown field; " + ExpectedOneOf(key, valid));
     }
   }
+}
+
+// One value per joint, or one scalar for every joint.
+Eigen::VectorXd ParseVector(const nlohmann::json& v, const ParamSpec& s, int n,
+                            const std::string& file, const std::string& p) {
+  Eigen::VectorXd vec(n);
+  if (v.is_number()) {
+    vec.setConstant(CheckNumber(v, s.rule, file, p));
+  } else if (v.is_array()) {
+    if (static_cast<int>(v.size()) != n)
+      throw InputError(file, p,
+                       "expected " + std::to_string(n) +
+                           " values (one per joint) or one scalar, got " +
+                           std::to_string(v.size()));
+    for (int i = 0; i < n; ++i)
+      vec[i] = CheckNumber(v[i], s.rule, file, p + "[" + std::to_string(i) + "]");
+  } else {
+    throw InputError(file, p, "expected " + DescribeRule(s.kind, s.rule) + ", got " + Dump(v));
+  }
+  return vec;
+}
+
+// One row per joint, every row as long as row 0.
+Eigen::MatrixXd ParseTable(const nlohmann::json& v, const ParamSpec& s, int n,
+                           const std::string& file, const std::string& p) {
+  if (!v.is_array() || static_cast<int>(v.size()) != n)
+    throw InputError(
+        file, p, "expected " + std::to_string(n) + " rows (one array per joint), got " + Dump(v));
+  size_t k = 0;
+  for (int i = 0; i < n; ++i) {
+    const std::string pi = p + "[" + std::to_string(i) + "]";
+    if (!v[i].is_array())
+      throw InputError(file, pi, "expected an array of numbers, got " + Dump(v[i]));
+    if (i == 0) k = v[i].size();
+    if (v[i].size() != k)
+      throw InputError(file, pi,
+                       "expected " + std::to_string(k) + " values (as row 0), got " +
+                           std::to_string(v[i].size()));
+  }
+  Eigen::MatrixXd table(n, k);
+  for (int i = 0; i < n; ++i)
+    for (size_t c = 0; c < k; ++c)
+      table(i, c) = CheckNumber(v[i][c], s.rule, file,
+                                p + "[" + std::to_string(i) + "][" + std::to_string(c) + "]");
+  return table;
+}
+
+// A string, one of the spec's choices when it lists them.
+std::string ParseString(const nlohmann::json& v, const ParamSpec& s, const std::string& file,
+                        const std::string& p) {
+  if (!v.is_string()) throw InputError(file, p, "expected a string, got " + Dump(v));
+  std::string str = v.get<std::string>();
+  if (!s.choices.empty() && std::find(s.choices.begin(), s.choices.end(), str) == s.choices.end()) {
+    std::string valid;
+    for (const auto& c : s.choices) valid += (valid.empty() ? "" : ", ") + c;
+    const std::string hint = DidYouMean(str, s.choices);
+    throw InputError(
+        file, p,
+        "expected one of: " + valid + "; got " + Dump(v) + (hint.empty() ? "" : ";" + hint));
+  }
+  return str;
+}
+
+}  // namespace
+
+ParamValues ParseParams(const std::vector<ParamSpec>& specs, const nlohmann::json& object, int n,
+                        const std::string& file, const std::string& path,
+                        const std::vector<std::string>& ignore_keys) {
+  const std::string prefix = path.empty() ? "" : path + ".";
+  if (!object.is_object()) throw InputError(file, path, "expected an object, got " + Dump(object));
+  CheckKnownKeys(specs, object, file, prefix, ignore_keys);
   ParamValues out;
   for (const ParamSpec& s : specs) {
     const std::string p = prefix + s.name;
@@ -156,50 +229,15 @@ ParamValues ParseParams(const std::vector<ParamSpec>& specs, const nlohmann::jso
         out.resolved_[s.name] = v;
         break;
       case ParamKind::kVector: {
-        Eigen::VectorXd vec(n);
-        if (v.is_number()) {
-          vec.setConstant(CheckNumber(v, s.rule, file, p));
-        } else if (v.is_array()) {
-          if (static_cast<int>(v.size()) != n)
-            throw InputError(file, p,
-                             "expected " + std::to_string(n) +
-                                 " values (one per joint) or one scalar, got " +
-                                 std::to_string(v.size()));
-          for (int i = 0; i < n; ++i)
-            vec[i] = CheckNumber(v[i], s.rule, file, p + "[" + std::to_string(i) + "]");
-        } else {
-          throw InputError(file, p,
-                           "expected " + DescribeRule(s.kind, s.rule) + ", got " + Dump(v));
-        }
+        const Eigen::VectorXd vec = ParseVector(v, s, n, file, p);
         out.vectors_[s.name] = vec;
         out.resolved_[s.name] = std::vector<double>(vec.data(), vec.data() + n);
         break;
       }
-      case ParamKind::kTable: {
-        if (!v.is_array() || static_cast<int>(v.size()) != n)
-          throw InputError(
-              file, p,
-              "expected " + std::to_string(n) + " rows (one array per joint), got " + Dump(v));
-        size_t k = 0;
-        for (int i = 0; i < n; ++i) {
-          const std::string pi = p + "[" + std::to_string(i) + "]";
-          if (!v[i].is_array())
-            throw InputError(file, pi, "expected an array of numbers, got " + Dump(v[i]));
-          if (i == 0) k = v[i].size();
-          if (v[i].size() != k)
-            throw InputError(file, pi,
-                             "expected " + std::to_string(k) + " values (as row 0), got " +
-                                 std::to_string(v[i].size()));
-        }
-        Eigen::MatrixXd table(n, k);
-        for (int i = 0; i < n; ++i)
-          for (size_t c = 0; c < k; ++c)
-            table(i, c) = CheckNumber(v[i][c], s.rule, file,
-                                      p + "[" + std::to_string(i) + "][" + std::to_string(c) + "]");
-        out.tables_[s.name] = table;
+      case ParamKind::kTable:
+        out.tables_[s.name] = ParseTable(v, s, n, file, p);
         out.resolved_[s.name] = v;
         break;
-      }
       case ParamKind::kJson:
         out.resolved_[s.name] = v;
         break;
@@ -208,22 +246,10 @@ ParamValues ParseParams(const std::vector<ParamSpec>& specs, const nlohmann::jso
         out.bools_[s.name] = v.get<bool>();
         out.resolved_[s.name] = v;
         break;
-      case ParamKind::kString: {
-        if (!v.is_string()) throw InputError(file, p, "expected a string, got " + Dump(v));
-        std::string str = v.get<std::string>();
-        if (!s.choices.empty() &&
-            std::find(s.choices.begin(), s.choices.end(), str) == s.choices.end()) {
-          std::string valid;
-          for (const auto& c : s.choices) valid += (valid.empty() ? "" : ", ") + c;
-          const std::string hint = DidYouMean(str, s.choices);
-          throw InputError(file, p,
-                           "expected one of: " + valid + "; got " + Dump(v) +
-                               (hint.empty() ? "" : ";" + hint));
-        }
-        out.strings_[s.name] = str;
+      case ParamKind::kString:
+        out.strings_[s.name] = ParseString(v, s, file, p);
         out.resolved_[s.name] = v;
         break;
-      }
     }
   }
   return out;

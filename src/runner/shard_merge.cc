@@ -65,12 +65,8 @@ void DescribeChild(const Scenario& parent, const ChildSpec& spec, Child& child) 
   child.layout = ResolveArm(s.models->Get(s.model, s.file + ": model").get(), s.file + ": model");
 }
 
-}  // namespace
-
-LoadedShards LoadShards(const std::vector<std::string>& dirs,
-                        std::shared_ptr<const StudyCatalog> studies) {
-  std::vector<Manifest> manifests;
-  for (const std::string& dir : dirs) manifests.push_back(ReadManifest(dir));
+// The shards are of one sweep, split the same way, each given once; returns them by index.
+std::map<int, const Manifest*> CheckShardsAgree(const std::vector<Manifest>& manifests) {
   const Manifest& first = manifests.at(0);
   std::map<int, const Manifest*> by_index;
   for (const Manifest& m : manifests) {
@@ -88,6 +84,73 @@ LoadedShards LoadShards(const std::vector<std::string>& dirs,
                        "shard " + m.shard.Text() + " is given twice (also " +
                            by_index[m.shard.index]->dir + "); nothing merged");
   }
+  return by_index;
+}
+
+// The finished members of one shard (DIR/members/m<i>.json), each checked to belong to it and
+// to the sweep, and found once; `found[i]` the file holding member i.
+void ReadShardMembers(const Manifest& m, const std::vector<MemberInfo>& members,
+                      std::vector<std::string>& found, LoadedShards& out) {
+  const std::regex member_file(R"(m[0-9]+\.json)");
+  std::error_code ec;
+  const fs::path member_dir = fs::path(m.dir) / "members";
+  if (!fs::is_directory(member_dir, ec)) return;  // no member finished: reported as missing
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(member_dir, ec))
+    if (std::regex_match(e.path().filename().string(), member_file)) files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  for (const fs::path& path : files) {
+    const std::string name = path.string();
+    const json record = ReadShardJson(name);
+    const long i = IntField(record, json::json_pointer("/member"), name, "member");
+    if (i < 0 || static_cast<size_t>(i) >= members.size() || !m.shard.Holds(i))
+      throw InputError(name, "member",
+                       std::to_string(i) + " is not a member of shard " + m.shard.Text() +
+                           " of this sweep; nothing merged");
+    if (!found[i].empty())
+      throw InputError(
+          name, "member",
+          "member " + std::to_string(i) + " is also in " + found[i] + "; nothing merged");
+    if (record.value("scenario_hash", "") != members[i].hash)
+      throw InputError(
+          name, "scenario_hash",
+          "does not match " + DescribeMember(members[i]) + " of the sweep; nothing merged");
+    found[i] = name;
+    MemberRecord& r = out.members[i];
+    r.metrics = record.value("metrics", json());
+    r.study = record.value("study", json());
+    r.failure = record.value("failed", "");
+    r.description = DescribeMember(members[i]);
+  }
+}
+
+// A member no shard finished: bad input naming the first one and the shard to rerun.
+void CheckNoneMissing(const std::vector<MemberInfo>& members, const std::vector<std::string>& found,
+                      const Manifest& first, std::map<int, const Manifest*>& by_index) {
+  size_t missing = 0;
+  const MemberInfo* first_missing = nullptr;
+  for (size_t i = 0; i < members.size(); ++i)
+    if (found[i].empty() && !missing++) first_missing = &members[i];
+  if (!first_missing) return;
+  const int k = static_cast<int>(first_missing->member % first.shard.count) + 1;
+  const std::string shard = std::to_string(k) + "/" + std::to_string(first.shard.count);
+  throw InputError("merge: " + std::to_string(missing) + " of " + std::to_string(members.size()) +
+                   " members missing, first " + DescribeMember(*first_missing) + ": " +
+                   (by_index.count(k) ? "shard " + shard + " (" + by_index[k]->dir +
+                                            ") has not finished it; rerun that shard with "
+                                            "--resume"
+                                      : "no directory of shard " + shard + " was given") +
+                   "; nothing merged");
+}
+
+}  // namespace
+
+LoadedShards LoadShards(const std::vector<std::string>& dirs,
+                        std::shared_ptr<const StudyCatalog> studies) {
+  std::vector<Manifest> manifests;
+  for (const std::string& dir : dirs) manifests.push_back(ReadManifest(dir));
+  const Manifest& first = manifests.at(0);
+  std::map<int, const Manifest*> by_index = CheckShardsAgree(manifests);
 
   LoadedShards out;
   const std::string file = first.doc.value("scenario_file", first.path);
@@ -101,57 +164,13 @@ LoadedShards LoadShards(const std::vector<std::string>& dirs,
 
   std::vector<std::string> found(members.size());  // the file holding each member
   out.members.resize(members.size());
-  const std::regex member_file(R"(m[0-9]+\.json)");
   for (const Manifest& m : manifests) {
     out.sources.push_back({{"dir", m.dir},
                            {"shard", m.shard.Text()},
                            {"invocation", m.doc.value("invocation", json())}});
-    std::error_code ec;
-    const fs::path member_dir = fs::path(m.dir) / "members";
-    if (!fs::is_directory(member_dir, ec)) continue;  // no member finished: reported as missing
-    std::vector<fs::path> files;
-    for (const auto& e : fs::directory_iterator(member_dir, ec))
-      if (std::regex_match(e.path().filename().string(), member_file)) files.push_back(e.path());
-    std::sort(files.begin(), files.end());
-    for (const fs::path& path : files) {
-      const std::string name = path.string();
-      const json record = ReadShardJson(name);
-      const long i = IntField(record, json::json_pointer("/member"), name, "member");
-      if (i < 0 || static_cast<size_t>(i) >= members.size() || !m.shard.Holds(i))
-        throw InputError(name, "member",
-                         std::to_string(i) + " is not a member of shard " + m.shard.Text() +
-                             " of this sweep; nothing merged");
-      if (!found[i].empty())
-        throw InputError(
-            name, "member",
-            "member " + std::to_string(i) + " is also in " + found[i] + "; nothing merged");
-      if (record.value("scenario_hash", "") != members[i].hash)
-        throw InputError(
-            name, "scenario_hash",
-            "does not match " + DescribeMember(members[i]) + " of the sweep; nothing merged");
-      found[i] = name;
-      MemberRecord& r = out.members[i];
-      r.metrics = record.value("metrics", json());
-      r.study = record.value("study", json());
-      r.failure = record.value("failed", "");
-      r.description = DescribeMember(members[i]);
-    }
+    ReadShardMembers(m, members, found, out);
   }
-  size_t missing = 0;
-  const MemberInfo* first_missing = nullptr;
-  for (size_t i = 0; i < members.size(); ++i)
-    if (found[i].empty() && !missing++) first_missing = &members[i];
-  if (first_missing) {
-    const int k = static_cast<int>(first_missing->member % first.shard.count) + 1;
-    const std::string shard = std::to_string(k) + "/" + std::to_string(first.shard.count);
-    throw InputError("merge: " + std::to_string(missing) + " of " + std::to_string(members.size()) +
-                     " members missing, first " + DescribeMember(*first_missing) + ": " +
-                     (by_index.count(k) ? "shard " + shard + " (" + by_index[k]->dir +
-                                              ") has not finished it; rerun that shard with "
-                                              "--resume"
-                                        : "no directory of shard " + shard + " was given") +
-                     "; nothing merged");
-  }
+  CheckNoneMissing(members, found, first, by_index);
   return out;
 }
 

@@ -154,9 +154,23 @@ FrameRenderer::FrameRenderer(const std::vector<Track>& tracks, const ClipOptions
   if (width_ > limits_.max_width || height_ > limits_.max_height)
     throw InputError("expected a size of at most " + limits_.Describe() + ", got " +
                      std::to_string(width_) + "x" + std::to_string(height_));
-
-  // One render context per distinct model (an mjrContext holds one model's assets).
   const int fontscale = FontScaleForHeight(height_);
+  CreateContexts(tracks, fontscale, quality);
+  viewports_ = TileViewports(static_cast<int>(tracks.size()), width_, height_);
+  SelectFrames(tracks, options);
+  ChooseFontScale(tracks, options, fontscale);
+  PlaceCameras(tracks, options);
+  frame_of_track_.assign(tracks.size(), 0);
+  long covered = 0;
+  for (const mjrRect& r : viewports_) covered += static_cast<long>(r.width) * r.height;
+  full_frame_tiled_ = covered == static_cast<long>(width_) * height_;
+  for (const auto& v : views_) any_ghost_ = any_ghost_ || v->has_ghost();
+  if (any_ghost_) ghost_mask_.resize(frame_bytes());
+}
+
+// One render context per distinct model (an mjrContext holds one model's assets).
+void FrameRenderer::CreateContexts(const std::vector<Track>& tracks, int fontscale,
+                                   RenderQuality quality) {
   for (const Track& t : tracks) {
     int c = 0;
     while (c < static_cast<int>(contexts_.size()) && contexts_[c]->source() != t.model) ++c;
@@ -165,10 +179,10 @@ FrameRenderer::FrameRenderer(const std::vector<Track>& tracks, const ClipOptions
           std::make_unique<ModelRenderContext>(t.model, width_, height_, fontscale, quality));
     context_of_track_.push_back(c);
   }
+}
 
-  viewports_ = TileViewports(static_cast<int>(tracks.size()), width_, height_);
-
-  // --from/--to: the frames of each track inside [t_from, t_to].
+// --from/--to: the frames of each track inside [t_from, t_to].
+void FrameRenderer::SelectFrames(const std::vector<Track>& tracks, const ClipOptions& options) {
   for (const Track& t : tracks) {
     const std::vector<Frame>& f = t.frames;
     int first = 0, last = static_cast<int>(f.size()) - 1;
@@ -181,14 +195,17 @@ FrameRenderer::FrameRenderer(const std::vector<Track>& tracks, const ClipOptions
     frame_count_.push_back(last - first + 1);
     clip_frames_ = std::max(clip_frames_, last - first + 1);
   }
+}
 
-  // The largest font (from the frame's height down) whose caption and table fit every tile whole
-  // and leave its scene most of the tile (five tiles at 640x480 or 640x360 get the smallest).
+// The largest font (from the frame's height down) whose caption and table fit every tile whole
+// and leave its scene most of the tile (five tiles at 640x480 or 640x360 get the smallest).
+// Then a larger one where it costs the scene nothing: a panel with room to spare (one ER3
+// tile's side panel) gets text that reads from the back of a room.
+void FrameRenderer::ChooseFontScale(const std::vector<Track>& tracks, const ClipOptions& options,
+                                    int fontscale) {
   int chosen = 0, square = 0;
   for (int scale = fontscale; scale > 0 && !chosen; scale = SmallerFontScale(scale))
     if (MakeViews(tracks, options, scale, &square)) chosen = scale;
-  // Then a larger one where it costs the scene nothing: a panel with room to spare (one ER3
-  // tile's side panel) gets text that reads from the back of a room.
   if (chosen) {
     bool larger = false;
     for (int scale = kLargestFontScale; scale > chosen && !larger;
@@ -198,10 +215,12 @@ FrameRenderer::FrameRenderer(const std::vector<Track>& tracks, const ClipOptions
     }
     if (!larger) MakeViews(tracks, options, chosen, &square);
   }
+}
 
-  // The free cameras of each tile follow that tile's own arm (and keep its ghost in view), so
-  // every arm fills its tile: a static arm is not shrunk by another tile's sweep, nor a settled
-  // arm by its own first swing.
+// The free cameras of each tile follow that tile's own arm (and keep its ghost in view), so
+// every arm fills its tile: a static arm is not shrunk by another tile's sweep, nor a settled
+// arm by its own first swing.
+void FrameRenderer::PlaceCameras(const std::vector<Track>& tracks, const ClipOptions& options) {
   size_t largest_viewport = 0;
   paths_.resize(tracks.size());
   mjvCamera shared{};
@@ -231,13 +250,7 @@ FrameRenderer::FrameRenderer(const std::vector<Track>& tracks, const ClipOptions
     }
     largest_viewport = std::max(largest_viewport, static_cast<size_t>(vp.width) * vp.height * 3);
   }
-  frame_of_track_.assign(tracks.size(), 0);
-  long covered = 0;
-  for (const mjrRect& r : viewports_) covered += static_cast<long>(r.width) * r.height;
-  full_frame_tiled_ = covered == static_cast<long>(width_) * height_;
   if (contexts_.size() > 1) scratch_.resize(largest_viewport);
-  for (const auto& v : views_) any_ghost_ = any_ghost_ || v->has_ghost();
-  if (any_ghost_) ghost_mask_.resize(frame_bytes());
 }
 
 FrameRenderer::~FrameRenderer() {

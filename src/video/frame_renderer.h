@@ -56,6 +56,11 @@ class FrameRenderer {
   // tile, and the smallest scene's square side [px].
   bool MakeViews(const std::vector<Track>& tracks, const ClipOptions& options, int fontscale,
                  int* smallest_square);
+  // The steps of the constructor, in order.
+  void CreateContexts(const std::vector<Track>& tracks, int fontscale, RenderQuality quality);
+  void SelectFrames(const std::vector<Track>& tracks, const ClipOptions& options);
+  void ChooseFontScale(const std::vector<Track>& tracks, const ClipOptions& options, int fontscale);
+  void PlaceCameras(const std::vector<Track>& tracks, const ClipOptions& options);
   void Render();  // draws frame_of_track_ (the ghosts' masks first, then the frame)
   void ReadRaw(unsigned char* rgb);
   void PaintBackground(unsigned char* rgb) const;

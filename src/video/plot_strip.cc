@@ -25,70 +25,85 @@ std::string LastWord(const std::string& s) {
   return space == std::string::npos ? s : s.substr(space + 1);
 }
 
-}  // namespace
+// What a strip draws from a track: per joint (a controller run, or torques) or per observer.
+struct StripLines {
+  int joints = 0;
+  bool controller = false;  // the track is a controller run's (columns "e ...")
+  int tau_col = 0;
+  bool per_limit = false;  // torques shown as a fraction of each joint's limit
+  int n_lines = 0;
+};
 
-PlotStrip::PlotStrip(const Track& track, StripKind kind, int first, int last)
-    : figure_(std::make_unique<mjvFigure>()) {
-  mjvFigure& f = *figure_;
-  mjv_defaultFigure(&f);
+StripLines LinesOf(const Track& track, StripKind kind, int first) {
+  StripLines s;
   const size_t cols = track.columns.size();
-  ARMBENCH_DEMAND(cols > 0 && first <= last);
-  const int joints = static_cast<int>(track.frames[first].values.size() / cols);
-  const bool controller = track.columns[0].rfind("e ", 0) == 0;
-  const int tau_col = controller ? track.limit_column : 0;
-  const bool per_limit =
-      controller && tau_col >= 0 && static_cast<int>(track.limits.size()) >= joints;
+  s.joints = static_cast<int>(track.frames[first].values.size() / cols);
+  s.controller = track.columns[0].rfind("e ", 0) == 0;
+  s.tau_col = s.controller ? track.limit_column : 0;
+  s.per_limit = s.controller && s.tau_col >= 0 && static_cast<int>(track.limits.size()) >= s.joints;
   // Controller runs and torque strips: one line per joint; observer errors: one per observer.
-  const int lines = controller || kind == StripKind::kTorque ? joints : static_cast<int>(cols) - 1;
-  const int n_lines = std::min(lines, mjMAXLINE - 2);  // two left for the limit lines
+  const int lines =
+      s.controller || kind == StripKind::kTorque ? s.joints : static_cast<int>(cols) - 1;
+  s.n_lines = std::min(lines, mjMAXLINE - 2);  // two left for the limit lines
+  return s;
+}
+
+// Fills the figure's lines from frames [first, last] (at most mjMAXLINEPNT points each) and
+// colours them; returns the largest |value| drawn.
+double FillLines(mjvFigure& f, const Track& track, StripKind kind, int first, int last,
+                 const StripLines& s) {
+  const size_t cols = track.columns.size();
   const int n = last - first + 1, stride = (n + mjMAXLINEPNT - 1) / mjMAXLINEPNT;
   double peak = 0;
-  for (int l = 0; l < n_lines; ++l) {
+  for (int l = 0; l < s.n_lines; ++l) {
     int p = 0;
     for (int k = first; k <= last; k += stride, ++p) {
       const Frame& fr = track.frames[k];
       const double* v = fr.values.data();
       double y = 0;
-      if (controller && kind == StripKind::kError) {
+      if (s.controller && kind == StripKind::kError) {
         y = v[l * cols + 0];
       } else if (kind == StripKind::kTorque) {
-        y = v[l * cols + (controller ? std::max(tau_col, 0) : 0)];
-        if (per_limit && track.limits[l] > 0) y /= track.limits[l];
+        y = v[l * cols + (s.controller ? std::max(s.tau_col, 0) : 0)];
+        if (s.per_limit && track.limits[l] > 0) y /= track.limits[l];
       } else {  // observer estimation error, RMS over the joints
-        for (int j = 0; j < joints; ++j) {
+        for (int j = 0; j < s.joints; ++j) {
           const double e = v[j * cols + 1 + l] - v[j * cols];
           y += e * e;
         }
-        y = std::sqrt(y / joints);
+        y = std::sqrt(y / s.joints);
       }
       f.linedata[l][2 * p] = static_cast<float>(fr.t);
       f.linedata[l][2 * p + 1] = static_cast<float>(y);
       peak = std::max(peak, std::fabs(y));
     }
     f.linepnt[l] = p;
-    if (controller)
+    if (s.controller)
       SetRgb(f.linergb[l], figures::ColourOf(LastWord(track.subtitle)),
-             joints > 1 ? 0.55f * l / (joints - 1) : 0);
+             s.joints > 1 ? 0.55f * l / (s.joints - 1) : 0);
     else if (kind == StripKind::kTorque)
       SetRgb(f.linergb[l], figures::JointColour(l + 1));
     else
       SetRgb(f.linergb[l], figures::ColourOf(track.columns[1 + l]));
   }
-  const double t0 = track.frames[first].t, t1 = std::max(track.frames[last].t, t0 + 1e-3);
-  const bool normalised = kind == StripKind::kTorque && per_limit;
-  if (normalised) {  // tau_max: the lines a joint's torque crosses when it exceeds its limit
-    for (int s = 0; s < 2; ++s) {
-      float* d = f.linedata[n_lines + s];
-      d[0] = static_cast<float>(t0);
-      d[2] = static_cast<float>(t1);
-      d[1] = d[3] = s ? -1.0f : 1.0f;
-      f.linepnt[n_lines + s] = 2;
-      SetRgb(f.linergb[n_lines + s], figures::kOverLimitColour);
-    }
-    peak = std::max(peak, 1.0);
+  return peak;
+}
+
+// tau_max: the lines a joint's torque crosses when it exceeds its limit (at +-1, normalised).
+void AddLimitLines(mjvFigure& f, int n_lines, double t0, double t1) {
+  for (int s = 0; s < 2; ++s) {
+    float* d = f.linedata[n_lines + s];
+    d[0] = static_cast<float>(t0);
+    d[2] = static_cast<float>(t1);
+    d[1] = d[3] = s ? -1.0f : 1.0f;
+    f.linepnt[n_lines + s] = 2;
+    SetRgb(f.linergb[n_lines + s], figures::kOverLimitColour);
   }
-  if (!(peak > 0)) peak = 1;
-  const bool signed_values = controller || kind == StripKind::kTorque;
+}
+
+// Ranges, grid, colours of the panel and the strip's title.
+void StyleStrip(mjvFigure& f, double t0, double t1, double peak, bool signed_values,
+                bool normalised, const char* title) {
   f.range[0][0] = static_cast<float>(t0);
   f.range[0][1] = static_cast<float>(t1);
   f.range[1][0] = signed_values ? static_cast<float>(-1.1 * peak) : 0.0f;
@@ -114,12 +129,31 @@ PlotStrip::PlotStrip(const Track& track, StripKind kind, int first, int last)
   f.textrgb[0] = f.textrgb[1] = f.textrgb[2] = 0.8f;
   std::snprintf(f.yformat, sizeof(f.yformat), "%s", normalised ? "%.1f" : "%.2g");
   std::snprintf(f.minwidth, sizeof(f.minwidth), "%s", "-0.00");
-  const char* title = controller
+  std::snprintf(f.title, sizeof(f.title), "%s", title);
+}
+
+}  // namespace
+
+PlotStrip::PlotStrip(const Track& track, StripKind kind, int first, int last)
+    : figure_(std::make_unique<mjvFigure>()) {
+  mjvFigure& f = *figure_;
+  mjv_defaultFigure(&f);
+  ARMBENCH_DEMAND(!track.columns.empty() && first <= last);
+  const StripLines s = LinesOf(track, kind, first);
+  double peak = FillLines(f, track, kind, first, last, s);
+  const double t0 = track.frames[first].t, t1 = std::max(track.frames[last].t, t0 + 1e-3);
+  const bool normalised = kind == StripKind::kTorque && s.per_limit;
+  if (normalised) {
+    AddLimitLines(f, s.n_lines, t0, t1);
+    peak = std::max(peak, 1.0);
+  }
+  if (!(peak > 0)) peak = 1;
+  const char* title = s.controller
                           ? (kind == StripKind::kError ? "e [rad]"
                              : normalised              ? "tau / tau_max"
                                                        : "tau [N m]")
                           : (kind == StripKind::kError ? "rms(tau_hat - tau) [N m]" : "tau [N m]");
-  std::snprintf(f.title, sizeof(f.title), "%s", title);
+  StyleStrip(f, t0, t1, peak, s.controller || kind == StripKind::kTorque, normalised, title);
 }
 
 void PlotStrip::Draw(mjrRect box, double t, const mjrContext* con) {

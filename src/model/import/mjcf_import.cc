@@ -118,34 +118,8 @@ TorqueLimit FindTorqueLimit(XMLElement* joint, const std::string& name,
   return {kInf, "no torque limit in the model: unlimited (give --torque-limit " + name + "=N_m)"};
 }
 
-}  // namespace
-
-ImportResult ImportMjcf(const std::string& in_path, const std::string& out_path,
-                        const ImportOptions& options) {
-  tinyxml2::XMLDocument doc;
-  if (doc.LoadFile(in_path.c_str()) != tinyxml2::XML_SUCCESS)
-    throw InputError(in_path + ": cannot read as XML: " + Str(doc.ErrorStr()));
-  XMLElement* root = doc.RootElement();
-  if (!root || !Is(root, "mujoco"))
-    throw InputError(in_path + ": expected an MJCF model (root element <mujoco>), got <" +
-                     Str(root ? root->Name() : "nothing") + ">");
-  ImportResult result;
-  std::vector<std::string>& changes = result.changes;
-  XMLElement* worldbody = root->FirstChildElement("worldbody");
-  if (!worldbody) {
-    result.refusals.push_back("no <worldbody>: the model has no bodies");
-    return result;
-  }
-  const MjcfDefaults defaults(root);
-  ArmChain chain = FindArmChain(worldbody, defaults);
-  if (!chain.refusals.empty()) {
-    result.refusals = chain.refusals;
-    return result;
-  }
-  std::vector<JointSlot> slots;
-  Layout(worldbody, defaults, &slots);
-
-  // Names: every arm joint gets one (a motor refers to it).
+// Names every unnamed arm joint (a motor refers to it); returns the arm joints' names.
+std::vector<std::string> NameArmJoints(const ArmChain& chain, std::vector<std::string>& changes) {
   std::vector<std::string> arm_names;
   for (size_t k = 0; k < chain.arm_joints.size(); ++k) {
     XMLElement* j = chain.arm_joints[k];
@@ -156,6 +130,12 @@ ImportResult ImportMjcf(const std::string& in_path, const std::string& out_path,
     }
     arm_names.push_back(j->Attribute("name"));
   }
+  return arm_names;
+}
+
+// A --torque-limit for a joint that is not an arm joint is bad input, never ignored.
+void CheckTorqueLimitJoints(const ImportOptions& options,
+                            const std::vector<std::string>& arm_names) {
   for (const auto& [name, limit] : options.torque_limits) {
     if (std::find(arm_names.begin(), arm_names.end(), name) != arm_names.end()) continue;
     std::string known;
@@ -163,13 +143,12 @@ ImportResult ImportMjcf(const std::string& in_path, const std::string& out_path,
     throw InputError("--torque-limit " + name + "=" + Num(limit) + ": no arm joint named '" + name +
                      "'; arm joints: " + known);
   }
-  const std::vector<XMLElement*> actuators = Children(root, "actuator");
-  std::vector<TorqueLimit> limits;
-  for (size_t k = 0; k < chain.arm_joints.size(); ++k)
-    limits.push_back(
-        FindTorqueLimit(chain.arm_joints[k], arm_names[k], actuators, defaults, options));
+}
 
-  // Keyframes need the original layout and every joint still in place.
+// Keyframes, read in the original layout while every joint is still in place: ctrl and act
+// dropped, qpos and qvel kept for the arm joints only.
+void TrimKeyframes(XMLElement* root, const std::vector<JointSlot>& slots, const ArmChain& chain,
+                   std::vector<std::string>& changes) {
   std::vector<bool> keep_slot;
   int nq = 0, nv = 0;
   for (const JointSlot& s : slots) {
@@ -208,8 +187,12 @@ ImportResult ImportMjcf(const std::string& in_path, const std::string& out_path,
       key->SetAttribute(attr, kept.c_str());
     }
   }
+}
 
-  // Weld the end effector: its joints go, its bodies (and mass) stay.
+// Welds the end effector: its joints go, its bodies (and mass) stay. Returns the removed
+// joints' names.
+std::set<std::string> WeldEndEffector(const ArmChain& chain, const MjcfDefaults& defaults,
+                                      std::vector<std::string>& changes) {
   std::set<std::string> removed_joints;
   for (XMLElement* j : chain.welded_joints) {
     const std::string type = JointType(j, defaults);
@@ -219,11 +202,15 @@ ImportResult ImportMjcf(const std::string& in_path, const std::string& out_path,
     if (j->Attribute("name")) removed_joints.insert(j->Attribute("name"));
     j->Parent()->DeleteChild(j);
   }
-  std::set<std::string> end_effector_bodies;
-  for (const XMLElement* b : chain.end_effector_bodies)
-    if (b->Attribute("name")) end_effector_bodies.insert(b->Attribute("name"));
+  return removed_joints;
+}
 
-  // Actuators: all replaced by one motor per arm joint, named after the actuator that drove it.
+// Removes every actuator; returns the motor name of each arm joint, the name of the actuator
+// that drove it when it had one.
+std::vector<std::string> RemoveActuators(const std::vector<XMLElement*>& actuators,
+                                         const std::vector<std::string>& arm_names,
+                                         const MjcfDefaults& defaults,
+                                         std::vector<std::string>& changes) {
   std::vector<std::string> motor_names = arm_names;
   std::vector<bool> named(arm_names.size(), false);
   for (size_t a = 0; a < actuators.size(); ++a) {
@@ -251,22 +238,34 @@ ImportResult ImportMjcf(const std::string& in_path, const std::string& out_path,
     }
     act->Parent()->DeleteChild(act);
   }
-  if (XMLElement* top = root->FirstChildElement("default")) {
-    std::vector<XMLElement*> all;
-    AllDefaults(top, &all);
-    for (XMLElement* d : all) {
-      std::vector<XMLElement*> gone;
-      for (XMLElement* c = d->FirstChildElement(); c; c = c->NextSiblingElement())
-        if (MjcfDefaults::IsActuatorTag(c->Name())) gone.push_back(c);
-      for (XMLElement* c : gone) {
-        changes.push_back("default class '" +
-                          Str(d->Attribute("class") ? d->Attribute("class") : "main") +
-                          "': removed its <" + c->Name() +
-                          "> actuator default (the motors set every attribute they need)");
-        d->DeleteChild(c);
-      }
+  return motor_names;
+}
+
+// Actuator defaults would set attributes on the new motors: removed.
+void RemoveActuatorDefaults(XMLElement* root, std::vector<std::string>& changes) {
+  XMLElement* top = root->FirstChildElement("default");
+  if (!top) return;
+  std::vector<XMLElement*> all;
+  AllDefaults(top, &all);
+  for (XMLElement* d : all) {
+    std::vector<XMLElement*> gone;
+    for (XMLElement* c = d->FirstChildElement(); c; c = c->NextSiblingElement())
+      if (MjcfDefaults::IsActuatorTag(c->Name())) gone.push_back(c);
+    for (XMLElement* c : gone) {
+      changes.push_back("default class '" +
+                        Str(d->Attribute("class") ? d->Attribute("class") : "main") +
+                        "': removed its <" + c->Name() +
+                        "> actuator default (the motors set every attribute they need)");
+      d->DeleteChild(c);
     }
   }
+}
+
+// One motor per arm joint, gear 1, its control range the joint's torque limit.
+void AddMotors(tinyxml2::XMLDocument& doc, XMLElement* root,
+               const std::vector<std::string>& arm_names,
+               const std::vector<std::string>& motor_names, const std::vector<TorqueLimit>& limits,
+               std::vector<std::string>& changes) {
   XMLElement* actuator_section = root->FirstChildElement("actuator");
   if (!actuator_section)
     actuator_section = root->InsertEndChild(doc.NewElement("actuator"))->ToElement();
@@ -285,8 +284,11 @@ ImportResult ImportMjcf(const std::string& in_path, const std::string& out_path,
                       motor_names[k] + "', gear 1, " + (lim < kInf ? buf : "no limit") + " (" +
                       limits[k].source + ")");
   }
+}
 
-  // Fixed tendons over removed joints, then equality constraints, then sensors.
+// Fixed tendons over removed joints; returns the dropped tendons' names.
+std::set<std::string> DropTendons(XMLElement* root, const std::set<std::string>& removed_joints,
+                                  std::vector<std::string>& changes) {
   std::set<std::string> removed_tendons;
   for (XMLElement* t : Children(root, "tendon")) {
     if (!Is(t, "fixed")) continue;
@@ -298,6 +300,17 @@ ImportResult ImportMjcf(const std::string& in_path, const std::string& out_path,
     if (t->Attribute("name")) removed_tendons.insert(t->Attribute("name"));
     t->Parent()->DeleteChild(t);
   }
+  return removed_tendons;
+}
+
+// Equality constraints on removed joints or tendons, or between two end-effector bodies.
+void DropEqualities(XMLElement* root, const ArmChain& chain,
+                    const std::set<std::string>& removed_joints,
+                    const std::set<std::string>& removed_tendons,
+                    std::vector<std::string>& changes) {
+  std::set<std::string> end_effector_bodies;
+  for (const XMLElement* b : chain.end_effector_bodies)
+    if (b->Attribute("name")) end_effector_bodies.insert(b->Attribute("name"));
   for (XMLElement* e : Children(root, "equality")) {
     bool drop = false;
     if (Is(e, "joint"))
@@ -314,6 +327,12 @@ ImportResult ImportMjcf(const std::string& in_path, const std::string& out_path,
                       "): dropped, refers to the welded end effector");
     e->Parent()->DeleteChild(e);
   }
+}
+
+// Sensors reading a removed joint, tendon or actuator.
+void DropSensors(XMLElement* root, const std::set<std::string>& removed_joints,
+                 const std::set<std::string>& removed_tendons,
+                 const std::vector<std::string>& motor_names, std::vector<std::string>& changes) {
   const std::set<std::string> motors(motor_names.begin(), motor_names.end());
   for (XMLElement* s : Children(root, "sensor")) {
     const char* why = nullptr;
@@ -327,12 +346,11 @@ ImportResult ImportMjcf(const std::string& in_path, const std::string& out_path,
     changes.push_back("sensor " + ElementName(s) + " (" + s->Name() + "): dropped, reads " + why);
     s->Parent()->DeleteChild(s);
   }
+}
 
-  TranslateForMujoco22(root, &changes);
-  const fs::path in_dir = fs::absolute(in_path).parent_path();
-  const fs::path out_dir = fs::absolute(out_path).parent_path();
-  RebaseAssetPaths(root, in_dir.string(), out_dir.string(), &changes);
-
+// The document as text, headed by a comment listing every change.
+std::string PrintWithNote(tinyxml2::XMLDocument& doc, const std::string& in_path,
+                          const std::vector<std::string>& changes) {
   std::string note = " Written by armbench model import from " +
                      fs::path(in_path).filename().string() +
                      ": a torque-driven copy, one motor per arm joint. Changes:\n";
@@ -341,7 +359,61 @@ ImportResult ImportMjcf(const std::string& in_path, const std::string& out_path,
   doc.InsertFirstChild(doc.NewComment(note.c_str()));
   tinyxml2::XMLPrinter printer;
   doc.Print(&printer);
-  result.xml = printer.CStr();
+  return printer.CStr();
+}
+
+}  // namespace
+
+ImportResult ImportMjcf(const std::string& in_path, const std::string& out_path,
+                        const ImportOptions& options) {
+  tinyxml2::XMLDocument doc;
+  if (doc.LoadFile(in_path.c_str()) != tinyxml2::XML_SUCCESS)
+    throw InputError(in_path + ": cannot read as XML: " + Str(doc.ErrorStr()));
+  XMLElement* root = doc.RootElement();
+  if (!root || !Is(root, "mujoco"))
+    throw InputError(in_path + ": expected an MJCF model (root element <mujoco>), got <" +
+                     Str(root ? root->Name() : "nothing") + ">");
+  ImportResult result;
+  std::vector<std::string>& changes = result.changes;
+  XMLElement* worldbody = root->FirstChildElement("worldbody");
+  if (!worldbody) {
+    result.refusals.push_back("no <worldbody>: the model has no bodies");
+    return result;
+  }
+  const MjcfDefaults defaults(root);
+  ArmChain chain = FindArmChain(worldbody, defaults);
+  if (!chain.refusals.empty()) {
+    result.refusals = chain.refusals;
+    return result;
+  }
+  std::vector<JointSlot> slots;
+  Layout(worldbody, defaults, &slots);
+
+  const std::vector<std::string> arm_names = NameArmJoints(chain, changes);
+  CheckTorqueLimitJoints(options, arm_names);
+  const std::vector<XMLElement*> actuators = Children(root, "actuator");
+  std::vector<TorqueLimit> limits;
+  for (size_t k = 0; k < chain.arm_joints.size(); ++k)
+    limits.push_back(
+        FindTorqueLimit(chain.arm_joints[k], arm_names[k], actuators, defaults, options));
+
+  TrimKeyframes(root, slots, chain, changes);
+  const std::set<std::string> removed_joints = WeldEndEffector(chain, defaults, changes);
+  // Actuators: all replaced by one motor per arm joint, named after the actuator that drove it.
+  const std::vector<std::string> motor_names =
+      RemoveActuators(actuators, arm_names, defaults, changes);
+  RemoveActuatorDefaults(root, changes);
+  AddMotors(doc, root, arm_names, motor_names, limits, changes);
+  // Fixed tendons over removed joints, then equality constraints, then sensors.
+  const std::set<std::string> removed_tendons = DropTendons(root, removed_joints, changes);
+  DropEqualities(root, chain, removed_joints, removed_tendons, changes);
+  DropSensors(root, removed_joints, removed_tendons, motor_names, changes);
+
+  TranslateForMujoco22(root, &changes);
+  const fs::path in_dir = fs::absolute(in_path).parent_path();
+  const fs::path out_dir = fs::absolute(out_path).parent_path();
+  RebaseAssetPaths(root, in_dir.string(), out_dir.string(), &changes);
+  result.xml = PrintWithNote(doc, in_path, changes);
   return result;
 }
 

@@ -91,26 +91,19 @@ json CollisionMetrics(const RunView& run, const Record& r) {
   return CollisionMetrics(run, r, RunCollisionFree(run, EventBlockRows(run, r)));
 }
 
-json CollisionMetrics(const RunView& run, const Record& r, const CollisionFreeRuns& free) {
-  const Scenario& s = run.scenario;
-  const RecordLayout& L = r.layout;
-  const int n = L.n;
-  const double h = s.timestep;
-  const long lag = run.observer_torque_lag;
-  const long from = std::max<long>(1, std::lround(s.metrics_from / h));
-  const std::vector<RowEvent> ev = RowEvents(run, r);
-  const std::vector<Scored> sc = ScoredEvents(ev, lag, std::lround(s.detection.guard / h), from,
-                                              r.rows, n, PlanOf(s).act_fraction);
-  auto truth = [&](long k, int j) { return r.At(k - lag, L.tau_ext + j); };
-  // Row classes of the scored run from `from` on: 2 in an event, 1 in a guard, 0 event-free.
-  std::vector<char> cls(r.rows, 0);
+namespace {
+
+// Row classes of the scored run from `from` on: 2 in an event, 1 in a guard, 0 event-free.
+std::vector<char> RowClasses(const std::vector<Scored>& sc, long rows) {
+  std::vector<char> cls(rows, 0);
   for (const Scored& e : sc) {
     for (long k = e.k_end; k < e.k_det; ++k) cls[k] = std::max<char>(cls[k], 1);
     for (long k = e.k0; k < e.k_end; ++k) cls[k] = 2;
   }
-  long rows_of[3] = {0, 0, 0};
-  for (long k = from; k < r.rows; ++k) ++rows_of[static_cast<int>(cls[k])];
+  return cls;
+}
 
+json EventWindows(const std::vector<Scored>& sc, long lag) {
   json windows = json::array();
   for (const Scored& e : sc) {
     json acts = json::array();
@@ -126,7 +119,15 @@ json CollisionMetrics(const RunView& run, const Record& r, const CollisionFreeRu
     if (e.masked) w["masked_by"] = e.masked_by;
     windows.push_back(w);
   }
-  const double test_min = free.test_s / 60.0;
+  return windows;
+}
+
+// What the scored run and the event-free runs hold, before any observer is scored.
+json RunSummary(const Scenario& s, const std::vector<Scored>& sc, const std::vector<char>& cls,
+                long from, const CollisionFreeRuns& free) {
+  const double h = s.timestep;
+  long rows_of[3] = {0, 0, 0};
+  for (long k = from; k < static_cast<long>(cls.size()); ++k) ++rows_of[static_cast<int>(cls[k])];
   const double blocks = free.test_s > 0 ? std::round(free.test_s / (free.block_rows * h)) : 0;
   json out;
   out["events"] = sc.size();
@@ -147,184 +148,282 @@ json CollisionMetrics(const RunView& run, const Record& r, const CollisionFreeRu
                  {"block_s", free.block_rows * h},
                  {"blocks", blocks}};
   out["threshold_scales"] = ThresholdScales();
-  out["windows"] = windows;
+  return out;
+}
+
+// One observer's estimate in the scored run, with its per-joint detection threshold.
+struct ObserverView {
+  const Record& r;
+  const std::vector<Scored>& sc;
+  const std::vector<char>& cls;  // RowClasses
+  long from;
+  double h;
+  int n;
+  int col;  // its first tau_ext_hat column
+  const std::vector<double>& thr;
+  bool usable;  // every threshold positive
+  double Est(long k, int j) const { return r.At(k, col + j); }
+  double Ratio(long k, int j) const { return std::fabs(Est(k, j)) / thr[j]; }
+};
+
+// One event window scanned: the first row above each threshold scale on an acting joint, the
+// first above threshold per joint, the peak estimate per joint, the window's score (all joints).
+struct WindowScan {
+  std::vector<double> first_above, jd, peak_est;
+  double best = 0;
+};
+
+WindowScan ScanWindow(const ObserverView& v, const Scored& e) {
+  const std::vector<double>& scales = ThresholdScales();
+  const size_t ns = scales.size();
+  WindowScan w{std::vector<double>(ns, NAN), std::vector<double>(v.n, NAN),
+               std::vector<double>(v.n, 0), 0};
+  for (long k = e.k0; k < e.k_det; ++k) {
+    double acting = 0;
+    for (int j : e.acts) acting = std::fmax(acting, v.usable ? v.Ratio(k, j) : NAN);
+    for (size_t c = 0; c < ns; ++c)
+      if (std::isnan(w.first_above[c]) && acting > scales[c])
+        w.first_above[c] = k * v.h - e.e->onset;
+    for (int j = 0; j < v.n; ++j) {
+      const double x = v.usable ? v.Ratio(k, j) : NAN;
+      w.best = std::fmax(w.best, x);
+      w.peak_est[j] = std::fmax(w.peak_est[j], std::fabs(v.Est(k, j)));
+      if (std::isnan(w.jd[j]) && x > 1) w.jd[j] = k * v.h - e.e->onset;
+    }
+  }
+  if (!v.usable) w.best = NAN;
+  return w;
+}
+
+// Detection, delay and isolation summed over the unmasked events.
+struct EventTally {
+  std::vector<double> det_n, delay_sum, censored_sum;  // per threshold scale
+  std::vector<double> delays, event_scores, joint_delay_sum, joint_delay_n;
+  int scored = 0, detected = 0, iso_largest = 0, iso_link = 0;
+  json per_event = json::array();
+};
+
+void TallyEvent(const ObserverView& v, const Scored& e, EventTally& t) {
+  const std::vector<double>& scales = ThresholdScales();
+  const WindowScan w = ScanWindow(v, e);
+  ++t.scored;
+  const double window_s = e.k_det * v.h - e.e->onset;
+  for (size_t c = 0; c < scales.size(); ++c) {
+    const bool hit = std::isfinite(w.first_above[c]);
+    t.det_n[c] += hit;
+    t.delay_sum[c] += hit ? w.first_above[c] : 0;
+    t.censored_sum[c] += hit ? w.first_above[c] : window_s;
+  }
+  const size_t one =
+      static_cast<size_t>(std::find(scales.begin(), scales.end(), 1.0) - scales.begin());
+  const double delay = w.first_above[one];
+  for (int j : e.acts)
+    if (std::isfinite(w.jd[j])) t.joint_delay_sum[j] += w.jd[j], t.joint_delay_n[j] += 1;
+  // Isolation: the joint with the largest true torque, and the outermost acting link.
+  const int true_largest =
+      static_cast<int>(std::max_element(e.peak_own.begin(), e.peak_own.end()) - e.peak_own.begin());
+  const int est_largest =
+      static_cast<int>(std::max_element(w.peak_est.begin(), w.peak_est.end()) - w.peak_est.begin());
+  const int true_link = e.acts.empty() ? -1 : e.acts.back();
+  int est_link = -1;
+  for (int j = 0; j < v.n; ++j)
+    if (v.usable && w.peak_est[j] > v.thr[j]) est_link = j;
+  t.iso_largest += true_largest == est_largest;
+  t.iso_link += true_link >= 0 && true_link == est_link;
+  t.event_scores.push_back(w.best);
+  if (std::isfinite(delay)) ++t.detected, t.delays.push_back(delay);
+  t.per_event.push_back({{"source", e.e->source},
+                         {"onset", e.e->onset},
+                         {"delay", Num(delay)},
+                         {"score", Num(w.best)},
+                         {"isolated", true_largest == est_largest},
+                         {"link", true_link + 1},
+                         {"link_estimated", est_link >= 0 ? json(est_link + 1) : json(nullptr)}});
+}
+
+EventTally TallyEvents(const ObserverView& v) {
+  const size_t ns = ThresholdScales().size();
+  EventTally t;
+  t.det_n.assign(ns, 0), t.delay_sum.assign(ns, 0), t.censored_sum.assign(ns, 0);
+  t.joint_delay_sum.assign(v.n, 0), t.joint_delay_n.assign(v.n, 0);
+  for (const Scored& e : v.sc)
+    if (!e.masked) TallyEvent(v, e, t);
+  return t;
+}
+
+// False alarms over the test blocks, per scale; the values at scale 1 kept apart.
+struct FalseAlarms {
+  std::vector<double> neg;  // the test blocks' scores, ascending
+  bool neg_ok = false;      // usable and none missing
+  json curve = json::array();
+  double rate = NAN, lo = NAN, hi = NAN, blocks = NAN;
+};
+
+FalseAlarms FalseAlarmCurve(const ObserverView& v, const EventTally& t,
+                            const std::vector<double>& block_score, double test_min) {
+  const std::vector<double>& scales = ThresholdScales();
+  FalseAlarms f;
+  f.neg = block_score;
+  f.neg_ok = v.usable && !f.neg.empty() &&
+             std::none_of(f.neg.begin(), f.neg.end(), [](double x) { return std::isnan(x); });
+  std::sort(f.neg.begin(), f.neg.end());
+  const std::vector<double>& neg = f.neg;
+  for (size_t c = 0; c < scales.size(); ++c) {
+    double above = NAN, rate = NAN, lo = NAN, hi = NAN;
+    if (f.neg_ok && test_min > 0) {
+      above = static_cast<double>(neg.end() - std::upper_bound(neg.begin(), neg.end(), scales[c]));
+      const auto w = Wilson(above, static_cast<double>(neg.size()));
+      const double per_min = static_cast<double>(neg.size()) / test_min;
+      rate = above / test_min, lo = w.first * per_min, hi = w.second * per_min;
+    }
+    if (scales[c] == 1.0) f.rate = rate, f.lo = lo, f.hi = hi, f.blocks = above;
+    const bool ok = t.scored && v.usable;
+    f.curve.push_back(
+        {{"scale", scales[c]},
+         {"detection_rate", Num(ok ? t.det_n[c] / t.scored : NAN)},
+         {"delay_mean_s", Num(t.det_n[c] > 0 && v.usable ? t.delay_sum[c] / t.det_n[c] : NAN)},
+         {"delay_with_misses_s", Num(ok ? t.censored_sum[c] / t.scored : NAN)},
+         {"false_alarms_per_min", Num(rate)},
+         {"false_alarms_per_min_ci95", {Num(lo), Num(hi)}}});
+  }
+  return f;
+}
+
+// AUC (Mann-Whitney) and ROC at fixed false-positive rates, negatives the test blocks.
+json AucAndRoc(const FalseAlarms& f, const std::vector<double>& event_scores, double* auc) {
+  const std::vector<double>& neg = f.neg;
+  *auc = NAN;
+  json roc_fpr = json::array(), roc_tpr = json::array(), roc_c = json::array();
+  const bool pos_ok =
+      !event_scores.empty() && std::none_of(event_scores.begin(), event_scores.end(),
+                                            [](double x) { return std::isnan(x); });
+  if (f.neg_ok && pos_ok) {
+    double wins = 0;
+    for (double es : event_scores) {
+      const auto lo = std::lower_bound(neg.begin(), neg.end(), es);
+      const auto hi = std::upper_bound(neg.begin(), neg.end(), es);
+      wins += static_cast<double>(lo - neg.begin()) + 0.5 * static_cast<double>(hi - lo);
+    }
+    *auc = wins / (static_cast<double>(event_scores.size()) * static_cast<double>(neg.size()));
+    for (double fpr : {1e-1, 5e-2, 1e-2, 0.0}) {
+      // c: the smallest scale with at most fpr of the blocks above it
+      const size_t above = static_cast<size_t>(std::floor(fpr * static_cast<double>(neg.size())));
+      const double c = neg[neg.size() - 1 - std::min(above, neg.size() - 1)];
+      double tp = 0;
+      for (double es : event_scores) tp += es > c;
+      roc_fpr.push_back(fpr);
+      roc_c.push_back(c);
+      roc_tpr.push_back(tp / static_cast<double>(event_scores.size()));
+    }
+  }
+  return {{"fpr", roc_fpr}, {"tpr", roc_tpr}, {"threshold_scale", roc_c}};
+}
+
+// External-torque error over the union of the events' estimate rows (NaN for a diverged
+// observer).
+void ExternalTorqueError(const ObserverView& v, long lag, std::vector<double>* err_max,
+                         std::vector<double>* rms) {
+  std::vector<double> err_sq(v.n, 0);
+  err_max->assign(v.n, 0);
+  rms->assign(v.n, 0);
+  long err_rows = 0;
+  for (long k = v.from; k < v.r.rows; ++k) {
+    if (v.cls[k] != 2) continue;
+    ++err_rows;
+    for (int j = 0; j < v.n; ++j) {
+      const double d = v.Est(k, j) - v.r.At(k - lag, v.r.layout.tau_ext + j);
+      (*err_max)[j] = std::fmax((*err_max)[j], std::fabs(d));
+      err_sq[j] += d * d;
+    }
+  }
+  for (int j = 0; j < v.n; ++j) {
+    (*rms)[j] = err_rows > 0 ? std::sqrt(err_sq[j] / err_rows) : NAN;
+    if (std::isnan(v.Est(v.r.rows - 1, j))) (*err_max)[j] = (*rms)[j] = NAN;
+  }
+}
+
+// Alarm onsets in the scored run's event-free rows (in-sample, for reference).
+long EventFreeAlarmOnsets(const ObserverView& v) {
+  long onsets = 0;
+  bool prev = false;
+  for (long k = v.from; k < v.r.rows && v.usable; ++k) {
+    double x = 0;
+    for (int j = 0; j < v.n; ++j) x = std::fmax(x, v.Ratio(k, j));
+    const bool alarm = x > 1;
+    onsets += v.cls[k] == 0 && alarm && !prev;
+    prev = alarm;
+  }
+  return onsets;
+}
+
+json ObserverDetection(const RunView& run, const ObserverView& v, const CollisionFreeRuns& free,
+                       size_t i) {
+  const Scenario& s = run.scenario;
+  const EventTally t = TallyEvents(v);
+  const FalseAlarms fa = FalseAlarmCurve(v, t, free.block_score[i], free.test_s / 60.0);
+  double auc = NAN;
+  const json roc = AucAndRoc(fa, t.event_scores, &auc);
+  std::vector<double> err_max, rms;
+  ExternalTorqueError(v, run.observer_torque_lag, &err_max, &rms);
+  std::vector<double> jd_mean(v.n);
+  for (int j = 0; j < v.n; ++j)
+    jd_mean[j] = t.joint_delay_n[j] > 0 ? t.joint_delay_sum[j] / t.joint_delay_n[j] : NAN;
+  double delay_mean = NAN, delay_max = NAN;
+  if (!t.delays.empty()) {
+    delay_mean = 0;
+    for (double d : t.delays) delay_mean += d / static_cast<double>(t.delays.size());
+    delay_max = *std::max_element(t.delays.begin(), t.delays.end());
+  }
+  const bool rated = t.scored && v.usable;
+  const Observer& o = *run.observers[i];
+  json m;
+  m["estimate"] = o.ExternalTorqueResidual() ? "residual" : "tau_hat - tau_applied";
+  m["threshold_from"] = s.detection.threshold.size() == v.n ? "fixed"
+                        : PlanOf(s).spread > 0              ? "calibration spread"
+                                                            : "calibration quantile";
+  m["threshold"] = Vec(v.thr);
+  m["events_scored"] = t.scored;
+  m["detected"] = t.detected;
+  m["detection_rate"] = Num(rated ? static_cast<double>(t.detected) / t.scored : NAN);
+  m["delay_mean_s"] = Num(delay_mean);
+  m["delay_max_s"] = Num(delay_max);
+  m["delay_per_joint_s"] = Vec(jd_mean);
+  m["false_alarms"] = Num(fa.blocks);
+  m["false_alarms_per_min"] = Num(fa.rate);
+  m["false_alarms_per_min_ci95"] = {Num(fa.lo), Num(fa.hi)};
+  m["false_alarm_onsets"] = fa.neg_ok ? json(free.alarm_onsets[i]) : json(nullptr);
+  m["event_free_alarm_onsets"] = v.usable ? json(EventFreeAlarmOnsets(v)) : json(nullptr);
+  m["auc"] = Num(auc);
+  m["roc"] = roc;
+  m["operating_curve"] = fa.curve;
+  m["isolation_rate"] = Num(rated ? static_cast<double>(t.iso_largest) / t.scored : NAN);
+  m["link_isolation_rate"] = Num(rated ? static_cast<double>(t.iso_link) / t.scored : NAN);
+  m["ext_error_max"] = Vec(err_max);
+  m["ext_error_rms"] = Vec(rms);
+  m["per_event"] = t.per_event;
+  return m;
+}
+
+}  // namespace
+
+json CollisionMetrics(const RunView& run, const Record& r, const CollisionFreeRuns& free) {
+  const Scenario& s = run.scenario;
+  const RecordLayout& L = r.layout;
+  const double h = s.timestep;
+  const long lag = run.observer_torque_lag;
+  const long from = std::max<long>(1, std::lround(s.metrics_from / h));
+  const std::vector<RowEvent> ev = RowEvents(run, r);
+  const std::vector<Scored> sc = ScoredEvents(ev, lag, std::lround(s.detection.guard / h), from,
+                                              r.rows, L.n, PlanOf(s).act_fraction);
+  const std::vector<char> cls = RowClasses(sc, r.rows);
+  json out = RunSummary(s, sc, cls, from, free);
+  out["windows"] = EventWindows(sc, lag);
   json observers = json::object();
   for (size_t i = 0; i < L.observer_ids.size(); ++i) {
-    const int col = L.tau_ext_hat[i];
-    auto est = [&](long k, int j) { return r.At(k, col + j); };
     const std::vector<double>& thr = free.threshold[i];
     const bool usable = std::all_of(thr.begin(), thr.end(), [](double x) { return x > 0; });
-    auto ratio = [&](long k, int j) { return std::fabs(est(k, j)) / thr[j]; };
-    const std::vector<double>& scales = ThresholdScales();
-    const size_t ns = scales.size();
-    std::vector<double> det_n(ns, 0), delay_sum(ns, 0), censored_sum(ns, 0);
-    std::vector<double> delays, event_scores, joint_delay_sum(n, 0), joint_delay_n(n, 0);
-    int scored = 0, detected = 0, iso_largest = 0, iso_link = 0;
-    json per_event = json::array();
-    for (const Scored& e : sc) {
-      if (e.masked) continue;
-      ++scored;
-      // First row above each scale on an acting joint; the window's score over all joints.
-      std::vector<double> first_above(ns, NAN), jd(n, NAN), peak_est(n, 0);
-      double best = 0;
-      for (long k = e.k0; k < e.k_det; ++k) {
-        double acting = 0;
-        for (int j : e.acts) acting = std::fmax(acting, usable ? ratio(k, j) : NAN);
-        for (size_t c = 0; c < ns; ++c)
-          if (std::isnan(first_above[c]) && acting > scales[c]) first_above[c] = k * h - e.e->onset;
-        for (int j = 0; j < n; ++j) {
-          const double x = usable ? ratio(k, j) : NAN;
-          best = std::fmax(best, x);
-          peak_est[j] = std::fmax(peak_est[j], std::fabs(est(k, j)));
-          if (std::isnan(jd[j]) && x > 1) jd[j] = k * h - e.e->onset;
-        }
-      }
-      if (!usable) best = NAN;
-      const double window_s = e.k_det * h - e.e->onset;
-      for (size_t c = 0; c < ns; ++c) {
-        const bool hit = std::isfinite(first_above[c]);
-        det_n[c] += hit;
-        delay_sum[c] += hit ? first_above[c] : 0;
-        censored_sum[c] += hit ? first_above[c] : window_s;
-      }
-      const size_t one =
-          static_cast<size_t>(std::find(scales.begin(), scales.end(), 1.0) - scales.begin());
-      const double delay = first_above[one];
-      for (int j : e.acts)
-        if (std::isfinite(jd[j])) joint_delay_sum[j] += jd[j], joint_delay_n[j] += 1;
-      // Isolation.
-      const int true_largest = static_cast<int>(
-          std::max_element(e.peak_own.begin(), e.peak_own.end()) - e.peak_own.begin());
-      const int est_largest =
-          static_cast<int>(std::max_element(peak_est.begin(), peak_est.end()) - peak_est.begin());
-      const int true_link = e.acts.empty() ? -1 : e.acts.back();
-      int est_link = -1;
-      for (int j = 0; j < n; ++j)
-        if (usable && peak_est[j] > thr[j]) est_link = j;
-      iso_largest += true_largest == est_largest;
-      iso_link += true_link >= 0 && true_link == est_link;
-      event_scores.push_back(best);
-      if (std::isfinite(delay)) ++detected, delays.push_back(delay);
-      per_event.push_back({{"source", e.e->source},
-                           {"onset", e.e->onset},
-                           {"delay", Num(delay)},
-                           {"score", Num(best)},
-                           {"isolated", true_largest == est_largest},
-                           {"link", true_link + 1},
-                           {"link_estimated", est_link >= 0 ? json(est_link + 1) : json(nullptr)}});
-    }
-    // False alarms over the test blocks, per scale.
-    std::vector<double> neg = free.block_score[i];
-    const bool neg_ok =
-        usable && !neg.empty() &&
-        std::none_of(neg.begin(), neg.end(), [](double x) { return std::isnan(x); });
-    std::sort(neg.begin(), neg.end());
-    json curve = json::array();
-    double fa_rate = NAN, fa_lo = NAN, fa_hi = NAN, fa_blocks = NAN;
-    for (size_t c = 0; c < ns; ++c) {
-      double above = NAN, rate = NAN, lo = NAN, hi = NAN;
-      if (neg_ok && test_min > 0) {
-        above =
-            static_cast<double>(neg.end() - std::upper_bound(neg.begin(), neg.end(), scales[c]));
-        const auto w = Wilson(above, static_cast<double>(neg.size()));
-        const double per_min = static_cast<double>(neg.size()) / test_min;
-        rate = above / test_min, lo = w.first * per_min, hi = w.second * per_min;
-      }
-      if (scales[c] == 1.0) fa_rate = rate, fa_lo = lo, fa_hi = hi, fa_blocks = above;
-      curve.push_back(
-          {{"scale", scales[c]},
-           {"detection_rate", Num(scored && usable ? det_n[c] / scored : NAN)},
-           {"delay_mean_s", Num(det_n[c] > 0 && usable ? delay_sum[c] / det_n[c] : NAN)},
-           {"delay_with_misses_s", Num(scored && usable ? censored_sum[c] / scored : NAN)},
-           {"false_alarms_per_min", Num(rate)},
-           {"false_alarms_per_min_ci95", {Num(lo), Num(hi)}}});
-    }
-    // AUC (Mann-Whitney) and ROC at fixed false-positive rates, negatives the test blocks.
-    double auc = NAN;
-    json roc_fpr = json::array(), roc_tpr = json::array(), roc_c = json::array();
-    const bool pos_ok =
-        !event_scores.empty() && std::none_of(event_scores.begin(), event_scores.end(),
-                                              [](double x) { return std::isnan(x); });
-    if (neg_ok && pos_ok) {
-      double wins = 0;
-      for (double es : event_scores) {
-        const auto lo = std::lower_bound(neg.begin(), neg.end(), es);
-        const auto hi = std::upper_bound(neg.begin(), neg.end(), es);
-        wins += static_cast<double>(lo - neg.begin()) + 0.5 * static_cast<double>(hi - lo);
-      }
-      auc = wins / (static_cast<double>(event_scores.size()) * static_cast<double>(neg.size()));
-      for (double fpr : {1e-1, 5e-2, 1e-2, 0.0}) {
-        // c: the smallest scale with at most fpr of the blocks above it
-        const size_t above = static_cast<size_t>(std::floor(fpr * static_cast<double>(neg.size())));
-        const double c = neg[neg.size() - 1 - std::min(above, neg.size() - 1)];
-        double tp = 0;
-        for (double es : event_scores) tp += es > c;
-        roc_fpr.push_back(fpr);
-        roc_c.push_back(c);
-        roc_tpr.push_back(tp / static_cast<double>(event_scores.size()));
-      }
-    }
-    // External-torque error over the union of the events' estimate rows.
-    std::vector<double> err_max(n, 0), err_sq(n, 0);
-    long err_rows = 0;
-    for (long k = from; k < r.rows; ++k) {
-      if (cls[k] != 2) continue;
-      ++err_rows;
-      for (int j = 0; j < n; ++j) {
-        const double d = est(k, j) - truth(k, j);
-        err_max[j] = std::fmax(err_max[j], std::fabs(d));
-        err_sq[j] += d * d;
-      }
-    }
-    // Alarm onsets in the scored run's event-free rows (in-sample, for reference).
-    long free_onsets = 0;
-    bool prev = false;
-    for (long k = from; k < r.rows && usable; ++k) {
-      double x = 0;
-      for (int j = 0; j < n; ++j) x = std::fmax(x, ratio(k, j));
-      const bool alarm = x > 1;
-      free_onsets += cls[k] == 0 && alarm && !prev;
-      prev = alarm;
-    }
-    std::vector<double> jd_mean(n), rms(n);
-    for (int j = 0; j < n; ++j) {
-      jd_mean[j] = joint_delay_n[j] > 0 ? joint_delay_sum[j] / joint_delay_n[j] : NAN;
-      rms[j] = err_rows > 0 ? std::sqrt(err_sq[j] / err_rows) : NAN;
-      if (std::isnan(est(r.rows - 1, j))) err_max[j] = rms[j] = NAN;  // a diverged observer
-    }
-    double delay_mean = NAN, delay_max = NAN;
-    if (!delays.empty()) {
-      delay_mean = 0;
-      for (double d : delays) delay_mean += d / static_cast<double>(delays.size());
-      delay_max = *std::max_element(delays.begin(), delays.end());
-    }
-    const Observer& o = *run.observers[i];
-    json m;
-    m["estimate"] = o.ExternalTorqueResidual() ? "residual" : "tau_hat - tau_applied";
-    m["threshold_from"] = s.detection.threshold.size() == n ? "fixed"
-                          : PlanOf(s).spread > 0            ? "calibration spread"
-                                                            : "calibration quantile";
-    m["threshold"] = Vec(thr);
-    m["events_scored"] = scored;
-    m["detected"] = detected;
-    m["detection_rate"] = Num(scored && usable ? static_cast<double>(detected) / scored : NAN);
-    m["delay_mean_s"] = Num(delay_mean);
-    m["delay_max_s"] = Num(delay_max);
-    m["delay_per_joint_s"] = Vec(jd_mean);
-    m["false_alarms"] = Num(fa_blocks);
-    m["false_alarms_per_min"] = Num(fa_rate);
-    m["false_alarms_per_min_ci95"] = {Num(fa_lo), Num(fa_hi)};
-    m["false_alarm_onsets"] = neg_ok ? json(free.alarm_onsets[i]) : json(nullptr);
-    m["event_free_alarm_onsets"] = usable ? json(free_onsets) : json(nullptr);
-    m["auc"] = Num(auc);
-    m["roc"] = {{"fpr", roc_fpr}, {"tpr", roc_tpr}, {"threshold_scale", roc_c}};
-    m["operating_curve"] = curve;
-    m["isolation_rate"] = Num(scored && usable ? static_cast<double>(iso_largest) / scored : NAN);
-    m["link_isolation_rate"] = Num(scored && usable ? static_cast<double>(iso_link) / scored : NAN);
-    m["ext_error_max"] = Vec(err_max);
-    m["ext_error_rms"] = Vec(rms);
-    m["per_event"] = per_event;
-    observers[L.observer_ids[i]] = m;
+    const ObserverView v{r, sc, cls, from, h, L.n, L.tau_ext_hat[i], thr, usable};
+    observers[L.observer_ids[i]] = ObserverDetection(run, v, free, i);
   }
   out["observers"] = observers;
   return out;

@@ -84,13 +84,11 @@ std::string Secs(double t) {
   return b;
 }
 
-void AddRunFigures(const ControllerRun& r, double shown, const FigureOptions& o, FigureSet& set,
-                   const std::string& scenario) {
-  const auto& t = r.ts.Col("t");
-  const size_t end = RowAt(t, shown + 1e-9);
-  const bool has_E = r.ts.Has("ctrl.E1");
+// A run's data file: per joint its position error, its synchronization error E and its
+// commanded torque. has_E: E logged by the controller, else computed from e by eq. (11).
+Columns RunColumns(const ControllerRun& r, bool has_E, std::vector<std::string>& header) {
   Columns cols;
-  std::vector<std::string> header{"t[s]"};
+  header = {"t[s]"};
   for (int j = 0; j < r.n; ++j) {
     cols.push_back(r.ts.Col("e" + J(j)));
     header.push_back("e" + J(j) + "[rad]");
@@ -112,17 +110,39 @@ void AddRunFigures(const ControllerRun& r, double shown, const FigureOptions& o,
     cols.push_back(r.ts.Col("tau_cmd" + J(j)));
     header.push_back("tau_cmd" + J(j) + "[Nm]");
   }
-  const std::string data = r.label + ".dat";
-  set.WriteData(data, header, Envelope(t, cols, 0, end, kEnvelopeBuckets));
-  const auto [fe, ft] = PaperFigures(r.kind);
-  const std::string name = PaperName(r.kind), hex = ColourOf(r.kind).hex;
-  const std::string cf_e = fe ? " (paper Fig. " + std::to_string(fe) + ")" : "";
-  const std::string cf_t = ft ? " (paper Fig. " + std::to_string(ft) + ")" : "";
-  // Errors: two panels.
-  std::string gp = "set multiplot layout 2,1 title " +
-                   GpLabel(scenario + " / " + r.label +
-                           ": position and synchronization errors of " + name + cf_e) +
-                   " textcolor rgb \"" + hex + "\"\nset xlabel \"t [s]\"\n" + Range(shown) +
+  return cols;
+}
+
+// The torque figure's plot line of joint j: its commanded torque, +-tau_max and +-bound (22).
+std::string TorquePlot(const ControllerRun& r, const std::string& data, const std::string& hex,
+                       int j) {
+  std::string gp =
+      "set title \"(" + std::string(1, static_cast<char>('a' + j)) + ") joint " + J(j) + "\"\n";
+  gp += "plot \"" + data + "\" using 1:" + std::to_string(2 + 2 * r.n + j) +
+        " with lines lw 2 lc rgb \"" + hex + "\" title \"{/Symbol t}_{cmd," + J(j) + "}\"";
+  char buf[300];
+  if (j < static_cast<int>(r.tau_max.size())) {
+    std::snprintf(buf, sizeof(buf),
+                  ", %.10g with lines dt 2 lw 1.5 lc rgb \"%s\" title \"{/Symbol t}_{max} = %g\", "
+                  "-%.10g with lines dt 2 lw 1.5 lc rgb \"%s\" notitle",
+                  r.tau_max[j], kLimitColour.hex, r.tau_max[j], r.tau_max[j], kLimitColour.hex);
+    gp += buf;
+  }
+  if (j < static_cast<int>(r.bound.size())) {
+    std::snprintf(buf, sizeof(buf),
+                  ", %.10g with lines dt 3 lw 1.5 lc rgb \"%s\" title \"bound (22) = %.2f\", "
+                  "-%.10g with lines dt 3 lw 1.5 lc rgb \"%s\" notitle",
+                  r.bound[j], kBoundColour.hex, r.bound[j], r.bound[j], kBoundColour.hex);
+    gp += buf;
+  }
+  return gp + "\n";
+}
+
+// The errors figure: position errors above, synchronization errors below.
+std::string ErrorsScript(const ControllerRun& r, double shown, const std::string& data,
+                         const std::string& title, const std::string& hex) {
+  std::string gp = "set multiplot layout 2,1 title " + GpLabel(title) + " textcolor rgb \"" + hex +
+                   "\"\nset xlabel \"t [s]\"\n" + Range(shown) +
                    "set key outside right top font \",9\"\n";  // never over a curve
   for (int panel = 0; panel < 2; ++panel) {
     gp += panel == 0 ? "set ylabel \"position error e_i = q_i - q_{d,i} [rad]\"\nset title "
@@ -137,6 +157,23 @@ void AddRunFigures(const ControllerRun& r, double shown, const FigureOptions& o,
             "\"";
     gp += "\n";
   }
+  return gp;
+}
+
+void AddRunFigures(const ControllerRun& r, double shown, const FigureOptions& o, FigureSet& set,
+                   const std::string& scenario) {
+  const auto& t = r.ts.Col("t");
+  const size_t end = RowAt(t, shown + 1e-9);
+  const bool has_E = r.ts.Has("ctrl.E1");
+  std::vector<std::string> header;
+  const Columns cols = RunColumns(r, has_E, header);
+  const std::string data = r.label + ".dat";
+  set.WriteData(data, header, Envelope(t, cols, 0, end, kEnvelopeBuckets));
+  const auto [fe, ft] = PaperFigures(r.kind);
+  const std::string name = PaperName(r.kind), hex = ColourOf(r.kind).hex;
+  const std::string cf_e = fe ? " (paper Fig. " + std::to_string(fe) + ")" : "";
+  const std::string cf_t = ft ? " (paper Fig. " + std::to_string(ft) + ")" : "";
+  // Errors: two panels.
   set.Add(
       {r.label + "_errors",
        name + ": position and synchronization errors" + cf_e,
@@ -144,37 +181,22 @@ void AddRunFigures(const ControllerRun& r, double shown, const FigureOptions& o,
            std::string(has_E ? "logged by the controller" : "computed from e") + ") of " + name +
            ", first " + Secs(shown) + " s. One seed, deterministic plant: a point estimate.",
        {data}},
-      gp, o.width, 700);
+      ErrorsScript(
+          r, shown, data,
+          scenario + " / " + r.label + ": position and synchronization errors of " + name + cf_e,
+          hex),
+      o.width, 700);
   // Torques: one panel per joint, with +-tau_max and +-bound (22).
-  gp = "set multiplot layout " + std::to_string(r.n) + ",1 title " +
-       GpLabel(scenario + " / " + r.label + ": input torques of " + name + cf_t) +
-       " textcolor rgb \"" + hex +
-       "\"\nset xlabel \"t [s]\"\nset ylabel \"{/Symbol t}_{cmd} [N m]\"\n" + Range(shown) +
-       "set key outside right font \",9\"\n"
-       // Headroom above and below: a limit line at the autoscaled range's end hid in the frame.
-       "set offsets 0, 0, graph 0.06, graph 0.06\n";
-  for (int j = 0; j < r.n; ++j) {
-    gp += "set title \"(" + std::string(1, static_cast<char>('a' + j)) + ") joint " + J(j) + "\"\n";
-    gp += "plot \"" + data + "\" using 1:" + std::to_string(2 + 2 * r.n + j) +
-          " with lines lw 2 lc rgb \"" + hex + "\" title \"{/Symbol t}_{cmd," + J(j) + "}\"";
-    char buf[300];
-    if (j < static_cast<int>(r.tau_max.size())) {
-      std::snprintf(
-          buf, sizeof(buf),
-          ", %.10g with lines dt 2 lw 1.5 lc rgb \"%s\" title \"{/Symbol t}_{max} = %g\", "
-          "-%.10g with lines dt 2 lw 1.5 lc rgb \"%s\" notitle",
-          r.tau_max[j], kLimitColour.hex, r.tau_max[j], r.tau_max[j], kLimitColour.hex);
-      gp += buf;
-    }
-    if (j < static_cast<int>(r.bound.size())) {
-      std::snprintf(buf, sizeof(buf),
-                    ", %.10g with lines dt 3 lw 1.5 lc rgb \"%s\" title \"bound (22) = %.2f\", "
-                    "-%.10g with lines dt 3 lw 1.5 lc rgb \"%s\" notitle",
-                    r.bound[j], kBoundColour.hex, r.bound[j], r.bound[j], kBoundColour.hex);
-      gp += buf;
-    }
-    gp += "\n";
-  }
+  std::string gp = "set multiplot layout " + std::to_string(r.n) + ",1 title " +
+                   GpLabel(scenario + " / " + r.label + ": input torques of " + name + cf_t) +
+                   " textcolor rgb \"" + hex +
+                   "\"\nset xlabel \"t [s]\"\nset ylabel \"{/Symbol t}_{cmd} [N m]\"\n" +
+                   Range(shown) +
+                   "set key outside right font \",9\"\n"
+                   // Headroom above and below: a limit line at the autoscaled range's end hid in
+                   // the frame.
+                   "set offsets 0, 0, graph 0.06, graph 0.06\n";
+  for (int j = 0; j < r.n; ++j) gp += TorquePlot(r, data, hex, j);
   set.Add({r.label + "_torques",
            name + ": input torques" + cf_t,
            "Commanded torque per joint of " + name +

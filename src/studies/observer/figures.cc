@@ -153,6 +153,82 @@ void AddFig2(const ObserverRun& r, const FigureOptions& o, FigureSet& set, bool 
           gp, o.width, 260 * ((r.n + 1) / 2) + 60);
 }
 
+// Joint j's estimation errors per observer over t >= metrics.from, their range and the
+// Freedman-Diaconis width of the narrowest observer's errors.
+struct JointErrors {
+  std::vector<std::vector<double>> err;  // per observer
+  std::vector<double> pooled;
+  double lo = INFINITY, hi = -INFINITY, width = INFINITY;
+};
+
+JointErrors ErrorsOfJoint(const ObserverRun& r, int j) {
+  const auto tau = LaggedTorque(r, j);
+  JointErrors e;
+  e.err.resize(r.ids.size());
+  for (size_t i = 0; i < r.ids.size(); ++i) {
+    const auto& th = r.ts.Col(r.ids[i] + ".tau_hat" + J(j));
+    for (size_t k = r.k0; k < th.size(); ++k) e.err[i].push_back(th[k] - tau[k]);
+    if (e.err[i].empty()) continue;
+    const auto [mn, mx] = std::minmax_element(e.err[i].begin(), e.err[i].end());
+    e.lo = std::min(e.lo, *mn);
+    e.hi = std::max(e.hi, *mx);
+    const double fd = FreedmanDiaconisWidth(e.err[i]);
+    if (fd > 0) e.width = std::min(e.width, fd);
+    e.pooled.insert(e.pooled.end(), e.err[i].begin(), e.err[i].end());
+  }
+  return e;
+}
+
+// Joint j's histogram rows (under- and overflow rows first and last) appended to cols; returns
+// the number of bins and sets their range [*b0, *b1] and width *w.
+int AddHistogramRows(const JointErrors& e, int j, const FigureOptions& o, size_t observers,
+                     Columns& cols, double* b0_out, double* b1_out, double* w_out) {
+  // Bins of the Freedman-Diaconis width (of the narrowest observer's errors) over the central
+  // 99 % of all errors; the tails are counted in an under- and an overflow row (density NaN,
+  // not drawn), so every sample is in exactly one row.
+  const double lo = e.lo, hi = e.hi, width = e.width;
+  const double c0 = Quantile(e.pooled, 0.005), c1 = Quantile(e.pooled, 0.995);
+  double b0 = c0 - 0.05 * (c1 - c0), b1 = c1 + 0.05 * (c1 - c0);
+  b0 = std::max(b0, lo);
+  b1 = std::min(b1, hi);
+  if (!(b1 > b0)) {
+    b0 = lo - 0.5;
+    b1 = hi + 0.5;
+  }
+  int bins = o.bins > 0
+                 ? o.bins
+                 : (std::isfinite(width) ? static_cast<int>(std::ceil((b1 - b0) / width)) : 60);
+  bins = std::clamp(bins, 1, o.bins > 0 ? 100000 : kMaxBins);
+  const double w = (b1 - b0) / bins;
+  cols[0].push_back(j + 1);  // underflow row
+  cols[1].push_back(lo);
+  cols[2].push_back(b0);
+  for (int b = 0; b < bins; ++b) {
+    cols[0].push_back(j + 1);
+    cols[1].push_back(b0 + b * w);
+    cols[2].push_back(b + 1 == bins ? b1 : b0 + (b + 1) * w);
+  }
+  cols[0].push_back(j + 1);  // overflow row
+  cols[1].push_back(b1);
+  cols[2].push_back(hi);
+  for (size_t i = 0; i < observers; ++i) {
+    std::vector<double> count(bins + 2, 0);
+    for (double x : e.err[i]) {
+      const int b = x < b0   ? 0
+                    : x > b1 ? bins + 1
+                             : 1 + std::clamp(static_cast<int>((x - b0) / w), 0, bins - 1);
+      count[b] += 1;
+    }
+    const double total = std::max<size_t>(1, e.err[i].size());
+    for (int b = 0; b < bins + 2; ++b) {
+      cols[3 + 2 * i].push_back(count[b]);
+      cols[4 + 2 * i].push_back(b == 0 || b == bins + 1 ? NAN : count[b] / total / w);
+    }
+  }
+  *b0_out = b0, *b1_out = b1, *w_out = w;
+  return bins;
+}
+
 // Fig. 3: density of tau_hat - tau per joint and observer, common bins per joint.
 void AddFig3(const ObserverRun& r, const FigureOptions& o, FigureSet& set) {
   Columns cols(3 + 2 * r.ids.size());
@@ -168,64 +244,8 @@ void AddFig3(const ObserverRun& r, const FigureOptions& o, FigureSet& set) {
   if (o.log_density) gp += "set logscale y\n";
   std::string bins_used;
   for (int j = 0; j < r.n; ++j) {
-    const auto tau = LaggedTorque(r, j);
-    std::vector<std::vector<double>> err(r.ids.size());
-    std::vector<double> pooled;
-    double lo = INFINITY, hi = -INFINITY, width = INFINITY;
-    for (size_t i = 0; i < r.ids.size(); ++i) {
-      const auto& th = r.ts.Col(r.ids[i] + ".tau_hat" + J(j));
-      for (size_t k = r.k0; k < th.size(); ++k) err[i].push_back(th[k] - tau[k]);
-      if (err[i].empty()) continue;
-      const auto [mn, mx] = std::minmax_element(err[i].begin(), err[i].end());
-      lo = std::min(lo, *mn);
-      hi = std::max(hi, *mx);
-      const double fd = FreedmanDiaconisWidth(err[i]);
-      if (fd > 0) width = std::min(width, fd);
-      pooled.insert(pooled.end(), err[i].begin(), err[i].end());
-    }
-    // Bins of the Freedman-Diaconis width (of the narrowest observer's errors) over the central
-    // 99 % of all errors; the tails are counted in an under- and an overflow row (density NaN,
-    // not drawn), so every sample is in exactly one row.
-    const double c0 = Quantile(pooled, 0.005), c1 = Quantile(pooled, 0.995);
-    double b0 = c0 - 0.05 * (c1 - c0), b1 = c1 + 0.05 * (c1 - c0);
-    b0 = std::max(b0, lo);
-    b1 = std::min(b1, hi);
-    if (!(b1 > b0)) {
-      b0 = lo - 0.5;
-      b1 = hi + 0.5;
-    }
-    int bins = o.bins > 0
-                   ? o.bins
-                   : (std::isfinite(width) ? static_cast<int>(std::ceil((b1 - b0) / width)) : 60);
-    bins = std::clamp(bins, 1, o.bins > 0 ? 100000 : kMaxBins);
-    const double w = (b1 - b0) / bins;
-    const size_t row0 = cols[0].size();
-    cols[0].push_back(j + 1);  // underflow row
-    cols[1].push_back(lo);
-    cols[2].push_back(b0);
-    for (int b = 0; b < bins; ++b) {
-      cols[0].push_back(j + 1);
-      cols[1].push_back(b0 + b * w);
-      cols[2].push_back(b + 1 == bins ? b1 : b0 + (b + 1) * w);
-    }
-    cols[0].push_back(j + 1);  // overflow row
-    cols[1].push_back(b1);
-    cols[2].push_back(hi);
-    for (size_t i = 0; i < r.ids.size(); ++i) {
-      std::vector<double> count(bins + 2, 0);
-      for (double x : err[i]) {
-        const int b = x < b0   ? 0
-                      : x > b1 ? bins + 1
-                               : 1 + std::clamp(static_cast<int>((x - b0) / w), 0, bins - 1);
-        count[b] += 1;
-      }
-      const double total = std::max<size_t>(1, err[i].size());
-      for (int b = 0; b < bins + 2; ++b) {
-        cols[3 + 2 * i].push_back(count[b]);
-        cols[4 + 2 * i].push_back(b == 0 || b == bins + 1 ? NAN : count[b] / total / w);
-      }
-    }
-    (void)row0;
+    double b0 = 0, b1 = 0, w = 0;
+    const int bins = AddHistogramRows(ErrorsOfJoint(r, j), j, o, r.ids.size(), cols, &b0, &b1, &w);
     char buf[200];
     std::snprintf(buf, sizeof(buf),
                   "set title \"joint %d (%d bins of %.3g N m)\"\nset xrange [%.6g:%.6g]\n", j + 1,

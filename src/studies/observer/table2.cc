@@ -209,21 +209,12 @@ std::string FormatDivergedTable2(const json& t) {
   return s + "Claims:\n" + FormatClaims(t["claims"]);
 }
 
-void AnalyzeTable2Run(const RunView& run, RunAnalysis& out) {
-  const Record& r = run.record;
-  const json& metrics = run.metrics;
-  const int lin = FindPairObserver(run.scenario, run.scenario.pair_baseline),
-            sl = FindPairObserver(run.scenario, run.scenario.pair_proposed);
-  if (lin < 0 || sl < 0 || lin == sl) return;
-  const int n = r.layout.n;
-  const Scenario& s = run.scenario;
-  const long from = std::min<long>(r.rows, std::lround(s.metrics_from / s.timestep));
+namespace {
+
+// The pair's max and RMS errors with the improvement, and every other observer's own rows.
+json ErrorRows(const Scenario& s, const json& metrics, int lin, int sl) {
   const json& ml = metrics["observers"][s.observers[lin].id];
   const json& ms = metrics["observers"][s.observers[sl].id];
-  if (ml.contains("diverged_at_s") || ms.contains("diverged_at_s")) {
-    out.metrics["table2_diverged"] = DivergedTable2(s, metrics, lin, sl);
-    return;
-  }
   json t;
   t["linear"] = s.observers[lin].id;
   t["sliding"] = s.observers[sl].id;
@@ -243,37 +234,80 @@ void AnalyzeTable2Run(const RunView& run, RunAnalysis& out) {
           {"rms_error", metrics["observers"][s.observers[i].id]["tau_error_rms"]}};
   t["others"] = others;
   t["interval"] = "none: point estimate from one seed (run with --seeds N for intervals)";
-  const bool paper_shape = n == 6 && RunsModel(s, kObserverPaperModelSha256);
-  if (paper_shape) {
-    auto pl = FromArray(paper::kMaxLinear, 6), ps = FromArray(paper::kMaxSliding, 6);
-    auto rl = FromArray(paper::kRmsLinear, 6), rs = FromArray(paper::kRmsSliding, 6);
-    t["paper"] = {{"max_error",
-                   {{"linear", pl},
-                    {"sliding", ps},
-                    {"improvement_percent_printed", FromArray(paper::kMaxImprovementPrinted, 6)},
-                    {"improvement_percent_from_rows", Improvement(pl, ps)}}},
-                  {"rms_error",
-                   {{"linear", rl},
-                    {"sliding", rs},
-                    {"improvement_percent_printed", FromArray(paper::kRmsImprovementPrinted, 6)},
-                    {"improvement_percent_from_rows", Improvement(rl, rs)}}}};
-  }
-  // Fig. 4 statistics: streamed while the run stepped, or replayed from the kept record.
+  return t;
+}
+
+// The paper's Table 2 rows, its printed improvements and those recomputed from its rows.
+json PaperTable2() {
+  auto pl = FromArray(paper::kMaxLinear, 6), ps = FromArray(paper::kMaxSliding, 6);
+  auto rl = FromArray(paper::kRmsLinear, 6), rs = FromArray(paper::kRmsSliding, 6);
+  return {{"max_error",
+           {{"linear", pl},
+            {"sliding", ps},
+            {"improvement_percent_printed", FromArray(paper::kMaxImprovementPrinted, 6)},
+            {"improvement_percent_from_rows", Improvement(pl, ps)}}},
+          {"rms_error",
+           {{"linear", rl},
+            {"sliding", rs},
+            {"improvement_percent_printed", FromArray(paper::kRmsImprovementPrinted, 6)},
+            {"improvement_percent_from_rows", Improvement(rl, rs)}}}};
+}
+
+// Fig. 4 statistics: streamed while the run stepped, or replayed from the kept record.
+json VelocityStatistics(const RunView& run, int sl) {
+  const Record& r = run.record;
   const Table2Stream* stream = dynamic_cast<const Table2Stream*>(run.stream);
   std::unique_ptr<Table2Stream> replay;
   if (!stream) {
-    replay = std::make_unique<Table2Stream>(s, r.layout, sl, r.rows);
+    replay = std::make_unique<Table2Stream>(run.scenario, r.layout, sl, r.rows);
     for (long k = 0; k < r.rows; ++k) replay->Add(k, r.Row(k));
     stream = replay.get();
   }
   std::vector<double> v_rms, v_rough, fd_rms, fd_rough;
   stream->Finish(v_rms, fd_rms, v_rough, fd_rough);
-  t["velocity"] = {{"stsmo_rms_error", v_rms},
-                   {"finite_difference_rms_error", fd_rms},
-                   {"stsmo_roughness", v_rough},
-                   {"finite_difference_roughness", fd_rough}};
+  return {{"stsmo_rms_error", v_rms},
+          {"finite_difference_rms_error", fd_rms},
+          {"stsmo_roughness", v_rough},
+          {"finite_difference_roughness", fd_rough}};
+}
 
-  // Claims ledger.
+// T3: every joint's improvement within 10 points of the paper's, max and RMS.
+json ImprovementClaim(const json& t) {
+  std::vector<double> ours_max = t["max_error"]["improvement_percent"],
+                      ours_rms = t["rms_error"]["improvement_percent"];
+  std::vector<double> p_max = t["paper"]["max_error"]["improvement_percent_from_rows"],
+                      p_rms = t["paper"]["rms_error"]["improvement_percent_from_rows"];
+  bool within = true;
+  for (int j = 0; j < 6; ++j)
+    within = within && std::fabs(ours_max[j] - p_max[j]) <= 10 &&
+             std::fabs(ours_rms[j] - p_rms[j]) <= 10;
+  return Claim("T3",
+               "per-joint improvement percentages (rule: every joint within 10 points "
+               "of the paper's, max and RMS)",
+               "max " + Join(p_max, "%.1f") + " / RMS " + Join(p_rms, "%.1f"),
+               "max " + Join(ours_max, "%.1f") + " / RMS " + Join(ours_rms, "%.1f"), within);
+}
+
+// T4: the STSMO's velocity estimate rougher or smoother than the finite difference, per joint.
+json SmootherClaim(const json& v, int n, int* smoother) {
+  const std::vector<double> v_rough = v["stsmo_roughness"],
+                            fd_rough = v["finite_difference_roughness"],
+                            v_rms = v["stsmo_rms_error"], fd_rms = v["finite_difference_rms_error"];
+  *smoother = 0;
+  for (int j = 0; j < n; ++j) *smoother += v_rough[j] < fd_rough[j];
+  return Claim("T4",
+               "STSMO velocity estimate smoother than the finite difference (roughness = "
+               "RMS of the sample-to-sample change of the estimation error)",
+               "smoother (Fig. 4, joints 1 and 3)",
+               "smoother on " + std::to_string(*smoother) + " of " + std::to_string(n) +
+                   " joints; roughness stsmo " + Join(v_rough, "%.3g") + " vs fd " +
+                   Join(fd_rough, "%.3g") + " rad/s; RMS error vs true velocity stsmo " +
+                   Join(v_rms, "%.3g") + " vs fd " + Join(fd_rms, "%.3g") + " rad/s",
+               *smoother == n);
+}
+
+// The claims ledger T1-T4 (T3 only on the paper's setup); the joints each claim holds on.
+json Table2RunClaims(json& t, int n, bool paper_shape) {
   std::vector<double> maxl = t["max_error"]["linear"], maxs = t["max_error"]["sliding"];
   std::vector<double> rmsl = t["rms_error"]["linear"], rmss = t["rms_error"]["sliding"];
   auto count_below = [](const std::vector<double>& a, const std::vector<double>& b) {
@@ -289,33 +323,34 @@ void AnalyzeTable2Run(const RunView& run, RunAnalysis& out) {
   claims.push_back(Claim("T2", "sliding-mode RMS error below linear on every joint",
                          "6 of 6 joints",
                          std::to_string(t2) + " of " + std::to_string(n) + " joints", t2 == n));
-  if (paper_shape) {
-    std::vector<double> ours_max = t["max_error"]["improvement_percent"],
-                        ours_rms = t["rms_error"]["improvement_percent"];
-    std::vector<double> p_max = t["paper"]["max_error"]["improvement_percent_from_rows"],
-                        p_rms = t["paper"]["rms_error"]["improvement_percent_from_rows"];
-    bool within = true;
-    for (int j = 0; j < 6; ++j)
-      within = within && std::fabs(ours_max[j] - p_max[j]) <= 10 &&
-               std::fabs(ours_rms[j] - p_rms[j]) <= 10;
-    claims.push_back(Claim("T3",
-                           "per-joint improvement percentages (rule: every joint within 10 points "
-                           "of the paper's, max and RMS)",
-                           "max " + Join(p_max, "%.1f") + " / RMS " + Join(p_rms, "%.1f"),
-                           "max " + Join(ours_max, "%.1f") + " / RMS " + Join(ours_rms, "%.1f"),
-                           within));
-  }
+  if (paper_shape) claims.push_back(ImprovementClaim(t));
   int smoother = 0;
-  for (int j = 0; j < n; ++j) smoother += v_rough[j] < fd_rough[j];
-  claims.push_back(Claim("T4",
-                         "STSMO velocity estimate smoother than the finite difference (roughness = "
-                         "RMS of the sample-to-sample change of the estimation error)",
-                         "smoother (Fig. 4, joints 1 and 3)",
-                         "smoother on " + std::to_string(smoother) + " of " + std::to_string(n) +
-                             " joints; roughness stsmo " + Join(v_rough, "%.3g") + " vs fd " +
-                             Join(fd_rough, "%.3g") + " rad/s; RMS error vs true velocity stsmo " +
-                             Join(v_rms, "%.3g") + " vs fd " + Join(fd_rms, "%.3g") + " rad/s",
-                         smoother == n));
+  claims.push_back(SmootherClaim(t["velocity"], n, &smoother));
+  t["joints_holding"] = {{"T1", t1}, {"T2", t2}, {"T4", smoother}};
+  return claims;
+}
+
+}  // namespace
+
+void AnalyzeTable2Run(const RunView& run, RunAnalysis& out) {
+  const Record& r = run.record;
+  const json& metrics = run.metrics;
+  const int lin = FindPairObserver(run.scenario, run.scenario.pair_baseline),
+            sl = FindPairObserver(run.scenario, run.scenario.pair_proposed);
+  if (lin < 0 || sl < 0 || lin == sl) return;
+  const int n = r.layout.n;
+  const Scenario& s = run.scenario;
+  const long from = std::min<long>(r.rows, std::lround(s.metrics_from / s.timestep));
+  if (metrics["observers"][s.observers[lin].id].contains("diverged_at_s") ||
+      metrics["observers"][s.observers[sl].id].contains("diverged_at_s")) {
+    out.metrics["table2_diverged"] = DivergedTable2(s, metrics, lin, sl);
+    return;
+  }
+  json t = ErrorRows(s, metrics, lin, sl);
+  const bool paper_shape = n == 6 && RunsModel(s, kObserverPaperModelSha256);
+  if (paper_shape) t["paper"] = PaperTable2();
+  t["velocity"] = VelocityStatistics(run, sl);
+  const json claims = Table2RunClaims(t, n, paper_shape);
   if (paper_shape) {
     t["claims"] = claims;
   } else {
@@ -323,7 +358,6 @@ void AnalyzeTable2Run(const RunView& run, RunAnalysis& out) {
     t["comparisons"] = AsComparisons(claims);
     t["setup"] = NotPaperSetupNote("models/er3.xml", "observers");
   }
-  t["joints_holding"] = {{"T1", t1}, {"T2", t2}, {"T4", smoother}};
   out.metrics["table2"] = t;
   // Figs. 3 and 4 need the series: only a run that kept its record writes their data.
   if (run.keeps_files && r.rows > 0) FigureData(run, from, sl, out.files);

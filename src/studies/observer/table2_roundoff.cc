@@ -43,10 +43,8 @@ std::string Deviation(const json& check, const std::string& p, int j, double val
   return ReadableNumber(fmt, value) + " ±" + b;
 }
 
-}  // namespace
-
-std::string Table2RoundoffReport(json& t, const json& check) {
-  const int n = static_cast<int>(t["max_error"]["linear"].size());
+// The table: every linear, sliding-mode and improvement cell as value ± its spread.
+std::string SpreadTable(json& t, const json& check, int n) {
   std::string s;
   char buf[160];
   std::snprintf(buf, sizeof(buf),
@@ -78,42 +76,53 @@ std::string Table2RoundoffReport(json& t, const json& check) {
       s += "\n";
     }
   }
+  return s;
+}
+
+// Re-judges claim `id` of t["claims"] per item: whether it holds in every run, none, or some
+// (`holds(i)`: per run). Returns its line of the report.
+std::string JudgeWithSpread(json& t, const json& check, const std::string& id, int items,
+                            const std::function<std::vector<bool>(int)>& holds, bool all_needed) {
+  json held = json::array(), failed = json::array(), flips = json::array();
+  for (int i = 0; i < items; ++i) {
+    const Agreement a = Agree(holds(i));
+    (a == Agreement::kHolds ? held : a == Agreement::kFails ? failed : flips).push_back(i + 1);
+  }
+  std::string verdict;
+  if (all_needed)  // the claim holds when every item does
+    verdict = !failed.empty() ? "not reproduced"
+              : flips.empty() ? "reproduced"
+                              : "undecided (inside the round-off spread)";
+  for (auto& c : t["claims"]) {
+    if (c["id"] != id) continue;
+    c["verdict_unperturbed"] = c["verdict"];
+    c["verdict"] = verdict;
+    c["roundoff"] = {{"holds_in_every_run", held},
+                     {"fails_in_every_run", failed},
+                     {"turns_between_runs", flips},
+                     {"runs", check["runs"].get<int>() + 1}};
+  }
+  char buf[160];
+  std::snprintf(buf, sizeof(buf),
+                "  %s [%s]: holds in every run on %zu, fails in every run on %zu, ", id.c_str(),
+                verdict.c_str(), held.size(), failed.size());
+  return buf + ("turns between runs on " + std::to_string(flips.size()) +
+                (flips.empty() ? "" : " (" + flips.dump() + ")") + "\n");
+}
+
+}  // namespace
+
+std::string Table2RoundoffReport(json& t, const json& check) {
+  const int n = static_cast<int>(t["max_error"]["linear"].size());
+  std::string s = SpreadTable(t, check, n);
   // Claims: per item, whether it holds in every run, none, or some.
-  auto judge = [&](const std::string& id, int items,
-                   const std::function<std::vector<bool>(int)>& holds, bool all_needed) {
-    json held = json::array(), failed = json::array(), flips = json::array();
-    for (int i = 0; i < items; ++i) {
-      const Agreement a = Agree(holds(i));
-      (a == Agreement::kHolds ? held : a == Agreement::kFails ? failed : flips).push_back(i + 1);
-    }
-    std::string verdict;
-    if (all_needed)  // the claim holds when every item does
-      verdict = !failed.empty() ? "not reproduced"
-                : flips.empty() ? "reproduced"
-                                : "undecided (inside the round-off spread)";
-    for (auto& c : t["claims"]) {
-      if (c["id"] != id) continue;
-      c["verdict_unperturbed"] = c["verdict"];
-      c["verdict"] = verdict;
-      c["roundoff"] = {{"holds_in_every_run", held},
-                       {"fails_in_every_run", failed},
-                       {"turns_between_runs", flips},
-                       {"runs", check["runs"].get<int>() + 1}};
-    }
-    std::snprintf(buf, sizeof(buf),
-                  "  %s [%s]: holds in every run on %zu, fails in every run on %zu, ", id.c_str(),
-                  verdict.c_str(), held.size(), failed.size());
-    s += buf;
-    s += "turns between runs on " + std::to_string(flips.size()) +
-         (flips.empty() ? "" : " (" + flips.dump() + ")") + "\n";
-  };
   s += "Claims with the round-off spread (an item counts only when all " +
        std::to_string(check["runs"].get<int>() + 1) +
        " runs agree; items are joints, T3's are joint x max/RMS):\n";
   for (const char* stat : {"max", "rms"}) {
     const std::string key = std::string(stat) + "_error";
-    judge(
-        std::string(stat) == "max" ? "T1" : "T2", n,
+    s += JudgeWithSpread(
+        t, check, std::string(stat) == "max" ? "T1" : "T2", n,
         [&](int j) {
           std::vector<bool> h;
           for (double v : Runs(check, "table2." + key + ".improvement_percent", j,
@@ -124,8 +133,8 @@ std::string Table2RoundoffReport(json& t, const json& check) {
         true);
   }
   if (t.contains("paper")) {
-    judge(
-        "T3", 2 * n,
+    s += JudgeWithSpread(
+        t, check, "T3", 2 * n,
         [&](int i) {
           const std::string key = i < n ? "max_error" : "rms_error";
           const int j = i % n;
@@ -138,8 +147,8 @@ std::string Table2RoundoffReport(json& t, const json& check) {
         },
         true);
   }
-  judge(
-      "T4", n,
+  s += JudgeWithSpread(
+      t, check, "T4", n,
       [&](int j) {
         const std::vector<double> a = Runs(check, "table2.velocity.stsmo_roughness", j,
                                            t["velocity"]["stsmo_roughness"][j]),

@@ -227,6 +227,130 @@ std::map<std::string, Member> RunReplicate(const std::vector<Scenario>& children
   return by_kind;
 }
 
+// One choice of one claim: its verdict over the replicates (a point estimate for single runs).
+json ChoiceEntry(const ClaimSpec& c, const Choice& choice, const std::vector<SettleBand>& band_list,
+                 const std::vector<std::vector<std::vector<Scored>>>& scored, size_t ci, size_t x,
+                 bool draws) {
+  json e{{"label", Label(c, choice, band_list)}};
+  if (c.band) e["band"] = band_list[choice.band].label;
+  if (c.sync) e["sync"] = SyncMeasures()[choice.sync];
+  if (c.torque) e["torque"] = TorqueInstants()[choice.torque];
+  std::string verdict;
+  const int R = static_cast<int>(scored.size());
+  if (!draws) {
+    const Scored& one = scored[0][ci][x];
+    verdict = one.holds ? "reproduced" : "not reproduced";
+    e["ours"] = one.ours;
+    e["parts"] = one.parts;
+  } else {
+    int holds = 0;
+    json failing = json::array();
+    for (int k = 0; k < R; ++k) {
+      if (scored[k][ci][x].holds)
+        ++holds;
+      else
+        failing.push_back(k + 1);
+    }
+    const stats::Interval w = stats::WilsonInterval(holds, R);
+    verdict = claim_rules::DrawsVerdict(holds, R, w.high);
+    e["holds"] = holds;
+    e["draws"] = R;
+    e["fraction"] = w.estimate;
+    e["wilson95"] = {w.low, w.high};
+    e["ours"] = std::to_string(holds) + " of " + std::to_string(R) + " draws";
+    if (!failing.empty()) e["first_failing_replicate"] = failing[0];
+  }
+  e["verdict"] = verdict;
+  return e;
+}
+
+// One claim under every choice of its axes: whether its verdict survives them all, with the
+// lines of the text report. Adds 1 to `surviving` when it does.
+json ClaimRobustness(const ClaimSpec& c, const std::vector<SettleBand>& band_list,
+                     const std::vector<std::vector<std::vector<Scored>>>& scored, size_t ci,
+                     bool draws, std::string& text, int& surviving) {
+  const std::vector<Choice> choices = ChoicesOf(c, band_list);
+  json entries = json::array();
+  std::vector<std::string> verdicts;
+  for (size_t x = 0; x < choices.size(); ++x) {
+    const json e = ChoiceEntry(c, choices[x], band_list, scored, ci, x, draws);
+    verdicts.push_back(e["verdict"].get<std::string>());
+    entries.push_back(e);
+  }
+  std::string changed;
+  int same = 0;
+  for (size_t x = 0; x < verdicts.size(); ++x) {
+    same += verdicts[x] == verdicts[0];
+    if (verdicts[x] != verdicts[0])
+      changed +=
+          (changed.empty() ? "" : "; ") + Label(c, choices[x], band_list) + ": " + verdicts[x];
+  }
+  const bool survives = same == static_cast<int>(verdicts.size());
+  surviving += survives;
+  json axes = json::array();
+  if (c.band) axes.push_back("band");
+  if (c.sync) axes.push_back("sync");
+  if (c.torque) axes.push_back("torque");
+  char buf[640];
+  text += std::string("\n") + c.id + " " + c.claim + "\n";
+  for (const json& e : entries) {
+    std::snprintf(buf, sizeof(buf), "  %-48s %-15s %s\n", e["label"].get<std::string>().c_str(),
+                  e["verdict"].get<std::string>().c_str(), e["ours"].get<std::string>().c_str());
+    text += buf;
+  }
+  std::snprintf(buf, sizeof(buf),
+                "  => %s (the study's choice: %s; same verdict under %d of %zu)\n",
+                survives ? "survives every choice" : "does NOT survive every choice",
+                verdicts[0].c_str(), same, verdicts.size());
+  text += buf;
+  return {{"id", c.id},
+          {"claim", c.claim},
+          {"axes", axes},
+          {"committed", verdicts[0]},
+          {"choices", entries},
+          {"same_as_committed", same},
+          {"of", verdicts.size()},
+          {"survives", survives},
+          {"changed_under", changed}};
+}
+
+// The axes, the rule and the mode of the result, before its claims.
+json RobustnessHeader(bool draws, int R, const std::vector<SettleBand>& band_list) {
+  json bands = json::array();
+  for (const SettleBand& b : band_list) bands.push_back(b.label);
+  return {{"mode", draws ? "setpoint draws" : "single runs"},
+          {"replicates", R},
+          {"axes",
+           {{"band", bands},
+            {"sync", SyncMeasures()},
+            {"torque", TorqueInstants()},
+            {"coupled_error_lambda", claim_rules::kCoupledErrorLambda}}},
+          {"rule",
+           std::string("each claim scored under every choice of the axes its rule depends on, on "
+                       "the same runs; the first choice of each axis is the study's own. ") +
+               (draws ? "Per choice the study's draws verdict: reproduced = holds on every "
+                        "draw, contradicted = the 95% Wilson interval of the fraction lies "
+                        "below 1/2, else undecided."
+                      : "One run per controller: each verdict is a point estimate.") +
+               " A claim survives when its verdict is the same under every choice."}};
+}
+
+std::string RobustnessIntro(const Scenario& s, bool draws, int R,
+                            const std::vector<SettleBand>& band_list) {
+  return "Robustness of the controller claims of " + s.name + " (" +
+         (draws ? std::to_string(R) + " setpoint draws"
+                : std::string("one run per controller: point estimates")) +
+         ") to the choices the paper leaves open:\n  band: settling within " + band_list[0].label +
+         " of |e_i(0)| (the study's), " + band_list[1].label + ", " + band_list[2].label +
+         " of |e_i(0)|, or 1e-2, 1e-3 rad\n"
+         "  sync: settling spread (the study's); peak |E|, integral |E| (sum over joints), time\n"
+         "        |E| enters the band, with E = T e of eq. (11); integral |eps| of eq. (12), "
+         "lambda " +
+         Num(json(claim_rules::kCoupledErrorLambda), "%g") +
+         "\n  torque (C2): peaks over the run (the study's), or LOPD+S at the row of SOFPD+S's "
+         "peak |tau_i|\nC1 and S depend on none of these choices.\n";
+}
+
 }  // namespace
 
 bool IsControllerStudy(const Scenario& s) { return s.report == "controller_study"; }
@@ -272,113 +396,13 @@ std::string ControllerRobustness(const Scenario& s, int jobs, json& result) {
   });
 
   const int R = static_cast<int>(reps.size());
-  json bands = json::array();
-  for (const SettleBand& b : band_list) bands.push_back(b.label);
-  result = {{"mode", draws ? "setpoint draws" : "single runs"},
-            {"replicates", R},
-            {"axes",
-             {{"band", bands},
-              {"sync", SyncMeasures()},
-              {"torque", TorqueInstants()},
-              {"coupled_error_lambda", claim_rules::kCoupledErrorLambda}}},
-            {"rule",
-             std::string("each claim scored under every choice of the axes its rule depends on, on "
-                         "the same runs; the first choice of each axis is the study's own. ") +
-                 (draws ? "Per choice the study's draws verdict: reproduced = holds on every "
-                          "draw, contradicted = the 95% Wilson interval of the fraction lies "
-                          "below 1/2, else undecided."
-                        : "One run per controller: each verdict is a point estimate.") +
-                 " A claim survives when its verdict is the same under every choice."}};
-
-  std::string text;
-  char buf[640];
-  text +=
-      "Robustness of the controller claims of " + s.name + " (" +
-      (draws ? std::to_string(R) + " setpoint draws"
-             : std::string("one run per controller: point estimates")) +
-      ") to the choices the paper leaves open:\n  band: settling within " + band_list[0].label +
-      " of |e_i(0)| (the study's), " + band_list[1].label + ", " + band_list[2].label +
-      " of |e_i(0)|, or 1e-2, 1e-3 rad\n"
-      "  sync: settling spread (the study's); peak |E|, integral |E| (sum over joints), time\n"
-      "        |E| enters the band, with E = T e of eq. (11); integral |eps| of eq. (12), lambda " +
-      Num(json(claim_rules::kCoupledErrorLambda), "%g") +
-      "\n  torque (C2): peaks over the run (the study's), or LOPD+S at the row of SOFPD+S's "
-      "peak |tau_i|\nC1 and S depend on none of these choices.\n";
+  result = RobustnessHeader(draws, R, band_list);
+  std::string text = RobustnessIntro(s, draws, R, band_list);
   json out_claims = json::array();
   int surviving = 0;
-  for (size_t ci = 0; ci < claims.size(); ++ci) {
-    const ClaimSpec& c = *claims[ci];
-    const std::vector<Choice> choices = ChoicesOf(c, band_list);
-    json entries = json::array();
-    std::vector<std::string> verdicts;
-    for (size_t x = 0; x < choices.size(); ++x) {
-      json e{{"label", Label(c, choices[x], band_list)}};
-      if (c.band) e["band"] = band_list[choices[x].band].label;
-      if (c.sync) e["sync"] = SyncMeasures()[choices[x].sync];
-      if (c.torque) e["torque"] = TorqueInstants()[choices[x].torque];
-      std::string verdict;
-      if (!draws) {
-        const Scored& one = scored[0][ci][x];
-        verdict = one.holds ? "reproduced" : "not reproduced";
-        e["ours"] = one.ours;
-        e["parts"] = one.parts;
-      } else {
-        int holds = 0;
-        json failing = json::array();
-        for (int k = 0; k < R; ++k) {
-          if (scored[k][ci][x].holds)
-            ++holds;
-          else
-            failing.push_back(k + 1);
-        }
-        const stats::Interval w = stats::WilsonInterval(holds, R);
-        verdict = claim_rules::DrawsVerdict(holds, R, w.high);
-        e["holds"] = holds;
-        e["draws"] = R;
-        e["fraction"] = w.estimate;
-        e["wilson95"] = {w.low, w.high};
-        e["ours"] = std::to_string(holds) + " of " + std::to_string(R) + " draws";
-        if (!failing.empty()) e["first_failing_replicate"] = failing[0];
-      }
-      e["verdict"] = verdict;
-      verdicts.push_back(verdict);
-      entries.push_back(e);
-    }
-    std::string changed;
-    int same = 0;
-    for (size_t x = 0; x < verdicts.size(); ++x) {
-      same += verdicts[x] == verdicts[0];
-      if (verdicts[x] != verdicts[0])
-        changed +=
-            (changed.empty() ? "" : "; ") + Label(c, choices[x], band_list) + ": " + verdicts[x];
-    }
-    const bool survives = same == static_cast<int>(verdicts.size());
-    surviving += survives;
-    json axes = json::array();
-    if (c.band) axes.push_back("band");
-    if (c.sync) axes.push_back("sync");
-    if (c.torque) axes.push_back("torque");
-    out_claims.push_back({{"id", c.id},
-                          {"claim", c.claim},
-                          {"axes", axes},
-                          {"committed", verdicts[0]},
-                          {"choices", entries},
-                          {"same_as_committed", same},
-                          {"of", verdicts.size()},
-                          {"survives", survives},
-                          {"changed_under", changed}});
-    text += std::string("\n") + c.id + " " + c.claim + "\n";
-    for (const json& e : entries) {
-      std::snprintf(buf, sizeof(buf), "  %-48s %-15s %s\n", e["label"].get<std::string>().c_str(),
-                    e["verdict"].get<std::string>().c_str(), e["ours"].get<std::string>().c_str());
-      text += buf;
-    }
-    std::snprintf(buf, sizeof(buf),
-                  "  => %s (the study's choice: %s; same verdict under %d of %zu)\n",
-                  survives ? "survives every choice" : "does NOT survive every choice",
-                  verdicts[0].c_str(), same, verdicts.size());
-    text += buf;
-  }
+  for (size_t ci = 0; ci < claims.size(); ++ci)
+    out_claims.push_back(
+        ClaimRobustness(*claims[ci], band_list, scored, ci, draws, text, surviving));
   result["claims"] = out_claims;
   result["surviving"] = surviving;
   // A failed run is never dropped: named here, and its claims count as not holding.
@@ -389,6 +413,7 @@ std::string ControllerRobustness(const Scenario& s, int jobs, json& result) {
       text += "FAILED run (replicate " + std::to_string(k + 1) + ") " + f + "\n";
     }
   result["failed_runs"] = failed;
+  char buf[640];
   std::snprintf(buf, sizeof(buf), "\n%d of %zu claims survive every choice.\n", surviving,
                 claims.size());
   text += buf;

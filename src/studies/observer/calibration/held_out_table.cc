@@ -11,13 +11,44 @@
 namespace armbench::calibration {
 using nlohmann::json;
 
-std::string HeldOutTable2(const Scenario& base, const HeldOutSpec& spec, json& table) {
-  std::vector<json> metrics(spec.seeds);
-  ParallelFor(metrics.size(), spec.jobs, [&](size_t k) {
-    metrics[k] = ProbeMetrics(ProbeScenario(base, spec.settings, spec.first_seed + k));
-  });
-  const std::string ids[2] = {base.pair_baseline, base.pair_proposed};
-  const char* roles[2] = {"baseline", "proposed"};
+namespace {
+
+// The cells of one observer's row of statistic `stat`, joint by joint, against the paper.
+struct RowCells {
+  json rows = json::array();
+  int inside_count = 0;
+  std::string text;
+};
+
+RowCells PaperCells(const std::vector<json>& metrics, const std::string& id, const char* stat,
+                    const double* paper_row, int n) {
+  RowCells c;
+  char buf[512];
+  for (int j = 0; j < n; ++j) {
+    std::vector<double> x;
+    for (const json& m : metrics)
+      x.push_back(m["observers"][id][std::string("tau_error_") + stat][j].get<double>());
+    const stats::Interval pi = stats::PredictionInterval(x);
+    const double paper_value = paper_row[j];
+    const bool inside = pi.defined && paper_value >= pi.low && paper_value <= pi.high;
+    c.inside_count += inside;
+    c.rows.push_back({{"joint", j + 1},
+                      {"mean", pi.estimate},
+                      {"prediction95", pi.defined ? json{pi.low, pi.high} : json(nullptr)},
+                      {"paper", paper_value},
+                      {"ratio", pi.estimate / paper_value},
+                      {"paper_inside", inside}});
+    std::snprintf(buf, sizeof(buf),
+                  "    joint %d  %8.3f [%8.3f, %8.3f]  paper %8.4f  ratio %5.2f  %s\n", j + 1,
+                  pi.estimate, pi.low, pi.high, paper_value, pi.estimate / paper_value,
+                  inside ? "inside" : "outside");
+    c.text += buf;
+  }
+  return c;
+}
+
+// The settings, what was fitted and the rule (the table's fields before its cells).
+void DescribeHeldOut(const HeldOutSpec& spec, json& table) {
   table = json::object();
   json settings = json::object();
   for (const Setting& st : spec.settings) settings[st.path] = st.value;
@@ -33,6 +64,18 @@ std::string HeldOutTable2(const Scenario& base, const HeldOutSpec& spec, json& t
       "per cell: mean over seeds; prediction95 = mean +- t(0.975, n-1) sd sqrt(1 + 1/n), where "
       "one more seed's figure falls; inside = the paper's value lies in prediction95; ratio = "
       "mean / paper; held out = every row but the fitted statistic's";
+}
+
+}  // namespace
+
+std::string HeldOutTable2(const Scenario& base, const HeldOutSpec& spec, json& table) {
+  std::vector<json> metrics(spec.seeds);
+  ParallelFor(metrics.size(), spec.jobs, [&](size_t k) {
+    metrics[k] = ProbeMetrics(ProbeScenario(base, spec.settings, spec.first_seed + k));
+  });
+  const std::string ids[2] = {base.pair_baseline, base.pair_proposed};
+  const char* roles[2] = {"baseline", "proposed"};
+  DescribeHeldOut(spec, table);
   std::string text;
   char buf[512];
   std::snprintf(buf, sizeof(buf),
@@ -57,40 +100,21 @@ std::string HeldOutTable2(const Scenario& base, const HeldOutSpec& spec, json& t
           std::string(roles[o]) + (fitted ? " (fitted: " + spec.fitted_how + ")" : " (held out)");
       std::snprintf(buf, sizeof(buf), "  %s '%s'\n", role.c_str(), ids[o].c_str());
       text += buf;
-      json rows = json::array();
-      int inside_count = 0;
-      for (int j = 0; j < base.n; ++j) {
-        std::vector<double> x;
-        for (const json& m : metrics)
-          x.push_back(m["observers"][ids[o]][std::string("tau_error_") + stat][j].get<double>());
-        const stats::Interval pi = stats::PredictionInterval(x);
-        const double paper_value = paper_rows[o][j];
-        const bool inside = pi.defined && paper_value >= pi.low && paper_value <= pi.high;
-        inside_count += inside;
-        rows.push_back({{"joint", j + 1},
-                        {"mean", pi.estimate},
-                        {"prediction95", pi.defined ? json{pi.low, pi.high} : json(nullptr)},
-                        {"paper", paper_value},
-                        {"ratio", pi.estimate / paper_value},
-                        {"paper_inside", inside}});
-        std::snprintf(buf, sizeof(buf),
-                      "    joint %d  %8.3f [%8.3f, %8.3f]  paper %8.4f  ratio %5.2f  %s\n", j + 1,
-                      pi.estimate, pi.low, pi.high, paper_value, pi.estimate / paper_value,
-                      inside ? "inside" : "outside");
-        text += buf;
-      }
-      table[std::string(stat) + "_error"][ids[o]] = rows;
+      const RowCells c = PaperCells(metrics, ids[o], stat, paper_rows[o], base.n);
+      text += c.text;
+      table[std::string(stat) + "_error"][ids[o]] = c.rows;
       counts.push_back({{"observer", ids[o]},
                         {"statistic", stat},
                         {"held_out", !fitted},
-                        {"paper_inside", inside_count},
+                        {"paper_inside", c.inside_count},
                         {"of", base.n}});
       if (!fitted) {
-        held_out_inside += inside_count;
+        held_out_inside += c.inside_count;
         held_out_cells += base.n;
       }
       std::snprintf(buf, sizeof(buf), "%s%s %s %s %d of %d", summary.empty() ? "" : "; ",
-                    ids[o].c_str(), stat, fitted ? "(fitted)" : "(held out)", inside_count, base.n);
+                    ids[o].c_str(), stat, fitted ? "(fitted)" : "(held out)", c.inside_count,
+                    base.n);
       summary += buf;
     }
   }

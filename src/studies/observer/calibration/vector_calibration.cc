@@ -26,20 +26,11 @@ double LargestCouplingRatio(const Eigen::MatrixXd& sens) {
   return worst;
 }
 
-}  // namespace
-
-std::string RunVectorCalibration(const Scenario& s, const CalibrateRequest& r,
-                                 const CalibrationPlan& plan, json& result) {
+// What was fitted, to what, how, and the fit itself (metrics.json of the calibration).
+json CalibrationJson(const Scenario& s, const CalibrateRequest& r, const CalibrationPlan& plan,
+                     const VectorFitResult& fit, double coupling) {
   const VectorFitSpec& spec = plan.vector_spec;
-  const size_t u = spec.unknowns.size(), t = spec.target.size();
-  const VectorFitResult fit = FitVector(s, spec, [&] {
-    if (!r.quiet)
-      std::fprintf(stderr,
-                   "armbench: calibrate: fitting %zu unknowns to %zu targets on %d seeds "
-                   "(brackets hold)...\n",
-                   u, t, spec.seeds);
-  });
-  result = json::object();
+  json result = json::object();
   result["scenario"] = s.name;
   result["parameters"] = r.parameters;
   result["statistic"] = spec.statistic;
@@ -52,11 +43,15 @@ std::string RunVectorCalibration(const Scenario& s, const CalibrateRequest& r,
       "on residual_i = log(statistic_i / target_i) over x = log(parameters), forward-difference "
       "Jacobian; start: each target's log-log interpolation between the bracket's ends";
   result["fit"] = fit.ToJson(spec);
-  const json& fj = result["fit"];
-  const double coupling = LargestCouplingRatio(fit.sensitivity);
   result["fit"]["largest_coupling_ratio"] =
       std::isfinite(coupling) ? json(coupling) : json(nullptr);
+  return result;
+}
 
+// The problem's size and bracket, and each seed's solver status.
+std::string ProblemText(const CalibrateRequest& r, const CalibrationPlan& plan, const json& fj) {
+  const VectorFitSpec& spec = plan.vector_spec;
+  const size_t u = spec.unknowns.size(), t = spec.target.size();
   std::string names;
   for (const std::string& p : r.parameters) names += (names.empty() ? "" : ", ") + p;
   std::string text;
@@ -82,8 +77,14 @@ std::string RunVectorCalibration(const Scenario& s, const CalibrateRequest& r,
                   f["runs"].get<int>(), f["solver_status"].get<std::string>().c_str());
     text += buf;
   }
-  text +=
+  return text;
+}
+
+// Each unknown's fitted value with its intervals, then each target's relative residual.
+std::string FitText(const VectorFitSpec& spec, const json& fj) {
+  std::string text =
       "\nunknown                              fitted     95% CI of it            per-seed 95% PI\n";
+  char buf[512];
   for (const auto& p : fj["parameters"]) {
     const int at_end = p["seeds_at_bracket_end"];
     std::snprintf(
@@ -94,7 +95,7 @@ std::string RunVectorCalibration(const Scenario& s, const CalibrateRequest& r,
     text += buf;
   }
   text += "\ntarget  value       statistic / target - 1 at the per-seed fits: mean [95% CI]\n";
-  for (size_t i = 0; i < t; ++i) {
+  for (size_t i = 0; i < spec.target.size(); ++i) {
     const json& tj = fj["targets"][i];
     const json& ci = tj["relative_residual_ci95"];
     std::snprintf(buf, sizeof(buf), "%-7zu %-11.5g %+.4f %s\n", i + 1, spec.target[i],
@@ -104,12 +105,19 @@ std::string RunVectorCalibration(const Scenario& s, const CalibrateRequest& r,
                       : ("[" + Significant(ci[0], 3) + ", " + Significant(ci[1], 3) + "]").c_str());
     text += buf;
   }
-  text += "\nsensitivity d log statistic_i / d log parameter_k (rows: targets; mean over seeds)\n";
-  for (Eigen::Index i = 0; i < fit.sensitivity.rows(); ++i) {
+  return text;
+}
+
+// The sensitivity matrix and how far it is from separating joint by joint.
+std::string SensitivityText(const Eigen::MatrixXd& sensitivity, double coupling) {
+  std::string text =
+      "\nsensitivity d log statistic_i / d log parameter_k (rows: targets; mean over seeds)\n";
+  char buf[512];
+  for (Eigen::Index i = 0; i < sensitivity.rows(); ++i) {
     std::snprintf(buf, sizeof(buf), "  %-4ld", static_cast<long>(i + 1));
     text += buf;
-    for (Eigen::Index k = 0; k < fit.sensitivity.cols(); ++k) {
-      std::snprintf(buf, sizeof(buf), " %+7.3f", fit.sensitivity(i, k));
+    for (Eigen::Index k = 0; k < sensitivity.cols(); ++k) {
+      std::snprintf(buf, sizeof(buf), " %+7.3f", sensitivity(i, k));
       text += buf;
     }
     text += "\n";
@@ -120,7 +128,27 @@ std::string RunVectorCalibration(const Scenario& s, const CalibrateRequest& r,
                   coupling);
     text += buf;
   }
+  return text;
+}
 
+}  // namespace
+
+std::string RunVectorCalibration(const Scenario& s, const CalibrateRequest& r,
+                                 const CalibrationPlan& plan, json& result) {
+  const VectorFitSpec& spec = plan.vector_spec;
+  const size_t u = spec.unknowns.size(), t = spec.target.size();
+  const VectorFitResult fit = FitVector(s, spec, [&] {
+    if (!r.quiet)
+      std::fprintf(stderr,
+                   "armbench: calibrate: fitting %zu unknowns to %zu targets on %d seeds "
+                   "(brackets hold)...\n",
+                   u, t, spec.seeds);
+  });
+  const double coupling = LargestCouplingRatio(fit.sensitivity);
+  result = CalibrationJson(s, r, plan, fit, coupling);
+  const json& fj = result["fit"];
+  std::string text =
+      ProblemText(r, plan, fj) + FitText(spec, fj) + SensitivityText(fit.sensitivity, coupling);
   std::vector<double> committed;  // the values a scenario would commit (4 digits)
   for (double v : fit.value) committed.push_back(std::stod(Num(v)));
   AppendTableAtFit(s, r, plan, SettingsAt(spec.unknowns, committed),

@@ -69,6 +69,82 @@ std::vector<std::pair<std::string, std::string>> Items(const json& table, int n)
   return items;
 }
 
+// Each item's verdict under every choice, items in first-seen order.
+struct ItemVerdicts {
+  std::vector<std::string> order;
+  std::map<std::string, std::vector<std::string>> by_item;
+};
+
+// The ensemble Table 2 of every choice; returns each choice's entry of the result.
+json VerdictsPerChoice(const Scenario& base, const Scenario& probe,
+                       const std::vector<Choice>& choices,
+                       const std::vector<std::vector<json>>& metrics, ItemVerdicts& v) {
+  json per_choice = json::array();
+  for (size_t c = 0; c < choices.size(); ++c) {
+    EnsembleRun er;
+    er.scenario = probe;
+    Apply(choices[c], er.scenario);
+    er.metrics = metrics[c];
+    json table;
+    ObserverTable2Ensemble(er, table);
+    if (table.is_null())
+      throw InputError(base.file + ": pair: robustness needs the observers pair.baseline '" +
+                       base.pair_baseline + "' and pair.proposed '" + base.pair_proposed + "'");
+    json verdicts = json::object();
+    for (const auto& [item, verdict] : Items(table, probe.n)) {
+      if (!v.by_item.count(item)) v.order.push_back(item);
+      v.by_item[item].push_back(verdict);
+      verdicts[item] = verdict;
+    }
+    per_choice.push_back({{"metrics_from", choices[c].from},
+                          {"torque_lag", choices[c].lag},
+                          {"exclude_after_torque_steps", choices[c].exclude},
+                          {"label", Label(choices[c])},
+                          {"verdicts", verdicts}});
+  }
+  return per_choice;
+}
+
+// One item over the choices: its counts, whether it survives, where it changes; its line of
+// the text report goes to `text`.
+json ItemSurvival(const std::string& item, const std::vector<std::string>& v,
+                  const std::vector<Choice>& choices, std::string& text, int& survived) {
+  int r = 0, u = 0, x = 0;
+  for (const std::string& s : v) (s == "reproduced" ? r : s == "undecided" ? u : x) += 1;
+  const bool survives = (r == static_cast<int>(v.size()) || u == static_cast<int>(v.size()) ||
+                         x == static_cast<int>(v.size()));
+  survived += survives;
+  std::string where;  // the choices that change the committed verdict
+  for (size_t c = 0; c < v.size(); ++c)
+    if (v[c] != v[0]) where += (where.empty() ? "" : "; ") + Label(choices[c]) + ": " + v[c];
+  char buf[512];
+  std::snprintf(buf, sizeof(buf), "%-18s %-14s %2d/%2d/%-18d %s\n", item.c_str(), v[0].c_str(), r,
+                u, x, survives ? ("yes (" + v[0] + ")").c_str() : "no");
+  text += buf;
+  return {{"item", item},
+          {"committed", v[0]},
+          {"counts", {{"reproduced", r}, {"undecided", u}, {"contradicted", x}}},
+          {"survives", survives},
+          {"changed_under", where}};
+}
+
+std::string RobustnessHead(const RobustnessSpec& spec, size_t choices) {
+  std::string text;
+  char buf[512];
+  std::snprintf(buf, sizeof(buf),
+                "Robustness of the observer verdicts over %d replicates (seeds %llu..%llu) to %zu "
+                "scoring choices:\nwindow start {0.5, 2} s x torque scoring lag {1, 0, 2} steps x "
+                "50 ms after each friction torque step {scored, excluded}\n(committed choice: "
+                "from 0.5 s, lag 1, scored). Verdict counts over the %zu choices.\n\n",
+                spec.seeds, static_cast<unsigned long long>(spec.first_seed),
+                static_cast<unsigned long long>(spec.first_seed + spec.seeds - 1), choices,
+                choices);
+  text += buf;
+  std::snprintf(buf, sizeof(buf), "%-18s %-14s %-24s %s\n", "item", "committed",
+                "r/u/c over choices", "survives every choice");
+  return text + buf;
+}
+
 }  // namespace
 
 void CheckRobustnessScenario(const Scenario& base) {
@@ -109,72 +185,19 @@ std::string ObserverRobustness(const Scenario& base, const RobustnessSpec& spec,
              "each choice scored on the same replicates; per choice the ensemble's three-valued "
              "verdicts (95% CI of the paired difference); an item survives when its verdict is "
              "the same under every choice"}};
-  std::vector<std::string> order;
-  std::map<std::string, std::vector<std::string>> by_item;
-  json per_choice = json::array();
-  for (size_t c = 0; c < choices.size(); ++c) {
-    EnsembleRun er;
-    er.scenario = probe;
-    Apply(choices[c], er.scenario);
-    er.metrics = metrics[c];
-    json table;
-    ObserverTable2Ensemble(er, table);
-    if (table.is_null())
-      throw InputError(base.file + ": pair: robustness needs the observers pair.baseline '" +
-                       base.pair_baseline + "' and pair.proposed '" + base.pair_proposed + "'");
-    json verdicts = json::object();
-    for (const auto& [item, verdict] : Items(table, probe.n)) {
-      if (!by_item.count(item)) order.push_back(item);
-      by_item[item].push_back(verdict);
-      verdicts[item] = verdict;
-    }
-    per_choice.push_back({{"metrics_from", choices[c].from},
-                          {"torque_lag", choices[c].lag},
-                          {"exclude_after_torque_steps", choices[c].exclude},
-                          {"label", Label(choices[c])},
-                          {"verdicts", verdicts}});
-  }
-  result["choices"] = per_choice;
+  ItemVerdicts v;
+  result["choices"] = VerdictsPerChoice(base, probe, choices, metrics, v);
 
-  std::string text;
-  char buf[512];
-  std::snprintf(buf, sizeof(buf),
-                "Robustness of the observer verdicts over %d replicates (seeds %llu..%llu) to %zu "
-                "scoring choices:\nwindow start {0.5, 2} s x torque scoring lag {1, 0, 2} steps x "
-                "50 ms after each friction torque step {scored, excluded}\n(committed choice: "
-                "from 0.5 s, lag 1, scored). Verdict counts over the %zu choices.\n\n",
-                spec.seeds, static_cast<unsigned long long>(spec.first_seed),
-                static_cast<unsigned long long>(spec.first_seed + spec.seeds - 1), choices.size(),
-                choices.size());
-  text += buf;
-  std::snprintf(buf, sizeof(buf), "%-18s %-14s %-24s %s\n", "item", "committed",
-                "r/u/c over choices", "survives every choice");
-  text += buf;
+  std::string text = RobustnessHead(spec, choices.size());
   json items = json::array();
   int survived = 0;
-  for (const std::string& item : order) {
-    const std::vector<std::string>& v = by_item[item];
-    int r = 0, u = 0, x = 0;
-    for (const std::string& s : v) (s == "reproduced" ? r : s == "undecided" ? u : x) += 1;
-    const bool survives = (r == static_cast<int>(v.size()) || u == static_cast<int>(v.size()) ||
-                           x == static_cast<int>(v.size()));
-    survived += survives;
-    std::string where;  // the choices that change the committed verdict
-    for (size_t c = 0; c < v.size(); ++c)
-      if (v[c] != v[0]) where += (where.empty() ? "" : "; ") + Label(choices[c]) + ": " + v[c];
-    items.push_back({{"item", item},
-                     {"committed", v[0]},
-                     {"counts", {{"reproduced", r}, {"undecided", u}, {"contradicted", x}}},
-                     {"survives", survives},
-                     {"changed_under", where}});
-    std::snprintf(buf, sizeof(buf), "%-18s %-14s %2d/%2d/%-18d %s\n", item.c_str(), v[0].c_str(), r,
-                  u, x, survives ? ("yes (" + v[0] + ")").c_str() : "no");
-    text += buf;
-  }
+  for (const std::string& item : v.order)
+    items.push_back(ItemSurvival(item, v.by_item[item], choices, text, survived));
   result["items"] = items;
   result["surviving"] = survived;
+  char buf[512];
   std::snprintf(buf, sizeof(buf), "\n%d of %zu verdicts survive every choice.\n", survived,
-                order.size());
+                v.order.size());
   text += buf;
   return text;
 }
