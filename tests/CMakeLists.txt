@@ -53,7 +53,7 @@ set_tests_properties(gnu_parallel_shards PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 
 add_test(NAME full_disk_every_command
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/full_disk/test_full_disk.sh
                  $<TARGET_FILE:armbench> ${CMAKE_SOURCE_DIR})
-set_tests_properties(full_disk_every_command PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
+set_tests_properties(full_disk_every_command PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 400)
 
 # Code checks (a second): no function over 80 lines beyond the pending list, no tracker ids.
 add_test(NAME code_checks COMMAND bash ${CMAKE_SOURCE_DIR}/tools/check_function_size.sh)

@@ -477,6 +477,27 @@ TEST(AtomicOutput, RemovesTheTemporaryUnlessCommitted) {
   EXPECT_EQ(fs::file_size(path), 3u);
 }
 
+// kBesidePath: the temporary is a file in <path>'s own directory (relative paths inside it
+// resolve as at <path>), removed unless committed; committed, it is <path> with the content.
+TEST(AtomicOutput, BesidePathTemporaryIsASibling) {
+  TempDir dir;
+  const std::string path = dir / "model.xml";
+  {
+    AtomicOutput output(path, AtomicOutput::Temporary::kBesidePath);
+    EXPECT_EQ(fs::path(output.temp_path()).parent_path(), fs::path(path).parent_path());
+    EXPECT_TRUE(fs::is_regular_file(output.temp_path()));
+    output.Write("<mujoco/>");
+  }  // a failure: destroyed without Commit
+  EXPECT_TRUE(dir.Entries().empty());
+  {
+    AtomicOutput output(path, AtomicOutput::Temporary::kBesidePath);
+    output.Write("<mujoco/>");
+    output.Commit();
+  }
+  EXPECT_EQ(dir.Entries(), std::vector<std::string>{"model.xml"});
+  EXPECT_EQ(fs::file_size(path), 9u);
+}
+
 TEST(Layout, TilesTheFrame) {
   auto two = TileViewports(2, 640, 480);
   ASSERT_EQ(two.size(), 2u);
