@@ -8,16 +8,23 @@
 //   callgrind_annotate --inclusive=yes /tmp/cg.out | grep -E 'BareSteps|RunnerSteps'
 // and divide each inclusive count by the number of steps this program prints.
 // Without valgrind it just runs (and prints the step counts), so it is cheap to keep building.
+// `ensemble RUNS SCENARIO [PATH=JSON ...]`: the Monte Carlo instead (tools/callgrind_ensemble.sh):
+// RunnerSteps on the ensemble's first replicate (the bound's run), then RUNS replicates as
+// `armbench run --seeds RUNS --jobs 1` does them (MonteCarlo: RunStudy, metrics only).
 #include "build_info.h"
 
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
 #include "model/contact_free.h"
 #include "model/model_cache.h"
+#include "runner/ensemble.h"
+#include "runner/result_tree.h"
 #include "runner/runner.h"
 #include "scenario/scenario.h"
+#include "studies/run_study.h"
 #include "studies/study.h"
 
 namespace armbench {
@@ -47,15 +54,40 @@ __attribute__((noinline)) double RunnerSteps(PreparedRun& run) {
   return out.record.data.empty() ? 0.0 : out.record.data.back();
 }
 
+__attribute__((noinline)) bool MonteCarlo(const Scenario& s) {
+  BatchOptions opt;
+  opt.jobs = 1;
+  opt.quiet = true;
+  ResultTree files;
+  return RunStudy(s, opt, files).any_failed;
+}
+
+int Ensemble(int runs, const std::string& scenario, const std::vector<std::string>& sets) {
+  std::vector<std::string> all = sets;
+  all.push_back("ensemble.seeds=" + std::to_string(runs));
+  const Scenario s = LoadScenario(scenario, all, RegisteredStudyCatalog());
+  PreparedRun run = PrepareRun(ReplicateScenario(s, ExpandReplicates(s).front()));
+  RunnerSteps(run);
+  const bool failed = MonteCarlo(s);
+  std::printf("steps %ld runs %d%s\n", run.steps, runs, failed ? " (a replicate failed)" : "");
+  return failed ? 3 : 0;
+}
+
 }  // namespace armbench
 
 int main(int argc, char** argv) {
   using namespace armbench;
+  const std::string root = ARMBENCH_SOURCE_DIR;
+  if (argc >= 4 && std::string(argv[1]) == "ensemble")
+    return Ensemble(std::atoi(argv[2]), root + "/scenarios/" + argv[3] + ".json",
+                    std::vector<std::string>(argv + 4, argv + argc));
   if (argc < 3) {
-    std::fprintf(stderr, "usage: %s MODEL SCENARIO [PATH=JSON ...]\n", argv[0]);
+    std::fprintf(stderr,
+                 "usage: %s MODEL SCENARIO [PATH=JSON ...]\n"
+                 "       %s ensemble RUNS SCENARIO [PATH=JSON ...]\n",
+                 argv[0], argv[0]);
     return 2;
   }
-  const std::string root = ARMBENCH_SOURCE_DIR;
   const std::vector<std::string> sets(argv + 3, argv + argc);
   PreparedRun run = PrepareRun(
       LoadScenario(root + "/scenarios/" + argv[2] + ".json", sets, RegisteredStudyCatalog()));

@@ -15,6 +15,7 @@
 #include "core/error.h"
 #include "runner/batch.h"
 #include "runner/metrics.h"
+#include "runner/reusable_data.h"
 #include "scenario/scenario.h"
 #include "studies/observer/observer_study.h"
 #include "studies/study.h"
@@ -77,6 +78,34 @@ TEST(Streaming, SetpointAndSynchronizationFiguresEqualTheRecordsExactly) {
   ASSERT_TRUE(streamed["setpoint"].contains("sync_error_max"));
   ASSERT_TRUE(streamed["setpoint"].contains("settling_time"));
   EXPECT_EQ(streamed.dump(), replayed.dump());
+}
+
+// Every row of a run, on a fresh plant mjData (data null) or on a reused one.
+std::vector<double> Rows(const Scenario& s, ReusableData* data) {
+  PreparedRun run = PrepareRun(s);
+  return (data ? ExecuteRun(run, ExecuteOptions{}, *data) : ExecuteRun(run)).record.data;
+}
+
+// A member stepped on a worker's reused mjData (reset between members, as an ensemble does)
+// gives every number of the same member on a fresh one, bit for bit: first on the worker, after
+// another member of the same plant (another seed, another length), after a member whose
+// simulation failed (its warnings and diverged state left in the data) and after a member of
+// another plant (the data remade for it).
+TEST(Streaming, AMemberOnAReusedPlantDataGivesTheFreshNumbers) {
+  const Scenario member = Load("er3_table2", {"duration=0.8", "seed=5"});
+  const std::vector<double> fresh = Rows(member, nullptr);
+  ReusableData data;
+  EXPECT_EQ(Rows(member, &data), fresh);  // first on the worker
+  Rows(Load("er3_table2", {"duration=1.1", "seed=9"}), &data);
+  EXPECT_EQ(Rows(member, &data), fresh);  // after another member
+  PreparedRun failing =
+      PrepareRun(Load("er3_table2", {"duration=0.8", "plant.torque_limit=\"ignore\"",
+                                     "controller.kp=[1e9,1e9,1e9,1e9,1e9,1e9]",
+                                     "controller.kd=[1e7,1e7,1e7,1e7,1e7,1e7]"}));
+  EXPECT_THROW(ExecuteRun(failing, ExecuteOptions{}, data), RunFailed);
+  EXPECT_EQ(Rows(member, &data), fresh);  // after a member that failed
+  Rows(Load("arm3_sim1", {"duration=0.3", "variants=[{\"name\":\"x\",\"set\":{}}]"}), &data);
+  EXPECT_EQ(Rows(member, &data), fresh);  // after another plant
 }
 
 TEST(Streaming, OnlyAHookThatReadsTheRecordKeepsIt) {

@@ -7,6 +7,7 @@
 #include "runner/metrics.h"
 #include "runner/parallel_for.h"
 #include "runner/progress.h"
+#include "runner/reusable_data.h"
 #include "scenario/json_path.h"
 #include "scenario/names.h"
 
@@ -133,8 +134,12 @@ void RunPostRunHooks(const std::vector<PostRunHook>& hooks, const RunView& view,
   }
 }
 
-AnalyzedRun ExecuteAndAnalyze(PreparedRun& run, const std::vector<PostRunHook>& hooks, size_t index,
-                              const std::string& label, bool keeps_files, bool write_series) {
+namespace {
+
+// `reused`: the worker's plant mjData; null: a fresh one for this run.
+AnalyzedRun Analyze(PreparedRun& run, const std::vector<PostRunHook>& hooks, size_t index,
+                    const std::string& label, bool keeps_files, bool write_series,
+                    ReusableData* reused) {
   ExecuteOptions eo;
   eo.keep_record = write_series;
   MetricsAccumulator metrics(run);
@@ -145,13 +150,26 @@ AnalyzedRun ExecuteAndAnalyze(PreparedRun& run, const std::vector<PostRunHook>& 
     streams.push_back(h.stream ? h.stream(run) : nullptr);
     if (streams.back()) eo.accumulators.push_back(streams.back().get());
   }
-  RunOutput o = ExecuteRun(run, eo);
+  RunOutput o = reused ? ExecuteRun(run, eo, *reused) : ExecuteRun(run, eo);
   AnalyzedRun a;
   a.metrics = metrics.Finish();
   RunPostRunHooks(hooks, MakeRunView(run, index, label, keeps_files, o.record, a.metrics),
                   a.metrics, a.study, a.files, streams);
   if (write_series) a.record = std::make_shared<const Record>(std::move(o.record));
   return a;
+}
+
+}  // namespace
+
+AnalyzedRun ExecuteAndAnalyze(PreparedRun& run, const std::vector<PostRunHook>& hooks, size_t index,
+                              const std::string& label, bool keeps_files, bool write_series) {
+  return Analyze(run, hooks, index, label, keeps_files, write_series, nullptr);
+}
+
+AnalyzedRun ExecuteAndAnalyze(PreparedRun& run, const std::vector<PostRunHook>& hooks, size_t index,
+                              const std::string& label, bool keeps_files, bool write_series,
+                              ReusableData& data) {
+  return Analyze(run, hooks, index, label, keeps_files, write_series, &data);
 }
 
 json BatchScenarioJson(const Scenario& s, const std::vector<Scenario>& children) {

@@ -10,6 +10,7 @@
 #include "runner/control_trampoline.h"
 #include "runner/encoder_model.h"
 #include "runner/initial_perturbation.h"
+#include "runner/reusable_data.h"
 
 namespace armbench {
 namespace {
@@ -356,11 +357,15 @@ class RunContext final : public ControlHook {
 
 }  // namespace
 
-RunOutput ExecuteRun(PreparedRun& run, const ExecuteOptions& options) {
+namespace {
+
+// `reused`: the worker's plant mjData; null: a fresh one for this run.
+RunOutput Execute(PreparedRun& run, const ExecuteOptions& options, ReusableData* reused) {
   const Scenario& s = run.scenario;
   const mjModel* m = run.model.get();
-  MjDataPtr data(mj_makeData(m));
-  mjData* d = data.get();
+  MjDataPtr own;
+  if (!reused) own.reset(mj_makeData(m));
+  mjData* d = reused ? reused->Reset(run.model) : own.get();
   if (s.start_on_reference) {
     Eigen::VectorXd q(s.n), qd(s.n), qdd(s.n);
     run.reference->Evaluate(0, q, qd, qdd);
@@ -393,6 +398,16 @@ RunOutput ExecuteRun(PreparedRun& run, const ExecuteOptions& options) {
     if (options.between_steps) options.between_steps(m, d);
   }
   return out;
+}
+
+}  // namespace
+
+RunOutput ExecuteRun(PreparedRun& run, const ExecuteOptions& options) {
+  return Execute(run, options, nullptr);
+}
+
+RunOutput ExecuteRun(PreparedRun& run, const ExecuteOptions& options, ReusableData& data) {
+  return Execute(run, options, &data);
 }
 
 RunOutput ExecuteRun(PreparedRun& run, const BetweenSteps& between_steps) {
