@@ -11,12 +11,12 @@
 // (Monte Carlo) and load1, the 1-minute load average when the case ended: wall time counts
 // other processes' turns on the cores, so quote it with the figures.
 // The stepping bound, measured in the same case, around the ensemble: step_s, the thread CPU
-// time per step of ExecuteRun on the ensemble's first replicate (as bench_step's BM_RunnerStep:
-// its mjData included, no accumulators; the median of 3 runs before and 3 after the ensemble),
-// bound_s = runs x steps x step_s / jobs, ratio = wall / bound_s (the target: <= 1.1 for the
-// 1000-run Monte Carlo at --jobs 2) and cpu_ratio = CPU per run / (steps x step_s), its
-// load-independent version (what a member costs beyond its steps; the wall ratio adds the
-// machine's other processes).
+// time per step of ExecuteRun on the ensemble's first replicate (as bench_step's BM_RunnerStep,
+// but as the members run: no record kept, on a worker's warm mjData and evaluators; no
+// accumulators; the median of 3 runs before and 3 after the ensemble), bound_s = runs x steps x
+// step_s / jobs, ratio = wall / bound_s (the target: <= 1.1 for the 1000-run Monte Carlo at
+// --jobs 2) and cpu_ratio = CPU per run / (steps x step_s), its load-independent version (what
+// a member costs beyond its steps; the wall ratio adds the machine's other processes).
 //   build/bench/bench_ensemble            (ARMBENCH_MC_RUNS=1000 for the full Monte Carlo)
 #include <benchmark/benchmark.h>
 #include <malloc.h>
@@ -34,6 +34,7 @@
 #include "build_info.h"
 #include "runner/ensemble.h"
 #include "runner/result_tree.h"
+#include "runner/reusable_data.h"
 #include "runner/runner.h"
 #include "scenario/scenario.h"
 #include "studies/run_study.h"
@@ -73,14 +74,18 @@ double ThreadCpuSeconds() {
 }
 
 // CPU seconds per runner step of the ensemble's first replicate, one sample per run: PrepareRun
-// outside the timing, ExecuteRun (its mjData included) inside, as BM_RunnerStep.
-void SampleRunnerStep(const Scenario& member, std::vector<double>& samples) {
+// outside the timing, ExecuteRun inside, keeping no record, as the members do. The runs use one
+// worker's scratch (runner/reusable_data.h), warmed by a first run left out: the step on memory
+// already mapped, as the members after a worker's first have it. (BM_RunnerStep's fresh mjData,
+// evaluator and record cost the kernel ~1.5k page faults per 10 s run here, ~10% of its CPU.)
+void SampleRunnerStep(const Scenario& member, WorkerScratch& worker, std::vector<double>& samples) {
+  ExecuteOptions metrics_only;
+  metrics_only.keep_record = false;
   for (int i = 0; i < kStepRuns; ++i) {
-    PreparedRun run = PrepareRun(member);
+    PreparedRun run = PrepareRun(member, worker.evaluators);
     const double t0 = ThreadCpuSeconds();
-    RunOutput out = ExecuteRun(run);
+    ExecuteRun(run, metrics_only, worker.plant);
     samples.push_back((ThreadCpuSeconds() - t0) / run.steps);
-    benchmark::DoNotOptimize(out.record.data.data());
   }
 }
 
@@ -107,8 +112,10 @@ void Ensemble(benchmark::State& state, const std::string& name, int seeds, doubl
       RegisteredStudyCatalog());
   // The step is sampled before and after the ensemble (the machine's load drifts while it runs).
   const Scenario member = ReplicateScenario(s, ExpandReplicates(s).front());
-  std::vector<double> step_samples;
-  SampleRunnerStep(member, step_samples);
+  WorkerScratch worker;
+  std::vector<double> step_samples, warm_up;
+  SampleRunnerStep(member, worker, warm_up);  // maps the worker's memory: not sampled
+  SampleRunnerStep(member, worker, step_samples);
   double wall = 0, cpu = 0, sys = 0, faults = 0;
   for (auto _ : state) {
     BatchOptions opt;
@@ -126,7 +133,7 @@ void Ensemble(benchmark::State& state, const std::string& name, int seeds, doubl
     state.SetIterationTime(wall);
     if (r.any_failed) state.SkipWithError("a replicate failed");
   }
-  SampleRunnerStep(member, step_samples);
+  SampleRunnerStep(member, worker, step_samples);
   const double step_s = Median(step_samples);
   state.counters["runs"] = seeds;
   state.counters["per_run_s"] = wall / seeds;

@@ -80,29 +80,41 @@ TEST(Streaming, SetpointAndSynchronizationFiguresEqualTheRecordsExactly) {
   EXPECT_EQ(streamed.dump(), replayed.dump());
 }
 
-// Every row of a run, on a fresh plant mjData (data null) or on a reused one.
-std::vector<double> Rows(const Scenario& s, ReusableData* data) {
-  PreparedRun run = PrepareRun(s);
-  return (data ? ExecuteRun(run, ExecuteOptions{}, *data) : ExecuteRun(run)).record.data;
+// Every row of a run, on a fresh plant mjData and fresh evaluators (worker null) or on the ones
+// a worker reuses.
+std::vector<double> Rows(const Scenario& s, WorkerScratch* worker) {
+  if (!worker) {
+    PreparedRun run = PrepareRun(s);
+    return ExecuteRun(run).record.data;
+  }
+  PreparedRun run = PrepareRun(s, worker->evaluators);
+  return ExecuteRun(run, ExecuteOptions{}, worker->plant).record.data;
 }
 
-// A member stepped on a worker's reused mjData (reset between members, as an ensemble does)
-// gives every number of the same member on a fresh one, bit for bit: first on the worker, after
-// another member of the same plant (another seed, another length), after a member whose
+// A member stepped on a worker's reused mjData (reset between members) with the worker's
+// rigid-body evaluators, as an ensemble does, gives every number of the same member on fresh
+// ones, bit for bit: first on the worker, after
+// another member of the same plant (another seed, another length), after one that pushed the
+// arm with an external wrench (MuJoCo's xfrc_applied left set), after a member whose
 // simulation failed (its warnings and diverged state left in the data) and after a member of
 // another plant (the data remade for it).
 TEST(Streaming, AMemberOnAReusedPlantDataGivesTheFreshNumbers) {
   const Scenario member = Load("er3_table2", {"duration=0.8", "seed=5"});
   const std::vector<double> fresh = Rows(member, nullptr);
-  ReusableData data;
+  WorkerScratch data;
   EXPECT_EQ(Rows(member, &data), fresh);  // first on the worker
   Rows(Load("er3_table2", {"duration=1.1", "seed=9"}), &data);
   EXPECT_EQ(Rows(member, &data), fresh);  // after another member
+  // A push on the flange still on at its last step leaves MuJoCo's xfrc_applied set.
+  Rows(Load("er3_table2", {"duration=0.8", R"(disturbances=[{"kind": "wrench", "site": "flange",
+        "shape": "step", "start": 0.2, "duration": 5, "force": [5, 0, 0], "amplitude": 1}])"}),
+       &data);
+  EXPECT_EQ(Rows(member, &data), fresh);  // after a member that pushed the arm
   PreparedRun failing =
       PrepareRun(Load("er3_table2", {"duration=0.8", "plant.torque_limit=\"ignore\"",
                                      "controller.kp=[1e9,1e9,1e9,1e9,1e9,1e9]",
                                      "controller.kd=[1e7,1e7,1e7,1e7,1e7,1e7]"}));
-  EXPECT_THROW(ExecuteRun(failing, ExecuteOptions{}, data), RunFailed);
+  EXPECT_THROW(ExecuteRun(failing, ExecuteOptions{}, data.plant), RunFailed);
   EXPECT_EQ(Rows(member, &data), fresh);  // after a member that failed
   Rows(Load("arm3_sim1", {"duration=0.3", "variants=[{\"name\":\"x\",\"set\":{}}]"}), &data);
   EXPECT_EQ(Rows(member, &data), fresh);  // after another plant

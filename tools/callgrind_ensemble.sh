@@ -7,7 +7,7 @@
 # 15 s of callgrind per run; build/bench/bench_step_instructions must be built)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-exe=build/bench/bench_step_instructions
+exe=${ARMBENCH_INSTRUCTIONS_EXE:-build/bench/bench_step_instructions}  # another build: set it
 [ -x "$exe" ] || { echo "callgrind_ensemble: build $exe first" >&2; exit 2; }
 runs=${1:-10}
 tmp=$(mktemp -d)

@@ -77,18 +77,19 @@ EnsembleResult RunEnsembleBatch(const Scenario& s, const BatchOptions& opt, Resu
   }
   const size_t R = reps.size();
   Progress progress(s.name, CountMembers(runs.size() * R, opt), !opt.quiet);
-  // Each worker steps its members on one plant mjData, reset between them (same numbers as a
-  // fresh one: runner/reusable_data.h).
-  std::vector<ReusableData> plant_data(Workers(runs.size() * R, opt.jobs));
+  // Each worker steps its members on one plant mjData, reset between them, and one set of
+  // rigid-body evaluators (same numbers as fresh ones: runner/reusable_data.h).
+  std::vector<WorkerScratch> scratch(Workers(runs.size() * R, opt.jobs));
   ParallelForWorkers(runs.size() * R, opt.jobs, [&](size_t task, int worker) {
     if (opt.run_member && !opt.run_member(task)) return;
     EnsembleRun& er = runs[task / R];
     const size_t k = task % R;
-    PreparedRun run = PrepareRun(ReplicateScenario(er.scenario, reps[k]));
+    PreparedRun run =
+        PrepareRun(ReplicateScenario(er.scenario, reps[k]), scratch[worker].evaluators);
     if (k == 0) er.layout = run.layout;
     try {  // replicates write no files and no series: the record is kept only for a hook
       AnalyzedRun a = ExecuteAndAnalyze(run, opt.post_run, task / R, er.spec.label, false, false,
-                                        plant_data[worker]);
+                                        scratch[worker].plant);
       er.metrics[k] = std::move(a.metrics);
       er.study[k] = std::move(a.study);
     } catch (const RunFailed& e) {

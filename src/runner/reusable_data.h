@@ -3,7 +3,8 @@
 // zeros and the defaults set; the stack is left uninitialised either way), so a reset mjData is
 // in exactly the state a new one is and a run gives the same numbers on either. What it saves
 // is the allocation of the arena (10 MB of stack for the ER3: mmap, page faults, munmap) once
-// per ensemble member. An ensemble's workers step their members through the overloads below.
+// per ensemble member. An ensemble's workers prepare and step their members through the
+// overloads below.
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -29,6 +30,18 @@ class ReusableData {
   MjDataPtr data_;
 };
 
+// What a worker keeps from one ensemble member to the next: the plant's mjData and the
+// plugins' rigid-body evaluators (each with its own mjData; an evaluator's results are a
+// function of the state it is asked at, its cache is keyed on that exact state, so a member
+// gets the same numbers from a used one as from a new one).
+struct WorkerScratch {
+  ReusableData plant;
+  EvaluatorCache evaluators;
+};
+
+// PrepareRun (runner/runner.h) taking the plugins' rigid-body evaluators from `evaluators`
+// (and adding the ones it lacks) instead of building its own.
+PreparedRun PrepareRun(const Scenario& s, EvaluatorCache& evaluators);
 // ExecuteRun (runner/runner.h) with the plant stepped on `data`, reset for this run.
 RunOutput ExecuteRun(PreparedRun& run, const ExecuteOptions& options, ReusableData& data);
 // ExecuteAndAnalyze (runner/batch.h) the same way.

@@ -20,6 +20,11 @@ std::shared_ptr<ModelCache> ModelsOf(const Scenario& s) {
   return s.models ? s.models : std::make_shared<ModelCache>();
 }
 
+// The entry of an EvaluatorCache a plugin's nominal model uses.
+EvaluatorCache::key_type EvaluatorKey(const NominalConfig& c, const Scenario& s) {
+  return {c.model.empty() ? s.model : c.model, c.mass_scale, c.armature_scale};
+}
+
 }  // namespace
 
 std::unique_ptr<NominalDynamics> BuildNominal(const NominalConfig& c, const Scenario& s) {
@@ -29,8 +34,9 @@ std::unique_ptr<NominalDynamics> BuildNominal(const NominalConfig& c, const Scen
 
 std::unique_ptr<NominalDynamics> BuildNominal(const NominalConfig& c, const Scenario& s,
                                               EvaluatorCache& cache) {
-  const std::string path = c.model.empty() ? s.model : c.model;
-  std::shared_ptr<RigidBodyEvaluator>& rigid_body = cache[{path, c.mass_scale, c.armature_scale}];
+  const auto key = EvaluatorKey(c, s);
+  const std::string& path = std::get<0>(key);
+  std::shared_ptr<RigidBodyEvaluator>& rigid_body = cache[key];
   if (!rigid_body) {
     ModelVariant variant;
     variant.mass_scale = c.mass_scale;
@@ -80,7 +86,11 @@ bool HasObstacles(const Scenario& s) {
 
 }  // namespace
 
-PreparedRun PrepareRun(const Scenario& s) {
+namespace {
+
+// `evaluators`: the rigid-body evaluators to reuse and add to (a worker's, across its runs, or
+// this run's own).
+PreparedRun Prepare(const Scenario& s, EvaluatorCache& evaluators) {
   PreparedRun run;
   run.scenario = s;
   run.scenario.models = ModelsOf(s);
@@ -114,7 +124,6 @@ PreparedRun PrepareRun(const Scenario& s) {
     if (s.start_on_reference) run.reference->Evaluate(0, q0, qd, qdd);
     CheckObstaclesClear(s, run.model.get(), q0);
   }
-  EvaluatorCache evaluators;
   const std::shared_ptr<const PluginCatalog> plugins =
       s.plugins ? s.plugins : PluginCatalog::Builtins();
   const ControllerInfo* cinfo = plugins->FindController(s.controller.kind);
@@ -129,11 +138,28 @@ PreparedRun PrepareRun(const Scenario& s) {
                                        s.observers[i], s, "observers[" + std::to_string(i) + "]"));
     ids.push_back(s.observers[i].id);
   }
-  for (auto& [key, evaluator] : evaluators) run.evaluators.push_back(evaluator);
+  EvaluatorCache used;  // this run's, in the cache's order
+  const auto use = [&](const NominalConfig& c) {
+    used[EvaluatorKey(c, s)] = evaluators[EvaluatorKey(c, s)];
+  };
+  use(s.controller.nominal);
+  for (const auto& o : s.observers) use(o.nominal);
+  for (auto& [key, evaluator] : used) run.evaluators.push_back(evaluator);
   run.record_layout =
       RecordLayout::Make(s.n, ids, run.controller->SignalNames(), !s.disturbances.empty());
   run.steps = s.steps;
   return run;
+}
+
+}  // namespace
+
+PreparedRun PrepareRun(const Scenario& s) {
+  EvaluatorCache own;
+  return Prepare(s, own);
+}
+
+PreparedRun PrepareRun(const Scenario& s, EvaluatorCache& evaluators) {
+  return Prepare(s, evaluators);
 }
 
 namespace {
