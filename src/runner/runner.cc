@@ -10,6 +10,7 @@
 #include "runner/control_trampoline.h"
 #include "runner/encoder_model.h"
 #include "runner/initial_perturbation.h"
+#include "runner/reusable_data.h"
 
 namespace armbench {
 namespace {
@@ -17,6 +18,11 @@ namespace {
 // The scenario's model cache; a Scenario built by hand (tests) gets one of its own.
 std::shared_ptr<ModelCache> ModelsOf(const Scenario& s) {
   return s.models ? s.models : std::make_shared<ModelCache>();
+}
+
+// The entry of an EvaluatorCache a plugin's nominal model uses.
+EvaluatorCache::key_type EvaluatorKey(const NominalConfig& c, const Scenario& s) {
+  return {c.model.empty() ? s.model : c.model, c.mass_scale, c.armature_scale};
 }
 
 }  // namespace
@@ -28,8 +34,9 @@ std::unique_ptr<NominalDynamics> BuildNominal(const NominalConfig& c, const Scen
 
 std::unique_ptr<NominalDynamics> BuildNominal(const NominalConfig& c, const Scenario& s,
                                               EvaluatorCache& cache) {
-  const std::string path = c.model.empty() ? s.model : c.model;
-  std::shared_ptr<RigidBodyEvaluator>& rigid_body = cache[{path, c.mass_scale, c.armature_scale}];
+  const auto key = EvaluatorKey(c, s);
+  const std::string& path = std::get<0>(key);
+  std::shared_ptr<RigidBodyEvaluator>& rigid_body = cache[key];
   if (!rigid_body) {
     ModelVariant variant;
     variant.mass_scale = c.mass_scale;
@@ -79,7 +86,11 @@ bool HasObstacles(const Scenario& s) {
 
 }  // namespace
 
-PreparedRun PrepareRun(const Scenario& s) {
+namespace {
+
+// `evaluators`: the rigid-body evaluators to reuse and add to (a worker's, across its runs, or
+// this run's own).
+PreparedRun Prepare(const Scenario& s, EvaluatorCache& evaluators) {
   PreparedRun run;
   run.scenario = s;
   run.scenario.models = ModelsOf(s);
@@ -113,7 +124,6 @@ PreparedRun PrepareRun(const Scenario& s) {
     if (s.start_on_reference) run.reference->Evaluate(0, q0, qd, qdd);
     CheckObstaclesClear(s, run.model.get(), q0);
   }
-  EvaluatorCache evaluators;
   const std::shared_ptr<const PluginCatalog> plugins =
       s.plugins ? s.plugins : PluginCatalog::Builtins();
   const ControllerInfo* cinfo = plugins->FindController(s.controller.kind);
@@ -128,11 +138,28 @@ PreparedRun PrepareRun(const Scenario& s) {
                                        s.observers[i], s, "observers[" + std::to_string(i) + "]"));
     ids.push_back(s.observers[i].id);
   }
-  for (auto& [key, evaluator] : evaluators) run.evaluators.push_back(evaluator);
+  EvaluatorCache used;  // this run's, in the cache's order
+  const auto use = [&](const NominalConfig& c) {
+    used[EvaluatorKey(c, s)] = evaluators[EvaluatorKey(c, s)];
+  };
+  use(s.controller.nominal);
+  for (const auto& o : s.observers) use(o.nominal);
+  for (auto& [key, evaluator] : used) run.evaluators.push_back(evaluator);
   run.record_layout =
       RecordLayout::Make(s.n, ids, run.controller->SignalNames(), !s.disturbances.empty());
   run.steps = s.steps;
   return run;
+}
+
+}  // namespace
+
+PreparedRun PrepareRun(const Scenario& s) {
+  EvaluatorCache own;
+  return Prepare(s, own);
+}
+
+PreparedRun PrepareRun(const Scenario& s, EvaluatorCache& evaluators) {
+  return Prepare(s, evaluators);
 }
 
 namespace {
@@ -356,11 +383,15 @@ class RunContext final : public ControlHook {
 
 }  // namespace
 
-RunOutput ExecuteRun(PreparedRun& run, const ExecuteOptions& options) {
+namespace {
+
+// `reused`: the worker's plant mjData; null: a fresh one for this run.
+RunOutput Execute(PreparedRun& run, const ExecuteOptions& options, ReusableData* reused) {
   const Scenario& s = run.scenario;
   const mjModel* m = run.model.get();
-  MjDataPtr data(mj_makeData(m));
-  mjData* d = data.get();
+  MjDataPtr own;
+  if (!reused) own.reset(mj_makeData(m));
+  mjData* d = reused ? reused->Reset(run.model) : own.get();
   if (s.start_on_reference) {
     Eigen::VectorXd q(s.n), qd(s.n), qdd(s.n);
     run.reference->Evaluate(0, q, qd, qdd);
@@ -393,6 +424,16 @@ RunOutput ExecuteRun(PreparedRun& run, const ExecuteOptions& options) {
     if (options.between_steps) options.between_steps(m, d);
   }
   return out;
+}
+
+}  // namespace
+
+RunOutput ExecuteRun(PreparedRun& run, const ExecuteOptions& options) {
+  return Execute(run, options, nullptr);
+}
+
+RunOutput ExecuteRun(PreparedRun& run, const ExecuteOptions& options, ReusableData& data) {
+  return Execute(run, options, &data);
 }
 
 RunOutput ExecuteRun(PreparedRun& run, const BetweenSteps& between_steps) {
