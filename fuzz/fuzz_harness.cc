@@ -83,8 +83,9 @@ bool WithinHarnessBounds(const Scenario& s) {
   constexpr size_t kMaxRuns = 8, kMaxObservers = 8;
   if (s.observers.size() > kMaxObservers) return false;
   // An ensemble runs every child once per replicate (seeds x setpoint draws).
-  const size_t replicates = static_cast<size_t>(std::max(1, s.seeds)) *
-                            static_cast<size_t>(std::max(1, s.setpoint_draws.draws));
+  const size_t draws = s.studies ? s.studies->MemberDraws(s).size() : 0;
+  const size_t replicates =
+      static_cast<size_t>(std::max(1, s.seeds)) * std::max<size_t>(1, draws);
   if (replicates > kMaxRuns) return false;
   if (s.variants.is_array() && s.variants.size() > kMaxRuns) return false;
   if (s.sweep.is_object() && s.sweep.contains("axes") && s.sweep["axes"].is_array()) {

@@ -42,10 +42,6 @@ std::set<std::string> ScenarioWords() {
   return words;
 }
 
-// Commands that still call into one study's folder (not yet a StudyInfo hook): the robustness
-// and calibration commands run one study's own procedure. Any other file is held to the rule.
-const std::set<fs::path> kStillDispatching = {"cmd_robustness.cc", "cmd_calibrate.cc"};
-
 std::set<std::string> OwnedNames() {
   std::set<std::string> names;
   for (const auto& s : StudyRegistry()) names.insert(s.name);
@@ -82,7 +78,7 @@ TEST(StudyNames, FiguresAndCliNameNoStudyOrPlugin) {
         const std::string where = e.path().lexically_relative(src).string() + ":" +
                                   std::to_string(n);
         std::smatch inc;
-        if (std::regex_search(line, inc, include) && !kStillDispatching.count(e.path().filename())) {
+        if (std::regex_search(line, inc, include)) {
           EXPECT_FALSE(study_folders.count(inc[1].str()))
               << where << " includes from src/studies/" << inc[1].str() << "/";
         }

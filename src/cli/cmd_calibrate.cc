@@ -1,6 +1,6 @@
-// `armbench calibrate SCENARIO` (studies/observer/calibration/calibrate.h): fits one nuisance
-// parameter so that a statistic of the baseline observer matches a target (the paper's Table 2 row
-// by default), then Table 2 at the fitted value with the held-out observer against the paper.
+// `armbench calibrate SCENARIO`, by the procedure of the scenario's study (StudyInfo::calibrate;
+// the observer study's fits one nuisance parameter so that a statistic of the baseline observer
+// matches a target, the paper's Table 2 row by default, then tabulates at the fitted value).
 // Writes calibration.json and report.txt into --out (default results/calibration/<scenario name>/);
 // nothing on bad input.
 #include <cmath>
@@ -10,7 +10,6 @@
 #include "cli/option_checks.h"
 #include "cli/study_output.h"
 #include "core/error.h"
-#include "studies/observer/calibration/calibrate.h"
 #include "studies/study.h"
 
 namespace armbench {
@@ -63,7 +62,7 @@ int CommandCalibrate(const CalibrateArgs& a) {
         std::isfinite(a.bracket[1])))
     throw InputError("--bracket: expected LOW,HIGH with 0 < LOW < HIGH");
   const Scenario s = LoadScenario(a.common.scenarios.at(0), a.common.sets, a.common.catalog);
-  calibration::CalibrateRequest r;
+  CalibrateRequest r;
   r.parameters = a.parameters;
   r.statistic = a.statistic;
   r.target = a.target;
@@ -73,11 +72,13 @@ int CommandCalibrate(const CalibrateArgs& a) {
   r.table_seeds = a.table_seeds;
   r.jobs = a.common.jobs;
   r.quiet = a.common.quiet;
-  const calibration::CalibrationPlan plan = calibration::PlanCalibration(s, r);
+  // The scenario's study checks the request (nothing written on bad input) and fits.
+  const StudyProcedure procedure = StudyCommand(&StudyInfo::calibrate, "calibration", s, r);
   std::unique_ptr<OutputDir> out = OpenStudyOutput(a.common, s, "calibration");
   json result;
-  const std::string text = calibration::RunCalibration(s, r, plan, result);
-  return FinishStudyOutput(*out, a.common, "calibration.json", result, text);
+  const StudyCommandResult fit = procedure(result);
+  const int rc = FinishStudyOutput(*out, a.common, "calibration.json", result, fit.text);
+  return rc == kExitOk && fit.runs_failed ? kExitRunFailed : rc;
 }
 
 }  // namespace armbench

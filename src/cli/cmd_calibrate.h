@@ -1,5 +1,5 @@
-// `armbench calibrate SCENARIO` (studies/observer/calibration/calibrate.h) and `armbench
-// robustness SCENARIO` (studies/observer/robustness/observer_robustness.h): options only.
+// `armbench calibrate SCENARIO` and `armbench robustness SCENARIO` (each the procedure of the
+// scenario's study, studies/study_commands.h): options only.
 #pragma once
 
 #include <CLI/CLI.hpp>

@@ -1,7 +1,7 @@
 #include "runner/ensemble.h"
 
+#include <algorithm>
 #include <cstdio>
-#include <random>
 
 #include "core/error.h"
 #include "runner/parallel_for.h"
@@ -10,38 +10,19 @@
 namespace armbench {
 using nlohmann::json;
 
-namespace {
-
-// Uniform in [0, 1) from the top 53 bits: fully specified, unlike std::uniform_real_distribution.
-double Unit(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
-
-Eigen::VectorXd Draw(std::mt19937_64& rng, const Eigen::VectorXd& low,
-                     const Eigen::VectorXd& high) {
-  Eigen::VectorXd v(low.size());
-  for (int j = 0; j < low.size(); ++j) v[j] = low[j] + (high[j] - low[j]) * Unit(rng);
-  return v;
-}
-
-}  // namespace
-
 std::vector<Replicate> ExpandReplicates(const Scenario& s) {
   std::vector<Replicate> reps;
-  const SetpointDraws& d = s.setpoint_draws;
-  std::mt19937_64 rng(d.seed);
-  const int draws = std::max(1, d.draws);
+  // The members' draws a study section declares (the controller study's setpoints), if any.
+  const std::vector<MemberDraw> drawn =
+      s.studies ? s.studies->MemberDraws(s) : std::vector<MemberDraw>{};
+  const int draws = std::max<int>(1, static_cast<int>(drawn.size()));
   for (int k = 0; k < draws; ++k) {
-    Eigen::VectorXd q0, q_d;
-    if (d.draws > 0) {
-      q0 = Draw(rng, d.q0_low, d.q0_high);
-      q_d = Draw(rng, d.qd_low, d.qd_high);
-    }
     for (int i = 0; i < s.seeds; ++i) {
       Replicate r;
       r.index = static_cast<int>(reps.size());
       r.seed = s.first_seed + static_cast<std::uint64_t>(i);
-      r.draw = d.draws > 0 ? k : -1;
-      r.q0 = q0;
-      r.q_d = q_d;
+      r.draw = drawn.empty() ? -1 : k;
+      if (!drawn.empty()) r.q0 = drawn[k].q0, r.q_d = drawn[k].q_d;
       reps.push_back(r);
     }
   }

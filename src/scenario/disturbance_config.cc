@@ -194,24 +194,6 @@ std::vector<DisturbanceConfig> ParseDisturbances(const json& doc, const std::str
   return out;
 }
 
-DetectionConfig ParseDetection(const json& doc, const std::string& file, int n) {
-  DetectionConfig c;
-  json section = json::object();
-  if (doc.contains("detection") && !doc.at("detection").is_null()) {
-    section = doc.at("detection");
-    if (!section.is_object())
-      throw InputError(file, "detection",
-                       "expected an object, got " + section.dump().substr(0, 60));
-  }
-  ReadSection(&c, "detection",
-              ParseParams(SchemaFor("detection").fields, section, n, file, "detection"));
-  if (c.threshold.size() == 0 && c.calibration_runs == 0)
-    throw InputError(file, "detection.calibration_runs",
-                     "expected at least 1 collision-free calibration run when no fixed threshold "
-                     "is given, got 0");
-  return c;
-}
-
 json DisturbancesJson(const std::vector<DisturbanceConfig>& list) {
   json out = json::array();
   for (DisturbanceConfig c : list) {  // the archives visit members through non-const pointers
@@ -220,13 +202,6 @@ json DisturbancesJson(const std::vector<DisturbanceConfig>& list) {
     out.push_back(entry);
   }
   return out;
-}
-
-json DetectionJson(const DetectionConfig& c) {
-  DetectionConfig copy = c;
-  json root = json::object();
-  WriteFields(&copy, &root);
-  return root.at("detection");
 }
 
 }  // namespace armbench

@@ -99,6 +99,11 @@ inline std::vector<std::string> Split(const std::string& path) {
 
 class SchemaArchive {
  public:
+  // kStandalone: one struct's own sections (a study section, SectionSchema<T>): a parent
+  // declared elsewhere in the document is not looked up.
+  enum Mode { kDocument, kStandalone };
+  explicit SchemaArchive(Mode mode = kDocument) : mode_(mode) {}
+
   // Starts a section. Its parents (default: the path without its last component) list it
   // among their subsections, e.g. "plant.friction" is subsection "friction" of "plant".
   void Section(const std::string& path, const std::string& meaning,
@@ -122,6 +127,7 @@ class SchemaArchive {
     if (path.empty()) return;
     for (const std::string& owner : owners) {
       SchemaSection* o = Find(owner);
+      if (!o && mode_ == kStandalone) continue;
       ARMBENCH_DEMAND(o && "a section's parent is declared before it");
       o->subsections.push_back(leaf);
     }
@@ -165,6 +171,12 @@ class SchemaArchive {
     T scratch{};
     scratch.Serialize(this);
   }
+  // The study sections of the catalog `s` was loaded against (scenario/study_section.h).
+  template <class S>
+  void StudySections(S* s) {
+    if (!s->studies) return;
+    for (const auto& section : s->studies->sections) section.declare(this);
+  }
 
   std::vector<SchemaSection> Take() { return std::move(sections_); }
 
@@ -187,6 +199,7 @@ class SchemaArchive {
   }
   void Add(ParamSpec spec) { sections_[current_index_].fields.push_back(std::move(spec)); }
 
+  Mode mode_;
   std::vector<SchemaSection> sections_;
   SchemaSection* current_ = nullptr;
   size_t current_index_ = 0;
@@ -222,6 +235,8 @@ class ReadArchive {
   }
   template <class T>
   void Include() {}
+  template <class S>
+  void StudySections(S*) {}  // each parsed by its own StudySection::parse
 
  private:
   std::string path_;
@@ -234,8 +249,10 @@ class ReadArchive {
 class WriteArchive {
  public:
   // `kind`: an entry of a list of kinds (disturbances[]) writes only the fields of its kind.
-  explicit WriteArchive(nlohmann::json* root, std::string base = "", std::string kind = "")
-      : root_(root), base_(std::move(base)), kind_(std::move(kind)) {}
+  // `schema`: where an OmitDefault field's default is looked up; null: the scenario's.
+  explicit WriteArchive(nlohmann::json* root, std::string base = "", std::string kind = "",
+                        const std::vector<SchemaSection>* schema = nullptr)
+      : root_(root), base_(std::move(base)), kind_(std::move(kind)), schema_(schema) {}
 
   void Section(const std::string& path, const std::string&, const std::vector<std::string>& = {}) {
     active_ = false;
@@ -271,7 +288,7 @@ class WriteArchive {
     }
     if (value.is_null()) return;
     if (r.omit_default && !std::is_same_v<T, Eigen::VectorXd>) {
-      for (const ParamSpec& spec : SchemaFor(section_).fields)
+      for (const ParamSpec& spec : SectionFields())
         if (spec.name == name && value == spec.default_value) return;
     }
     nlohmann::json* target = root_;  // created on the first field: no empty sections
@@ -288,11 +305,26 @@ class WriteArchive {
   }
   template <class T>
   void Include() {}
+  // The study sections write themselves (StudySection::write), at the top level only.
+  template <class S>
+  void StudySections(S* s) {
+    if (!base_.empty() || !s->studies) return;
+    for (const auto& section : s->studies->sections) section.write(*s, *root_);
+  }
 
  private:
+  const std::vector<ParamSpec>& SectionFields() const {
+    if (!schema_) return SchemaFor(section_).fields;
+    for (const SchemaSection& s : *schema_)
+      if (s.path == section_) return s.fields;
+    ARMBENCH_DEMAND(false && "a written section is in its schema");
+    return schema_->front().fields;
+  }
+
   nlohmann::json* root_;
   std::string base_;
   std::string kind_;
+  const std::vector<SchemaSection>* schema_;
   std::vector<std::string> keys_;
   std::string section_;
   bool active_ = false;
@@ -313,6 +345,8 @@ class FieldNamesArchive {
   }
   template <class T>
   void Include() {}
+  template <class S>
+  void StudySections(S*) {}
   std::vector<std::string> Take() { return std::move(names_); }
 
  private:
@@ -328,8 +362,8 @@ void ReadSection(T* object, const std::string& path, const ParamValues& values) 
 }
 template <class T>
 void WriteFields(T* object, nlohmann::json* root, const std::string& base = "",
-                 const std::string& kind = "") {
-  WriteArchive a(root, base, kind);
+                 const std::string& kind = "", const std::vector<SchemaSection>* schema = nullptr) {
+  WriteArchive a(root, base, kind, schema);
   object->Serialize(&a);
 }
 template <class T>

@@ -75,6 +75,13 @@ std::shared_ptr<const PluginCatalog> ScenarioPlugins(const json& doc, const std:
   return PluginCatalog::WithLibraries(base, paths, origins);
 }
 
+const SchemaSection& SectionIn(const std::vector<SchemaSection>& schema, const std::string& path) {
+  for (const SchemaSection& s : schema)
+    if (s.path == path) return s;
+  ARMBENCH_DEMAND(false && "a section of the schema");
+  return schema.front();
+}
+
 // Validates the object of schema section `section` (at document path `path`) and copies its
 // fields into `object` (a struct with a Serialize list).
 template <class T>
@@ -237,50 +244,15 @@ void CheckSweep(const json& doc, const std::string& file) {
   }
 }
 
-// ensemble.* and pair.* (seed/setpoint replicates and the observer pair of Table 2).
-void ParseEnsembleAndPair(const json& doc, const std::string& file, int n, Scenario& s) {
+// ensemble.* (seed replicates; its study-owned subsections are parsed with the study sections).
+void ParseEnsemble(const json& doc, const std::string& file, const SchemaSection& section, int n,
+                   Scenario& s) {
   s.ensemble = doc.contains("ensemble") && !doc.at("ensemble").is_null();
   json e = Section(doc, "ensemble", file, "ensemble");
-  const ParamValues ev =
-      ParseParams(SchemaFor("ensemble").fields, e, n, file, "ensemble", {"setpoints"});
+  const ParamValues ev = ParseParams(section.fields, e, n, file, "ensemble", section.subsections);
   ReadSection(&s, "ensemble", ev);
   if (s.seeds > 100000) throw InputError(file, "ensemble.seeds", "expected at most 100000 seeds");
   if (!ev.Has("first_seed")) s.first_seed = s.seed;
-  ParseSection(&s, "ensemble.setpoints", Section(e, "setpoints", file, "ensemble.setpoints"), n,
-               file, "ensemble.setpoints");
-  const SetpointDraws& d = s.setpoint_draws;
-  if (d.draws > 100000)
-    throw InputError(file, "ensemble.setpoints.draws", "expected at most 100000 draws");
-  for (int j = 0; j < n; ++j) {
-    const std::string idx = "[" + std::to_string(j) + "]";
-    if (d.q0_low[j] > d.q0_high[j])
-      throw InputError(file, "ensemble.setpoints.q0_low" + idx,
-                       "expected a lower bound <= q0_high" + idx);
-    if (d.qd_low[j] > d.qd_high[j])
-      throw InputError(file, "ensemble.setpoints.qd_low" + idx,
-                       "expected a lower bound <= qd_high" + idx);
-  }
-  if (d.draws > 0 && s.reference.kind != "setpoint")
-    throw InputError(file, "ensemble.setpoints.draws",
-                     "expected reference.kind \"setpoint\" for setpoint draws, got \"" +
-                         s.reference.kind + "\"");
-  ParseSection(&s, "roundoff_check", Section(doc, "roundoff_check", file, "roundoff_check"), n,
-               file, "roundoff_check");
-  if (s.roundoff_size > kMaxInitialPerturbation)
-    throw InputError(file, "roundoff_check.size",
-                     "expected a number > 0 and <= 1e-06 (a round-off-sized offset [rad]), got " +
-                         json(s.roundoff_size).dump());
-  const json pair = Section(doc, "pair", file, "pair");
-  ParseSection(&s, "pair", pair, n, file, "pair");
-  for (const char* role : {"baseline", "proposed"}) {  // an explicit id must exist
-    if (!pair.contains(role)) continue;
-    const std::string id = std::string(role) == "baseline" ? s.pair_baseline : s.pair_proposed;
-    bool found = false;
-    for (const auto& o : s.observers) found = found || o.id == id;
-    if (!found)
-      throw InputError(file, std::string("pair.") + role,
-                       "expected the id of an observer of this scenario, got \"" + id + "\"");
-  }
 }
 
 // Every per-joint field (a vector or a table of rows) given with another length than the arm's
@@ -299,7 +271,9 @@ void CollectWrongLengths(const std::vector<ParamSpec>& specs, const json& object
   }
 }
 
-std::vector<std::string> WrongLengthFields(const json& doc, int n, const PluginCatalog& plugins) {
+std::vector<std::string> WrongLengthFields(const json& doc, int n,
+                                           const std::vector<SchemaSection>& schema,
+                                           const PluginCatalog& plugins) {
   std::vector<std::string> out;
   auto section = [&](const std::string& path) -> json {
     json node = doc;
@@ -315,8 +289,9 @@ std::vector<std::string> WrongLengthFields(const json& doc, int n, const PluginC
     }
     return node;
   };
-  for (const char* path : {"initial", "plant.friction", "sensors.position", "ensemble.setpoints"})
-    CollectWrongLengths(SchemaFor(path).fields, section(path), n, path, &out);
+  for (const SchemaSection& sec : schema)  // every section at a fixed path of the document
+    if (!sec.path.empty() && sec.path.find("[]") == std::string::npos)
+      CollectWrongLengths(sec.fields, section(sec.path), n, sec.path, &out);
   const json ref = section("reference");
   if (ref.is_object() && ref.contains("kind") && ref.at("kind").is_string())
     if (const ReferenceInfo* info = FindReference(ref.at("kind").get<std::string>()))
@@ -407,7 +382,9 @@ Scenario ParseScenario(const json& doc, const std::string& file,
   s.studies = std::move(studies);
   s.file = file;
   s.raw = doc;
-  const SchemaSection top = ScenarioSchema(s.studies).front();  // with the `report` choices
+  // Every section, with the `report` choices and the study sections of the catalog.
+  const std::vector<SchemaSection> schema = ScenarioSchema(s.studies);
+  const SchemaSection& top = schema.front();
   std::vector<std::string> subsections = top.subsections;
   subsections.push_back("provenance");  // written by armbench into scenario.json; ignored here
   ParamValues tv = ParseParams(top.fields, doc, 0, file, "", subsections);
@@ -452,7 +429,8 @@ Scenario ParseScenario(const json& doc, const std::string& file,
                                       file + ": model '" + tv.String("model") + "'");
   const int n = s.n = layout.n;
   // Two or more: all in one message (one alone gets its field's own message below).
-  if (const std::vector<std::string> wrong = WrongLengthFields(doc, n, *s.plugins); wrong.size() > 1) {
+  if (const std::vector<std::string> wrong = WrongLengthFields(doc, n, schema, *s.plugins);
+      wrong.size() > 1) {
     std::string list;
     for (const std::string& w : wrong) list += (list.empty() ? "" : ", ") + w;
     throw InputError(
@@ -570,16 +548,8 @@ Scenario ParseScenario(const json& doc, const std::string& file,
                   (s.steps - 1) * s.timestep, s.metrics_from);
     throw InputError(file, "metrics.from", buf);
   }
-  ParseEnsembleAndPair(doc, file, n, s);
-  if (s.setpoint_draws.draws > 0)
-    for (const auto& [bound, path] :
-         {std::pair{&s.setpoint_draws.qd_low, "ensemble.setpoints.qd_low"},
-          std::pair{&s.setpoint_draws.qd_high, "ensemble.setpoints.qd_high"}})
-      CheckInsideJointRanges(*bound, plant_model, layout.joint_names, file, path);
+  ParseEnsemble(doc, file, SectionIn(schema, "ensemble"), n, s);
   s.disturbances = ParseDisturbances(doc, file, plant_model, s.steps * s.timestep, s.metrics_from);
-  s.detection = ParseDetection(doc, file, n);
-  if (s.disturbances.empty() && doc.contains("detection"))
-    throw InputError(file, "detection", "expected disturbances to detect; this scenario has none");
   ParseSection(&s, "video", Section(doc, "video", file, "video"), n, file, "video");
   if (!ParseVideoSize(s.video.size, &s.video.width, &s.video.height))
     throw InputError(file, "video.size",
@@ -596,10 +566,9 @@ Scenario ParseScenario(const json& doc, const std::string& file,
   }
   if (!s.variants.is_null() && !s.sweep.is_null())
     throw InputError(file, "sweep", "expected either variants or sweep, not both");
-  if (s.roundoff_runs > 0 && (s.ensemble || !s.variants.is_null() || !s.sweep.is_null()))
-    throw InputError(file, "roundoff_check.runs",
-                     "expected 0 here: the round-off check repeats a single run; an ensemble, "
-                     "variants or a sweep gets its spread from initial.perturbation instead");
+  // The study sections, each through its own declaration (after every core section: their
+  // checks may read any of them).
+  for (const StudySection& section : s.studies->sections) section.parse(doc, file, s);
   s.studies->CheckAccepts(s, file);  // the study's own rule (src/studies/)
   // The record's size is not a property of the scenario: a run keeps its record only for a
   // written series, a clip or a study that reads it, and ExecuteRun checks it then
@@ -833,18 +802,7 @@ json ResolvedScenarioJson(const Scenario& s) {
     j["observers"].push_back(oj);
   }
   if (!s.ensemble) j.erase("ensemble");  // written only where the document asked for one
-  if (!s.disturbances.empty()) {
-    j["disturbances"] = DisturbancesJson(s.disturbances);
-    j["detection"] = DetectionJson(s.detection);
-  }
-  // The pair is written only where it names observers of this run (a rerun validates it): a
-  // controller scenario keeps no default pair of observer ids it does not have.
-  auto has_observer = [&s](const std::string& id) {
-    for (const auto& o : s.observers)
-      if (o.id == id) return true;
-    return false;
-  };
-  if (!has_observer(s.pair_baseline) || !has_observer(s.pair_proposed)) j.erase("pair");
+  if (!s.disturbances.empty()) j["disturbances"] = DisturbancesJson(s.disturbances);
   if (!s.variants.is_null()) j["variants"] = s.variants;
   if (!s.sweep.is_null()) j["sweep"] = s.sweep;
   // Every library loaded for it (--plugin or `plugins`), absolute: the result reruns alone.

@@ -78,13 +78,6 @@ struct VideoConfig {
   std::string camera;  // "" = free camera
 };
 
-// ensemble.setpoints: (q0, q_d) drawn uniformly per joint, from its own seeded generator.
-struct SetpointDraws {
-  int draws = 0;  // 0 = none
-  std::uint64_t seed = 1;
-  Eigen::VectorXd q0_low, q0_high, qd_low, qd_high;
-};
-
 struct Scenario {
   std::string file;          // scenario file as given (for messages)
   nlohmann::json raw;        // the document after --set overrides
@@ -106,10 +99,6 @@ struct Scenario {
   // from a generator of its own seeded by (seed, perturbation_draw); 0 = off, bit for bit.
   double initial_perturbation = 0;  // [rad]
   int perturbation_draw = 0;
-  // roundoff_check (studies/roundoff_check.h): a single run repeated `runs` times with
-  // initial.perturbation = size and perturbation_draw 1..runs; 0 = off.
-  int roundoff_runs = 0;
-  double roundoff_size = 1e-12;  // [rad]
   // plant
   std::string torque_limit = "clamp";  // "clamp" | "ignore"
   FrictionParams friction;
@@ -131,11 +120,11 @@ struct Scenario {
   bool ensemble = false;  // an `ensemble` section (or --seeds) was given
   int seeds = 1;
   std::uint64_t first_seed = 1;
-  SetpointDraws setpoint_draws;
-  std::string pair_baseline = "linear", pair_proposed = "stsmo";  // observer ids (Table 2)
-  // disturbances / detection (scenario/disturbance_config.h); empty = a contact-free run
+  // disturbances (scenario/disturbance_config.h); empty = a contact-free run
   std::vector<DisturbanceConfig> disturbances;
-  DetectionConfig detection;
+  // The sections studies own (scenario/study_section.h: ensemble.setpoints, pair, ...), each
+  // read by its study with SectionOf<T>(scenario); absent: that section's defaults.
+  StudySectionValues study_sections;
   nlohmann::json variants;  // array or null
   nlohmann::json sweep;     // object or null
   int n = 0;                // joints of the plant model (known after loading it)
@@ -274,32 +263,9 @@ struct Scenario {
     a->Visit("seeds", &seeds, Rule(R::kPositiveInt), "number of seeds (replicates); --seeds N");
     a->Visit("first_seed", &first_seed, Rule(R::kNonNegativeInt).Derived(),
              "seed of replicate 1; default: the scenario's seed");
-    a->Section("ensemble.setpoints",
-               "setpoint draws (controller study): q0 and q_d drawn uniformly per joint in the "
-               "ranges");
-    SetpointDraws& d = setpoint_draws;
-    a->Visit("draws", &d.draws, Rule(R::kNonNegativeInt), "number of (q0, q_d) draws; 0 = none");
-    a->Visit("seed", &d.seed, Rule(R::kNonNegativeInt), "seed of the draws' generator");
-    a->Visit("q0_low", &d.q0_low, Rule().Fill(-kPiRad), "lower bound of q0 [rad]");
-    a->Visit("q0_high", &d.q0_high, Rule().Fill(kPiRad), "upper bound of q0 [rad]");
-    a->Visit("qd_low", &d.qd_low, Rule().Fill(-kPiRad), "lower bound of q_d [rad]");
-    a->Visit("qd_high", &d.qd_high, Rule().Fill(kPiRad), "upper bound of q_d [rad]");
-    a->Section("roundoff_check",
-               "round-off sensitivity of a single run: the run repeated with seeded last-bits "
-               "perturbations of its initial angles, the spread reported beside every figure");
-    a->Visit("runs", &roundoff_runs, Rule(R::kNonNegativeInt).Max(kMaxRoundoffRuns).OmitDefault(),
-             "perturbed copies of the run (same seed, initial.perturbation = size, "
-             "perturbation_draw 1..runs); 0 = off; single runs only");
-    a->Visit("size", &roundoff_size, Rule(R::kPositive).OmitDefault(),
-             "std [rad] of each copy's initial-angle perturbation, at most 1e-6");
-    a->Section("pair",
-               "the observer pair compared with the paper (Table 2, T1-T4), by observer id");
-    a->Visit("baseline", &pair_baseline, Rule(),
-             "observer id of the paper's baseline (linear observer)");
-    a->Visit("proposed", &pair_proposed, Rule(),
-             "observer id of the paper's proposed observer (STSMO)");
     a->template Include<DisturbanceConfig>();  // parsed per entry (scenario/disturbance_config.h)
-    a->template Include<DetectionConfig>();
+    // The sections the studies of the catalog own, in the table's order (StudyCatalog::sections).
+    a->StudySections(this);
   }
 };
 

@@ -32,4 +32,11 @@ std::string StudyCatalog::ChildReport(const std::string& report) const {
   return "none";
 }
 
+std::vector<MemberDraw> StudyCatalog::MemberDraws(const Scenario& s) const {
+  for (const StudySection& section : sections)
+    if (section.member_draws)
+      if (std::vector<MemberDraw> draws = section.member_draws(s); !draws.empty()) return draws;
+  return {};
+}
+
 }  // namespace armbench

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "plugin_host/catalog.h"
+#include "scenario/study_section.h"
 
 namespace armbench {
 
@@ -26,6 +27,9 @@ struct StudyCatalog {
     std::string child_report;
   };
   std::vector<Entry> studies;  // in table order, "none" first
+  // The sections studies own (scenario/study_section.h), in the order the schema lists them
+  // (after the core sections); every scenario may hold each, whatever its `report`.
+  std::vector<StudySection> sections;
   // The observer and controller kinds a scenario may name (built-ins plus the libraries given
   // with --plugin); null = the built-ins. A scenario's own `plugins` field adds to these.
   std::shared_ptr<const PluginCatalog> plugins;
@@ -38,6 +42,9 @@ struct StudyCatalog {
   void CheckAccepts(const Scenario& s, const std::string& file) const;
   // The `report` a variant or sweep child of a scenario with this report records.
   std::string ChildReport(const std::string& report) const;
+  // The ensemble members' draws of `s` (StudySection::member_draws): the first section's that
+  // draws any; empty: the members differ by their seeds only.
+  std::vector<MemberDraw> MemberDraws(const Scenario& s) const;
 };
 
 }  // namespace armbench

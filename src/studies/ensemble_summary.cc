@@ -96,13 +96,15 @@ std::string EnsembleReport(const Scenario& parent, const EnsembleResult& e, cons
   const std::vector<EnsembleRun>& runs = e.runs;
   const std::vector<Replicate>& reps = e.replicates;
   out.Add("ensemble.csv", EnsembleCsv(runs, reps));
-  const SetpointDraws& d = parent.setpoint_draws;
+  // The members' draws (a study section's, StudySection::member_draws): draw-major, so the last
+  // replicate has the last draw.
+  const int draws = reps.empty() || reps.back().draw < 0 ? 0 : reps.back().draw + 1;
   metrics["ensemble"] = {{"replicates", reps.size()},
                          {"seeds", parent.seeds},
                          {"first_seed", parent.first_seed},
-                         {"setpoint_draws", d.draws},
+                         {"setpoint_draws", draws},
                          {"interval", "95% Student-t over replicates"}};
-  if (d.draws > 0) {  // every draw's q0 / q_d, so that any one reruns alone
+  if (draws > 0) {  // every draw's q0 / q_d, so that any one reruns alone
     json draws = json::array();
     for (const auto& r : reps)
       if (r.index % parent.seeds == 0)
@@ -117,7 +119,7 @@ std::string EnsembleReport(const Scenario& parent, const EnsembleResult& e, cons
                 parent.name.c_str(), runs.size(), runs.size() == 1 ? "" : "s", reps.size(),
                 reps.size() == 1 ? "" : "s", static_cast<unsigned long long>(parent.first_seed),
                 static_cast<unsigned long long>(parent.first_seed + parent.seeds - 1),
-                d.draws > 0 ? (", " + std::to_string(d.draws) + " setpoint draws").c_str() : "");
+                draws > 0 ? (", " + std::to_string(draws) + " setpoint draws").c_str() : "");
   text += buf;
   if (reps.size() == 1) text += "One replicate: every figure is a point estimate, no interval.\n";
   const bool single = runs.size() == 1 && runs[0].spec.label.empty();

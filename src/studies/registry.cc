@@ -5,6 +5,7 @@
 #include "plugins/registry_table.h"
 #include "runner/metric_units.h"
 #include "scenario/study_catalog.h"
+#include "studies/roundoff_check.h"
 #include "studies/study.h"
 
 namespace armbench {
@@ -50,8 +51,11 @@ nlohmann::json ResultUnits(const nlohmann::json& metrics) {
 const std::shared_ptr<const StudyCatalog>& RegisteredStudyCatalog() {
   static const std::shared_ptr<const StudyCatalog> catalog = [] {
     auto c = std::make_shared<StudyCatalog>();
-    for (const StudyInfo& s : StudyRegistry())
+    c->sections = {RoundoffCheckSection()};  // every study's run may hold a round-off check
+    for (const StudyInfo& s : StudyRegistry()) {
       c->studies.push_back({s.name, s.accepts, s.child_report ? s.child_report : ""});
+      c->sections.insert(c->sections.end(), s.sections.begin(), s.sections.end());
+    }
     return c;
   }();
   return catalog;

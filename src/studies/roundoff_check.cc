@@ -12,16 +12,30 @@
 namespace armbench {
 using nlohmann::json;
 
+void RoundoffCheckConfig::Check(const SectionContext& c) const {
+  if (size > kMaxInitialPerturbation)
+    throw InputError(c.file, "roundoff_check.size",
+                     "expected a number > 0 and <= 1e-06 (a round-off-sized offset [rad]), got " +
+                         json(size).dump());
+  const Scenario& s = c.scenario;
+  if (runs > 0 && (s.ensemble || !s.variants.is_null() || !s.sweep.is_null()))
+    throw InputError(c.file, "roundoff_check.runs",
+                     "expected 0 here: the round-off check repeats a single run; an ensemble, "
+                     "variants or a sweep gets its spread from initial.perturbation instead");
+}
+
+StudySection RoundoffCheckSection() { return DeclareStudySection<RoundoffCheckConfig>(); }
+
 Scenario RoundoffCopyScenario(const Scenario& s, int draw) {
   Scenario c = s;
-  c.initial_perturbation = s.roundoff_size;
+  c.initial_perturbation = SectionOf<RoundoffCheckConfig>(s).size;
   c.perturbation_draw = draw;
-  c.roundoff_runs = 0;
+  MutableSectionOf<RoundoffCheckConfig>(c).runs = 0;
   return c;
 }
 
 json RunRoundoffCheck(const Scenario& s, const BatchOptions& opt, const json& metrics) {
-  const int K = s.roundoff_runs;
+  const int K = SectionOf<RoundoffCheckConfig>(s).runs;
   ARMBENCH_DEMAND(K > 0);
   std::vector<json> copies(static_cast<size_t>(K), nullptr);
   std::vector<std::string> failures(static_cast<size_t>(K));
@@ -56,7 +70,7 @@ json RunRoundoffCheck(const Scenario& s, const BatchOptions& opt, const json& me
     if (!failures[k].empty())
       failed.push_back({{"perturbation_draw", k + 1}, {"failure", failures[k]}});
   return {{"runs", K},
-          {"size", s.roundoff_size},
+          {"size", SectionOf<RoundoffCheckConfig>(s).size},
           {"rule",
            "same seed; copy i adds initial.perturbation = size (rad, std per joint) with "
            "perturbation_draw i; min/max over the unperturbed run and every copy, spread = max - "

@@ -12,8 +12,35 @@
 
 #include "runner/batch.h"
 #include "scenario/scenario.h"
+#include "scenario/study_section.h"
 
 namespace armbench {
+
+// Scenario section roundoff_check, read by every study's run (studies/run_study.cc).
+struct RoundoffCheckConfig {
+  static constexpr const char* kPath = "roundoff_check";
+  int runs = 0;          // perturbed copies; 0 = off
+  double size = 1e-12;   // [rad]
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    using R = ParamRule;
+    a->Section(kPath,
+               "round-off sensitivity of a single run: the run repeated with seeded last-bits "
+               "perturbations of its initial angles, the spread reported beside every figure");
+    a->Visit("runs", &runs, Rule(R::kNonNegativeInt).Max(kMaxRoundoffRuns).OmitDefault(),
+             "perturbed copies of the run (same seed, initial.perturbation = size, "
+             "perturbation_draw 1..runs); 0 = off; single runs only");
+    a->Visit("size", &size, Rule(R::kPositive).OmitDefault(),
+             "std [rad] of each copy's initial-angle perturbation, at most 1e-6");
+  }
+  // size is round-off sized; the check repeats a single run.
+  void Check(const SectionContext& c) const;
+  bool WrittenFor(const Scenario&) const { return true; }  // its defaults are omitted
+};
+
+// Its table entry (studies/registry.cc: a section every study shares).
+StudySection RoundoffCheckSection();
 
 // The scenario of copy `draw` (1-based) of the check: `s` with initial.perturbation = size and
 // perturbation_draw = draw, the check itself off.

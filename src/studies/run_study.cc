@@ -29,7 +29,7 @@ StudyResult RunStudy(const Scenario& s, BatchOptions options, ResultTree& out) {
   }
   BatchResult b = RunBatch(s, options, out);
   if (shard) return {};
-  if (s.roundoff_runs > 0 && b.children.size() == 1 && b.children[0].failure.empty()) {
+  if (SectionOf<RoundoffCheckConfig>(s).runs > 0 && b.children.size() == 1 && b.children[0].failure.empty()) {
     BatchOptions copies = options;  // the copies get the study's analysis only (no clip hooks)
     copies.post_run.clear();
     if (study.analysis) copies.post_run.push_back(study.analysis(s));

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "core/error.h"
 #include "figures/figures.h"
 #include "figures/result_table.h"
 #include "runner/batch.h"
@@ -20,6 +21,7 @@
 #include "runner/result_tree.h"
 #include "scenario/scenario.h"
 #include "studies/arm_sizing.h"
+#include "studies/study_commands.h"
 #include "video/clip.h"
 
 namespace armbench {
@@ -75,12 +77,36 @@ struct StudyInfo {
     const char* choice;
     nlohmann::json (*scenario)(const InitArm& arm);
   } init = {nullptr, nullptr};
+  // The scenario sections this study owns (scenario/study_section.h): validated, documented and
+  // written back by the scenario layer from these declarations; read with SectionOf<T>.
+  std::vector<StudySection> sections = {};
+  // `armbench robustness` / `armbench calibrate` on a scenario of this study (its `report`):
+  // checks the scenario and the request (InputError, nothing written yet) and returns the
+  // procedure (studies/study_commands.h); null: the study has none.
+  StudyProcedure (*robustness)(const Scenario& s, const RobustnessRequest& r) = nullptr;
+  StudyProcedure (*calibrate)(const Scenario& s, const CalibrateRequest& r) = nullptr;
 };
+
 
 // In table order (the order of `report` choices and of the figures of a directory).
 const std::vector<StudyInfo>& StudyRegistry();
 // nullptr when unknown.
 const StudyInfo* FindStudy(const std::string& name);
+
+// The procedure of the scenario's study for a study command (&StudyInfo::robustness, ...);
+// throws InputError naming `report` and the studies that have one when its study has none.
+template <class Request>
+StudyProcedure StudyCommand(StudyProcedure (*StudyInfo::*member)(const Scenario&, const Request&),
+                            const char* command, const Scenario& s, const Request& r) {
+  const StudyInfo* study = FindStudy(s.report);
+  if (study && study->*member) return (study->*member)(s, r);
+  std::string having;
+  for (const StudyInfo& i : StudyRegistry())
+    if (i.*member) having += (having.empty() ? "" : " | ") + std::string(i.name);
+  throw InputError(s.file, "report",
+                   std::string("expected a study with a ") + command + " procedure (" + having +
+                       "), got \"" + s.report + "\"");
+}
 // Every study's clip marks of one finished run (StudyInfo::clip_marks).
 void MarkStudyEvents(const nlohmann::json& run_metrics, video::Track& track);
 // The "units" map of a result's metrics.json: the engine's units and every study's.

@@ -6,6 +6,8 @@
 
 #include "runner/initial_perturbation.h"
 #include "runner/runner.h"
+#include "studies/collision/detection_config.h"
+#include "studies/roundoff_check.h"
 
 namespace armbench {
 namespace {
@@ -14,8 +16,9 @@ namespace {
 Scenario CollisionFree(const Scenario& s, double duration, std::uint64_t seed) {
   Scenario c = s;
   c.disturbances.clear();
-  c.detection = DetectionConfig{};
-  c.ensemble = false, c.seeds = 1, c.roundoff_runs = 0;
+  MutableSectionOf<DetectionConfig>(c) = DetectionConfig{};
+  MutableSectionOf<RoundoffCheckConfig>(c).runs = 0;
+  c.ensemble = false, c.seeds = 1;
   c.variants = nullptr, c.sweep = nullptr;
   c.duration = duration > 0 ? duration : s.duration;
   c.steps = std::lround(c.duration / c.timestep);
@@ -95,7 +98,7 @@ PreparedRun PrepareCollisionFree(const Scenario& c) {
 }  // namespace
 
 CollisionPlan PlanOf(const Scenario& s) {
-  const DetectionConfig& d = s.detection;
+  const DetectionConfig& d = SectionOf<DetectionConfig>(s);
   return CollisionPlan{d.calibration_runs, d.calibration_duration, d.test_runs,
                        d.test_duration,    d.spread,               d.act_fraction};
 }
@@ -127,7 +130,7 @@ double ThresholdFromSamples(std::vector<double> a, double quantile, double sprea
 
 CollisionFreeRuns RunCollisionFree(const RunView& run, long block_rows) {
   const Scenario& s = run.scenario;
-  const DetectionConfig& d = s.detection;
+  const DetectionConfig& d = SectionOf<DetectionConfig>(s);
   const CollisionPlan plan = PlanOf(s);
   const size_t obs = s.observers.size();
   const int n = s.n;

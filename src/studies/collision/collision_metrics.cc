@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "studies/collision/collision_events.h"
+#include "studies/collision/detection_config.h"
 
 namespace armbench {
 namespace {
@@ -78,7 +79,7 @@ long EventBlockRows(const RunView& run, const Record& r) {
   const Scenario& s = run.scenario;
   const long from = std::max<long>(1, std::lround(s.metrics_from / s.timestep));
   const std::vector<Scored> sc = ScoredEvents(RowEvents(run, r), run.observer_torque_lag,
-                                              std::lround(s.detection.guard / s.timestep), from,
+                                              std::lround(SectionOf<DetectionConfig>(s).guard / s.timestep), from,
                                               r.rows, r.layout.n, PlanOf(s).act_fraction);
   std::vector<long> len;
   for (const Scored& e : sc) len.push_back(e.k_det - e.k0);
@@ -99,7 +100,7 @@ json CollisionMetrics(const RunView& run, const Record& r, const CollisionFreeRu
   const long lag = run.observer_torque_lag;
   const long from = std::max<long>(1, std::lround(s.metrics_from / h));
   const std::vector<RowEvent> ev = RowEvents(run, r);
-  const std::vector<Scored> sc = ScoredEvents(ev, lag, std::lround(s.detection.guard / h), from,
+  const std::vector<Scored> sc = ScoredEvents(ev, lag, std::lround(SectionOf<DetectionConfig>(s).guard / h), from,
                                               r.rows, n, PlanOf(s).act_fraction);
   auto truth = [&](long k, int j) { return r.At(k - lag, L.tau_ext + j); };
   // Row classes of the scored run from `from` on: 2 in an event, 1 in a guard, 0 event-free.
@@ -136,7 +137,7 @@ json CollisionMetrics(const RunView& run, const Record& r, const CollisionFreeRu
   out["guard_rows"] = rows_of[1];
   out["event_free_rows"] = rows_of[0];
   out["event_free_s"] = rows_of[0] * h;
-  out["guard_s"] = s.detection.guard;
+  out["guard_s"] = SectionOf<DetectionConfig>(s).guard;
   out["act_fraction"] = PlanOf(s).act_fraction;
   out["calibration"] = {{"runs", free.calibration_seeds.size()},
                         {"seeds", free.calibration_seeds},
@@ -301,7 +302,7 @@ json CollisionMetrics(const RunView& run, const Record& r, const CollisionFreeRu
     const Observer& o = *run.observers[i];
     json m;
     m["estimate"] = o.ExternalTorqueResidual() ? "residual" : "tau_hat - tau_applied";
-    m["threshold_from"] = s.detection.threshold.size() == n ? "fixed"
+    m["threshold_from"] = SectionOf<DetectionConfig>(s).threshold.size() == n ? "fixed"
                           : PlanOf(s).spread > 0            ? "calibration spread"
                                                             : "calibration quantile";
     m["threshold"] = Vec(thr);

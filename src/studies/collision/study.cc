@@ -9,6 +9,7 @@
 #include "studies/collision/collision_report.h"
 #include "studies/collision/collision_tables.h"
 #include "studies/collision/collision_units.h"
+#include "studies/collision/detection_config.h"
 
 namespace armbench {
 using nlohmann::json;
@@ -72,7 +73,9 @@ const StudyInfo& CollisionStudyInfo() {
       "Collision detection with the observers (ER3)",
       [](const nlohmann::json& m, video::Track& t) {
         if (m.contains("collision")) MarkDetections(m["collision"], t);
-      }};
+      },
+      {},
+      {DetectionSection()}};
   return info;
 }
 

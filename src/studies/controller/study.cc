@@ -20,6 +20,8 @@
 #include "studies/controller/controller_study.h"
 #include "studies/controller/paper_values.h"
 #include "studies/controller/regulation_measures.h"
+#include "studies/controller/robustness/controller_robustness.h"
+#include "studies/controller/setpoint_draws.h"
 #include "studies/paper_setup.h"
 #include "studies/study.h"
 
@@ -516,7 +518,9 @@ const StudyInfo& ControllerStudyInfo() {
       ControllerHeadline(),
       "Controller study (SOFPD+S vs LOPD+S, SOPD+, SOPD+S, SOFPD+ on the 3-DOF arm)",
       nullptr,
-      {"controller", &ControllerInitScenario}};
+      {"controller", &ControllerInitScenario},
+      {SetpointDrawsSection()},
+      &robustness::ControllerRobustnessCommand};
   return info;
 }
 

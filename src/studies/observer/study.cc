@@ -2,6 +2,9 @@
 // run, or of each run over seed replicates, beside the paper's numbers, with claims T1-T4.
 #include "studies/study.h"
 #include "core/error.h"
+#include "studies/observer/calibration/calibrate.h"
+#include "studies/observer/observer_pair.h"
+#include "studies/observer/robustness/observer_robustness.h"
 #include "studies/observer/observer_study.h"
 #include "studies/sweep_summary.h"
 
@@ -76,7 +79,10 @@ const StudyInfo& ObserverTable2StudyInfo() {
       ObserverHeadline(),
       "Observer study: Table 2 (STSMO vs linear observer on the ER3)",
       nullptr,
-      {"observer", &ObserverInitScenario}};
+      {"observer", &ObserverInitScenario},
+      {ObserverPairSection()},
+      &robustness::ObserverRobustnessCommand,
+      &calibration::CalibrateCommand};
   return info;
 }
 

@@ -212,8 +212,8 @@ std::string FormatDivergedTable2(const json& t) {
 void AnalyzeTable2Run(const RunView& run, RunAnalysis& out) {
   const Record& r = run.record;
   const json& metrics = run.metrics;
-  const int lin = FindPairObserver(run.scenario, run.scenario.pair_baseline),
-            sl = FindPairObserver(run.scenario, run.scenario.pair_proposed);
+  const int lin = FindPairObserver(run.scenario, SectionOf<ObserverPair>(run.scenario).baseline),
+            sl = FindPairObserver(run.scenario, SectionOf<ObserverPair>(run.scenario).proposed);
   if (lin < 0 || sl < 0 || lin == sl) return;
   const int n = r.layout.n;
   const Scenario& s = run.scenario;
@@ -333,8 +333,8 @@ PostRunHook Table2Hook() {
   PostRunHook hook(&AnalyzeTable2Run);
   hook.needs_record = false;  // Table 2 streams; Fig. 3/4 data come with a written series
   hook.stream = [](const PreparedRun& run) -> std::unique_ptr<RowAccumulator> {
-    const int lin = FindPairObserver(run.scenario, run.scenario.pair_baseline),
-              sl = FindPairObserver(run.scenario, run.scenario.pair_proposed);
+    const int lin = FindPairObserver(run.scenario, SectionOf<ObserverPair>(run.scenario).baseline),
+              sl = FindPairObserver(run.scenario, SectionOf<ObserverPair>(run.scenario).proposed);
     if (lin < 0 || sl < 0 || lin == sl) return nullptr;
     return std::make_unique<Table2Stream>(run.scenario, run.record_layout, sl, run.steps);
   };

@@ -64,7 +64,7 @@ std::string Pad(const std::string& s, size_t w) {
 
 std::string ObserverTable2Ensemble(const EnsembleRun& run, json& table) {
   const Scenario& s = run.scenario;
-  const int b = FindPairObserver(s, s.pair_baseline), p = FindPairObserver(s, s.pair_proposed);
+  const int b = FindPairObserver(s, SectionOf<ObserverPair>(s).baseline), p = FindPairObserver(s, SectionOf<ObserverPair>(s).proposed);
   table = nullptr;
   if (b < 0 || p < 0 || b == p) return "";
   const int n = s.n;

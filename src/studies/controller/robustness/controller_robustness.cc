@@ -229,8 +229,6 @@ std::map<std::string, Member> RunReplicate(const std::vector<Scenario>& children
 
 }  // namespace
 
-bool IsControllerStudy(const Scenario& s) { return s.report == "controller_study"; }
-
 void CheckControllerRobustnessScenario(const Scenario& s) {
   bool has = false;
   for (const ChildSpec& c : ExpandChildren(s))
@@ -393,6 +391,24 @@ std::string ControllerRobustness(const Scenario& s, int jobs, json& result) {
                 claims.size());
   text += buf;
   return text;
+}
+
+StudyProcedure ControllerRobustnessCommand(const Scenario& s, const RobustnessRequest& r) {
+  if (r.seeds > 0)
+    throw InputError(s.file, "--seeds",
+                     "a controller-study scenario scores its own runs (variants, and the draws of "
+                     "ensemble.setpoints); --seeds applies to the observer study only");
+  CheckControllerRobustnessScenario(s);
+  return [s, jobs = r.jobs, quiet = r.quiet](json& result) {
+    if (!quiet)
+      std::fprintf(stderr,
+                   "armbench: robustness: controller claims under settling band x "
+                   "synchronization measure x torque instants...\n");
+    StudyCommandResult out{ControllerRobustness(s, jobs, result)};
+    // Every run's verdicts are written; a run that failed makes the command fail (exit 3).
+    out.runs_failed = !result["failed_runs"].empty();
+    return out;
+  };
 }
 
 }  // namespace armbench::robustness

@@ -12,11 +12,9 @@
 #include <string>
 
 #include "scenario/scenario.h"
+#include "studies/study_commands.h"
 
 namespace armbench::robustness {
-
-// The scenario is the controller study's (report controller_study).
-bool IsControllerStudy(const Scenario& s);
 
 // Throws InputError (one line) unless the scenario has variants with an sofpd_s controller:
 // checked before anything runs or is written.
@@ -27,5 +25,9 @@ void CheckControllerRobustnessScenario(const Scenario& s);
 // choice the fraction of draws where the claim holds and the draws verdict of the study.
 // Throws InputError.
 std::string ControllerRobustness(const Scenario& s, int jobs, nlohmann::json& result);
+
+// `armbench robustness` on a controller-study scenario (StudyInfo::robustness): its own runs
+// (variants, setpoint draws), so r.seeds is bad input; a failed run fails the command.
+StudyProcedure ControllerRobustnessCommand(const Scenario& s, const RobustnessRequest& r);
 
 }  // namespace armbench::robustness

@@ -6,6 +6,7 @@
 #include "core/error.h"
 #include "studies/observer/calibration/held_out_table.h"
 #include "studies/observer/calibration/vector_calibration.h"
+#include "studies/observer/observer_pair.h"
 #include "studies/observer/paper_values.h"
 
 namespace armbench::calibration {
@@ -78,14 +79,14 @@ CalibrationPlan PlanCalibration(const Scenario& s, const CalibrateRequest& r) {
   const bool shorthand = statistic == "rms" || statistic == "max";
   const bool has_baseline = [&] {
     for (const auto& o : s.observers)
-      if (o.id == s.pair_baseline) return true;
+      if (o.id == SectionOf<ObserverPair>(s).baseline) return true;
     return false;
   }();
   if (shorthand) {
     if (!has_baseline)
       throw InputError(s.file + ": --statistic " + r.statistic + ": no baseline observer '" +
-                       s.pair_baseline + "' in the scenario (pair.baseline)");
-    spec.statistic = "observers." + s.pair_baseline + ".tau_error_" + statistic;
+                       SectionOf<ObserverPair>(s).baseline + "' in the scenario (pair.baseline)");
+    spec.statistic = "observers." + SectionOf<ObserverPair>(s).baseline + ".tau_error_" + statistic;
   } else {
     spec.statistic = statistic;
   }
@@ -130,7 +131,7 @@ CalibrationPlan PlanCalibration(const Scenario& s, const CalibrateRequest& r) {
   }
   plan.table = r.table_seeds > 0 && s.n == 6 && has_baseline && [&] {
     for (const auto& o : s.observers)
-      if (o.id == s.pair_proposed && o.id != s.pair_baseline) return true;
+      if (o.id == SectionOf<ObserverPair>(s).proposed && o.id != SectionOf<ObserverPair>(s).baseline) return true;
     return false;
   }();
   return plan;
@@ -214,6 +215,13 @@ std::string RunCalibration(const Scenario& s, const CalibrateRequest& r,
   AppendTableAtFit(s, r, plan, {{spec.parameter, std::stod(Num(fit.value))}}, "mean over joints",
                    text, result);
   return text;
+}
+
+StudyProcedure CalibrateCommand(const Scenario& s, const CalibrateRequest& r) {
+  const CalibrationPlan plan = PlanCalibration(s, r);
+  return [s, r, plan](nlohmann::json& result) {
+    return StudyCommandResult{RunCalibration(s, r, plan, result)};
+  };
 }
 
 }  // namespace armbench::calibration

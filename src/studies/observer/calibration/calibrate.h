@@ -12,22 +12,11 @@
 #include "scenario/scenario.h"
 #include "studies/observer/calibration/fit.h"
 #include "studies/observer/calibration/vector_fit.h"
+#include "studies/study_commands.h"
 
 namespace armbench::calibration {
 
-struct CalibrateRequest {
-  // Fields fitted: "PATH" (one number) or "PATH[]" (one unknown per joint of a per-joint field)
-  std::vector<std::string> parameters{"sensors.position.noise_std"};
-  // rms | max (baseline observer, mean over joints) or a metrics.json path; with "[]" appended,
-  // each entry (joint) is a target of its own
-  std::string statistic = "rms";
-  std::string target = "paper";  // paper | a number | NUMBER,NUMBER,... (one per entry)
-  double low = 1e-6, high = 1e-2;
-  int seeds = 8;
-  int table_seeds = 32;  // 0 = no Table 2 at the fit
-  int jobs = 1;
-  bool quiet = false;  // no progress lines on stderr
-};
+using CalibrateRequest = armbench::CalibrateRequest;  // studies/study_commands.h
 
 struct CalibrationPlan {
   bool vector = false;  // several unknowns or targets: VectorFitSpec (else one root per seed)
@@ -46,6 +35,9 @@ CalibrationPlan PlanCalibration(const Scenario& s, const CalibrateRequest& r);
 // target), RunFailed.
 std::string RunCalibration(const Scenario& s, const CalibrateRequest& r,
                            const CalibrationPlan& plan, nlohmann::json& result);
+
+// `armbench calibrate` (StudyInfo::calibrate): PlanCalibration now, RunCalibration when run.
+StudyProcedure CalibrateCommand(const Scenario& s, const CalibrateRequest& r);
 
 // Table 2 at the fitted settings (when planned) appended to `text` and to
 // result["table2_at_fit"]; otherwise a note why not (when a table was asked for). `fitted_how`:

@@ -6,6 +6,7 @@
 #include "runner/parallel_for.h"
 #include "stats/summary.h"
 #include "studies/observer/calibration/probe.h"
+#include "studies/observer/observer_pair.h"
 #include "studies/observer/paper_values.h"
 
 namespace armbench::calibration {
@@ -16,7 +17,7 @@ std::string HeldOutTable2(const Scenario& base, const HeldOutSpec& spec, json& t
   ParallelFor(metrics.size(), spec.jobs, [&](size_t k) {
     metrics[k] = ProbeMetrics(ProbeScenario(base, spec.settings, spec.first_seed + k));
   });
-  const std::string ids[2] = {base.pair_baseline, base.pair_proposed};
+  const std::string ids[2] = {SectionOf<ObserverPair>(base).baseline, SectionOf<ObserverPair>(base).proposed};
   const char* roles[2] = {"baseline", "proposed"};
   table = json::object();
   json settings = json::object();

@@ -12,6 +12,7 @@
 #include "runner/runner.h"
 #include "stats/verdict.h"
 #include "studies/interval_json.h"
+#include "studies/observer/observer_pair.h"
 #include "studies/observer/observer_study.h"
 
 namespace armbench::robustness {
@@ -79,9 +80,9 @@ void CheckRobustnessScenario(const Scenario& base) {
       if (o.id == id) return true;
     return false;
   };
-  if (!has(base.pair_baseline) || !has(base.pair_proposed))
+  if (!has(SectionOf<ObserverPair>(base).baseline) || !has(SectionOf<ObserverPair>(base).proposed))
     throw InputError(base.file + ": pair: robustness needs the observers pair.baseline '" +
-                     base.pair_baseline + "' and pair.proposed '" + base.pair_proposed + "'");
+                     SectionOf<ObserverPair>(base).baseline + "' and pair.proposed '" + SectionOf<ObserverPair>(base).proposed + "'");
 }
 
 std::string ObserverRobustness(const Scenario& base, const RobustnessSpec& spec, json& result) {
@@ -121,7 +122,7 @@ std::string ObserverRobustness(const Scenario& base, const RobustnessSpec& spec,
     ObserverTable2Ensemble(er, table);
     if (table.is_null())
       throw InputError(base.file + ": pair: robustness needs the observers pair.baseline '" +
-                       base.pair_baseline + "' and pair.proposed '" + base.pair_proposed + "'");
+                       SectionOf<ObserverPair>(base).baseline + "' and pair.proposed '" + SectionOf<ObserverPair>(base).proposed + "'");
     json verdicts = json::object();
     for (const auto& [item, verdict] : Items(table, probe.n)) {
       if (!by_item.count(item)) order.push_back(item);
@@ -177,6 +178,20 @@ std::string ObserverRobustness(const Scenario& base, const RobustnessSpec& spec,
                 order.size());
   text += buf;
   return text;
+}
+
+StudyProcedure ObserverRobustnessCommand(const Scenario& s, const RobustnessRequest& r) {
+  CheckRobustnessScenario(s);
+  RobustnessSpec spec;
+  spec.seeds = r.seeds > 0 ? r.seeds : 32;
+  spec.first_seed = s.first_seed;
+  spec.jobs = r.jobs;
+  return [s, spec, quiet = r.quiet](json& result) {
+    if (!quiet)
+      std::fprintf(stderr, "armbench: robustness: %d replicates x 12 scoring choices...\n",
+                   spec.seeds);
+    return StudyCommandResult{ObserverRobustness(s, spec, result)};
+  };
 }
 
 }  // namespace armbench::robustness

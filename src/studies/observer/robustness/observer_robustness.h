@@ -12,6 +12,7 @@
 #include <string>
 
 #include "scenario/scenario.h"
+#include "studies/study_commands.h"
 
 namespace armbench::robustness {
 
@@ -30,5 +31,9 @@ void CheckRobustnessScenario(const Scenario& base);
 // Throws InputError, RunFailed.
 std::string ObserverRobustness(const Scenario& base, const RobustnessSpec& spec,
                                nlohmann::json& result);
+
+// `armbench robustness` on an observer-study scenario (StudyInfo::robustness): r.seeds
+// replicates (default 32) from the scenario's first seed.
+StudyProcedure ObserverRobustnessCommand(const Scenario& s, const RobustnessRequest& r);
 
 }  // namespace armbench::robustness
