@@ -8,6 +8,7 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 #include "build_info.h"
 #include "controllers/registry.h"
@@ -16,6 +17,7 @@
 #include "runner/runner.h"
 #include "scenario/schema.h"
 #include "scenario/study_catalog.h"
+#include "scenario/study_section.h"
 #include "studies/run_study.h"
 #include "studies/study.h"
 
@@ -179,6 +181,50 @@ TEST(Studies, ControllersStateTheirOwnTorqueBound) {
   EXPECT_EQ(bounded, 4);
   Scenario pd = LoadScenario(kRoot + "/scenarios/er3_table2.json", {}, RegisteredStudyCatalog());
   EXPECT_FALSE(PrepareRun(pd).controller->TorqueBound(Eigen::VectorXd::Zero(6)).has_value());
+}
+
+// A section a study declares (here a toy one, declared by this test alone).
+struct ToySection {
+  static constexpr const char* kPath = "toy";
+  double gain = 1;
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Section(kPath, "a toy study's section");
+    a->Visit("gain", &gain, Rule(ParamRule::kPositive), "toy gain");
+  }
+  void Check(const SectionContext& c) const {
+    if (gain > 10) throw InputError(c.file, "toy.gain", "expected at most 10");
+  }
+  bool WrittenFor(const Scenario&) const { return true; }
+};
+
+// The scenario layer validates, stores, documents and writes back a study's section from its
+// declaration in the catalog alone: the typed value is read with SectionOf, a bad value is one
+// line naming the field, and a catalog without the section rejects the key as unknown.
+TEST(Studies, SectionsComeFromTheCatalog) {
+  auto with_toy = std::make_shared<StudyCatalog>(*RegisteredStudyCatalog());
+  with_toy->sections.push_back(DeclareStudySection<ToySection>());
+  const std::shared_ptr<const StudyCatalog> catalog = with_toy;
+  const std::string file = kRoot + "/scenarios/er3_table2.json";
+  const Scenario s = LoadScenario(file, {"toy.gain=3"}, catalog);
+  EXPECT_EQ(SectionOf<ToySection>(s).gain, 3);
+  EXPECT_EQ(ResolvedScenarioJson(s)["toy"]["gain"], 3);
+  bool documented = false;
+  for (const SchemaSection& section : ScenarioSchema(catalog))
+    documented = documented || (section.path == "toy" && section.fields.at(0).name == "gain");
+  EXPECT_TRUE(documented);
+  EXPECT_EQ(SectionOf<ToySection>(LoadScenario(file, {}, catalog)).gain, 1);  // its default
+  for (const auto& [set, catalog_used, expected] :
+       {std::tuple{"toy.gain=11", catalog, "toy.gain: expected at most 10"},
+        std::tuple{"toy.gain=-1", catalog, "toy.gain"},
+        std::tuple{"toy.gain=3", RegisteredStudyCatalog(), "toy: unknown field"}}) {
+    try {
+      LoadScenario(file, {set}, catalog_used);
+      ADD_FAILURE() << set << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+    }
+  }
 }
 
 }  // namespace

@@ -34,4 +34,9 @@ std::pair<std::string, nlohmann::json> ParseAssignment(const std::string& text,
 void SetJsonPath(nlohmann::json& doc, const std::string& path, const nlohmann::json& value,
                  const std::string& origin);
 
+// The object at dotted section path `path` of a scenario document ("plant.friction"); null
+// when absent (or null). A non-object on the way is bad input naming that path (InputError).
+nlohmann::json ObjectAt(const nlohmann::json& doc, const std::string& path,
+                        const std::string& file);
+
 }  // namespace armbench

@@ -10,6 +10,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -73,13 +74,6 @@ std::shared_ptr<const PluginCatalog> ScenarioPlugins(const json& doc, const std:
     origins.push_back(file + ": " + p);
   }
   return PluginCatalog::WithLibraries(base, paths, origins);
-}
-
-const SchemaSection& SectionIn(const std::vector<SchemaSection>& schema, const std::string& path) {
-  for (const SchemaSection& s : schema)
-    if (s.path == path) return s;
-  ARMBENCH_DEMAND(false && "a section of the schema");
-  return schema.front();
 }
 
 // Validates the object of schema section `section` (at document path `path`) and copies its
@@ -244,17 +238,6 @@ void CheckSweep(const json& doc, const std::string& file) {
   }
 }
 
-// ensemble.* (seed replicates; its study-owned subsections are parsed with the study sections).
-void ParseEnsemble(const json& doc, const std::string& file, const SchemaSection& section, int n,
-                   Scenario& s) {
-  s.ensemble = doc.contains("ensemble") && !doc.at("ensemble").is_null();
-  json e = Section(doc, "ensemble", file, "ensemble");
-  const ParamValues ev = ParseParams(section.fields, e, n, file, "ensemble", section.subsections);
-  ReadSection(&s, "ensemble", ev);
-  if (s.seeds > 100000) throw InputError(file, "ensemble.seeds", "expected at most 100000 seeds");
-  if (!ev.Has("first_seed")) s.first_seed = s.seed;
-}
-
 // Every per-joint field (a vector or a table of rows) given with another length than the arm's
 // n joints, as "path (K values)": collected over the whole document so that a scenario written
 // for another arm is reported in one message, not one field per attempt.
@@ -372,19 +355,12 @@ void CheckRecordFits(const Scenario& s, long columns) {
   throw InputError(s.file, "duration", buf);
 }
 
-Scenario ParseScenario(const json& doc, const std::string& file,
-                       std::shared_ptr<const StudyCatalog> studies,
-                       std::shared_ptr<ModelCache> models) {
-  ARMBENCH_DEMAND(studies && "a scenario is loaded against a study catalog");
-  if (!doc.is_object()) throw InputError(file, "", "expected a JSON object at the top level");
-  Scenario s;
-  s.models = models ? std::move(models) : ProcessModelCache();
-  s.studies = std::move(studies);
-  s.file = file;
-  s.raw = doc;
-  // Every section, with the `report` choices and the study sections of the catalog.
-  const std::vector<SchemaSection> schema = ScenarioSchema(s.studies);
-  const SchemaSection& top = schema.front();
+namespace {
+
+// The top-level fields: `name` (default: the file's), `provenance` (armbench's own fields
+// only), the model path and the plugin libraries.
+void ParseTopLevel(const json& doc, const std::string& file, const SchemaSection& top,
+                   Scenario& s) {
   std::vector<std::string> subsections = top.subsections;
   subsections.push_back("provenance");  // written by armbench into scenario.json; ignored here
   ParamValues tv = ParseParams(top.fields, doc, 0, file, "", subsections);
@@ -406,169 +382,287 @@ Scenario ParseScenario(const json& doc, const std::string& file,
                          "unknown field; " + ExpectedOneOf(it.key(), kProvenanceFields));
   s.model = ResolvePath(file, s.model);
   s.plugins = ScenarioPlugins(doc, file, *s.studies);
-  {
-    const double steps = s.duration / s.timestep;  // as the runner rounds it: lround
-    char buf[160];
-    if (!(steps <= kMaxSteps)) {
-      std::snprintf(buf, sizeof(buf), "expected at most %.0f steps (duration / timestep), got %.3g",
-                    kMaxSteps, steps);
-      throw InputError(file, "duration", buf);
-    }
-    if (steps < 1.5) {
-      std::snprintf(buf, sizeof(buf),
-                    "expected a run of at least 2 steps (duration >= 2 x timestep = %.17g s), got "
-                    "%.3g steps",
-                    2 * s.timestep, steps);
-      throw InputError(file, "duration", buf);
-    }
-    s.steps = std::lround(steps);
-  }
-  CheckPeriods(s, file);
+}
 
-  const ArmLayout layout = ResolveArm(s.models->Get(s.model, file + ": model").get(),
-                                      file + ": model '" + tv.String("model") + "'");
-  const int n = s.n = layout.n;
-  // Two or more: all in one message (one alone gets its field's own message below).
-  if (const std::vector<std::string> wrong = WrongLengthFields(doc, n, schema, *s.plugins);
-      wrong.size() > 1) {
-    std::string list;
-    for (const std::string& w : wrong) list += (list.empty() ? "" : ", ") + w;
-    throw InputError(
-        file, "",
-        "expected one value (or row) per joint of the model's " + std::to_string(n) +
-            " (or one scalar where a scalar is allowed); sized for another arm: " + list +
-            "; a reference can size itself to the arm (docs/models.md, 'Studies sized to the "
-            "arm'; scenarios/ur5e_table2.json runs on any arm)");
+// duration / timestep (as the runner rounds it: lround) within [2, kMaxSteps] steps.
+void CheckDuration(const std::string& file, Scenario& s) {
+  const double steps = s.duration / s.timestep;
+  char buf[160];
+  if (!(steps <= kMaxSteps)) {
+    std::snprintf(buf, sizeof(buf), "expected at most %.0f steps (duration / timestep), got %.3g",
+                  kMaxSteps, steps);
+    throw InputError(file, "duration", buf);
   }
+  if (steps < 1.5) {
+    std::snprintf(buf, sizeof(buf),
+                  "expected a run of at least 2 steps (duration >= 2 x timestep = %.17g s), got "
+                  "%.3g steps",
+                  2 * s.timestep, steps);
+    throw InputError(file, "duration", buf);
+  }
+  s.steps = std::lround(steps);
+}
 
-  const mjModel* plant_model = s.models->Get(s.model, file + ": model").get();
-  const ArmEnvelope envelope = RangeEnvelope(plant_model, layout);
-  ParseSection(&s, "initial", Section(doc, "initial", file, "initial"), n, file, "initial");
+// Two or more per-joint fields sized for another arm: all in one message (one alone gets its
+// field's own message from its section).
+void CheckJointCounts(const json& doc, const std::string& file,
+                      const std::vector<SchemaSection>& schema, const Scenario& s) {
+  const std::vector<std::string> wrong = WrongLengthFields(doc, s.n, schema, *s.plugins);
+  if (wrong.size() <= 1) return;
+  std::string list;
+  for (const std::string& w : wrong) list += (list.empty() ? "" : ", ") + w;
+  throw InputError(
+      file, "",
+      "expected one value (or row) per joint of the model's " + std::to_string(s.n) +
+          " (or one scalar where a scalar is allowed); sized for another arm: " + list +
+          "; a reference can size itself to the arm (docs/models.md, 'Studies sized to the "
+          "arm'; scenarios/ur5e_table2.json runs on any arm)");
+}
+
+// What the section parsers share: the document, the scenario parsed so far and the plant.
+struct ParseState {
+  const json& doc;
+  const std::string& file;
+  Scenario& s;
+  int n;
+  const mjModel* plant;
+  ArmLayout layout;
+  ArmEnvelope envelope;
+};
+
+// A section of plain fields, through the visitor: its object validated against the section's
+// ParamSpec list (its subsections are sections of their own) and copied into the Scenario.
+ParamValues ParseFieldSection(const SchemaSection& sec, ParseState& p) {
+  const json found = ObjectAt(p.doc, sec.path, p.file);
+  ParamValues v = ParseParams(sec.fields, found.is_null() ? json::object() : found, p.n, p.file,
+                              sec.path, sec.subsections);
+  ReadSection(&p.s, sec.path, v);
+  return v;
+}
+
+// The keys of a plugin section the engine owns (its declared fields and subsections: kind, id,
+// nominal); every other key is the plugin's, checked against the kind's ParamSpec list.
+std::vector<std::string> EngineKeys(const SchemaSection& sec) {
+  std::vector<std::string> keys = sec.subsections;
+  for (const ParamSpec& f : sec.fields) keys.push_back(f.name);
+  return keys;
+}
+
+void ParseReferenceSection(const SchemaSection& sec, ParseState& p) {
+  const Scenario& s = p.s;
+  json r = Section(p.doc, "reference", p.file, "reference");
+  const std::string kind = KindOf(r, p.file, "reference");
+  const ReferenceInfo* info = FindReference(kind);
+  if (!info)
+    throw InputError(p.file, "reference.kind",
+                     "unknown reference '" + kind + "'; " + ExpectedOneOf(kind, ReferenceNames()));
+  ParamValues rv = ParseParams(info->params(), r, p.n, p.file, "reference", EngineKeys(sec));
+  const double control_period = s.timestep * s.control_period_steps;
+  std::unique_ptr<Reference> reference;
+  try {
+    reference = info->make(ReferenceSetup{p.n, control_period, p.envelope}, rv);
+  } catch (const InputError& e) {
+    throw InputError(p.file + ": " + e.what());
+  }
+  const double duration = s.steps * s.timestep;
+  CheckReferenceOnPlant(*reference, p.plant, p.layout.joint_names, duration, control_period,
+                        p.file);
+  if (s.torque_limit == "clamp")  // under "ignore" the limits are only recorded
+    CheckReferenceTorque(*reference, p.plant, p.layout, s.friction, duration, control_period,
+                         p.file);
+  p.s.reference = {kind, rv.Resolved()};
+}
+
+void ParseControllerSection(const SchemaSection& sec, ParseState& p) {
+  json c = Section(p.doc, "controller", p.file, "controller");
+  const std::string kind = KindOf(c, p.file, "controller");
+  const ControllerInfo* info = p.s.plugins->FindController(kind);
+  if (!info)
+    throw InputError(p.file, "controller.kind",
+                     "unknown controller '" + kind + "'; " +
+                         ExpectedOneOf(kind, p.s.plugins->ControllerNames()));
+  p.s.controller = ParsePlugin(c, info, p.n, p.file, "controller", EngineKeys(sec), *p.s.models);
+  p.s.controller.id = kind;
+}
+
+void ParseObserversSection(const SchemaSection& sec, ParseState& p) {
+  if (!p.doc.contains("observers")) return;
+  const json& obs = p.doc.at("observers");
+  const std::string& file = p.file;
+  if (!obs.is_array())
+    throw InputError(file, "observers", "expected an array of observers, got " + obs.dump());
+  if (obs.size() > kMaxObservers)
+    throw InputError(file, "observers",
+                     "expected at most " + std::to_string(kMaxObservers) + " observers, got " +
+                         std::to_string(obs.size()));
+  const std::vector<ParamSpec> id_spec = {*std::find_if(
+      sec.fields.begin(), sec.fields.end(), [](const ParamSpec& f) { return f.name == "id"; })};
+  std::set<std::string> ids;
+  for (size_t i = 0; i < obs.size(); ++i) {
+    const std::string at = "observers[" + std::to_string(i) + "]";
+    if (!obs[i].is_object()) throw InputError(file, at, "expected an object, got " + obs[i].dump());
+    const std::string kind = KindOf(obs[i], file, at);
+    const ObserverInfo* info = p.s.plugins->FindObserver(kind);
+    if (!info)
+      throw InputError(file, at + ".kind",
+                       "unknown observer '" + kind + "'; " +
+                           ExpectedOneOf(kind, p.s.plugins->ObserverNames()));
+    PluginConfig oc = ParsePlugin(obs[i], info, p.n, file, at, EngineKeys(sec), *p.s.models);
+    ParamValues idv = ParseParams(id_spec, json::object({{"id", obs[i].value("id", json(""))}}),
+                                  p.n, file, at);
+    oc.id = idv.String("id").empty() ? kind : idv.String("id");
+    CheckName(oc.id, file, at + ".id");
+    if (!ids.insert(oc.id).second)
+      throw InputError(file, at + ".id",
+                       "duplicate observer id \"" + oc.id + "\"; give each observer its own id");
+    p.s.observers.push_back(std::move(oc));
+  }
+}
+
+void ParseVariantsSection(const SchemaSection&, ParseState& p) {
+  if (!p.doc.contains("variants")) return;
+  CheckVariants(p.doc, p.file);
+  p.s.variants = p.doc.at("variants");
+}
+
+void ParseSweepSection(const SchemaSection&, ParseState& p) {
+  if (!p.doc.contains("sweep")) return;
+  CheckSweep(p.doc, p.file);
+  p.s.sweep = p.doc.at("sweep");
+  if (!p.s.variants.is_null())
+    throw InputError(p.file, "sweep", "expected either variants or sweep, not both");
+}
+
+void ParseDisturbancesSection(const SchemaSection&, ParseState& p) {
+  p.s.disturbances =
+      ParseDisturbances(p.doc, p.file, p.plant, p.s.steps * p.s.timestep, p.s.metrics_from);
+}
+
+void Skip(const SchemaSection&, ParseState&) {}
+
+// The sections parsed by code of their own; every other section is a section of plain fields
+// (ParseFieldSection, then its check below) or a study's (StudySection::parse).
+using SectionParser = void (*)(const SchemaSection&, ParseState&);
+SectionParser OwnParser(const std::string& path) {
+  static const std::map<std::string, SectionParser> parsers = {
+      {"reference", &ParseReferenceSection},
+      {"controller", &ParseControllerSection},
+      {"observers[]", &ParseObserversSection},
+      {"nominal", &Skip},  // inside each plugin section (ParsePlugin)
+      {"nominal.friction", &Skip},
+      {"variants[]", &ParseVariantsSection},
+      {"sweep", &ParseSweepSection},
+      {"sweep.axes[]", &Skip},  // by CheckSweep
+      {"disturbances[]", &ParseDisturbancesSection},
+  };
+  const auto it = parsers.find(path);
+  return it == parsers.end() ? nullptr : it->second;
+}
+
+// initial.range_fraction gives q(0); initial.perturbation is round-off sized.
+void CheckInitial(const ParamValues&, ParseState& p) {
+  Scenario& s = p.s;
   if (s.q0_range_fraction) {
     const Eigen::VectorXd& f = *s.q0_range_fraction;
-    for (int j = 0; j < n; ++j)
+    for (int j = 0; j < p.n; ++j)
       if (!(f[j] >= -1 && f[j] <= 1))
-        throw InputError(file, "initial.range_fraction[" + std::to_string(j) + "]",
+        throw InputError(p.file, "initial.range_fraction[" + std::to_string(j) + "]",
                          "expected a fraction of the half-range in [-1, 1], got " + json(f[j]).dump());
-    s.q0 = envelope.centre + f.cwiseProduct(envelope.half_range);
+    s.q0 = p.envelope.centre + f.cwiseProduct(p.envelope.half_range);
   }
   if (s.initial_perturbation > kMaxInitialPerturbation)
-    throw InputError(file, "initial.perturbation",
+    throw InputError(p.file, "initial.perturbation",
                      "expected a number >= 0 and <= 1e-06 (a round-off-sized offset [rad]), got " +
                          json(s.initial_perturbation).dump());
-  json plant = Section(doc, "plant", file, "plant");
-  ParseSection(&s, "plant", plant, n, file, "plant", {"friction"});
-  ParseSection(&s, "plant.friction", Section(plant, "friction", file, "plant.friction"), n, file,
-               "plant.friction");
-  json sensors = Section(doc, "sensors", file, "sensors");
-  ParseSection(&s, "sensors", sensors, n, file, "sensors", {"position"});
-  ParseSection(&s, "sensors.position", Section(sensors, "position", file, "sensors.position"), n,
-               file, "sensors.position");
+}
 
-  // reference
-  {
-    json r = Section(doc, "reference", file, "reference");
-    const std::string kind = KindOf(r, file, "reference");
-    const ReferenceInfo* info = FindReference(kind);
-    if (!info)
-      throw InputError(file, "reference.kind",
-                       "unknown reference '" + kind + "'; " + ExpectedOneOf(kind, ReferenceNames()));
-    ParamValues rv = ParseParams(info->params(), r, n, file, "reference", {"kind"});
-    const double control_period = s.timestep * s.control_period_steps;
-    std::unique_ptr<Reference> reference;
-    try {
-      reference = info->make(ReferenceSetup{n, control_period, envelope}, rv);
-    } catch (const InputError& e) {
-      throw InputError(file + ": " + e.what());
-    }
-    CheckReferenceOnPlant(*reference, plant_model, layout.joint_names, s.steps * s.timestep,
-                          control_period, file);
-    if (s.torque_limit == "clamp")  // under "ignore" the limits are only recorded
-      CheckReferenceTorque(*reference, plant_model, layout, s.friction, s.steps * s.timestep,
-                           control_period, file);
-    s.reference = {kind, rv.Resolved()};
-  }
-  // controller
-  {
-    json c = Section(doc, "controller", file, "controller");
-    const std::string kind = KindOf(c, file, "controller");
-    const ControllerInfo* info = s.plugins->FindController(kind);
-    if (!info)
-      throw InputError(file, "controller.kind",
-                       "unknown controller '" + kind + "'; " +
-                           ExpectedOneOf(kind, s.plugins->ControllerNames()));
-    s.controller = ParsePlugin(c, info, n, file, "controller", {"kind", "nominal"}, *s.models);
-    s.controller.id = kind;
-  }
-  // observers
-  if (doc.contains("observers")) {
-    const json& obs = doc.at("observers");
-    if (!obs.is_array())
-      throw InputError(file, "observers", "expected an array of observers, got " + obs.dump());
-    if (obs.size() > kMaxObservers)
-      throw InputError(file, "observers",
-                       "expected at most " + std::to_string(kMaxObservers) + " observers, got " +
-                           std::to_string(obs.size()));
-    std::set<std::string> ids;
-    for (size_t i = 0; i < obs.size(); ++i) {
-      const std::string p = "observers[" + std::to_string(i) + "]";
-      if (!obs[i].is_object())
-        throw InputError(file, p, "expected an object, got " + obs[i].dump());
-      const std::string kind = KindOf(obs[i], file, p);
-      const ObserverInfo* info = s.plugins->FindObserver(kind);
-      if (!info)
-        throw InputError(file, p + ".kind",
-                         "unknown observer '" + kind + "'; " +
-                             ExpectedOneOf(kind, s.plugins->ObserverNames()));
-      PluginConfig oc = ParsePlugin(obs[i], info, n, file, p, {"kind", "id", "nominal"}, *s.models);
-      ParamValues idv =
-          ParseParams({SchemaFor("observers[]").fields[1]},
-                      json::object({{"id", obs[i].value("id", json(""))}}), n, file, p);
-      oc.id = idv.String("id").empty() ? kind : idv.String("id");
-      CheckName(oc.id, file, p + ".id");
-      if (!ids.insert(oc.id).second)
-        throw InputError(file, p + ".id",
-                         "duplicate observer id \"" + oc.id + "\"; give each observer its own id");
-      s.observers.push_back(std::move(oc));
-    }
-  }
-  // (log.every, seed and control_period_steps were range-checked as doubles by ParseParams.)
-  ParseSection(&s, "log", Section(doc, "log", file, "log"), n, file, "log");
-  ParseSection(&s, "metrics", Section(doc, "metrics", file, "metrics"), n, file, "metrics");
-  // The default window (from 0.5 s) starts at 0 in a run too short for it; a window the user
-  // asked for must hold at least two steps. scenario.json records the value used.
+// The default window (from 0.5 s) starts at 0 in a run too short for it; a window the user
+// asked for must hold at least two steps. scenario.json records the value used.
+void CheckMetricsWindow(const ParamValues&, ParseState& p) {
+  Scenario& s = p.s;
   const bool window_fits = s.metrics_from / s.timestep < static_cast<double>(s.steps) - 1.5;
-  if (!window_fits && !Section(doc, "metrics", file, "metrics").contains("from"))
-    s.metrics_from = 0;
+  const json given = ObjectAt(p.doc, "metrics", p.file);
+  if (!window_fits && !(given.is_object() && given.contains("from"))) s.metrics_from = 0;
   if (!(s.metrics_from / s.timestep < static_cast<double>(s.steps) - 1.5)) {  // NaN-safe
     char buf[160];
     std::snprintf(buf, sizeof(buf),
                   "expected the start of the metrics window before the last step (< %.6g s, "
                   "duration - timestep), got %.6g",
                   (s.steps - 1) * s.timestep, s.metrics_from);
-    throw InputError(file, "metrics.from", buf);
+    throw InputError(p.file, "metrics.from", buf);
   }
-  ParseEnsemble(doc, file, SectionIn(schema, "ensemble"), n, s);
-  s.disturbances = ParseDisturbances(doc, file, plant_model, s.steps * s.timestep, s.metrics_from);
-  ParseSection(&s, "video", Section(doc, "video", file, "video"), n, file, "video");
-  if (!ParseVideoSize(s.video.size, &s.video.width, &s.video.height))
-    throw InputError(file, "video.size",
+}
+
+// video.size is WIDTHxHEIGHT, recorded as parsed.
+void CheckVideoSize(const ParamValues&, ParseState& p) {
+  VideoConfig& v = p.s.video;
+  if (!ParseVideoSize(v.size, &v.width, &v.height))
+    throw InputError(p.file, "video.size",
                      "expected WIDTHxHEIGHT like 640x480, each 1..16384, got " +
-                         json(s.video.size).dump().substr(0, 40));
-  s.video.size = std::to_string(s.video.width) + "x" + std::to_string(s.video.height);
-  if (doc.contains("variants")) {
-    CheckVariants(doc, file);
-    s.variants = doc.at("variants");
+                         json(v.size).dump().substr(0, 40));
+  v.size = std::to_string(v.width) + "x" + std::to_string(v.height);
+}
+
+// At most 100000 seeds; replicate 1's seed defaults to the scenario's.
+void CheckEnsemble(const ParamValues& v, ParseState& p) {
+  Scenario& s = p.s;
+  s.ensemble = p.doc.contains("ensemble") && !p.doc.at("ensemble").is_null();
+  if (s.seeds > 100000)
+    throw InputError(p.file, "ensemble.seeds", "expected at most 100000 seeds");
+  if (!v.Has("first_seed")) s.first_seed = s.seed;
+}
+
+using SectionCheck = void (*)(const ParamValues&, ParseState&);
+SectionCheck CheckAfter(const std::string& path) {
+  static const std::map<std::string, SectionCheck> checks = {
+      {"initial", &CheckInitial},
+      {"metrics", &CheckMetricsWindow},
+      {"video", &CheckVideoSize},
+      {"ensemble", &CheckEnsemble},
+  };
+  const auto it = checks.find(path);
+  return it == checks.end() ? nullptr : it->second;
+}
+
+// Every section after the top level, in the schema's (document) order.
+void ParseSections(const std::vector<SchemaSection>& schema, ParseState& p) {
+  for (size_t i = 1; i < schema.size(); ++i) {
+    const SchemaSection& sec = schema[i];
+    if (const StudySection* study = p.s.studies->FindSection(sec.path)) {
+      study->parse(p.doc, p.file, p.s);
+    } else if (const SectionParser own = OwnParser(sec.path)) {
+      own(sec, p);
+    } else {
+      const ParamValues v = ParseFieldSection(sec, p);
+      if (const SectionCheck check = CheckAfter(sec.path)) check(v, p);
+    }
   }
-  if (doc.contains("sweep")) {
-    CheckSweep(doc, file);
-    s.sweep = doc.at("sweep");
-  }
-  if (!s.variants.is_null() && !s.sweep.is_null())
-    throw InputError(file, "sweep", "expected either variants or sweep, not both");
-  // The study sections, each through its own declaration (after every core section: their
-  // checks may read any of them).
-  for (const StudySection& section : s.studies->sections) section.parse(doc, file, s);
+}
+
+}  // namespace
+
+Scenario ParseScenario(const json& doc, const std::string& file,
+                       std::shared_ptr<const StudyCatalog> studies,
+                       std::shared_ptr<ModelCache> models) {
+  ARMBENCH_DEMAND(studies && "a scenario is loaded against a study catalog");
+  if (!doc.is_object()) throw InputError(file, "", "expected a JSON object at the top level");
+  Scenario s;
+  s.models = models ? std::move(models) : ProcessModelCache();
+  s.studies = std::move(studies);
+  s.file = file;
+  s.raw = doc;
+  // Every section, with the `report` choices and the study sections of the catalog.
+  const std::vector<SchemaSection> schema = ScenarioSchema(s.studies);
+  ParseTopLevel(doc, file, schema.front(), s);
+  CheckDuration(file, s);
+  CheckPeriods(s, file);
+  const mjModel* plant = s.models->Get(s.model, file + ": model").get();
+  const ArmLayout layout =  // the model as the document names it (a string: validated)
+      ResolveArm(plant, file + ": model '" + doc.at("model").get<std::string>() + "'");
+  s.n = layout.n;
+  CheckJointCounts(doc, file, schema, s);
+  ParseState state{doc, file, s, layout.n, plant, layout, RangeEnvelope(plant, layout)};
+  ParseSections(schema, state);
   s.studies->CheckAccepts(s, file);  // the study's own rule (src/studies/)
   // The record's size is not a property of the scenario: a run keeps its record only for a
   // written series, a clip or a study that reads it, and ExecuteRun checks it then

@@ -39,4 +39,10 @@ std::vector<MemberDraw> StudyCatalog::MemberDraws(const Scenario& s) const {
   return {};
 }
 
+const StudySection* StudyCatalog::FindSection(const std::string& path) const {
+  for (const StudySection& section : sections)
+    if (section.path == path) return &section;
+  return nullptr;
+}
+
 }  // namespace armbench

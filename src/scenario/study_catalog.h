@@ -45,6 +45,8 @@ struct StudyCatalog {
   // The ensemble members' draws of `s` (StudySection::member_draws): the first section's that
   // draws any; empty: the members differ by their seeds only.
   std::vector<MemberDraw> MemberDraws(const Scenario& s) const;
+  // The study section at `path`; nullptr when no study owns one there.
+  const StudySection* FindSection(const std::string& path) const;
 };
 
 }  // namespace armbench

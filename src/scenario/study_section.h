@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "scenario/field_archives.h"
+#include "scenario/json_path.h"
 
 namespace armbench {
 
@@ -61,10 +62,6 @@ struct StudySection {
 using StudySectionValues = std::map<std::string, std::any>;
 
 namespace study_section_detail {
-// The object at a dotted section path of the document; null when absent. A non-object on the
-// way is bad input naming that path.
-nlohmann::json SectionObject(const nlohmann::json& doc, const std::string& path,
-                             const std::string& file);
 const StudySectionValues& ValuesOf(const Scenario& s);
 StudySectionValues& MutableValuesOf(Scenario& s);
 int JointsOf(const Scenario& s);
@@ -112,7 +109,7 @@ StudySection DeclareStudySection(std::vector<MemberDraw> (*member_draws)(const S
     scratch.Serialize(a);
   };
   section.parse = [](const nlohmann::json& doc, const std::string& file, Scenario& s) {
-    const nlohmann::json found = study_section_detail::SectionObject(doc, T::kPath, file);
+    const nlohmann::json found = ObjectAt(doc, T::kPath, file);
     const nlohmann::json object = found.is_null() ? nlohmann::json::object() : found;
     T value;
     ReadSection(&value, T::kPath,
