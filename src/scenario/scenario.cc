@@ -872,33 +872,72 @@ Scenario LoadScenario(const std::string& file, const std::vector<std::string>& o
   }
 }
 
-json ResolvedScenarioJson(const Scenario& s) {
-  json j = json::object();
-  Scenario fields = s;  // the archives visit members through non-const pointers
-  WriteFields(&fields, &j);
-  auto nominal = [](NominalConfig c) {
-    json n = json::object();
-    WriteFields(&c, &n, "nominal");
-    return n;
-  };
-  // The plugin sections: the plugin's resolved parameters plus the engine's fields.
+namespace {
+
+// The sections written by code of their own, the counterparts of OwnParser: the plugin sections
+// (the plugin's parameters as ParseParams resolved them, plus the engine's fields), the lists.
+// Every other section is written by WriteArchive over the Scenario's field list (a study's
+// section by its StudySection::write).
+json NominalJson(NominalConfig c) {
+  json n = json::object();
+  WriteFields(&c, &n, "nominal");
+  return n;
+}
+
+void WriteReference(const Scenario& s, json& j) {
   j["reference"] = s.reference.params;
   j["reference"]["kind"] = s.reference.kind;
+}
+
+void WriteController(const Scenario& s, json& j) {
   j["controller"] = s.controller.params;
   j["controller"]["kind"] = s.controller.kind;
-  j["controller"]["nominal"] = nominal(s.controller.nominal);
+  j["controller"]["nominal"] = NominalJson(s.controller.nominal);
+}
+
+void WriteObservers(const Scenario& s, json& j) {
   j["observers"] = json::array();
   for (const auto& o : s.observers) {
     json oj = o.params;
     oj["kind"] = o.kind;
     oj["id"] = o.id;
-    oj["nominal"] = nominal(o.nominal);
+    oj["nominal"] = NominalJson(o.nominal);
     j["observers"].push_back(oj);
   }
-  if (!s.ensemble) j.erase("ensemble");  // written only where the document asked for one
-  if (!s.disturbances.empty()) j["disturbances"] = DisturbancesJson(s.disturbances);
+}
+
+void WriteVariants(const Scenario& s, json& j) {
   if (!s.variants.is_null()) j["variants"] = s.variants;
+}
+
+void WriteSweep(const Scenario& s, json& j) {
   if (!s.sweep.is_null()) j["sweep"] = s.sweep;
+}
+
+void WriteDisturbances(const Scenario& s, json& j) {
+  if (!s.disturbances.empty()) j["disturbances"] = DisturbancesJson(s.disturbances);
+}
+
+using SectionWriter = void (*)(const Scenario&, json&);
+SectionWriter OwnWriter(const std::string& path) {
+  static const std::map<std::string, SectionWriter> writers = {
+      {"reference", &WriteReference},     {"controller", &WriteController},
+      {"observers[]", &WriteObservers},   {"variants[]", &WriteVariants},
+      {"sweep", &WriteSweep},             {"disturbances[]", &WriteDisturbances},
+  };
+  const auto it = writers.find(path);
+  return it == writers.end() ? nullptr : it->second;
+}
+
+}  // namespace
+
+json ResolvedScenarioJson(const Scenario& s) {
+  json j = json::object();
+  Scenario fields = s;  // the archives visit members through non-const pointers
+  WriteFields(&fields, &j);  // the sections of plain fields and the study sections
+  for (const SchemaSection& section : ScenarioSchema(nullptr))  // the rest, in document order
+    if (const SectionWriter write = OwnWriter(section.path)) write(s, j);
+  if (!s.ensemble) j.erase("ensemble");  // written only where the document asked for one
   // Every library loaded for it (--plugin or `plugins`), absolute: the result reruns alone.
   j.erase("plugins");
   if (s.plugins && !s.plugins->libraries().empty()) {
