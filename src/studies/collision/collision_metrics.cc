@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "studies/collision/collision_events.h"
+#include "studies/collision/detection_config.h"
 
 namespace armbench {
 namespace {
@@ -77,9 +78,10 @@ const std::vector<double>& ThresholdScales() {
 long EventBlockRows(const RunView& run, const Record& r) {
   const Scenario& s = run.scenario;
   const long from = std::max<long>(1, std::lround(s.metrics_from / s.timestep));
-  const std::vector<Scored> sc = ScoredEvents(RowEvents(run, r), run.observer_torque_lag,
-                                              std::lround(s.detection.guard / s.timestep), from,
-                                              r.rows, r.layout.n, PlanOf(s).act_fraction);
+  const std::vector<Scored> sc =
+      ScoredEvents(RowEvents(run, r), run.observer_torque_lag,
+                   std::lround(SectionOf<DetectionConfig>(s).guard / s.timestep), from, r.rows,
+                   r.layout.n, PlanOf(s).act_fraction);
   std::vector<long> len;
   for (const Scored& e : sc) len.push_back(e.k_det - e.k0);
   if (len.empty()) return 1;
@@ -137,7 +139,7 @@ json RunSummary(const Scenario& s, const std::vector<Scored>& sc, const std::vec
   out["guard_rows"] = rows_of[1];
   out["event_free_rows"] = rows_of[0];
   out["event_free_s"] = rows_of[0] * h;
-  out["guard_s"] = s.detection.guard;
+  out["guard_s"] = SectionOf<DetectionConfig>(s).guard;
   out["act_fraction"] = PlanOf(s).act_fraction;
   out["calibration"] = {{"runs", free.calibration_seeds.size()},
                         {"seeds", free.calibration_seeds},
@@ -378,9 +380,9 @@ json ObserverDetection(const RunView& run, const ObserverView& v, const Collisio
   const Observer& o = *run.observers[i];
   json m;
   m["estimate"] = o.ExternalTorqueResidual() ? "residual" : "tau_hat - tau_applied";
-  m["threshold_from"] = s.detection.threshold.size() == v.n ? "fixed"
-                        : PlanOf(s).spread > 0              ? "calibration spread"
-                                                            : "calibration quantile";
+  m["threshold_from"] = SectionOf<DetectionConfig>(s).threshold.size() == v.n ? "fixed"
+                        : PlanOf(s).spread > 0                                ? "calibration spread"
+                                               : "calibration quantile";
   m["threshold"] = Vec(v.thr);
   m["events_scored"] = t.scored;
   m["detected"] = t.detected;
@@ -413,8 +415,9 @@ json CollisionMetrics(const RunView& run, const Record& r, const CollisionFreeRu
   const long lag = run.observer_torque_lag;
   const long from = std::max<long>(1, std::lround(s.metrics_from / h));
   const std::vector<RowEvent> ev = RowEvents(run, r);
-  const std::vector<Scored> sc = ScoredEvents(ev, lag, std::lround(s.detection.guard / h), from,
-                                              r.rows, L.n, PlanOf(s).act_fraction);
+  const std::vector<Scored> sc =
+      ScoredEvents(ev, lag, std::lround(SectionOf<DetectionConfig>(s).guard / h), from, r.rows, L.n,
+                   PlanOf(s).act_fraction);
   const std::vector<char> cls = RowClasses(sc, r.rows);
   json out = RunSummary(s, sc, cls, from, free);
   out["windows"] = EventWindows(sc, lag);

@@ -275,7 +275,8 @@ std::string Table2Ledger(const Table2Ensemble& c, const json& table, const json&
 
 std::string ObserverTable2Ensemble(const EnsembleRun& run, json& table) {
   const Scenario& s = run.scenario;
-  const int b = FindPairObserver(s, s.pair_baseline), p = FindPairObserver(s, s.pair_proposed);
+  const int b = FindPairObserver(s, SectionOf<ObserverPair>(s).baseline),
+            p = FindPairObserver(s, SectionOf<ObserverPair>(s).proposed);
   table = nullptr;
   if (b < 0 || p < 0 || b == p) return "";
   // Replicates that are one run repeated (no sensor noise, no initial.perturbation) give point
