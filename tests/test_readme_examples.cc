@@ -125,6 +125,46 @@ TEST(ReadmeUsingItBlock, IsThere) {
   EXPECT_GE(CliExampleCommands().size(), 8u);
 }
 
+// `armbench list` shows every registered plugin (from the registries, no hand list).
+void ExpectListShowsEveryPlugin(const CliResult& r) {
+  auto shows_every = [&r](const auto& registry) {  // every registered plugin, no hand list
+    for (const auto& info : registry)
+      EXPECT_THAT(r.out, HasSubstr(std::string("  ") + info.name + ":"))
+          << "list shows " << info.name;
+  };
+  shows_every(ControllerRegistry());
+  shows_every(ObserverRegistry());
+  shows_every(ReferenceRegistry());
+}
+
+// `armbench compare --video` writes the clip and each controller's run under results/compare/.
+void ExpectCompareWritesItsOwnTree(const std::string& cmd, const ScratchDir& dir) {
+  const std::string clip = dir / std::regex_replace(cmd, std::regex(".*--video (\\S+).*"), "$1");
+  ASSERT_TRUE(fs::exists(clip)) << clip;
+  EXPECT_GT(fs::file_size(clip), 10000u);
+  for (const char* v : {"lopd_s", "sofpd", "sofpd_s", "sopd", "sopd_s"})  // five controllers
+    EXPECT_TRUE(fs::exists(
+        dir / ("results/compare/arm3_all/arm3_all/" + std::string(v) + "/timeseries.csv")))
+        << v << ": compare writes under results/compare/, never over run's results/runs/";
+}
+
+// A --set controller.kp override reaches every variant of the run (none shadowed).
+void ExpectOverrideReachesEveryVariant(const std::string& cmd, const std::string& runs) {
+  const json kp =
+      json::parse(std::regex_replace(cmd, std::regex(".*controller\\.kp=(\\S+).*"), "$1"));
+  const std::string base = runs + "arm3_sim1/";
+  EXPECT_EQ(ReadJson(base + "scenario.json")["duration"], 3.0);
+  std::vector<std::string> shadowed;
+  for (const auto& e : fs::directory_iterator(base)) {
+    if (!fs::exists(e.path() / "scenario.json")) continue;
+    const json child = ReadJson((e.path() / "scenario.json").string());
+    EXPECT_EQ(child["duration"], 3.0) << e.path();
+    if (child["controller"]["kp"] != kp) shadowed.push_back(e.path().filename().string());
+  }
+  EXPECT_TRUE(shadowed.empty()) << "controller.kp override did not reach variant(s) "
+                                << (shadowed.empty() ? "" : shadowed[0]);
+}
+
 TEST_P(ReadmeUsingIt, RunsAndDoesWhatItSays) {
   const std::string cmd = GetParam();
   ScratchDir dir;
@@ -149,22 +189,9 @@ TEST_P(ReadmeUsingIt, RunsAndDoesWhatItSays) {
     EXPECT_THAT(r.out, HasSubstr("sensors.position")) << "list --schema shows every field";
     EXPECT_THAT(r.out, HasSubstr("noise_std"));
   } else if (has(" list")) {
-    auto shows_every = [&r](const auto& registry) {  // every registered plugin, no hand list
-      for (const auto& info : registry)
-        EXPECT_THAT(r.out, HasSubstr(std::string("  ") + info.name + ":"))
-            << "list shows " << info.name;
-    };
-    shows_every(ControllerRegistry());
-    shows_every(ObserverRegistry());
-    shows_every(ReferenceRegistry());
+    ExpectListShowsEveryPlugin(r);
   } else if (has(" compare ")) {
-    const std::string clip = dir / std::regex_replace(cmd, std::regex(".*--video (\\S+).*"), "$1");
-    ASSERT_TRUE(fs::exists(clip)) << clip;
-    EXPECT_GT(fs::file_size(clip), 10000u);
-    for (const char* v : {"lopd_s", "sofpd", "sofpd_s", "sopd", "sopd_s"})  // five controllers
-      EXPECT_TRUE(fs::exists(
-          dir / ("results/compare/arm3_all/arm3_all/" + std::string(v) + "/timeseries.csv")))
-          << v << ": compare writes under results/compare/, never over run's results/runs/";
+    ExpectCompareWritesItsOwnTree(cmd, dir);
   } else if (has("--video") && has("--frame")) {
     for (const char* f : {"er3.mp4", "er3.png"}) {
       ASSERT_TRUE(fs::exists(dir / f)) << f;
@@ -182,19 +209,7 @@ TEST_P(ReadmeUsingIt, RunsAndDoesWhatItSays) {
       EXPECT_EQ(o["nominal"]["mass_scale"], 1.05) << "the mismatch reaches " << o["id"];
     EXPECT_EQ(ReadJson(runs + "er3_table2/metrics.json")["invocation"]["sets"].size(), 2u);
   } else if (has("controller.kp=")) {
-    const json kp =
-        json::parse(std::regex_replace(cmd, std::regex(".*controller\\.kp=(\\S+).*"), "$1"));
-    const std::string base = runs + "arm3_sim1/";
-    EXPECT_EQ(ReadJson(base + "scenario.json")["duration"], 3.0);
-    std::vector<std::string> shadowed;
-    for (const auto& e : fs::directory_iterator(base)) {
-      if (!fs::exists(e.path() / "scenario.json")) continue;
-      const json child = ReadJson((e.path() / "scenario.json").string());
-      EXPECT_EQ(child["duration"], 3.0) << e.path();
-      if (child["controller"]["kp"] != kp) shadowed.push_back(e.path().filename().string());
-    }
-    EXPECT_TRUE(shadowed.empty()) << "controller.kp override did not reach variant(s) "
-                                  << (shadowed.empty() ? "" : shadowed[0]);
+    ExpectOverrideReachesEveryVariant(cmd, runs);
   } else if (has("--out ")) {
     const std::string out = dir / "tmp/sim2";
     for (const char* v : {"sofpd_s", "sopd"})  // SOFPD+S vs SOPD+

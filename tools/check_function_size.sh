@@ -14,15 +14,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 max_lines=80
 
-# FILE FUNCTION BODY_LINES: not split yet (src/scenario/ and the README test are being
-# restructured separately; their owners remove these lines).
-pending=$(
-  cat <<'LIST'
-src/scenario/disturbance_config.cc ParseOne 102
-src/scenario/scenario.cc ParseScenario 205
-tests/test_readme_examples.cc TEST_P 81
-LIST
-)
+# FILE FUNCTION BODY_LINES: functions allowed over the limit until they are split (none now;
+# an entry here is a debt with its size, and may only shrink).
+pending=""
 
 measure() {
   awk '
@@ -85,4 +79,4 @@ if [ $failures -gt 0 ]; then
   echo "$failures code check(s) failed"
   exit 1
 fi
-echo "every function at most $max_lines lines (${pending:+$(grep -c . <<<"$pending") pending}), no tracker ids"
+echo "every function at most $max_lines lines${pending:+ ($(grep -c . <<<"$pending") pending)}, no tracker ids"

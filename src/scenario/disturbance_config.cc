@@ -52,9 +52,9 @@ int JointIndex(const mjModel* m, const std::string& name, const std::string& fil
       const char* s = mj_id2name(m, mjOBJ_JOINT, j);
       names.push_back(s ? s : "?");
     }
-    throw InputError(file, path,
-                     "unknown joint '" + name + "' in the plant model; " +
-                         ExpectedOneOf(name, names));
+    throw InputError(
+        file, path,
+        "unknown joint '" + name + "' in the plant model; " + ExpectedOneOf(name, names));
   }
   return m->jnt_dofadr[id];
 }
@@ -66,6 +66,94 @@ std::string KindName(DisturbanceKind k) {
   return "";
 }
 
+// A scheduled disturbance (joint torque, wrench) starts inside the run; a shaped pulse has a width.
+void CheckSchedule(const DisturbanceConfig& c, const ParamValues& v, const std::string& file,
+                   const std::string& path, double duration) {
+  if (!(c.profile.start < duration))
+    throw InputError(file, path + ".start",
+                     "expected an onset before the end of the run (< " + Fmt(duration) +
+                         " s), got " + Fmt(c.profile.start));
+  const PulseShape s = c.profile.shape;
+  if ((s == PulseShape::kRamp || s == PulseShape::kPulse || s == PulseShape::kHalfSine) &&
+      !(c.profile.duration > 0))
+    throw InputError(file, path + ".duration",
+                     "expected a number > 0 for shape " + v.String("shape") + ", got " +
+                         Fmt(c.profile.duration));
+}
+
+// A wrench acts on exactly one named body or site of the plant.
+void ParseWrench(const json& e, const std::string& file, const std::string& path, const mjModel* m,
+                 DisturbanceConfig& c) {
+  if (c.body.empty() == c.site.empty())
+    throw InputError(file, path, "expected exactly one of body or site for a wrench");
+  if (!c.body.empty() && mj_name2id(m, mjOBJ_BODY, c.body.c_str()) <= 0)
+    throw InputError(file, path + ".body",
+                     "unknown body '" + c.body + "' (a moving body of the plant model)");
+  if (!c.site.empty() && mj_name2id(m, mjOBJ_SITE, c.site.c_str()) < 0)
+    throw InputError(file, path + ".site", "unknown site '" + c.site + "' in the plant model");
+  if (e.contains("force")) c.force = Numbers(e.at("force"), 3, 3, false, file, path + ".force");
+  if (e.contains("torque")) c.torque = Numbers(e.at("torque"), 3, 3, false, file, path + ".torque");
+}
+
+// Impacts: a window inside the run (defaults: the metrics window), impacts that fit their slots,
+// on the named joints (default: every joint).
+void ParseImpacts(const ParamValues& v, const std::string& file, const std::string& path,
+                  const mjModel* m, double duration, double metrics_from, DisturbanceConfig& c) {
+  if (!(c.profile.amplitude >= c.amplitude_min))
+    throw InputError(file, path + ".amplitude",
+                     "expected the largest |peak| >= amplitude_min (" + Fmt(c.amplitude_min) +
+                         "), got " + Fmt(c.profile.amplitude));
+  if (c.count > 0 && !(c.profile.duration > 0))
+    throw InputError(
+        file, path + ".duration",
+        "expected the width of each impact, a number > 0, got " + Fmt(c.profile.duration));
+  if (!v.Has("from")) c.from = metrics_from;
+  if (!v.Has("to")) c.to = duration;
+  if (!(c.to <= duration))
+    throw InputError(file, path + ".to",
+                     "expected the end of the impacts' window within the run (<= " + Fmt(duration) +
+                         " s), got " + Fmt(c.to));
+  if (c.count > 0 && !(c.profile.duration < (c.to - c.from) / c.count))
+    throw InputError(file, path + ".count",
+                     "expected each impact to fit its slot of [from, to]: (to - from) / count "
+                     "= " +
+                         Fmt((c.to - c.from) / c.count) + " s must exceed duration " +
+                         Fmt(c.profile.duration) + " s");
+  if (c.joint_names.is_null()) {
+    for (int j = 0; j < m->nv; ++j) c.joints.push_back(j);
+    return;
+  }
+  const json& js = c.joint_names;
+  if (!js.is_array() || js.empty())
+    throw InputError(file, path + ".joints",
+                     "expected a non-empty array of joint names, got " + js.dump());
+  for (size_t i = 0; i < js.size(); ++i) {
+    const std::string p = path + ".joints[" + std::to_string(i) + "]";
+    if (!js[i].is_string()) throw InputError(file, p, "expected a joint name, got " + js[i].dump());
+    c.joints.push_back(JointIndex(m, js[i].get<std::string>(), file, p));
+  }
+}
+
+// An obstacle: a new geom (its own name) at a position, of a size that fits its geom type.
+void ParseObstacle(const json& e, const std::string& file, const std::string& path,
+                   const mjModel* m, ObstacleConfig& o) {
+  if (o.name.empty() || o.name.find_first_of("\"<>&' ") != std::string::npos)
+    throw InputError(file, path + ".name",
+                     "expected a geom name without quotes, <, >, & or spaces");
+  if (mj_name2id(m, mjOBJ_GEOM, o.name.c_str()) >= 0)
+    throw InputError(file, path + ".name", "the plant model already has a geom '" + o.name + "'");
+  if (!e.contains("pos")) throw InputError(file, path + ".pos", "expected [x, y, z] (required)");
+  if (!e.contains("size"))
+    throw InputError(file, path + ".size", "expected the geom size (required)");
+  o.pos = Numbers(e.at("pos"), 3, 3, false, file, path + ".pos");
+  const size_t nsize = o.geom == "box" ? 3 : o.geom == "sphere" ? 1 : 2;
+  o.size = Numbers(e.at("size"), nsize, nsize, true, file, path + ".size");
+  o.solref = e.contains("solref") ? Numbers(e.at("solref"), 2, 2, false, file, path + ".solref")
+                                  : std::vector<double>{0.02, 1};
+  o.solimp = e.contains("solimp") ? Numbers(e.at("solimp"), 5, 5, false, file, path + ".solimp")
+                                  : std::vector<double>{0.9, 0.95, 0.001, 0.5, 2};
+}
+
 DisturbanceConfig ParseOne(const json& e, const std::string& file, const std::string& path,
                            const mjModel* m, double duration, double metrics_from) {
   ParamValues v = ParseParams(SchemaFor("disturbances[]").fields, e, m->nv, file, path);
@@ -75,99 +163,25 @@ DisturbanceConfig ParseOne(const json& e, const std::string& file, const std::st
   const std::vector<std::string> allowed = FieldNamesOfKind<DisturbanceConfig>(KindName(c.kind));
   for (auto it = e.begin(); it != e.end(); ++it)
     if (std::find(allowed.begin(), allowed.end(), it.key()) == allowed.end()) {
-      throw InputError(file, path + "." + it.key(),
-                       "not a field of kind " + v.String("kind") + "; " +
-                           ExpectedOneOf(it.key(), allowed));
+      throw InputError(
+          file, path + "." + it.key(),
+          "not a field of kind " + v.String("kind") + "; " + ExpectedOneOf(it.key(), allowed));
     }
-  const bool scheduled =
-      c.kind == DisturbanceKind::kJointTorque || c.kind == DisturbanceKind::kWrench;
-  if (scheduled) {
-    if (!(c.profile.start < duration))
-      throw InputError(file, path + ".start",
-                       "expected an onset before the end of the run (< " + Fmt(duration) +
-                           " s), got " + Fmt(c.profile.start));
-    const PulseShape s = c.profile.shape;
-    if ((s == PulseShape::kRamp || s == PulseShape::kPulse || s == PulseShape::kHalfSine) &&
-        !(c.profile.duration > 0))
-      throw InputError(file, path + ".duration",
-                       "expected a number > 0 for shape " + v.String("shape") + ", got " +
-                           Fmt(c.profile.duration));
-  }
   switch (c.kind) {
     case DisturbanceKind::kJointTorque:
+      CheckSchedule(c, v, file, path, duration);
       JointIndex(m, c.joint, file, path + ".joint");
       break;
-    case DisturbanceKind::kWrench: {
-      if (c.body.empty() == c.site.empty())
-        throw InputError(file, path, "expected exactly one of body or site for a wrench");
-      if (!c.body.empty() && mj_name2id(m, mjOBJ_BODY, c.body.c_str()) <= 0)
-        throw InputError(file, path + ".body",
-                         "unknown body '" + c.body + "' (a moving body of the plant model)");
-      if (!c.site.empty() && mj_name2id(m, mjOBJ_SITE, c.site.c_str()) < 0)
-        throw InputError(file, path + ".site", "unknown site '" + c.site + "' in the plant model");
-      if (e.contains("force")) c.force = Numbers(e.at("force"), 3, 3, false, file, path + ".force");
-      if (e.contains("torque"))
-        c.torque = Numbers(e.at("torque"), 3, 3, false, file, path + ".torque");
+    case DisturbanceKind::kWrench:
+      CheckSchedule(c, v, file, path, duration);
+      ParseWrench(e, file, path, m, c);
       break;
-    }
-    case DisturbanceKind::kImpacts: {
-      if (!(c.profile.amplitude >= c.amplitude_min))
-        throw InputError(file, path + ".amplitude",
-                         "expected the largest |peak| >= amplitude_min (" + Fmt(c.amplitude_min) +
-                             "), got " + Fmt(c.profile.amplitude));
-      if (c.count > 0 && !(c.profile.duration > 0))
-        throw InputError(
-            file, path + ".duration",
-            "expected the width of each impact, a number > 0, got " + Fmt(c.profile.duration));
-      if (!v.Has("from")) c.from = metrics_from;
-      if (!v.Has("to")) c.to = duration;
-      if (!(c.to <= duration))
-        throw InputError(file, path + ".to",
-                         "expected the end of the impacts' window within the run (<= " +
-                             Fmt(duration) + " s), got " + Fmt(c.to));
-      if (c.count > 0 && !(c.profile.duration < (c.to - c.from) / c.count))
-        throw InputError(file, path + ".count",
-                         "expected each impact to fit its slot of [from, to]: (to - from) / count "
-                         "= " +
-                             Fmt((c.to - c.from) / c.count) + " s must exceed duration " +
-                             Fmt(c.profile.duration) + " s");
-      if (!c.joint_names.is_null()) {
-        const json& js = c.joint_names;
-        if (!js.is_array() || js.empty())
-          throw InputError(file, path + ".joints",
-                           "expected a non-empty array of joint names, got " + js.dump());
-        for (size_t i = 0; i < js.size(); ++i) {
-          const std::string p = path + ".joints[" + std::to_string(i) + "]";
-          if (!js[i].is_string())
-            throw InputError(file, p, "expected a joint name, got " + js[i].dump());
-          c.joints.push_back(JointIndex(m, js[i].get<std::string>(), file, p));
-        }
-      } else {
-        for (int j = 0; j < m->nv; ++j) c.joints.push_back(j);
-      }
+    case DisturbanceKind::kImpacts:
+      ParseImpacts(v, file, path, m, duration, metrics_from, c);
       break;
-    }
-    case DisturbanceKind::kObstacle: {
-      ObstacleConfig& o = c.obstacle;
-      if (o.name.empty() || o.name.find_first_of("\"<>&' ") != std::string::npos)
-        throw InputError(file, path + ".name",
-                         "expected a geom name without quotes, <, >, & or spaces");
-      if (mj_name2id(m, mjOBJ_GEOM, o.name.c_str()) >= 0)
-        throw InputError(file, path + ".name",
-                         "the plant model already has a geom '" + o.name + "'");
-      if (!e.contains("pos"))
-        throw InputError(file, path + ".pos", "expected [x, y, z] (required)");
-      if (!e.contains("size"))
-        throw InputError(file, path + ".size", "expected the geom size (required)");
-      o.pos = Numbers(e.at("pos"), 3, 3, false, file, path + ".pos");
-      const size_t nsize = o.geom == "box" ? 3 : o.geom == "sphere" ? 1 : 2;
-      o.size = Numbers(e.at("size"), nsize, nsize, true, file, path + ".size");
-      o.solref = e.contains("solref") ? Numbers(e.at("solref"), 2, 2, false, file, path + ".solref")
-                                      : std::vector<double>{0.02, 1};
-      o.solimp = e.contains("solimp") ? Numbers(e.at("solimp"), 5, 5, false, file, path + ".solimp")
-                                      : std::vector<double>{0.9, 0.95, 0.001, 0.5, 2};
+    case DisturbanceKind::kObstacle:
+      ParseObstacle(e, file, path, m, c.obstacle);
       break;
-    }
   }
   return c;
 }

@@ -142,6 +142,19 @@ struct Scenario {
   // what no single field can say (paths resolved, cross-field checks, derived defaults).
   template <class Archive>
   void Serialize(Archive* a) {
+    SerializeTopLevel(a);
+    SerializeInitialPlantSensors(a);
+    SerializePlugins(a);
+    SerializeScoring(a);
+    SerializeRuns(a);
+    a->template Include<DisturbanceConfig>();  // parsed per entry (scenario/disturbance_config.h)
+    // The sections the studies of the catalog own, in the table's order (StudyCatalog::sections).
+    a->StudySections(this);
+  }
+
+  // The top-level fields.
+  template <class Archive>
+  void SerializeTopLevel(Archive* a) {
     using R = ParamRule;
     using K = ParamKind;
     a->Section("", "top level");
@@ -170,6 +183,12 @@ struct Scenario {
              "array of plugin library paths (shared libraries built against "
              "include/armbench/plugin.h), relative to the scenario file; their observer and "
              "controller kinds may be named like built-ins (docs/plugins-sdk.md)");
+  }
+
+  // The initial state, the plant beyond its MJCF, the sensors.
+  template <class Archive>
+  void SerializeInitialPlantSensors(Archive* a) {
+    using R = ParamRule;
     a->Section("initial", "initial state of the plant");
     a->Visit("q", &q0, Rule(), "initial joint angles [rad]");
     a->Visit("qd", &qd0, Rule(), "initial joint velocities [rad/s]");
@@ -200,6 +219,12 @@ struct Scenario {
              "Gaussian angle noise std [rad]");
     a->Visit("resolution", &resolution, Rule(R::kNonNegative).ScalarWhenUniform(),
              "encoder quantisation step [rad]; 0 = none");
+  }
+
+  // The plugin sections (their own fields come from each plugin's ParamSpec list).
+  template <class Archive>
+  void SerializePlugins(Archive* a) {
+    using K = ParamKind;
     // Plugin sections: `kind` (and an observer's `id`) are the engine's; every other field is
     // the plugin's own, declared in its ParamSpec list (plugins/params.h).
     a->Section("reference",
@@ -217,6 +242,12 @@ struct Scenario {
              "label and CSV column prefix, a name (see Names); default: the kind (ids must be "
              "unique)");
     a->template Include<NominalConfig>();
+  }
+
+  // The time series, the scoring window and rules, the clip defaults.
+  template <class Archive>
+  void SerializeScoring(Archive* a) {
+    using R = ParamRule;
     a->Section("log", "the time series");
     a->Visit("every", &log_every, Rule(R::kPositiveInt).Max(kMaxSteps),
              "write every k-th step to timeseries.csv");
@@ -239,6 +270,13 @@ struct Scenario {
     a->Visit("camera", &video.camera, Rule(),
              "MJCF camera name, or \"shared\" (one free camera framing every tile of a "
              "comparison); default: a free camera framing the arm");
+  }
+
+  // The runs of one document: variants, a sweep, an ensemble.
+  template <class Archive>
+  void SerializeRuns(Archive* a) {
+    using R = ParamRule;
+    using K = ParamKind;
     // variants and sweep are checked by their own code (scenario.cc) and kept as JSON.
     a->Section("variants[]", "named runs of this scenario, each with overrides; one run per entry");
     a->Visit("name", DocOnly{K::kString}, Required(),
@@ -263,9 +301,6 @@ struct Scenario {
     a->Visit("seeds", &seeds, Rule(R::kPositiveInt), "number of seeds (replicates); --seeds N");
     a->Visit("first_seed", &first_seed, Rule(R::kNonNegativeInt).Derived(),
              "seed of replicate 1; default: the scenario's seed");
-    a->template Include<DisturbanceConfig>();  // parsed per entry (scenario/disturbance_config.h)
-    // The sections the studies of the catalog own, in the table's order (StudyCatalog::sections).
-    a->StudySections(this);
   }
 };
 
