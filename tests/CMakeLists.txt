@@ -1,7 +1,6 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One executable per tests/test_*.cc, each discovered by ctest.
 # Per-test timeout: 60 s for every case in a plain build (the long studies are split into one
 # case per scenario, manifest entry or example command, and the examples' clip commands run
 # shortened: tests/test_readme_examples.cc says how). A sanitizer build (ASan + UBSan at -O1)
@@ -11,27 +10,39 @@ if(ARMBENCH_SANITIZE)
 else()
   set(ARMBENCH_TEST_TIMEOUT 60)
 endif()
-file(GLOB ARMBENCH_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cc)
-foreach(src ${ARMBENCH_TEST_SOURCES})
-  get_filename_component(name ${src} NAME_WE)
-  add_executable(${name} ${src})
-  # The engine's own test links the engine library alone: a link error here is an arrow from
-  # the engine up to the studies, figures, video or CLI.
-  set(layer armbench_cli)
-  if(name STREQUAL "test_engine")
-    set(layer armbench_engine)
+# One gtest executable per folder of tests/, the folders mirroring src/ (tests/runner/ tests
+# src/runner/, ...), named test_<folder>; every case discovered by ctest.
+# A folder whose tests include nothing above the engine (no studies/, figures/, stats/, video/,
+# cli/, fuzz harness) links the engine library alone: a link error there is an arrow from the
+# engine up to a higher layer. tests/engine/ is always such a folder.
+file(GLOB ARMBENCH_TEST_DIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(dir ${ARMBENCH_TEST_DIRS})
+  file(GLOB sources CONFIGURE_DEPENDS ${dir}/test_*.cc)
+  if(NOT IS_DIRECTORY ${dir} OR NOT sources)
+    continue()
+  endif()
+  get_filename_component(folder ${dir} NAME)
+  set(name test_${folder})
+  add_executable(${name} ${sources})
+  set(layer armbench_engine)
+  foreach(src ${sources})
+    file(STRINGS ${src} upward REGEX "^#include \"(studies|figures|stats|video|cli)/|fuzz_harness")
+    if(upward)
+      set(layer armbench_cli)
+    endif()
+  endforeach()
+  if(folder STREQUAL "engine" AND NOT layer STREQUAL "armbench_engine")
+    message(FATAL_ERROR "tests/engine/ includes a header above the engine")
   endif()
   target_link_libraries(${name} PRIVATE ${layer} GTest::gmock GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  if(name STREQUAL "test_fuzz_regressions")
-    target_link_libraries(${name} PRIVATE armbench_fuzz_harness)  # replays through fuzz/
-  endif()
   add_dependencies(${name} armbench)
   # NO_PRETTY_VALUES: a parameterised case is named by its generator's label, never by a
   # byte dump of its parameter (which holds heap pointers and changes from run to run).
   gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60
                        NO_PRETTY_VALUES PROPERTIES TIMEOUT ${ARMBENCH_TEST_TIMEOUT})
 endforeach()
+target_link_libraries(test_cli PRIVATE armbench_fuzz_harness)  # test_fuzz_regressions replays through fuzz/
 
 # tools/slurm/ on a real one-node Slurm cluster started on localhost (needs root, slurm-wlm and
 # munge; skipped with a message otherwise). RESOURCE_LOCK: one private cluster at a time.
@@ -55,7 +66,7 @@ add_test(NAME full_disk_every_command
                  $<TARGET_FILE:armbench> ${CMAKE_SOURCE_DIR})
 set_tests_properties(full_disk_every_command PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
 
-# Plugin libraries the plugin tests load (tests/test_plugins.cc): the two examples built in
+# Plugin libraries the plugin tests load (tests/plugin_host/test_plugins.cc): the two examples built in
 # tree, and one misbehaving fixture per rule the loader enforces.
 add_library(example_c_linear MODULE ${CMAKE_SOURCE_DIR}/examples/plugins/c_linear_observer/c_linear.c)
 add_library(example_my_pd MODULE ${CMAKE_SOURCE_DIR}/examples/plugins/cpp_pd_controller/my_pd.cc)
@@ -72,7 +83,7 @@ foreach(target ${ARMBENCH_TEST_PLUGINS})
   set_target_properties(${target} PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF
                         LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/test_plugins)
 endforeach()
-foreach(test test_plugins test_step_allocations)
+foreach(test test_plugin_host test_runner)  # test_plugins.cc, test_step_allocations.cc
   add_dependencies(${test} ${ARMBENCH_TEST_PLUGINS})
   target_compile_definitions(${test} PRIVATE
                              ARMBENCH_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/test_plugins")
