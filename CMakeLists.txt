@@ -36,10 +36,10 @@ if(NOT ARMBENCH_GIT_COMMIT)
 endif()
 set(ARMBENCH_VERSION_STRING "${PROJECT_VERSION} (${ARMBENCH_GIT_COMMIT})")
 
-# The layers of src/ as libraries, each linking only the ones below it (tests/test_include_layers.cc
+# The layers of src/ as libraries, each linking only the ones below it (tests/cli/test_include_layers.cc
 # checks the includes): engine -> figures -> video -> studies -> cli.
 # The engine: everything under src/ but the figures, statistics, video, studies and CLI. It
-# links alone (tests/test_engine.cc links nothing else): scenario loading is handed the
+# links alone (tests/engine/ links nothing else): scenario loading is handed the
 # studies it knows (scenario/study_catalog.h).
 file(GLOB_RECURSE ARMBENCH_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cc)
 list(FILTER ARMBENCH_ENGINE_SOURCES EXCLUDE REGEX "/src/(cli/|video/|studies/|figures/|stats/|main.cc)")

@@ -1,5 +1,5 @@
 # The fuzz harness (fuzz_harness.*: input format, sandbox, target bodies) is built in every
-# tree, so tests/test_fuzz_regressions.cc replays saved inputs through the same code. The
+# tree, so tests/cli/test_fuzz_regressions.cc replays saved inputs through the same code. The
 # libFuzzer executables need -DARMBENCH_FUZZ=ON (clang; tools/fuzz.sh): every library is then
 # compiled with -fsanitize=fuzzer-no-link (cmake/sanitizers.cmake) and they link libFuzzer.
 add_library(armbench_fuzz_harness STATIC fuzz_harness.cc)

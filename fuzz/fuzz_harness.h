@@ -1,4 +1,4 @@
-// What the libFuzzer targets and their regression test (tests/test_fuzz_regressions.cc) share:
+// What the libFuzzer targets and their regression test (tests/cli/test_fuzz_regressions.cc) share:
 // how an input's bytes become a scenario file plus --set overrides, a private sandbox
 // directory for the files a target writes, and the two target bodies. InputError (bad input,
 // exit 2) and RunFailed (exit 3) are expected outcomes; any other exception escapes the body

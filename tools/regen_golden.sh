@@ -2,7 +2,7 @@
 # Regenerates results/golden/*.json from the runs listed in results/golden/MANIFEST. Do this only
 # on purpose: the commit message must say why, with the old and new numbers. Each golden file
 # is written by `armbench check RESULT_DIR --write`, the same code that `armbench check
-# --against` (and tests/test_golden.cc) compares with.
+# --against` (and tests/studies/test_golden.cc) compares with.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/setup.sh

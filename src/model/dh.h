@@ -31,7 +31,7 @@ enum class DhConvention { kStandard, kModified };
 
 // Efort ER3, observer paper Table 1 (section 4.1), rows i = 1..6, numbers exactly as printed.
 // Columns printed as a_{i-1}, alpha_{i-1}, d_i, theta_i. armbench reads them as standard DH (see
-// models/er3.xml and tests/test_er3_model.cc for why).
+// models/er3.xml and tests/model/test_er3_model.cc for why).
 inline constexpr double kHalfPi = 1.57079632679489661923;
 inline constexpr DhRow kEr3DhRows[6] = {
     {0.0, kHalfPi, 0.3675, 0.0},  //

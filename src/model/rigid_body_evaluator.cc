@@ -135,7 +135,7 @@ bool RigidBodyEvaluator::AtVelocity(const double* qd) {
   } else if (AllZero(qd, n_)) {
     // At rest (G(q) = the bias at zero velocity) every body's spatial velocity is zero and so
     // is cdof_dot = cvel x cdof: mj_comVel would compute exactly these zeros (its products with
-    // a zero velocity change no later sum in mj_rne; tests/test_nominal_dynamics.cc compares
+    // a zero velocity change no later sum in mj_rne; tests/runner/test_nominal_dynamics.cc compares
     // the bias bitwise), so they are written instead of computed.
     mju_zero(d->cvel, 6 * model_->nbody);
     mju_zero(d->cdof_dot, 6 * model_->nv);

@@ -14,7 +14,7 @@
 // The serial-chain backend (model/serial_chain_dynamics.h) is what a run's plugins use when the
 // model is a serial chain of hinges (both arms in models/; PreferredBackend); other models fall
 // back to MuJoCo's stages. The two agree to rounding, not bitwise
-// (tests/test_serial_chain_dynamics.cc).
+// (tests/model/test_serial_chain_dynamics.cc).
 //
 // A stage is reused only when the state is bitwise identical (memcmp of the doubles) to the
 // one it was computed at, so a cached answer is the very same number the computation would
@@ -23,7 +23,7 @@
 // The model is a dynamics-only copy: its geoms and sites are dropped (ngeom = nsite =
 // 0) because none of the stages above reads them while mj_kinematics would place each one in
 // the world frame at every call. Body masses and inertias were fixed by the compiler, so
-// dropping geoms afterwards changes no number (tests/test_nominal_dynamics.cc compares M and
+// dropping geoms afterwards changes no number (tests/runner/test_nominal_dynamics.cc compares M and
 // the bias bitwise against an unstripped model).
 //
 // Counters: how many times each stage was actually computed (tests assert the per-tick cost).

@@ -13,7 +13,7 @@
 //   gravity    G(q), the bias at qd = 0, from the subtrees' masses and first moments alone
 //              (no velocity pass, no inertia tensors).
 // The same quantities as MuJoCo's mj_crb / mj_rne, computed in another order, so they agree to
-// rounding (tests/test_serial_chain_dynamics.cc: relative 1e-13 on both arms), not bitwise.
+// rounding (tests/model/test_serial_chain_dynamics.cc: relative 1e-13 on both arms), not bitwise.
 // Everything is sized in the constructor; no query allocates.
 #pragma once
 

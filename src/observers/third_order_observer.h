@@ -20,7 +20,7 @@
 // error matrix I + Ts A, A = [-k1 1 0; -k2 0 1; -k3 0 0], has eigenvalues 1 + Ts s_i with
 // s_i the roots of s^3 + k1 s^2 + k2 s + k3 = -86.03, -156.98 +- 261.43j [1/s], so
 // |1 + Ts s_i| = 0.914, 0.883, 0.883 < 1 (an exact ZOH discretisation would give 0.918,
-// 0.855, 0.855); tests/test_observers.cc recomputes these numbers.
+// 0.855, 0.855); tests/observers/test_observers.cc recomputes these numbers.
 //
 // Output: tau_hat = M(sat_N(th1~_k)) th3~_{k+1}, qd_hat = th2~_{k+1}. M is taken at the point
 // where g was evaluated in the same step, because mj_crb has already been run there for g

@@ -5,7 +5,7 @@
 // comparisons are printed as comparisons of the observers (controllers) with each other.
 //
 // Editing models/er3.xml or models/arm3.xml on purpose means updating its hash here
-// (tests/test_arm_sizing.cc fails until then, naming the new one).
+// (tests/studies/test_arm_sizing.cc fails until then, naming the new one).
 #pragma once
 
 #include <nlohmann/json.hpp>

@@ -39,7 +39,7 @@ constexpr double kKeyframeInterval = 2.0;
 // the process: at 200x150 and 426x240 (a side not a multiple of 16) a clip encoded after an
 // encoder of another size had other bytes (every frame, same input; also with one thread,
 // deterministic=1 and padding to whole macroblocks; never with its assembly off or limited to
-// AVX2: measured, tests/test_video SameTracksGiveIdenticalBytes). On a CPU with AVX-512 the
+// AVX2: measured, tests/video/test_video.cc SameTracksGiveIdenticalBytes). On a CPU with AVX-512 the
 // encoder is told to use up to AVX2 (every AVX-512 CPU has AVX2, BMI2 and FMA3; Cache64 keeps
 // the cache-line tuning auto-detection would set); elsewhere it detects the CPU itself.
 constexpr const char* kX264AsmWithoutAvx512 = "asm=AVX2,Cache64";

@@ -1,4 +1,4 @@
-/* Misbehaving plugins for tests/test_plugins.cc, one library per FIXTURE_* definition
+/* Misbehaving plugins for tests/plugin_host/test_plugins.cc, one library per FIXTURE_* definition
  * (tests/CMakeLists.txt): each breaks exactly one rule armbench must catch. */
 #include <armbench/plugin.h>
 #include <math.h>
