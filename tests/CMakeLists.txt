@@ -3,7 +3,7 @@ include(GoogleTest)
 
 # Per-test timeout: 60 s for every case in a plain build (the long studies are split into one
 # case per scenario, manifest entry or example command, and the examples' clip commands run
-# shortened: tests/test_readme_examples.cc says how). A sanitizer build (ASan + UBSan at -O1)
+# shortened: tests/cli/test_readme_examples.cc says how). A sanitizer build (ASan + UBSan at -O1)
 # runs the same tests 3-5x slower, so it gets 5x the budget rather than a list of exclusions.
 if(ARMBENCH_SANITIZE)
   set(ARMBENCH_TEST_TIMEOUT 300)
@@ -36,6 +36,13 @@ foreach(dir ${ARMBENCH_TEST_DIRS})
   endif()
   target_link_libraries(${name} PRIVATE ${layer} GTest::gmock GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  # The tests' own code at -O1 in a Release tree; the code under test (the libraries) keeps
+  # -O3. A gtest-heavy file compiles in about 70 % of its -O3 time (tests/cli/test_cli_runs.cc:
+  # 5.6 s against 7.9 s CPU), and no -O level changes a floating-point result (ISO C++ mode
+  # contracts nothing into FMAs; nothing is reassociated without -ffast-math).
+  if(CMAKE_BUILD_TYPE STREQUAL "Release")
+    target_compile_options(${name} PRIVATE -O1)
+  endif()
   add_dependencies(${name} armbench)
   # NO_PRETTY_VALUES: a parameterised case is named by its generator's label, never by a
   # byte dump of its parameter (which holds heap pointers and changes from run to run).
