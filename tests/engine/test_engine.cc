@@ -34,7 +34,7 @@ const std::string kScenarioFile = std::string(ARMBENCH_SOURCE_DIR) + "/scenarios
 // against a catalog of no study, so loading and running one needs nothing of src/studies/.
 std::shared_ptr<const StudyCatalog> NoStudies() {
   static const auto catalog =
-      std::make_shared<const StudyCatalog>(StudyCatalog{{{"none", nullptr, ""}}, nullptr});
+      std::make_shared<const StudyCatalog>(StudyCatalog{{{"none", nullptr, ""}}, {}, nullptr});
   return catalog;
 }
 
