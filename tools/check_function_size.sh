@@ -2,8 +2,9 @@
 # Two code checks that take a second (ctest code_checks; run by tools/test.sh like every test):
 # 1. No function longer than 80 lines of body, counted on clang-format's layout (.clang-format):
 #    a function's body opens with '{' at the end of its signature line and closes with '}' at
-#    column 0. Member functions defined inside a class body and lambdas count as part of what
-#    holds them (they are not measured on their own). clang-tidy's readability-function-size
+#    column 0; a member function defined in the body of a type opened at column 0 opens at the
+#    end of a one-line signature two spaces in and closes with '}' two spaces in. Lambdas count
+#    as part of the function that holds them. clang-tidy's readability-function-size
 #    would need a full parse of every file (minutes on two cores) for the same answer here.
 # 2. No tracker ids ("issue 12", "#12") in source, tests or tools: a comment says why, not which
 #    ticket asked.
@@ -23,7 +24,16 @@ measure() {
     function reset() { sig = "" }
     FNR == 1 { reset(); in_func = 0; in_type = 0 }
     in_func { if ($0 ~ /^}/) { print FILENAME, name, FNR - start - 1; in_func = 0; reset() } next }
-    in_type { if ($0 ~ /^}/) { in_type = 0; reset() } next }
+    in_type {  # a type at column 0: its member functions defined in the body, one level in
+      if ($0 ~ /^}/) { in_type = 0; in_member = 0; reset(); next }
+      if (in_member) { if ($0 ~ /^  }/) { print FILENAME, name, FNR - start - 1; in_member = 0 } next }
+      if ($0 ~ /^  [A-Za-z_~].*\)[ \t]*(const)?[ \t]*(noexcept)?[ \t]*(override|final)?[ \t]*\{[ \t]*$/ &&
+          $0 !~ /^  (struct|class|union|enum|namespace|if|for|while|switch|return)[ \t(]/) {
+        s = $0; sub(/\(.*/, "", s); n = split(s, w, /[ \t*&]+/); name = w[n] == "" ? "?" : w[n]
+        start = FNR; in_member = 1
+      }
+      next
+    }
     /^[ \t]*$/ || /^[ \t]*(\/\/|#)/ { reset(); next }
     {
       sig = sig " " $0
