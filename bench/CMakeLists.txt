@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 find_package(benchmark REQUIRED)
 
 # One Google Benchmark binary per bench/bench_*.cc; run them with tools/bench.sh.

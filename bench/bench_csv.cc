@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Throughput of writing timeseries.csv (MB/s of CSV text), on the record of a real er3_table2
 // run (2 s, 2000 rows x 85 columns: the digits of real states, not of round test numbers):
 //   to /dev/null   formatting and the write calls alone;

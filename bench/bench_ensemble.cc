@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Throughput of ensembles (docs/speed.md, "Throughput"): wall time of
 //   (a) the 32-seed Table 2 (er3_table2, 20 s each, metrics only), and
 //   (b) a Monte Carlo of er3_table2 at 10 s each, metrics only: ARMBENCH_MC_RUNS runs (default

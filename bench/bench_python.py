@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 """Speed of armbench from Python (docs/python.md), by CPU time, never by timed tests.
 
 1. armbench.run of a built-in scenario against the CLI on the same scenario and --set: CPU time

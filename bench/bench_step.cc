@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Speed of the engine against MuJoCo itself, on the same model (cf. MuJoCo's
 // sample/testspeed.cc): (a) a bare mj_step loop, (b) the full runner step (plant friction,
 // sensors, controller, observers, logging) of the committed scenarios, reported as time per

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Load-independent cost of a step: a driver for `valgrind --tool=callgrind`, which counts the
 // instructions of a bare mj_step loop and of a full runner step on the same model. The machine
 // is shared, so wall-clock ratios (bench_step) move with the load; instruction counts do not.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Headless clip throughput at 640x480 on the ER3: render only, render + readback, encode only
 // and the whole WriteClip pipeline (render thread + encoder thread), as frames per second of
 // wall-clock time ("fps" counters; llvmpipe and libx264 use several threads, so real time is

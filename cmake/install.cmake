@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # `cmake --install build --prefix P`: the program, the plugin SDK headers, the CMake package
 # (armbenchConfig.cmake with armbench_add_plugin), a pkg-config file, and the models, scenarios
 # and docs under P/share/armbench (an installed armbench finds its scenarios there by name).

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Sanitizer and fuzzing builds (tools/test.sh --sanitize, tools/fuzz.sh). Included before any
 # target is defined, so the flags reach every library, test and executable of the tree.
 #   -DARMBENCH_SANITIZE=address,undefined   ASan + UBSan (any -fsanitize= list)

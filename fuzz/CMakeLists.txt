@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The fuzz harness (fuzz_harness.*: input format, sandbox, target bodies) is built in every
 # tree, so tests/cli/test_fuzz_regressions.cc replays saved inputs through the same code. The
 # libFuzzer executables need -DARMBENCH_FUZZ=ON (clang; tools/fuzz.sh): every library is then

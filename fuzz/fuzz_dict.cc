@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Prints a libFuzzer dictionary (-dict=) of every scenario field name, section, plugin kind,
 // plugin parameter and choice, from the same tables the validator uses, so the dictionary
 // never drifts from the schema. tools/fuzz.sh writes it into build-fuzz/ before fuzzing.

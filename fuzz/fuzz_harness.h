@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // What the libFuzzer targets and their regression test (tests/cli/test_fuzz_regressions.cc) share:
 // how an input's bytes become a scenario file plus --set overrides, a private sandbox
 // directory for the files a target writes, and the two target bodies. InputError (bad input,

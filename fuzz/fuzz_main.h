@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The libFuzzer entry points of one target body (fuzz_harness.h): an exception other than
 // InputError/RunFailed prints one line and aborts, which libFuzzer reports as a crash and
 // saves the input. Included by exactly one source file per fuzz target.

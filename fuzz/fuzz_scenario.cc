@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // libFuzzer target: scenario parsing and validation from bytes (see ValidateTarget).
 #include "fuzz_harness.h"
 #define ARMBENCH_FUZZ_TARGET armbench::fuzz::ValidateTarget

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The Python module `armbench`: the pure-Python package python/armbench/ plus the extension
 # armbench._core, laid out together in <build>/python so that `PYTHONPATH=<build>/python`
 # imports the build tree (docs/python.md). The extension links the same static layers as the

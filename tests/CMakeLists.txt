@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -75,6 +76,8 @@ set_tests_properties(full_disk_every_command PROPERTIES SKIP_RETURN_CODE 77 TIME
 
 # Code checks (a second): no function over 80 lines beyond the pending list, no tracker ids.
 add_test(NAME code_checks COMMAND bash ${CMAKE_SOURCE_DIR}/tools/check_function_size.sh)
+# Every source file names its licence in its first lines (tools/check_spdx.sh --fix adds it).
+add_test(NAME spdx_headers COMMAND bash ${CMAKE_SOURCE_DIR}/tools/check_spdx.sh ${CMAKE_SOURCE_DIR})
 
 # Plugin libraries the plugin tests load (tests/plugin_host/test_plugins.cc): the two examples built in
 # tree, and one misbehaving fixture per rule the loader enforces.

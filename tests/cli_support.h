@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Helpers for tests that run the armbench binary: a scratch directory and a command runner
 // that captures exit code, stdout and stderr.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A process-wide malloc counter for allocation tests: every malloc, calloc and realloc of the
 // process, including operator new and MuJoCo's allocations, is counted while g_count_mallocs
 // is set. Include from exactly one source file of a test binary.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Test cases derived from the plugin registries, so that adding a plugin (or a mode switch of
 // one) adds cases instead of breaking a hand-kept list.
 #pragma once

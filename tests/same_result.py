@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 """Usage: same_result.py DIR_A DIR_B — exit 0 when two result directories hold the same files
 with the same bytes, all but the record of how each was made: the commit marker
 (.armbench-result: pid and time), report.txt's "command:" header and metrics.json's

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: MIT
 """Validates metrics.json files against docs/metrics.schema.json (Debian python3-jsonschema).
 
 usage: validate_metrics_schema.py SCHEMA [top:FILE | run:FILE]...

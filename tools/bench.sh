@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Builds and runs every Google Benchmark in bench/ (Release). Extra arguments go to each
 # binary, e.g. tools/bench.sh --benchmark_filter=Runner.
 set -euo pipefail

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Where a Monte Carlo member's instructions go (valgrind --tool=callgrind, independent of the
 # machine's load): RUNS replicates of er3_table2 at 10 s, metrics only, --jobs 1, against the
 # bound's run (ExecuteRun of the first replicate, its mjData included, as bench_step's

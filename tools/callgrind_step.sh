@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Instructions per step (valgrind --tool=callgrind, independent of the machine's load) of the
 # full runner step against a bare mj_step on the same model, for the scenarios of bench_step.
 # Usage: tools/callgrind_step.sh   (build/bench/bench_step_instructions must be built)

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Two code checks that take a second (ctest code_checks; run by tools/test.sh like every test):
 # 1. No function longer than 80 lines of body, counted on clang-format's layout (.clang-format):
 #    a function's body opens with '{' at the end of its signature line and closes with '}' at

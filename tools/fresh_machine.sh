@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Measures a command on a fresh Debian 12 machine: a clean clone of one branch, in a scratch
 # copy of a pristine chroot (debootstrap --variant=minbase bookworm), run there as root.
 #   tools/fresh_machine.sh REPO BRANCH COMMAND...
@@ -12,7 +13,7 @@
 # after: on a shared machine a wall time means little without the load it was measured under.
 set -euo pipefail
 if (($# < 3)); then
-  sed -n '2,12p' "$0" >&2
+  sed -n '3,13p' "$0" >&2
   exit 2
 fi
 repo=$1 branch=$2

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Builds the libFuzzer targets (fuzz/, clang + ASan + UBSan, tree build-fuzz/) and runs each
 # for a bounded time, one after the other (CI: 60 s each; longer by hand).
 #   tools/fuzz.sh [SECONDS_PER_TARGET] [EXTRA LIBFUZZER FLAGS...]

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Regenerates docs/plugins.md from `armbench list` (a test fails when the page is stale).
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Regenerates results/golden/*.json from the runs listed in results/golden/MANIFEST. Do this only
 # on purpose: the commit message must say why, with the old and new numbers. Each golden file
 # is written by `armbench check RESULT_DIR --write`, the same code that `armbench check

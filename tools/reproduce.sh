@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # The main job: set up and build, then run both studies in their honest forms, printing each
 # study's tables and claims ledgers. The observer study's headline is Table 2 over 32 seeds
 # (paired replicates, 95 % intervals, three-valued verdicts), for both regimes; the one-seed run

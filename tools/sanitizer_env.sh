@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Sourced by tools/test.sh --sanitize and tools/fuzz.sh: the run-time options of the sanitizer
 # builds, exported so that ctest, every test and every armbench process a test spawns get them.
 # Any report is fatal (exit code 1 from the sanitizer), so a finding fails its test.

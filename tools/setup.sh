@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Installs the Debian 12 packages armbench needs (only those missing), then configures and
 # builds a Release tree in build/. Sourced-safe: every other tools/ script calls it first.
 # Other trees (tools/test.sh --sanitize, tools/fuzz.sh) set ARMBENCH_BUILD_DIR,

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # The test job: build, then run the whole ctest suite (unit, model, regression, CLI, video).
 #   tools/test.sh [CTEST ARGS]              Release tree build/ (the README's test command; CI)
 #   tools/test.sh --sanitize [CTEST ARGS]   AddressSanitizer + UndefinedBehaviorSanitizer tree

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Builds a second tree, build-fma/, with floating-point contraction (-mfma -ffp-contract=fast: a*b+c
 # fused into one FMA wherever the compiler likes, so every sum is rounded differently) and runs
 # the golden test on it. The golden files pin ensemble means with a tolerance of 4 standard

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """Observers written in Python for armbench.run(..., plugins=[...]).
 
 PyLinear is the built-in `linear` observer (observer paper eq. (40): the

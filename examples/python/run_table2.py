@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 """Table 2 of the observer paper with 95 % intervals, from Python.
 
     PYTHONPATH=build/python /usr/bin/python3 examples/python/run_table2.py --seeds 8 --duration 5

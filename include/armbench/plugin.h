@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The armbench plugin ABI: observers and controllers built apart from armbench, loaded at run
  * time from a shared library (armbench run SCENARIO --plugin ./libmy_obs.so).
  *

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A thin, header-only C++17 layer over the C ABI of armbench/plugin.h, so that a C++ plugin is
 // as short as a built-in: a class with a kind name, a parameter list, a constructor, Reset and
 // Update, and one line naming the classes of the library:

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """armbench from Python: run scenarios, get numpy arrays, write observers and
 controllers in Python (docs/python.md).
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """Observers and controllers written in Python.
 
 A subclass of Observer or Controller becomes a plugin kind of the C ABI

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """What armbench.run returns: a result directory read into Python objects."""
 
 import csv

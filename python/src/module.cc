@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // armbench._core: the extension behind the Python package (python/armbench/). `run` is the
 // CLI's `armbench run` (cli/cmd_run.cc) called in process with a catalog that adds the Python
 // classes (python_kinds.h); errors come back as (status, message) and the package raises

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "nominal_dynamics_py.h"
 
 #include <pybind11/numpy.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The plugin's nominal dynamics (armbench_dynamics of the C ABI) as a Python object on numpy
 // arrays: setup.dynamics.mass_matrix(q), solve_mass(q, y), bias(q, qd), gravity(q),
 // friction(qd), free_acceleration(q, qd) -> (acc, M). Each checks its inputs' shapes (ValueError

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "python_kinds.h"
 
 #include <pybind11/numpy.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Python observer and controller classes presented to the engine as an in-process plugin
 // library of the C ABI (include/armbench/plugin.h): every class becomes an
 // armbench_observer_kind or armbench_controller_kind whose reset / update / destroy are C

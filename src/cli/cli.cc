@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The armbench command line. Every failure ends here as one line on stderr and an exit code:
 // 0 success, 1 internal error, 2 bad input (command line, scenario, model), 3 run failed,
 // 4 regression (armbench check: a figure outside its golden tolerance). A write error of any

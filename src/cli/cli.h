@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The armbench command line: run, validate, list, compare. Returns the process exit code.
 #pragma once
 

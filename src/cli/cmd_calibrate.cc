@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `armbench calibrate SCENARIO`, by the procedure of the scenario's study (StudyInfo::calibrate;
 // the observer study's fits one nuisance parameter so that a statistic of the baseline observer
 // matches a target, the paper's Table 2 row by default, then tabulates at the fitted value).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `armbench calibrate SCENARIO` and `armbench robustness SCENARIO` (each the procedure of the
 // scenario's study, studies/study_commands.h): options only.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `armbench check RESULT_DIR --against GOLDEN.json`: every figure of the result outside its
 // golden tolerance, one line each (path, old, new, relative change, tolerance); exit 4
 // (kExitRegression) when any is; a result of another scenario, study or seed count than the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `armbench export RESULT_DIR [-o FILE.csv | -o DIR]`: the inputs an observer computed outside
 // armbench needs, one row per physics step of the run: t, q_meas1..n, tau1..n, ref1..n (the
 // columns of timeseries.csv of the same names, docs/outputs.md). An ensemble (--seeds) exports

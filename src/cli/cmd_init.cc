@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "cli/cmd_init.h"
 
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `armbench init --model FILE.xml [--study observer|controller] [-o OUT.json]`: a starting
 // scenario for an arm, sized to it (studies/arm_sizing.h), as its study declares it (StudyInfo::init), that `armbench run` accepts as is.
 #pragma once

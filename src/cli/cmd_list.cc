@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `armbench list`: every registered controller, observer and reference kind with its
 // parameters, defaults and meaning; `--schema`: every scenario field.
 #include <cstdio>

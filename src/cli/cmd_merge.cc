@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `armbench merge OUT DIR...`: the result directory a single-machine run writes, made from
 // shard directories (runner/shard_merge.h). Only how it was made differs: metrics.json's
 // "invocation" is the merge's command line with "merged_from" (each shard's directory and

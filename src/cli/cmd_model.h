@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `armbench model import IN.xml -o OUT.xml` (model/import/mjcf_import.h) and
 // `armbench model check FILE.xml`: bring a robot model into the shape armbench drives, and see
 // what armbench sees in it.

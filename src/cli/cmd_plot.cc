@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `armbench plot DIR...`: figures and report.html for existing result directories.
 #include <cmath>
 

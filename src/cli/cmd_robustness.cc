@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `armbench robustness SCENARIO`: which verdicts survive every scoring choice the paper does
 // not fix, by the procedure of the scenario's study (StudyInfo::robustness). Writes
 // metrics.json and report.txt into --out (default results/robustness/<scenario name>/).

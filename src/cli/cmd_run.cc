@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `armbench run` and `armbench compare` (`armbench validate`: cmd_validate.cc).
 #include <cstdio>
 #include <filesystem>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `armbench run SCENARIO --shard K/N [--resume]`: one slice of a sweep's, variants' or
 // ensemble's members, each kept in the shard directory as it finishes (runner/shard.h).
 #include <cstdio>

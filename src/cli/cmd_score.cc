@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `armbench score RESULT_DIR --estimates FILE.csv [--name ID] [--out DIR]`: an estimate
 // computed outside armbench scored against the run's ground truth by the code that scores a
 // built-in observer (offline/score_run.h): the generic metrics, the study's per-run analysis

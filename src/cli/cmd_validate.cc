@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `armbench validate`: every check `armbench run` makes before its first step, without running.
 // The record-size check depends on whether a run keeps its record, which a run decides from the
 // scenario and its command line; validate applies it as `run` with its defaults would: single

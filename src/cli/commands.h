@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The subcommands behind the CLI. Each throws InputError / RunFailed; RunCli maps them to
 // exit codes.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // What `armbench --help`, `armbench help [COMMAND]` and `armbench --version` print, beyond
 // the option lists CLI11 makes: examples, exit codes, where outputs go, pointers to docs/.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // How a result was made: the exact command line, every --set override and the working
 // directory. Recorded in metrics.json ("invocation") and as the first lines of report.txt.
 #pragma once

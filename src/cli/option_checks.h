@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Checks of command-line option values that CLI11's own validators word badly: CLI::Range
 // accepts "2.5" for an int option and then reports "not in range 1 to 100000", which hides that
 // a whole number was expected.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "cli/plugin_options.h"
 
 #include "studies/study.h"

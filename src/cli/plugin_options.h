@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `--plugin PATH` (repeatable): the catalog of a command, built once after the command line is
 // parsed and handed to every scenario it loads. Without --plugin it is the registered studies
 // with the built-in kinds.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "cli/portable_models.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Results that travel: a result directory carries a copy of every model file it used, and its
 // scenario.json files name those copies by paths relative to themselves, so the directory can
 // be moved to another machine and rerun (`armbench run DIR/scenario.json`) exactly.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The top-level files every result directory gets once its study has reported, whether it was
 // run here (`armbench run`) or merged from shards (`armbench merge`): metrics.json with how it
 // was made and the units, report.txt headed by the same, and copies of the models.

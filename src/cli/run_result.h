@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A result directory of `armbench run` read back by `export` and `score`: its resolved scenario
 // (DIR/scenario.json, which repeats the run exactly) and its metrics.json, checked to be one
 // finished run or the --seeds ensemble of one run. The run is executed again from the scenario

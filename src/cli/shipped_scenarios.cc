@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "cli/shipped_scenarios.h"
 
 #include <filesystem>

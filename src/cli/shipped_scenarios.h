@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A shipped scenario by name: `armbench run er3_table2` runs scenarios/er3_table2.json of the
 // installed tree (<prefix>/share/armbench, found next to the running program) or, in a build
 // tree, of the source tree it was built from. An argument that names an existing file, holds a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The result directory of a study command (calibrate, robustness): --out or
 // results/<kind>/<scenario name>/, a JSON document and report.txt, written atomically (nothing
 // on bad input: the directory appears at Commit).

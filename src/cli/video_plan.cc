@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "cli/video_plan.h"
 
 #include <unistd.h>

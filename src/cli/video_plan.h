@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // What `run` / `compare` will render, from --video/--frame/--fps/--size/--camera and the
 // scenario's video.* fields, checked completely before anything runs.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "controllers/controller.h"
 
 #include "core/error.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The controller plugin interface. A controller sees only what a real drive sees: the measured
 // joint angles (never the true velocity), the reference, and the time. It is called exactly
 // once per control tick by the engine; its output is held until the next tick.

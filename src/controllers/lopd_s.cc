@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // LOPD+S (controller paper Remark 7, eq. (40)-(41)): the linear, unsaturated counterpart,
 //   tau = g(q) - Kp e - Kd v - (I + lambda T)^T Ke eps,   v' = -A v + B q'.
 // With v = q_c + B q the filter (41) is q_c' = -A (q_c + B q), the same structure as eq. (18)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "controllers/output_feedback_pd.h"
 
 #include "core/error.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The common law of the controller paper's five position regulators (Wang, Ji, Zhai 2023):
 //
 //   tau  = g(q) - Kp F(e) - Kd F(v) - (I + lambda T)^T Ke F(eps)  (16), (39), (40), (42), (44)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // PD+ : joint-space PD with model gravity compensation, the engine's reference controller.
 //   tau = G(q) - Kp (q - q_ref) - Kd (v - qd_ref)                   (feedforward = false)
 //   tau = M(q) qdd_ref + C(q, qd_ref) qd_ref + G(q) + f(qd_ref)

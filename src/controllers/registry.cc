@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The controller table: one line per plugin, sorted by name. The list of valid names in
 // messages and in `armbench list` is derived from it.
 #include "controllers/registry.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The one table of controller plugins. Add a controller: one file in controllers/, one line
 // in registry.cc.
 #pragma once

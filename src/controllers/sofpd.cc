@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // SOFPD+ (Wang, Su, Zhang 2017; controller paper eq. (39), Remark 6): SOFPD+S with lambda = 0
 // and Ke = 0,
 //   tau = g(q) - Kp Sat^a1(e) - Kd Sat^a1(v),  v = q_c + B q,  q_c' = -A Sig^a2(q_c + B q)

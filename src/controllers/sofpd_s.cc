@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // SOFPD+S, the controller paper's proposed law, eq. (16)-(18):
 //   tau = g(q) - Kp Sat^a1(e) - Kd Sat^a1(v) - (I + lambda T)^T Ke Sat^a1(eps),
 //   v = q_c + B q,  q_c' = -A Sig^a2(q_c + B q)   (filter = "sig", eq. 18)

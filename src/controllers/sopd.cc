@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // SOPD+ of Loria, Kelly, Ortega, Santibanez 1997 (controller paper eq. (42)-(43)):
 //   tau = g(q) - Kp Tanh(e) - Kd Tanh(q_c + B q),   q_c' = -A Tanh(q_c + B q).
 // No synchronization term. Section 4 uses the SOFPD+S gains without a1, a2, lambda, Ke.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // SOPD+S (Zhu 2014; controller paper eq. (44)): tanh-saturated PD+ with synchronization and
 // the linear filter of eq. (41):
 //   tau = g(q) - Kp Tanh(e) - Kd Tanh(v) - (I + lambda T)^T Ke Tanh(eps),

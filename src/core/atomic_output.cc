@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "core/atomic_output.h"
 
 #include <sys/stat.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Writing an output file atomically and safely, the one way armbench writes a single file
 // outside a results directory (clips, stills, golden files, shard records, report pages): the file is written as
 // "<path>.tmp-<pid>-<random>/<name>", inside a private directory created exclusively next to

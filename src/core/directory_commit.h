@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Putting a finished temporary directory in place, the one way armbench commits a directory
 // (a results directory, the figures of a result): renameat2(RENAME_EXCHANGE) when the final
 // directory exists, so it always holds the old or the new content, never neither, then the old

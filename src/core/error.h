@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Error kinds and their exit codes. Exceptions are for bad user input found at load time
 // (InputError) and for a run that failed (RunFailed); bugs are caught by ARMBENCH_DEMAND.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "core/mujoco_hooks.h"
 
 #include <mujoco/mujoco.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // MuJoCo's default error and warning handlers wait on stdin, exit the process and write
 // MUJOCO_LOG.TXT into the working directory. armbench replaces them, once, before any model is
 // loaded: errors become exceptions (MuJoCoError), warnings are silent here because every run

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Numbers for reading in text tables. A table's fixed-point format ("%8.4f") is right for the
 // torques and times it was made for and unreadable past them (1e308 N m in "%8.4f" is 313
 // characters): from kFixedPointLimit on, the same width prints in %g style with at least four

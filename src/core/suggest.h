@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // "Did you mean ...?" for a misspelled command, option, field name, plugin kind or choice.
 #pragma once
 

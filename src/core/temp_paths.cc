@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "core/temp_paths.h"
 
 #include <fcntl.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Names and exclusive creation of the temporaries behind an output path P:
 // "P.tmp-<pid>-<random>", created with mkdir (fails if anything, a planted symlink included,
 // already has the name) in P's directory, so a rename puts it in place atomically. The pid in

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "core/temp_registry.h"
 
 #include <pthread.h>

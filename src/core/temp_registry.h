@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Cleanup of temporary outputs on SIGINT/SIGTERM/SIGHUP.
 //
 // Every temporary file or directory armbench creates for an output (OutputDir, AtomicOutput) is

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "core/write_file.h"
 
 #include <fcntl.h>

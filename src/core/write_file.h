@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Writing a new file in one piece, with the reason of a failure.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "disturbances/disturbance_set.h"
 
 #include <algorithm>

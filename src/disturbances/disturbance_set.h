@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The disturbances of one run, resolved against the plant (ids, dofs) and with random impacts
 // drawn: applied at every mj_forward of the step loop and turned into the ground-truth external
 // joint torque tau_ext. Everything is sized in Build; Apply and the ground-truth parts do no

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "disturbances/obstacle_model.h"
 
 #include <cstdio>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The plant model with the scenario's obstacles. MuJoCo 2.2 has no model-editing API, so the
 // MJCF text gets one <geom> per obstacle before its last </worldbody> and is loaded from memory
 // (a model referencing other files - meshes, includes - is rejected with an obstacle). The

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "figures/csv_table.h"
 
 #include <cmath>

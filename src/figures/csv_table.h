@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A numeric CSV file (header row, then rows of numbers) read into columns, as the figures read
 // a result directory's timeseries.csv and summary.csv. Values are parsed with strtod, which
 // reads back the shortest round-trip form armbench writes exactly.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The figures of one result directory: data files and gnuplot scripts written into
 // DIR/figures/, then drawn by gnuplot as <stem>.png and <stem>.svg beside them, so a user can
 // restyle a figure by editing <stem>.gp and running `gnuplot <stem>.gp` in that directory.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Figure options, and the figures every kind of result may get whatever its study: the regime
 // map of claim verdicts over a sweep's cells (report.rows) and, for ensembles (objects with
 // "mean" and an interval anywhere in metrics.json), means with interval bars. A study's own

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The colours of figures, the report page and the clips' overlays: each observer's and
 // controller's own (plugins/plugin_colours.h), the signals that are not one (the truth is
 // black), a run's joints (neutral), limits and the clip's furniture.

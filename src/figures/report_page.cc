@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "figures/report_page.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // report.html of a result directory: the study's tables (ours beside the paper's), every claims
 // ledger with its verdicts, the figures of DIR/figures/figures.json, the clips, and provenance
 // (armbench and MuJoCo versions, seed, the command line when metrics.json has "invocation").

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "figures/result_table.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A table of a result as a paper prints it: labelled columns with their units, one row per
 // item (a joint, a claim), each numeric cell the metrics.json value it shows (its path), with
 // its 95 % interval and the paper's value where there is one. A study declares its tables

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "figures/series.h"
 
 #include <algorithm>

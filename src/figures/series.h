@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Small numeric helpers the figures share: reading a result directory's JSON, min/max envelopes
 // for drawing long series compactly, quantiles and the Freedman-Diaconis bin width.
 #pragma once

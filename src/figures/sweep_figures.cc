@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Sweeps: the regime map (for each claim, its verdict in every cell of the first two sweep
 // axes, with "k of n" joints where summary.csv has the count). Ensembles: each run's statistics
 // (metrics.json runs.*.figures: a numeric "mean" and an interval, "interval"/"ci"/"ci95": [lo,

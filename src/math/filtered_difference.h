@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Velocity from measured angles as a drive without a tachometer computes it: the finite
 // difference through a first-order low-pass ("dirty derivative"), discretised by backward Euler:
 //   v_k = v_{k-1} + beta ((q_k - q_{k-1}) / dt - v_{k-1}),  beta = dt w / (1 + dt w),

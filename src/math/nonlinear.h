@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Stateless nonlinear functions of both papers, as free functions of one scalar (callers apply
 // them joint by joint).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "math/synchronization.h"
 
 #include "core/error.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Cross-coupled synchronization of the controller paper (Wang, Ji, Zhai 2023): the cyclic
 // synchronization matrix T of eq. (11) and the a-priori torque bound of SOFPD+S, eq. (21)-(23).
 #pragma once

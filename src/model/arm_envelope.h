@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Each joint's range as the studies size trajectories to it: its centre and half-width (0 and
 // pi for an unlimited joint, the half-width at most pi) and its torque limit. Read once at load
 // from the model; the arm-relative reference kinds (references/excitation.cc,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Loading an MJCF arm and resolving, once at load time, which joint drives which actuator.
 // armbench accepts any model made of n hinge joints (nq == nv == n) driven by n motor
 // actuators, one per joint; anything else is rejected with a message naming the file.

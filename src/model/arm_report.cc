@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "model/arm_report.h"
 
 #include <cmath>

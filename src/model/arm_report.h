@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // What `armbench model check` prints about a compiled model: the chain (joints with axes,
 // ranges, torque limits and the mass each moves), the dynamics backend the plugins will use,
 // and the geom pairs that can collide.

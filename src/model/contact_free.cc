@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "model/contact_free.h"
 
 namespace armbench {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Whether a compiled model can ever produce a contact, and switching MuJoCo's collision
 // detection off where it cannot. The broadphase sorts and sweeps every geom's bounding box each
 // step even when no two geoms' contype/conaffinity bits match (it filters pairs only after

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "model/dh.h"
 
 #include "core/error.h"

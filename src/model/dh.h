@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Denavit-Hartenberg forward kinematics in both conventions, used to build and check the MJCF
 // arm models (models/er3.xml) against the parameter table they come from.
 //

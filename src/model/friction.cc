@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "model/friction.h"
 
 #include "core/error.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Joint friction of the observer paper, eq. (2): f(qd) = f_c sgn(qd) + f_v qd + f_b,
 // per joint, with sgn(0) = 0.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "model/gravity_bound.h"
 
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Gravity bounds of a revolute arm, controller paper Property 3, eq. (8):
 //   kappa_gi = sup_q |g_i(q)|,
 // the numbers the saturated controllers' gain condition (23) needs.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Model and data apart (Pinocchio's Model/Data split): every MJCF a scenario names is
 // compiled once and shared read-only as `const mjModel*`; each run and each plugin owns only
 // its mjData. A model the engine needs in another form (the plant with the scenario's

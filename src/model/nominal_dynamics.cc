@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "model/nominal_dynamics.h"
 
 #include "core/error.h"

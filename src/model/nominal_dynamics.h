@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // An observer's or controller's own model of the arm: rigid-body terms evaluated on private
 // scratch storage (never the plant's mjData), plus the friction of eq. (2). The model may
 // differ from the plant (another MJCF, scaled masses, other friction): observer paper, Remark 1.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "model/rigid_body_evaluator.h"
 
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The rigid-body terms of one model, computed stage by stage and cached on the exact state they
 // were computed at, so that asking twice at the same state (within a plugin, or from two plugins
 // sharing this evaluator) costs nothing the second time.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "model/serial_chain_dynamics.h"
 
 #include <Eigen/Geometry>

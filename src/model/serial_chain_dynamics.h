@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Rigid-body terms of a serial chain of hinge joints (body i hangs from body i - 1, one hinge
 // each, as the ER3 and arm3 MJCFs are), computed by fixed-structure recursions in world
 // coordinates instead of MuJoCo's general stages:

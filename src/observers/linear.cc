@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `linear`: the linear third-order observer of the observer paper, eq. (40) (Remark 3: eq. (5)
 // with every exponent 1), with the gains of section 4.2 as defaults (k1 = 400, k2 = 120000,
 // k3 = 8000000, N = 10). Input: the measured joint angles only. Explicit Euler at 1 kHz is

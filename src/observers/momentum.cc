@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `momentum`: the generalized-momentum observer (De Luca & Mattone 2003; De Luca, Albu-Schaeffer,
 // Haddadin, Hirzinger 2006), the classic angle-and-torque residual, as a third comparison.
 //   p = M(q) qd,   M_dot = C + C^T  =>  p' = tau + C^T(q, qd) qd - G(q) - f(qd),

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The torque-observer plugin interface. An observer sees the measured joint angles and the
 // torque the actuators applied over the last control period, after clamping at their limits
 // (as a real drive knows from its current loop), never the true velocity or the true joint

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The observer table: one line per plugin, sorted by name. The list of valid names in
 // messages and in `armbench list` is derived from it.
 #include "observers/registry.h"

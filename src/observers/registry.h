@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The one table of observer plugins. Add an observer: one file in observers/, one line in
 // registry.cc.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `stsmo`: the third-order super-twisting sliding-mode torque observer of the observer paper,
 // eq. (5), with the gains of section 4.2 as defaults (k1 = 50, k2 = 700, k3 = 1800, N = 10).
 // Input: the measured joint angles only. The equations, the explicit-Euler discretisation, the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "observers/third_order_observer.h"
 
 #include <Eigen/Eigenvalues>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The shared math of the observer paper's two third-order torque observers, which differ only
 // in the output-injection terms. On system (3),
 //   theta1 = q,  theta2 = qd,  theta3 = M^-1(theta1) tau,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "offline/estimates_csv.h"
 
 #include <cerrno>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // An estimate computed outside armbench (MATLAB, Simulink, Python, a hardware log) for one run:
 // the CSV `armbench score --estimates` reads. One header row, then one row per row of the run's
 // exported inputs (armbench export), columns

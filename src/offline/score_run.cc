@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "offline/score_run.h"
 
 #include <map>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Scoring an estimate computed outside armbench against a run's ground truth, with the code
 // that scores a built-in observer: the run is executed again from its resolved scenario (same
 // scenario and seed, identical numbers), its record gets the external estimate as the columns

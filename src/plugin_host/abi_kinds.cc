@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "plugin_host/abi_kinds.h"
 
 #include <cmath>

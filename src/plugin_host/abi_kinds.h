@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A loaded library's observer and controller kinds as the engine's ObserverInfo and
 // ControllerInfo, so that they go everywhere a built-in goes. Each object the engine builds
 // wraps one plugin object behind the C ABI; its Update() calls the plugin's update once and

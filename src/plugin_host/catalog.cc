@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "plugin_host/catalog.h"
 
 #include <utility>

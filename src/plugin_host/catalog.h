@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Every observer and controller kind a scenario may name: the built-in tables
 // (observers/registry.cc, controllers/registry.cc) and the kinds of the plugin libraries
 // loaded for this process or scenario. Built once (at CLI start, or when a scenario names

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "plugin_host/plugin_library.h"
 
 #include <dlfcn.h>

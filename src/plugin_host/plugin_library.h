@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A shared library of observer and controller kinds built against include/armbench/plugin.h,
 // opened once at load (dlopen). Every check of the library itself happens here, before any of
 // its kinds is used: a file that is not a shared library, no entry point, another ABI version,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "plugins/params.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Declared parameters of a plugin (controller, observer, reference). Each plugin lists its
 // parameters once; the same list drives validation of the scenario, the defaults written to
 // the resolved scenario.json, and `armbench list`. Validation happens once at load time.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // One colour per built-in observer and controller, used by every figure, the report page and the
 // clips' overlays (through figures::ColourOf), so a reader learns it once. Kept beside the
 // plugins, not in figures/, so that figures/ names no plugin. Okabe-Ito colours (distinguishable

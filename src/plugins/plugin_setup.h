@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // What the engine hands a plugin when it builds it, once, at load time.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The shared mechanics of the three plugin tables (controllers, observers, references): each
 // table is a list of Info entries sorted by name, from which lookup and the list of valid
 // names in messages are derived.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // What a plugin's Update() reports to the engine (ros2_control's return_type, with a reason).
 // A plugin that meets a state it cannot handle returns UpdateStatus::Failed("why") and the
 // engine stops the run after the current step: RunFailed (exit 3) naming the time, the plugin

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The observer study's excitation trajectory sized to the arm (references/excitation_terms.h):
 // the same finite Fourier series as `sinusoid`, its terms computed at load from each joint's
 // range and a speed limit, so one scenario fits an arm of any joint count and ranges.

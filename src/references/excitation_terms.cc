@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "references/excitation_terms.h"
 
 namespace armbench {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The observer study's excitation sized to one joint: a 4-term Fourier series at base x (1, 2,
 // 3, 4) Hz (scenarios/er3_table2.json uses 0.1-0.4 Hz), amplitudes halving term to term and
 // together `fraction` of the joint's half-range (their sum bounds the excursion from the

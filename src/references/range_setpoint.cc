@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A constant setpoint given as a fraction of each joint's range: q_d = centre + fraction x
 // half-range (model/arm_envelope.h), so the controller study's regulation task fits any arm.
 #include <cstdio>

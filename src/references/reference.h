@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Reference trajectories q_ref(t) with their first two derivatives. Evaluated once per control
 // tick; no allocation.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The reference-kind table, sorted by name.
 
 #include "references/reference.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A constant joint setpoint q_d (the controller paper's regulation task).
 #include "references/setpoint.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The constant setpoint of references/setpoint.cc, for kinds that compute q_d
 // (references/range_setpoint.cc).
 #pragma once

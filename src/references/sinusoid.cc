@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A finite Fourier series per joint, the excitation trajectory of dynamic identification:
 //   q_i(t) = offset_i + sum_k amplitude_ik sin(2 pi frequency_ik t + phase_ik),
 // with exact first and second derivatives.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The finite Fourier series of references/sinusoid.cc, for kinds that compute its terms
 // (references/excitation.cc).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "runner/batch.h"
 
 #include <set>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Running a scenario as the user asked for it: a single run, or one run per variant, or one
 // run per combination of the sweep's axes. Every child is a copy of the scenario with its
 // overrides applied (the --set mechanism) and fully validated before anything runs. Children

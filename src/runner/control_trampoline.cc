@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "runner/control_trampoline.h"
 
 #include <mutex>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The one process-wide piece of mutable state: MuJoCo's mjcb_control pointer. It is set once
 // to a trampoline that forwards to the run active on the calling thread (a thread_local
 // pointer), so runs on different threads step in parallel, each with its own mjData.

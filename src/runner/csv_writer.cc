@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "runner/csv_writer.h"
 
 #include <fcntl.h>

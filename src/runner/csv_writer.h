@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // timeseries.csv: a header row and every `every`-th row of the record, each number in the
 // shortest form that round-trips exactly (std::to_chars), written through a 1 MiB buffer with
 // write(2). Throws std::runtime_error naming the file when opening, a write or the close fails.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "runner/encoder_model.h"
 
 #include <cmath>

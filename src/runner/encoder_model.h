@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The joint-angle sensor: q_meas_i = quantise_i(q_i + n_i), n_i ~ N(0, noise_std_i^2) per
 // joint i and sample, quantise_i(x) = resolution_i * round(x / resolution_i) (an incremental
 // encoder's count; resolution_i = 0: none). While any joint is noisy, every joint draws its

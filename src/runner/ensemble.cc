@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "runner/ensemble.h"
 
 #include <algorithm>

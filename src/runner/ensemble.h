@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Ensembles: paired replicates of every run of a scenario. Replicate k (1-based) of seed
 // ensemble uses seed first_seed + k - 1, so any replicate reruns alone with --set seed=...;
 // setpoint draws replace initial.q and reference.q by values drawn from their own seeded

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "runner/initial_perturbation.h"
 
 #include "runner/encoder_model.h"

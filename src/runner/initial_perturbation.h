@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The declared, seeded round-off perturbation of a run's initial joint angles (scenario field
 // initial.perturbation [rad], default 0 = off): q_j(0) += perturbation * z_j, z_j standard
 // normal from a generator of its own, seeded by (seed, initial.perturbation_draw), so the

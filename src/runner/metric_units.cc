@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "runner/metric_units.h"
 
 namespace armbench {

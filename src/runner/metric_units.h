@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The unit of every number the engine writes into one run's metrics.json (runner/metrics.cc),
 // part of the top-level "units" map so that a reader needs nothing else; each study adds the
 // units of its own figures (StudyInfo::units, studies/study.h). Keys are field paths inside

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "runner/metrics.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The per-run figures of metrics.json, accumulated row by row while the run steps (no full
 // record needed: runner/row_stream.h), or from a kept record after the run (the same
 // accumulator fed the record's rows, so both give identical numbers).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "runner/output_dir.h"
 
 #include <fcntl.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A results directory that never harms what it does not own.
 //
 // Files go into a private temporary "DIR.tmp-<pid>-<random>" (created exclusively, registered

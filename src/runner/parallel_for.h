@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fn(0..count-1) on `jobs` threads (the calling thread is one of them); results are written by
 // index, so they do not depend on the thread count. The first exception by index is rethrown
 // after every task has ended. ParallelForWorkers also hands fn the worker running the task

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "runner/progress.h"
 
 #include <unistd.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The progress line of a long batch (sweep cells, ensemble replicates) on stderr, with the
 // elapsed time and an estimate of the time left (ETA = elapsed / done x left, members being of
 // similar cost). On a terminal one line is rewritten in place (at most 4 times a second);

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The full-rate record of a run: one row per physics step, preallocated before the run so the
 // step loop only writes doubles. timeseries.csv is this table, every log.every-th row.
 // Column order (joints numbered from 1) is the output contract documented in docs/outputs.md:

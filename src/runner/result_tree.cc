@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "runner/result_tree.h"
 
 #include "runner/csv_writer.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The files of one result directory, built in memory while the scenario runs (by the engine,
 // the study and the CLI) and written at once by WriteResultTree, the one writer of a result
 // directory: every file through OutputDir (into its private temporary, every write checked),

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "runner/reusable_data.h"
 
 #include "core/error.h"

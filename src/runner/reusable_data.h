@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // One worker's plant mjData, reused run after run instead of a fresh mj_makeData per run.
 // MuJoCo's mj_makeData is allocation plus mj_resetData (engine_io.c: the buffer is filled with
 // zeros and the defaults set; the stack is left uninitialised either way), so a reset mjData is

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Figures computed while a run steps, one completed record row at a time, so that they need no
 // full-rate record: a run's memory then does not depend on its duration. The
 // generic metrics (runner/metrics.h) and the studies' per-run analyses are such accumulators;

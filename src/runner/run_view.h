@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // What a finished run shows the layers above the engine (studies, clips): the resolved
 // scenario, the arm layout, the full-rate record with named columns (when the run kept it),
 // the generic metrics and the plant model, handed to post-run hooks while the record is still

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Preparing and executing one run of a scenario (no variants/sweep: see batch.h).
 // PrepareRun does all the work that may fail on bad input — loading models, building and
 // validating every plugin — so a bad name or parameter fails at load, not at step 10,000.

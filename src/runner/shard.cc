@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "runner/shard.h"
 
 #include <unistd.h>

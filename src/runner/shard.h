@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Sharding a batch or an ensemble over machines: `armbench run SCENARIO --shard K/N` runs the
 // members of shard K and keeps each finished member's values in its shard directory;
 // `armbench merge` (runner/shard_merge.h) reloads them and makes the report.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "runner/shard_merge.h"
 
 #include <filesystem>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Reading shard directories back (runner/shard.h) for `armbench merge`: every check happens
 // in LoadShards, before anything is written, so bad input merges nothing. The values are then
 // handed to the same functions a single-machine run uses after running its members

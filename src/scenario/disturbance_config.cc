@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "scenario/disturbance_config.h"
 
 #include <mujoco/mujoco.h>

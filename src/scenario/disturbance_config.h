@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The scenario's `disturbances` list, parsed and validated at load
 // (names resolved against the plant model). Kinds:
 //   joint_torque  a torque on one joint (qfrc_applied), shaped in time (time_profile.h)

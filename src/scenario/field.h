@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // One list per field (Drake's Serialize(Archive*) pattern). Each config struct declares its
 // scenario fields once, in a member template
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The archives that walk a config struct's field list (scenario/field.h):
 //   SchemaArchive  the ParamSpec list of every section (defaults from a default-constructed
 //                  struct), for the validator, `armbench list --schema` and docs/scenario.md;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Dotted JSON paths for --set overrides, scenario variants and sweeps:
 //   "duration", "controller.kp", "controller.kp[2]", "observers[0].k1",
 //   "observers.*.nominal.mass_scale"

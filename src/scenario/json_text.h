@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Strict JSON reading for scenario files and --set values: nesting deeper than kMaxJsonDepth,
 // a key repeated within one object and ill-formed UTF-8 are bad input, reported as one line
 // (nlohmann would accept duplicate keys silently, keeping the last one).

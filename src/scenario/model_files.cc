@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "scenario/model_files.h"
 
 #include <openssl/evp.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The model files (MJCF) a scenario names, identified by content: every resolved scenario.json
 // records the SHA-256 of each model it used under provenance.model_sha256 ({field path: hex}),
 // and loading such a file warns when a model no longer matches (see WarnIfModelsChanged).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "scenario/names.h"
 
 #include <cstdio>

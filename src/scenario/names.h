@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Names that become path components or CSV column prefixes: the scenario `name`, variant
 // names, sweep axis names and value labels, observer ids. One rule for all of them, checked at
 // load, so no name can climb out of an output directory, hide a file or break a CSV header:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "scenario/reference_check.h"
 
 #include <algorithm>

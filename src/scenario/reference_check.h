@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Load-time checks of a reference trajectory against the plant: it must be finite (angles,
 // velocities, accelerations) and stay inside every limited joint's range. A reference outside
 // the range would drive the arm onto its limit stop for the whole run, a result that looks

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "scenario/scenario.h"
 
 #include <mujoco/mujoco.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A scenario, parsed and validated once (Drake-style plain config structs with defaults).
 // Every field is declared once, in its struct's Serialize(Archive*) (scenario/field.h): name,
 // member (whose initialiser is the default), rule and meaning. The validator, the resolved

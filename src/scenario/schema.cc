@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "scenario/schema.h"
 
 #include "core/error.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The scenario schema: every section's fields as ParamSpec lists, derived from the config
 // structs' field lists (Scenario::Serialize, scenario/field.h). Used by the validator, by
 // `armbench list --schema` and checked against docs/scenario.md by a test.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "scenario/study_catalog.h"
 
 #include "core/error.h"

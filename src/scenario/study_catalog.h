@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // What the scenario layer knows about studies: a value handed in by whoever loads a scenario
 // (the CLI, tests, fuzz and bench mains build it from the study table, src/studies/registry.cc,
 // with RegisteredStudyCatalog()). The schema's `report` choices, the load-time check of a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "scenario/study_section.h"
 
 #include "scenario/scenario.h"

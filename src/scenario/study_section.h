@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A scenario section a study owns (the observer study's `pair`, the controller study's
 // `ensemble.setpoints`, the collision study's `detection`, every study's `roundoff_check`): a
 // config struct in the study's folder with its own field list (Serialize, scenario/field.h),

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The time course of a scheduled disturbance (disturbances[].shape): u = t - start,
 //   step      a                       for u >= 0 (until start + duration when duration > 0)
 //   ramp      a min(1, u / duration)  for u >= 0 (rises over `duration`, then holds)

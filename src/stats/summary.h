@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Descriptive statistics and confidence intervals over replicates (free functions, no state).
 // Quantiles come from Boost.Math (Student's t, the normal), never from hand-written tables.
 #pragma once

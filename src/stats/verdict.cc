@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "stats/verdict.h"
 
 #include "core/error.h"

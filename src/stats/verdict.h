@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The three-valued verdict of a claim judged on replicates: the interval of the paired
 // difference lies wholly on the paper's side (reproduced), wholly on the other side
 // (contradicted), or straddles the boundary (undecided). No interval (one replicate) is

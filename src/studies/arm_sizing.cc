@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "studies/arm_sizing.h"
 
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Study inputs sized to an arm from its model (model/arm_envelope.h), as the absolute numbers
 // `armbench init` writes through the studies' starting scenarios (StudyInfo::init): ordinary
 // scenario fields a user can read and tune.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Claims ledgers: each entry is structured data (id, claim, rule, paper value, ours, verdict and,
 // for claims judged over replicates or joints, counts of each verdict), formatted last. Both
 // studies' reports build their ledgers from these and print them the same way.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "studies/draw_figures.h"
 
 #include <filesystem>

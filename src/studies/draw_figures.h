@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The figures of a result directory, drawn from its files only (metrics.json, scenario.json,
 // timeseries.csv, summary.csv and the same in each child directory), so they can be drawn for
 // any existing result: every study of the table adds what the directory holds of it (observer

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Figures over replicates, ensemble.csv, and the study's tables over replicates.
 #include "studies/ensemble_summary.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // What every ensemble gets, whatever its study (runner/ensemble.h): every figure of
 // metrics.json summarised over the replicates (mean, sd, standard error, 95 % Student-t
 // interval) and ensemble.csv (one row per replicate and figure); then the study's own tables

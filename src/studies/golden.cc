@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "studies/golden.h"
 
 #include <cmath>

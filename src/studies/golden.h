@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Regression against a golden file that survives a change of floating-point order.
 //
 // A golden file pins what a result's metrics.json says, with a tolerance per figure:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // An interval over replicates as metrics.json holds it: {mean, se, n, ci95: [low, high] or null}
 // and, for bit-identical replicates (one run repeated), "identical": true with ci95 null, so a
 // reader never mistakes a repeated run for a zero-width interval.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // report "none": no study. A sweep still gets the generic per-combination summary
 // (studies/sweep_summary.h), which belongs to no paper; nothing is analysed per run.
 #include "studies/study.h"

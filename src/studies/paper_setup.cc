@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "studies/paper_setup.h"
 
 #include "scenario/model_files.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Whether a run is a paper's setup: its plant model file is the one the paper's arm was written
 // into, identified by content (SHA-256 of the file's bytes), not by name, path or joint count:
 // a copy of models/er3.xml anywhere is the paper's arm, an edited one or another 6-joint arm is

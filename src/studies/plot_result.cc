@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "studies/plot_result.h"
 
 #include <chrono>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Figures (every study's, studies/draw_figures.h) and report.html for one result directory,
 // from its files (used by `armbench plot DIR` and `armbench run/compare ... --plots`).
 #pragma once

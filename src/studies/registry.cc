@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The study table: one line per study, in the order of the `report` choices. The schema's
 // choices, the load-time shape check (both through the StudyCatalog the loaders are handed)
 // and the figures of a result directory come from it.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "studies/result_tables.h"
 
 #include "studies/study.h"

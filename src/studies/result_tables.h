@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The tables every study declares for a result (StudyInfo::tables), gathered in study order:
 // what report.html shows under "Tables" and what DIR/tables/ holds as CSV and LaTeX.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "studies/roundoff_check.h"
 
 #include <algorithm>

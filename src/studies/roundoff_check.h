@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The round-off check of a single run (scenario section roundoff_check): the same run, same
 // seed, repeated `runs` times with a seeded last-bits perturbation of its initial angles
 // (initial.perturbation = roundoff_check.size, perturbation_draw 1..runs), metrics only. Beside

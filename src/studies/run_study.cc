@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "studies/run_study.h"
 
 #include "core/error.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Running a scenario as its study asks: the engine runs the batch (or the ensemble) with the
 // study's per-run analysis as a post-run hook, then the study reports over the results.
 // This is what `armbench run` / `compare` and the fuzz harness call.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A study: what one paper's reproduction adds on top of the engine. Each study lives in one
 // folder (src/studies/<name>/) holding its paper values, per-run analysis, report, claims,
 // figures and the list of its scenarios and golden files, and is one line of the study table

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A study's own commands: `armbench robustness` (which verdicts survive the scoring choices the
 // paper leaves open) and `armbench calibrate` (a nuisance parameter fitted to the paper's
 // figure). The CLI parses the options into a request and asks the scenario's study

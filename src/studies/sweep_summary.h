@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The generic summary of a sweep, whatever the study: one row per combination of the axes
 // with each observer's torque error (per joint in summary.csv, mean over joints in the printed
 // table) and, when the runs carry the observer study's per-joint claim counts

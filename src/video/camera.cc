@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "video/camera.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Cameras for clips: the balls that outline the arm, the closest free camera that frames them
 // (follow_camera.h makes one per frame that follows the arm), or a named MJCF camera.
 #pragma once

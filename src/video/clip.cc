@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // WriteClip / WriteStill: validation, atomic output, and the two-thread render -> encode
 // pipeline (the render thread owns the GL context; the encoder thread converts and encodes).
 #include "video/clip.h"

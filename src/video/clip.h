@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Headless clips of finished runs. A track takes, from the run's record, one Frame every 1/fps
 // s of simulated time (joint angles and the numbers for the overlay; video/run_track.h); this
 // module renders those frames offscreen (OSMesa) with its own mjData,

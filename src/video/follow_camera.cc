@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "video/follow_camera.h"
 
 #include <algorithm>

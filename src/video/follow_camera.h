@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The cameras of one clip tile, one per frame, following that tile's own arm: each frame is
 // framed from the arm's own pose in that frame (and its ghost target where that is near the
 // arm), the camera never clips the arm, and it moves smoothly within stated speed limits.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "video/frame_queue.h"
 
 namespace armbench::video {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Hands preallocated frame buffers from the render thread to the encoder thread: a bounded
 // queue, so rendering runs at most `buffers` frames ahead and nothing is allocated per frame.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Renders whole clip frames: every track in its own viewport, overlays included, read back as
 // RGB. Owns the OSMesa context, one ModelRenderContext per distinct model, and one TrackView
 // per track. All calls must come from the thread that constructed it (the GL context is

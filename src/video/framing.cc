@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "video/framing.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The arithmetic of framing balls with a free camera of one fixed view direction: which camera
 // positions see them whole (linear inequalities), the closest centred one, and how much of the
 // view's height they then fill. Shared by the still camera (camera.h) and the following

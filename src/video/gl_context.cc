@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "video/gl_context.h"
 
 // OSMesa declares the GL entry points; include it before anything else that could pull GL in.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The process's offscreen OpenGL: one OSMesa (software, llvmpipe) context made current on the
 // calling thread. MuJoCo renders into its own framebuffer object (mjFB_OFFSCREEN), so the
 // OSMesa drawable itself is only a small buffer that is never read.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "video/layout.h"
 
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Where each track's viewport sits in the frame.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "video/mp4_encoder.h"
 
 extern "C" {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // H.264 (yuv420p) in MP4, Matroska or QuickTime (chosen by the file's extension: .mp4, .mkv,
 // .mov) with libavformat/libavcodec/libswscale; no external ffmpeg program.
 // Encoder: libx264 if this libavcodec has it, else libopenh264 (see mp4_encoder.cc for why).

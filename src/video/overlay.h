@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // 2D overlays drawn with MuJoCo's own text functions in the panel under each tile's 3D view: a
 // caption (label, subtitle, simulated time) and a numeric table (one row per joint, one column per
 // Track::columns entry), placed by LayOutTile (video/tile_layout.h).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "video/plot_strip.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The optional plot strip under a tile's 3D view (ClipOptions::strip): one signal of the track
 // over the clip's time range in the run's colours (figures/palette.h), with a cursor at the
 // frame's time, drawn with MuJoCo's own mjr_figure. The lines are laid out once; a frame only

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "video/png_writer.h"
 
 #include <png.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // RGB24 image to PNG with libpng.
 #pragma once
 

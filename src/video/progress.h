@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // One-line progress bar with ETA on stderr, redrawn in place ('\r') a few times per second.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "video/render_context.h"
 
 #include <algorithm>

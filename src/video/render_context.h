@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // One MuJoCo render context (mjrContext: meshes, textures, fonts, offscreen framebuffer) for one
 // model. mjrContext uploads a specific model's assets, so side-by-side tracks of different
 // models get one ModelRenderContext each; tracks sharing a model pointer share one.

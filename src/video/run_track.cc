@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "video/run_track.h"
 
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The clip track of one finished run, built from the run's view (runner/run_view.h): its
 // frames are rows of the record taken every 1/fps s of simulated time, so rendering cannot
 // change the run's results. One function labels every track, for `run` and `compare` alike.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "video/tile_layout.h"
 
 #include <algorithm>

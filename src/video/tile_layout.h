@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Where the parts of one tile go: the 3D scene, the optional plot strip, and the panel with the
 // caption and the numeric table, so that no text row is ever cut and the scene keeps as much of
 // the tile as the text leaves.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "video/track_view.h"
 
 #include <algorithm>

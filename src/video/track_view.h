@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Everything needed to draw one track into its viewport: its own mjData (posed with
 // mj_kinematics, never mj_forward, so rendering cannot touch the run), an optional ghost
 // mjData at Track::ghost_qpos, the abstract scene, options, camera and overlay table.

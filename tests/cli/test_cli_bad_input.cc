@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Bad input of every kind gets one clear line on stderr naming the file, the field and what was
 // expected, exit code 2 (3 for a failed run), and leaves no results behind.
 #include <gmock/gmock.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // End-to-end runs through the CLI: output contract, determinism (byte-identical series for
 // the same seed, independent of --jobs), resolved scenario.json reruns exactly.
 #include <gmock/gmock.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The command line people live in: --version, help with examples/exit codes/outputs/docs,
 // "did you mean" for misspelled commands and options, help text without CLI11 artefacts, and
 // usage errors that are one line, exit 2 and point to the command's help.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Replays inputs through the libFuzzer target bodies (fuzz/fuzz_harness.h) in the normal
 // suite: the committed scenarios (the seed corpus) and every finding, as an inline case (a
 // committed scenario plus --set lines) or a file in tests/data/fuzz/ (format: scenario

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The layering of src/, checked on the includes themselves (a grep-able rule): the engine
 // (runner/) reaches nothing above it (studies/, reports/, video/, figures/, cli/), scenario/
 // nothing above it either (it is handed a StudyCatalog), and no two top-level folders of src/

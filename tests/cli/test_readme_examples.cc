@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The commands the front page and the docs show run and do what they say. The README's "Quick
 // start" block and docs/cli.md's "Examples" block are parsed from the pages (so the test cannot
 // drift from them), each command run in a scratch directory laid out like the checkout

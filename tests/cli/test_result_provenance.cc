@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Every result records how it was made (metrics.json "invocation", report.txt's first lines)
 // and travels: the models it used are copied into DIR/models and named by relative paths with
 // their SHA-256, so a result moved elsewhere reruns byte-identically, and a changed model is

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Property: the SOFPD+S torque never exceeds its a-priori bound, eq. (22), whatever the
 // set-point and the initial state, with the plant's actuator limits on or off. The bounded
 // Tanh/Sat laws (SOFPD+, SOPD+, SOPD+S) are checked against the same bound with their own

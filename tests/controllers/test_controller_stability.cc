@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The controller paper's stability claim on the actual committed runs: with the default gains,
 // unclamped torques and the paper's start (q = 0 to q_d = [pi pi pi]), every controller
 // reaches |e| < 1e-3 rad on every joint within 10 s and stays there to the end of the run

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The five position controllers of the controller paper (Wang, Ji, Zhai 2023) and their shared
 // law: Sig/Sat hand values, each law's torque and filter step against numbers computed by
 // hand, term by term, from eq. (16)-(18) and (38)-(44) (outside this code base), parameter

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The disturbances through the command line: bad input (one line naming file and field, exit 2,
 // nothing written, as tests/cli/test_cli_bad_input.cc), and the collision results do not depend on
 // --jobs nor on whether a clip is recorded.

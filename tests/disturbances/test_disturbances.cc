@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Disturbances and the collision figures, on a 1-DOF pendulum whose model the observers know
 // exactly (no noise, no friction): the shapes, a constant external torque estimated by every
 // observer, the momentum observer's detection delay against the bound its gain gives, and an

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The runner: one update per control tick counted in steps, sample-and-hold, invariance to
 // extra mj_forward calls, determinism, divergence detection, the sensor and friction models.
 #include <gmock/gmock.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Figures and report.html (armbench plot / --plots): every figure is a valid PNG of the asked
 // size and a valid SVG, not blank; the data beside it is the run's (histogram counts sum to the
 // scored samples, series equal timeseries.csv); the report opens in headless Chromium without

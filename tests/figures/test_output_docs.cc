@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Outputs explain themselves: on the REAL output of every committed scenario, metrics.json
 // matches docs/metrics.schema.json (checked with Debian's python3-jsonschema), every number in
 // it has a unit in its "units" map (and every unit names a field that some committed scenario

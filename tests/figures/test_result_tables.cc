@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // DIR/tables/: each table a study declares, as CSV holding every digit of metrics.json and as
 // a LaTeX booktabs table with balanced syntax (compiled when a TeX engine is installed).
 #include <gtest/gtest.h>

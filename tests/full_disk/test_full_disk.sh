@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Every command that writes, on a full file system: exit 3 and one line naming the file it could
 # not write, and nothing left behind that looks complete (no result, no temporary). The full
 # file system is a small tmpfs filled to the last byte, so it needs root (mount); skipped with

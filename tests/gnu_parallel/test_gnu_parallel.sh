@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Usage: test_gnu_parallel.sh ARMBENCH_EXE SOURCE_DIR
 # The "Without Slurm" flow of docs/many-machines.md, as written there: its two command lines (GNU parallel
 # running the shards with --resume, then armbench merge) are taken from that page and run on a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The stateless math of src/math/: sgn, sig^a, sat_N, Sat^a (both papers' nonlinear functions)
 // and the synchronization matrix T (controller paper eq. (11)) with the SOFPD+S torque bound
 // and gain condition (eq. (21)-(23)).

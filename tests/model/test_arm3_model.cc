@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // models/arm3.xml against controller paper section 4: gravity bounds kappa_g, damping D,
 // tau_max, a vertical first joint, and a contact-free path from q = 0 to q_d = [pi pi pi].
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // ResolveArm (model/arm_model.h): which MJCF models have the armbench shape (n hinge joints,
 // one plain gear-1 motor each), and that every rejection names the origin and the problem.
 #include <gmock/gmock.h>

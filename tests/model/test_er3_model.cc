@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // models/er3.xml against observer paper Table 1: the model's kinematics equal the standard-DH
 // reading of the table, the literal modified-DH reading is not an articulated arm, and the
 // model has the armbench shape with the documented inertial and limit choices.

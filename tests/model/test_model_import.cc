@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // armbench model import / model check on synthetic models in the Menagerie patterns
 // (tests/models/: position servos through gainprm/biasprm and <position> with kv/dampratio/
 // inheritrange, default classes, a slide-joint gripper with an equality constraint and a tendon,

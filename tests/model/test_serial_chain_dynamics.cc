@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The fixed-structure serial-chain recursions (model/serial_chain_dynamics.h) against MuJoCo's
 // own stages on every model in models/ that is a serial chain of hinges, at states spread over
 // the joint ranges and at speed: M, the bias C qd + G, G alone (the gravity-only pass) and

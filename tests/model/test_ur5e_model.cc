@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // models/ur5e.xml against Universal Robots' published UR5e parameters (the table the model's
 // comment cites): the flange and every hinge lie where the standard-DH table puts them, each
 // link's mass and centre of mass (in its DH frame) are the published ones, and the torque limits

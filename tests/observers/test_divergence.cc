@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // An observer that blows up is reported as "diverged at t = X s": no number of it in any table
 // or metrics.json figure, its claims "diverged", the run and the other observers going on.
 #include <gmock/gmock.h>

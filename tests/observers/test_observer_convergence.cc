@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Closed-loop-free convergence of the three torque observers on MuJoCo plants whose model the
 // observers know exactly (observer nominal = plant MJCF and plant friction), no noise, driven
 // by a smooth known torque tau_i(t) = b_i + a_i sin(w_i t).

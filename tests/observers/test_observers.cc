@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Building blocks of the three torque observers (stsmo, linear, momentum): single steps against
 // hand-computed values, the nonlinear functions at their edges, parameter validation, the
 // registry, the discrete stability of the linear observer, and no allocation per Update.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Estimates computed outside armbench (armbench export, then armbench score) are scored by the
 // code that scores a built-in observer: a built-in's own logged estimate scored offline gives
 // its Table 2 row bit for bit, one run or an ensemble; every malformed estimates file or result

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Plugins loaded from shared libraries (include/armbench/plugin.h): they run like built-ins,
 // the C port of `linear` reproduces the built-in bit for bit, the result records them, and
 // every way a library can be wrong is one line and exit 2 before anything is written. The CI

@@ -1,4 +1,5 @@
 #!/bin/bash
+# SPDX-License-Identifier: MIT
 # The installed SDK end to end, as a user outside the source tree meets it: install armbench
 # into a temporary prefix, build both examples/plugins/ projects out of tree against it
 # (find_package and pkg-config), run them from the installed program by scenario name (a

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Misbehaving plugins for tests/plugin_host/test_plugins.cc, one library per FIXTURE_* definition
  * (tests/CMakeLists.txt): each breaks exactly one rule armbench must catch. */
 #include <armbench/plugin.h>

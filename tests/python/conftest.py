@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # pytest setup of the Python module's tests (run by ctest: python/CMakeLists.txt sets
 # PYTHONPATH to the build tree's python/ and ARMBENCH_EXE to the program).
 import os

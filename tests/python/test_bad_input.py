@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Bad input from Python: the CLI's one line as armbench.InputError, nothing written; a Python
 # plugin that misbehaves stops the run with armbench.RunFailed naming it and the field.
 import os

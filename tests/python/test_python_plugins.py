@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Python observers and controllers ride in the same run as the built-ins, through the C ABI.
 import numpy as np
 import pytest

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # armbench.run from Python: the CLI's semantics, results as Python objects, the same version.
 import json
 import os

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Collision detection is skipped only where no contact is possible, and skipping it changes no
 // number: every committed scenario's run is bit for bit the same with MuJoCo's collision
 // detection switched back on.

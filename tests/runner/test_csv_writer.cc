@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // timeseries.csv: every number in the shortest form that reads back to the same double, the
 // header and row selection as documented, and a failing write reported, never a silently
 // truncated file.

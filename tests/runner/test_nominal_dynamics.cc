@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The cost of the plugins' model evaluations, counted: every registered plugin evaluates its
 // nominal model at one state at most once per tick (one kinematics pass, one M, at most one
 // factorisation), plugins of one run with the same rigid body share the work, and neither the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Results never harm what they do not own: an existing output path is replaced only when it is
 // an armbench result (or with --force, and never '/', $HOME, the cwd or its ancestors, or a
 // directory holding an input); temporaries are exclusive, removed on SIGINT/SIGTERM and, when

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Every registered plugin runs a short scenario (as mujoco_mpc steps every task): every
 // controller on the 3-DOF arm, every observer riding on the ER3, every reference kind.
 #include <gtest/gtest.h>

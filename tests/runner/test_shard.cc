@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Sharding and merging (runner/shard.h, armbench run --shard / merge): the shards of a sweep or
 // an ensemble merged give the files a single run writes, byte for byte (all but the record of
 // how they were made); bad shard specs and bad merges are one line, exit 2, nothing written; a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The per-step path allocates nothing: no malloc between two physics steps of a run, for every
 // registered controller and with every observer riding on the run (plant friction, sensor
 // model, reference, controller, observers, recording, divergence checks included).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Streaming metrics: a run that keeps no record gives exactly the figures of the
 // same run scored from its kept record, and its memory does not grow with its duration.
 #include <fcntl.h>

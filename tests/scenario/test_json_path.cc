@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // --set parsing and dotted-path assignment (scenario/json_path.h).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

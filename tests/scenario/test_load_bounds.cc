@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Limits nothing used to check: a reference the control loop cannot sample, a reference outside
 // a joint's range, a physics step or control period the studies cannot mean, linear-observer
 // gains whose discrete error dynamics are unstable, extreme numbers in plugin parameters, a

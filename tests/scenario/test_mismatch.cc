@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Honest model mismatch: nominal.mass_scale scales link masses and inertias
 // but not the joint armature, so on the ER3 (armature-dominated distal joints) it moves the
 // diagonal of M(q0) by far less than its value; nominal.armature_scale set to the same value

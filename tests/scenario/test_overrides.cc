@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Overrides compose: every override merges (objects key by key, anything
 // else replaces), a variant's `set` merges into the base, and the command line wins over a
 // variant's own set, saying so in one line. Children are named "<parent>.<label>", one path

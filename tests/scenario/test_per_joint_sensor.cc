@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sensors.position.noise_std and resolution per joint: one scalar is every joint (the run bit
 // for bit as before, written back as that scalar), an array gives each joint its own, and an
 // array of another length than the arm's joints is one line naming the field and both counts.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Scenario inheritance: a scenario naming a `base` holds only its differences, merged into the
 // base by the override rule (objects key by key, null removes, anything else replaces); the
 // loaded scenario, and so every result's scenario.json, is the full one. A bad `base` is one

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // docs/scenario.md documents exactly the fields the validator enforces: every field of the
 // schema appears on the page as `section.field`, and the page names no field the schema lacks.
 #include <gtest/gtest.h>

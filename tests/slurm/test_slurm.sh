@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # tools/slurm/ on a real one-node Slurm cluster: starts munged, slurmctld and slurmd on
 # localhost with a private configuration in a temporary directory, submits a 4-task array of a
 # small sweep plus the dependent merge (tools/slurm/submit.sh), waits (bounded), and compares

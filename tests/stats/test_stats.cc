@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Interval arithmetic against hand-computed values (t quantiles from tables, Wilson from the
 // formula worked by hand) and the three-valued rule on synthetic replicates.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Studies sized to the arm and honest outputs on other arms:
 // - the relative reference kinds (excitation, range_setpoint) and initial.range_fraction fit
 //   any arm: scenarios/ur5e_*.json run unchanged on a 7-joint arm (the controller study with

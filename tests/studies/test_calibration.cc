@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // armbench calibrate (calibration/fit.h, vector_fit.h): the fits find the noise levels (one, or
 // one per joint) they were generated from, and bad input (unknown or non-numeric parameter or
 // statistic, a target of the wrong length, more unknowns than targets, a bracket that misses a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Collision scoring as the field scores it, on a 2-link planar arm whose model the observers
 // know exactly (no friction, no noise unless a test adds it): event windows on the row grid,
 // the error over the union of event rows, detection only on a joint the event acts on,

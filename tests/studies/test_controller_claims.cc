@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The controller claims under the choices the paper leaves open (settling band, synchronization
 // measure, torque instants): the measures they rest on, and `armbench robustness` on
 // controller-study scenarios.

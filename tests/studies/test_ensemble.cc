@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Seed and setpoint ensembles end to end: replicates rerun alone give the same figures, results
 // do not depend on --jobs, nothing but metrics is kept (no time series), Table 2 carries
 // intervals and three-valued verdicts, a user's extra observer gets its rows, setpoint draws

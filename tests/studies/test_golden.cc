@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Regression: the runs of results/golden/MANIFEST are pinned in results/golden/. The golden files
 // pin ensemble statistics (the mean of every figure over 16 seeds, tolerance 4 standard errors;
 // verdicts and verdict counts exactly) and, for the noise-free controller runs, every figure with

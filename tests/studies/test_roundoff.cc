@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Round-off honesty: bit-identical replicates (noise-free seeds) are one run, labelled a point
 // estimate everywhere (no interval, no decided verdict); the declared initial-angle
 // perturbation is deterministic for a seed and any --jobs, size 0 reproduces the unperturbed

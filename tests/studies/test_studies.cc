@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The study table (src/studies/registry.cc): it is the one list of studies the schema, the
 // loader and the committed scenarios and golden files agree with; each study's load-time rule
 // rejects a scenario it cannot read with one line; a study's analysis runs because the study

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Studies own their names: the generic layers above the engine (src/figures/, src/cli/) name no
 // registered study and no registered plugin in a string literal, and include nothing from a
 // study's own folder (src/studies/<name>/). What a study or plugin adds reaches them through its

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Clips through the CLI: rendering never changes the run's results, and bad video options are
 // bad input (exit 2, one line, no partial file, no results).
 #include <gmock/gmock.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Clip layout: the overlays live in a panel of their own (the 3D scene's pixels are identical
 // with and without them), the ghost target is drawn in a colour unlike the arm's, and each tile's
 // camera frames that tile's own motion so the arm covers at least a third of the tile's height — on

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Clip tracks come from each finished run's own view (video/run_track.h), through one labelling
 // function for `run` and `compare`: after a failed child, the next tile is captioned with its
 // own controller, and its frames are the record's rows every 1/fps s.

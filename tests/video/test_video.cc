@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Headless clips: write MP4s and PNGs of synthetic tracks, decode them back with
 // libavformat/libavcodec and libpng, and check what a viewer would see.
 #include <gtest/gtest.h>

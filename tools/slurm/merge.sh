@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # The merge after a shard array (tools/slurm/shard_array.sh), as a dependent job that runs
 # however the array's tasks ended (afterany):
 #   sbatch --dependency=afterany:ARRAY_JOB_ID tools/slurm/merge.sh ROOT N RESULT

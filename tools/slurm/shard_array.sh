@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # One shard of an armbench sweep, variants or ensemble per Slurm array task.
 #   sbatch --array=1-N tools/slurm/shard_array.sh SCENARIO ROOT [armbench run options...]
 # Task K runs `armbench run SCENARIO --shard K/N --out ROOT/shard-K --resume`: N is the size of

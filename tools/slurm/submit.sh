@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Submits an armbench sweep as an N-task job array plus the dependent merge, and prints the two
 # job ids ("ARRAY_ID MERGE_ID"):
 #   tools/slurm/submit.sh N SCENARIO ROOT RESULT [armbench run options...]

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # A pure-C observer against an installed armbench:
 #   cmake -S . -B build -DCMAKE_PREFIX_PATH=<armbench prefix> && cmake --build build
 #   armbench run er3_table2 --plugin build/libc_linear.so --set 'observers[+]={"kind":"c_linear"}'

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* `c_linear`: the built-in `linear` observer (observer paper eq. (40), the third-order
  * observer of eq. (5) with every exponent 1) ported to the plain C ABI of armbench/plugin.h.
  * Same state, same explicit Euler step and the same arithmetic in the same order as

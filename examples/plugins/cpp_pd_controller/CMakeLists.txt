@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # A C++ controller against an installed armbench:
 #   cmake -S . -B build -DCMAKE_PREFIX_PATH=<armbench prefix> && cmake --build build
 #   armbench run arm3_sim1 --plugin build/libmy_pd.so --set 'controller={"kind":"my_pd"}'

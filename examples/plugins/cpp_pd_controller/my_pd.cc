@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `my_pd`: a joint-space PD with model gravity compensation, written against the C++ layer of
 // armbench/plugin.hpp (the whole plugin is this file):
 //   tau = G(q) + Kp (q_ref - q) + Kd (qd_ref - v)

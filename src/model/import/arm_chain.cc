@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "model/import/arm_chain.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The serial arm inside an MJCF kinematic tree (XML, before compiling): the hinge joints from
 // the base along the one jointed path, up to where the tree branches (a gripper's fingers) or
 // a slide joint appears (a prismatic gripper). What lies beyond is the end effector, to be

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "model/import/mjcf_compat.h"
 
 #include <cstring>

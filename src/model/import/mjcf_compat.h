@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The parts of an MJCF document MuJoCo 2.2.2 cannot read, made readable, and asset paths made
 // to resolve from another directory. Each function appends one line per change to `changes`.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "model/import/mjcf_defaults.h"
 
 #include <cstring>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // MJCF default classes as MuJoCo's compiler resolves them, for reading an attribute of an
 // element that may come from its class: the element's own value, else its class's (the `class`
 // attribute, else the nearest enclosing body's `childclass`, else the top default "main"), else

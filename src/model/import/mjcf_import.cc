@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "model/import/mjcf_import.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `armbench model import`: a torque-driven copy of a robot model (e.g. a MuJoCo Menagerie arm)
 // that armbench can run. Through tinyxml2's DOM, never text substitution:
 //  - one motor per arm joint (gear 1), torque limit from --torque-limit, else the joint's

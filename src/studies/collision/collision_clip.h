@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The clip of a run with disturbances: the overlay table shows tau_ext and each observer's
 // external-torque estimate (runner.cc), and here the subtitle names one observer's first alarm
 // instant, and its column gets its alarm thresholds as the track's limit marking (Track::

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The events of one run with disturbances on the record's row grid, by integer row indices:
 // each scheduled disturbance and each stretch of active contact (gaps under 100 ms merged).
 //

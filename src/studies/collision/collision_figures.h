@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The collision study's figure: each observer's operating curve (false alarms per minute on the
 // collision-free test runs against the mean detection delay, misses counted at their window's
 // end, one point per threshold scale), from one run's metrics.json.

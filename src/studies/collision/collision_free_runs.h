@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The collision-free runs a collision scoring rests on: the scored run's scenario with its
 // disturbances removed (the same arm, trajectory, sensor and observers), each with a seed of its
 // own, never a scored one (CollisionFreeSeed). Calibration runs set each observer's thresholds

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Collision-detection and external-torque figures of one run with disturbances
 // (metrics.json -> "collision"; docs/outputs.md "Collision metrics"), scored as the field
 // scores collision detection (Haddadin, De Luca, Albu-Schaeffer, IEEE T-RO 2017): thresholds

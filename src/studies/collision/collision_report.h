@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The printed collision-detection table (report "collision"): one row per observer with
 // detection rate, delay, false alarms per minute, AUC, isolation and external-torque error;
 // from one run's metrics ("collision") or, with --seeds, from the ensemble's figure summaries

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The collision study's tables (report.html, DIR/tables/): one row per observer, from one run's
 // metrics ("collision": point estimates, the false-alarm rate with its Wilson interval) or over
 // replicates (the figures' summaries: mean [95 % interval]).

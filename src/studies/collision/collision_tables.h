@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The collision study's tables as StudyInfo::tables declares them (collision_tables.cc).
 #pragma once
 

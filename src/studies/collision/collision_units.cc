@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "studies/collision/collision_units.h"
 
 namespace armbench {

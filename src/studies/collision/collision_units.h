@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Units of the collision figures (metrics.json "units", StudyInfo::units). Added to a
 // result only when it holds collision figures, so every other result keeps its units map.
 #pragma once

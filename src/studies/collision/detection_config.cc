@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "studies/collision/detection_config.h"
 
 #include "core/error.h"

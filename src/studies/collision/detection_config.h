@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Scenario section `detection` (the collision study): how residuals are turned into alarms.
 #pragma once
 

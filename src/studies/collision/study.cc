@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The collision study's entry in the study table (report "collision"): per run with
 // disturbances, the collision-detection and external-torque figures of every observer
 // (collision_metrics.h); the printed table per run, or over replicates (collision_report.h).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The numbers in the controller claims' rules that are armbench's, not the paper's. The paper
 // says SOFPD+S brings "all three joints" to q_d "at about 0.8 s" (simulation 2) and that
 // LOPD+S's torque is "about 2 times or more" SOFPD+S's (simulation 1); it states neither a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The controller study (Wang, Ji, Zhai 2023): SOFPD+S against LOPD+S, SOPD+, SOPD+S and SOFPD+
 // on the 3-DOF arm, one variant per controller. Per run: the synchronization error of eq. (11)
 // and the controller's a-priori torque bound (22); over the variants: the regulation table and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The controller study over setpoint draws: the single-run ledger (controller_study.cc) judged
 // on every draw, then each claim as the fraction of draws where it holds with a 95 % Wilson
 // interval, and the failing draws named with their q0 / q_d so that one reruns alone.

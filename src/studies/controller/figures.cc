@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The controller paper's figures from each controller's child directory (timeseries.csv,
 // metrics.json) and the parent's report.runs (bound of eq. (22)):
 //   per controller, "position and synchronization errors" (e = q - q_d and E = T e, eq. (11)-(12))

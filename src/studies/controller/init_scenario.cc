@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `armbench init --study controller`: a starting controller study for any arm, sized to it.
 #include <cmath>
 

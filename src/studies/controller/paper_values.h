@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The controller paper's published numbers (Wang, Ji, Zhai 2023, section 4), printed beside
 // ours and read by the claims (studies/controller/study.cc). Never used in any computation of
 // a run.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "studies/controller/regulation_measures.h"
 
 #include <algorithm>

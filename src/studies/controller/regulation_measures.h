@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Regulation measures of one set-point run under the choices the controller paper leaves open:
 // the settling criterion (a band relative to the step or absolute) and how synchronization is
 // measured (settling spread, the synchronization error E = T e of eq. (11), the coupled error

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "studies/controller/setpoint_draws.h"
 
 #include <random>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Scenario section ensemble.setpoints (the controller study): (q0, q_d) drawn uniformly per
 // joint, from a seeded generator of its own; each draw is run with every seed of the ensemble.
 #pragma once

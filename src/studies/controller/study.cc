@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The controller study over the variants of one scenario (one controller each): the regulation
 // metrics table, the a-priori torque bound of eq. (22) each controller states (and whether it
 // held), and the claims ledger C1-C6 plus the stability check (S).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The controller study over setpoint draws as a paper prints it, from metrics.json: each
 // claim's rate with its Wilson interval and the draws that break it; each controller's headline
 // metrics per joint, mean [95 % interval] over the draws.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Units of the controller study's figures in metrics.json (runner/metric_units.h has the run's).
 #include "studies/controller/controller_study.h"
 

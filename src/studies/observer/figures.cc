@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The observer paper's figures from an observer run's timeseries.csv:
 //   Fig. 2 true torque and each observer's estimate per joint (whole run, and a zoom window);
 //   Fig. 3 distribution of the estimation error per joint and observer (density);

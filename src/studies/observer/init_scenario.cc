@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `armbench init --study observer`: a starting observer study for any arm, sized to it.
 #include <cstdio>
 #include <string>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "studies/observer/mismatch_note.h"
 
 #include <cstdio>

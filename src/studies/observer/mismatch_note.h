@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Which model mismatch the noise study's cells use, in numbers (so the
 // mismatch a cell claims is the one it applies): nominal.mass_scale scales link masses and inertias but not the joint armature, so
 // the realised change of each diagonal entry M_ii of the observers' mass matrix at q(0) is what

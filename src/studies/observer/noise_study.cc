@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A sweep run as an ensemble (the noise study): one row per cell with, for each claim judged
 // joint by joint over the cell's replicates (T1, T2, T4), the joints reproduced / undecided /
 // contradicted, and the mean over joints of each observer's torque errors. summary.csv has

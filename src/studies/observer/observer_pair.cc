@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "studies/observer/observer_pair.h"
 
 #include "core/error.h"

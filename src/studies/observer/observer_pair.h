@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The observer pair of Table 2: pair.baseline / pair.proposed name observer ids; when no
 // observer has that id, the first observer of that kind (so "linear" / "stsmo" find today's
 // observers whatever their ids).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The observer study (Cong, Cheng, Hu 2022): Table 2 of one run, Table 2 over seed replicates,
 // and the noise study (a sweep of noise x model mismatch, claims per cell), with Figs. 2-4.
 // Two entries of the study table: report "observer_table2" and report "sweep".

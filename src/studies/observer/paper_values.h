@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The observer paper's published numbers, printed beside ours and read by the claims
 // (studies/observer/). Never used in any computation of a run.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The observer study's entry in the study table (report "observer_table2"): Table 2 of each
 // run, or of each run over seed replicates, beside the paper's numbers, with claims T1-T4.
 #include "studies/study.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The observer study's report: Table 2 of the paper (max and RMS torque-estimation error per
 // joint, linear vs sliding-mode observer, improvement %), the data of Figs. 3 and 4, and the
 // claims ledger T1-T4.

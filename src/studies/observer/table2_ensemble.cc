@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Table 2 over replicates: every cell as mean and 95 % Student-t interval beside the paper's
 // number, the paired difference (observer - baseline, same replicate) per joint with its
 // interval for every other observer, the improvement (baseline - proposed) / baseline per

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Table 2 of one run beside its round-off spread (scenario section roundoff_check): each
 // improvement and sliding-mode cell as value ± the largest deviation of a perturbed copy from
 // it, and claims T1-T4 re-judged so that a joint counts only when every run agrees: a claim

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Table 2 as a paper prints it, from metrics.json: one row per joint, the observers' torque
 // estimation errors in N m, the paper's value under ours where the paper has one.
 #include <string>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Units of the observer study's figures in metrics.json (runner/metric_units.h has the run's).
 #include "studies/observer/observer_study.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "studies/controller/robustness/controller_robustness.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Robustness of the controller study's claims to the choices the paper leaves open: the
 // settling band (2 %, 1 %, 5 % of the step; 1e-2, 1e-3 rad), how synchronization is measured
 // (settling spread; peak, integral and band-entry time of E = T e, eq. (11); peak of the coupled

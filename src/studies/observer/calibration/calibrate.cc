@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "studies/observer/calibration/calibrate.h"
 
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `armbench calibrate` as a study step: fits nuisance parameters (one, by a root per seed, or
 // several, by least squares per seed) so that a statistic of the baseline observer matches a
 // target (the paper's Table 2 row by default: its mean over joints, or the row entry by entry),

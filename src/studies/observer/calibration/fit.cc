@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "studies/observer/calibration/fit.h"
 
 #include <boost/math/tools/toms748_solve.hpp>

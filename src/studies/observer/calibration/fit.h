@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Calibration of one nuisance parameter: the value of one numeric scenario
 // field (e.g. sensors.position.noise_std) at which one statistic of a run (e.g. the mean over
 // joints of the baseline observer's RMS torque error) equals a target (e.g. the paper's row).

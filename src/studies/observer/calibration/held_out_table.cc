@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "studies/observer/calibration/held_out_table.h"
 
 #include <cstdio>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Table 2 at calibrated parameter values: the baseline observer's cells (its fitted row, and
 // its other row, held out) and the held-out observer's cells (never fitted: the test of the
 // calibration) against the paper, per cell: mean over seeds, the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // One run of a scenario at a chosen value of one numeric field and a chosen seed, reduced to
 // one statistic of its metrics.json: the function a calibration fits.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "studies/observer/calibration/vector_calibration.h"
 
 #include <cmath>

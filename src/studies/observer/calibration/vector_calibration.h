@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The several-unknowns branch of `armbench calibrate` (calibrate.h): the least-squares fit per
 // seed (vector_fit.h), its report (each unknown with its intervals, each target's residual,
 // the degrees of freedom used, the measured coupling) and Table 2 at the fit.

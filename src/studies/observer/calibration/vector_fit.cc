@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "studies/observer/calibration/vector_fit.h"
 
 #include <unsupported/Eigen/NonLinearOptimization>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Calibration of several nuisance parameters at once: the values of scenario fields (scalars,
 // or every joint's entry of a per-joint field: "sensors.position.noise_std[]") at which the
 // entries of one statistic of a run (e.g. the baseline observer's per-joint RMS torque error)

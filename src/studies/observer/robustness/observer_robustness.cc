@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "studies/observer/robustness/observer_robustness.h"
 
 #include <cstdio>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Robustness of the observer study's verdicts to the scoring choices the
 // paper does not fix: where the metrics window starts (0.5 s, 2 s), the scoring lag of the
 // torque estimate (0, 1, 2 steps) and whether the 50 ms after each friction torque step are
