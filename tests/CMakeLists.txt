@@ -75,6 +75,8 @@ set_tests_properties(full_disk_every_command PROPERTIES SKIP_RETURN_CODE 77 TIME
 
 # Code checks (a second): no function over 80 lines beyond the pending list, no tracker ids.
 add_test(NAME code_checks COMMAND bash ${CMAKE_SOURCE_DIR}/tools/check_function_size.sh)
+# Every test case: a name of at most 32 characters and its claim in a comment above it.
+add_test(NAME test_names COMMAND bash ${CMAKE_SOURCE_DIR}/tools/check_test_names.sh)
 
 # Plugin libraries the plugin tests load (tests/plugin_host/test_plugins.cc): the two examples built in
 # tree, and one misbehaving fixture per rule the loader enforces.
