@@ -14,6 +14,7 @@ namespace {
 
 // ---- Sig / Sat, eq. (13)-(15) -------------------------------------------------------------
 
+// sig^a(x) = sgn(x) |x|^a equals hand values: odd, zero at 0, not saturated at large |x|.
 TEST(Nonlinear, SigPowHandValues) {
   EXPECT_EQ(SigPow(0.0, 0.5), 0.0);
   EXPECT_DOUBLE_EQ(SigPow(1.0, 0.5), 1.0);
@@ -25,6 +26,7 @@ TEST(Nonlinear, SigPowHandValues) {
   EXPECT_DOUBLE_EQ(SigPow(-8.0, 0.75), -std::pow(8.0, 0.75));
 }
 
+// Sat^a(x) equals hand values: |x|^a with the sign below 1, sgn(x) from |x| >= 1, continuous there.
 TEST(Nonlinear, SatPowHandValues) {
   EXPECT_EQ(SatPow(0.0, 0.5), 0.0);
   EXPECT_DOUBLE_EQ(SatPow(1.0, 0.5), 1.0);  // |x| >= 1 branch: sgn(x)
@@ -37,6 +39,8 @@ TEST(Nonlinear, SatPowHandValues) {
   EXPECT_NEAR(SatPow(1.0 - 1e-9, 0.5), 1.0, 1e-9);  // continuous at |x| = 1
 }
 
+// sgn, sig^a and sat_N at the edges: sgn(+-0) = 0, odd roots of negatives, tiny arguments keep
+// their sign, and sat_N clips exactly at -+N.
 TEST(Nonlinear, SgnSigAndSatNAtEdges) {
   EXPECT_EQ(Sgn(0.0), 0.0);
   EXPECT_EQ(Sgn(-0.0), 0.0);
@@ -62,6 +66,7 @@ TEST(Nonlinear, SgnSigAndSatNAtEdges) {
 
 // ---- synchronization matrix and torque bound -----------------------------------------------
 
+// T for three axes (eq. (11)) is exactly [[2,-1,-1],[-1,2,-1],[-1,-1,2]].
 TEST(SynchronizationMatrix, ExactEntriesForThreeAxes) {
   Eigen::Matrix3d want;
   want << 2, -1, -1,  //
@@ -70,6 +75,8 @@ TEST(SynchronizationMatrix, ExactEntriesForThreeAxes) {
   EXPECT_EQ(SynchronizationMatrix(3), Eigen::MatrixXd(want));
 }
 
+// For two axes both neighbours are the other axis: eq. (11) taken literally gives
+// [[2,-2],[-2,2]].
 TEST(SynchronizationMatrix, TwoAxesApplyTheFormulaLiterally) {
   // Both neighbours of each axis are the other one: E_1 = 2 e_1 - e_2 - e_2.
   Eigen::Matrix2d want;
@@ -77,6 +84,7 @@ TEST(SynchronizationMatrix, TwoAxesApplyTheFormulaLiterally) {
   EXPECT_EQ(SynchronizationMatrix(2), Eigen::MatrixXd(want));
 }
 
+// T for six axes is the cyclic band: 2 on the diagonal, -1 for both neighbours, 0 elsewhere.
 TEST(SynchronizationMatrix, SixAxesCyclicBand) {
   const Eigen::MatrixXd T = SynchronizationMatrix(6);
   for (int i = 0; i < 6; ++i)
@@ -87,6 +95,7 @@ TEST(SynchronizationMatrix, SixAxesCyclicBand) {
     }
 }
 
+// T is symmetric, positive semidefinite with smallest eigenvalue 0 and zero row sums (n = 2, 3, 6).
 TEST(SynchronizationMatrix, SymmetricPsdRowsSumToZero) {
   for (int n : {2, 3, 6}) {
     const Eigen::MatrixXd T = SynchronizationMatrix(n);
@@ -98,6 +107,8 @@ TEST(SynchronizationMatrix, SymmetricPsdRowsSumToZero) {
   }
 }
 
+// The torque bound (eq. (21)) with the paper's Section 4 gains equals the hand sums to 1e-12, and
+// the gain condition (eq. (23)) passes or fails on either side of joint 2's margin.
 TEST(TorqueBound, PaperGainsHandComputed) {
   // Section 4: kappa_g = [0, 3.085, 0.990], Kp = diag(10, 6, 6), Kd = diag(14, 6, 6),
   // Ke = diag(8, 8, 8), lambda = 0.2.
@@ -117,6 +128,8 @@ TEST(TorqueBound, PaperGainsHandComputed) {
   EXPECT_FALSE(GainConditionHolds(kappa, kp, kd, ke, 0.3, tau_max));  // 3.085+12+8*1.6+8*.6
 }
 
+// Each joint's bound uses its own ke and its two cyclic neighbours' ke (n = 3; n = 2: the other
+// joint twice).
 TEST(TorqueBound, NeighboursAreCyclicAndPerJoint) {
   // Different ke per joint: joint 1's neighbours are joints 2 and 3 (= n).
   const Eigen::Vector3d zero(0, 0, 0), ke(1, 2, 4);
@@ -131,7 +144,9 @@ TEST(TorqueBound, NeighboursAreCyclicAndPerJoint) {
   EXPECT_NEAR(b2[1], 5.0, 1e-15);
 }
 
-TEST(TorqueBound, Lemma3IsTheTightRowBoundOfTheSynchronizationTerm) {
+// Lemma 3's bound (eq. (21)) equals the absolute row sum of (I + lambda T)^T Ke, the attained
+// maximum over |s_j| <= 1, to 1e-12 for n = 2, 3, 6 and unequal gains.
+TEST(TorqueBound, Lemma3IsTightRowBound) {
   // max over |s_j| <= 1 of |((I + lambda T)^T Ke s)_i| is the absolute row sum; eq. (21) must
   // equal it (it is attained by a sign pattern), for n = 2, 3, 6 and unequal gains.
   for (int n : {2, 3, 6}) {
