@@ -66,7 +66,7 @@ json ReadJson(const std::string& path) { return json::parse(ReadFile(path)); }
 // Claim: the linear observer's own estimates, scored offline under another name, give its
 // Table 2 row (max and RMS error per joint) and its metrics bit for bit; the run's own rows
 // are unchanged, so the baseline is the same run's.
-TEST(OfflineScoring, BuiltinsOwnEstimatesGiveItsTable2RowBitForBit) {
+TEST(OfflineScoring, OwnEstimatesGiveTable2Row) {
   ScratchDir d;
   CliResult run =
       RunArmbench("run " + kTable2 + " --set duration=1.2 --quiet --out " + (d / "run"));
@@ -119,7 +119,7 @@ TEST(OfflineScoring, ExportWritesTheRunsInputColumns) {
 
 // Claim: an ensemble scored offline (each replicate's own linear estimates) gives the intervals
 // the run gave the linear observer, and the paired difference against the baseline is zero.
-TEST(OfflineScoring, EnsembleScoredOfflineEqualsInRunIntervals) {
+TEST(OfflineScoring, EnsembleEqualsInRunIntervals) {
   ScratchDir d;
   const std::string common = " --set duration=0.8 --quiet";
   CliResult run = RunArmbench("run " + kTable2 + common + " --seeds 3 --out " + (d / "ens"));
@@ -248,8 +248,9 @@ TEST_F(OfflineBadInput, MissingOrExtraColumns) {
                 "column 'tau_hat1' appears twice");
 }
 
-// Claim: a row short or long of cells, a NaN cell, the wrong row count are named by line.
-TEST_F(OfflineBadInput, RowsThatAreNotOneFiniteNumberPerColumn) {
+// Claim: a row short or long of cells, a NaN cell, the wrong row count and a row left out in
+// the middle are each refused with the line and what was expected there.
+TEST_F(OfflineBadInput, MalformedRows) {
   ExpectRefused(EditLine(5, [](std::string l) { return l + ",0"; }),
                 "line 6: expected 13 cells (as the header), got 14");
   ExpectRefused(EditLine(7, [](std::string l) { return l.substr(0, l.rfind(',')) + ",nan"; }),
