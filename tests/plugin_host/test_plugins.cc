@@ -54,7 +54,7 @@ std::map<std::string, std::vector<std::string>> Columns(const std::string& csv,
 
 // The claim: the pure-C port of eq. (40) through the ABI (nominal dynamics by function
 // pointers) gives the built-in's estimates and scores exactly, not approximately.
-TEST(Plugins, CPortOfLinearEqualsTheBuiltInBitForBit) {
+TEST(Plugins, CPortEqualsBuiltIn) {
   ScratchDir dir;
   const CliResult r =
       RunArmbench("run " + kTable2 + " --plugin " + Lib("example_c_linear") + " " + kAddCLinear +
@@ -74,7 +74,7 @@ TEST(Plugins, CPortOfLinearEqualsTheBuiltInBitForBit) {
 }
 
 // The claim: Table 2 with the port as the paper's baseline is the built-in's Table 2.
-TEST(Plugins, Table2WithThePortAsBaselineIsTheBuiltInsTable2) {
+TEST(Plugins, PortAsBaselineTable2) {
   ScratchDir dir;
   const std::string common =
       " --set duration=1.5 --quiet --plugin " + Lib("example_c_linear") + " " + kAddCLinear;
@@ -94,7 +94,7 @@ TEST(Plugins, Table2WithThePortAsBaselineIsTheBuiltInsTable2) {
 
 // The claim: a C++ controller built on plugin.hpp runs a controller scenario, and the result
 // records the library (path, sha256, version) so that scenario.json reruns without --plugin.
-TEST(Plugins, CppControllerRunsAndTheResultRecordsIt) {
+TEST(Plugins, CppControllerRecorded) {
   ScratchDir dir;
   const std::string scenario = std::string(ARMBENCH_SOURCE_DIR) + "/scenarios/arm3_sim1.json";
   const CliResult r =
@@ -116,7 +116,7 @@ TEST(Plugins, CppControllerRunsAndTheResultRecordsIt) {
 }
 
 // The claim: a rerun with a changed plugin file says so in one warning line, as for a model.
-TEST(Plugins, RerunWithAChangedLibraryWarnsOnce) {
+TEST(Plugins, ChangedLibraryWarnsOnce) {
   ScratchDir dir;
   fs::copy_file(Lib("example_c_linear"), dir / "libc_linear.so");
   const CliResult r = RunArmbench("run " + kTable2 + " --plugin " + (dir / "libc_linear.so") + " " +
@@ -133,7 +133,7 @@ TEST(Plugins, RerunWithAChangedLibraryWarnsOnce) {
 }
 
 // The claim: a scenario's `plugins` field loads libraries relative to the scenario file.
-TEST(Plugins, ScenarioFieldPathsAreRelativeToTheScenario) {
+TEST(Plugins, PluginPathsRelative) {
   ScratchDir dir;
   fs::create_directories(dir / "sub/lib");
   fs::copy_file(Lib("example_c_linear"), dir / "sub/lib/libc_linear.so");
