@@ -11,6 +11,8 @@ namespace {
 using nlohmann::json;
 using ::testing::HasSubstr;
 
+// PATH=VALUE parses the value as JSON, takes a bare word that is not JSON as a string, and
+// splits at the first '=' only.
 TEST(ParseAssignment, JsonValuesAndBareWords) {
   auto [p1, v1] = ParseAssignment("duration=2", "--set");
   EXPECT_EQ(p1, "duration");
@@ -25,7 +27,9 @@ TEST(ParseAssignment, JsonValuesAndBareWords) {
   EXPECT_EQ(v4, json("x=y"));  // only the first '=' splits
 }
 
-TEST(ParseAssignment, RejectsMissingPartsWithOneLine) {
+// An assignment without '=', without a path or without a value is refused as bad input
+// ("expected PATH=JSON").
+TEST(ParseAssignment, RejectsMissingParts) {
   try {
     ParseAssignment("duration", "--set duration");
     FAIL();
@@ -36,6 +40,8 @@ TEST(ParseAssignment, RejectsMissingPartsWithOneLine) {
   EXPECT_THROW(ParseAssignment("duration=", "--set"), InputError);
 }
 
+// A dotted path creates missing objects and an [i] index sets one array element, leaving its
+// siblings untouched.
 TEST(SetJsonPath, CreatesObjectsAndIndexesArrays) {
   json doc = json::parse(
       R"({"controller": {"kp": [1, 2, 3]}, "observers": [{"kind": "a"}, {"kind": "b"}]})");
@@ -48,6 +54,7 @@ TEST(SetJsonPath, CreatesObjectsAndIndexesArrays) {
   EXPECT_FALSE(doc["observers"][0].contains("k1"));
 }
 
+// `.*` and `[*]` set the field in every element of an array.
 TEST(SetJsonPath, WildcardSetsEveryElement) {
   json doc = json::parse(R"({"observers": [{"kind": "a"}, {"kind": "b"}, {"kind": "c"}]})");
   SetJsonPath(doc, "observers.*.nominal.mass_scale", 1.2, "t");
@@ -56,6 +63,8 @@ TEST(SetJsonPath, WildcardSetsEveryElement) {
   for (const auto& o : doc["observers"]) EXPECT_EQ(o["id"], json("x"));
 }
 
+// A bad path (index out of range, into or indexing a number, empty segment, bad or unclosed
+// index) is refused; out of range names the override, the segment and the array's size.
 TEST(SetJsonPath, BadPathsNameTheProblem) {
   json doc = json::parse(R"({"observers": [{"kind": "a"}], "duration": 3})");
   try {

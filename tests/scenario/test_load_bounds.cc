@@ -84,6 +84,7 @@ TEST(LoadBounds, ReferenceOutsideJointRange) {
   EXPECT_EQ(Validate(kEr3, "--set 'reference.offset[1]=0.5'").exit_code, 0);
 }
 
+// A physics timestep above 0.01 s is refused at load with the field and bound; 0.01 s passes.
 TEST(LoadBounds, TimestepBeyondStudies) {
   CliResult r = Validate(kArm3, "--set timestep=0.5 --set duration=2");
   EXPECT_EQ(r.exit_code, 2) << r.err;
@@ -91,6 +92,8 @@ TEST(LoadBounds, TimestepBeyondStudies) {
   EXPECT_EQ(Validate(kArm3, "--set timestep=0.01").exit_code, 0);
 }
 
+// A control period (timestep x control_period_steps) above 0.01 s is refused at load with the
+// field and bound; exactly 0.01 s passes.
 TEST(LoadBounds, ControlPeriodBeyondStudies) {
   CliResult r = Validate(kArm3, "--set control_period_steps=20");
   EXPECT_EQ(r.exit_code, 2) << r.err;

@@ -24,7 +24,9 @@ Eigen::MatrixXd MassAtStart(const Scenario& s, const NominalConfig& c) {
   return M;
 }
 
-TEST(Mismatch, MassScaleAloneMissesTheArmatureArmatureScaleMovesTheWholeInertia) {
+// On the ER3 at q0, mass_scale alone moves some M_ii by less than half its value (the armature
+// is not scaled), while mass_scale with armature_scale moves every M_ii by it (to 1e-9).
+TEST(Mismatch, MassScaleMissesArmature) {
   const Scenario s = LoadScenario(std::string(ARMBENCH_SOURCE_DIR) + "/scenarios/er3_table2.json",
                                   {}, RegisteredStudyCatalog());
   const NominalConfig plant;  // scales 1

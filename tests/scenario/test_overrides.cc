@@ -37,7 +37,9 @@ CliResult RunIn(const std::string& cwd, const std::string& args) {
   return RunArmbench(args, "cd " + cwd + " && ");
 }
 
-TEST(MergeJson, ObjectsMergeEverythingElseReplaces) {
+// Merging an override: objects merge key by key; arrays and scalars are replaced whole, and an
+// object over a number replaces it.
+TEST(MergeJson, ObjectsMergeOthersReplace) {
   json doc = {{"controller", {{"kind", "sofpd_s"}, {"kp", {10, 6, 6}}}}, {"duration", 1}};
   MergeJson(doc, {{"controller", {{"kind", "lopd_s"}}}});
   EXPECT_EQ(doc["controller"]["kp"], json({10, 6, 6}));  // kept
@@ -48,6 +50,9 @@ TEST(MergeJson, ObjectsMergeEverythingElseReplaces) {
   EXPECT_EQ(doc["duration"], json({{"x", 1}}));  // an object over a number replaces it
 }
 
+// NameProblem accepts plain names up to 100 characters (or a given limit) and names the
+// problem of an empty name, a leading '.' or '-', '/', '\', '%', a space or control byte, or a
+// name too long.
 TEST(Names, OneAlphabetForEveryName) {
   EXPECT_EQ(NameProblem("arm3_sim1.lopd_s"), "");
   EXPECT_EQ(NameProblem("noise_std=1e-05_mismatch=0.2"), "");
@@ -67,7 +72,9 @@ TEST(Names, OneAlphabetForEveryName) {
   EXPECT_THROW(CheckName("../x", "f.json", "name"), InputError);
 }
 
-TEST(Names, ValuesMapDeterministicallyIntoTheAlphabet) {
+// SafeName maps values to fixed names (brackets and '/' to '_', a leading '.' or '-' prefixed)
+// that NameProblem accepts, even for "../x", control bytes and UTF-8.
+TEST(Names, ValuesMapIntoAlphabet) {
   EXPECT_EQ(SafeName("1e-05"), "1e-05");
   EXPECT_EQ(SafeName("[1.05,0.95]"), "_1.05_0.95_");
   EXPECT_EQ(SafeName("-1"), "_-1");
@@ -78,6 +85,8 @@ TEST(Names, ValuesMapDeterministicallyIntoTheAlphabet) {
     EXPECT_EQ(NameProblem(SafeName(t)), "") << t;
 }
 
+// IsValidUtf8 accepts 2-, 3- and 4-byte sequences and rejects a stray byte, a truncated
+// sequence, an overlong '/' and a surrogate.
 TEST(Names, Utf8) {
   EXPECT_TRUE(IsValidUtf8("caf\xc3\xa9 \xe2\x82\xac \xf0\x9f\x98\x80"));
   EXPECT_FALSE(IsValidUtf8("\xff"));
@@ -87,7 +96,7 @@ TEST(Names, Utf8) {
 }
 
 // The CLI page's own example (docs/cli.md) must change kp in every run.
-TEST(Overrides, ReadmeExampleChangesKpInEveryVariant) {
+TEST(Overrides, CliExampleChangesKp) {
   ScratchDir dir;
   CliResult kp12 = RunArmbench("run " + kScenarios + "arm3_sim1.json --set duration=3 --set " +
                                "controller.kp=[12,6,6] --quiet --out " + (dir / "kp12"));
@@ -118,6 +127,8 @@ std::string TwoVariantScenario() {
          "{\"name\": \"lopd_s\", \"set\": {\"controller\": {\"kind\": \"lopd_s\"}}}]}";
 }
 
+// A variant's `set` merges into the base scenario: it replaces what it names and keeps the
+// base's other fields.
 TEST(Overrides, VariantSetMergesIntoTheBase) {
   ScratchDir dir;
   WriteFile(dir / "two.json", TwoVariantScenario());
@@ -131,7 +142,9 @@ TEST(Overrides, VariantSetMergesIntoTheBase) {
   EXPECT_EQ(lopd["controller"]["kd"], json({13.0, 6.0, 6.0}));
 }
 
-TEST(Overrides, CommandLineWinsOverAVariantsOwnSetAndSaysSoOnce) {
+// --set wins over a variant's own set with one note line; the parent's scenario.json records
+// the effective sets, so rerunning it gives identical time series and no note.
+TEST(Overrides, CommandLineWinsOverVariant) {
   ScratchDir dir;
   WriteFile(dir / "two.json", TwoVariantScenario());
   CliResult r = RunArmbench("run " + (dir / "two.json") + " --quiet --set controller.kp[0]=12 " +
@@ -155,7 +168,8 @@ TEST(Overrides, CommandLineWinsOverAVariantsOwnSetAndSaysSoOnce) {
         << v;
 }
 
-TEST(Overrides, TargetingOneVariantChangesOnlyThatOne) {
+// --set variants[1].set... changes only that variant's run, silently.
+TEST(Overrides, TargetOneVariant) {
   ScratchDir dir;
   WriteFile(dir / "two.json", TwoVariantScenario());
   CliResult r =
@@ -167,7 +181,9 @@ TEST(Overrides, TargetingOneVariantChangesOnlyThatOne) {
   EXPECT_EQ(ReadJson(dir / "out/lopd_s/scenario.json")["controller"]["kp"], json({9.0, 6.0, 6.0}));
 }
 
-TEST(ChildNames, RerunOfAChildGetsItsOwnDefaultOutputDirectory) {
+// Rerunning a variant's scenario.json writes to results/runs/<parent.child>/, leaves the
+// parent's result untouched, and gives the same time series.
+TEST(ChildNames, ChildRerunOwnDirectory) {
   ScratchDir dir;
   WriteFile(dir / "two.json", TwoVariantScenario());
   ASSERT_EQ(RunIn(dir.path().string(), "run two.json --quiet").exit_code, 0);
@@ -182,6 +198,8 @@ TEST(ChildNames, RerunOfAChildGetsItsOwnDefaultOutputDirectory) {
             ReadFile(dir / "results/runs/two/lopd_s/timeseries.csv"));
 }
 
+// A name that climbs out ("../../src") is refused with exit 2 and nothing is written or
+// changed outside.
 TEST(ChildNames, ANameThatClimbsOutTouchesNothing) {
   ScratchDir dir;
   fs::create_directories(dir / "work/src");
@@ -194,7 +212,8 @@ TEST(ChildNames, ANameThatClimbsOutTouchesNothing) {
   EXPECT_FALSE(fs::exists(dir / "work/results"));
 }
 
-TEST(ChildNames, SweepLabelsAreMappedIntoTheAlphabet) {
+// A sweep value's label is mapped to a plain name (-0.5 -> "_-0.5"), which an error names.
+TEST(ChildNames, SweepLabelsMapped) {
   ScratchDir dir;
   WriteFile(
       dir / "s.json",

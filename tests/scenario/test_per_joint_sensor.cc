@@ -54,6 +54,8 @@ TEST(PerJointSensor, EachJointItsOwnLevel) {
   EXPECT_EQ(resolved["sensors"]["position"]["noise_std"][4], 1e-3);
 }
 
+// A per-joint noise_std or resolution array of the wrong length is one line naming the
+// override, the field and the joint count; a negative entry is refused too.
 TEST(PerJointSensor, AnArrayOfAnotherLengthIsOneLine) {
   for (const char* field : {"noise_std", "resolution"}) {
     try {

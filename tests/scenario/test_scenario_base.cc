@@ -48,7 +48,7 @@ struct ScenarioDir {
 
 // A derived scenario resolves to exactly the base with its differences merged in: the same
 // scenario the full document gives, field for field.
-TEST(ScenarioBase, DerivedEqualsTheMergedFullDocument) {
+TEST(ScenarioBase, DerivedEqualsMergedFull) {
   ScenarioDir d;
   const json patch = {{"name", "derived"},
                       {"sensors", {{"position", {{"noise_std", 3e-4}}}}},

@@ -13,6 +13,8 @@
 namespace armbench {
 namespace {
 
+// Every schema field has a row `section.field` in docs/scenario.md, and every row there names a
+// field of the schema.
 TEST(SchemaDocs, EveryFieldIsDocumented) {
   const std::string doc =
       armbench::testing::ReadFile(std::string(ARMBENCH_SOURCE_DIR) + "/docs/scenario.md");
@@ -62,6 +64,8 @@ TEST(SchemaDocs, EveryRowMatchesTheSchema) {
 namespace armbench {
 namespace {
 
+// docs/plugins.md contains `armbench list`'s output verbatim (regenerate with
+// tools/gen_plugins_doc.sh).
 TEST(PluginDocs, MatchArmbenchList) {
   const std::string doc =
       armbench::testing::ReadFile(std::string(ARMBENCH_SOURCE_DIR) + "/docs/plugins.md");
