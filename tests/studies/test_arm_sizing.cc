@@ -58,7 +58,7 @@ testing::CliResult RunShort(const std::string& scenario, const ScratchDir& dir, 
 
 // The excitation's terms: amplitudes sum to the fraction of the half-range unless the speed
 // limit scales them down, and the peak speed never exceeds the limit.
-TEST(Excitation, AmplitudesFitTheRangeAndTheSpeedLimit) {
+TEST(Excitation, AmplitudesFitRangeAndSpeed) {
   for (double half : {0.5, 2.0, 3.14159}) {
     for (double limit : {0.1, 1.0, 100.0}) {
       const ExcitationTerms e = ExcitationFor(1, half, 0.25, limit, 0.1);
@@ -78,7 +78,7 @@ TEST(Excitation, AmplitudesFitTheRangeAndTheSpeedLimit) {
 
 // Both UR5e scenarios run on the UR5e and, unchanged but for the model (and the controller
 // study's per-joint setpoint signs), on a 7-joint arm.
-TEST(ArmSizing, RelativeScenariosRunOnSixAndSevenJoints) {
+TEST(ArmSizing, RunsOnSixAndSevenJoints) {
   ScratchDir dir;
   testing::WriteFile(dir / "seven.xml", SevenJointArm(100));
   struct Case {
@@ -102,7 +102,7 @@ TEST(ArmSizing, RelativeScenariosRunOnSixAndSevenJoints) {
 
 // initial.range_fraction and range_setpoint: q(0) at the centre of each range, q_d a quarter of
 // the half-range away (the 7-joint arm's ranges are +-2 rad: centre 0, half-range 2).
-TEST(ArmSizing, RangeFractionsAreOfEachJointsRange) {
+TEST(ArmSizing, RangeFractionsPerJoint) {
   ScratchDir dir;
   testing::WriteFile(dir / "seven.xml", SevenJointArm(100));
   const auto r = RunShort(Source("scenarios/ur5e_controller.json"), dir,
@@ -119,7 +119,7 @@ TEST(ArmSizing, RangeFractionsAreOfEachJointsRange) {
 
 // A trajectory whose inverse dynamics exceed a torque limit: exit 2 at load, the joint by name
 // and 1-based index; the same with the limits ignored runs (they are only recorded then).
-TEST(ArmSizing, TrajectoryBeyondATorqueLimitIsBadInput) {
+TEST(ArmSizing, BeyondTorqueLimitIsBadInput) {
   ScratchDir dir;
   testing::WriteFile(dir / "weak.xml", SevenJointArm(0.5));
   const std::string model = " --set model=" + Quote(dir / "weak.xml");
@@ -136,14 +136,14 @@ TEST(ArmSizing, TrajectoryBeyondATorqueLimitIsBadInput) {
 
 // The hashes the studies recognise are those of the shipped paper models (editing one of them on
 // purpose means updating studies/paper_setup.h: this names the new hash).
-TEST(PaperSetup, RecordedHashesAreTheShippedModels) {
+TEST(PaperSetup, HashesAreShippedModels) {
   EXPECT_EQ(Sha256OfFile(Source("models/er3.xml"), "test"), kObserverPaperModelSha256);
   EXPECT_EQ(Sha256OfFile(Source("models/arm3.xml"), "test"), kControllerPaperModelSha256);
 }
 
 // Observer study: the paper's columns and claims on models/er3.xml and on a byte-identical copy
 // of it elsewhere; none on a copy with one mass changed (the same joint count).
-TEST(PaperSetup, ObserverPaperValuesOnlyOnThePapersModel) {
+TEST(PaperSetup, ObserverValuesOnPaperModel) {
   ScratchDir dir;
   const std::string er3 = testing::ReadFile(Source("models/er3.xml"));
   testing::WriteFile(dir / "copy.xml", er3);
@@ -177,7 +177,7 @@ TEST(PaperSetup, ObserverPaperValuesOnlyOnThePapersModel) {
 
 // Controller study: claims and the paper's kappa_g on models/arm3.xml only; on the UR5e
 // comparisons, with no paper value and no "reproduced" / "not reproduced" verdicts.
-TEST(PaperSetup, ControllerPaperClaimsOnlyOnThePapersModel) {
+TEST(PaperSetup, ControllerClaimsOnPaperModel) {
   ScratchDir dir;
   auto run = [&](const std::string& scenario) {
     std::filesystem::remove_all(dir / "out");

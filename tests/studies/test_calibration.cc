@@ -30,7 +30,9 @@ double RmsAt(const Scenario& s, double noise, std::uint64_t seed) {
       calibration::ProbeMetrics(calibration::ProbeScenario(s, kNoise, noise, seed)), kRms, "test");
 }
 
-TEST(Calibration, FindsTheNoiseLevelTheTargetWasGeneratedFrom) {
+// Fitting the angle noise to a target RMS made at a known noise (same seed) returns that noise
+// within the search's tolerance (2e-3 in log) in under 20 runs.
+TEST(Calibration, FindsKnownNoiseLevel) {
   const Scenario s = LoadScenario(kTable2, kShort, RegisteredStudyCatalog());
   const double known = 3e-4;
   calibration::FitSpec spec;
@@ -49,7 +51,9 @@ TEST(Calibration, FindsTheNoiseLevelTheTargetWasGeneratedFrom) {
   EXPECT_LT(fit.seeds[0].runs, 20);
 }
 
-TEST(Calibration, OtherSeedsFitNearbyAndTheIntervalCoversTheKnownValue) {
+// Fitted per seed to a 3-seed mean target, the fit is within 5 % of the known noise and its
+// prediction interval covers it.
+TEST(Calibration, IntervalCoversKnownValue) {
   const Scenario s = LoadScenario(kTable2, kShort, RegisteredStudyCatalog());
   const double known = 3e-4;
   calibration::FitSpec spec;
@@ -68,7 +72,9 @@ TEST(Calibration, OtherSeedsFitNearbyAndTheIntervalCoversTheKnownValue) {
   EXPECT_NEAR(fit.value / known, 1.0, 0.05);
 }
 
-TEST(Calibration, ABracketThatMissesTheTargetIsBadInput) {
+// A bracket that does not contain the target, or a parameter path that does not exist, is bad
+// input (InputError), not a fit at the bracket's edge.
+TEST(Calibration, BracketMissingTargetBadInput) {
   const Scenario s = LoadScenario(kTable2, kShort, RegisteredStudyCatalog());
   calibration::FitSpec spec;
   spec.parameter = kNoise;
@@ -89,7 +95,10 @@ TEST(Calibration, ABracketThatMissesTheTargetIsBadInput) {
   EXPECT_THROW(calibration::FitParameter(s, spec), InputError);
 }
 
-TEST(CalibrationCli, BadInputIsOneLineExit2AndWritesNothing) {
+// `armbench calibrate` with a bad parameter, bracket, statistic or target prints one line and
+// exits 2, before any progress line, leaving no output or temporary file; a statistic the runs
+// lack names the scenario file.
+TEST(CalibrationCli, BadInputOneLineExit2) {
   testing::ScratchDir dir;
   const std::string out = dir / "cal";
   for (const char* args : {"--parameter sensors.position.nois", "--bracket 1e-3,1e-6",
@@ -118,7 +127,7 @@ TEST(CalibrationCli, BadInputIsOneLineExit2AndWritesNothing) {
 // Six unknowns (an angle noise per joint) fitted to six targets (the linear observer's
 // per-joint RMS of a run at known, unequal levels, same seed): the least-squares fit recovers
 // every level, though each joint's error also moves with the others' noise.
-TEST(VectorCalibration, FindsThePerJointLevelsTheTargetsWereGeneratedFrom) {
+TEST(VectorCalibration, FindsPerJointLevels) {
   const Scenario s = LoadScenario(kTable2, kShort, RegisteredStudyCatalog());
   const std::vector<double> known = {2e-4, 5e-4, 1e-4, 3e-4, 8e-4, 4e-4};
   calibration::VectorFitSpec spec;
@@ -140,7 +149,9 @@ TEST(VectorCalibration, FindsThePerJointLevelsTheTargetsWereGeneratedFrom) {
   for (int i = 0; i < 6; ++i) EXPECT_GT(fit.sensitivity(i, i), 0.0) << i;
 }
 
-TEST(VectorCalibration, MoreUnknownsThanTargetsIsBadInput) {
+// Six unknowns for one target, a non-numeric field or a per-joint [] on a scalar field is bad
+// input (InputError).
+TEST(VectorCalibration, MoreUnknownsThanTargets) {
   const Scenario s = LoadScenario(kTable2, kShort, RegisteredStudyCatalog());
   calibration::VectorFitSpec spec;
   spec.unknowns = calibration::ExpandUnknowns(s, {std::string(kNoise) + "[]"});
@@ -153,7 +164,9 @@ TEST(VectorCalibration, MoreUnknownsThanTargetsIsBadInput) {
   EXPECT_THROW(calibration::ExpandUnknowns(s, {"duration[]"}), InputError);  // not per-joint
 }
 
-TEST(VectorCalibrationCli, BadInputIsOneLineExit2AndWritesNothing) {
+// Per-joint calibrate with a wrong count of targets or unknowns, a non-numeric field or target,
+// or a bracket missing the target prints one line naming the problem, exits 2, writes nothing.
+TEST(VectorCalibrationCli, BadInputOneLineExit2) {
   testing::ScratchDir dir;
   const std::string out = dir / "cal";
   const std::string per_joint = " --parameter 'sensors.position.noise_std[]' --statistic 'rms[]'";
@@ -178,7 +191,9 @@ TEST(VectorCalibrationCli, BadInputIsOneLineExit2AndWritesNothing) {
   }
 }
 
-TEST(MetricsOptions, ExcludingTorqueStepsAndTheLagChangeTheScoreOnly) {
+// metrics.exclude_after_torque_steps and metrics.torque_lag change the observer scores (lower
+// max, other RMS) but not the run; at their defaults metrics.json does not mention them.
+TEST(MetricsOptions, ExclusionAndLagScoreOnly) {
   const Scenario s = LoadScenario(kTable2, {"duration=3"}, RegisteredStudyCatalog());
   const auto base = calibration::ProbeMetrics(s);
   const auto excluded = calibration::ProbeMetrics(

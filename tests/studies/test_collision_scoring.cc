@@ -87,7 +87,7 @@ Ran RunArm(const json& doc, const std::string& file) {
 // torque is non-zero (the row before is zero), so no detection comes earlier than one row past
 // it (the scoring lag). With a threshold every non-zero estimate crosses, the old window (one
 // row early, on a row of zero truth) gave a delay under that bound.
-TEST(CollisionScoring, WindowStartsAtTheFirstRowOfNonZeroTruth) {
+TEST(CollisionScoring, WindowAtFirstNonZeroTruth) {
   Arm a;
   json doc = a.Doc(2.0);
   const double onset = 1.0004;
@@ -135,7 +135,7 @@ TEST(CollisionScoring, ErrorOverTheUnionOfEventRows) {
 
 // Every row from metrics.from on is exactly one of: event, guard, event-free; an event ending
 // where end + guard is not a float-exact sum (17.106 + 0.3) leaves no row in neither.
-TEST(CollisionScoring, RowsArePartitionedWithoutFloatTies) {
+TEST(CollisionScoring, RowsPartitionedNoFloatTies) {
   Arm a;
   json doc = a.Doc(18.0);
   doc["disturbances"] = json::array({Pulse("j1", 17.056, 0.05, 3.0)});
@@ -150,7 +150,7 @@ TEST(CollisionScoring, RowsArePartitionedWithoutFloatTies) {
 
 // A small impact on joint 1 (under its threshold) followed within its guard by a large one on
 // joint 2: the joint-2 alarm does not detect the joint-1 impact.
-TEST(CollisionScoring, DetectionOnlyOnAJointTheEventActsOn) {
+TEST(CollisionScoring, DetectionOnEventsJoint) {
   Arm a;
   json doc = a.Doc(2.0);
   doc["disturbances"] = json::array({Pulse("j1", 1.0, 0.05, 0.5), Pulse("j2", 1.15, 0.05, 5.0)});
@@ -221,7 +221,7 @@ TEST(CollisionScoring, OperatingCurveIsMonotone) {
 // against hand-made collision-free test blocks. The delay is the first row past the truth's
 // first row whose estimate exceeds the threshold; the false alarms are the blocks whose known
 // peak exceeds it, per minute of the blocks' time.
-TEST(CollisionScoring, SyntheticEstimateDelayAndFalseAlarmsByHand) {
+TEST(CollisionScoring, SyntheticDelayAndAlarms) {
   Arm a;
   json doc = a.Doc(2.0);
   doc["disturbances"] = json::array({Pulse("j2", 1.0, 0.1, 2.0, "ramp")});  // rises 20 N m/s, holds

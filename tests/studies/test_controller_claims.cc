@@ -54,7 +54,7 @@ KeptRun RunVariant(const std::string& kind) {
 // C3 (spread <= 25 % of the slowest joint's settling time) on SOFPD+S of arm3_all holds for
 // bands under 4.5 % of the step, fails from 4.5 % to 8.5 % and holds above: the verdict rests on
 // the band, which the paper does not give.
-TEST(ControllerClaims, BandSweepFlipsC3Between4p5And8p5Percent) {
+TEST(ControllerClaims, BandSweepFlipsC3) {
   const KeptRun r = RunVariant("sofpd_s");
   const std::vector<SettleBand> bands{
       {"4%", 0.04, 0}, {"5%", 0.05, 0}, {"8%", 0.08, 0}, {"9%", 0.09, 0}};
@@ -67,7 +67,7 @@ TEST(ControllerClaims, BandSweepFlipsC3Between4p5And8p5Percent) {
 
 // The 2 % band of the measures is the study's settling time exactly (same row convention), and
 // the band list changes only the band figures: the synchronization figures stay bit-identical.
-TEST(ControllerClaims, BandChoiceChangesOnlyTheSettlingFigures) {
+TEST(ControllerClaims, BandChangesOnlySettling) {
   const KeptRun r = RunVariant("sopd");
   const json metrics = ComputeMetrics(r.run, r.record);
   const json a = RegulationMeasures::Of(r.record, r.scenario.timestep,
@@ -136,7 +136,7 @@ const json& ClaimOf(const json& claims, const std::string& id) {
 // each claim is scored only on the axes its rule depends on; within a claim the band changes
 // only "slower" and the synchronization measure only "less synchronized"; the C3 flip at 5 %
 // and the C2 reversal at matched instants are reported as not surviving.
-TEST(ControllerClaims, RobustnessOnSingleRunsChangesOnlyEachChoicesMetric) {
+TEST(ControllerClaims, RobustnessSingleRuns) {
   ScratchDir dir;
   const auto run = RunArmbench("run " + kAll + " --quiet --no-series --out " + (dir / "run"));
   ASSERT_EQ(run.exit_code, 0) << run.err;
@@ -183,7 +183,7 @@ TEST(ControllerClaims, RobustnessOnSingleRunsChangesOnlyEachChoicesMetric) {
 
 // On setpoint draws the study's own choice gives the study's draws ledger: the same number of
 // draws where each claim holds.
-TEST(ControllerClaims, RobustnessOnDrawsMatchesTheStudysDraws) {
+TEST(ControllerClaims, RobustnessOnDraws) {
   ScratchDir dir;
   const std::string sets = " --set ensemble.setpoints.draws=3 --set duration=4";
   const auto run = RunArmbench("run " + kDraws + sets + " --quiet --jobs 2 --out " + (dir / "run"));
@@ -204,7 +204,7 @@ TEST(ControllerClaims, RobustnessOnDrawsMatchesTheStudysDraws) {
 }
 
 // A controller scenario's runs are its own: --seeds there is one line of bad input, exit 2.
-TEST(ControllerClaims, RobustnessRejectsSeedsOnControllerScenarios) {
+TEST(ControllerClaims, RobustnessRejectsSeeds) {
   ScratchDir dir;
   const auto r = RunArmbench("robustness " + kAll + " --seeds 4 --out " + (dir / "rob"));
   EXPECT_EQ(r.exit_code, 2);

@@ -37,7 +37,9 @@ double CsvFigure(const std::string& csv, const std::string& run, int rep, const 
   return 0;
 }
 
-TEST(Ensemble, ReplicateRerunsAloneWithTheSameFigures) {
+// Replicate 2 of a 3-seed ensemble (seed 6 from seed=5) rerun alone gives exactly the
+// ensemble.csv figures (every observer's per-joint RMS) for that replicate.
+TEST(Ensemble, ReplicateRerunsAlone) {
   ScratchDir dir;
   auto e = RunArmbench("run " + kEr3 + kShort + " --seeds 3 --set seed=5 --out " + (dir / "e"));
   ASSERT_EQ(e.exit_code, 0) << e.err;
@@ -58,6 +60,8 @@ TEST(Ensemble, ReplicateRerunsAloneWithTheSameFigures) {
   EXPECT_NE(csv.find(",2,6,,"), std::string::npos);  // replicate 2 is seed 6
 }
 
+// ensemble.csv, stdout and metrics.json (but for the recorded command line) are identical with
+// --jobs 1 and --jobs 2.
 TEST(Ensemble, ResultsDoNotDependOnJobs) {
   ScratchDir dir;
   auto a = RunArmbench("run " + kEr3 + kShort + " --seeds 3 --jobs 1 --out " + (dir / "a"));
@@ -75,7 +79,9 @@ TEST(Ensemble, ResultsDoNotDependOnJobs) {
   EXPECT_EQ(a.out, b.out);
 }
 
-TEST(Ensemble, Table2HasIntervalsAndThreeValuedClaims) {
+// Over 4 seeds Table 2 prints intervals and the rule, every claim gets a three-valued verdict
+// with counts, and each cell's 95 % interval brackets its mean.
+TEST(Ensemble, Table2IntervalsAndVerdicts) {
   ScratchDir dir;
   auto r = RunArmbench("run " + kEr3 + kShort + " --seeds 4 --out " + (dir / "e"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -102,6 +108,7 @@ TEST(Ensemble, Table2HasIntervalsAndThreeValuedClaims) {
   EXPECT_GT(f["se"].get<double>(), 0);
 }
 
+// One seed says it is a point estimate with no interval.
 TEST(Ensemble, SingleRunSaysItHasNoInterval) {
   ScratchDir dir;
   auto r = RunArmbench("run " + kEr3 + kShort + " --out " + (dir / "s"));
@@ -109,7 +116,9 @@ TEST(Ensemble, SingleRunSaysItHasNoInterval) {
   EXPECT_NE(r.out.find("Point estimate from one seed: no interval"), std::string::npos) << r.out;
 }
 
-TEST(Ensemble, AUsersExtraObserverGetsItsRowsAndLedgerEntries) {
+// A user's extra observer gets its Table 2 rows, its difference and claim lines in an ensemble
+// and a single run, and pair.proposed chooses it by id as the proposed observer.
+TEST(Ensemble, ExtraObserverGetsRows) {
   ScratchDir dir;
   const std::string obs =
       "'observers=[{\"kind\":\"linear\",\"id\":\"linear\"},{\"kind\":\"stsmo\",\"id\":\"stsmo\"},"
@@ -130,7 +139,9 @@ TEST(Ensemble, AUsersExtraObserverGetsItsRowsAndLedgerEntries) {
   EXPECT_NE(p.out.find("proposed 'mine'"), std::string::npos) << p.out;
 }
 
-TEST(Ensemble, SetpointDrawsGiveFractionsWithWilsonIntervals) {
+// Setpoint draws give each claim the fraction of draws where it holds inside its Wilson
+// interval, and draw 3 rerun alone gives the same IAE as inside the ensemble.
+TEST(Ensemble, DrawsGiveWilsonFractions) {
   ScratchDir dir;
   auto r = RunArmbench("run " + kSrc +
                        "/scenarios/arm3_random_setpoints.json --set duration=3 "
@@ -159,6 +170,8 @@ TEST(Ensemble, SetpointDrawsGiveFractionsWithWilsonIntervals) {
             s["runs"]["sofpd_s"]["setpoint"]["iae"][1].get<double>());
 }
 
+// Bad seeds, first_seed, baseline, a setpoint range with low > high, or draws on a trajectory
+// scenario: one line, exit 2, no output directory.
 TEST(Ensemble, BadInputIsOneLineAndExit2) {
   ScratchDir dir;
   for (const std::string args :

@@ -56,11 +56,13 @@ armbench::testing::CliResult RunAndCheck(const GoldenRun& g, const std::string& 
   return RunArmbench("check " + out + " --against " + src + "/results/golden/" + g.golden);
 }
 
+// The golden manifest lists at least the six committed runs.
 TEST(Golden, ManifestListsTheCommittedRuns) { ASSERT_GE(Manifest().size(), 6u); }
 
 // One case per manifest entry (named by its golden file), so each has its own timeout.
 class GoldenRunMatches : public ::testing::TestWithParam<GoldenRun> {};
 
+// Each manifest entry, rerun, passes `armbench check` against its golden file (exit 0).
 TEST_P(GoldenRunMatches, ItsGoldenFile) {
   const GoldenRun& g = GetParam();
   ScratchDir dir;
@@ -77,7 +79,9 @@ std::string GoldenLabel(const ::testing::TestParamInfo<GoldenRun>& info) {
 
 INSTANTIATE_TEST_SUITE_P(Manifest, GoldenRunMatches, ::testing::ValuesIn(Manifest()), GoldenLabel);
 
-TEST(Golden, AnObserverGainFivePercentOffIsCaught) {
+// The STSMO's k3 5 % off fails the check (exit 4) naming the STSMO's changed figures with old,
+// new and tolerance, and no figure of the unchanged linear observer.
+TEST(Golden, ObserverGainOffIsCaught) {
   // The STSMO's k3 5 % off (1800 -> 1890) is a real change: it must fail with exit 4, naming
   // the figures with their old and new values and tolerance.
   ScratchDir dir;
@@ -91,6 +95,8 @@ TEST(Golden, AnObserverGainFivePercentOffIsCaught) {
       << "the linear observer did not change and must stay within tolerance";
 }
 
+// A controller gain 5 % off (kp[0] 10 -> 10.5) fails the check (exit 4), each failing figure
+// with its old and new value and relative change.
 TEST(Golden, AControllerGainChangeIsCaught) {
   ScratchDir dir;
   GoldenRun sim1;
@@ -114,7 +120,7 @@ GoldenRun Entry(const std::string& golden) {
 
 // A result the golden file was not written for is refused in one line (exit 2), not compared
 // figure by figure: another scenario of the same study, another study, another seed count.
-TEST(Golden, CheckRefusesAGoldenOfAnotherScenario) {
+TEST(Golden, RefusesOtherScenario) {
   ScratchDir dir;
   auto c = RunAndCheck(Entry("arm3_sim1.json"), "", dir);
   ASSERT_EQ(c.exit_code, 0) << c.out.substr(0, 2000);
@@ -141,6 +147,8 @@ armbench::testing::CliResult ShortEr3Against(const ScratchDir& dir, const std::s
   return RunArmbench("check " + (dir / "result") + " --against " + golden);
 }
 
+// A 2-seed result checked against the 16-seed golden is refused (exit 2), naming both
+// identities and that the seeds differ.
 TEST(Golden, CheckRefusesAnotherSeedCount) {
   ScratchDir dir;
   auto r = ShortEr3Against(dir, "--seeds 2",
@@ -154,7 +162,7 @@ TEST(Golden, CheckRefusesAnotherSeedCount) {
 
 // A golden file written before it recorded what it pins is judged by its figures: one of
 // another study pins figures the result does not have.
-TEST(Golden, CheckRefusesAnOldGoldenOfAnotherStudy) {
+TEST(Golden, RefusesOldGoldenOtherStudy) {
   ScratchDir dir;
   const std::string src = ARMBENCH_SOURCE_DIR;
   for (const char* old : {"arm3_sim1.json", "er3_table2.json"}) {
@@ -175,6 +183,7 @@ TEST(Golden, CheckRefusesAnOldGoldenOfAnotherStudy) {
   }
 }
 
+// `check --write` records the identity it pins: scenario, study, seeds and replicates.
 TEST(Golden, WrittenGoldenRecordsWhatItPins) {
   ScratchDir dir;
   auto c = RunAndCheck(Entry("arm3_sim1.json"), "", dir);
@@ -189,6 +198,7 @@ TEST(Golden, WrittenGoldenRecordsWhatItPins) {
                                            {"replicates", 1}}));
 }
 
+// A golden file whose figure is not {"value": number, ...} is refused (exit 2) naming the field.
 TEST(Golden, CheckRefusesAMalformedGoldenFile) {
   ScratchDir dir;
   auto c = RunAndCheck(Entry("arm3_sim1.json"), "", dir);
@@ -199,6 +209,7 @@ TEST(Golden, CheckRefusesAMalformedGoldenFile) {
   EXPECT_NE(r.err.find("figures.a: expected {\"value\": number"), std::string::npos) << r.err;
 }
 
+// Checking a directory without metrics.json is bad input (exit 2), with or without --against.
 TEST(Golden, CheckRejectsBadInput) {
   ScratchDir dir;
   auto r = RunArmbench("check " + (dir / "nothing") + " --against x.json");

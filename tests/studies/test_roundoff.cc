@@ -39,7 +39,9 @@ json Metrics(const std::string& dir) {
   return m;
 }
 
-TEST(PointEstimate, IdenticalReplicatesGiveNoIntervalAndNoVerdict) {
+// Bit-identical replicates (not one ulp apart) are one run: no interval and a "point estimate"
+// verdict, which also makes the overall one; a zero-width interval of differing runs still decides.
+TEST(PointEstimate, IdenticalGiveNoVerdict) {
   EXPECT_TRUE(stats::AllIdentical({0.3, 0.3, 0.3, 0.3}));
   EXPECT_FALSE(stats::AllIdentical({0.3, 0.30000000000000004, 0.3}));  // one ulp apart
   EXPECT_FALSE(stats::AllIdentical({0.3}));
@@ -66,7 +68,9 @@ TEST(PointEstimate, IdenticalReplicatesGiveNoIntervalAndNoVerdict) {
   EXPECT_NE(FormatClaims(json::array({claim})).find("1 point estimates"), std::string::npos);
 }
 
-TEST(PointEstimate, NoiseFreeEnsembleIsLabelledOneRun) {
+// A noise-free 3-seed ensemble is labelled "one run repeated 3 times": no intervals, and every
+// claim and comparison is a point estimate.
+TEST(PointEstimate, NoiseFreeIsOneRun) {
   ScratchDir dir;
   auto r = RunArmbench("run " + kEr3 + kShort + kNoiseFree + " --seeds 3 --out " + (dir / "e"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -93,7 +97,9 @@ TEST(PointEstimate, NoiseFreeEnsembleIsLabelledOneRun) {
       << r.out;
 }
 
-TEST(Perturbation, SizeZeroIsTheUnperturbedRunBitForBit) {
+// initial.perturbation = 0 leaves the angles, the time series and metrics.json bit for bit as
+// without it, whatever the draw.
+TEST(Perturbation, SizeZeroIsUnperturbed) {
   double q[3] = {0.1, -0.2, 0.3};
   Scenario s;
   s.n = 3;
@@ -113,7 +119,9 @@ TEST(Perturbation, SizeZeroIsTheUnperturbedRunBitForBit) {
   EXPECT_EQ(Metrics(dir / "a"), Metrics(dir / "b"));
 }
 
-TEST(Perturbation, DeterministicPerSeedAndJobsAndMakesNoiseFreeSeedsDiffer) {
+// A 1e-12 rad perturbation is the same per seed and draw and for any --jobs, differs between
+// draws, and makes noise-free seeds differ: real intervals, no point estimates.
+TEST(Perturbation, DeterministicSeedsDiffer) {
   Scenario s;
   s.n = 6;
   s.seed = 3;
@@ -151,7 +159,10 @@ TEST(Perturbation, DeterministicPerSeedAndJobsAndMakesNoiseFreeSeedsDiffer) {
     EXPECT_FALSE(c["counts"].contains("point_estimates")) << c["id"];
 }
 
-TEST(RoundoffCheck, ReportsSpreadBesideTheValueAndRejudgesClaims) {
+// roundoff_check.runs = 3 leaves the run's own figures unchanged, reports each figure's spread
+// (also beside each cell of report.html), re-judges claims that turn between runs, and is the
+// same for any --jobs.
+TEST(RoundoffCheck, SpreadBesideValue) {
   ScratchDir dir;
   auto plain = RunArmbench("run " + kEr3 + kShort + " --no-series --out " + (dir / "p"));
   auto r = RunArmbench("run " + kEr3 + kShort +
@@ -209,7 +220,9 @@ TEST(RoundoffCheck, ReportsSpreadBesideTheValueAndRejudgesClaims) {
   EXPECT_EQ(Metrics(dir / "o"), m);
 }
 
-TEST(RoundoffFields, BadValuesAreOneLineNamingFileAndFieldExit2) {
+// A bad perturbation or roundoff_check value, or the check with an ensemble, is one line naming
+// the file and field, exit 2, no output directory.
+TEST(RoundoffFields, BadValuesOneLineExit2) {
   ScratchDir dir;
   const json base = json::parse(ReadFile(kEr3));
   const struct {

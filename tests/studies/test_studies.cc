@@ -28,7 +28,9 @@ using nlohmann::json;
 
 const std::string kRoot = ARMBENCH_SOURCE_DIR;
 
-TEST(Studies, TableGivesTheSchemaItsReportChoices) {
+// The study table's names, in order, are the catalog's and the schema's `report` choices;
+// FindStudy finds "none" and no unknown name.
+TEST(Studies, TableGivesReportChoices) {
   std::vector<std::string> names;
   for (const StudyInfo& s : StudyRegistry()) names.push_back(s.name);
   EXPECT_EQ(names, RegisteredStudyCatalog()->Names());
@@ -71,7 +73,9 @@ TEST(Studies, LoaderUsesTheCatalogItIsHanded) {
   EXPECT_EQ(LoadScenario(file, {"report=none"}, catalog).studies, catalog);
 }
 
-TEST(Studies, EveryCommittedScenarioIsListedByItsStudy) {
+// Every scenarios/*.json is listed by exactly one study, the one its `report` names, and every
+// listed file exists.
+TEST(Studies, ScenariosListedByStudy) {
   std::set<std::string> listed;
   for (const StudyInfo& study : StudyRegistry())
     for (const std::string& f : study.scenarios) {
@@ -88,7 +92,8 @@ TEST(Studies, EveryCommittedScenarioIsListedByItsStudy) {
   }
 }
 
-TEST(Studies, EveryGoldenFileIsListedByTheStudyOfItsScenario) {
+// Every golden file in results/golden/MANIFEST is listed by the study its scenario reports to.
+TEST(Studies, GoldenListedByStudy) {
   std::ifstream manifest(kRoot + "/results/golden/MANIFEST");
   std::string line;
   int lines = 0;
@@ -109,7 +114,7 @@ TEST(Studies, EveryGoldenFileIsListedByTheStudyOfItsScenario) {
 
 // The study's rule, at load, one line: a report given the wrong kind of scenario, or a variant
 // the study cannot read.
-TEST(Studies, AStudyRejectsAScenarioItCannotRead) {
+TEST(Studies, RejectsUnreadableScenario) {
   struct Case {
     const char* scenario;
     const char* set;
@@ -162,7 +167,7 @@ TEST(Studies, AnalysisRunsBecauseTheStudyAsks) {
 
 // The bound of eq. (22) comes from the controller: the saturated laws state it, LOPD+S (linear)
 // and PD+ do not; no study lists controller names for it.
-TEST(Studies, ControllersStateTheirOwnTorqueBound) {
+TEST(Studies, ControllersStateTorqueBound) {
   const Scenario all =
       LoadScenario(kRoot + "/scenarios/arm3_all.json", {}, RegisteredStudyCatalog());
   const Eigen::Vector3d kappa(0.0, 3.085, 0.99);
