@@ -78,6 +78,8 @@ set_tests_properties(full_disk_every_command PROPERTIES SKIP_RETURN_CODE 77 TIME
 add_test(NAME code_checks COMMAND bash ${CMAKE_SOURCE_DIR}/tools/check_function_size.sh)
 # Every source file names its licence in its first lines (tools/check_spdx.sh --fix adds it).
 add_test(NAME spdx_headers COMMAND bash ${CMAKE_SOURCE_DIR}/tools/check_spdx.sh ${CMAKE_SOURCE_DIR})
+# Every test case: a name of at most 32 characters and its claim in a comment above it.
+add_test(NAME test_names COMMAND bash ${CMAKE_SOURCE_DIR}/tools/check_test_names.sh)
 
 # Plugin libraries the plugin tests load (tests/plugin_host/test_plugins.cc): the two examples built in
 # tree, and one misbehaving fixture per rule the loader enforces.
