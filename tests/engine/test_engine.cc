@@ -66,7 +66,9 @@ class CountingController final : public Controller {
   std::unique_ptr<Controller> inner_;
 };
 
-TEST(Runner, UpdatesOncePerControlTickCountedInSteps) {
+// With control_period_steps = 5, a 200-step run updates the controller 40 times at t = 5 ms * k
+// (extra mj_forward calls add no tick), and the commanded torque is held between ticks.
+TEST(Runner, OncePerControlTick) {
   json doc = Arm3Setpoint();
   doc["control_period_steps"] = 5;
   PreparedRun run = PrepareRun(ParseScenario(doc, kScenarioFile, NoStudies()));
@@ -108,7 +110,9 @@ class FailingController final : public Controller {
   int fail_at_tick_, ticks_ = 0;
 };
 
-TEST(Runner, PluginFailureStopsTheRunAtThatStepNamingThePlugin) {
+// A controller that fails at its 7th tick stops the run with RunFailed naming the scenario file,
+// t = 0.007 s, the plugin (sofpd_s) and its message.
+TEST(Runner, PluginFailureStopsRun) {
   PreparedRun run = PrepareRun(ParseScenario(Arm3Setpoint(), kScenarioFile, NoStudies()));
   run.controller = std::make_unique<FailingController>(std::move(run.controller), 7);
   try {
@@ -123,7 +127,7 @@ TEST(Runner, PluginFailureStopsTheRunAtThatStepNamingThePlugin) {
 
 // Model and data apart: the plant and the nominal models of every run of one scenario are
 // compiled once and shared; each run steps its own mjData, with the same numbers.
-TEST(Runner, RunsOfOneScenarioShareOneCompiledModel) {
+TEST(Runner, ShareOneCompiledModel) {
   const Scenario s = ParseScenario(Arm3Setpoint(), kScenarioFile, NoStudies());
   PreparedRun a = PrepareRun(s), b = PrepareRun(s);
   EXPECT_EQ(a.model.get(), b.model.get());
@@ -153,7 +157,7 @@ TEST(Runner, NoiseStudyCompilesEachModelOnce) {
 }
 
 // The per-process cache never serves a model file that changed on disk since it was compiled.
-TEST(Runner, ModelCacheRecompilesAFileChangedOnDisk) {
+TEST(Runner, CacheRecompilesChangedFile) {
   namespace fs = std::filesystem;
   const fs::path dir = fs::temp_directory_path() / ("armbench_cache_" + std::to_string(::getpid()));
   fs::create_directories(dir);
@@ -170,7 +174,9 @@ TEST(Runner, ModelCacheRecompilesAFileChangedOnDisk) {
   fs::remove_all(dir);
 }
 
-TEST(Runner, ExtraForwardCallsDoNotChangeResults) {
+// An extra mj_forward after every step (it calls mjcb_control too) leaves the whole record
+// bitwise the same as a run without it.
+TEST(Runner, ExtraForwardSameResults) {
   PreparedRun a = PrepareRun(ParseScenario(Arm3Setpoint(), kScenarioFile, NoStudies()));
   PreparedRun b = PrepareRun(ParseScenario(Arm3Setpoint(), kScenarioFile, NoStudies()));
   RunOutput ra = ExecuteRun(a);
@@ -180,6 +186,8 @@ TEST(Runner, ExtraForwardCallsDoNotChangeResults) {
                            ra.record.data.size() * sizeof(double)));
 }
 
+// The same scenario and seed give identical records on the main thread and on two other
+// threads; another seed gives a different record.
 TEST(Runner, SameSeedSameNumbersOnAnyThread) {
   auto run_once = [] {
     PreparedRun r = PrepareRun(ParseScenario(Arm3Setpoint(), kScenarioFile, NoStudies()));
@@ -199,7 +207,9 @@ TEST(Runner, SameSeedSameNumbersOnAnyThread) {
   EXPECT_NE(ExecuteRun(r).record.data, main_thread);  // the seed does matter
 }
 
-TEST(Runner, ControllerSeesMeasuredNotTrueAngles) {
+// The measured angle the controller gets is quantised to the 1e-5 rad step and differs from the
+// true angle by noise of the configured size (largest difference between 1e-5 and 1e-3 rad).
+TEST(Runner, SeesMeasuredNotTrueAngles) {
   PreparedRun run = PrepareRun(ParseScenario(Arm3Setpoint(), kScenarioFile, NoStudies()));
   RunOutput out = ExecuteRun(run);
   const auto& L = out.record.layout;
@@ -213,6 +223,8 @@ TEST(Runner, ControllerSeesMeasuredNotTrueAngles) {
   EXPECT_LT(max_diff, 1e-3);  // and of the configured size (std 1e-4)
 }
 
+// With torque_limit "clamp" the applied torque stays within 50/30/30 N m though the command
+// exceeds it; with "ignore" the plant applies the torque beyond the limit.
 TEST(Runner, TorqueLimitClampOrIgnore) {
   json doc = Arm3Setpoint();
   doc["controller"] = json::parse(R"({"kind": "lopd_s"})");  // unsaturated: exceeds 50/30/30
@@ -238,6 +250,8 @@ TEST(Runner, TorqueLimitClampOrIgnore) {
   EXPECT_GT(peak_ignored, 1.0);  // ... and with "ignore" the plant applied it
 }
 
+// A diverging simulation (kp 1e9, torque limit ignored) ends in RunFailed "run failed at t = ..."
+// instead of being reset and run on.
 TEST(Runner, DivergenceIsReportedNotReset) {
   json doc = Arm3Setpoint();
   doc["controller"] = json::parse(R"({"kind": "pd_gravity", "kp": 1e9, "kd": 1e7})");
@@ -251,6 +265,8 @@ TEST(Runner, DivergenceIsReportedNotReset) {
   }
 }
 
+// The plant's joint friction is eq. (2): the first step's acceleration matches MuJoCo's Euler
+// update with f = 5.5 N m on joint 1, within 1e-9 relative.
 TEST(Runner, PlantFrictionIsEquationTwo) {
   // Joint 1 moving at 1 rad/s with Coulomb 5 and offset 0.5 N m: eq. (2) gives f = 5.5 N m.
   // The first Euler step must then satisfy MuJoCo's Euler update, which treats the MJCF joint
@@ -289,7 +305,9 @@ TEST(Runner, PlantFrictionIsEquationTwo) {
   EXPECT_LT(accel[0], -1.0);  // friction decelerates joint 1 noticeably
 }
 
-TEST(EncoderModel, QuantisesAndAddsSeededGaussianNoise) {
+// Measure rounds to the 0.01 step (half away from zero); one seed gives one sequence of
+// standard-normal draws, with mean 0 and variance 1 within 0.01 over 200 000 draws.
+TEST(EncoderModel, QuantisesAndAddsNoise) {
   EncoderModel quant(0.0, 0.01, 3, 1);
   Eigen::VectorXd out(3);
   const double q[3] = {0.014, -0.016, 0.005};
