@@ -47,6 +47,8 @@ void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
 
 class BadDisturbance : public ::testing::TestWithParam<Case> {};
 
+// Each bad disturbance below is exit 2 with one line "armbench: <file>: <field path>: <what was
+// expected>", and no output directory is left behind.
 TEST_P(BadDisturbance, OneLineExitTwoNothingWritten) {
   const Case& c = GetParam();
   ScratchDir dir;
@@ -109,6 +111,8 @@ INSTANTIATE_TEST_SUITE_P(
              "x.json: disturbances[0].size: expected an array of 3 numbers > 0"}),
     [](const ::testing::TestParamInfo<Case>& i) { return std::string(i.param.name); });
 
+// A collision report on a scenario without disturbances is exit 2 with the line
+// "x.json: report: collision needs disturbances".
 TEST(CliDisturbances, CollisionReportNeedsDisturbances) {
   ScratchDir dir;
   json doc = json::parse(Collision(nullptr));
@@ -122,7 +126,7 @@ TEST(CliDisturbances, CollisionReportNeedsDisturbances) {
 
 // The obstacle is hit at about 6.7 s; 7.5 s runs include it. Two seeds: replicates of their own
 // impacts. --jobs 1 and 2, with and without a clip: the same metrics, byte for byte.
-TEST(CliDisturbances, DeterministicAcrossJobsAndWithAClip) {
+TEST(CliDisturbances, SameAcrossJobsAndWithClip) {
   ScratchDir dir;
   WriteFile(dir / "c.json", Collision(nullptr, 7.5));
   const std::string base = "run " + (dir / "c.json") + " --quiet --out ";

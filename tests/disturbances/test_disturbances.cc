@@ -79,6 +79,8 @@ Ran RunScenario(const json& doc, const std::string& file, const BetweenSteps& be
   return r;
 }
 
+// Each pulse shape (step, ramp, pulse, half sine, sinusoid) has its value at sample times and its
+// end time as defined: e.g. a ramp is halfway at half its duration, a half sine peaks mid-pulse.
 TEST(TimeProfile, Shapes) {
   TimeProfile p{PulseShape::kStep, 1.0, 0.0, 2.0, 1.0};
   EXPECT_EQ(p.At(0.999), 0);
@@ -108,7 +110,7 @@ TEST(TimeProfile, Shapes) {
 // of the sign term can leave th3~ anywhere in a band of twice that around the true value, so its
 // bound is 2 M k3 Ts plus 1 %, and its time average (the chatter is symmetric) within 1 % + 1/10
 // of M k3 Ts.
-TEST(Disturbances, ConstantExternalTorqueEstimatedByEveryObserver) {
+TEST(Disturbances, ConstantTorqueEveryObserver) {
   Pendulum p;
   json doc = p.Doc(4.0);
   const double A = 2.0;
@@ -143,7 +145,7 @@ TEST(Disturbances, ConstantExternalTorqueEstimatedByEveryObserver) {
 // (6.9 ms at K_O = 100). The 50 Hz low-pass on the finite-difference velocity adds at most its
 // time constant 1 / (2 pi 50) = 3.2 ms, the one-step scoring lag and the discrete crossing one
 // step each: delay in [ln 2 / K_O - 1 ms, ln 2 / K_O + 3.2 ms + 2 ms]. No alarm before the onset.
-TEST(Disturbances, MomentumDetectionDelayWithinTheBoundOfItsGain) {
+TEST(Disturbances, MomentumDelayWithinGainBound) {
   Pendulum p;
   for (double K_O : {50.0, 100.0, 200.0}) {
     json doc = p.Doc(2.0);
@@ -170,7 +172,7 @@ TEST(Disturbances, MomentumDetectionDelayWithinTheBoundOfItsGain) {
 // The pendulum, sent from 0 to 1 rad, swings into a sphere on its arc at 0.6 rad: the ground
 // truth is zero in every step without contact and, with contact, equal to qfrc_constraint (the
 // pendulum has no joint limit, so every constraint row is a contact row).
-TEST(Disturbances, ObstacleContactIsTheConstraintForceMappedToTheJoint) {
+TEST(Disturbances, ContactIsConstraintForce) {
   Pendulum p;
   json doc = p.Doc(1.5);
   doc["initial"]["q"] = {0.0};
@@ -206,7 +208,7 @@ TEST(Disturbances, ObstacleContactIsTheConstraintForceMappedToTheJoint) {
 
 // J^T of a wrench: a force F x at the tip site (0.3 m below the hinge at q = 0) gives the hinge
 // torque -0.3 F cos(q) ... checked against the ground-truth column at rest at q = 0.
-TEST(Disturbances, WrenchAtASiteIsMappedByItsJacobian) {
+TEST(Disturbances, WrenchMappedByJacobian) {
   Pendulum p;
   json doc = p.Doc(0.3);
   doc["metrics"]["from"] = 0.0;
