@@ -69,6 +69,8 @@ std::string Replace(std::string s, const std::string& from, const std::string& t
 
 class BadInput : public ::testing::TestWithParam<Case> {};
 
+// Each bad input below gives its exit code and one line "armbench: ..." with the expected text,
+// and the run leaves no output directory and changes nothing else in the directory.
 TEST_P(BadInput, OneLineAndExitCode) {
   const Case& c = GetParam();
   ScratchDir dir;
@@ -400,6 +402,8 @@ INSTANTIATE_TEST_SUITE_P(
              "x.json: plant.torque_limit: expected one of: clamp, ignore"}),
     [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.name); });
 
+// A model whose joint is a slide, not a hinge, is exit 2 from validate, naming "x.json: model"
+// and saying a hinge was expected.
 TEST(BadModel, NotAnArm) {
   ScratchDir dir;
   WriteFile(
@@ -458,6 +462,7 @@ TEST(OverlongPaths, AreBadInputNotInternalErrors) {
   EXPECT_TRUE(std::filesystem::exists(dir / "idx/index.html"));
 }
 
+// validate accepts every scenario in scenarios/ (exit 0, ": ok (").
 TEST(Validate, AcceptsEveryCommittedScenario) {
   for (const auto& e :
        std::filesystem::directory_iterator(std::string(ARMBENCH_SOURCE_DIR) + "/scenarios")) {
@@ -468,6 +473,8 @@ TEST(Validate, AcceptsEveryCommittedScenario) {
   }
 }
 
+// `armbench list` names every registered controller, observer and reference with its defaults
+// (stsmo's k3 = 1800), and `list --schema` shows the scenario fields (sensors.position).
 TEST(List, ShowsEveryFamilyWithDefaults) {
   CliResult r = RunArmbench("list");
   EXPECT_EQ(r.exit_code, 0);

@@ -22,6 +22,9 @@ namespace fs = std::filesystem;
 
 const std::string kScenarios = std::string(ARMBENCH_SOURCE_DIR) + "/scenarios/";
 
+// A run writes timeseries.csv with the documented columns and one row per log.every steps,
+// metrics.json, the resolved scenario.json and the figure data; scenario.json reruns to the
+// same series byte for byte.
 TEST(CliRun, WritesTheOutputContract) {
   ScratchDir dir;
   CliResult r = RunArmbench("run " + kScenarios + "er3_table2.json --out " + (dir / "run") +
@@ -52,6 +55,7 @@ TEST(CliRun, WritesTheOutputContract) {
   EXPECT_EQ(ReadFile(dir / "run/timeseries.csv"), ReadFile(dir / "rerun/timeseries.csv"));
 }
 
+// Two runs with the same seed write byte-identical timeseries.csv; seed 2 writes another.
 TEST(CliRun, SameSeedGivesByteIdenticalSeries) {
   ScratchDir dir;
   const std::string args =
@@ -66,6 +70,7 @@ TEST(CliRun, SameSeedGivesByteIdenticalSeries) {
   EXPECT_NE(a, ReadFile(dir / "c/sofpd_s/timeseries.csv"));
 }
 
+// --jobs 1 and --jobs 2 write the same result files, byte for byte (all but the marker file).
 TEST(CliRun, ResultsDoNotDependOnJobs) {
   ScratchDir dir;
   const std::string args =
@@ -83,6 +88,8 @@ TEST(CliRun, ResultsDoNotDependOnJobs) {
   EXPECT_GE(files, 5 * 2 + 2);  // per variant series + scenario, plus the summary files
 }
 
+// A study run prints the claims ledger to stdout and report.txt, and metrics.json holds its
+// four claims (C1, C3, C4, S).
 TEST(CliRun, PrintsTheStudyTables) {
   ScratchDir dir;
   CliResult r =

@@ -21,7 +21,9 @@ using ::testing::Not;
 
 size_t Lines(const std::string& s) { return std::count(s.begin(), s.end(), '\n'); }
 
-TEST(CliUsage, VersionNamesArmbenchMujocoAndBuildType) {
+// --version prints "armbench <version>", the MuJoCo version (2.2, mj_version() = 22x) and the
+// build type.
+TEST(CliUsage, VersionNamesMujocoAndBuild) {
   CliResult r = RunArmbench("--version");
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_THAT(r.out, HasSubstr(std::string("armbench ") + ARMBENCH_VERSION + "\n"));
@@ -42,7 +44,9 @@ TEST(CliUsage, VersionIsSemanticWithCommit) {
   EXPECT_THAT(citation, HasSubstr(std::string("\nversion: ") + ARMBENCH_SEMVER + "\n"));
 }
 
-TEST(CliUsage, HelpHasExamplesExitCodesOutputsAndDocs) {
+// --help, help and -h each show examples, the exit codes, the output layout, the docs page and
+// the commands validate and compare.
+TEST(CliUsage, HelpHasExamplesAndExitCodes) {
   for (const char* args : {"--help", "help", "-h"}) {
     CliResult r = RunArmbench(args);
     EXPECT_EQ(r.exit_code, 0) << args;
@@ -54,7 +58,9 @@ TEST(CliUsage, HelpHasExamplesExitCodesOutputsAndDocs) {
   }
 }
 
-TEST(CliUsage, HelpOfEachCommandIsFreeOfLibraryArtefacts) {
+// No command's help shows CLI11's placeholders (TEXT, INT, FLOAT, REQUIRED, "[1 - 64]"); run's
+// help shows its own ("--frame T FILE.png", "--jobs N (1-64)", "--set PATH=JSON").
+TEST(CliUsage, HelpFreeOfLibraryArtefacts) {
   for (const char* args : {"run --help", "help run", "compare --help", "validate --help",
                            "list --help", "--help-all"}) {
     CliResult r = RunArmbench(args);
@@ -89,7 +95,9 @@ TEST(CliUsage, StdoutWriteErrorIsExit3) {
             "armbench: standard output: cannot write: No space left on device\n");
 }
 
-TEST(CliUsage, CompareHelpSaysVideoOrFrameIsRequired) {
+// compare's help says it needs --video or --frame, and compare without either is exit 2 in one
+// line pointing to 'armbench compare --help'.
+TEST(CliUsage, CompareNeedsVideoOrFrame) {
   CliResult r = RunArmbench("compare --help");
   EXPECT_THAT(r.out, HasSubstr("compare needs --video FILE or --frame T FILE.png"));
   CliResult bad = RunArmbench("compare scenarios/arm3_sim1.json");
@@ -103,7 +111,9 @@ struct Typo {
   const char* expected;
 };
 
-TEST(CliUsage, MisspellingsGetDidYouMeanInOneLine) {
+// A misspelt or missing command or option is exit 2 in one line "armbench: command line: ..."
+// that suggests the near word ("did you mean 'run'?") or says what is required.
+TEST(CliUsage, MisspellingsGetDidYouMean) {
   const Typo cases[] = {
       {"rnu scenarios/arm3_sim1.json", "unknown command 'rnu'; did you mean 'run'?"},
       {"valdate x.json", "did you mean 'validate'?"},
@@ -129,7 +139,10 @@ TEST(CliUsage, MisspellingsGetDidYouMeanInOneLine) {
   }
 }
 
-TEST(CliUsage, ACountThatIsNoWholeNumberSaysAnIntegerWasExpected) {
+// A count option given 2.5, 1e3 or out of range (--seeds, --jobs, --bins, --plot-width, in run,
+// calibrate, robustness and plot) is exit 2 in one line saying the integer range expected, and
+// nothing is written.
+TEST(CliUsage, NonIntegerCountIsBadInput) {
   // CLI11's range check alone let "2.5" through to say "not in range 1 to 100000".
   const Typo cases[] = {
       {"run scenarios/er3_table2.json --seeds 2.5",
@@ -169,7 +182,9 @@ TEST(CliUsage, ACountThatIsNoWholeNumberSaysAnIntegerWasExpected) {
   }
 }
 
-TEST(Suggest, EditDistanceCountsATranspositionOnce) {
+// EditDistance counts a swap of neighbours ("rnu" to "run") as one edit, and is otherwise the
+// Levenshtein distance ("kitten" to "sitting": 3).
+TEST(Suggest, TranspositionCountsOnce) {
   EXPECT_EQ(EditDistance("run", "run"), 0u);
   EXPECT_EQ(EditDistance("rnu", "run"), 1u);
   EXPECT_EQ(EditDistance("outt", "out"), 1u);
@@ -177,6 +192,7 @@ TEST(Suggest, EditDistanceCountsATranspositionOnce) {
   EXPECT_EQ(EditDistance("kitten", "sitting"), 3u);
 }
 
+// DidYouMean suggests the known word one or two edits away and nothing for an unrelated word.
 TEST(Suggest, OnlyNearWordsAreSuggested) {
   const std::vector<std::string> known = {"--out", "--set", "--fps", "--frame", "--jobs"};
   EXPECT_EQ(DidYouMean("--outt", known), " did you mean '--out'?");

@@ -30,6 +30,7 @@ class FuzzRegressions : public ::testing::Test {
   static void SetUpTestSuite() { InstallMujocoHooks(); }
 };
 
+// A fuzz input is a JSON document followed by "--set" lines; an override's value may span lines.
 TEST_F(FuzzRegressions, InputFormatSplitsOverrideLines) {
   const FuzzInput in = SplitFuzzInput("{\"a\": 1}\n--set duration=1\n--set x={\n}");
   EXPECT_EQ(in.document, "{\"a\": 1}");
@@ -44,7 +45,7 @@ TEST_F(FuzzRegressions, InputFormatSplitsOverrideLines) {
 // extreme values, a sweep or variants of which one runs without observers, an extreme number in
 // a field; every mutant is a JSON document that keeps the input's --set lines, and each goes
 // through the validate target as an outcome, never an escaping exception.
-TEST_F(FuzzRegressions, StructuralMutationsAreJsonAndOutcomes) {
+TEST_F(FuzzRegressions, StructuralMutantsAreOutcomes) {
   const std::string seed = WithSets("er3_table2.json", {"duration=0.02"});
   bool sweep = false, no_observers = false, extreme = false;
   for (unsigned k = 0; k < 40; ++k) {
@@ -66,7 +67,9 @@ TEST_F(FuzzRegressions, StructuralMutationsAreJsonAndOutcomes) {
   EXPECT_EQ(MutateStructure("not json\n--set duration=1", 3), "");
 }
 
-TEST_F(FuzzRegressions, EverySeedScenarioIsAcceptedByBothTargets) {
+// Every committed scenario is accepted by the validate and short-run targets, except those
+// beyond the harness bounds or with events beyond the 50 ms cap, which are skipped.
+TEST_F(FuzzRegressions, SeedScenariosAccepted) {
   int accepted = 0;
   for (const auto& e : fs::directory_iterator(fs::path(ARMBENCH_SOURCE_DIR) / "scenarios")) {
     const std::string bytes = ReadFile(e.path().string());
@@ -84,7 +87,8 @@ TEST_F(FuzzRegressions, EverySeedScenarioIsAcceptedByBothTargets) {
   EXPECT_GE(accepted, 7);
 }
 
-TEST_F(FuzzRegressions, BadInputIsAnOutcomeNotAnException) {
+// Malformed JSON and a negative duration come back from the target as kBadInput, not thrown.
+TEST_F(FuzzRegressions, BadInputIsAnOutcome) {
   EXPECT_EQ(ValidateTarget("{"), Outcome::kBadInput);
   EXPECT_EQ(ValidateTarget(WithSets("arm3_sim2.json", {"duration=-1"})), Outcome::kBadInput);
 }
@@ -107,7 +111,7 @@ TEST_F(FuzzRegressions, LogEveryBeyondIntIsBadInput) {
 // Found by the structural mutator (an extreme integer in arm3_random_setpoints): any integer
 // field beyond its member's type, here draws = 2^31, is bad input at load (the schema bounds
 // every int member by its type), not a wrapped -2147483648. src/scenario/field_archives.h.
-TEST_F(FuzzRegressions, IntegerFieldBeyondItsTypeIsBadInput) {
+TEST_F(FuzzRegressions, IntBeyondItsTypeIsBadInput) {
   EXPECT_EQ(ValidateTarget(WithSets("arm3_random_setpoints.json",
                                     {"ensemble.setpoints.draws=2147483648"})),
             Outcome::kBadInput);
@@ -135,8 +139,8 @@ TEST_F(FuzzRegressions, HugeArrayIndexIsBadInput) {
 }
 
 // report=sweep on a variants scenario: json type_error inside the sweep report (exit 1).
-// src/studies/sweep_summary.cc.
-TEST_F(FuzzRegressions, SweepReportOnVariantsIsBadInputOrWorks) {
+// Expected: bad input or a run that works, never an internal error. src/studies/sweep_summary.cc.
+TEST_F(FuzzRegressions, SweepReportOnVariants) {
   const Outcome o = ShortRunTarget(WithSets("arm3_sim2.json", {"report=sweep"}));
   EXPECT_TRUE(o == Outcome::kBadInput || o == Outcome::kAccepted) << OutcomeName(o);
 }

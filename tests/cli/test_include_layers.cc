@@ -76,7 +76,8 @@ std::string FindCycle(const Graph& g) {
 
 const fs::path kSrc = fs::path(ARMBENCH_SOURCE_DIR) / "src";
 
-TEST(IncludeLayers, RunnerIncludesNothingAboveTheEngine) {
+// No file under src/runner/ includes a header of studies, reports, video, figures or cli.
+TEST(IncludeLayers, RunnerIncludesNothingAbove) {
   const Graph g = IncludeGraph(kSrc);
   ASSERT_TRUE(g.count("runner")) << "no includes found under " << kSrc;
   for (const char* above : {"studies", "reports", "video", "figures", "cli"})
@@ -91,6 +92,7 @@ TEST(IncludeLayers, ScenarioIncludesNoStudy) {
     if (g.at("scenario").count(above)) ADD_FAILURE() << g.at("scenario").at(above);
 }
 
+// The top-level folders of src/ do not include each other around a circle.
 TEST(IncludeLayers, NoCircleBetweenTopLevelFolders) {
   const std::string cycle = FindCycle(IncludeGraph(kSrc));
   EXPECT_EQ(cycle, "") << "folders include each other around a circle";
@@ -107,6 +109,7 @@ TEST(IncludeLayers, CheckerFindsAPlantedCircle) {
       << FindCycle(g);
 }
 
+// The include graph of src/ sees the includes that are there: studies on runner, cli on studies.
 TEST(IncludeLayers, GraphSeesRealIncludes) {
   const Graph g = IncludeGraph(kSrc);
   ASSERT_TRUE(g.count("studies"));

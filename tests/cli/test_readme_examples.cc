@@ -165,6 +165,8 @@ void ExpectOverrideReachesEveryVariant(const std::string& cmd, const std::string
                                 << (shadowed.empty() ? "" : shadowed[0]);
 }
 
+// Each quick-start and docs/cli.md command runs (exit 0) in a checkout layout and does what its
+// text says: the replicates, figures, clip, sweep rows or override it names are there.
 TEST_P(ReadmeUsingIt, RunsAndDoesWhatItSays) {
   const std::string cmd = GetParam();
   ScratchDir dir;

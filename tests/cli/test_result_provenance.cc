@@ -26,7 +26,9 @@ namespace fs = std::filesystem;
 
 const std::string kSource = ARMBENCH_SOURCE_DIR;
 
-TEST(Provenance, MetricsAndReportRecordTheCommandLine) {
+// metrics.json records argv, the --set overrides and the directory, and report.txt a command
+// line that pastes back into sh ("--set 'controller.kp=[12, 6, 6]'").
+TEST(Provenance, RecordsTheCommandLine) {
   ScratchDir dir;
   CliResult r = RunArmbench("run " + kSource +
                             "/scenarios/arm3_sim2.json --set duration=0.5 --set "
@@ -58,7 +60,9 @@ std::string CopyScenario(const ScratchDir& dir, const std::string& model_xml) {
   return dir / "src/scenarios/arm3_sim2.json";
 }
 
-TEST(Provenance, AMovedResultRerunsByteIdentically) {
+// A result carries its model (same SHA-256); moved elsewhere with the original removed, it
+// reruns without a warning to byte-identical series, and so does a child's scenario.json.
+TEST(Provenance, MovedResultReruns) {
   ScratchDir dir;
   const std::string scenario = CopyScenario(dir, ReadFile(kSource + "/models/arm3.xml"));
   ASSERT_EQ(
@@ -94,6 +98,8 @@ TEST(Provenance, AMovedResultRerunsByteIdentically) {
             ReadFile(dir / "elsewhere/moved/sopd/timeseries.csv"));
 }
 
+// A result's model edited after the run gives one warning line from validate naming both files
+// (exit 0); overriding the model with another file gives no warning.
 TEST(Provenance, AChangedModelIsOneWarningLine) {
   ScratchDir dir;
   const std::string scenario = CopyScenario(dir, ReadFile(kSource + "/models/arm3.xml"));
@@ -115,7 +121,9 @@ TEST(Provenance, AChangedModelIsOneWarningLine) {
   EXPECT_EQ(o.err, "");
 }
 
-TEST(Provenance, AModelThatRefersToOtherFilesKeepsItsAbsolutePath) {
+// A model that refers to other files (meshdir) is not copied into the result: one note line,
+// and scenario.json names the model by its absolute path.
+TEST(Provenance, ModelWithMeshdirKeepsPath) {
   ScratchDir dir;
   std::string xml = ReadFile(kSource + "/models/arm3.xml");
   xml = std::regex_replace(xml, std::regex("<compiler angle=\"radian\"/>"),
