@@ -54,7 +54,9 @@ std::vector<std::vector<std::string>> ReadCsv(const std::string& path) {
   return rows;
 }
 
-TEST(CsvWriter, EveryNumberRoundTripsExactlyInItsShortestForm) {
+// Every number of a several-MiB record (zeros, denormals, extremes) reads back from the CSV
+// bitwise equal, in its shortest form: with one significant digit fewer it would not.
+TEST(CsvWriter, ShortestExactRoundTrip) {
   Record r = MakeRecord(3000, 6);  // several MiB: crosses the write buffer many times
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> mantissa(-1.0, 1.0);
@@ -94,6 +96,7 @@ TEST(CsvWriter, EveryNumberRoundTripsExactlyInItsShortestForm) {
   std::remove(path.c_str());
 }
 
+// With every = 3 a 10-row record gives the header (t, q1, ...) and rows 0, 3, 6 and 9.
 TEST(CsvWriter, WritesTheHeaderAndEveryNthRow) {
   Record r = MakeRecord(10, 2);
   for (long k = 0; k < r.rows; ++k) r.Row(k)[0] = 0.5 * k;
@@ -109,7 +112,9 @@ TEST(CsvWriter, WritesTheHeaderAndEveryNthRow) {
   std::remove(path.c_str());
 }
 
-TEST(CsvWriter, AFailingWriteIsReportedNamingTheFile) {
+// A write that fails past the buffer (/dev/full) throws "/dev/full: cannot write"; an
+// unopenable path throws too.
+TEST(CsvWriter, FailingWriteNamesTheFile) {
   Record r = MakeRecord(20000, 6);  // more than one buffer: the failure is in a write(2)
   if (access("/dev/full", W_OK) == 0) {
     try {

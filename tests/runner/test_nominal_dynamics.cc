@@ -50,7 +50,9 @@ struct PlainMujoco {
   }
 };
 
-TEST(NominalDynamics, CachedAndSharedEvaluationIsBitwiseMujocos) {
+// M(q) and the bias from a shared evaluator (two users interleaved, other velocities between)
+// and from a private one are bitwise MuJoCo's own, and each state places the arm once.
+TEST(NominalDynamics, CachedSharedIsBitwiseMujoco) {
   PlainMujoco plain;
   const int n = plain.m->nv;
   // Two plugins sharing one evaluator, called interleaved, and one with its own.
@@ -82,7 +84,7 @@ TEST(NominalDynamics, CachedAndSharedEvaluationIsBitwiseMujocos) {
 
 // G(q) skips mj_comVel (the velocities at rest are zeros, written directly): still bitwise
 // MuJoCo's full bias at zero velocity, on both arms, for +0 and -0 velocities alike.
-TEST(NominalDynamics, GravityAtRestIsBitwiseMujocosBiasAtZeroVelocity) {
+TEST(NominalDynamics, GravityIsBitwiseBiasAtRest) {
   for (const std::string& path : {kEr3, kArm3}) {
     PlainMujoco plain(path);
     const int n = plain.m->nv;
@@ -102,7 +104,9 @@ TEST(NominalDynamics, GravityAtRestIsBitwiseMujocosBiasAtZeroVelocity) {
   }
 }
 
-TEST(NominalDynamics, RepeatedQueriesAtOneStateComputeOnce) {
+// FreeAcceleration, MassMatrix and Bias at one state compute each stage once; Gravity at that
+// position adds one velocity pass only.
+TEST(NominalDynamics, OneStateComputedOnce) {
   NominalDynamics dyn(LoadMjcf(kEr3, "test"), FrictionParams::Zero(6));
   const Eigen::VectorXd q = StateAt(6, 3, 0.0), qd = StateAt(6, 3, 1.0);
   Eigen::MatrixXd M(6, 6);
@@ -133,7 +137,9 @@ void ExpectAtMostOneEvaluationPerTick(const EvaluationCounts& before, const Eval
   EXPECT_GE(after.positions - before.positions, ticks) << name << " evaluates its model";
 }
 
-TEST(NominalDynamics, EveryObserverEvaluatesItsModelOncePerTick) {
+// Every registered observer, in each of its modes, evaluates each stage of its nominal model
+// at most once per tick over 50 ticks, and does evaluate it.
+TEST(NominalDynamics, ObserverEvaluatesOncePerTick) {
   for (const auto& info : ObserverRegistry()) {
     for (const nlohmann::json& params : armbench::testing::ModeVariants(info.params())) {
       PluginSetup setup;
@@ -162,7 +168,9 @@ TEST(NominalDynamics, EveryObserverEvaluatesItsModelOncePerTick) {
   }
 }
 
-TEST(NominalDynamics, EveryControllerEvaluatesItsModelOncePerTick) {
+// Every registered controller evaluates each stage of its nominal model at most once per tick
+// over 50 ticks of a moving reference, and does evaluate it.
+TEST(NominalDynamics, ControllerEvaluatesOncePerTick) {
   for (const auto& info : ControllerRegistry()) {
     PluginSetup setup;
     setup.n = 3;
@@ -195,7 +203,7 @@ TEST(NominalDynamics, EveryControllerEvaluatesItsModelOncePerTick) {
 // er3_table2: PD+ and the momentum observer both evaluate at q_meas and share the evaluator;
 // the two third-order observers each evaluate at their own estimate. Three placements of the
 // arm per tick (and one factorisation per third-order observer), for four plugins.
-TEST(NominalDynamics, Er3Table2PlacesTheArmThreeTimesPerTick) {
+TEST(NominalDynamics, Er3Table2ThreePlacementsPerTick) {
   PreparedRun run =
       PrepareRun(LoadScenario(kRoot + "/scenarios/er3_table2.json",
                               {"duration=0.2", "metrics.from=0"}, RegisteredStudyCatalog()));

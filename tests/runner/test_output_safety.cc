@@ -66,7 +66,9 @@ void ExpectBadInput(const CliResult& r, const std::string& needle) {
   EXPECT_EQ(Lines(r.err), 1) << r.err;
 }
 
-TEST(OutputSafety, UnsafeScenarioNamesAreBadInputAndCreateNothing) {
+// A scenario name that is ".", "..", or a path ("a/b", "../../src") is one line of bad input
+// naming `name`, and nothing is created.
+TEST(OutputSafety, UnsafeNamesAreBadInput) {
   for (const char* name : {".", "..", "../../src", "a/b", "../../../elsewhere"}) {
     ScratchDir dir;
     CliResult r = RunArmbench(kShortRun + "--set 'name=\"" + std::string(name) + "\"'",
@@ -76,7 +78,9 @@ TEST(OutputSafety, UnsafeScenarioNamesAreBadInputAndCreateNothing) {
   }
 }
 
-TEST(OutputSafety, OutOntoAUserDirectoryIsRefusedAndTheDirectoryKept) {
+// --out onto a directory that is not an armbench result is bad input ("exists and is not an
+// armbench result", pointing to --force), and the directory is left as it was.
+TEST(OutputSafety, OutOntoUserDirRefused) {
   ScratchDir dir;
   fs::create_directory(dir / "thesis");
   WriteFile(dir / "thesis/thesis.tex", "\\documentclass{article}");
@@ -87,6 +91,8 @@ TEST(OutputSafety, OutOntoAUserDirectoryIsRefusedAndTheDirectoryKept) {
   EXPECT_EQ(Snapshot(dir.path()), before);
 }
 
+// --out onto a regular file is bad input ("exists and is not an armbench result") and the file
+// is left as it was.
 TEST(OutputSafety, OutOntoARegularFileIsRefused) {
   ScratchDir dir;
   WriteFile(dir / "notes.txt", "mine");
@@ -96,7 +102,9 @@ TEST(OutputSafety, OutOntoARegularFileIsRefused) {
   EXPECT_EQ(Entries(dir.path()), std::set<std::string>{"notes.txt"});
 }
 
-TEST(OutputSafety, ForceReplacesAndTheMarkerIsWritten) {
+// With --force a user's directory is replaced by the result, with a one-line .armbench-result
+// marker naming the pid and the time.
+TEST(OutputSafety, ForceReplacesAndMarks) {
   ScratchDir dir;
   fs::create_directory(dir / "old");
   WriteFile(dir / "old/thesis.tex", "x");
@@ -112,7 +120,9 @@ TEST(OutputSafety, ForceReplacesAndTheMarkerIsWritten) {
   EXPECT_EQ(Entries(dir.path()), std::set<std::string>{"old"});
 }
 
-TEST(OutputSafety, AResultIsReplacedWithoutForceAndNothingIsLeftBeside) {
+// An earlier armbench result is replaced as a whole without --force (a file added to it is
+// gone), and nothing is left beside it.
+TEST(OutputSafety, ResultReplacedWithoutForce) {
   ScratchDir dir;
   ASSERT_EQ(RunArmbench(kShortRun + "--out " + (dir / "r")).exit_code, 0);
   WriteFile(dir / "r/stale-extra.txt", "from before");
@@ -123,7 +133,9 @@ TEST(OutputSafety, AResultIsReplacedWithoutForceAndNothingIsLeftBeside) {
   EXPECT_EQ(Entries(dir.path()), std::set<std::string>{"r"});
 }
 
-TEST(OutputSafety, NeverOverRootHomeCwdOrInputsEvenWithForce) {
+// Even with --force, --out onto /, ., .., the current directory or an ancestor, $HOME or a
+// directory holding an input is bad input, and nothing changes.
+TEST(OutputSafety, NeverOverRootHomeCwdOrInputs) {
   ScratchDir dir;
   fs::create_directories(dir / "home/work");
   fs::create_directories(dir / "inputs");
@@ -157,6 +169,8 @@ TEST(OutputSafety, NeverOverRootHomeCwdOrInputsEvenWithForce) {
   EXPECT_EQ(Snapshot(dir.path()), before);
 }
 
+// --out or a still onto a planted symlink is refused, and a symlink at an old temporary name is
+// not followed: the targets are untouched.
 TEST(OutputSafety, SymlinksAreNeverFollowed) {
   ScratchDir dir;
   fs::create_directory(dir / "victim");
@@ -199,7 +213,9 @@ pid_t Spawn(const std::string& args, const std::string& err_file) {
 
 class OutputSignals : public ::testing::TestWithParam<int> {};
 
-TEST_P(OutputSignals, InterruptLeavesTheOldResultAndNoTemporary) {
+// SIGINT or SIGTERM during a run exits 128 + signal, leaving the previous result unchanged and
+// no temporary beside it.
+TEST_P(OutputSignals, InterruptKeepsOldResult) {
   const int sig = GetParam();
   ScratchDir dir;
   const std::string base =
@@ -233,7 +249,9 @@ pid_t DeadPid() {
   return pid;
 }
 
-TEST(OutputSafety, StaleTemporariesOfDeadProcessesAreRemovedByTheNextRun) {
+// The next run onto r removes r's temporaries of dead processes (and the clip's); a live
+// process's temporary and another output's are kept.
+TEST(OutputSafety, StaleTemporariesRemoved) {
   ScratchDir dir;
   const std::string dead = std::to_string(DeadPid());
   const std::string alive = std::to_string(getpid());
@@ -251,7 +269,9 @@ TEST(OutputSafety, StaleTemporariesOfDeadProcessesAreRemovedByTheNextRun) {
                                    "clip.mp4", "clip.png"}));
 }
 
-TEST(OutputSafety, CompareHasItsOwnLayoutWhateverTheNumberOfScenarios) {
+// compare writes under results/compare/ with one subdirectory per scenario (a repeated name
+// gets ".2"), whatever their number, and leaves run's result untouched.
+TEST(OutputSafety, CompareHasItsOwnLayout) {
   ScratchDir dir;
   const std::string in_dir = "cd " + dir.path().string() + " && ";
   ASSERT_EQ(RunArmbench(kShortRun, in_dir).exit_code, 0);  // results/runs/arm3_sim2 from run
@@ -272,7 +292,9 @@ TEST(OutputSafety, CompareHasItsOwnLayoutWhateverTheNumberOfScenarios) {
   EXPECT_EQ(Snapshot(dir / "results/runs/arm3_sim2"), run_result);  // run's result untouched
 }
 
-TEST(OutputSafety, RerunningAChildNeverTouchesItsParent) {
+// Rerunning a child's scenario.json onto the child or inside the parent is refused, and by
+// default it goes elsewhere (or is bad input): the parent result is unchanged.
+TEST(OutputSafety, ChildRerunKeepsParent) {
   ScratchDir dir;
   const std::string in_dir = "cd " + dir.path().string() + " && ";
   ASSERT_EQ(RunArmbench(kShortRun + "--out " + (dir / "parent")).exit_code, 0);
@@ -299,7 +321,9 @@ TEST(OutputSafety, RerunningAChildNeverTouchesItsParent) {
   EXPECT_EQ(Snapshot(dir / "parent"), parent);
 }
 
-TEST(OutputSafety, WriteErrorsAreRunFailuresNamingTheFile) {
+// A write that fails (file size limit, EFBIG) is exit 3 in one line naming the file and the
+// reason, and no result is left.
+TEST(OutputSafety, WriteErrorIsExit3) {
   // The file size limit makes every write past 8 KiB fail with EFBIG (SIGXFSZ ignored), as a
   // full disk would with ENOSPC; no privileges needed.
   ScratchDir dir;
@@ -329,7 +353,9 @@ class TinyDisk : public ::testing::Test {
   bool mounted_ = false;
 };
 
-TEST_F(TinyDisk, ResultsOnAFullDiskAreExit3NamingTheFile) {
+// A run onto a full 256 KiB tmpfs is exit 3 in one line naming the file ("No space left on
+// device"), and nothing is left on the disk.
+TEST_F(TinyDisk, ResultsOnFullDiskExit3) {
   CliResult r = RunArmbench("run " + kScenarios + "arm3_sim2.json --set duration=2 --quiet --out " +
                             mount_ + "/r");
   EXPECT_EQ(r.exit_code, 3) << r.err;
@@ -339,7 +365,9 @@ TEST_F(TinyDisk, ResultsOnAFullDiskAreExit3NamingTheFile) {
   EXPECT_TRUE(Entries(mount_).empty());
 }
 
-TEST_F(TinyDisk, AClipOnAFullDiskIsExit3NamingTheClip) {
+// A clip onto a full disk is exit 3 in one line naming the clip; neither the clip nor the
+// results are committed.
+TEST_F(TinyDisk, ClipOnFullDiskExit3) {
   WriteFile(mount_ + "/filler", std::string(200 * 1024, 'x'));
   CliResult r = RunArmbench(kShortRun + "--set duration=2 --out " + (dir_ / "r") + " --video " +
                             mount_ + "/a.mp4 --size 320x240");
@@ -350,6 +378,8 @@ TEST_F(TinyDisk, AClipOnAFullDiskIsExit3NamingTheClip) {
   EXPECT_FALSE(fs::exists(dir_ / "r"));  // the results are not committed either
 }
 
+// --out / and a --frame onto a non-regular file (/dev/full) are one line of bad input, and
+// nothing is written.
 TEST(OutputSafety, OutputPathFlagsAreBadInput) {
   ScratchDir dir;
   ExpectBadInput(RunArmbench(kShortRun + "--out /"), "/: expected a directory to create");

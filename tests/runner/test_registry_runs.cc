@@ -24,6 +24,8 @@ bool AllFinite(const Record& r) {
   return true;
 }
 
+// Each registry is sorted with unique names, an unknown name finds nullptr, and the names in
+// messages are the registry's, in its order.
 TEST(Registry, SortedUniqueAndUnknownIsNull) {
   auto check = [](const auto& table) {
     for (size_t i = 1; i < table.size(); ++i)
@@ -43,7 +45,9 @@ TEST(Registry, SortedUniqueAndUnknownIsNull) {
   EXPECT_EQ(PluginCatalog::Builtins()->ObserverNames(), names);
 }
 
-TEST(Registry, EveryControllerRunsAndMovesTowardTheSetpoint) {
+// Every registered controller runs 1 s on arm3 to finite numbers and ends with an error below
+// 0.25 rad (half the 0.5 rad setpoint) on every joint.
+TEST(Registry, ControllersMoveToSetpoint) {
   for (const auto& info : ControllerRegistry()) {
     SCOPED_TRACE(info.name);
     json doc = json::parse(R"({"model": "../models/arm3.xml", "duration": 1.0,
@@ -59,7 +63,9 @@ TEST(Registry, EveryControllerRunsAndMovesTowardTheSetpoint) {
   }
 }
 
-TEST(Registry, EveryObserverRidesOnTheEr3AndTracksTheTorque) {
+// Every registered observer runs on the ER3 to finite numbers and tracks the applied torque:
+// RMS error below 0.3 of the torque's RMS over the second half second.
+TEST(Registry, ObserversTrackTheTorque) {
   json doc = json::parse(
       R"({"model": "../models/er3.xml", "duration": 1.0, "initial": {"on_reference": true},
     "reference": {"kind": "sinusoid", "offset": [0, 0.2, 0.3, 0, 0.6, 0],

@@ -90,6 +90,8 @@ void ExpectSameResult(const std::string& single, const std::string& merged) {
   for (const auto& [name, text] : a) EXPECT_EQ(text, b.at(name)) << name << " differs";
 }
 
+// A sweep run as 3 shards and merged is the single run byte for byte (printed table and files),
+// and its metrics and report say it was merged from 3 shards.
 TEST(Shard, SweepShardsMergedAreTheSingleRun) {
   ScratchDir dir;
   auto single = RunArmbench("run " + kSweep + " --jobs 2 --out " + (dir / "single"));
@@ -107,7 +109,9 @@ TEST(Shard, SweepShardsMergedAreTheSingleRun) {
   EXPECT_THAT(ReadFile(dir / "merged/report.txt"), HasSubstr("merged:    from "));
 }
 
-TEST(Shard, EnsembleShardsMergedAreTheSingleRun) {
+// A seed ensemble in 2 shards (member i in shard i mod 2 + 1), merged, is the single run byte
+// for byte.
+TEST(Shard, EnsembleShardsMerged) {
   ScratchDir dir;
   auto single = RunArmbench("run " + kEnsemble + " --jobs 2 --out " + (dir / "single"));
   ASSERT_EQ(single.exit_code, 0) << single.err;
@@ -123,7 +127,9 @@ TEST(Shard, EnsembleShardsMergedAreTheSingleRun) {
   EXPECT_TRUE(fs::exists(dir / "shard1/members/m000002.json"));
 }
 
-TEST(Shard, AFailedMemberIsListedAndMergedAsTheSingleRunHasIt) {
+// A failed member is listed by its shard (exit 3) and merged into the same result as the single
+// run's, with its FAILED.txt.
+TEST(Shard, FailedMemberMergedAsSingle) {
   ScratchDir dir;
   auto single = RunArmbench("run " + kFailing + " --out " + (dir / "single"));
   ASSERT_EQ(single.exit_code, 3) << single.err;
@@ -139,7 +145,9 @@ TEST(Shard, AFailedMemberIsListedAndMergedAsTheSingleRunHasIt) {
   EXPECT_TRUE(fs::exists(dir / "merged/kp=b/FAILED.txt"));
 }
 
-TEST(Shard, VariantsShardsMergedHoldTheSingleRunsSummary) {
+// Variants in 2 shards, merged, print the single run's output; every merged file is the single
+// run's, and only per-variant series and study files are missing.
+TEST(Shard, VariantsShardsMerged) {
   ScratchDir dir;
   auto single = RunArmbench("run " + kVariants + " --out " + (dir / "single"));
   ASSERT_EQ(single.exit_code, 3) << single.err;
@@ -173,6 +181,8 @@ void PrintTo(const Shape& s, std::ostream* os) { *os << s.name; }
 
 class ShardShapes : public ::testing::TestWithParam<Shape> {};
 
+// Each shape below, sharded and merged, is the single --jobs 2 run byte for byte, and the merged
+// scenario.json validates.
 TEST_P(ShardShapes, MergedShardsAreTheSingleRun) {
   const Shape& shape = GetParam();
   ScratchDir dir;
@@ -212,6 +222,8 @@ INSTANTIATE_TEST_SUITE_P(
               kSrc + "/scenarios/arm3_sim2.json --quiet --set duration=0.3 --seeds 2", 3}),
     [](const ::testing::TestParamInfo<Shape>& info) { return std::string(info.param.name); });
 
+// A malformed --shard is exit 2 in one line and writes nothing; --resume without --shard, and
+// --shard on a single run or with --video, are exit 2 saying why.
 TEST(Shard, BadShardSpecsAreOneLineExit2) {
   ScratchDir dir;
   for (const std::string spec : {"3/2", "0/0", "a/b", "1", "1/x", "-1/2", "1/2/3", "2/0", ""}) {
@@ -243,7 +255,9 @@ void ExpectRefused(const std::string& args, const std::string& out, const std::s
   EXPECT_FALSE(fs::exists(out)) << args;
 }
 
-TEST(Shard, BadMergesAreOneLineExit2AndWriteNothing) {
+// A merge of mismatched, missing, repeated, misplaced, unfinished or edited shards is exit 2 in
+// one line naming the cause, and nothing is written.
+TEST(Shard, BadMergesAreExit2) {
   ScratchDir dir;
   RunShards(kSweep, 2, dir);
   const std::string s1 = dir / "shard1", s2 = dir / "shard2", out = dir / "merged";
@@ -292,7 +306,9 @@ std::map<std::string, FileStamp> MemberStamps(const std::string& shard_dir) {
   return stamps;
 }
 
-TEST(Shard, AKilledShardResumesWithoutRecomputingFinishedMembers) {
+// A shard killed by SIGTERM (exit 143, no temporary left) resumes with --resume running only the
+// unfinished members, finished ones not rewritten; merged, it is the single run.
+TEST(Shard, KilledShardResumes) {
   ScratchDir dir;
   // Longer runs, one thread: the shard is still running when it is killed.
   const std::string scenario = kSweep + " --set duration=2";

@@ -33,6 +33,7 @@ long MallocsDuringSteps(const json& doc,
   return total;
 }
 
+// No registered controller allocates during the steps of a noisy, quantised arm3 run.
 TEST(StepAllocations, EveryControllerOnArm3) {
   for (const auto& info : ControllerRegistry()) {
     json doc = json::parse(R"({"model": "../models/arm3.xml", "duration": 0.2,
@@ -44,6 +45,8 @@ TEST(StepAllocations, EveryControllerOnArm3) {
   }
 }
 
+// No registered observer, nor momentum on the commanded torque, allocates during the steps of
+// an ER3 run.
 TEST(StepAllocations, EveryObserverOnEr3) {
   json doc = json::parse(
       R"({"model": "../models/er3.xml", "duration": 0.2, "initial": {"on_reference": true},
@@ -91,6 +94,8 @@ TEST(StepAllocations, PluginObserverAndControllerOnEr3) {
   EXPECT_EQ(MallocsDuringSteps(doc, catalog), 0);
 }
 
+// The allocation counter counts an allocation made while counting (the tests above are not
+// vacuous).
 TEST(StepAllocations, CounterSeesAllocations) {  // the test above is not vacuous
   std::vector<double>* volatile escaped;  // volatile: clang may elide an unobserved new/delete
   g_mallocs = 0;

@@ -47,7 +47,9 @@ PostRunHook FromRecord(PostRunHook h) {
   return h;
 }
 
-TEST(Streaming, ObserverFiguresEqualTheRecordsExactly) {
+// Table 2 and the generic metrics streamed during the run equal those computed from the kept
+// record, every digit, also with a torque lag, an exclusion window and a later start.
+TEST(Streaming, ObserverFiguresExact) {
   // Every branch of the generic metrics: lag 2 (the ring), the torque-step exclusion window.
   for (const std::vector<std::string>& sets :
        {std::vector<std::string>{"duration=3"},
@@ -69,7 +71,9 @@ TEST(Streaming, ObserverFiguresEqualTheRecordsExactly) {
   }
 }
 
-TEST(Streaming, SetpointAndSynchronizationFiguresEqualTheRecordsExactly) {
+// The controller study's setpoint and synchronisation figures streamed during the run equal
+// those computed from the kept record, every digit.
+TEST(Streaming, SetpointFiguresExact) {
   const Scenario parent = Load("arm3_sim1", {"duration=3"});
   const Scenario s = ChildScenario(parent, ExpandChildren(parent)[0]);
   const PostRunHook hook = FindStudy("controller_study")->analysis(parent);
@@ -98,7 +102,7 @@ std::vector<double> Rows(const Scenario& s, WorkerScratch* worker) {
 // arm with an external wrench (MuJoCo's xfrc_applied left set), after a member whose
 // simulation failed (its warnings and diverged state left in the data) and after a member of
 // another plant (the data remade for it).
-TEST(Streaming, AMemberOnAReusedPlantDataGivesTheFreshNumbers) {
+TEST(Streaming, ReusedPlantDataSameNumbers) {
   const Scenario member = Load("er3_table2", {"duration=0.8", "seed=5"});
   const std::vector<double> fresh = Rows(member, nullptr);
   WorkerScratch data;
@@ -120,7 +124,9 @@ TEST(Streaming, AMemberOnAReusedPlantDataGivesTheFreshNumbers) {
   EXPECT_EQ(Rows(member, &data), fresh);  // after another plant
 }
 
-TEST(Streaming, OnlyAHookThatReadsTheRecordKeepsIt) {
+// A hook that reads the record gets every row; with needs_record false the run keeps none
+// (0 rows).
+TEST(Streaming, OnlyReadingHookKeepsRecord) {
   const Scenario s = Load("er3_table2", {"duration=1"});
   long rows_seen = -1;
   PostRunHook reader([&](const RunView& run, RunAnalysis&) { rows_seen = run.record.rows; });
@@ -179,7 +185,9 @@ long PeakResidentKiB(const std::string& args) {
   return ru.ru_maxrss;
 }
 
-TEST(Streaming, MemoryOfAMetricsOnlyRunDoesNotGrowWithItsDuration) {
+// A metrics-only run of 60 s peaks within 4 MiB of one of 10 s (a kept record adds over
+// 20 MiB), and writes metrics but no series.
+TEST(Streaming, MetricsOnlyMemoryFlat) {
   SKIP_UNDER_ASAN();
   testing::ScratchDir dir;
   const std::string run = "run " + kRoot + "/scenarios/er3_table2.json --quiet --force --out ";
@@ -195,7 +203,8 @@ TEST(Streaming, MemoryOfAMetricsOnlyRunDoesNotGrowWithItsDuration) {
   EXPECT_TRUE(std::filesystem::exists(dir / "b/metrics.json"));
 }
 
-TEST(Streaming, EnsembleMemoryDoesNotGrowWithItsReplicates) {
+// An ensemble of 100 replicates peaks within 6 MiB of one of 8.
+TEST(Streaming, EnsembleMemoryFlat) {
   SKIP_UNDER_ASAN();
   testing::ScratchDir dir;
   const std::string run =
@@ -211,7 +220,8 @@ TEST(Streaming, EnsembleMemoryDoesNotGrowWithItsReplicates) {
 // 4 GiB bound (kMaxRecordBytes); well within kMaxSteps.
 const char* kLongerThanARecord = "duration=20000";
 
-TEST(RecordBound, AMetricsOnlyRunOfAnyDurationLoadsAndSteps) {
+// A metrics-only run whose record would be 12.7 GiB loads, prepares and steps.
+TEST(RecordBound, MetricsOnlyRunSteps) {
   const Scenario s = Load("er3_table2", {kLongerThanARecord});
   PreparedRun run = PrepareRun(s);  // neither load nor preparation refuses it
   EXPECT_EQ(run.steps, 20000000);
@@ -226,7 +236,9 @@ TEST(RecordBound, AMetricsOnlyRunOfAnyDurationLoadsAndSteps) {
   EXPECT_EQ(steps, 200);
 }
 
-TEST(RecordBound, ARunThatKeepsItsRecordIsRefusedBeforeItsFirstStep) {
+// A run that keeps a 12.7 GiB record is bad input before its first step, naming duration, the
+// 4 GiB bound and the record's size.
+TEST(RecordBound, KeptRecordRefused) {
   const Scenario s = Load("er3_table2", {kLongerThanARecord});
   PreparedRun run = PrepareRun(s);
   long steps = 0;
@@ -248,7 +260,9 @@ TEST(RecordBound, ARunThatKeepsItsRecordIsRefusedBeforeItsFirstStep) {
   EXPECT_THROW(ExecuteAndAnalyze(again, {PostRunHook()}, 0, "", false, false), InputError);
 }
 
-TEST(RecordBound, TheCommandLineRefusesOnlyWhatKeepsARecord) {
+// A 12.7 GiB run that keeps its record (a single run's series, --sweep-series, a still) is one
+// line of bad input from validate and run, writing nothing; a sweep streaming its metrics passes.
+TEST(RecordBound, CliRefusesOnlyKeptRecords) {
   testing::ScratchDir dir;
   const std::string table2 = kRoot + "/scenarios/er3_table2.json";
   const std::string out = dir / "out";
@@ -284,7 +298,9 @@ TEST(RecordBound, TheCommandLineRefusesOnlyWhatKeepsARecord) {
   }
 }
 
-TEST(Progress, ALongBatchShowsProgressAndQuietDropsIt) {
+// A batch of 4 runs prints progress to stderr ("2/4 runs (50%)", ETA, 100%); --quiet prints
+// nothing.
+TEST(Progress, BatchShowsProgress) {
   testing::ScratchDir dir;
   const std::string run = "run scenarios/er3_table2.json --seeds 4 --set duration=1 --force ";
   const testing::CliResult loud = testing::RunArmbench(run + "--out " + (dir / "a"));
