@@ -32,8 +32,9 @@ TEST(Arm3Model, GravityBoundsAreThePapersKappaG) {
   EXPECT_NEAR(kappa[2], 0.990, 1e-6);
 }
 
-// The closed-form gravity vector the bounds in arm3.xml are derived from, at random q.
-TEST(Arm3Model, GravityMatchesTheClosedFormOfTheDesign) {
+// MuJoCo's gravity vector equals the closed form the bounds in arm3.xml are derived from, to
+// 1e-12 at 50 configurations, and the hand-computed bounds from its masses are 0.990 and 3.085.
+TEST(Arm3Model, GravityMatchesClosedForm) {
   NominalDynamics dyn = Arm3Dynamics();
   const mjModel* m = dyn.model();
   const double m2 = m->body_mass[2], m3 = m->body_mass[3];
@@ -53,7 +54,10 @@ TEST(Arm3Model, GravityMatchesTheClosedFormOfTheDesign) {
   EXPECT_NEAR((m2 * lc2 + m3 * (l2 + lc3)) * kG, 3.085, 1e-6);
 }
 
-TEST(Arm3Model, HasTheStatedAxesDampingLimitsAndNoJointLimits) {
+// arm3.xml has what section 4 states: joint 1 vertical, joints 2 and 3 horizontal and parallel,
+// D = diag(0.193, 0.852, 1.524), tau_max = (50, 30, 30), no joint limits, armature or
+// frictionloss, no collisions, dt = 1 ms Euler, and the camera, flange site, floor and light.
+TEST(Arm3Model, AxesDampingAndLimits) {
   MjModelPtr m = LoadMjcf(kArm3Path, "test");
   const ArmLayout L = ResolveArm(m.get(), "arm3.xml");
   ASSERT_EQ(L.n, 3);
@@ -93,7 +97,7 @@ TEST(Arm3Model, HasTheStatedAxesDampingLimitsAndNoJointLimits) {
 
 // PD + gravity compensation, tau = G(q) - Kp (q - q_d) - Kd qd, clipped by ctrlrange, from
 // q = 0 to the paper's q_d = [pi pi pi]: nothing collides and the set point is reached.
-TEST(Arm3Model, PdPlusGravityReachesPapersSetPointWithoutContacts) {
+TEST(Arm3Model, PdGravityReachesSetPoint) {
   MjModelPtr m = LoadMjcf(kArm3Path, "test");
   MjDataPtr d(mj_makeData(m.get()));
   NominalDynamics dyn = Arm3Dynamics();

@@ -39,6 +39,8 @@ std::string Rejection(const std::string& xml) {
   return "";
 }
 
+// A one-hinge pendulum with one motor is an arm: n = 1, the joint's name, and tau_max the
+// smaller of |lower| and |upper| of an asymmetric ctrlrange (2.5 of -4..2.5).
 TEST(ArmLayout, AcceptsOneDofPendulum) {
   MjModelPtr m = LoadMjcfString(Model(
       std::string("<body><joint name='swing' type='hinge' axis='0 1 0'/>") + kLink + "</body>",
@@ -50,14 +52,17 @@ TEST(ArmLayout, AcceptsOneDofPendulum) {
   EXPECT_DOUBLE_EQ(L.tau_max[0], 2.5);  // the smaller of |lower| and |upper|
 }
 
-TEST(ArmLayout, UnlimitedMotorHasInfiniteTorqueLimit) {
+// A motor without ctrlrange gives an infinite tau_max, not 0 or a made-up number.
+TEST(ArmLayout, UnlimitedMotorInfiniteLimit) {
   MjModelPtr m = LoadMjcfString(
       Model(std::string("<body><joint name='swing' type='hinge'/>") + kLink + "</body>",
             "<motor joint='swing' gear='1'/>"));
   EXPECT_TRUE(std::isinf(ResolveArm(m.get(), "pendulum").tau_max[0]));
 }
 
-TEST(ArmLayout, ResolvesActuatorsListedOutOfJointOrder) {
+// Motors listed in the order j2, j1 are mapped to their joints: actuator_of_joint = (1, 0) and
+// each joint gets its own motor's limit (7 and 3).
+TEST(ArmLayout, ActuatorsOutOfJointOrder) {
   MjModelPtr m = LoadMjcfString(Model(TwoHinges(),
                                       "<motor joint='j2' ctrllimited='true' ctrlrange='-3 3'/>"
                                       "<motor joint='j1' ctrllimited='true' ctrlrange='-7 7'/>"));
@@ -68,6 +73,7 @@ TEST(ArmLayout, ResolvesActuatorsListedOutOfJointOrder) {
   EXPECT_DOUBLE_EQ(L.tau_max[1], 3);
 }
 
+// A slide joint is refused with the file name and the joint, 1-based and named.
 TEST(ArmLayout, RejectsSlideJoint) {
   const std::string why = Rejection(
       Model(std::string("<body><joint name='rail' type='slide' axis='1 0 0'/>") + kLink + "</body>",
@@ -77,6 +83,7 @@ TEST(ArmLayout, RejectsSlideJoint) {
   EXPECT_THAT(why, HasSubstr("joint 1 'rail' is a slide joint, not a hinge"));
 }
 
+// A free joint (floating base) is refused with the file name and the joint, 1-based and named.
 TEST(ArmLayout, RejectsFreeJoint) {
   const std::string why =
       Rejection(Model(std::string("<body><freejoint name='float'/>") + kLink + "</body>", ""));
@@ -84,6 +91,7 @@ TEST(ArmLayout, RejectsFreeJoint) {
   EXPECT_THAT(why, HasSubstr("joint 1 'float' is a free joint (floating base), not a hinge"));
 }
 
+// Two joints and one motor is refused with the count expected and got, and the joint without.
 TEST(ArmLayout, RejectsMissingActuator) {
   const std::string why = Rejection(Model(TwoHinges(), "<motor joint='j1'/>"));
   EXPECT_THAT(why, HasSubstr("inline.xml"));
@@ -91,18 +99,22 @@ TEST(ArmLayout, RejectsMissingActuator) {
   EXPECT_THAT(why, HasSubstr("without one: joint 2 'j2'"));
 }
 
+// A motor with gear 100 is refused naming the actuator, its joint and the gear.
 TEST(ArmLayout, RejectsGearOtherThanOne) {
   const std::string why =
       Rejection(Model(TwoHinges(), "<motor joint='j1'/><motor joint='j2' gear='100'/>"));
   EXPECT_THAT(why, HasSubstr("actuator 2 (unnamed) on joint 2 'j2' has gear 100"));
 }
 
+// Two motors on one joint is refused with the file name, the joint and the count.
 TEST(ArmLayout, RejectsTwoActuatorsOnOneJoint) {
   const std::string why = Rejection(Model(TwoHinges(), "<motor joint='j1'/><motor joint='j1'/>"));
   EXPECT_THAT(why, HasSubstr("inline.xml"));
   EXPECT_THAT(why, HasSubstr("joint 1 'j1' has 2 actuators"));
 }
 
+// A <position> servo is refused naming the actuator and its joint, and points to
+// `armbench model import`, which converts servos to motors.
 TEST(ArmLayout, RejectsPositionServo) {
   const std::string why =
       Rejection(Model(TwoHinges(), "<motor joint='j1'/><position joint='j2' kp='10'/>"));

@@ -50,7 +50,9 @@ double Distance(const JointAxis& a, const Eigen::Vector3d& p) {
   return (p - a.point).cross(a.direction).norm();
 }
 
-TEST(DhKinematics, SingleLinksMatchHandComputedTransforms) {
+// One DH link (a = 1, alpha = pi/2, d = 2, theta = pi/2) in the standard and in the modified
+// convention gives the translation and rotation computed by hand, to 1e-15.
+TEST(DhKinematics, SingleLinksMatchHandComputed) {
   const DhRow row{1.0, kPi / 2, 2.0, 0.0};
   // Standard: RotZ(pi/2) TransZ(2) TransX(1) RotX(pi/2) moves the origin to RotZ(pi/2)(1, 0, 2).
   const Eigen::Isometry3d s = StandardDhLink(row, kPi / 2);
@@ -66,7 +68,9 @@ TEST(DhKinematics, SingleLinksMatchHandComputedTransforms) {
   EXPECT_LT((m.linear() - m_rot).cwiseAbs().maxCoeff(), 1e-15);
 }
 
-TEST(DhKinematics, Er3StandardZeroPoseIsTheLShapeOfTable1) {
+// Table 1 read as standard DH puts the ER3 flange at q = 0 at (0.374, 0, 0.6995) with its z
+// axis along +x (the L shape: column and upper arm up, forearm forward), to 1e-12.
+TEST(DhKinematics, Er3ZeroPoseIsLShape) {
   // q = 0: column 0.3675 + upper arm 0.295 + elbow offset 0.037 up, forearm 0.2955 + flange
   // 0.0785 along +x.
   const auto frames = StandardDhFrames(Er3DhTable(), Eigen::VectorXd::Zero(6));
@@ -75,8 +79,9 @@ TEST(DhKinematics, Er3StandardZeroPoseIsTheLShapeOfTable1) {
   EXPECT_LT((frames[6].linear().col(2) - Eigen::Vector3d::UnitX()).norm(), 1e-12);
 }
 
-// (a) The model's flange site is the standard-DH flange frame {6}, world = base frame {0}.
-TEST(Er3Model, FlangeSiteMatchesStandardDhAtRandomConfigurations) {
+// (a) At 250 random q the model's flange site is the standard-DH flange frame {6} (world = base
+// frame {0}) and every hinge lies on its DH joint axis, position and rotation to 1e-9.
+TEST(Er3Model, FlangeMatchesStandardDh) {
   MjModelPtr m = LoadMjcf(kEr3Path, "test");
   MjDataPtr d(mj_makeData(m.get()));
   const int site = mj_name2id(m.get(), mjOBJ_SITE, "flange");
@@ -104,8 +109,10 @@ TEST(Er3Model, FlangeSiteMatchesStandardDhAtRandomConfigurations) {
   EXPECT_LT(worst_axis, 1e-9);
 }
 
-// (b) Why Table 1 is not read literally as modified DH, and what the standard reading gives.
-TEST(Er3Model, LiteralModifiedDhReadingIsNotAnArticulatedArm) {
+// (b) Table 1 read literally as modified DH is no arm (joint 1 horizontal, joint 2 parallel to
+// it, joints 5 and 6 one line); read as standard DH it has a vertical joint 1, a shoulder, a
+// parallel elbow and a spherical wrist, reach 0.671 m.
+TEST(Er3Model, ModifiedDhIsNotAnArm) {
   const DhTable table = Er3DhTable();
   MjModelPtr m = LoadMjcf(kEr3Path, "test");
   for (const Eigen::VectorXd& q : RandomConfigurations(m.get(), 20, 3)) {
@@ -135,7 +142,10 @@ TEST(Er3Model, LiteralModifiedDhReadingIsNotAnArticulatedArm) {
   EXPECT_NEAR(reach, 0.671, 1e-3);
 }
 
-TEST(Er3Model, HasTheArmbenchShapeAndDocumentedLimits) {
+// er3.xml has the armbench shape (6 hinges j1..j6, one motor each) with the documented torque
+// limits and joint ranges, no damping or frictionloss (friction is the scenario's), the stated
+// armatures, dt = 1 ms Euler, no collisions, and the floor, camera and light.
+TEST(Er3Model, ShapeAndDocumentedLimits) {
   MjModelPtr m = LoadMjcf(kEr3Path, "test");
   const ArmLayout L = ResolveArm(m.get(), "er3.xml");
   ASSERT_EQ(L.n, 6);
@@ -169,7 +179,9 @@ TEST(Er3Model, HasTheArmbenchShapeAndDocumentedLimits) {
   EXPECT_GE(m->nlight, 1);
 }
 
-TEST(Er3Model, MassIsInTheStatedRangeAndMassMatrixIsPositiveDefinite) {
+// The links weigh 21.1 kg (inside the stated 20-30 kg), and at 100 random q the mass matrix is
+// symmetric to 1e-12 with every eigenvalue above 0.01 (Cholesky of M - 0.01 I succeeds).
+TEST(Er3Model, MassAndMassMatrix) {
   MjModelPtr m = LoadMjcf(kEr3Path, "test");
   double total = 0;
   for (int b = 1; b < m->nbody; ++b) total += m->body_mass[b];
@@ -191,8 +203,8 @@ TEST(Er3Model, MassIsInTheStatedRangeAndMassMatrixIsPositiveDefinite) {
 }
 
 // The ctrlrange reasoning in er3.xml: each limit is at least twice the worst static gravity
-// torque with a 3 kg point payload at the flange.
-TEST(Er3Model, TorqueLimitsCoverGravityWithFullPayloadTwice) {
+// torque with a 3 kg point payload at the flange (the bounds quoted in the file, to 0.05 N m).
+TEST(Er3Model, LimitsCoverPayloadGravity) {
   std::ifstream in(kEr3Path);
   std::stringstream buf;
   buf << in.rdbuf();

@@ -163,7 +163,7 @@ TEST(ModelImport, GripperArmWeldsTheFingers) {
 // model check on a model MuJoCo 2.2 loads but armbench cannot drive (slide-joint fingers, a
 // servo, a tendon actuator): every reason at once, 1-based and named, exit 2; the fingers'
 // geoms are a collidable pair.
-TEST(ModelCheck, ListsEveryReasonOfAnUnconvertedModel) {
+TEST(ModelCheck, ListsEveryReason) {
   ScratchDir dir;
   testing::WriteFile(
       dir / "raw.xml",
@@ -191,6 +191,8 @@ TEST(ModelCheck, PointsAnUnloadableModelToImport) {
   EXPECT_THAT(c.err, HasSubstr("armbench model import"));
 }
 
+// --torque-limit elbow=7.5 replaces that joint's limit and says so; a joint name that is not an
+// arm joint is refused (exit 2) with the list of arm joints.
 TEST(ModelImport, TorqueLimitOverrides) {
   ScratchDir dir;
   const auto r = Import("servo_arm.xml", dir, "--torque-limit elbow=7.5");
@@ -202,9 +204,10 @@ TEST(ModelImport, TorqueLimitOverrides) {
                                  "shoulder_lift, elbow"));
 }
 
-// armbench init: a scenario sized to the imported arm that validates and runs (2 s here), the
-// excitation inside every joint's range; an existing file is never overwritten.
-TEST(Init, WritesRunnableScenariosSizedToTheArm) {
+// armbench init: an observer and a controller scenario sized to the imported 4-joint arm, with
+// the excitation inside every joint's range, that run (2 s here); an existing file is never
+// overwritten (exit 2, "exists").
+TEST(Init, WritesRunnableScenarios) {
   ScratchDir dir;
   ASSERT_EQ(Import("gripper_arm.xml", dir).exit_code, 0);
   MjModelPtr m = LoadMjcf(dir / "imported.xml", "test");
@@ -241,7 +244,7 @@ TEST(Init, WritesRunnableScenariosSizedToTheArm) {
 
 // The 6-joint Table 2 scenario on the imported 4-joint arm: every per-joint field sized for
 // the other arm in one line, not one per attempt.
-TEST(ModelImport, ScenarioForAnotherArmListsEveryWrongLength) {
+TEST(ModelImport, ListsEveryWrongLength) {
   ScratchDir dir;
   ASSERT_EQ(Import("gripper_arm.xml", dir).exit_code, 0);
   const auto r = testing::RunArmbench(
@@ -264,6 +267,8 @@ struct Refusal {
 
 class ModelImportRefuses : public ::testing::TestWithParam<Refusal> {};
 
+// A branched tree, a floating base or a ball joint on the arm: exit 2 with one line naming the
+// structure, and no output file written.
 TEST_P(ModelImportRefuses, WithOneLine) {
   ScratchDir dir;
   const std::string in = dir / "in.xml";

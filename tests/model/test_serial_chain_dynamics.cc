@@ -117,7 +117,10 @@ void ExpectAgreesWithMujoco(const std::string& file) {
   EXPECT_EQ(chain.counts().biases, 1000);
 }
 
-TEST(SerialChainDynamics, EveryHingeChainModelAgreesWithMujocoToRounding) {
+// On every hinge-chain model in models/ (at least er3 and arm3), M, G, C qd + G and M^-1 y of
+// the recursions agree with MuJoCo's stages to 1e-13 relative at 500 states, with the same
+// stage counts; a model that is no chain is given MuJoCo's backend.
+TEST(SerialChainDynamics, AgreesWithMujoco) {
   int chains = 0;
   for (const std::string& file : ModelFiles()) {
     MjModelPtr m = LoadMjcf(file, "test");
@@ -134,7 +137,8 @@ TEST(SerialChainDynamics, EveryHingeChainModelAgreesWithMujocoToRounding) {
   EXPECT_GE(chains, 2);
 }
 
-TEST(SerialChainDynamics, TheRunsPluginsUseTheRecursionsOnBothArms) {
+// The nominal model a run builds for er3 and for arm3 uses the serial-chain backend.
+TEST(SerialChainDynamics, RunsUseRecursionsOnBothArms) {
   for (const char* name : {"er3", "arm3"}) {
     Scenario s;
     s.file = "test";
@@ -152,7 +156,7 @@ TEST(SerialChainDynamics, TheRunsPluginsUseTheRecursionsOnBothArms) {
 // A branched tree (a second link hanging from the first) and a slide joint are not hinge
 // chains: refused, and the evaluator the runner would build for them is MuJoCo's, whose
 // answers are exactly those of MuJoCo's stages.
-TEST(SerialChainDynamics, OtherModelsFallBackToMujocosStagesBitwise) {
+TEST(SerialChainDynamics, OthersFallBackBitwise) {
   const std::string tree = R"(<mujoco><worldbody>
     <body name="a"><joint type="hinge" axis="0 0 1"/><geom size="0.05" mass="1"/>
       <body name="b" pos="0.2 0 0"><joint type="hinge" axis="0 1 0"/>
@@ -195,6 +199,7 @@ TEST(SerialChainDynamics, OtherModelsFallBackToMujocosStagesBitwise) {
   }
 }
 
+// er3 with link3 re-parented to link1 (a tree) is no chain: refused, MuJoCo's backend.
 TEST(SerialChainDynamics, RefusesABranchedEr3) {
   MjModelPtr m = LoadMjcf(kRoot + "/models/er3.xml", "test");
   m->body_parentid[3] = 1;  // link3 hanging from link1: a tree, not a chain

@@ -28,9 +28,10 @@ const Eigen::Vector3d kCom[6] = {{0, -0.02561, 0.00193}, {0.2125, 0, 0.11336},
 
 Eigen::Vector3d Vec3(const mjtNum* p) { return Eigen::Vector3d(p[0], p[1], p[2]); }
 
-// At random q: the flange site is DH frame {6}, every body's COM is the published COM taken
-// through DH frame {i}, and every MuJoCo hinge lies on its DH joint axis.
-TEST(Ur5eModel, KinematicsAndCentresOfMassAreThePublishedOnes) {
+// At 200 random q: the flange site is DH frame {6}, every body's COM is the published COM taken
+// through DH frame {i}, and every MuJoCo hinge lies on its DH joint axis (to 1e-9); the link
+// masses are the published ones.
+TEST(Ur5eModel, PublishedKinematicsAndCom) {
   MjModelPtr m = LoadMjcf(kUr5ePath, "test");
   MjDataPtr d(mj_makeData(m.get()));
   const int site = mj_name2id(m.get(), mjOBJ_SITE, "flange");
@@ -63,9 +64,9 @@ TEST(Ur5eModel, KinematicsAndCentresOfMassAreThePublishedOnes) {
   for (int i = 0; i < 6; ++i) EXPECT_DOUBLE_EQ(m->body_mass[i + 1], kMass[i]) << "link " << i + 1;
 }
 
-// The armbench shape, the published limits, and gravity well inside them (values quoted in
-// models/ur5e.xml).
-TEST(Ur5eModel, TorqueLimitsArePublishedAndCoverGravity) {
+// The armbench shape, the published torque limits (150 N m x 3, 28 N m x 3), and gravity
+// (61.7 N m at the shoulder, values quoted in models/ur5e.xml) at most half of each limit.
+TEST(Ur5eModel, LimitsPublishedCoverGravity) {
   MjModelPtr m = LoadMjcf(kUr5ePath, "test");
   const ArmLayout L = ResolveArm(m.get(), "ur5e");
   ASSERT_EQ(L.n, 6);
