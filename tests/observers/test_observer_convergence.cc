@@ -283,12 +283,16 @@ void CheckStsmo(const std::string& xml, const Drive& drive, const Eigen::VectorX
   EXPECT_TRUE(left);
 }
 
-TEST(StsmoConvergence, PendulumFiniteTimeIntoDerivedBand) {
+// The STSMO on the pendulum (v0 = 2 rad/s) enters the derived torque and velocity bands (x1.5)
+// before T_conv and stays in them; the initial error lay outside and the chatter is real.
+TEST(StsmoConvergence, PendulumIntoBand) {
   CheckStsmo(kPendulumXml, PendulumDrive(), Eigen::VectorXd::Constant(1, 0.3),
              Eigen::VectorXd::Constant(1, 2.0), 3.0, "pendulum");
 }
 
-TEST(StsmoConvergence, DoublePendulumFiniteTimeIntoDerivedBand) {
+// The STSMO on the coupled double pendulum: each joint enters the derived torque and velocity
+// bands (x1.5) before T_conv and stays in them; the initial error lay outside.
+TEST(StsmoConvergence, DoublePendulumIntoBand) {
   Eigen::VectorXd q0(2), v0(2);
   q0 << 0.2, -0.4;
   v0 << 1.5, -2.5;
@@ -302,7 +306,7 @@ TEST(StsmoConvergence, DoublePendulumFiniteTimeIntoDerivedBand) {
 // -86, -157 +- 261j: the initial error decays asymptotically (slowest e^{-86 t}), and for
 // tau = b + a sin(w t) on the pendulum (constant M) the steady torque error is
 // a |S(jw)| ~ a w k2 / k3 (the observer's lag k2/k3 = 15 ms); it is not finite-time exact.
-TEST(LinearConvergence, PendulumConvergesAsymptoticallyToItsLagError) {
+TEST(LinearConvergence, PendulumDecaysToLagError) {
   const Drive drive = PendulumDrive();
   const Trace tr =
       Simulate(kPendulumXml, "linear", nlohmann::json::object(), Eigen::VectorXd::Constant(1, 0.3),
@@ -381,13 +385,17 @@ void CheckMomentum(const std::string& xml, const Drive& drive, const Eigen::Vect
   }
 }
 
-TEST(MomentumConvergence, PendulumFollowsTorqueWithFirstOrderLag) {
+// The momentum observer on the pendulum, with and without the commanded torque: after 5 / K_O
+// the torque error is within twice the first-order-lag bound above and the velocity within
+// T_f max|qdd|.
+TEST(MomentumConvergence, PendulumFirstOrderLag) {
   CheckMomentum(kPendulumXml, PendulumDrive(), Eigen::VectorXd::Constant(1, 0.3), "pendulum");
 }
 
-// Coupled: with the M_dot v term (hence C^T v) removed from the integrand, this test measured
-// errors of 0.16-0.21 N m against bounds x2 of 0.026-0.12 N m, so it checks the coupled terms.
-TEST(MomentumConvergence, DoublePendulumFollowsTorqueWithFirstOrderLag) {
+// The same first-order-lag bounds on the coupled double pendulum. With the M_dot v term (hence
+// C^T v) removed from the integrand, this test measured errors of 0.16-0.21 N m against bounds
+// x2 of 0.026-0.12 N m, so it checks the coupled terms.
+TEST(MomentumConvergence, DoublePendulumFirstOrderLag) {
   Eigen::VectorXd q0(2);
   q0 << 0.2, -0.4;
   CheckMomentum(kDoubleXml, DoubleDrive(), q0, "double");

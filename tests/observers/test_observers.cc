@@ -121,6 +121,8 @@ void ExpectRel(double actual, double expected, const char* what, int step) {
 
 // ---------------------------------------------------------------- registry and parameters
 
+// The registry is sorted by name without repeats, every entry is found by its name and has a
+// parameter table and a factory, and an unknown or empty name finds nothing.
 TEST(ObserverRegistry, SortedUniqueAndFindable) {
   const auto& reg = ObserverRegistry();
   std::set<std::string> names;
@@ -147,6 +149,8 @@ std::string ParseError(const std::string& kind, const nlohmann::json& params, in
   return "(accepted)";
 }
 
+// Without parameters each observer gets the paper's gains: STSMO k = (50, 700, 1800), linear
+// k = (400, 1.2e5, 8e6), both N = 10; momentum K_O = 100, 50 Hz cut-off, angles only.
 TEST(ObserverParams, DefaultsAreThePapersGains) {
   auto stsmo = ParseParams(FindObserver("stsmo")->params(), nlohmann::json::object(), 2, "f", "o");
   EXPECT_EQ(stsmo.Vector("k1"), Eigen::Vector2d(50, 50));
@@ -164,6 +168,8 @@ TEST(ObserverParams, DefaultsAreThePapersGains) {
   EXPECT_FALSE(mom.Bool("use_tau_cmd"));
 }
 
+// A NaN, non-positive, wrong-length or unknown gain (or a non-boolean use_tau_cmd) is refused
+// with one message naming the file, the field path (with the joint index) and what was expected.
 TEST(ObserverParams, BadGainsRejectedWithFieldPath) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (const char* kind : {"stsmo", "linear"}) {
@@ -197,7 +203,9 @@ TEST(ObserverParams, BadGainsRejectedWithFieldPath) {
             "file.json: observers[0].use_tau_cmd: expected true or false, got 1");
 }
 
-TEST(ObserverParams, MomentumRejectsKoTimesDtNotBelowOne) {
+// The momentum observer refuses K_O Ts >= 1 (K_O = 1000 at Ts = 1 ms) as bad input, and
+// accepts K_O = 999.
+TEST(ObserverParams, MomentumNeedsKoDtBelowOne) {
   Pendulum p;
   EXPECT_THROW(MakeObserver("momentum", p.Xml(), p.Friction(), {{"K_O", 1000}}), InputError);
   EXPECT_NO_THROW(MakeObserver("momentum", p.Xml(), p.Friction(), {{"K_O", 999}}));
@@ -205,11 +213,10 @@ TEST(ObserverParams, MomentumRejectsKoTimesDtNotBelowOne) {
 
 // ---------------------------------------------------------------- linear observer stability
 
-// Explicit Euler of the linear error dynamics e' = A e, A = [-k1 1 0; -k2 0 1; -k3 0 0], is
-// e_{k+1} = (I + Ts A) e_k with eigenvalues 1 + Ts s_i, s_i the roots of
-// s^3 + k1 s^2 + k2 s + k3. At the paper's gains these are the numbers quoted in
-// observers/third_order_observer.h.
-TEST(LinearObserver, ExplicitEulerIsStableAtThePapersGains) {
+// Explicit Euler of the linear error dynamics e' = A e is e_{k+1} = (I + Ts A) e_k: stable at
+// the paper's gains, every |1 + Ts s_i| < 1 for the roots s_i of s^3 + k1 s^2 + k2 s + k3, at
+// the values quoted in observers/third_order_observer.h.
+TEST(LinearObserver, EulerStableAtPapersGains) {
   const double k1 = 400, k2 = 120000, k3 = 8000000;
   Eigen::Matrix3d A;
   A << -k1, 1, 0, -k2, 0, 1, -k3, 0, 0;
@@ -284,10 +291,14 @@ void RunThirdOrderAgainstHand(const std::string& kind, bool st, double k1, doubl
   EXPECT_TRUE(th2_clipped) << "the sequence should drive |th2~| past N";
 }
 
+// Eight STSMO steps on the pendulum equal the hand explicit-Euler steps of eq. (5) to 1e-12
+// relative, through sign changes, a zero error and sat_N clipping.
 TEST(StsmoObserver, StepsMatchHandComputedEq5) {
   RunThirdOrderAgainstHand("stsmo", true, 50, 700, 1800);
 }
 
+// Eight linear-observer steps on the pendulum equal the hand explicit-Euler steps of eq. (40)
+// to 1e-12 relative, through sign changes, a zero error and sat_N clipping.
 TEST(LinearObserver, StepsMatchHandComputedEq40) {
   RunThirdOrderAgainstHand("linear", false, 400, 120000, 8000000);
 }
@@ -369,6 +380,8 @@ void ExpectVecRel(const Eigen::VectorXd& a, const Eigen::VectorXd& b, const char
         << what << "[" << i << "] at step " << k;
 }
 
+// STSMO and linear observer on the double pendulum with per-joint gains: six steps equal a
+// reference built from the separate MassMatrix, Bias and Friction queries, to 1e-10 relative.
 TEST(ThirdOrderObservers, TwoDofStepsMatchCoupledReference) {
   for (bool st : {true, false}) {
     SCOPED_TRACE(st ? "stsmo" : "linear");
@@ -411,6 +424,8 @@ TEST(ThirdOrderObservers, TwoDofStepsMatchCoupledReference) {
   }
 }
 
+// The momentum observer on the double pendulum, with and without the commanded torque: five
+// steps equal a reference with M_dot from a one-sample difference of M, to 1e-10 relative.
 TEST(MomentumObserver, TwoDofStepsMatchCoupledReference) {
   for (bool use_cmd : {false, true}) {
     SCOPED_TRACE(use_cmd ? "use_tau_cmd" : "angles only");
@@ -456,6 +471,8 @@ TEST(MomentumObserver, TwoDofStepsMatchCoupledReference) {
 
 // ---------------------------------------------------------------- real-time safety
 
+// Every registered observer, in each of its modes, allocates nothing in 200 Update calls after
+// a warm-up (the counter does see an Eigen allocation).
 TEST(Observers, UpdateDoesNotAllocate) {
   for (const ObserverInfo& info : ObserverRegistry()) {
     for (const nlohmann::json& params : armbench::testing::ModeVariants(info.params())) {
