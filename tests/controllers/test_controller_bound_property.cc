@@ -131,21 +131,30 @@ void ExpectMeaningful(const Stats& s) {
   EXPECT_LE(s.max_gravity_excess, 1e-9);
 }
 
-TEST(ControllerBoundProperty, SofpdSNeverExceedsEq22WithLimitsOn) {
+// SOFPD+S with the paper's gains, plant limits on, 200 random set-points and states x 1000
+// ticks: |tau_i| <= bound (22) on every tick, the bound nearly reached (max ratio > 0.9),
+// condition (23) holds and the plant's clamp never acts.
+TEST(ControllerBoundProperty, SofpdSWithinEq22LimitsOn) {
   const Stats s = RunCases("sofpd_s", json::object(), 200, true, 20230601);
   ExpectMeaningful(s);
   EXPECT_TRUE(s.condition23);  // the paper's gains fit tau_max = [50 30 30] on its arm
 }
 
-TEST(ControllerBoundProperty, SofpdSNeverExceedsEq22WithLimitsOff) {
+// SOFPD+S, plant limits off, 200 random cases x 1000 ticks: |tau_i| <= bound (22) on every
+// tick, and the bound is nearly reached (max ratio > 0.9), so the check is not vacuous.
+TEST(ControllerBoundProperty, SofpdSWithinEq22LimitsOff) {
   ExpectMeaningful(RunCases("sofpd_s", json::object(), 200, false, 20230602));
 }
 
-TEST(ControllerBoundProperty, SofpdSWithSatFilterNeverExceedsEq22) {
+// SOFPD+S with the Sat filter (Remark 2), 50 random cases x 1000 ticks: |tau_i| <= bound (22)
+// on every tick, nearly reached (max ratio > 0.9).
+TEST(ControllerBoundProperty, SofpdSSatFilterWithinEq22) {
   ExpectMeaningful(RunCases("sofpd_s", json{{"filter", "sat"}}, 50, false, 20230603));
 }
 
-TEST(ControllerBoundProperty, OtherSaturatedLawsStayInsideTheSameBound) {
+// SOFPD+, SOPD+ and SOPD+S, 50 random cases x 1000 ticks each: |tau_i| <= bound (22) with
+// their own synchronization gains (ke = 0 without), nearly reached (max ratio > 0.9).
+TEST(ControllerBoundProperty, OtherLawsWithinEq22) {
   ExpectMeaningful(RunCases("sofpd", json::object(), 50, false, 20230604));
   ExpectMeaningful(RunCases("sopd", json::object(), 50, false, 20230605));
   ExpectMeaningful(RunCases("sopd_s", json::object(), 50, false, 20230606));

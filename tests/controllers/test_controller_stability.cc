@@ -12,7 +12,9 @@
 namespace armbench {
 namespace {
 
-TEST(ControllerStudy, EveryControllerReachesAndStaysWithinPrecisionBand) {
+// scenarios/arm3_all.json: each of the 5 controllers reaches |e| < 1e-3 rad on every joint
+// within 10 s and ends within it, and the study's claim S is "reproduced".
+TEST(ControllerStudy, AllReachPrecisionBand) {
   armbench::testing::ScratchDir dir;
   auto r = armbench::testing::RunArmbench("run " + std::string(ARMBENCH_SOURCE_DIR) +
                                           "/scenarios/arm3_all.json --quiet --jobs 2 --out " +

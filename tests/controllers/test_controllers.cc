@@ -94,6 +94,8 @@ struct HandCase {
 
 class ControllerHandValues : public ::testing::TestWithParam<HandCase> {};
 
+// Each law's torque at ticks 0 and 1 equals the hand-computed value to 1e-12, v at tick 0 is
+// B q0 and q_c after both ticks equals the hand value to 1e-15 (state and gains above).
 TEST_P(ControllerHandValues, TorqueAndFilterStep) {
   const HandCase& c = GetParam();
   auto ctrl = Build(c.kind, c.params);
@@ -171,6 +173,8 @@ struct FilterCase {
 
 class FilterRecursion : public ::testing::TestWithParam<FilterCase> {};
 
+// Over 300 ticks along a known path, each law's filter signal v and state q_c equal a hand
+// explicit-Euler step q_c += -dt A Phi(q_c + B q) with its own Phi, to 1e-12.
 TEST_P(FilterRecursion, MatchesHandEulerOverManyTicks) {
   const FilterCase& c = GetParam();
   auto ctrl = Build(c.kind, c.params);
@@ -204,7 +208,9 @@ INSTANTIATE_TEST_SUITE_P(Filters, FilterRecursion,
                            return std::string(info.param.kind) + "_" + info.param.shape;
                          });
 
-TEST(OutputFeedbackPd, GivenA2ReplacesTheDerivedExponent) {
+// A given a2 replaces the derived filter exponent (a2 = 1: q_c after one tick is -dt A B q0
+// exactly); without it a2 = (a1 + 1) / 2 (0.75 by default, 0.6 for a1 = 0.2).
+TEST(OutputFeedbackPd, GivenA2ReplacesDerived) {
   // a2 = 1 makes Sig^a2 linear: q_c after one tick = -dt A B q0 exactly.
   auto ctrl = Build("sofpd_s", json{{"a2", 1.0}});
   const Eigen::VectorXd q_d = Vec3(0, 0, 0), q0 = Vec3(0.01, -0.02, 0.2);
@@ -219,7 +225,9 @@ TEST(OutputFeedbackPd, GivenA2ReplacesTheDerivedExponent) {
   EXPECT_DOUBLE_EQ(AsOfpd(*Build("sofpd", json{{"a1", 0.2}})).law().filter.a, 0.6);
 }
 
-TEST(OutputFeedbackPd, GravityCompensationIsTheNominalGravityAtTheMeasuredAngle) {
+// For every registered law of this family, the torque with gravity minus the torque without is
+// the nominal g(q) at the measured angle, to 1e-12.
+TEST(OutputFeedbackPd, GravityAtMeasuredAngle) {
   const Eigen::VectorXd q_d = Vec3(0.5, 0.5, 0.5), q = Vec3(0.1, 0.7, -0.4);
   Eigen::VectorXd tau_g(3), tau_0(3), g(3);
   int laws = 0;
@@ -244,6 +252,8 @@ TEST(OutputFeedbackPd, GravityCompensationIsTheNominalGravityAtTheMeasuredAngle)
   EXPECT_GE(laws, 1);  // the family is registered
 }
 
+// The laws name their signals (v, eps, E with synchronization; v, E without), eps and E at
+// tick 0 are the hand values (1e-14), and Reset zeroes q_c so the next tick repeats the first.
 TEST(OutputFeedbackPd, SignalsAndReset) {
   auto sync = Build("sofpd_s");
   auto plain = Build("sofpd");
@@ -267,6 +277,8 @@ TEST(OutputFeedbackPd, SignalsAndReset) {
   ExpectNear(tau, tau_first, 0.0, "first tick after Reset");
 }
 
+// The synchronized laws (SOFPD+S, SOPD+S) refuse a one-joint arm as bad input; SOFPD+ runs on
+// it with the signal v alone.
 TEST(OutputFeedbackPd, SynchronizationNeedsTwoJoints) {
   EXPECT_THROW(Build("sofpd_s", json{{"kp", 1}, {"kd", 1}}, kArm1Xml), InputError);
   EXPECT_THROW(Build("sopd_s", json{{"kp", 1}, {"kd", 1}}, kArm1Xml), InputError);
@@ -285,7 +297,9 @@ std::string ParseError(const std::string& kind, const json& params, int n) {
   return "";
 }
 
-TEST(ControllerParams, ExponentOutsideOpenUnitIntervalIsRejected) {
+// a1 of 0, 1, -0.5 or 1.5 is refused naming controller.a1 and the open interval (0, 1); 0.9 is
+// accepted; a2 = 0 is refused naming controller.a2.
+TEST(ControllerParams, ExponentOutsideUnitInterval) {
   for (double a1 : {0.0, 1.0, -0.5, 1.5}) {
     const std::string err = ParseError("sofpd_s", json{{"a1", a1}}, 3);
     EXPECT_NE(err.find("controller.a1: expected a number in (0, 1)"), std::string::npos) << err;
@@ -294,6 +308,8 @@ TEST(ControllerParams, ExponentOutsideOpenUnitIntervalIsRejected) {
   EXPECT_NE(ParseError("sofpd_s", json{{"a2", 0.0}}, 3).find("controller.a2"), std::string::npos);
 }
 
+// A 2-vector kp on a 3-joint arm is refused, and so are the paper's 3-vector default kp/kd on
+// a 6-joint arm; scalar ke, A, B broadcast, so a 6-joint user gives kp and kd alone.
 TEST(ControllerParams, WrongLengthGainsAreRejected) {
   const std::string err = ParseError("sofpd_s", json{{"kp", {1, 2}}}, 3);
   EXPECT_NE(err.find("controller.kp: expected 3 values"), std::string::npos) << err;
@@ -304,6 +320,8 @@ TEST(ControllerParams, WrongLengthGainsAreRejected) {
   EXPECT_EQ(ParseError("sofpd_s", json{{"kp", 5}, {"kd", {1, 2, 3, 4, 5, 6}}}, 6), "");
 }
 
+// An unknown filter choice, a negative ke and a field the law does not have are refused; the
+// defaults resolve to the paper's gains (kp [10 6 6], ke 8, filter sig), a2 left derived.
 TEST(ControllerParams, ChoicesSignsAndUnknownKeys) {
   EXPECT_NE(ParseError("sofpd_s", json{{"filter", "tanh"}}, 3).find("expected one of: sig, sat"),
             std::string::npos);
@@ -317,6 +335,8 @@ TEST(ControllerParams, ChoicesSignsAndUnknownKeys) {
   EXPECT_EQ(p.Resolved().at("filter"), "sig");
 }
 
+// The registry is sorted by name, each entry is found by its name and listed in
+// ControllerNames(), and an unknown or empty name finds nothing.
 TEST(ControllerRegistry, SortedAndFindable) {
   const auto& table = ControllerRegistry();
   for (size_t i = 1; i < table.size(); ++i)
