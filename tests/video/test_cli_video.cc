@@ -21,6 +21,8 @@ namespace fs = std::filesystem;
 
 const std::string kScenarios = std::string(ARMBENCH_SOURCE_DIR) + "/scenarios/";
 
+// A run with --video and --frame writes a clip and a still, and its time series and
+// metrics.json are byte-identical to the same run without them.
 TEST(CliVideo, RenderingDoesNotChangeResults) {
   ScratchDir dir;
   const std::string base = "run " + kScenarios + "arm3_sim1.json --set duration=1 --quiet --out ";
@@ -37,6 +39,7 @@ TEST(CliVideo, RenderingDoesNotChangeResults) {
         << f;
 }
 
+// The observer study (er3_table2, 0.5 s) renders a clip through the front camera at 20 fps.
 TEST(CliVideo, ObserverRunClip) {
   ScratchDir dir;
   CliResult r =
@@ -63,7 +66,9 @@ TEST(CliVideo, ContainerFollowsTheExtension) {
   EXPECT_NE(mp4.substr(8, 4), "qt  ");
 }
 
-TEST(CliVideo, ValidateChecksTheScenarioVideoFields) {
+// `armbench validate` refuses a scenario's bad video.camera, video.fps or video.size: exit 2,
+// one line naming the file and the video field.
+TEST(CliVideo, ValidateChecksVideoFields) {
   for (const auto& [set, needle] : std::vector<std::pair<std::string, std::string>>{
            {"video.camera=nope", "camera 'nope' not found"},
            {"video.fps=1e-300", "expected a frame rate in [0.01, 1000]"},
@@ -84,6 +89,8 @@ struct BadVideo {
 
 class CliBadVideo : public ::testing::TestWithParam<BadVideo> {};
 
+// Each bad video option (size, fps, camera, container, frame time, strip, unwritable path) is
+// bad input: exit 2, one line saying what was expected, and nothing written, not even results.
 TEST_P(CliBadVideo, IsBadInputAndLeavesNothing) {
   ScratchDir dir;
   std::string args = GetParam().args;

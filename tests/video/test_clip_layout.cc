@@ -86,6 +86,8 @@ bool Inside(const mjrRect& r, int x, int y) {
   return x >= r.left && x < r.left + r.width && y >= r.bottom && y < r.bottom + r.height;
 }
 
+// The overlay draws only in its panel: the scene's pixels are byte-identical with and without
+// it, the scene keeps at least two thirds of the tile, and it shows the arm (not a flat fill).
 TEST_F(ClipLayout, OverlaysNeverTouchTheScene) {
   const Track t = MakeTrack(true);
   mjrRect scene;
@@ -109,7 +111,9 @@ TEST_F(ClipLayout, OverlaysNeverTouchTheScene) {
   EXPECT_GT(distinct, 1000) << "the scene is a flat background";  // the arm is in it
 }
 
-TEST_F(ClipLayout, GhostIsYellowWithAnOutlineUnlikeTheArm) {
+// The ghost target is yellow (red and green over blue by 30 levels), ringed by an outline drawn
+// only where the ghost is, and its mean colour is at least 40 levels from the arm's.
+TEST_F(ClipLayout, GhostYellowOutlinedUnlikeArm) {
   std::vector<unsigned char> arm;
   const auto with = Render(MakeTrack(true), false, nullptr, &arm),
              without = Render(MakeTrack(false), false);
@@ -199,7 +203,9 @@ int ArmHeight(const std::vector<unsigned char>& mask, const mjrRect& vp, int wid
   return hi < lo ? 0 : hi - lo + 1;
 }
 
-TEST_F(ClipLayout, TheArmFillsAThirdOfTheTile) {
+// With the free (following) camera the ER3 arm covers at least a third of the tile's height in
+// every frame of a synthetic track.
+TEST_F(ClipLayout, ArmFillsAThirdOfTheTile) {
   const std::vector<Track> tracks{MakeTrack(true)};
   ClipOptions o;
   FrameRenderer r(tracks, o, RenderQuality::kFast);
@@ -327,16 +333,21 @@ void ExpectFiveControllerTilesFilled(int width, int height) {
   ExpectArmsFillTheirTiles(r.tracks, width, height);
 }
 
-TEST(ClipLayoutRuns, FiveControllerTilesFrameTheirOwnArmAt640x480) {
+// ExpectArmsFillTheirTiles on the five-controller clip (arm3_all) at 640x480, the default size.
+TEST(ClipLayoutRuns, FiveTilesFrameTheirArmAt640x480) {
   ExpectFiveControllerTilesFilled(640, 480);  // the default size
 }
-TEST(ClipLayoutRuns, FiveControllerTilesFrameTheirOwnArmAt640x360) {
+// ExpectArmsFillTheirTiles on the five-controller clip at 640x360 (213x180 tiles).
+TEST(ClipLayoutRuns, FiveTilesFrameTheirArmAt640x360) {
   ExpectFiveControllerTilesFilled(640, 360);  // 213x180 tiles, the smallest font
 }
-TEST(ClipLayoutRuns, FiveControllerTilesFrameTheirOwnArmAt1280x720) {
+// ExpectArmsFillTheirTiles on the five-controller clip at 1280x720.
+TEST(ClipLayoutRuns, FiveTilesFrameTheirArmAt1280x720) {
   ExpectFiveControllerTilesFilled(1280, 720);
 }
 
+// ExpectArmsFillTheirTiles on the observer study's clip (er3_table2) at 640x480, 640x360 and
+// 1280x720.
 TEST(ClipLayoutRuns, ObserverStudyArmFillsItsTile) {
   Recorded r;
   constexpr double kFps = 10;
@@ -385,6 +396,8 @@ void ExpectSoundLayout(const TileLayout& l, const mjrRect& tile, TextBox caption
   }
 }
 
+// Over tile sizes from 60x60 to 960x720, with and without a table and a strip, the layout is
+// sound (ExpectSoundLayout): text whole inside the panel or left out, never over the scene.
 TEST(TileLayout, TextFitsWholeOrIsLeftOut) {
   for (int w = 60; w <= 960; w += 37)
     for (int h = 60; h <= 720; h += 41)
@@ -399,7 +412,9 @@ TEST(TileLayout, TextFitsWholeOrIsLeftOut) {
           }
 }
 
-TEST(TileLayout, WideTilesGetASidePanelSmallOnesTheirTextUnder) {
+// The panel goes beside a wide tile (640x240), under a smaller one with caption and table side
+// by side (426x360) or stacked (200x400), and is left out of a tile too small (120x100).
+TEST(TileLayout, WideSidePanelSmallTextUnder) {
   const TextBox caption{150, 55}, table{150, 74};
   EXPECT_EQ(LayOutTile({0, 0, 640, 240}, caption, table).placement, PanelPlacement::kSide);
   EXPECT_EQ(LayOutTile({0, 0, 426, 360}, caption, table).placement, PanelPlacement::kUnderBeside);
@@ -489,6 +504,7 @@ TEST_F(ClipLayout, RoomySidePanelGetsABigCaption) {
   }
 }
 
+// The top-left pixel of a frame (background) is not black: its r + g + b exceeds 150.
 TEST_F(ClipLayout, BackgroundIsNotBlack) {
   const auto rgb = Render(MakeTrack(false), true);
   const size_t top_left = (static_cast<size_t>(kH - 1) * kW) * 3;  // rows bottom-up

@@ -15,7 +15,9 @@
 namespace armbench {
 namespace {
 
-TEST(TrackLabels, AStillAfterAFailedChildIsCaptionedWithItsOwnController) {
+// When the first child (sofpd_s, absurd gains) fails, the second's track is captioned with its
+// own controller (sopd), has its own columns, limits and ghost, and frames every 1/30 s.
+TEST(TrackLabels, CaptionAfterFailedChild) {
   // sofpd_s with absurd gains diverges at the first step; sopd runs.
   const Scenario s =
       LoadScenario(std::string(ARMBENCH_SOURCE_DIR) + "/scenarios/arm3_sim2.json",

@@ -249,7 +249,9 @@ class VideoTest : public ::testing::Test {
   TempDir dir_;
 };
 
-TEST_F(VideoTest, ClipOfMovingArmDecodesAsUprightH264) {
+// A clip of a moving arm decodes as 320x240 yuv420p H.264 at 30 fps with the expected frame
+// count, upright (floor below background), changing every frame; no temporary file left.
+TEST_F(VideoTest, MovingArmClipIsUprightH264) {
   ClipOptions options;
   options.width = 320;
   options.height = 240;
@@ -281,6 +283,8 @@ TEST_F(VideoTest, ClipOfMovingArmDecodesAsUprightH264) {
   EXPECT_EQ(arm_->vis.global.offwidth, 640);
 }
 
+// Two tracks side by side: both halves are non-blank and upright in the first and last
+// frames, and they show different poses (mean luma difference over 2 levels).
 TEST_F(VideoTest, SideBySideShowsEveryTrack) {
   ClipOptions options;
   options.width = 320;
@@ -341,7 +345,8 @@ TEST_F(VideoTest, SameTracksGiveIdenticalBytes) {
   }
 }
 
-TEST_F(VideoTest, StillIsAnUprightPngOfTheRequestedSize) {
+// A still is a 256x192 PNG as requested, not blank and upright, and the only file written.
+TEST_F(VideoTest, StillIsUprightPngOfSize) {
   ClipOptions options;
   options.width = 256;
   options.height = 192;
@@ -356,6 +361,7 @@ TEST_F(VideoTest, StillIsAnUprightPngOfTheRequestedSize) {
   ExpectUpright(im);
 }
 
+// A still through the model's named camera ("side") renders at the requested size, not blank.
 TEST_F(VideoTest, NamedCameraRenders) {
   ClipOptions options;
   options.width = 160;
@@ -368,6 +374,8 @@ TEST_F(VideoTest, NamedCameraRenders) {
   EXPECT_GT(LumaVariance(im), 100);
 }
 
+// A 15-frame ER3 clip with a value table through its front camera decodes as 640x480 with 15
+// frames, not blank.
 TEST_F(VideoTest, Er3ClipWithTableAndFrontCamera) {
   const std::string er3 = std::string(ARMBENCH_SOURCE_DIR) + "/models/er3.xml";
   if (!fs::exists(er3)) GTEST_SKIP() << er3 << " not present";
@@ -409,7 +417,9 @@ void ExpectInputError(F f, const std::vector<std::string>& needles, const TempDi
   EXPECT_TRUE(dir.Entries().empty()) << "left " << dir.Entries().front();
 }
 
-TEST_F(VideoTest, BadOptionsAreInputErrorsAndLeaveNoFile) {
+// An odd size, a bad frame rate, an unknown camera or a size above the GL limit is an
+// InputError saying what was expected and what was got, and no file is left.
+TEST_F(VideoTest, BadOptionsLeaveNoFile) {
   const std::vector<Track> tracks = {SineTrack(arm_.get(), "bad", 0, false)};
   const std::string path = dir_ / "bad.mp4";
   ClipOptions odd;
@@ -437,7 +447,9 @@ TEST_F(VideoTest, BadOptionsAreInputErrorsAndLeaveNoFile) {
                    {"--video: expected even width"}, dir_);
 }
 
-TEST_F(VideoTest, UnwritableOutputIsAnInputErrorBeforeRendering) {
+// A missing or unwritable directory or a directory as the output is an InputError naming the
+// path, raised before rendering, and nothing is left behind.
+TEST_F(VideoTest, UnwritableOutputFailsFirst) {
   const std::vector<Track> tracks = {SineTrack(arm_.get(), "bad", 0, false)};
   const std::string missing_dir = dir_ / "no/such/dir/clip.mp4";
   ExpectInputError([&] { WriteClip(tracks, ClipOptions{}, missing_dir); },
@@ -455,7 +467,9 @@ TEST_F(VideoTest, UnwritableOutputIsAnInputErrorBeforeRendering) {
   EXPECT_TRUE(fs::is_empty(dir_ / "sub"));
 }
 
-TEST(AtomicOutput, RemovesTheTemporaryUnlessCommitted) {
+// The temporary is <path>.tmp-<pid>-... with <path>'s extension; destroyed without Commit it
+// leaves nothing, committed it becomes <path> with the content.
+TEST(AtomicOutput, RemovesTemporaryUnlessCommitted) {
   TempDir dir;
   const std::string path = dir / "out.bin";
   {
@@ -499,6 +513,8 @@ TEST(AtomicOutput, BesidePathTemporaryIsASibling) {
   EXPECT_EQ(fs::file_size(path), 9u);
 }
 
+// TileViewports: 2 tracks side by side, 4 in a 2x2 grid with track 0 top-left, 5 as 3 over a
+// centred 2, no empty tile and no overlap.
 TEST(Layout, TilesTheFrame) {
   auto two = TileViewports(2, 640, 480);
   ASSERT_EQ(two.size(), 2u);
@@ -533,6 +549,9 @@ TEST(RenderContext, ShadowMapFollowsTheTileSize) {
     EXPECT_GE(FastShadowSize(side), kShadowTexelsPerPixel * side) << side;
 }
 
+// FramingCamera fits a cube's corners to kFramingFill of a 90 deg view (distance 1 + 1 / fill,
+// looking at the centre, to 1e-12) or 1 + 2 / fill in a half-width viewport, stays centred on
+// a shifted cube and backs off for an added ball.
 TEST(Camera, FramingDistanceFitsTheBoxCorners) {
   // Corners of a cube of half-side 1 at the origin seen head-on (azimuth 0, elevation 0) with a
   // 90 deg field of view, filled to kFramingFill: the near corners (depth D - 1) need
@@ -555,6 +574,8 @@ TEST(Camera, FramingDistanceFitsTheBoxCorners) {
   EXPECT_GT(FramingCamera(corners, 90, 1, 0, 0).distance, shifted.distance);
 }
 
+// The progress line at 30 of 60 frames after 1 s shows the bar half full, 50 %, the counts,
+// 30.0 fps and an ETA of 0:01.
 TEST(Progress, LineShowsPercentCountsAndEta) {
   const std::string line = ProgressBar::Line("clip.mp4", 30, 60, 1.0);
   EXPECT_NE(line.find("clip.mp4 [##########..........]"), std::string::npos) << line;
