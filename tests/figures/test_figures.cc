@@ -96,7 +96,10 @@ std::vector<std::vector<double>> ReadDat(const std::string& path) {
   return rows;
 }
 
-TEST(Figures, ObserverStudyFiguresAndHistogramCounts) {
+// The observer study's figures (Fig. 2-4) at 900 px are valid, non-blank PNG and SVG; every
+// scored sample lies in exactly one histogram bin per joint and observer, the densities
+// integrate to 1 (1e-6), and the zoom data are timeseries.csv's samples.
+TEST(Figures, ObserverFiguresAndHistograms) {
   ScratchDir dir;
   const auto r = RunArmbench(
       "run scenarios/er3_table2.json --set duration=3 --quiet --plots "
@@ -143,6 +146,8 @@ TEST(Figures, ObserverStudyFiguresAndHistogramCounts) {
   EXPECT_NEAR(zoom[0][2], ts.Col("linear.tau_hat1")[k], 1e-9 * (1 + std::fabs(zoom[0][2])));
 }
 
+// `armbench plot --bins 40 --log-density` redraws the histograms with 40 bins and the two tail
+// rows per joint, on a logarithmic density axis.
 TEST(Figures, UserBinsAndLogScale) {
   ScratchDir dir;
   ASSERT_EQ(
@@ -176,7 +181,10 @@ TEST(Figures, ReplotKeepsTheClip) {
   EXPECT_EQ(ReadFile(dir / "r/report.html").find("<video"), std::string::npos);
 }
 
-TEST(Figures, ControllerStudyPaperLayoutAndComparison) {
+// The controller study's figures in the paper's layout (errors and torques per controller, and
+// the comparison) are valid; the torque figure draws tau_max = 50 and bound (22) = 38.40, and
+// its data are timeseries.csv's.
+TEST(Figures, ControllerPaperLayout) {
   ScratchDir dir;
   const auto r =
       RunArmbench("run scenarios/arm3_sim1.json --set duration=3 --quiet --out " + (dir / "sim1"));
@@ -198,6 +206,9 @@ TEST(Figures, ControllerStudyPaperLayoutAndComparison) {
   EXPECT_NEAR(dat[0][7], ts.Col("tau_cmd1")[0], 1e-9 * (1 + std::fabs(dat[0][7])));
 }
 
+// The noise sweep of ensembles draws a regime map of 18 cells with a three-valued verdict per
+// claim, and the ensemble figure as one figure per joint with every cell in each panel, each
+// mean inside its interval, the metric's unit on the axis.
 TEST(Figures, SweepRegimeMap) {
   ScratchDir dir;
   const auto r = RunArmbench(
@@ -243,7 +254,7 @@ TEST(Figures, SweepRegimeMap) {
 
 // Members of different durations are a legitimate sweep (e.g. how the errors grow with the run's
 // length): each runs its own duration, the sweep's summary, figures and page have every member.
-TEST(Figures, ASweepOverTheDurationRunsAndPlotsEveryMember) {
+TEST(Figures, SweepOverDuration) {
   ScratchDir dir;
   const auto r = RunArmbench(
       "run scenarios/er3_table2.json --set "
@@ -266,6 +277,7 @@ TEST(Figures, ASweepOverTheDurationRunsAndPlotsEveryMember) {
   EXPECT_NE(html.find("<td>2</td>"), std::string::npos);
 }
 
+// `armbench plot` on a folder without metrics.json is bad input: exit 2, one line naming it.
 TEST(Figures, PlotOfANonResultIsBadInput) {
   ScratchDir dir;
   const auto r = RunArmbench("plot " + dir.path().string());
@@ -393,6 +405,8 @@ void CheckReportInChromium(const fs::path& dir) {
   EXPECT_NE(row.find(": <code>"), std::string::npos) << row;
 }
 
+// The observer study's page passes CheckReportInChromium, shows the claims ledger and the
+// provenance, every column with its unit (rad/s for velocities) and Table 2 once.
 TEST(Report, ObserverReportOpensInChromium) {
   ScratchDir dir;
   ASSERT_EQ(RunArmbench("run scenarios/er3_table2.json --set duration=2 --quiet --plots --out " +
@@ -417,6 +431,8 @@ TEST(Report, ObserverReportOpensInChromium) {
   EXPECT_NE(html.find(">tau error RMS</td><td class=\"text unit\">N m</td>"), std::string::npos);
 }
 
+// The controller study's page passes CheckReportInChromium (files, figures, numbers equal to
+// metrics.json, no horizontal scrollbar at 1200 px).
 TEST(Report, ControllerReportOpensInChromium) {
   ScratchDir dir;
   ASSERT_EQ(RunArmbench("run scenarios/arm3_sim1.json --set duration=2 --quiet --plots --out " +
@@ -428,7 +444,7 @@ TEST(Report, ControllerReportOpensInChromium) {
 
 // Five controllers side by side (a variants run): the widest table of any page still fits
 // 1200 px, and every number shown is metrics.json's.
-TEST(Report, FiveControllerPageOpensInChromium) {
+TEST(Report, FiveControllerPageInChromium) {
   ScratchDir dir;
   ASSERT_EQ(RunArmbench("run scenarios/arm3_all.json --set duration=1 --quiet --plots --out " +
                         (dir / "r"))
@@ -441,7 +457,7 @@ TEST(Report, FiveControllerPageOpensInChromium) {
 // difference, verdict per joint; every number metrics.json's), the paper's claims apart from the
 // comparisons of the further observer, and the ensemble figure's panels are Table 2's two
 // statistics with their unit.
-TEST(Report, ObserverEnsemblePageShowsTable2WithIntervals) {
+TEST(Report, ObserverEnsemblePage) {
   ScratchDir dir;
   const auto r = RunArmbench(
       "run scenarios/er3_table2.json --seeds 3 --set duration=1 --jobs 2 --quiet --plots --out " +
@@ -469,8 +485,8 @@ TEST(Report, ObserverEnsemblePageShowsTable2WithIntervals) {
 }
 
 // The collision study over seeds: the page shows its table (mean, interval per observer; every
-// number metrics.json's); a single run's page its table and operating curve.
-TEST(Report, CollisionEnsemblePageShowsItsTable) {
+// number metrics.json's).
+TEST(Report, CollisionEnsemblePage) {
   ScratchDir dir;
   const auto r = RunArmbench(
       "run scenarios/er3_collision.json --seeds 2 --set duration=2 --jobs 2 --quiet --plots "
@@ -485,7 +501,9 @@ TEST(Report, CollisionEnsemblePageShowsItsTable) {
             std::string::npos);
 }
 
-TEST(Report, CollisionRunPageShowsItsTableAndCurve) {
+// A single collision run's page passes CheckReportInChromium and shows its table and its
+// operating curve.
+TEST(Report, CollisionRunPage) {
   ScratchDir dir;
   const auto one = RunArmbench("run scenarios/er3_collision.json --set duration=2 --quiet --plots "
                                "--out " +
@@ -501,7 +519,7 @@ TEST(Report, CollisionRunPageShowsItsTableAndCurve) {
 // a variants run, each run's Table 2 on the page (with the single runs, the five-controller
 // variants, both ensembles and the noise sweep above: every shown number is metrics.json's).
 // The controller study has no sweep form (its `accepts` refuses one).
-TEST(Report, ObserverVariantsPageShowsEachRunsTable2) {
+TEST(Report, ObserverVariantsPage) {
   ScratchDir dir;
   const auto r = RunArmbench(
       "run scenarios/er3_table2.json --set duration=1 --set 'variants=[{\"name\":\"nominal\","
@@ -518,7 +536,7 @@ TEST(Report, ObserverVariantsPageShowsEachRunsTable2) {
 // The controller draws: the claims' rates with their Wilson intervals and each controller's
 // headline metrics on the page; the ensemble figure shows the study's headline metrics (the
 // settling time, not the drawn initial error).
-TEST(Report, ControllerDrawsPageShowsRatesAndHeadline) {
+TEST(Report, ControllerDrawsPage) {
   ScratchDir dir;
   const auto r = RunArmbench(
       "run scenarios/arm3_random_setpoints.json --set ensemble.setpoints.draws=3 --set "
@@ -538,7 +556,7 @@ TEST(Report, ControllerDrawsPageShowsRatesAndHeadline) {
 
 // A user's own observer: its dots and its key entry in the ensemble figure come from one colour
 // lookup (every dot colour is a key colour, no grey dots beside an olive key).
-TEST(Figures, UserObserverDotsAndKeyShareOneColour) {
+TEST(Figures, UserObserverOneColour) {
   ScratchDir dir;
   const auto r = RunArmbench(
       "run scenarios/er3_table2.json --seeds 2 --set duration=1 --jobs 2 --set "
@@ -564,6 +582,8 @@ TEST(Figures, UserObserverDotsAndKeyShareOneColour) {
   EXPECT_EQ(dots, keys);
 }
 
+// A metrics.json lacking most keys still gives a page (exit 0) showing what is there: the
+// claim's id and verdict and the invocation with its --set values.
 TEST(Report, MissingKeysAreOmittedNotFatal) {
   ScratchDir dir;
   fs::create_directories(dir / "r");
@@ -583,7 +603,7 @@ TEST(Report, MissingKeysAreOmittedNotFatal) {
 // Every registered observer has a colour no other observer has, every controller one no other
 // controller has (the two families never share a figure), and the other lines of the observer
 // figures (truth, raw and filtered finite difference) differ from every observer's.
-TEST(Palette, EveryObserverAndEveryControllerHasItsOwnColour) {
+TEST(Palette, DistinctPluginColours) {
   std::map<std::string, std::string> observers, controllers;  // colour -> id
   for (const auto& o : ObserverRegistry()) {
     const std::string hex = figures::ColourOf(o.name).hex;
@@ -602,7 +622,7 @@ TEST(Palette, EveryObserverAndEveryControllerHasItsOwnColour) {
 }
 
 // The controller table: each quantity with its unit, no row repeating the column's name.
-TEST(Report, ControllerTableHasUnitsAndNoRepeatedNames) {
+TEST(Report, ControllerTableUnits) {
   ScratchDir dir;
   ASSERT_EQ(
       RunArmbench("run scenarios/arm3_sim1.json --set duration=1 --quiet --out " + (dir / "r"))
@@ -691,7 +711,7 @@ TEST(Report, IndexLinksBothStudies) {
 
 // The index lists a result once however often it is given, says what it is over (seeds or one
 // seed) and counts the paper's claims of an ensemble by their three-valued verdicts.
-TEST(Report, IndexListsEachResultOnceWithEnsembleVerdicts) {
+TEST(Report, IndexListsEachResultOnce) {
   ScratchDir dir;
   ASSERT_EQ(RunArmbench("run scenarios/er3_table2.json --seeds 3 --set duration=1 --jobs 2 "
                         "--quiet --plots --out " + (dir / "ens"))

@@ -246,6 +246,9 @@ void OutputDocs::EveryCsvColumnIsDocumented() {
   }
 }
 
+// On this committed scenario's real output: metrics.json matches docs/metrics.schema.json,
+// every number has a unit (and every unit is written by some scenario), and every CSV column
+// is documented in docs/outputs.md.
 TEST_P(OutputDocs, ExplainThemselves) {
   {
     SCOPED_TRACE("metrics.json against docs/metrics.schema.json");
@@ -262,6 +265,8 @@ TEST_P(OutputDocs, ExplainThemselves) {
   }
 }
 
+// The committed scenarios the OutputDocs cases are made from are found, at least 8: a wrong
+// path would otherwise leave no case at all, and nothing would fail.
 TEST(OutputDocsScenarios, AreThere) { EXPECT_GE(CommittedScenarios().size(), 8u); }
 
 INSTANTIATE_TEST_SUITE_P(Committed, OutputDocs, ::testing::ValuesIn(CommittedScenarios()),

@@ -139,7 +139,7 @@ void ExpectTablesWellFormed(const fs::path& tables) {
 // last digit (mean, interval ends, the paper's value, the paired difference, the verdict), the
 // paper's value is the paper's (22.289 N m, joint 1 linear max), and the LaTeX is well formed
 // and shows the mean to 4 significant digits.
-TEST(Tables, Table2OverReplicatesEqualsMetrics) {
+TEST(Tables, Table2EnsembleEqualsMetrics) {
   ScratchDir dir;
   const auto r = RunArmbench("run scenarios/er3_table2.json --seeds 3 --set duration=1 --jobs 2 "
                              "--quiet --out " + (dir / "r"));
@@ -210,7 +210,7 @@ TEST(Tables, ControllerDrawsEqualMetrics) {
 // Over replicates the paper's claims and the comparisons of further observers are two ledgers:
 // metrics.json table2_ensemble.claims holds T1-T4 only, .comparisons the momentum observer's,
 // and report.txt prints them apart.
-TEST(Tables, ExtraObserversAreComparisonsNotClaims) {
+TEST(Tables, ExtraObserversAreComparisons) {
   ScratchDir dir;
   const auto r = RunArmbench("run scenarios/er3_table2.json --seeds 2 --set duration=1 --jobs 2 "
                              "--quiet --out " + (dir / "r"));
