@@ -54,9 +54,9 @@ TEST(Arm3Model, GravityMatchesClosedForm) {
   EXPECT_NEAR((m2 * lc2 + m3 * (l2 + lc3)) * kG, 3.085, 1e-6);
 }
 
-// arm3.xml has what section 4 states: joint 1 vertical, joints 2 and 3 horizontal and parallel,
-// D = diag(0.193, 0.852, 1.524), tau_max = (50, 30, 30), no joint limits, armature or
-// frictionloss, no collisions, dt = 1 ms Euler, and the camera, flange site, floor and light.
+// arm3.xml as section 4 states it (joint 1 vertical, joints 2 and 3 horizontal and parallel,
+// D = diag(0.193, 0.852, 1.524), tau_max = (50, 30, 30)), with no joint limits, armature,
+// frictionloss or collisions, dt = 1 ms Euler, and its camera, flange site, floor and light.
 TEST(Arm3Model, AxesDampingAndLimits) {
   MjModelPtr m = LoadMjcf(kArm3Path, "test");
   const ArmLayout L = ResolveArm(m.get(), "arm3.xml");
