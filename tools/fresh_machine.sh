@@ -27,7 +27,7 @@ log=${ARMBENCH_FRESH_LOG:-$scratch.log}
 
 mounted=()
 cleanup() {
-  for ((i = ${#mounted[@]} - 1; i >= 0; i--)); do umount -l "${mounted[i]}" 2>/dev/null || true; done
+  for ((i = ${#mounted[@]} - 1; i >= 0; i--)); do umount -R -l "${mounted[i]}" 2>/dev/null || true; done
   if [ "${ARMBENCH_FRESH_KEEP:-0}" != 1 ]; then rm -rf --one-file-system "$scratch"; fi
 }
 trap cleanup EXIT
@@ -40,8 +40,10 @@ cp /etc/resolv.conf "$scratch/etc/resolv.conf"
 # slurmd), which would outlive the measurement and hold the mounts.
 printf '#!/bin/sh\nexit 101\n' >"$scratch/usr/sbin/policy-rc.d"
 chmod +x "$scratch/usr/sbin/policy-rc.d"
+# Recursive binds: /sys with its cgroup filesystem (slurmd of the job-array test needs it, as
+# on a real machine), /dev with /dev/pts and /dev/shm.
 for fs in proc sys dev; do
-  mount --bind "/$fs" "$scratch/$fs"
+  mount --rbind "/$fs" "$scratch/$fs"
   mounted+=("$scratch/$fs")
 done
 

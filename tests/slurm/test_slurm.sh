@@ -107,8 +107,13 @@ export SLURM_CONF=$tmp/slurm.conf
 slurmctld -D -i -f "$SLURM_CONF" >"$tmp/slurmctld.out" 2>&1 &
 pids+=($!)
 slurmd -D -N localhost -f "$SLURM_CONF" >"$tmp/slurmd.out" 2>&1 &
-pids+=($!)
+slurmd_pid=$!
+pids+=($slurmd_pid)
 for _ in $(seq 150); do
+  # A daemon that stopped at start (e.g. slurmd without /sys/fs/cgroup in a chroot) fails the
+  # test at once with its own reason, instead of a node polled until ctest's timeout.
+  kill -0 "$slurmd_pid" 2>/dev/null ||
+    fail "slurmd exited at start: $(grep -m1 error "$tmp/slurmd.out" || tail -n 1 "$tmp/slurmd.out")"
   state=$(sinfo -h -n localhost -o %t 2>/dev/null || true)
   [ "$state" = idle ] && break
   sleep 0.2
