@@ -138,14 +138,24 @@ void ExpectListShowsEveryPlugin(const CliResult& r) {
   shows_every(ReferenceRegistry());
 }
 
+// The variants a result holds, from its own resolved scenario.json (no hand list of them).
+std::vector<std::string> VariantNames(const std::string& result_dir) {
+  const json scenario = ReadJson(result_dir + "/scenario.json");
+  std::vector<std::string> names;
+  for (const auto& v : scenario.at("variants"))
+    names.push_back(v.at("name").get<std::string>());
+  EXPECT_FALSE(names.empty()) << result_dir << " holds variants";
+  return names;
+}
+
 // `armbench compare --video` writes the clip and each controller's run under results/compare/.
 void ExpectCompareWritesItsOwnTree(const std::string& cmd, const ScratchDir& dir) {
   const std::string clip = dir / std::regex_replace(cmd, std::regex(".*--video (\\S+).*"), "$1");
   ASSERT_TRUE(fs::exists(clip)) << clip;
   EXPECT_GT(fs::file_size(clip), 10000u);
-  for (const char* v : {"lopd_s", "sofpd", "sofpd_s", "sopd", "sopd_s"})  // five controllers
-    EXPECT_TRUE(fs::exists(
-        dir / ("results/compare/arm3_all/arm3_all/" + std::string(v) + "/timeseries.csv")))
+  const std::string result = dir / "results/compare/arm3_all/arm3_all";
+  for (const std::string& v : VariantNames(result))
+    EXPECT_TRUE(fs::exists(result + "/" + v + "/timeseries.csv"))
         << v << ": compare writes under results/compare/, never over run's results/runs/";
 }
 
@@ -215,7 +225,7 @@ TEST_P(ReadmeUsingIt, RunsAndDoesWhatItSays) {
     ExpectOverrideReachesEveryVariant(cmd, runs);
   } else if (has("--out ")) {
     const std::string out = dir / "tmp/sim2";
-    for (const char* v : {"sofpd_s", "sopd"})  // SOFPD+S vs SOPD+
+    for (const std::string& v : VariantNames(out))
       EXPECT_TRUE(fs::exists(out + "/" + v + "/timeseries.csv")) << v;
     EXPECT_FALSE(fs::exists(runs + "arm3_sim2")) << "--out replaces the default directory";
   } else if (has("er3_table2.json")) {
