@@ -36,6 +36,9 @@ cp -a "$pristine" "$scratch"
 # A clean clone: only what is committed on the branch, no build tree, no results, no ccache.
 git clone -q --branch "$branch" --single-branch "$repo" "$scratch/armbench"
 cp /etc/resolv.conf "$scratch/etc/resolv.conf"
+# debootstrap's minbase writes no /etc/hosts; every installed Debian machine has one naming
+# localhost (the job-array test's one-node cluster resolves it).
+[ -e "$scratch/etc/hosts" ] || printf '127.0.0.1\tlocalhost\n::1\t\tlocalhost ip6-localhost ip6-loopback\n' >"$scratch/etc/hosts"
 # As on any chroot or container: packages install without starting their daemons (munge,
 # slurmd), which would outlive the measurement and hold the mounts.
 printf '#!/bin/sh\nexit 101\n' >"$scratch/usr/sbin/policy-rc.d"

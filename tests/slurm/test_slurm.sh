@@ -69,6 +69,10 @@ pids+=($!)
 for _ in $(seq 50); do [ -S "$tmp/munge.socket" ] && break; sleep 0.1; done
 [ -S "$tmp/munge.socket" ] || fail "munged did not start"
 
+# Slurm's daemons find each other by the name localhost: without it (a chroot with no
+# /etc/hosts) slurmd retries for ever, so say so at once.
+getent hosts localhost >/dev/null || fail "the name localhost does not resolve (no /etc/hosts?)"
+
 cpus=$(nproc)
 mem_mb=$(($(awk '/^MemTotal:/ {print $2}' /proc/meminfo) / 1024 - 1024))
 mkdir -p "$tmp/state" "$tmp/spool" "$tmp/jobs"
