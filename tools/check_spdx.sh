@@ -3,9 +3,10 @@
 # Usage: tools/check_spdx.sh [--fix] [SOURCE_DIR]
 # Every source file (C, C++, shell, Python, CMake, the pkg-config and CMake package templates,
 # the LSan suppressions) under src/ include/ python/ examples/ tests/ bench/ tools/ fuzz/
-# cmake/, and the top CMakeLists.txt and .ci/run, names its licence in a one-line comment at its top, `SPDX-License-Identifier:
-# MIT` (line 1, or line 2 after a #! line). Lists every file without it and exits 1; with --fix
-# inserts the line instead (after a merge brings in new files). ctest `spdx_headers` runs it.
+# cmake/, and the top CMakeLists.txt and .ci/run, names its licence in a one-line comment at
+# its top, `SPDX-License-Identifier: MIT` (line 1, or line 2 after a #! line). Lists every file
+# without it and exits 1; with --fix inserts the line instead (after a merge brings in new
+# files). ctest `spdx_headers` runs it.
 set -euo pipefail
 fix=0
 if [ "${1:-}" = "--fix" ]; then
