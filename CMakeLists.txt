@@ -10,6 +10,17 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 add_compile_options(-Wall -Wextra)
+# Unity builds: each target's .cc files compiled in batches, one translation unit each, so the
+# heavy headers every file includes (nlohmann/json, Eigen, mujoco.h, CLI11, GoogleTest) are
+# parsed once per batch instead of once per file (docs/speed.md, "Build and set-up time").
+# tools/check_unity_names.py keeps the files of a target batchable. -DCMAKE_UNITY_BUILD=OFF
+# compiles each file alone (the sanitizer tree does, so a missing include still shows).
+if(NOT DEFINED CMAKE_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+endif()
+if(NOT DEFINED CMAKE_UNITY_BUILD_BATCH_SIZE)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 16)  # 16 against CMake's 8: a clean build 215 s against 237 s
+endif()
 include(cmake/sanitizers.cmake)
 
 # Every dependency is a Debian 12 package (see tools/setup.sh); nothing is downloaded.

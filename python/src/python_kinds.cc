@@ -59,13 +59,14 @@ struct Instance {
 };
 
 int RuleOf(const std::string& rule, const std::string& where) {
-  static const char* const kRules[] = {"any",           "positive",     "non_negative",
-                                       "open_unit",     "unit_interval", "positive_int",
-                                       "non_negative_int"};
+  static const char* const kRules[] = {
+      "any",           "positive",     "non_negative",    "open_unit",
+      "unit_interval", "positive_int", "non_negative_int"};
   for (int i = 0; i < 7; ++i)
     if (rule == kRules[i]) return i;
-  throw InputError(where + ": rule: expected one of any, positive, non_negative, open_unit, "
-                           "unit_interval, positive_int, non_negative_int, got '" +
+  throw InputError(where +
+                   ": rule: expected one of any, positive, non_negative, open_unit, "
+                   "unit_interval, positive_int, non_negative_int, got '" +
                    rule + "'");
 }
 
@@ -175,11 +176,11 @@ std::string CopyOut(const py::handle& value, const char* field, int n, double* o
   }
   if (!a)
     return std::string("update returned ") + field + " of type " +
-           Str(value.get_type().attr("__name__")) + ", expected an array of " +
-           std::to_string(n) + " numbers";
+           Str(value.get_type().attr("__name__")) + ", expected an array of " + std::to_string(n) +
+           " numbers";
   if (a.ndim() != 1 || a.shape(0) != n)
-    return std::string("update returned ") + field + " of shape " + ShapeText(a) +
-           ", expected (" + std::to_string(n) + ",)";
+    return std::string("update returned ") + field + " of shape " + ShapeText(a) + ", expected (" +
+           std::to_string(n) + ",)";
   const double* v = a.data();
   for (int i = 0; i < n; ++i) {
     if (!std::isfinite(v[i]))
@@ -282,7 +283,7 @@ const char* ControllerUpdate(void* self, const armbench_control_input* in, doubl
 }
 
 template <class Kind>
-Kind KindOf(const KindStore& k) {
+Kind KindOfStore(const KindStore& k) {
   Kind d{};
   d.kind = k.kind.c_str();
   d.summary = k.summary.c_str();
@@ -301,12 +302,12 @@ std::shared_ptr<const PluginLibrary> PythonLibrary(const py::list& classes) {
   for (const py::handle& cls : classes) lib->kinds.push_back(ReadClass(cls));
   for (const auto& k : lib->kinds) {
     if (k->observer) {
-      armbench_observer_kind d = KindOf<armbench_observer_kind>(*k);
+      armbench_observer_kind d = KindOfStore<armbench_observer_kind>(*k);
       d.update = &ObserverUpdate;
       lib->observers.push_back(d);
       lib->observer_stores.push_back(k.get());
     } else {
-      armbench_controller_kind d = KindOf<armbench_controller_kind>(*k);
+      armbench_controller_kind d = KindOfStore<armbench_controller_kind>(*k);
       d.update = &ControllerUpdate;
       lib->controllers.push_back(d);
       lib->controller_stores.push_back(k.get());

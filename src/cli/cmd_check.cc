@@ -2,8 +2,8 @@
 // `armbench check RESULT_DIR --against GOLDEN.json`: every figure of the result outside its
 // golden tolerance, one line each (path, old, new, relative change, tolerance); exit 4
 // (kExitRegression) when any is; a result of another scenario, study or seed count than the
-// golden file's is bad input (exit 2), not a list of differences. `--write GOLDEN.json` writes the golden file from the result instead (what
-// tools/regen_golden.sh does, on purpose only).
+// golden file's is bad input (exit 2), not a list of differences. `--write GOLDEN.json` writes the
+// golden file from the result instead (what tools/regen_golden.sh does, on purpose only).
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -21,7 +21,7 @@ using nlohmann::json;
 
 namespace {
 
-json ReadJson(const std::string& path, const std::string& what) {
+json ReadResultJson(const std::string& path, const std::string& what) {
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot open " + what + ": " + std::strerror(errno));
   json j = json::parse(in, nullptr, /*allow_exceptions=*/false);
@@ -46,19 +46,20 @@ void AddCheckOptions(CLI::App* app, CheckArgs& a) {
 
 int CommandCheck(const CheckArgs& a) {
   const std::string metrics_path = (fs::path(a.result_dir) / "metrics.json").string();
-  const json metrics = ReadJson(metrics_path, "result metrics");
+  const json metrics = ReadResultJson(metrics_path, "result metrics");
   // The study a result belongs to is its scenario's "report" (a result always has scenario.json;
   // without it the golden file's scenario and seed count are still checked).
   const std::string scenario_path = (fs::path(a.result_dir) / "scenario.json").string();
   std::error_code ec;
   const json identity = GoldenIdentity(
-      metrics, fs::exists(scenario_path, ec) ? ReadJson(scenario_path, "result scenario") : json());
+      metrics,
+      fs::exists(scenario_path, ec) ? ReadResultJson(scenario_path, "result scenario") : json());
   if (!a.write.empty()) {
     WriteFileAtomically(a.write, MakeGolden(metrics, a.about, identity).dump(2) + "\n");
     std::printf("wrote %s\n", a.write.c_str());
     return kExitOk;
   }
-  const json golden = ReadJson(a.against, "golden file");
+  const json golden = ReadResultJson(a.against, "golden file");
   std::vector<std::string> notes;
   std::vector<std::string> diffs;
   try {

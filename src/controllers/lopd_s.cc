@@ -8,12 +8,12 @@
 namespace armbench {
 namespace {
 
-std::vector<ParamSpec> Params() {
+std::vector<ParamSpec> LopdSParams() {
   using namespace ofpd_params;
   return {Kp(), Kd(), Ke(), FilterA(), FilterB(), Lambda()};
 }
 
-std::unique_ptr<Controller> Make(PluginSetup setup, const ParamValues& p) {
+std::unique_ptr<Controller> MakeLopdS(PluginSetup setup, const ParamValues& p) {
   OutputFeedbackPdLaw law = GainsFromParams(p, /*synchronized=*/true);
   law.feedback = {Shape::kIdentity, 1.0};
   law.filter = {Shape::kIdentity, 1.0};
@@ -24,8 +24,8 @@ std::unique_ptr<Controller> Make(PluginSetup setup, const ParamValues& p) {
 
 const ControllerInfo& LopdSInfo() {
   static const ControllerInfo info{
-      "lopd_s", "LOPD+S: linear output-feedback PD+ with synchronization, eq. (40)-(41)", &Params,
-      &Make};
+      "lopd_s", "LOPD+S: linear output-feedback PD+ with synchronization, eq. (40)-(41)",
+      &LopdSParams, &MakeLopdS};
   return info;
 }
 

@@ -57,7 +57,7 @@ class PdGravity final : public Controller {
   Eigen::MatrixXd M_;
 };
 
-std::vector<ParamSpec> Params() {
+std::vector<ParamSpec> PdGravityParams() {
   return {
       {"kp", ParamKind::kVector, 100.0, ParamRule::kPositive, "proportional gain Kp [N m/rad]"},
       {"kd", ParamKind::kVector, 10.0, ParamRule::kNonNegative, "derivative gain Kd [N m s/rad]"},
@@ -73,8 +73,8 @@ std::vector<ParamSpec> Params() {
 const ControllerInfo& PdGravityInfo() {
   static const ControllerInfo info{
       "pd_gravity",
-      "PD+ : joint PD on measured angles plus model gravity (and optional feedforward)", &Params,
-      [](PluginSetup s, const ParamValues& p) -> std::unique_ptr<Controller> {
+      "PD+ : joint PD on measured angles plus model gravity (and optional feedforward)",
+      &PdGravityParams, [](PluginSetup s, const ParamValues& p) -> std::unique_ptr<Controller> {
         return std::make_unique<PdGravity>(std::move(s), p);
       }};
   return info;

@@ -8,12 +8,12 @@
 namespace armbench {
 namespace {
 
-std::vector<ParamSpec> Params() {
+std::vector<ParamSpec> SofpdParams() {
   using namespace ofpd_params;
   return {Kp(), Kd(), FilterA(), FilterB(), A1(), A2(), Filter()};
 }
 
-std::unique_ptr<Controller> Make(PluginSetup setup, const ParamValues& p) {
+std::unique_ptr<Controller> MakeSofpd(PluginSetup setup, const ParamValues& p) {
   OutputFeedbackPdLaw law = GainsFromParams(p, /*synchronized=*/false);
   law.feedback = {Shape::kSat, p.Number("a1")};
   law.filter = FiniteTimeFilter(p);
@@ -25,7 +25,7 @@ std::unique_ptr<Controller> Make(PluginSetup setup, const ParamValues& p) {
 const ControllerInfo& SofpdInfo() {
   static const ControllerInfo info{
       "sofpd", "SOFPD+: saturated output-feedback finite-time PD+ (no synchronization), eq. (39)",
-      &Params, &Make};
+      &SofpdParams, &MakeSofpd};
   return info;
 }
 

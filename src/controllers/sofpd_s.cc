@@ -9,12 +9,12 @@
 namespace armbench {
 namespace {
 
-std::vector<ParamSpec> Params() {
+std::vector<ParamSpec> SofpdSParams() {
   using namespace ofpd_params;
   return {Kp(), Kd(), Ke(), FilterA(), FilterB(), Lambda(), A1(), A2(), Filter()};
 }
 
-std::unique_ptr<Controller> Make(PluginSetup setup, const ParamValues& p) {
+std::unique_ptr<Controller> MakeSofpdS(PluginSetup setup, const ParamValues& p) {
   OutputFeedbackPdLaw law = GainsFromParams(p, /*synchronized=*/true);
   law.feedback = {Shape::kSat, p.Number("a1")};
   law.filter = FiniteTimeFilter(p);
@@ -27,7 +27,7 @@ const ControllerInfo& SofpdSInfo() {
   static const ControllerInfo info{
       "sofpd_s",
       "SOFPD+S: saturated output-feedback finite-time PD+ with synchronization, eq. (16)-(18)",
-      &Params, &Make};
+      &SofpdSParams, &MakeSofpdS};
   return info;
 }
 

@@ -7,12 +7,12 @@
 namespace armbench {
 namespace {
 
-std::vector<ParamSpec> Params() {
+std::vector<ParamSpec> SopdParams() {
   using namespace ofpd_params;
   return {Kp(), Kd(), FilterA(), FilterB()};
 }
 
-std::unique_ptr<Controller> Make(PluginSetup setup, const ParamValues& p) {
+std::unique_ptr<Controller> MakeSopd(PluginSetup setup, const ParamValues& p) {
   OutputFeedbackPdLaw law = GainsFromParams(p, /*synchronized=*/false);
   law.feedback = {Shape::kTanh, 1.0};
   law.filter = {Shape::kTanh, 1.0};
@@ -24,7 +24,7 @@ std::unique_ptr<Controller> Make(PluginSetup setup, const ParamValues& p) {
 const ControllerInfo& SopdInfo() {
   static const ControllerInfo info{
       "sopd", "SOPD+ (Loria et al. 1997): saturated output-feedback PD+ with tanh, eq. (42)-(43)",
-      &Params, &Make};
+      &SopdParams, &MakeSopd};
   return info;
 }
 

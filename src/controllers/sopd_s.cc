@@ -8,12 +8,12 @@
 namespace armbench {
 namespace {
 
-std::vector<ParamSpec> Params() {
+std::vector<ParamSpec> SopdSParams() {
   using namespace ofpd_params;
   return {Kp(), Kd(), Ke(), FilterA(), FilterB(), Lambda()};
 }
 
-std::unique_ptr<Controller> Make(PluginSetup setup, const ParamValues& p) {
+std::unique_ptr<Controller> MakeSopdS(PluginSetup setup, const ParamValues& p) {
   OutputFeedbackPdLaw law = GainsFromParams(p, /*synchronized=*/true);
   law.feedback = {Shape::kTanh, 1.0};
   law.filter = {Shape::kIdentity, 1.0};  // "the filter is the same as eq. (41)"
@@ -25,7 +25,7 @@ std::unique_ptr<Controller> Make(PluginSetup setup, const ParamValues& p) {
 const ControllerInfo& SopdSInfo() {
   static const ControllerInfo info{
       "sopd_s", "SOPD+S: tanh-saturated output-feedback PD+ with synchronization, eq. (44)",
-      &Params, &Make};
+      &SopdSParams, &MakeSopdS};
   return info;
 }
 

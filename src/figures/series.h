@@ -20,6 +20,13 @@ std::vector<std::vector<double>> Envelope(const std::vector<double>& t,
                                           const std::vector<std::vector<double>>& columns,
                                           size_t begin, size_t end, size_t buckets);
 
+// A series' columns (one vector per column), as Envelope takes and returns them.
+using Columns = std::vector<std::vector<double>>;
+// Buckets of a full-length time-series figure: about one per PNG pixel column.
+constexpr size_t kEnvelopeBuckets = 1500;
+// Joint j's number in figure titles and column names: 1-based, as in the papers.
+inline std::string JointNumber(int j) { return std::to_string(j + 1); }
+
 // Quantile p in [0, 1] of v (linear interpolation between order statistics); v is copied.
 double Quantile(std::vector<double> v, double p);
 // Freedman-Diaconis bin width 2 IQR n^(-1/3); 0 when the IQR is 0.

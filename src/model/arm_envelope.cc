@@ -3,10 +3,9 @@
 
 #include <algorithm>
 
+#include "math/constants.h"
+
 namespace armbench {
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}  // namespace
 
 ArmEnvelope RangeEnvelope(const mjModel* m, const ArmLayout& layout) {
   ArmEnvelope env{Eigen::VectorXd::Zero(layout.n), Eigen::VectorXd::Constant(layout.n, kPi),

@@ -5,11 +5,11 @@
 #include <vector>
 
 #include "core/error.h"
+#include "math/constants.h"
 
 namespace armbench {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kFinalStep = 1e-9;  // [rad], refinement stops below this step
 constexpr int kMaxSweeps = 100000;   // guards against chasing round-off on a flat |G_i|
 

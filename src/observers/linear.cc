@@ -9,13 +9,13 @@
 namespace armbench {
 namespace {
 
-std::vector<ParamSpec> Params() { return ThirdOrderParams(400.0, 120000.0, 8000000.0, 10.0); }
+std::vector<ParamSpec> LinearParams() { return ThirdOrderParams(400.0, 120000.0, 8000000.0, 10.0); }
 
 }  // namespace
 
 const ObserverInfo& LinearObserverInfo() {
   static const ObserverInfo info{
-      "linear", "linear third-order observer, eq. (40); input: joint angles only", &Params,
+      "linear", "linear third-order observer, eq. (40); input: joint angles only", &LinearParams,
       [](PluginSetup s, const ParamValues& p) -> std::unique_ptr<Observer> {
         return std::make_unique<ThirdOrderObserver>(std::move(s), Injection::kLinear,
                                                     ThirdOrderGainsFrom(p));

@@ -115,7 +115,7 @@ class MomentumObserver final : public Observer {
   Eigen::MatrixXd M_, M_prev_;
 };
 
-std::vector<ParamSpec> Params() {
+std::vector<ParamSpec> MomentumParams() {
   return {
       {"K_O", ParamKind::kVector, 100.0, ParamRule::kPositive,
        "residual gain K_O [1/s] (time constant 1/K_O; K_O * dt must be < 1)"},
@@ -132,8 +132,8 @@ std::vector<ParamSpec> Params() {
 const ObserverInfo& MomentumObserverInfo() {
   static const ObserverInfo info{
       "momentum",
-      "generalized-momentum observer (De Luca et al.), first-order residual, FD velocity", &Params,
-      [](PluginSetup s, const ParamValues& p) -> std::unique_ptr<Observer> {
+      "generalized-momentum observer (De Luca et al.), first-order residual, FD velocity",
+      &MomentumParams, [](PluginSetup s, const ParamValues& p) -> std::unique_ptr<Observer> {
         return std::make_unique<MomentumObserver>(std::move(s), p);
       }};
   return info;

@@ -8,7 +8,7 @@
 namespace armbench {
 namespace {
 
-std::vector<ParamSpec> Params() { return ThirdOrderParams(50.0, 700.0, 1800.0, 10.0); }
+std::vector<ParamSpec> StsmoParams() { return ThirdOrderParams(50.0, 700.0, 1800.0, 10.0); }
 
 }  // namespace
 
@@ -16,7 +16,7 @@ const ObserverInfo& StsmoInfo() {
   static const ObserverInfo info{
       "stsmo",
       "third-order super-twisting sliding-mode observer, eq. (5); input: joint angles only",
-      &Params, [](PluginSetup s, const ParamValues& p) -> std::unique_ptr<Observer> {
+      &StsmoParams, [](PluginSetup s, const ParamValues& p) -> std::unique_ptr<Observer> {
         return std::make_unique<ThirdOrderObserver>(std::move(s), Injection::kSuperTwisting,
                                                     ThirdOrderGainsFrom(p));
       }};

@@ -38,7 +38,7 @@ bool ParseFinite(const std::string& cell, double& out) {
   return end == s.c_str() + s.size() && errno != ERANGE && std::isfinite(out);
 }
 
-std::string Number(double x) {
+std::string CsvNumber(double x) {
   char buf[32];
   std::snprintf(buf, sizeof(buf), "%.9g", x);
   return buf;
@@ -115,8 +115,8 @@ ExternalEstimates ReadEstimatesCsv(const std::string& path, const EstimatesTimeB
     const double t_k = static_cast<double>(k) * h;
     if (k < run.rows && std::fabs(row[0] - t_k) > h * 1e-3)
       throw InputError(path, where,
-                       "t = " + Number(row[0]) + ": expected " + Number(t_k) +
-                           " (the run's time base t_k = k x " + Number(h) +
+                       "t = " + CsvNumber(row[0]) + ": expected " + CsvNumber(t_k) +
+                           " (the run's time base t_k = k x " + CsvNumber(h) +
                            " s, one row per step from t = 0); estimates of another run?");
     if (k < run.rows) {
       for (int j = 0; j < n; ++j) e.tau_hat.push_back(row[1 + j]);
@@ -129,8 +129,8 @@ ExternalEstimates ReadEstimatesCsv(const std::string& path, const EstimatesTimeB
     throw InputError(path, "",
                      "expected " + std::to_string(run.rows) +
                          " rows (one per step of the run: t = 0 .. " +
-                         Number(static_cast<double>(run.rows - 1) * h) + " s every " + Number(h) +
-                         " s), got " + std::to_string(k));
+                         CsvNumber(static_cast<double>(run.rows - 1) * h) + " s every " +
+                         CsvNumber(h) + " s), got " + std::to_string(k));
   e.rows = k;
   return e;
 }

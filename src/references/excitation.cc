@@ -11,7 +11,7 @@
 namespace armbench {
 namespace {
 
-std::vector<ParamSpec> Params() {
+std::vector<ParamSpec> ExcitationParams() {
   return {
       {"range_fraction", ParamKind::kVector, 0.25, ParamRule::kUnitInterval,
        "largest excursion from the centre of each joint's range, as a fraction of its half-range "
@@ -23,7 +23,7 @@ std::vector<ParamSpec> Params() {
   };
 }
 
-std::unique_ptr<Reference> Make(const ReferenceSetup& setup, const ParamValues& p) {
+std::unique_ptr<Reference> MakeExcitation(const ReferenceSetup& setup, const ParamValues& p) {
   const double base = p.Number("base_frequency_hz");
   const double nyquist = 0.5 / setup.control_period;
   if (!(kExcitationTerms * base < nyquist)) {
@@ -36,8 +36,7 @@ std::unique_ptr<Reference> Make(const ReferenceSetup& setup, const ParamValues& 
   }
   const Eigen::VectorXd& fraction = p.Vector("range_fraction");
   const int n = setup.n;
-  Eigen::MatrixXd amp(n, kExcitationTerms), freq(n, kExcitationTerms),
-      phase(n, kExcitationTerms);
+  Eigen::MatrixXd amp(n, kExcitationTerms), freq(n, kExcitationTerms), phase(n, kExcitationTerms);
   for (int j = 0; j < n; ++j) {
     const ExcitationTerms e =
         ExcitationFor(j, setup.arm.half_range[j], fraction[j], p.Number("speed_limit"), base);
@@ -57,7 +56,7 @@ const ReferenceInfo& ExcitationInfo() {
       "excitation",
       "the observer study's 4-term Fourier excitation sized to each joint's range and a speed "
       "limit",
-      &Params, &Make};
+      &ExcitationParams, &MakeExcitation};
   return info;
 }
 

@@ -9,13 +9,13 @@
 namespace armbench {
 namespace {
 
-std::vector<ParamSpec> Params() {
+std::vector<ParamSpec> RangeSetpointParams() {
   return {{"fraction", ParamKind::kVector, nullptr, ParamRule::kAny,
            "q_d = centre of the joint's range + this x its half-range (an unlimited joint: 0 and "
            "pi), each in [-1, 1] (required)"}};
 }
 
-std::unique_ptr<Reference> Make(const ReferenceSetup& setup, const ParamValues& p) {
+std::unique_ptr<Reference> MakeRangeSetpoint(const ReferenceSetup& setup, const ParamValues& p) {
   const Eigen::VectorXd& f = p.Vector("fraction");
   for (int j = 0; j < f.size(); ++j)
     if (!(f[j] >= -1 && f[j] <= 1)) {
@@ -41,7 +41,7 @@ bool IsSetpointKind(const std::string& kind) {
 const ReferenceInfo& RangeSetpointInfo() {
   static const ReferenceInfo info{
       "range_setpoint", "constant joint setpoint given as fractions of each joint's range",
-      &Params, &Make};
+      &RangeSetpointParams, &MakeRangeSetpoint};
   return info;
 }
 

@@ -20,7 +20,7 @@ class Setpoint final : public Reference {
   Eigen::VectorXd q_;
 };
 
-std::vector<ParamSpec> Params() {
+std::vector<ParamSpec> SetpointParams() {
   return {
       {"q", ParamKind::kVector, nullptr, ParamRule::kAny, "joint setpoint q_d [rad] (required)"}};
 }
@@ -33,7 +33,7 @@ std::unique_ptr<Reference> MakeSetpoint(Eigen::VectorXd q) {
 
 const ReferenceInfo& SetpointInfo() {
   static const ReferenceInfo info{
-      "setpoint", "constant joint setpoint q_d", &Params,
+      "setpoint", "constant joint setpoint q_d", &SetpointParams,
       [](const ReferenceSetup&, const ParamValues& p) -> std::unique_ptr<Reference> {
         return MakeSetpoint(p.Vector("q"));
       }};

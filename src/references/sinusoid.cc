@@ -46,7 +46,7 @@ class Sinusoid final : public Reference {
   Eigen::MatrixXd amp_w_, amp_w2_;
 };
 
-std::vector<ParamSpec> Params() {
+std::vector<ParamSpec> SinusoidParams() {
   return {
       {"offset", ParamKind::kVector, 0.0, ParamRule::kAny, "per-joint offset [rad]"},
       {"amplitude", ParamKind::kTable, nullptr, ParamRule::kAny,
@@ -61,7 +61,8 @@ std::vector<ParamSpec> Params() {
 // A frequency at or above half the control rate is not a trajectory the controller can follow:
 // sampled once per period it is indistinguishable from a slower one (aliasing), and its
 // derivatives (amplitude x (2 pi f)^2) overflow long before f reaches the largest double.
-std::unique_ptr<Reference> Make(const ReferenceSetup& setup, const ParamValues& p) {
+std::unique_ptr<Reference> MakeSinusoidFromParams(const ReferenceSetup& setup,
+                                                  const ParamValues& p) {
   const double control_period = setup.control_period;
   const auto& a = p.Table("amplitude");
   const auto& f = p.Table("frequency_hz");
@@ -97,7 +98,7 @@ std::unique_ptr<Reference> MakeSinusoid(Eigen::VectorXd offset, Eigen::MatrixXd 
 const ReferenceInfo& SinusoidInfo() {
   static const ReferenceInfo info{
       "sinusoid", "sum of sinusoids per joint (finite Fourier series excitation trajectory)",
-      &Params, &Make};
+      &SinusoidParams, &MakeSinusoidFromParams};
   return info;
 }
 

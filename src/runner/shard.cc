@@ -23,7 +23,7 @@ using nlohmann::json;
 namespace {
 
 // A whole decimal number of at most 9 digits, or -1.
-int Number(const std::string& text) {
+int ParseShardNumber(const std::string& text) {
   if (text.empty() || text.size() > 9 || text.find_first_not_of("0123456789") != std::string::npos)
     return -1;
   return std::stoi(text);
@@ -45,8 +45,8 @@ ShardSpec ParseShardSpec(const std::string& text, const std::string& origin) {
   const size_t slash = text.find('/');
   ShardSpec s;
   if (slash != std::string::npos) {
-    s.index = Number(text.substr(0, slash));
-    s.count = Number(text.substr(slash + 1));
+    s.index = ParseShardNumber(text.substr(0, slash));
+    s.count = ParseShardNumber(text.substr(slash + 1));
   }
   if (slash == std::string::npos || s.index < 1 || s.count < 1 || s.index > s.count)
     throw InputError(origin + ": expected K/N with whole numbers 1 <= K <= N (e.g. 2/8), got '" +
@@ -169,7 +169,8 @@ void ShardWriter::Keep(const MemberDone& done) {
                  {"metrics", done.metrics},
                  {"study", done.study}};
   if (!done.failure.empty()) record["failed"] = done.failure;
-  WriteFileAtomically((fs::path(dir_) / MemberFileName(done.member)).string(), record.dump(2) + "\n");
+  WriteFileAtomically((fs::path(dir_) / MemberFileName(done.member)).string(),
+                      record.dump(2) + "\n");
   std::lock_guard<std::mutex> lock(mutex_);
   ++written_;
   if (!done.failure.empty())

@@ -16,15 +16,15 @@ namespace {
 
 using json = nlohmann::json;
 
-std::string Fmt(double v) {
+std::string NumberText(double v) {
   char b[32];
   std::snprintf(b, sizeof(b), "%.6g", v);
   return b;
 }
 
 // A fixed-length array of finite numbers (optionally each > 0).
-std::vector<double> Numbers(const json& v, size_t min_len, size_t max_len, bool positive,
-                            const std::string& file, const std::string& path) {
+std::vector<double> CheckedNumbers(const json& v, size_t min_len, size_t max_len, bool positive,
+                                   const std::string& file, const std::string& path) {
   const std::string want =
       (min_len == max_len ? std::to_string(min_len)
                           : std::to_string(min_len) + " to " + std::to_string(max_len)) +
@@ -72,14 +72,14 @@ void CheckSchedule(const DisturbanceConfig& c, const ParamValues& v, const std::
                    const std::string& path, double duration) {
   if (!(c.profile.start < duration))
     throw InputError(file, path + ".start",
-                     "expected an onset before the end of the run (< " + Fmt(duration) +
-                         " s), got " + Fmt(c.profile.start));
+                     "expected an onset before the end of the run (< " + NumberText(duration) +
+                         " s), got " + NumberText(c.profile.start));
   const PulseShape s = c.profile.shape;
   if ((s == PulseShape::kRamp || s == PulseShape::kPulse || s == PulseShape::kHalfSine) &&
       !(c.profile.duration > 0))
     throw InputError(file, path + ".duration",
                      "expected a number > 0 for shape " + v.String("shape") + ", got " +
-                         Fmt(c.profile.duration));
+                         NumberText(c.profile.duration));
 }
 
 // A wrench acts on exactly one named body or site of the plant.
@@ -92,8 +92,10 @@ void ParseWrench(const json& e, const std::string& file, const std::string& path
                      "unknown body '" + c.body + "' (a moving body of the plant model)");
   if (!c.site.empty() && mj_name2id(m, mjOBJ_SITE, c.site.c_str()) < 0)
     throw InputError(file, path + ".site", "unknown site '" + c.site + "' in the plant model");
-  if (e.contains("force")) c.force = Numbers(e.at("force"), 3, 3, false, file, path + ".force");
-  if (e.contains("torque")) c.torque = Numbers(e.at("torque"), 3, 3, false, file, path + ".torque");
+  if (e.contains("force"))
+    c.force = CheckedNumbers(e.at("force"), 3, 3, false, file, path + ".force");
+  if (e.contains("torque"))
+    c.torque = CheckedNumbers(e.at("torque"), 3, 3, false, file, path + ".torque");
 }
 
 // Impacts: a window inside the run (defaults: the metrics window), impacts that fit their slots,
@@ -102,24 +104,24 @@ void ParseImpacts(const ParamValues& v, const std::string& file, const std::stri
                   const mjModel* m, double duration, double metrics_from, DisturbanceConfig& c) {
   if (!(c.profile.amplitude >= c.amplitude_min))
     throw InputError(file, path + ".amplitude",
-                     "expected the largest |peak| >= amplitude_min (" + Fmt(c.amplitude_min) +
-                         "), got " + Fmt(c.profile.amplitude));
+                     "expected the largest |peak| >= amplitude_min (" +
+                         NumberText(c.amplitude_min) + "), got " + NumberText(c.profile.amplitude));
   if (c.count > 0 && !(c.profile.duration > 0))
     throw InputError(
         file, path + ".duration",
-        "expected the width of each impact, a number > 0, got " + Fmt(c.profile.duration));
+        "expected the width of each impact, a number > 0, got " + NumberText(c.profile.duration));
   if (!v.Has("from")) c.from = metrics_from;
   if (!v.Has("to")) c.to = duration;
   if (!(c.to <= duration))
     throw InputError(file, path + ".to",
-                     "expected the end of the impacts' window within the run (<= " + Fmt(duration) +
-                         " s), got " + Fmt(c.to));
+                     "expected the end of the impacts' window within the run (<= " +
+                         NumberText(duration) + " s), got " + NumberText(c.to));
   if (c.count > 0 && !(c.profile.duration < (c.to - c.from) / c.count))
     throw InputError(file, path + ".count",
                      "expected each impact to fit its slot of [from, to]: (to - from) / count "
                      "= " +
-                         Fmt((c.to - c.from) / c.count) + " s must exceed duration " +
-                         Fmt(c.profile.duration) + " s");
+                         NumberText((c.to - c.from) / c.count) + " s must exceed duration " +
+                         NumberText(c.profile.duration) + " s");
   if (c.joint_names.is_null()) {
     for (int j = 0; j < m->nv; ++j) c.joints.push_back(j);
     return;
@@ -146,13 +148,15 @@ void ParseObstacle(const json& e, const std::string& file, const std::string& pa
   if (!e.contains("pos")) throw InputError(file, path + ".pos", "expected [x, y, z] (required)");
   if (!e.contains("size"))
     throw InputError(file, path + ".size", "expected the geom size (required)");
-  o.pos = Numbers(e.at("pos"), 3, 3, false, file, path + ".pos");
+  o.pos = CheckedNumbers(e.at("pos"), 3, 3, false, file, path + ".pos");
   const size_t nsize = o.geom == "box" ? 3 : o.geom == "sphere" ? 1 : 2;
-  o.size = Numbers(e.at("size"), nsize, nsize, true, file, path + ".size");
-  o.solref = e.contains("solref") ? Numbers(e.at("solref"), 2, 2, false, file, path + ".solref")
-                                  : std::vector<double>{0.02, 1};
-  o.solimp = e.contains("solimp") ? Numbers(e.at("solimp"), 5, 5, false, file, path + ".solimp")
-                                  : std::vector<double>{0.9, 0.95, 0.001, 0.5, 2};
+  o.size = CheckedNumbers(e.at("size"), nsize, nsize, true, file, path + ".size");
+  o.solref = e.contains("solref")
+                 ? CheckedNumbers(e.at("solref"), 2, 2, false, file, path + ".solref")
+                 : std::vector<double>{0.02, 1};
+  o.solimp = e.contains("solimp")
+                 ? CheckedNumbers(e.at("solimp"), 5, 5, false, file, path + ".solimp")
+                 : std::vector<double>{0.9, 0.95, 0.001, 0.5, 2};
 }
 
 DisturbanceConfig ParseOne(const json& e, const std::string& file, const std::string& path,

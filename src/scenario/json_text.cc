@@ -19,15 +19,15 @@ struct StrictnessViolation {
 };
 
 // Where the parser is: one frame per open object or array.
-struct Frame {
+struct NestingFrame {
   bool array = false;
   long next_index = 0;  // arrays: the index of the next element
   std::string key;      // objects: the last key read
 };
 
-std::string PathOf(const std::vector<Frame>& stack) {
+std::string PathOf(const std::vector<NestingFrame>& stack) {
   std::string path;
-  for (const Frame& f : stack) {
+  for (const NestingFrame& f : stack) {
     if (f.array)
       path += "[" + std::to_string(f.next_index - 1) + "]";
     else if (!f.key.empty())
@@ -38,23 +38,23 @@ std::string PathOf(const std::vector<Frame>& stack) {
 
 json Parse(const std::string& text, bool allow_exceptions) {
   std::vector<std::set<std::string>> keys;  // one set per open object
-  std::vector<Frame> stack;
+  std::vector<NestingFrame> stack;
   json::parser_callback_t check = [&](int depth, json::parse_event_t event, json& parsed) {
     using E = json::parse_event_t;
     const bool starts = event == E::object_start || event == E::array_start;
     if ((starts || event == E::value) && !stack.empty() && stack.back().array)
       ++stack.back().next_index;
     if (depth > kMaxJsonDepth)
-      throw StrictnessViolation{
-          PathOf(stack), "nesting deeper than " + std::to_string(kMaxJsonDepth) + " levels"};
+      throw StrictnessViolation{PathOf(stack),
+                                "nesting deeper than " + std::to_string(kMaxJsonDepth) + " levels"};
     if (starts) stack.push_back({event == E::array_start, 0, ""});
     if ((event == E::object_end || event == E::array_end) && !stack.empty()) stack.pop_back();
     if (event == E::object_start) keys.emplace_back();
     if (event == E::object_end && !keys.empty()) keys.pop_back();
     if (event == E::key && !stack.empty()) stack.back().key = parsed.get<std::string>();
     if (event == E::key && !keys.empty() && !keys.back().insert(parsed.get<std::string>()).second)
-      throw StrictnessViolation{PathOf(stack),
-                                "duplicate key \"" + parsed.get<std::string>() + "\" in one object"};
+      throw StrictnessViolation{
+          PathOf(stack), "duplicate key \"" + parsed.get<std::string>() + "\" in one object"};
     return true;
   };
   return json::parse(text, check, allow_exceptions, /*ignore_comments=*/true);

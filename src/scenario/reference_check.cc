@@ -11,7 +11,7 @@
 namespace armbench {
 namespace {
 
-std::string JointLabel(const std::vector<std::string>& names, int j) {
+std::string JointLabelOf(const std::vector<std::string>& names, int j) {
   const std::string name = j < static_cast<int>(names.size()) ? names[j] : "";
   return "joint '" + name + "' (" + std::to_string(j + 1) + ")";
 }
@@ -24,7 +24,7 @@ std::string RangeComplaint(const mjModel* m, const std::vector<std::string>& nam
   if (q >= lo && q <= hi) return "";
   char buf[200];
   std::snprintf(buf, sizeof(buf), "expected an angle inside %s's range [%.6g, %.6g] rad, got %.6g",
-                JointLabel(names, j).c_str(), lo, hi, q);
+                JointLabelOf(names, j).c_str(), lo, hi, q);
   return buf;
 }
 
@@ -53,8 +53,8 @@ void CheckReferenceOnPlant(const Reference& reference, const mjModel* m,
       if (!std::isfinite(q[j]) || !std::isfinite(qd[j]) || !std::isfinite(qdd[j]))
         throw InputError(
             file, "reference",
-            "expected a finite angle, velocity and acceleration for " + JointLabel(joint_names, j) +
-                when + ", got " +
+            "expected a finite angle, velocity and acceleration for " +
+                JointLabelOf(joint_names, j) + when + ", got " +
                 (std::isfinite(q[j]) ? (std::isfinite(qd[j]) ? "acceleration " : "velocity ")
                                      : "angle ") +
                 "Inf or NaN");
@@ -95,7 +95,7 @@ void CheckReferenceTorque(const Reference& reference, const mjModel* m, const Ar
                     "%.4g N m at %s at t = %.6g s, beyond its torque limit %.4g N m; lower the "
                     "amplitudes or their frequencies (reference kind excitation: range_fraction, "
                     "speed_limit), or move the setpoint",
-                    tau, JointLabel(layout.joint_names, j).c_str(), t, layout.tau_max[j]);
+                    tau, JointLabelOf(layout.joint_names, j).c_str(), t, layout.tau_max[j]);
       throw InputError(file, "reference", buf);
     }
   }

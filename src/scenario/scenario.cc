@@ -35,7 +35,8 @@ using nlohmann::json;
 
 namespace {
 
-// What armbench writes into scenario.json's provenance (ResolvedScenarioJson); nothing else is accepted.
+// What armbench writes into scenario.json's provenance (ResolvedScenarioJson); nothing else is
+// accepted.
 const std::vector<std::string> kProvenanceFields = {"armbench_version", "mujoco_version",
                                                     "model_sha256", "plugins"};
 
@@ -120,7 +121,7 @@ PluginConfig ParsePlugin(const json& obj, const Info* info, int n, const std::st
   return c;
 }
 
-std::string KindOf(const json& obj, const std::string& file, const std::string& path) {
+std::string KindField(const json& obj, const std::string& file, const std::string& path) {
   if (!obj.contains("kind")) throw InputError(file, path + ".kind", "required field is missing");
   if (!obj.at("kind").is_string())
     throw InputError(file, path + ".kind", "expected a string, got " + obj.at("kind").dump());
@@ -143,8 +144,9 @@ void CheckVariants(const json& doc, const std::string& file) {
       throw InputError(file, p, "expected an object {name, set}, got " + v.dump());
     for (auto it = v.begin(); it != v.end(); ++it)
       if (it.key() != "name" && it.key() != "set")
-        throw InputError(file, p + "." + it.key(),
-                         "unknown field; " + ExpectedOneOf(it.key(), std::vector<std::string>{"name", "set"}));
+        throw InputError(
+            file, p + "." + it.key(),
+            "unknown field; " + ExpectedOneOf(it.key(), std::vector<std::string>{"name", "set"}));
     if (!v.contains("name") || !v["name"].is_string())
       throw InputError(file, p + ".name", "expected a string (the run's directory name)");
     const std::string name = v["name"];
@@ -171,8 +173,9 @@ void CheckSweep(const json& doc, const std::string& file) {
   if (!sw.is_object()) throw InputError(file, "sweep", "expected an object {axes: [...]}");
   for (auto it = sw.begin(); it != sw.end(); ++it)
     if (it.key() != "axes")
-      throw InputError(file, "sweep." + it.key(),
-                       "unknown field; " + ExpectedOneOf(it.key(), std::vector<std::string>{"axes"}));
+      throw InputError(
+          file, "sweep." + it.key(),
+          "unknown field; " + ExpectedOneOf(it.key(), std::vector<std::string>{"axes"}));
   if (!sw.contains("axes") || !sw["axes"].is_array() || sw["axes"].empty())
     throw InputError(file, "sweep.axes", "expected a non-empty array of {name, paths, values}");
   std::set<std::string> axis_names;
@@ -183,10 +186,10 @@ void CheckSweep(const json& doc, const std::string& file) {
     if (!a.is_object()) throw InputError(file, p, "expected an object {name, paths, values}");
     for (auto it = a.begin(); it != a.end(); ++it)
       if (it.key() != "name" && it.key() != "paths" && it.key() != "values" && it.key() != "labels")
-        throw InputError(file, p + "." + it.key(),
-                         "unknown field; " +
-                             ExpectedOneOf(it.key(), std::vector<std::string>{"name", "paths",
-                                                                              "values", "labels"}));
+        throw InputError(
+            file, p + "." + it.key(),
+            "unknown field; " + ExpectedOneOf(it.key(), std::vector<std::string>{
+                                                            "name", "paths", "values", "labels"}));
     if (!a.contains("name") || !a["name"].is_string())
       throw InputError(file, p + ".name", "expected a string");
     CheckName(a["name"].get<std::string>(), file, p + ".name");
@@ -452,7 +455,7 @@ std::vector<std::string> EngineKeys(const SchemaSection& sec) {
 void ParseReferenceSection(const SchemaSection& sec, ParseState& p) {
   const Scenario& s = p.s;
   json r = Section(p.doc, "reference", p.file, "reference");
-  const std::string kind = KindOf(r, p.file, "reference");
+  const std::string kind = KindField(r, p.file, "reference");
   const ReferenceInfo* info = FindReference(kind);
   if (!info)
     throw InputError(p.file, "reference.kind",
@@ -476,7 +479,7 @@ void ParseReferenceSection(const SchemaSection& sec, ParseState& p) {
 
 void ParseControllerSection(const SchemaSection& sec, ParseState& p) {
   json c = Section(p.doc, "controller", p.file, "controller");
-  const std::string kind = KindOf(c, p.file, "controller");
+  const std::string kind = KindField(c, p.file, "controller");
   const ControllerInfo* info = p.s.plugins->FindController(kind);
   if (!info)
     throw InputError(p.file, "controller.kind",
@@ -502,15 +505,15 @@ void ParseObserversSection(const SchemaSection& sec, ParseState& p) {
   for (size_t i = 0; i < obs.size(); ++i) {
     const std::string at = "observers[" + std::to_string(i) + "]";
     if (!obs[i].is_object()) throw InputError(file, at, "expected an object, got " + obs[i].dump());
-    const std::string kind = KindOf(obs[i], file, at);
+    const std::string kind = KindField(obs[i], file, at);
     const ObserverInfo* info = p.s.plugins->FindObserver(kind);
     if (!info)
-      throw InputError(file, at + ".kind",
-                       "unknown observer '" + kind + "'; " +
-                           ExpectedOneOf(kind, p.s.plugins->ObserverNames()));
+      throw InputError(
+          file, at + ".kind",
+          "unknown observer '" + kind + "'; " + ExpectedOneOf(kind, p.s.plugins->ObserverNames()));
     PluginConfig oc = ParsePlugin(obs[i], info, p.n, file, at, EngineKeys(sec), *p.s.models);
-    ParamValues idv = ParseParams(id_spec, json::object({{"id", obs[i].value("id", json(""))}}),
-                                  p.n, file, at);
+    ParamValues idv =
+        ParseParams(id_spec, json::object({{"id", obs[i].value("id", json(""))}}), p.n, file, at);
     oc.id = idv.String("id").empty() ? kind : idv.String("id");
     CheckName(oc.id, file, at + ".id");
     if (!ids.insert(oc.id).second)
@@ -567,8 +570,9 @@ void CheckInitial(const ParamValues&, ParseState& p) {
     const Eigen::VectorXd& f = *s.q0_range_fraction;
     for (int j = 0; j < p.n; ++j)
       if (!(f[j] >= -1 && f[j] <= 1))
-        throw InputError(p.file, "initial.range_fraction[" + std::to_string(j) + "]",
-                         "expected a fraction of the half-range in [-1, 1], got " + json(f[j]).dump());
+        throw InputError(
+            p.file, "initial.range_fraction[" + std::to_string(j) + "]",
+            "expected a fraction of the half-range in [-1, 1], got " + json(f[j]).dump());
     s.q0 = p.envelope.centre + f.cwiseProduct(p.envelope.half_range);
   }
   if (s.initial_perturbation > kMaxInitialPerturbation)
@@ -608,8 +612,7 @@ void CheckVideoSize(const ParamValues&, ParseState& p) {
 void CheckEnsemble(const ParamValues& v, ParseState& p) {
   Scenario& s = p.s;
   s.ensemble = p.doc.contains("ensemble") && !p.doc.at("ensemble").is_null();
-  if (s.seeds > 100000)
-    throw InputError(p.file, "ensemble.seeds", "expected at most 100000 seeds");
+  if (s.seeds > 100000) throw InputError(p.file, "ensemble.seeds", "expected at most 100000 seeds");
   if (!v.Has("first_seed")) s.first_seed = s.seed;
 }
 
@@ -772,7 +775,8 @@ json ReadScenarioFile(const std::string& file) {
   if (stat(file.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
     throw InputError(file, "", "expected a scenario file, got a directory");
   std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file, "", std::string("cannot open scenario file: ") + std::strerror(errno));
+  if (!in)
+    throw InputError(file, "", std::string("cannot open scenario file: ") + std::strerror(errno));
   std::string text;
   char buf[1 << 16];
   while (in.read(buf, sizeof(buf)) || in.gcount() > 0) {
@@ -922,9 +926,9 @@ void WriteDisturbances(const Scenario& s, json& j) {
 using SectionWriter = void (*)(const Scenario&, json&);
 SectionWriter OwnWriter(const std::string& path) {
   static const std::map<std::string, SectionWriter> writers = {
-      {"reference", &WriteReference},     {"controller", &WriteController},
-      {"observers[]", &WriteObservers},   {"variants[]", &WriteVariants},
-      {"sweep", &WriteSweep},             {"disturbances[]", &WriteDisturbances},
+      {"reference", &WriteReference},   {"controller", &WriteController},
+      {"observers[]", &WriteObservers}, {"variants[]", &WriteVariants},
+      {"sweep", &WriteSweep},           {"disturbances[]", &WriteDisturbances},
   };
   const auto it = writers.find(path);
   return it == writers.end() ? nullptr : it->second;
@@ -934,7 +938,7 @@ SectionWriter OwnWriter(const std::string& path) {
 
 json ResolvedScenarioJson(const Scenario& s) {
   json j = json::object();
-  Scenario fields = s;  // the archives visit members through non-const pointers
+  Scenario fields = s;       // the archives visit members through non-const pointers
   WriteFields(&fields, &j);  // the sections of plain fields and the study sections
   for (const SchemaSection& section : ScenarioSchema(nullptr))  // the rest, in document order
     if (const SectionWriter write = OwnWriter(section.path)) write(s, j);

@@ -7,8 +7,8 @@
 namespace armbench {
 namespace {
 
-std::string Report(const Scenario& parent, const std::vector<ChildResult>& runs,
-                   nlohmann::json& metrics, ResultTree& out) {
+std::string NoStudyReport(const Scenario& parent, const std::vector<ChildResult>& runs,
+                          nlohmann::json& metrics, ResultTree& out) {
   if (parent.sweep.is_null()) return "";
   return SweepSummary(parent, runs, metrics, out);
 }
@@ -18,7 +18,7 @@ std::string Report(const Scenario& parent, const std::vector<ChildResult>& runs,
 const StudyInfo& NoStudyInfo() {
   static const StudyInfo info{"none",  "no study: metrics only (a sweep gets its summary table)",
                               nullptr, "none",
-                              nullptr, &Report,
+                              nullptr, &NoStudyReport,
                               nullptr, nullptr,
                               nullptr, nullptr,
                               nullptr, {},

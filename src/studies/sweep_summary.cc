@@ -12,7 +12,7 @@ using nlohmann::json;
 
 namespace {
 
-double Mean(const json& v) {
+double MeanOfJson(const json& v) {
   double s = 0;
   for (const auto& x : v) s += x.get<double>();
   return v.empty() ? 0 : s / v.size();
@@ -70,8 +70,8 @@ void ObserverCells(const ChildResult& c, const std::string& id, int n, json& row
     return;
   }
   std::snprintf(buf, sizeof(buf), " %9s / %-10s",
-                FormatForReading(Mean(m->at("tau_error_max")), 4).c_str(),
-                FormatForReading(Mean(m->at("tau_error_rms")), 4).c_str());
+                FormatForReading(MeanOfJson(m->at("tau_error_max")), 4).c_str(),
+                FormatForReading(MeanOfJson(m->at("tau_error_rms")), 4).c_str());
   text += buf;
   for (const char* st : {"tau_error_max", "tau_error_rms"})
     for (const auto& x : m->at(st)) {

@@ -18,7 +18,7 @@
 #include "plugin_host/catalog.h"
 #include "references/reference.h"
 
-namespace armbench {
+namespace armbench::test_cli_bad_input {
 namespace {
 
 using armbench::testing::CliResult;
@@ -164,7 +164,8 @@ INSTANTIATE_TEST_SUITE_P(
              "--set duration: expected PATH=JSON"},
         Case{"set_bad_value", Scenario(kCtl), "--set controller.kp=-3",
              "--set controller.kp=-3: controller.kp: expected a number > 0, got -3"},
-        Case{"missing_file", "", "", "x.json: cannot open scenario file: No such file or directory"},
+        Case{"missing_file", "", "",
+             "x.json: cannot open scenario file: No such file or directory"},
         // A typo gets its nearest spelling.
         Case{"misspelled_field_hint", Scenario(kCtl + ", \"duraton\": 3"), "",
              "; did you mean 'duration'?"},
@@ -174,19 +175,19 @@ INSTANTIATE_TEST_SUITE_P(
              "resolution; did you mean 'noise_std'?"},
         Case{"misspelled_controller", Scenario("\"controller\": {\"kind\": \"sofpd_z\"}"), "",
              "did you mean 'sofpd_s'?"},
-        Case{"misspelled_observer", Scenario(kCtl + ", \"observers\": [{\"kind\": \"stmso\"}]"),
-             "", "x.json: observers[0].kind: unknown observer 'stmso'; expected one of:"},
+        Case{"misspelled_observer", Scenario(kCtl + ", \"observers\": [{\"kind\": \"stmso\"}]"), "",
+             "x.json: observers[0].kind: unknown observer 'stmso'; expected one of:"},
         Case{"misspelled_observer_hint",
              Scenario(kCtl + ", \"observers\": [{\"kind\": \"stmso\"}]"), "",
              "did you mean 'stsmo'?"},
         Case{"misspelled_reference", Scenario(kCtl), "--set 'reference.kind=\"setpont\"'",
              "reference.kind: unknown reference 'setpont'; expected one of:"},
-        Case{"misspelled_reference_hint", Scenario(kCtl),
-             "--set 'reference.kind=\"setpont\"'", "did you mean 'setpoint'?"},
+        Case{"misspelled_reference_hint", Scenario(kCtl), "--set 'reference.kind=\"setpont\"'",
+             "did you mean 'setpoint'?"},
         Case{"misspelled_report", Scenario(kCtl + ", \"report\": \"controller_studdy\""), "",
              "x.json: report: expected one of:"},
-        Case{"misspelled_report_hint", Scenario(kCtl + ", \"report\": \"controller_studdy\""),
-             "", "got \"controller_studdy\"; did you mean 'controller_study'?"},
+        Case{"misspelled_report_hint", Scenario(kCtl + ", \"report\": \"controller_studdy\""), "",
+             "got \"controller_studdy\"; did you mean 'controller_study'?"},
         Case{"misspelled_variant_member",
              Scenario(kCtl + ", \"variants\": [{\"name\": \"a\", \"set\": {}, \"nmae\": 1}]"), "",
              "x.json: variants[0].nmae: unknown field; expected one of: name, set; did you mean "
@@ -347,7 +348,8 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"deep_nesting",
              Scenario(kCtl + ", \"description\": " + Repeat("{\"a\":", 35000) + "1" +
                       Repeat("}", 35000)),
-             "", "x.json: description.a.a.a.a.a.a.a.a.a.a.a.a.a.a.a.a.a.a.a.a.a.a.a.a.a.a.a.a.a.a.a"},
+             "",
+             "x.json: description.a.a.a.a.a.a.a.a.a.a.a.a.a.a.a.a.a.a.a.a.a.a.a.a.a.a.a.a.a.a.a"},
         Case{"deep_nesting_in_set", Scenario(kCtl),
              "--set 'description=" + Repeat("[", 100) + Repeat("]", 100) + "'",
              "nesting deeper than 64 levels"},
@@ -447,10 +449,9 @@ TEST(OverlongPaths, AreBadInputNotInternalErrors) {
   ScratchDir dir;
   const std::string longname = dir / std::string(300, 'y');
   WriteFile(dir / "x.json", "{\"base\": \"" + std::string(300, 'y') + ".json\"}");
-  for (const std::string& args :
-       {"validate " + (dir / "x.json"), "plot " + longname,
-        "init --model " + std::string(ARMBENCH_SOURCE_DIR) + "/models/arm3.xml -o " + longname +
-            ".json"}) {
+  for (const std::string& args : {"validate " + (dir / "x.json"), "plot " + longname,
+                                  "init --model " + std::string(ARMBENCH_SOURCE_DIR) +
+                                      "/models/arm3.xml -o " + longname + ".json"}) {
     CliResult r = RunArmbench(args);
     EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
@@ -493,4 +494,4 @@ TEST(List, ShowsEveryFamilyWithDefaults) {
 }
 
 }  // namespace
-}  // namespace armbench
+}  // namespace armbench::test_cli_bad_input

@@ -10,7 +10,7 @@
 
 #include "cli_support.h"
 
-namespace armbench {
+namespace armbench::test_cli_runs {
 namespace {
 
 using armbench::testing::CliResult;
@@ -104,4 +104,4 @@ TEST(CliRun, PrintsTheStudyTables) {
 }
 
 }  // namespace
-}  // namespace armbench
+}  // namespace armbench::test_cli_runs

@@ -7,15 +7,15 @@
 
 #include <filesystem>
 
-#include "core/suggest.h"
 #include "cli_support.h"
+#include "core/suggest.h"
 
-namespace armbench {
+namespace armbench::test_cli_usage {
 namespace {
 
 using armbench::testing::CliResult;
-using armbench::testing::RunArmbench;
 using armbench::testing::ReadFile;
+using armbench::testing::RunArmbench;
 using armbench::testing::ScratchDir;
 using ::testing::HasSubstr;
 using ::testing::Not;
@@ -203,4 +203,4 @@ TEST(Suggest, OnlyNearWordsAreSuggested) {
 }
 
 }  // namespace
-}  // namespace armbench
+}  // namespace armbench::test_cli_usage

@@ -13,7 +13,7 @@
 #include "core/mujoco_hooks.h"
 #include "fuzz_harness.h"
 
-namespace armbench::fuzz {
+namespace armbench::fuzz::test_fuzz_regressions {
 namespace {
 namespace fs = std::filesystem;
 
@@ -113,8 +113,8 @@ TEST_F(FuzzRegressions, LogEveryBeyondIntIsBadInput) {
 // field beyond its member's type, here draws = 2^31, is bad input at load (the schema bounds
 // every int member by its type), not a wrapped -2147483648. src/scenario/field_archives.h.
 TEST_F(FuzzRegressions, IntBeyondItsTypeIsBadInput) {
-  EXPECT_EQ(ValidateTarget(WithSets("arm3_random_setpoints.json",
-                                    {"ensemble.setpoints.draws=2147483648"})),
+  EXPECT_EQ(ValidateTarget(
+                WithSets("arm3_random_setpoints.json", {"ensemble.setpoints.draws=2147483648"})),
             Outcome::kBadInput);
   EXPECT_EQ(ValidateTarget(WithSets("er3_table2.json", {"ensemble={\"seeds\": 3e9}"})),
             Outcome::kBadInput);
@@ -155,4 +155,4 @@ TEST_F(FuzzRegressions, OverlongBaseNameIsBadInput) {
 }
 
 }  // namespace
-}  // namespace armbench::fuzz
+}  // namespace armbench::fuzz::test_fuzz_regressions

@@ -18,6 +18,7 @@
 
 #include "build_info.h"
 
+namespace test_include_layers {
 namespace {
 namespace fs = std::filesystem;
 
@@ -119,3 +120,4 @@ TEST(IncludeLayers, GraphSeesRealIncludes) {
 }
 
 }  // namespace
+}  // namespace test_include_layers

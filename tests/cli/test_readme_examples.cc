@@ -23,7 +23,7 @@
 #include "observers/registry.h"
 #include "references/reference.h"
 
-namespace armbench {
+namespace armbench::test_readme_examples {
 namespace {
 
 using armbench::testing::CliResult;
@@ -142,8 +142,7 @@ void ExpectListShowsEveryPlugin(const CliResult& r) {
 std::vector<std::string> VariantNames(const std::string& result_dir) {
   const json scenario = ReadJson(result_dir + "/scenario.json");
   std::vector<std::string> names;
-  for (const auto& v : scenario.at("variants"))
-    names.push_back(v.at("name").get<std::string>());
+  for (const auto& v : scenario.at("variants")) names.push_back(v.at("name").get<std::string>());
   EXPECT_FALSE(names.empty()) << result_dir << " holds variants";
   return names;
 }
@@ -371,4 +370,4 @@ TEST(DocsLinks, NameFilesThatExist) {
 }
 
 }  // namespace
-}  // namespace armbench
+}  // namespace armbench::test_readme_examples

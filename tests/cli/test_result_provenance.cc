@@ -13,7 +13,7 @@
 #include "cli_support.h"
 #include "scenario/model_files.h"
 
-namespace armbench {
+namespace armbench::test_result_provenance {
 namespace {
 
 using armbench::testing::CliResult;
@@ -141,4 +141,4 @@ TEST(Provenance, ModelWithMeshdirKeepsPath) {
 }
 
 }  // namespace
-}  // namespace armbench
+}  // namespace armbench::test_result_provenance

@@ -21,7 +21,7 @@
 #include "model/gravity_bound.h"
 #include "model/nominal_dynamics.h"
 
-namespace armbench {
+namespace armbench::test_controller_bound_property {
 namespace {
 
 using nlohmann::json;
@@ -162,4 +162,4 @@ TEST(ControllerBoundProperty, OtherLawsWithinEq22) {
 }
 
 }  // namespace
-}  // namespace armbench
+}  // namespace armbench::test_controller_bound_property

@@ -10,7 +10,7 @@
 
 #include "cli_support.h"
 
-namespace armbench {
+namespace armbench::test_controller_stability {
 namespace {
 
 // scenarios/arm3_all.json: each of the 5 controllers reaches |e| < 1e-3 rad on every joint
@@ -40,4 +40,4 @@ TEST(ControllerStudy, AllReachPrecisionBand) {
 }
 
 }  // namespace
-}  // namespace armbench
+}  // namespace armbench::test_controller_stability

@@ -16,7 +16,7 @@
 #include "model/arm_model.h"
 #include "model/nominal_dynamics.h"
 
-namespace armbench {
+namespace armbench::test_controllers {
 namespace {
 
 using nlohmann::json;
@@ -351,4 +351,4 @@ TEST(ControllerRegistry, SortedAndFindable) {
 }
 
 }  // namespace
-}  // namespace armbench
+}  // namespace armbench::test_controllers

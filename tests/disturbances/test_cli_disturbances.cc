@@ -12,7 +12,7 @@
 #include "cli_support.h"
 #include "scenario/json_path.h"
 
-namespace armbench {
+namespace armbench::test_cli_disturbances {
 namespace {
 
 using armbench::testing::CliResult;
@@ -151,4 +151,4 @@ TEST(CliDisturbances, SameAcrossJobsAndWithClip) {
 }
 
 }  // namespace
-}  // namespace armbench
+}  // namespace armbench::test_cli_disturbances

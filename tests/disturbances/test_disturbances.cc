@@ -19,7 +19,7 @@
 #include "studies/collision/collision_metrics.h"
 #include "studies/study.h"
 
-namespace armbench {
+namespace armbench::test_disturbances {
 namespace {
 
 using armbench::testing::ScratchDir;
@@ -258,4 +258,4 @@ TEST(Disturbances, SeededImpactsAreReproducible) {
 }
 
 }  // namespace
-}  // namespace armbench
+}  // namespace armbench::test_disturbances

@@ -24,7 +24,7 @@
 #include "scenario/scenario.h"
 #include "scenario/study_catalog.h"
 
-namespace armbench {
+namespace armbench::test_engine {
 namespace {
 
 using nlohmann::json;
@@ -354,4 +354,4 @@ TEST(EncoderModel, PerJointLevelsAndSteps) {
 }
 
 }  // namespace
-}  // namespace armbench
+}  // namespace armbench::test_engine

@@ -21,7 +21,7 @@
 #include "figures/result_table.h"
 #include "observers/registry.h"
 
-namespace armbench {
+namespace armbench::test_figures {
 namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -422,9 +422,8 @@ TEST(Report, ObserverReportOpensInChromium) {
   EXPECT_NE(html.find("<th>stsmo RMS error [rad/s]</th>"), std::string::npos);
   // Table 2 is shown once, as the study declares it (not again as raw per-quantity rows).
   size_t shown = 0;
-  for (size_t at = 0; (at = html.find("data-json=\"table2.max_error.linear[0]\"", at)) !=
-                      std::string::npos;
-       ++at)
+  for (size_t at = 0;
+       (at = html.find("data-json=\"table2.max_error.linear[0]\"", at)) != std::string::npos; ++at)
     ++shown;
   EXPECT_EQ(shown, 1u);
   EXPECT_NE(html.find(">peak absolute command</td><td class=\"text unit\">N m</td>"),
@@ -506,9 +505,10 @@ TEST(Report, CollisionEnsemblePage) {
 // operating curve.
 TEST(Report, CollisionRunPage) {
   ScratchDir dir;
-  const auto one = RunArmbench("run scenarios/er3_collision.json --set duration=2 --quiet --plots "
-                               "--out " +
-                               (dir / "one"));
+  const auto one = RunArmbench(
+      "run scenarios/er3_collision.json --set duration=2 --quiet --plots "
+      "--out " +
+      (dir / "one"));
   ASSERT_EQ(one.exit_code, 0) << one.err;
   CheckReportInChromium(dir / "one");
   const std::string html = ReadFile(dir / "one/report.html");
@@ -576,7 +576,8 @@ TEST(Figures, UserObserverOneColour) {
     colour_of[(*it)[2].str()] = std::stol((*it)[1].str(), nullptr, 16);
   }
   ASSERT_TRUE(colour_of.count("mine")) << gp;
-  EXPECT_EQ(colour_of["mine"], std::stol(std::string(figures::ColourOf("mine").hex + 1), nullptr, 16));
+  EXPECT_EQ(colour_of["mine"],
+            std::stol(std::string(figures::ColourOf("mine").hex + 1), nullptr, 16));
   std::set<long> dots;
   for (const auto& row : ReadDat(dir / "r/figures/ensemble_intervals.dat"))
     dots.insert(std::lround(row[7]));
@@ -715,11 +716,13 @@ TEST(Report, IndexLinksBothStudies) {
 TEST(Report, IndexListsEachResultOnce) {
   ScratchDir dir;
   ASSERT_EQ(RunArmbench("run scenarios/er3_table2.json --seeds 3 --set duration=1 --jobs 2 "
-                        "--quiet --plots --out " + (dir / "ens"))
+                        "--quiet --plots --out " +
+                        (dir / "ens"))
                 .exit_code,
             0);
   ASSERT_EQ(RunArmbench("run scenarios/er3_table2.json --set duration=1 --set "
-                        "description=one_seed_series --quiet --plots --out " + (dir / "one"))
+                        "description=one_seed_series --quiet --plots --out " +
+                        (dir / "one"))
                 .exit_code,
             0);
   ASSERT_EQ(RunArmbench("plot " + (dir / "ens") + " " + (dir / "one") + " " + (dir / "ens") +
@@ -747,4 +750,4 @@ TEST(Report, IndexListsEachResultOnce) {
 }
 
 }  // namespace
-}  // namespace armbench
+}  // namespace armbench::test_figures

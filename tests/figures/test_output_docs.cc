@@ -18,7 +18,7 @@
 #include "build_info.h"
 #include "cli_support.h"
 
-namespace armbench {
+namespace armbench::test_output_docs {
 namespace {
 
 using armbench::testing::ReadFile;
@@ -279,4 +279,4 @@ INSTANTIATE_TEST_SUITE_P(Committed, OutputDocs, ::testing::ValuesIn(CommittedSce
                          });
 
 }  // namespace
-}  // namespace armbench
+}  // namespace armbench::test_output_docs

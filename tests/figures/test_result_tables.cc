@@ -6,15 +6,15 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
-#include <regex>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "cli_support.h"
 
-namespace armbench {
+namespace armbench::test_result_tables {
 namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -73,8 +73,8 @@ void ExpectWellFormedLatex(const std::string& tex, const std::string& name) {
       if (i == std::string::npos) break;
       continue;
     }
-    if (tex[i] == '\\' && i + 1 < tex.size() && std::string("{}%&_#$").find(tex[i + 1]) !=
-                                                     std::string::npos) {
+    if (tex[i] == '\\' && i + 1 < tex.size() &&
+        std::string("{}%&_#$").find(tex[i + 1]) != std::string::npos) {
       ++i;
       continue;
     }
@@ -106,7 +106,8 @@ void ExpectWellFormedLatex(const std::string& tex, const std::string& name) {
   for (std::string line; std::getline(body, line);) {
     if (line.find("\\\\") == std::string::npos) continue;
     size_t amps = 0;
-    for (size_t i = 0; i < line.size(); ++i) amps += line[i] == '&' && (i == 0 || line[i - 1] != '\\');
+    for (size_t i = 0; i < line.size(); ++i)
+      amps += line[i] == '&' && (i == 0 || line[i - 1] != '\\');
     EXPECT_EQ(amps + 1, columns) << name << ": " << line;
     ++rows;
   }
@@ -142,8 +143,10 @@ void ExpectTablesWellFormed(const fs::path& tables) {
 // and shows the mean to 4 significant digits.
 TEST(Tables, Table2EnsembleEqualsMetrics) {
   ScratchDir dir;
-  const auto r = RunArmbench("run scenarios/er3_table2.json --seeds 3 --set duration=1 --jobs 2 "
-                             "--quiet --out " + (dir / "r"));
+  const auto r = RunArmbench(
+      "run scenarios/er3_table2.json --seeds 3 --set duration=1 --jobs 2 "
+      "--quiet --out " +
+      (dir / "r"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json m = json::parse(ReadFile(dir / "r/metrics.json"));
   const json& t = m["table2_ensemble"];
@@ -182,7 +185,8 @@ TEST(Tables, ControllerDrawsEqualMetrics) {
   ScratchDir dir;
   const auto r = RunArmbench(
       "run scenarios/arm3_random_setpoints.json --set ensemble.setpoints.draws=3 --set "
-      "duration=3 --jobs 2 --quiet --out " + (dir / "r"));
+      "duration=3 --jobs 2 --quiet --out " +
+      (dir / "r"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json m = json::parse(ReadFile(dir / "r/metrics.json"));
   const json& claims = m["report"]["claims"];
@@ -213,8 +217,10 @@ TEST(Tables, ControllerDrawsEqualMetrics) {
 // and report.txt prints them apart.
 TEST(Tables, ExtraObserversAreComparisons) {
   ScratchDir dir;
-  const auto r = RunArmbench("run scenarios/er3_table2.json --seeds 2 --set duration=1 --jobs 2 "
-                             "--quiet --out " + (dir / "r"));
+  const auto r = RunArmbench(
+      "run scenarios/er3_table2.json --seeds 2 --set duration=1 --jobs 2 "
+      "--quiet --out " +
+      (dir / "r"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json m = json::parse(ReadFile(dir / "r/metrics.json"));
   std::vector<std::string> claims, comparisons;
@@ -229,4 +235,4 @@ TEST(Tables, ExtraObserversAreComparisons) {
 }
 
 }  // namespace
-}  // namespace armbench
+}  // namespace armbench::test_result_tables

@@ -10,7 +10,7 @@
 #include "math/nonlinear.h"
 #include "math/synchronization.h"
 
-namespace armbench {
+namespace armbench::test_math {
 namespace {
 
 // ---- Sig / Sat, eq. (13)-(15) -------------------------------------------------------------
@@ -163,4 +163,4 @@ TEST(TorqueBound, Lemma3IsTightRowBound) {
 }
 
 }  // namespace
-}  // namespace armbench
+}  // namespace armbench::test_math

@@ -13,7 +13,7 @@
 #include "model/gravity_bound.h"
 #include "model/nominal_dynamics.h"
 
-namespace armbench {
+namespace armbench::test_arm3_model {
 namespace {
 
 const std::string kArm3Path = std::string(ARMBENCH_SOURCE_DIR) + "/models/arm3.xml";
@@ -126,4 +126,4 @@ TEST(Arm3Model, PdGravityReachesSetPoint) {
 }
 
 }  // namespace
-}  // namespace armbench
+}  // namespace armbench::test_arm3_model

@@ -10,7 +10,7 @@
 #include "core/error.h"
 #include "model/arm_model.h"
 
-namespace armbench {
+namespace armbench::test_arm_layout {
 namespace {
 
 using testing::HasSubstr;
@@ -125,14 +125,14 @@ TEST(ArmLayout, RejectsPositionServo) {
 
 // Every reason at once, on one line: a slide joint and a servo are both named.
 TEST(ArmLayout, ListsEveryReasonAtOnce) {
-  const std::string why = Rejection(
-      Model(std::string("<body><joint name='rail' type='slide'/>") + kLink +
-                "<body><joint name='j2'/>" + kLink + "</body></body>",
-            "<motor joint='rail'/><position joint='j2' kp='10'/>"));
+  const std::string why =
+      Rejection(Model(std::string("<body><joint name='rail' type='slide'/>") + kLink +
+                          "<body><joint name='j2'/>" + kLink + "</body></body>",
+                      "<motor joint='rail'/><position joint='j2' kp='10'/>"));
   EXPECT_THAT(why, HasSubstr("joint 1 'rail' is a slide joint"));
   EXPECT_THAT(why, HasSubstr("actuator 2 (unnamed) on joint 2 'j2' is a servo"));
   EXPECT_EQ(why.find('\n'), std::string::npos);
 }
 
 }  // namespace
-}  // namespace armbench
+}  // namespace armbench::test_arm_layout

@@ -17,7 +17,7 @@
 #include "model/gravity_bound.h"
 #include "model/nominal_dynamics.h"
 
-namespace armbench {
+namespace armbench::test_er3_model {
 namespace {
 
 const std::string kEr3Path = std::string(ARMBENCH_SOURCE_DIR) + "/models/er3.xml";
@@ -231,4 +231,4 @@ TEST(Er3Model, LimitsCoverPayloadGravity) {
 }
 
 }  // namespace
-}  // namespace armbench
+}  // namespace armbench::test_er3_model

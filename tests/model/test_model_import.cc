@@ -14,7 +14,7 @@
 #include "cli_support.h"
 #include "model/arm_model.h"
 
-namespace armbench {
+namespace armbench::test_model_import {
 namespace {
 
 using nlohmann::json;
@@ -303,4 +303,4 @@ INSTANTIATE_TEST_SUITE_P(
     [](const auto& info) { return std::string(info.param.label); });
 
 }  // namespace
-}  // namespace armbench
+}  // namespace armbench::test_model_import

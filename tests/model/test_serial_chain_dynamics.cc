@@ -19,7 +19,7 @@
 #include "model/rigid_body_evaluator.h"
 #include "runner/runner.h"
 
-namespace armbench {
+namespace armbench::test_serial_chain_dynamics {
 namespace {
 
 const std::string kRoot = ARMBENCH_SOURCE_DIR;
@@ -209,4 +209,4 @@ TEST(SerialChainDynamics, RefusesABranchedEr3) {
 }
 
 }  // namespace
-}  // namespace armbench
+}  // namespace armbench::test_serial_chain_dynamics

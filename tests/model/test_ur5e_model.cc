@@ -14,18 +14,17 @@
 #include "model/gravity_bound.h"
 #include "model/nominal_dynamics.h"
 
-namespace armbench {
+namespace armbench::test_ur5e_model {
 namespace {
 
 const std::string kUr5ePath = std::string(ARMBENCH_SOURCE_DIR) + "/models/ur5e.xml";
 
 // [UR-DH] of models/ur5e.xml: (a, alpha, d, theta offset) per joint, and mass and COM in {i}.
-const DhTable kUr5eDh = {{0, kHalfPi, 0.1625, 0}, {-0.425, 0, 0, 0},      {-0.3922, 0, 0, 0},
+const DhTable kUr5eDh = {{0, kHalfPi, 0.1625, 0}, {-0.425, 0, 0, 0},        {-0.3922, 0, 0, 0},
                          {0, kHalfPi, 0.1333, 0}, {0, -kHalfPi, 0.0997, 0}, {0, 0, 0.0996, 0}};
 constexpr double kMass[6] = {3.761, 8.058, 2.846, 1.37, 1.3, 0.365};
-const Eigen::Vector3d kCom[6] = {{0, -0.02561, 0.00193}, {0.2125, 0, 0.11336},
-                                 {0.15, 0.0, 0.0265},    {0, -0.0018, 0.01634},
-                                 {0, 0.0018, 0.01634},   {0, 0, -0.001159}};
+const Eigen::Vector3d kCom[6] = {{0, -0.02561, 0.00193}, {0.2125, 0, 0.11336}, {0.15, 0.0, 0.0265},
+                                 {0, -0.0018, 0.01634},  {0, 0.0018, 0.01634}, {0, 0, -0.001159}};
 
 Eigen::Vector3d Vec3(const mjtNum* p) { return Eigen::Vector3d(p[0], p[1], p[2]); }
 
@@ -42,8 +41,8 @@ TEST(Ur5eModel, PublishedKinematicsAndCom) {
   for (int k = 0; k < 200; ++k) {
     Eigen::VectorXd q(6);
     for (int j = 0; j < 6; ++j)
-      q[j] = std::uniform_real_distribution<double>(m->jnt_range[2 * j],
-                                                    m->jnt_range[2 * j + 1])(rng);
+      q[j] =
+          std::uniform_real_distribution<double>(m->jnt_range[2 * j], m->jnt_range[2 * j + 1])(rng);
     for (int j = 0; j < 6; ++j) d->qpos[j] = q[j];
     mj_kinematics(m.get(), d.get());
     mj_comPos(m.get(), d.get());
@@ -51,7 +50,8 @@ TEST(Ur5eModel, PublishedKinematicsAndCom) {
     worst_pos =
         std::max(worst_pos, (Vec3(d->site_xpos + 3 * site) - frames[6].translation()).norm());
     for (int i = 0; i < 6; ++i)  // body i + 1 is link i + 1
-      worst_com = std::max(worst_com, (Vec3(d->xipos + 3 * (i + 1)) - frames[i + 1] * kCom[i]).norm());
+      worst_com =
+          std::max(worst_com, (Vec3(d->xipos + 3 * (i + 1)) - frames[i + 1] * kCom[i]).norm());
     const auto axes = DhJointAxes(DhConvention::kStandard, kUr5eDh, q);
     for (int j = 0; j < 6; ++j) {
       worst_axis = std::max(worst_axis, (Vec3(d->xaxis + 3 * j) - axes[j].direction).norm());
@@ -81,4 +81,4 @@ TEST(Ur5eModel, LimitsPublishedCoverGravity) {
 }
 
 }  // namespace
-}  // namespace armbench
+}  // namespace armbench::test_ur5e_model

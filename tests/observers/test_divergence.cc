@@ -14,7 +14,7 @@
 #include "cli_support.h"
 #include "observers/registry.h"
 
-namespace armbench {
+namespace armbench::test_divergence {
 namespace {
 
 using armbench::testing::CliResult;
@@ -103,4 +103,4 @@ TEST(Divergence, EveryFamilyReportedOrFinite) {
 }
 
 }  // namespace
-}  // namespace armbench
+}  // namespace armbench::test_divergence

@@ -33,7 +33,7 @@
 #include "model/nominal_dynamics.h"
 #include "observers/registry.h"
 
-namespace armbench {
+namespace armbench::test_observer_convergence {
 namespace {
 
 constexpr double kTs = 1e-3;
@@ -403,4 +403,4 @@ TEST(MomentumConvergence, DoublePendulumFirstOrderLag) {
 }
 
 }  // namespace
-}  // namespace armbench
+}  // namespace armbench::test_observer_convergence

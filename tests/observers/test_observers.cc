@@ -25,7 +25,7 @@
 #include "malloc_counter.h"
 #include "registry_cases.h"
 
-namespace armbench {
+namespace armbench::test_observers {
 namespace {
 
 using ::testing::StartsWith;
@@ -509,4 +509,4 @@ TEST(Observers, UpdateDoesNotAllocate) {
 }
 
 }  // namespace
-}  // namespace armbench
+}  // namespace armbench::test_observers

@@ -14,7 +14,7 @@
 #include "build_info.h"
 #include "cli_support.h"
 
-namespace armbench {
+namespace armbench::test_offline_scoring {
 namespace {
 
 namespace fs = std::filesystem;
@@ -313,4 +313,4 @@ TEST_F(OfflineBadInput, AResultTheRerunDoesNotReproduce) {
 }
 
 }  // namespace
-}  // namespace armbench
+}  // namespace armbench::test_offline_scoring

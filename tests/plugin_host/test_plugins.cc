@@ -13,6 +13,7 @@
 #include "armbench/plugin.h"
 #include "cli_support.h"
 
+namespace test_plugins {
 namespace {
 
 using armbench::testing::CliResult;
@@ -214,3 +215,4 @@ INSTANTIATE_TEST_SUITE_P(
     [](const ::testing::TestParamInfo<Bad>& i) { return i.param.name; });
 
 }  // namespace
+}  // namespace test_plugins

@@ -20,7 +20,7 @@
 #include "scenario/scenario.h"
 #include "studies/study.h"
 
-namespace armbench {
+namespace armbench::test_contact_free {
 namespace {
 
 const std::string kRoot = ARMBENCH_SOURCE_DIR;
@@ -91,8 +91,8 @@ Scenario ShortOrAsCommitted(const std::string& file) {
   }
 }
 
-// Every committed scenario (first variant or combination, first 2 s where it allows): identical records with
-// collision detection skipped and with it on; the papers' plants do skip it.
+// Every committed scenario (first variant or combination, first 2 s where it allows): identical
+// records with collision detection skipped and with it on; the papers' plants do skip it.
 TEST(ContactFree, CommittedScenariosBitForBit) {
   int skipped = 0;
   for (const std::string& file : CommittedScenarios()) {
@@ -109,4 +109,4 @@ TEST(ContactFree, CommittedScenariosBitForBit) {
 }
 
 }  // namespace
-}  // namespace armbench
+}  // namespace armbench::test_contact_free

@@ -16,7 +16,7 @@
 
 #include "runner/csv_writer.h"
 
-namespace armbench {
+namespace armbench::test_csv_writer {
 namespace {
 
 Record MakeRecord(long rows, int n) {
@@ -130,4 +130,4 @@ TEST(CsvWriter, FailingWriteNamesTheFile) {
 }
 
 }  // namespace
-}  // namespace armbench
+}  // namespace armbench::test_csv_writer

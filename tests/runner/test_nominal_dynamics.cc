@@ -16,7 +16,7 @@
 #include "scenario/scenario.h"
 #include "studies/study.h"
 
-namespace armbench {
+namespace armbench::test_nominal_dynamics {
 namespace {
 
 const std::string kRoot = ARMBENCH_SOURCE_DIR;
@@ -220,4 +220,4 @@ TEST(NominalDynamics, Er3Table2ThreePlacementsPerTick) {
 }
 
 }  // namespace
-}  // namespace armbench
+}  // namespace armbench::test_nominal_dynamics

@@ -23,7 +23,7 @@
 #include "core/temp_paths.h"
 #include "runner/output_dir.h"
 
-namespace armbench {
+namespace armbench::test_output_safety {
 namespace {
 
 using armbench::testing::CliResult;
@@ -390,4 +390,4 @@ TEST(OutputSafety, OutputPathFlagsAreBadInput) {
 }
 
 }  // namespace
-}  // namespace armbench
+}  // namespace armbench::test_output_safety

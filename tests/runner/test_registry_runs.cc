@@ -13,7 +13,7 @@
 #include "runner/runner.h"
 #include "studies/study.h"
 
-namespace armbench {
+namespace armbench::test_registry_runs {
 namespace {
 
 using nlohmann::json;
@@ -95,4 +95,4 @@ TEST(Registry, ObserversTrackTheTorque) {
 }
 
 }  // namespace
-}  // namespace armbench
+}  // namespace armbench::test_registry_runs

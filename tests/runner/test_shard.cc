@@ -21,7 +21,7 @@
 #include "build_info.h"
 #include "cli_support.h"
 
-namespace armbench {
+namespace armbench::test_shard {
 namespace {
 
 using armbench::testing::ReadFile;
@@ -358,4 +358,4 @@ TEST(Shard, KilledShardResumes) {
 }
 
 }  // namespace
-}  // namespace armbench
+}  // namespace armbench::test_shard

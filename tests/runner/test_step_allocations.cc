@@ -12,7 +12,7 @@
 #include "runner/runner.h"
 #include "studies/study.h"
 
-namespace armbench {
+namespace armbench::test_step_allocations {
 namespace {
 
 using nlohmann::json;
@@ -65,7 +65,8 @@ TEST(StepAllocations, EveryObserverOnEr3) {
 // Every disturbance kind on the ER3: joint torques, a wrench at a site (mj_applyFT), random
 // impacts and an obstacle the flange runs into (the contact part of the ground truth).
 TEST(StepAllocations, EveryDisturbanceKindOnEr3) {
-  json doc = json::parse(R"({"model": "../models/er3.xml", "duration": 0.3, "initial": {"on_reference": true},
+  json doc = json::parse(
+      R"({"model": "../models/er3.xml", "duration": 0.3, "initial": {"on_reference": true},
     "reference": {"kind": "sinusoid", "offset": 0.2, "amplitude": [[0.2], [0.2], [0.2], [0.2], [0.2], [0.2]],
       "frequency_hz": [[0.5], [0.5], [0.5], [0.5], [0.5], [0.5]], "phase": [[0], [1], [2], [3], [4], [5]]},
     "controller": {"kind": "pd_gravity", "kp": [800, 800, 400, 100, 100, 40], "kd": [40, 40, 20, 5, 5, 2]},
@@ -108,4 +109,4 @@ TEST(StepAllocations, CounterSeesAllocations) {  // the test above is not vacuou
 }
 
 }  // namespace
-}  // namespace armbench
+}  // namespace armbench::test_step_allocations

@@ -23,7 +23,7 @@
 
 extern char** environ;
 
-namespace armbench {
+namespace armbench::test_streaming {
 namespace {
 
 using nlohmann::json;
@@ -315,4 +315,4 @@ TEST(Progress, BatchShowsProgress) {
 }
 
 }  // namespace
-}  // namespace armbench
+}  // namespace armbench::test_streaming

@@ -6,7 +6,7 @@
 #include "core/error.h"
 #include "scenario/json_path.h"
 
-namespace armbench {
+namespace armbench::test_json_path {
 namespace {
 
 using nlohmann::json;
@@ -84,4 +84,4 @@ TEST(SetJsonPath, BadPathsNameTheProblem) {
 }
 
 }  // namespace
-}  // namespace armbench
+}  // namespace armbench::test_json_path

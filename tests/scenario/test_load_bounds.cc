@@ -18,7 +18,7 @@
 #include "cli_support.h"
 #include "core/number_text.h"
 
-namespace armbench {
+namespace armbench::test_load_bounds {
 namespace {
 
 using armbench::testing::CliResult;
@@ -147,10 +147,9 @@ TEST(LoadBounds, NoiseStudyCellWithoutObservers) {
   const std::string sweep =
       R"(sweep={"axes":[{"name":"o","paths":["observers"],"values":[[{"kind":"linear"},)"
       R"({"kind":"stsmo"}],[]]}]})";
-  CliResult r = RunArmbench("run " + std::string(ARMBENCH_SOURCE_DIR) +
-                            "/scenarios/er3_noise_study.json --set '" + sweep +
-                            "' --set duration=0.05 --set metrics.from=0 --quiet --out " +
-                            (dir / "out"));
+  CliResult r = RunArmbench(
+      "run " + std::string(ARMBENCH_SOURCE_DIR) + "/scenarios/er3_noise_study.json --set '" +
+      sweep + "' --set duration=0.05 --set metrics.from=0 --quiet --out " + (dir / "out"));
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(std::filesystem::exists(dir / "out/metrics.json"));
 }
@@ -166,4 +165,4 @@ TEST(LoadBounds, NumbersForReading) {
 }
 
 }  // namespace
-}  // namespace armbench
+}  // namespace armbench::test_load_bounds

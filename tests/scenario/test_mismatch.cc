@@ -2,7 +2,8 @@
 // Honest model mismatch: nominal.mass_scale scales link masses and inertias
 // but not the joint armature, so on the ER3 (armature-dominated distal joints) it moves the
 // diagonal of M(q0) by far less than its value; nominal.armature_scale set to the same value
-// scales the whole M(q0). Prints the realised change of each M_ii (quoted in docs/observer-study.md).
+// scales the whole M(q0). Prints the realised change of each M_ii (quoted in
+// docs/observer-study.md).
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -13,7 +14,7 @@
 #include "scenario/scenario.h"
 #include "studies/study.h"
 
-namespace armbench {
+namespace armbench::test_mismatch {
 namespace {
 
 Eigen::MatrixXd MassAtStart(const Scenario& s, const NominalConfig& c) {
@@ -58,4 +59,4 @@ TEST(Mismatch, MassScaleMissesArmature) {
 }
 
 }  // namespace
-}  // namespace armbench
+}  // namespace armbench::test_mismatch

@@ -15,7 +15,7 @@
 #include "scenario/json_path.h"
 #include "scenario/names.h"
 
-namespace armbench {
+namespace armbench::test_overrides {
 namespace {
 
 using armbench::testing::CliResult;
@@ -229,4 +229,4 @@ TEST(ChildNames, SweepLabelsMapped) {
 }
 
 }  // namespace
-}  // namespace armbench
+}  // namespace armbench::test_overrides

@@ -12,7 +12,7 @@
 #include "studies/observer/calibration/probe.h"
 #include "studies/study.h"
 
-namespace armbench {
+namespace armbench::test_per_joint_sensor {
 namespace {
 
 const std::string kTable2 = std::string(ARMBENCH_SOURCE_DIR) + "/scenarios/er3_table2.json";
@@ -77,4 +77,4 @@ TEST(PerJointSensor, AnArrayOfAnotherLengthIsOneLine) {
 }
 
 }  // namespace
-}  // namespace armbench
+}  // namespace armbench::test_per_joint_sensor

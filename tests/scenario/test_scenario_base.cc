@@ -16,7 +16,7 @@
 #include "scenario/scenario.h"
 #include "studies/study.h"
 
-namespace armbench {
+namespace armbench::test_scenario_base {
 namespace {
 
 using armbench::testing::ReadFile;
@@ -118,4 +118,4 @@ TEST(ScenarioBase, BadBaseIsOneLineOfBadInput) {
 }
 
 }  // namespace
-}  // namespace armbench
+}  // namespace armbench::test_scenario_base

@@ -11,7 +11,7 @@
 #include "scenario/schema.h"
 #include "studies/study.h"
 
-namespace armbench {
+namespace armbench::test_schema_docs {
 namespace {
 
 // Every schema field has a row `section.field` in docs/scenario.md, and every row there names a
@@ -60,9 +60,9 @@ TEST(SchemaDocs, EveryRowMatchesTheSchema) {
 }
 
 }  // namespace
-}  // namespace armbench
+}  // namespace armbench::test_schema_docs
 
-namespace armbench {
+namespace armbench::test_schema_docs {
 namespace {
 
 // docs/plugins.md contains `armbench list`'s output verbatim (regenerate with
@@ -77,4 +77,4 @@ TEST(PluginDocs, MatchArmbenchList) {
 }
 
 }  // namespace
-}  // namespace armbench
+}  // namespace armbench::test_schema_docs

@@ -6,7 +6,7 @@
 #include "stats/summary.h"
 #include "stats/verdict.h"
 
-namespace armbench::stats {
+namespace armbench::stats::test_stats {
 namespace {
 
 // The mean and sample sd (n - 1) of 1..5 are 3 and sqrt(2.5) to 1e-15; one value has sd 0.
@@ -100,4 +100,4 @@ TEST(Verdicts, ThreeValuedRuleGivesEachVerdict) {
 }
 
 }  // namespace
-}  // namespace armbench::stats
+}  // namespace armbench::stats::test_stats

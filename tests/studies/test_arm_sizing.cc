@@ -19,7 +19,7 @@
 #include "scenario/model_files.h"
 #include "studies/paper_setup.h"
 
-namespace armbench {
+namespace armbench::test_arm_sizing {
 namespace {
 
 using nlohmann::json;
@@ -45,14 +45,17 @@ std::string SevenJointArm(double weak_limit) {
     motors += "<motor joint='" + name + "' gear='1' ctrllimited='true' ctrlrange='" +
               std::to_string(-limit) + " " + std::to_string(limit) + "'/>";
   }
-  return "<mujoco><compiler angle='radian'/><option timestep='0.001'/><worldbody>" + bodies + closing +
-         "</worldbody><actuator>" + motors + "</actuator></mujoco>";
+  return "<mujoco><compiler angle='radian'/><option timestep='0.001'/><worldbody>" + bodies +
+         closing + "</worldbody><actuator>" + motors + "</actuator></mujoco>";
 }
 
-json Metrics(const std::string& dir) { return json::parse(testing::ReadFile(dir + "/metrics.json")); }
+json Metrics(const std::string& dir) {
+  return json::parse(testing::ReadFile(dir + "/metrics.json"));
+}
 
 // A short run into dir/out; its result.
-testing::CliResult RunShort(const std::string& scenario, const ScratchDir& dir, const std::string& sets) {
+testing::CliResult RunShort(const std::string& scenario, const ScratchDir& dir,
+                            const std::string& sets) {
   return testing::RunArmbench("run " + Quote(scenario) + " --set duration=2 " + sets +
                               " --no-series --quiet --out " + Quote(dir / "out"));
 }
@@ -96,8 +99,7 @@ TEST(ArmSizing, RunsOnSixAndSevenJoints) {
     const auto r = RunShort(Source(c.scenario), dir, c.sets);
     ASSERT_EQ(r.exit_code, 0) << c.scenario << " " << c.sets << ": " << r.err;
     const json resolved = json::parse(testing::ReadFile(dir / "out/scenario.json"));
-    EXPECT_EQ(resolved["initial"].value("q", json::array()).size(),
-              static_cast<size_t>(c.n));
+    EXPECT_EQ(resolved["initial"].value("q", json::array()).size(), static_cast<size_t>(c.n));
   }
 }
 
@@ -107,15 +109,17 @@ TEST(ArmSizing, RangeFractionsPerJoint) {
   ScratchDir dir;
   testing::WriteFile(dir / "seven.xml", SevenJointArm(100));
   const auto r = RunShort(Source("scenarios/ur5e_controller.json"), dir,
-                     "--set model=" + Quote(dir / "seven.xml") +
-                         " --set reference.fraction=0.25 --set initial.range_fraction=-0.5");
+                          "--set model=" + Quote(dir / "seven.xml") +
+                              " --set reference.fraction=0.25 --set initial.range_fraction=-0.5");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json s = json::parse(testing::ReadFile(dir / "out/sofpd_s/scenario.json"));
   for (int j = 0; j < 7; ++j) EXPECT_DOUBLE_EQ(s["initial"]["q"][j].get<double>(), -1.0);
-  const auto bad = testing::RunArmbench("validate " + Quote(Source("scenarios/ur5e_controller.json")) +
-                                        " --set reference.fraction=1.5");
+  const auto bad =
+      testing::RunArmbench("validate " + Quote(Source("scenarios/ur5e_controller.json")) +
+                           " --set reference.fraction=1.5");
   EXPECT_EQ(bad.exit_code, 2);
-  EXPECT_THAT(bad.err, HasSubstr("reference.fraction[0]: expected a fraction of the half-range in [-1, 1]"));
+  EXPECT_THAT(bad.err,
+              HasSubstr("reference.fraction[0]: expected a fraction of the half-range in [-1, 1]"));
 }
 
 // A trajectory whose inverse dynamics exceed a torque limit: exit 2 at load, the joint by name
@@ -124,14 +128,16 @@ TEST(ArmSizing, BeyondTorqueLimitIsBadInput) {
   ScratchDir dir;
   testing::WriteFile(dir / "weak.xml", SevenJointArm(0.5));
   const std::string model = " --set model=" + Quote(dir / "weak.xml");
-  const auto r = testing::RunArmbench("validate " + Quote(Source("scenarios/ur5e_table2.json")) + model);
+  const auto r =
+      testing::RunArmbench("validate " + Quote(Source("scenarios/ur5e_table2.json")) + model);
   EXPECT_EQ(r.exit_code, 2) << r.out;
   EXPECT_THAT(r.err, HasSubstr(": reference: expected a trajectory the motors can follow"));
   EXPECT_THAT(r.err, HasSubstr("joint 'weak' (3)"));
   EXPECT_THAT(r.err, HasSubstr("beyond its torque limit 0.5 N m"));
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  const auto ignored = testing::RunArmbench("validate " + Quote(Source("scenarios/ur5e_table2.json")) +
-                                            model + " --set plant.torque_limit=ignore");
+  const auto ignored =
+      testing::RunArmbench("validate " + Quote(Source("scenarios/ur5e_table2.json")) + model +
+                           " --set plant.torque_limit=ignore");
   EXPECT_EQ(ignored.exit_code, 0) << ignored.err;
 }
 
@@ -153,11 +159,12 @@ TEST(PaperSetup, ObserverValuesOnPaperModel) {
   ASSERT_NE(edited.find(mass), std::string::npos);
   edited.replace(edited.find(mass), mass.size(), "mass=\"7.5\"");
   testing::WriteFile(dir / "edited.xml", edited);
-  for (const auto& [model, paper] : {std::pair{Source("models/er3.xml"), true},
-                                     std::pair{dir / "copy.xml", true},
-                                     std::pair{dir / "edited.xml", false}}) {
+  for (const auto& [model, paper] :
+       {std::pair{Source("models/er3.xml"), true}, std::pair{dir / "copy.xml", true},
+        std::pair{dir / "edited.xml", false}}) {
     std::filesystem::remove_all(dir / "out");
-    const auto r = RunShort(Source("scenarios/er3_table2.json"), dir, "--set model=" + Quote(model));
+    const auto r =
+        RunShort(Source("scenarios/er3_table2.json"), dir, "--set model=" + Quote(model));
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const json t = Metrics(dir / "out")["table2"];
     EXPECT_EQ(t.contains("paper"), paper) << model;
@@ -205,4 +212,4 @@ TEST(PaperSetup, ControllerClaimsOnPaperModel) {
 }
 
 }  // namespace
-}  // namespace armbench
+}  // namespace armbench::test_arm_sizing

@@ -18,7 +18,7 @@
 #include "studies/observer/calibration/vector_fit.h"
 #include "studies/study.h"
 
-namespace armbench {
+namespace armbench::test_calibration {
 namespace {
 
 const std::string kTable2 = std::string(ARMBENCH_SOURCE_DIR) + "/scenarios/er3_table2.json";
@@ -214,4 +214,4 @@ TEST(MetricsOptions, ExclusionAndLagScoreOnly) {
 }
 
 }  // namespace
-}  // namespace armbench
+}  // namespace armbench::test_calibration

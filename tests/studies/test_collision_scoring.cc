@@ -19,7 +19,7 @@
 #include "studies/collision/collision_metrics.h"
 #include "studies/study.h"
 
-namespace armbench {
+namespace armbench::test_collision_scoring {
 namespace {
 
 using armbench::testing::ScratchDir;
@@ -263,4 +263,4 @@ TEST(CollisionScoring, SyntheticDelayAndAlarms) {
 }
 
 }  // namespace
-}  // namespace armbench
+}  // namespace armbench::test_collision_scoring

@@ -22,7 +22,7 @@
 #include "studies/controller/regulation_measures.h"
 #include "studies/study.h"
 
-namespace armbench {
+namespace armbench::test_controller_claims {
 namespace {
 using nlohmann::json;
 using testing::ReadFile;
@@ -215,4 +215,4 @@ TEST(ControllerClaims, RobustnessRejectsSeeds) {
 }
 
 }  // namespace
-}  // namespace armbench
+}  // namespace armbench::test_controller_claims

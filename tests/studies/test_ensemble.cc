@@ -12,7 +12,7 @@
 #include "build_info.h"
 #include "cli_support.h"
 
-namespace armbench {
+namespace armbench::test_ensemble {
 namespace {
 
 using armbench::testing::ReadFile;
@@ -199,4 +199,4 @@ TEST(Ensemble, BadInputIsOneLineAndExit2) {
 }
 
 }  // namespace
-}  // namespace armbench
+}  // namespace armbench::test_ensemble

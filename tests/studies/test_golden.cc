@@ -20,7 +20,7 @@
 #include "build_info.h"
 #include "cli_support.h"
 
-namespace armbench {
+namespace armbench::test_golden {
 namespace {
 
 using armbench::testing::ReadFile;
@@ -127,8 +127,8 @@ TEST(Golden, RefusesOtherScenario) {
   ASSERT_EQ(c.exit_code, 0) << c.out.substr(0, 2000);
   const std::string src = ARMBENCH_SOURCE_DIR;
   for (const char* other : {"arm3_sim2.json", "er3_table2.json"}) {
-    auto r = RunArmbench("check " + (dir / "result") + " --against " + src + "/results/golden/" +
-                         other);
+    auto r =
+        RunArmbench("check " + (dir / "result") + " --against " + src + "/results/golden/" + other);
     EXPECT_EQ(r.exit_code, 2) << other << ": " << r.out.substr(0, 2000) << r.err;
     EXPECT_EQ(r.out, "") << other;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
@@ -221,4 +221,4 @@ TEST(Golden, CheckRejectsBadInput) {
 }
 
 }  // namespace
-}  // namespace armbench
+}  // namespace armbench::test_golden

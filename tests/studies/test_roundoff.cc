@@ -21,7 +21,7 @@
 #include "studies/claims.h"
 #include "studies/result_tables.h"
 
-namespace armbench {
+namespace armbench::test_roundoff {
 namespace {
 
 using armbench::testing::ReadFile;
@@ -92,9 +92,8 @@ TEST(PointEstimate, NoiseFreeIsOneRun) {
   EXPECT_NE(r.out.find("claims: 0 reproduced, 0 undecided, 0 contradicted, 4 point estimates"),
             std::string::npos)
       << r.out;
-  EXPECT_NE(
-      r.out.find("comparisons: 0 reproduced, 0 undecided, 0 contradicted, 2 point estimates"),
-      std::string::npos)
+  EXPECT_NE(r.out.find("comparisons: 0 reproduced, 0 undecided, 0 contradicted, 2 point estimates"),
+            std::string::npos)
       << r.out;
 }
 
@@ -262,4 +261,4 @@ TEST(RoundoffFields, BadValuesOneLineExit2) {
 }
 
 }  // namespace
-}  // namespace armbench
+}  // namespace armbench::test_roundoff

@@ -22,7 +22,7 @@
 #include "studies/run_study.h"
 #include "studies/study.h"
 
-namespace armbench {
+namespace armbench::test_studies {
 namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -234,4 +234,4 @@ TEST(Studies, SectionsComeFromTheCatalog) {
 }
 
 }  // namespace
-}  // namespace armbench
+}  // namespace armbench::test_studies

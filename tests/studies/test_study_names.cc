@@ -20,7 +20,7 @@
 #include "scenario/schema.h"
 #include "studies/study.h"
 
-namespace armbench {
+namespace armbench::test_study_names {
 namespace {
 
 namespace fs = std::filesystem;
@@ -76,8 +76,8 @@ TEST(StudyNames, FiguresAndCliNameNoStudyOrPlugin) {
       int n = 0;
       for (std::string line; std::getline(text, line);) {
         ++n;
-        const std::string where = e.path().lexically_relative(src).string() + ":" +
-                                  std::to_string(n);
+        const std::string where =
+            e.path().lexically_relative(src).string() + ":" + std::to_string(n);
         std::smatch inc;
         if (std::regex_search(line, inc, include)) {
           EXPECT_FALSE(study_folders.count(inc[1].str()))
@@ -99,4 +99,4 @@ TEST(StudyNames, FiguresAndCliNameNoStudyOrPlugin) {
 }
 
 }  // namespace
-}  // namespace armbench
+}  // namespace armbench::test_study_names

@@ -9,7 +9,7 @@
 
 #include "cli_support.h"
 
-namespace armbench {
+namespace armbench::test_cli_video {
 namespace {
 
 using armbench::testing::CliResult;
@@ -139,4 +139,4 @@ INSTANTIATE_TEST_SUITE_P(
     [](const ::testing::TestParamInfo<BadVideo>& info) { return std::string(info.param.name); });
 
 }  // namespace
-}  // namespace armbench
+}  // namespace armbench::test_cli_video

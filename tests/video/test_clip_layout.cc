@@ -27,7 +27,7 @@
 #include "video/run_track.h"
 #include "video/tile_layout.h"
 
-namespace armbench::video {
+namespace armbench::video::test_clip_layout {
 namespace {
 
 constexpr int kW = 640, kH = 480;
@@ -513,4 +513,4 @@ TEST_F(ClipLayout, BackgroundIsNotBlack) {
 }
 
 }  // namespace
-}  // namespace armbench::video
+}  // namespace armbench::video::test_clip_layout

@@ -13,7 +13,7 @@
 #include "studies/study.h"
 #include "video/run_track.h"
 
-namespace armbench {
+namespace armbench::test_track_labels {
 namespace {
 
 // When the first child (sofpd_s, absurd gains) fails, the second's track is captioned with its
@@ -56,4 +56,4 @@ TEST(TrackLabels, CaptionAfterFailedChild) {
 }
 
 }  // namespace
-}  // namespace armbench
+}  // namespace armbench::test_track_labels

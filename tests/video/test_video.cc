@@ -22,16 +22,16 @@ extern "C" {
 #include <string>
 #include <vector>
 
+#include "core/atomic_output.h"
 #include "core/error.h"
 #include "model/arm_model.h"
-#include "core/atomic_output.h"
 #include "video/camera.h"
 #include "video/clip.h"
 #include "video/layout.h"
 #include "video/progress.h"
 #include "video/render_context.h"
 
-namespace armbench::video {
+namespace armbench::video::test_video {
 namespace {
 
 namespace fs = std::filesystem;
@@ -584,4 +584,4 @@ TEST(Progress, LineShowsPercentCountsAndEta) {
 }
 
 }  // namespace
-}  // namespace armbench::video
+}  // namespace armbench::video::test_video

@@ -8,8 +8,6 @@ namespace {
 
 using tinyxml2::XMLElement;
 
-bool Is(const XMLElement* e, const char* tag) { return std::strcmp(e->Name(), tag) == 0; }
-
 void CollectClasses(const XMLElement* d, std::map<std::string, const XMLElement*>* out) {
   const char* name = d->Attribute("class");
   (*out)[name ? name : "main"] = d;
@@ -19,6 +17,8 @@ void CollectClasses(const XMLElement* d, std::map<std::string, const XMLElement*
 }
 
 }  // namespace
+
+bool IsElement(const XMLElement* e, const char* tag) { return std::strcmp(e->Name(), tag) == 0; }
 
 MjcfDefaults::MjcfDefaults(const XMLElement* root) {
   main_ = root->FirstChildElement("default");
@@ -38,7 +38,7 @@ const XMLElement* MjcfDefaults::ClassOf(const XMLElement* e) const {
   // own childclass applies to the body's joints and geoms too.
   for (const tinyxml2::XMLNode* p = e->Parent(); !cls && p && p->ToElement(); p = p->Parent()) {
     const XMLElement* pe = p->ToElement();
-    if (Is(pe, "body") || Is(pe, "worldbody")) cls = pe->Attribute("childclass");
+    if (IsElement(pe, "body") || IsElement(pe, "worldbody")) cls = pe->Attribute("childclass");
   }
   if (!cls) return main_;
   auto it = classes_.find(cls);
@@ -48,9 +48,10 @@ const XMLElement* MjcfDefaults::ClassOf(const XMLElement* e) const {
 const char* MjcfDefaults::Attribute(const XMLElement* e, const char* attr) const {
   if (const char* own = e->Attribute(attr)) return own;
   const bool actuator = IsActuatorTag(e->Name());
-  for (const XMLElement* d = ClassOf(e); d && Is(d, "default"); d = d->Parent()->ToElement()) {
+  for (const XMLElement* d = ClassOf(e); d && IsElement(d, "default");
+       d = d->Parent()->ToElement()) {
     for (const XMLElement* c = d->FirstChildElement(); c; c = c->NextSiblingElement()) {
-      const bool same = actuator ? IsActuatorTag(c->Name()) : Is(c, e->Name());
+      const bool same = actuator ? IsActuatorTag(c->Name()) : IsElement(c, e->Name());
       if (same && c->Attribute(attr)) return c->Attribute(attr);
     }
     if (!d->Parent() || !d->Parent()->ToElement()) break;

@@ -12,6 +12,9 @@
 
 namespace armbench {
 
+// True when `e` is a <tag> element.
+bool IsElement(const tinyxml2::XMLElement* e, const char* tag);
+
 class MjcfDefaults {
  public:
   explicit MjcfDefaults(const tinyxml2::XMLElement* mujoco_root);

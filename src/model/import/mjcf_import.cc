@@ -23,8 +23,6 @@ using tinyxml2::XMLElement;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-bool Is(const XMLElement* e, const char* tag) { return std::strcmp(e->Name(), tag) == 0; }
-
 std::string Str(const char* s) { return s ? s : ""; }
 
 std::string Num(double v) {
@@ -33,7 +31,7 @@ std::string Num(double v) {
   return buf;
 }
 
-std::vector<double> Numbers(const char* text) {
+std::vector<double> ParseNumbers(const char* text) {
   std::vector<double> out;
   std::istringstream in(Str(text));
   for (double v; in >> v;) out.push_back(v);
@@ -42,7 +40,7 @@ std::vector<double> Numbers(const char* text) {
 
 // |tau| limit of a "lo hi" range: the smaller magnitude (as ResolveArm reads ctrlrange).
 double RangeLimit(const char* range) {
-  const std::vector<double> r = Numbers(range);
+  const std::vector<double> r = ParseNumbers(range);
   if (r.size() != 2) return kInf;
   return std::min(std::fabs(r[0]), std::fabs(r[1]));
 }
@@ -83,9 +81,9 @@ void Layout(XMLElement* body, const MjcfDefaults& defaults, std::vector<JointSlo
 
 std::string ActuatorKind(const XMLElement* a, const MjcfDefaults& defaults) {
   const std::string bias = Str(defaults.Attribute(a, "biastype"));
-  if (Is(a, "position")) return "position servo";
-  if (Is(a, "velocity")) return "velocity servo";
-  if (Is(a, "general") && bias == "affine") return "position servo through gainprm/biasprm";
+  if (IsElement(a, "position")) return "position servo";
+  if (IsElement(a, "velocity")) return "velocity servo";
+  if (IsElement(a, "general") && bias == "affine") return "position servo through gainprm/biasprm";
   return Str(a->Name());
 }
 
@@ -109,9 +107,9 @@ TorqueLimit FindTorqueLimit(XMLElement* joint, const std::string& name,
     if (Str(defaults.Attribute(act, "forcelimited")) != "false")
       if (const char* r = defaults.Attribute(act, "forcerange"); r && RangeLimit(r) < kInf)
         return {RangeLimit(r), "from the forcerange " + Str(r) + " of " + label};
-    if (Is(act, "motor") && Str(defaults.Attribute(act, "ctrllimited")) != "false")
+    if (IsElement(act, "motor") && Str(defaults.Attribute(act, "ctrllimited")) != "false")
       if (const char* r = defaults.Attribute(act, "ctrlrange"); r && RangeLimit(r) < kInf) {
-        const std::vector<double> gear = Numbers(defaults.Attribute(act, "gear"));
+        const std::vector<double> gear = ParseNumbers(defaults.Attribute(act, "gear"));
         const double g = gear.empty() ? 1.0 : std::fabs(gear[0]);
         return {RangeLimit(r) * g, "from the ctrlrange " + Str(r) + " x gear of " + label};
       }
@@ -167,7 +165,7 @@ void TrimKeyframes(XMLElement* root, const std::vector<JointSlot>& slots, const 
     for (const bool pos : {true, false}) {
       const char* attr = pos ? "qpos" : "qvel";
       if (!key->Attribute(attr)) continue;
-      const std::vector<double> v = Numbers(key->Attribute(attr));
+      const std::vector<double> v = ParseNumbers(key->Attribute(attr));
       if (static_cast<int>(v.size()) != (pos ? nq : nv)) {
         changes.push_back(label + ": " + attr + " dropped (" + std::to_string(v.size()) +
                           " values for " + std::to_string(pos ? nq : nv) + " coordinates)");
@@ -292,7 +290,7 @@ std::set<std::string> DropTendons(XMLElement* root, const std::set<std::string>&
                                   std::vector<std::string>& changes) {
   std::set<std::string> removed_tendons;
   for (XMLElement* t : Children(root, "tendon")) {
-    if (!Is(t, "fixed")) continue;
+    if (!IsElement(t, "fixed")) continue;
     bool uses_removed = false;
     for (XMLElement* c = t->FirstChildElement("joint"); c; c = c->NextSiblingElement("joint"))
       uses_removed |= removed_joints.count(Str(c->Attribute("joint"))) > 0;
@@ -314,13 +312,13 @@ void DropEqualities(XMLElement* root, const ArmChain& chain,
     if (b->Attribute("name")) end_effector_bodies.insert(b->Attribute("name"));
   for (XMLElement* e : Children(root, "equality")) {
     bool drop = false;
-    if (Is(e, "joint"))
+    if (IsElement(e, "joint"))
       drop = removed_joints.count(Str(e->Attribute("joint1"))) ||
              removed_joints.count(Str(e->Attribute("joint2")));
-    else if (Is(e, "tendon"))
+    else if (IsElement(e, "tendon"))
       drop = removed_tendons.count(Str(e->Attribute("tendon1"))) ||
              removed_tendons.count(Str(e->Attribute("tendon2")));
-    else if (Is(e, "connect") || Is(e, "weld"))
+    else if (IsElement(e, "connect") || IsElement(e, "weld"))
       drop = end_effector_bodies.count(Str(e->Attribute("body1"))) &&
              end_effector_bodies.count(Str(e->Attribute("body2")));
     if (!drop) continue;
@@ -371,7 +369,7 @@ ImportResult ImportMjcf(const std::string& in_path, const std::string& out_path,
   if (doc.LoadFile(in_path.c_str()) != tinyxml2::XML_SUCCESS)
     throw InputError(in_path + ": cannot read as XML: " + Str(doc.ErrorStr()));
   XMLElement* root = doc.RootElement();
-  if (!root || !Is(root, "mujoco"))
+  if (!root || !IsElement(root, "mujoco"))
     throw InputError(in_path + ": expected an MJCF model (root element <mujoco>), got <" +
                      Str(root ? root->Name() : "nothing") + ">");
   ImportResult result;

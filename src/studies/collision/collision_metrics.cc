@@ -12,10 +12,10 @@ namespace {
 
 using json = nlohmann::json;
 
-json Num(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
-json Vec(const std::vector<double>& v) {
+json FiniteOrNull(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+json NumberArray(const std::vector<double>& v) {
   json a = json::array();
-  for (double x : v) a.push_back(Num(x));
+  for (double x : v) a.push_back(FiniteOrNull(x));
   return a;
 }
 
@@ -237,8 +237,8 @@ void TallyEvent(const ObserverView& v, const Scored& e, EventTally& t) {
   if (std::isfinite(delay)) ++t.detected, t.delays.push_back(delay);
   t.per_event.push_back({{"source", e.e->source},
                          {"onset", e.e->onset},
-                         {"delay", Num(delay)},
-                         {"score", Num(w.best)},
+                         {"delay", FiniteOrNull(delay)},
+                         {"score", FiniteOrNull(w.best)},
                          {"isolated", true_largest == est_largest},
                          {"link", true_link + 1},
                          {"link_estimated", est_link >= 0 ? json(est_link + 1) : json(nullptr)}});
@@ -283,11 +283,12 @@ FalseAlarms FalseAlarmCurve(const ObserverView& v, const EventTally& t,
     const bool ok = t.scored && v.usable;
     f.curve.push_back(
         {{"scale", scales[c]},
-         {"detection_rate", Num(ok ? t.det_n[c] / t.scored : NAN)},
-         {"delay_mean_s", Num(t.det_n[c] > 0 && v.usable ? t.delay_sum[c] / t.det_n[c] : NAN)},
-         {"delay_with_misses_s", Num(ok ? t.censored_sum[c] / t.scored : NAN)},
-         {"false_alarms_per_min", Num(rate)},
-         {"false_alarms_per_min_ci95", {Num(lo), Num(hi)}}});
+         {"detection_rate", FiniteOrNull(ok ? t.det_n[c] / t.scored : NAN)},
+         {"delay_mean_s",
+          FiniteOrNull(t.det_n[c] > 0 && v.usable ? t.delay_sum[c] / t.det_n[c] : NAN)},
+         {"delay_with_misses_s", FiniteOrNull(ok ? t.censored_sum[c] / t.scored : NAN)},
+         {"false_alarms_per_min", FiniteOrNull(rate)},
+         {"false_alarms_per_min_ci95", {FiniteOrNull(lo), FiniteOrNull(hi)}}});
   }
   return f;
 }
@@ -384,25 +385,25 @@ json ObserverDetection(const RunView& run, const ObserverView& v, const Collisio
   m["threshold_from"] = SectionOf<DetectionConfig>(s).threshold.size() == v.n ? "fixed"
                         : PlanOf(s).spread > 0                                ? "calibration spread"
                                                : "calibration quantile";
-  m["threshold"] = Vec(v.thr);
+  m["threshold"] = NumberArray(v.thr);
   m["events_scored"] = t.scored;
   m["detected"] = t.detected;
-  m["detection_rate"] = Num(rated ? static_cast<double>(t.detected) / t.scored : NAN);
-  m["delay_mean_s"] = Num(delay_mean);
-  m["delay_max_s"] = Num(delay_max);
-  m["delay_per_joint_s"] = Vec(jd_mean);
-  m["false_alarms"] = Num(fa.blocks);
-  m["false_alarms_per_min"] = Num(fa.rate);
-  m["false_alarms_per_min_ci95"] = {Num(fa.lo), Num(fa.hi)};
+  m["detection_rate"] = FiniteOrNull(rated ? static_cast<double>(t.detected) / t.scored : NAN);
+  m["delay_mean_s"] = FiniteOrNull(delay_mean);
+  m["delay_max_s"] = FiniteOrNull(delay_max);
+  m["delay_per_joint_s"] = NumberArray(jd_mean);
+  m["false_alarms"] = FiniteOrNull(fa.blocks);
+  m["false_alarms_per_min"] = FiniteOrNull(fa.rate);
+  m["false_alarms_per_min_ci95"] = {FiniteOrNull(fa.lo), FiniteOrNull(fa.hi)};
   m["false_alarm_onsets"] = fa.neg_ok ? json(free.alarm_onsets[i]) : json(nullptr);
   m["event_free_alarm_onsets"] = v.usable ? json(EventFreeAlarmOnsets(v)) : json(nullptr);
-  m["auc"] = Num(auc);
+  m["auc"] = FiniteOrNull(auc);
   m["roc"] = roc;
   m["operating_curve"] = fa.curve;
-  m["isolation_rate"] = Num(rated ? static_cast<double>(t.iso_largest) / t.scored : NAN);
-  m["link_isolation_rate"] = Num(rated ? static_cast<double>(t.iso_link) / t.scored : NAN);
-  m["ext_error_max"] = Vec(err_max);
-  m["ext_error_rms"] = Vec(rms);
+  m["isolation_rate"] = FiniteOrNull(rated ? static_cast<double>(t.iso_largest) / t.scored : NAN);
+  m["link_isolation_rate"] = FiniteOrNull(rated ? static_cast<double>(t.iso_link) / t.scored : NAN);
+  m["ext_error_max"] = NumberArray(err_max);
+  m["ext_error_rms"] = NumberArray(rms);
   m["per_event"] = t.per_event;
   return m;
 }

@@ -27,7 +27,7 @@ void ErrorSummary(const json& o, double* mx, double* rms) {
   *rms = n ? std::sqrt(sq / n) : NAN;
 }
 
-std::string Cell(double v, const char* fmt) {
+std::string NumberCell(double v, const char* fmt) {
   if (!std::isfinite(v)) return "-";
   return ReadableNumber(fmt, v);
 }
@@ -36,12 +36,12 @@ const char* kHeader =
     "observer        estimate               detected   delay mean/max [ms]   false alarms/min "
     "[95 %]   AUC      isolation largest/link   ext err max/RMS [N m]\n";
 
-std::string Interval(const json& o, const char* key, const char* fmt) {
+std::string IntervalCellText(const json& o, const char* key, const char* fmt) {
   if (!o.contains(key) || !o.at(key).is_array() || o.at(key).size() != 2 ||
       !o.at(key)[0].is_number() || !o.at(key)[1].is_number())
     return "";
-  return "[" + Cell(o.at(key)[0].get<double>(), fmt) + ", " +
-         Cell(o.at(key)[1].get<double>(), fmt) + "]";
+  return "[" + NumberCell(o.at(key)[0].get<double>(), fmt) + ", " +
+         NumberCell(o.at(key)[1].get<double>(), fmt) + "]";
 }
 
 }  // namespace
@@ -65,17 +65,17 @@ std::string FormatCollisionTable(const json& c, const std::string& name) {
     const json& o = it.value();
     double mx, rms;
     ErrorSummary(o, &mx, &rms);
-    const std::string fa = Cell(Get(o, "false_alarms_per_min"), "%.2f") + " " +
-                           Interval(o, "false_alarms_per_min_ci95", "%.2f");
-    const std::string iso = Cell(Get(o, "isolation_rate"), "%.3f") + " / " +
-                            Cell(Get(o, "link_isolation_rate"), "%.3f");
+    const std::string fa = NumberCell(Get(o, "false_alarms_per_min"), "%.2f") + " " +
+                           IntervalCellText(o, "false_alarms_per_min_ci95", "%.2f");
+    const std::string iso = NumberCell(Get(o, "isolation_rate"), "%.3f") + " / " +
+                            NumberCell(Get(o, "link_isolation_rate"), "%.3f");
     std::snprintf(b, sizeof(b), "%-15s %-22s %3d / %-3d  %8s / %-8s   %-25s %-8s %-24s %s / %s\n",
                   it.key().c_str(), o.at("estimate").get<std::string>().c_str(),
                   o.value("detected", 0), o.value("events_scored", 0),
-                  Cell(1e3 * Get(o, "delay_mean_s"), "%.1f").c_str(),
-                  Cell(1e3 * Get(o, "delay_max_s"), "%.1f").c_str(), fa.c_str(),
-                  Cell(Get(o, "auc"), "%.4f").c_str(), iso.c_str(), Cell(mx, "%.2f").c_str(),
-                  Cell(rms, "%.3f").c_str());
+                  NumberCell(1e3 * Get(o, "delay_mean_s"), "%.1f").c_str(),
+                  NumberCell(1e3 * Get(o, "delay_max_s"), "%.1f").c_str(), fa.c_str(),
+                  NumberCell(Get(o, "auc"), "%.4f").c_str(), iso.c_str(),
+                  NumberCell(mx, "%.2f").c_str(), NumberCell(rms, "%.3f").c_str());
     t += b;
   }
   t += "thresholds per joint [N m] (" +
@@ -84,7 +84,7 @@ std::string FormatCollisionTable(const json& c, const std::string& name) {
     std::snprintf(b, sizeof(b), "  %-13s", it.key().c_str());
     t += b;
     for (const auto& v : it.value().at("threshold"))
-      t += " " + Cell(v.is_number() ? v.get<double>() : NAN, "%.3g");
+      t += " " + NumberCell(v.is_number() ? v.get<double>() : NAN, "%.3g");
     t += "\n";
   }
   t += "operating curve (threshold scale: false alarms/min, mean delay with misses at the window's "
@@ -93,9 +93,9 @@ std::string FormatCollisionTable(const json& c, const std::string& name) {
     std::snprintf(b, sizeof(b), "  %-13s", it.key().c_str());
     t += b;
     for (const auto& p : it.value().value("operating_curve", json::array()))
-      t += " " + Cell(Get(p, "scale"), "%.2g") + ": " +
-           Cell(Get(p, "false_alarms_per_min"), "%.3g") + ", " +
-           Cell(1e3 * Get(p, "delay_with_misses_s"), "%.1f") + ";";
+      t += " " + NumberCell(Get(p, "scale"), "%.2g") + ": " +
+           NumberCell(Get(p, "false_alarms_per_min"), "%.3g") + ", " +
+           NumberCell(1e3 * Get(p, "delay_with_misses_s"), "%.1f") + ";";
     t += "\n";
   }
   return t;

@@ -29,12 +29,11 @@ TableCell WithInterval(const json& m, const std::string& path, const std::string
   return c;
 }
 
-const char* kColumns[] = {"detection rate",           "delay mean [s]",
-                          "false alarms [1/min]",     "AUC",
-                          "isolation, largest joint", "isolation, contact link",
-                          "ext err RMS j1 [N m]"};
+const char* kColumns[] = {
+    "detection rate",           "delay mean [s]",          "false alarms [1/min]", "AUC",
+    "isolation, largest joint", "isolation, contact link", "ext err RMS j1 [N m]"};
 
-void SingleRunTable(const json& m, std::vector<ResultTable>& out) {
+void AppendSingleRunTable(const json& m, std::vector<ResultTable>& out) {
   const json& c = m["collision"];
   ResultTable t;
   t.id = "collision";
@@ -58,8 +57,8 @@ void SingleRunTable(const json& m, std::vector<ResultTable>& out) {
   out.push_back(std::move(t));
 }
 
-void EnsembleTable(const json& m, const json& observers, int replicates,
-                   std::vector<ResultTable>& out) {
+void AppendEnsembleTable(const json& m, const json& observers, int replicates,
+                         std::vector<ResultTable>& out) {
   ResultTable t;
   t.id = "collision_ensemble";
   t.title = "Collision detection over " + std::to_string(replicates) +
@@ -85,7 +84,7 @@ void CollisionTables(const json& metrics, std::vector<ResultTable>& out) {
   if (!metrics.is_object()) return;
   if (metrics.contains("collision") && metrics["collision"].is_object() &&
       metrics["collision"].contains("observers")) {
-    SingleRunTable(metrics, out);
+    AppendSingleRunTable(metrics, out);
     return;
   }
   if (!metrics.contains("figures") || !metrics["figures"].is_object()) return;
@@ -102,7 +101,7 @@ void CollisionTables(const json& metrics, std::vector<ResultTable>& out) {
     }
   if (observers.empty()) return;
   if (replicates == 0) replicates = metrics.value("replicates", 0);
-  EnsembleTable(metrics, observers, replicates, out);
+  AppendEnsembleTable(metrics, observers, replicates, out);
 }
 
 }  // namespace armbench

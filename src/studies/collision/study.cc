@@ -17,22 +17,22 @@ using nlohmann::json;
 
 namespace {
 
-void Accepts(const Scenario& s, const std::string& file) {
+void CollisionAccepts(const Scenario& s, const std::string& file) {
   if (s.disturbances.empty() || s.observers.empty())
     throw InputError(file, "report",
                      "collision needs disturbances and at least one observer; this scenario has " +
                          std::string(s.disturbances.empty() ? "no disturbances" : "no observer"));
 }
 
-PostRunHook Analysis(const Scenario&) {
+PostRunHook CollisionAnalysis(const Scenario&) {
   return [](const RunView& run, RunAnalysis& out) {
     if (run.record.layout.tau_ext >= 0)
       out.metrics["collision"] = CollisionMetrics(run, run.record);
   };
 }
 
-std::string Report(const Scenario& parent, const std::vector<ChildResult>& runs, json& metrics,
-                   ResultTree&) {
+std::string CollisionReport(const Scenario& parent, const std::vector<ChildResult>& runs,
+                            json& metrics, ResultTree&) {
   if (runs.size() == 1 && runs[0].spec.label.empty())
     return metrics.contains("collision") ? FormatCollisionTable(metrics["collision"], parent.name)
                                          : "";
@@ -59,10 +59,10 @@ const StudyInfo& CollisionStudyInfo() {
       "collision",
       "collision study: detection rate, delay, false alarms, AUC, isolation and external-torque "
       "error per observer",
-      &Accepts,
+      &CollisionAccepts,
       "collision",
-      &Analysis,
-      &Report,
+      &CollisionAnalysis,
+      &CollisionReport,
       &CollisionEnsembleRun,
       nullptr,
       &CollisionFigures,

@@ -21,17 +21,12 @@ namespace armbench::figures {
 namespace fs = std::filesystem;
 namespace {
 
-using Columns = std::vector<std::vector<double>>;
-constexpr size_t kEnvelopeBuckets = 1500;
-
 struct ControllerRun {
   std::string label, kind;
   CsvTable ts;
   int n = 0;
   std::vector<double> tau_max, bound;
 };
-
-std::string J(int j) { return std::to_string(j + 1); }
 
 // The paper's figure numbers (errors, torques) of each controller it shows.
 std::pair<int, int> PaperFigures(const std::string& kind) {
@@ -54,7 +49,7 @@ std::string PaperName(const std::string& kind) {
   return it == k.end() ? kind : it->second;
 }
 
-std::vector<double> Vec(const nlohmann::json& j) {
+std::vector<double> Doubles(const nlohmann::json& j) {
   std::vector<double> v;
   if (j.is_array())
     for (const auto& x : j)
@@ -91,25 +86,25 @@ Columns RunColumns(const ControllerRun& r, bool has_E, std::vector<std::string>&
   Columns cols;
   header = {"t[s]"};
   for (int j = 0; j < r.n; ++j) {
-    cols.push_back(r.ts.Col("e" + J(j)));
-    header.push_back("e" + J(j) + "[rad]");
+    cols.push_back(r.ts.Col("e" + JointNumber(j)));
+    header.push_back("e" + JointNumber(j) + "[rad]");
   }
   for (int j = 0; j < r.n; ++j) {
     if (has_E) {
-      cols.push_back(r.ts.Col("ctrl.E" + J(j)));
+      cols.push_back(r.ts.Col("ctrl.E" + JointNumber(j)));
     } else {  // eq. (11): E_i = 2 e_i - e_(i-1) - e_(i+1), cyclic neighbours
-      const auto& a = r.ts.Col("e" + J(j));
-      const auto& p = r.ts.Col("e" + J((j + r.n - 1) % r.n));
-      const auto& q = r.ts.Col("e" + J((j + 1) % r.n));
+      const auto& a = r.ts.Col("e" + JointNumber(j));
+      const auto& p = r.ts.Col("e" + JointNumber((j + r.n - 1) % r.n));
+      const auto& q = r.ts.Col("e" + JointNumber((j + 1) % r.n));
       std::vector<double> E(a.size());
       for (size_t k = 0; k < a.size(); ++k) E[k] = 2 * a[k] - p[k] - q[k];
       cols.push_back(E);
     }
-    header.push_back("E" + J(j) + "[rad]");
+    header.push_back("E" + JointNumber(j) + "[rad]");
   }
   for (int j = 0; j < r.n; ++j) {
-    cols.push_back(r.ts.Col("tau_cmd" + J(j)));
-    header.push_back("tau_cmd" + J(j) + "[Nm]");
+    cols.push_back(r.ts.Col("tau_cmd" + JointNumber(j)));
+    header.push_back("tau_cmd" + JointNumber(j) + "[Nm]");
   }
   return cols;
 }
@@ -117,10 +112,11 @@ Columns RunColumns(const ControllerRun& r, bool has_E, std::vector<std::string>&
 // The torque figure's plot line of joint j: its commanded torque, +-tau_max and +-bound (22).
 std::string TorquePlot(const ControllerRun& r, const std::string& data, const std::string& hex,
                        int j) {
-  std::string gp =
-      "set title \"(" + std::string(1, static_cast<char>('a' + j)) + ") joint " + J(j) + "\"\n";
+  std::string gp = "set title \"(" + std::string(1, static_cast<char>('a' + j)) + ") joint " +
+                   JointNumber(j) + "\"\n";
   gp += "plot \"" + data + "\" using 1:" + std::to_string(2 + 2 * r.n + j) +
-        " with lines lw 2 lc rgb \"" + hex + "\" title \"{/Symbol t}_{cmd," + J(j) + "}\"";
+        " with lines lw 2 lc rgb \"" + hex + "\" title \"{/Symbol t}_{cmd," + JointNumber(j) +
+        "}\"";
   char buf[300];
   if (j < static_cast<int>(r.tau_max.size())) {
     std::snprintf(buf, sizeof(buf),
@@ -154,8 +150,8 @@ std::string ErrorsScript(const ControllerRun& r, double shown, const std::string
     for (int j = 0; j < r.n; ++j)
       gp += std::string(j ? ", " : "") + "\"" + data +
             "\" using 1:" + std::to_string(2 + panel * r.n + j) + " with lines lw 2 dt " +
-            std::to_string(j + 1) + " lc rgb \"" + JointColour(j).hex + "\" title \"joint " + J(j) +
-            "\"";
+            std::to_string(j + 1) + " lc rgb \"" + JointColour(j).hex + "\" title \"joint " +
+            JointNumber(j) + "\"";
     gp += "\n";
   }
   return gp;
@@ -222,10 +218,11 @@ void AddComparison(const std::vector<ControllerRun>& runs, double shown, const F
   for (const auto& r : runs) data.push_back(r.label + ".dat");
   for (int j = 0; j < n; ++j) {
     for (int panel = 0; panel < 2; ++panel) {
-      gp += panel == 0 ? "set ylabel \"e_" + J(j) + " [rad]\"\nset title \"joint " + J(j) +
-                             ": position error\"\n"
-                       : "set ylabel \"{/Symbol t}_{cmd," + J(j) + "} [N m]\"\nset title \"joint " +
-                             J(j) + ": input torque\"\n";
+      gp += panel == 0
+                ? "set ylabel \"e_" + JointNumber(j) + " [rad]\"\nset title \"joint " +
+                      JointNumber(j) + ": position error\"\n"
+                : "set ylabel \"{/Symbol t}_{cmd," + JointNumber(j) +
+                      "} [N m]\"\nset title \"joint " + JointNumber(j) + ": input torque\"\n";
       // Only the bottom row names the time axis: no label runs into the title under it.
       gp += j == n - 1 ? "set xlabel \"t [s]\"\n" : "unset xlabel\n";
       // Torques: headroom so a tau_max line at the range's end does not hide in the frame.
@@ -277,11 +274,11 @@ void AddControllerFigures(const std::string& dir, const FigureOptions& o, Figure
     r.label = label;
     r.kind = row.value("controller", label);
     r.ts = CsvTable::Read((child / "timeseries.csv").string());
-    while (r.ts.Has("e" + J(r.n)) && r.ts.Has("tau_cmd" + J(r.n))) ++r.n;
+    while (r.ts.Has("e" + JointNumber(r.n)) && r.ts.Has("tau_cmd" + JointNumber(r.n))) ++r.n;
     if (r.n == 0) continue;
     const nlohmann::json cm = ReadJson((child / "metrics.json").string());
-    if (cm.contains("torque")) r.tau_max = Vec(cm["torque"].value("tau_max", nlohmann::json()));
-    r.bound = Vec(row.value("bound_eq22", nlohmann::json()));
+    if (cm.contains("torque")) r.tau_max = Doubles(cm["torque"].value("tau_max", nlohmann::json()));
+    r.bound = Doubles(row.value("bound_eq22", nlohmann::json()));
     duration = std::max(duration, r.ts.Col("t").back());
     loaded.push_back(std::move(r));
   }

@@ -12,7 +12,9 @@ using nlohmann::json;
 
 namespace {
 
-json Vec(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
+json VectorJson(const Eigen::VectorXd& v) {
+  return std::vector<double>(v.data(), v.data() + v.size());
+}
 
 // The settling rule of the header, for one joint's last row outside and time of the row after.
 json Settled(long last_out, double t_in, long rows) {
@@ -123,10 +125,10 @@ json RegulationMeasures::Finish() const {
                      {"sync_error_settle_all", E_all}});
   }
   return {{"bands", bands},
-          {"sync_error_max", Vec(E_max_)},
-          {"sync_error_iae", Vec(E_iae_)},
-          {"coupled_error_max", Vec(eps_max_)},
-          {"coupled_error_iae", Vec(eps_iae_)},
+          {"sync_error_max", VectorJson(E_max_)},
+          {"sync_error_iae", VectorJson(E_iae_)},
+          {"coupled_error_max", VectorJson(eps_max_)},
+          {"coupled_error_iae", VectorJson(eps_iae_)},
           {"lambda", lambda_}};
 }
 

@@ -46,7 +46,7 @@ json Vec(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data
 
 // ---- load-time shape --------------------------------------------------------------------
 
-void Accepts(const Scenario& s, const std::string& file) {
+void ControllerAccepts(const Scenario& s, const std::string& file) {
   const bool single = s.variants.is_null() && s.sweep.is_null();
   if (s.variants.is_null())
     throw InputError(file, "report",
@@ -113,7 +113,7 @@ class GravityBoundsOnce {
   std::map<std::string, Eigen::VectorXd> done_;
 };
 
-PostRunHook Analysis(const Scenario&) {
+PostRunHook ControllerAnalysis(const Scenario&) {
   auto bounds = std::make_shared<GravityBoundsOnce>();
   PostRunHook hook([bounds](const RunView& run, RunAnalysis& out) {
     const int n = run.scenario.n;
@@ -425,16 +425,16 @@ json KappaOf(const std::vector<ChildResult>& runs) {
   return nullptr;
 }
 
-std::string Report(const Scenario& parent, const std::vector<ChildResult>& runs, json& metrics,
-                   ResultTree&) {
+std::string ControllerReport(const Scenario& parent, const std::vector<ChildResult>& runs,
+                             json& metrics, ResultTree&) {
   json report;
   const std::string text = ControllerStudyReport(parent, runs, report);
   metrics["report"] = report;
   return text;
 }
 
-void Figures(const std::string& dir, const json& metrics, const figures::FigureOptions& o,
-             figures::FigureSet& set) {
+void ControllerFigures(const std::string& dir, const json& metrics, const figures::FigureOptions& o,
+                       figures::FigureSet& set) {
   const json report = metrics.value("report", json::object());
   if (report.contains("runs")) figures::AddControllerFigures(dir, o, set);
 }
@@ -502,20 +502,19 @@ const StudyInfo& ControllerStudyInfo() {
   static const StudyInfo info{
       "controller_study",
       "controller study: one variant per controller, set-point regulation, claims C1-C6 and S",
-      &Accepts,
+      &ControllerAccepts,
       "none",
-      &Analysis,
-      &Report,
+      &ControllerAnalysis,
+      &ControllerReport,
       nullptr,
       &ControllerDrawsReport,
-      &Figures,
+      &ControllerFigures,
       &ControllerStudyUnits,
       &ControllerTables,
       {"scenarios/arm3_sim1.json", "scenarios/arm3_sim2.json", "scenarios/arm3_sim3.json",
        "scenarios/arm3_sim4.json", "scenarios/arm3_all.json", "scenarios/arm3_clamped.json",
        "scenarios/arm3_random_setpoints.json", "scenarios/ur5e_controller.json"},
-      {"arm3_sim1.json", "arm3_sim2.json", "arm3_sim3.json", "arm3_sim4.json",
-       "arm3_clamped.json"},
+      {"arm3_sim1.json", "arm3_sim2.json", "arm3_sim3.json", "arm3_sim4.json", "arm3_clamped.json"},
       ControllerHeadline(),
       "Controller study (SOFPD+S vs LOPD+S, SOPD+, SOPD+S, SOFPD+ on the 3-DOF arm)",
       nullptr,

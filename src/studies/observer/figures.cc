@@ -20,8 +20,6 @@ namespace armbench::figures {
 namespace fs = std::filesystem;
 namespace {
 
-using Columns = std::vector<std::vector<double>>;
-constexpr size_t kEnvelopeBuckets = 1500;  // ~1 bucket per PNG pixel column
 constexpr int kMaxBins = 600;  // Freedman-Diaconis bins per joint at most (a panel is ~550 px)
 
 struct ObserverRun {
@@ -33,8 +31,6 @@ struct ObserverRun {
   double velocity_cutoff_hz = 50;
 };
 
-std::string J(int j) { return std::to_string(j + 1); }
-
 ObserverRun Load(const std::string& dir) {
   ObserverRun r;
   const nlohmann::json sc = ReadJson((fs::path(dir) / "scenario.json").string());
@@ -45,7 +41,7 @@ ObserverRun Load(const std::string& dir) {
     if (o.value("kind", "") == "momentum" && o.contains("velocity_cutoff_hz"))
       r.velocity_cutoff_hz = o["velocity_cutoff_hz"].get<double>();
   }
-  while (r.ts.Has("tau" + J(r.n))) ++r.n;
+  while (r.ts.Has("tau" + JointNumber(r.n))) ++r.n;
   const nlohmann::json log = sc.value("log", nlohmann::json::object());
   const int every = log.value("every", 1);
   if (every != 1)
@@ -59,7 +55,7 @@ ObserverRun Load(const std::string& dir) {
 
 // tau of row k-1 at row k (row 0: its own), the torque the estimate at row k can reveal.
 std::vector<double> LaggedTorque(const ObserverRun& r, int j) {
-  const auto& tau = r.ts.Col("tau" + J(j));
+  const auto& tau = r.ts.Col("tau" + JointNumber(j));
   std::vector<double> lag(tau.size());
   for (size_t k = 0; k < tau.size(); ++k) lag[k] = tau[k ? k - 1 : 0];
   return lag;
@@ -89,10 +85,10 @@ void AddFig2(const ObserverRun& r, const FigureOptions& o, FigureSet& set, bool 
   std::vector<std::string> header{"t[s]"};
   for (int j = 0; j < r.n; ++j) {
     cols.push_back(LaggedTorque(r, j));
-    header.push_back("tau" + J(j));
+    header.push_back("tau" + JointNumber(j));
     for (const auto& id : r.ids) {
-      cols.push_back(r.ts.Col(id + ".tau_hat" + J(j)));
-      header.push_back(id + ".tau_hat" + J(j));
+      cols.push_back(r.ts.Col(id + ".tau_hat" + JointNumber(j)));
+      header.push_back(id + ".tau_hat" + JointNumber(j));
     }
   }
   const Window w = zoom ? ZoomWindow(r, o, 1.0) : Window{t.front(), t.back()};
@@ -113,13 +109,13 @@ void AddFig2(const ObserverRun& r, const FigureOptions& o, FigureSet& set, bool 
   // Per joint the roughest estimate (a sliding-mode observer's chatter band) is drawn first and
   // the smoothest last, so no band hides a smoother estimate; the truth is drawn on top.
   const auto roughness = [&](size_t i, int j) {
-    const auto& x = r.ts.Col(r.ids[i] + ".tau_hat" + J(j));
+    const auto& x = r.ts.Col(r.ids[i] + ".tau_hat" + JointNumber(j));
     double sum = 0;
     for (size_t k = std::max<size_t>(b, 1); k < e; ++k) sum += std::fabs(x[k] - x[k - 1]);
     return sum;
   };
   for (int j = 0; j < r.n; ++j) {
-    gp += "set title \"joint " + J(j) + "\"\n";
+    gp += "set title \"joint " + JointNumber(j) + "\"\n";
     const int base = 2 + j * per;
     std::vector<size_t> order(r.ids.size());
     for (size_t i = 0; i < order.size(); ++i) order[i] = i;
@@ -167,7 +163,7 @@ JointErrors ErrorsOfJoint(const ObserverRun& r, int j) {
   JointErrors e;
   e.err.resize(r.ids.size());
   for (size_t i = 0; i < r.ids.size(); ++i) {
-    const auto& th = r.ts.Col(r.ids[i] + ".tau_hat" + J(j));
+    const auto& th = r.ts.Col(r.ids[i] + ".tau_hat" + JointNumber(j));
     for (size_t k = r.k0; k < th.size(); ++k) e.err[i].push_back(th[k] - tau[k]);
     if (e.err[i].empty()) continue;
     const auto [mn, mx] = std::minmax_element(e.err[i].begin(), e.err[i].end());
@@ -290,18 +286,18 @@ void AddFig4(const ObserverRun& r, const FigureOptions& o, FigureSet& set) {
   const double wc = 2 * M_PI * r.velocity_cutoff_hz;
   const double beta = r.dt * wc / (1 + r.dt * wc);
   for (int j = 0; j < r.n; ++j) {
-    const auto& q = r.ts.Col("q_meas" + J(j));
+    const auto& q = r.ts.Col("q_meas" + JointNumber(j));
     std::vector<double> raw(q.size(), 0), filt(q.size(), 0);
     for (size_t k = 1; k < q.size(); ++k) {
       raw[k] = (q[k] - q[k - 1]) / r.dt;
       filt[k] = filt[k - 1] + beta * (raw[k] - filt[k - 1]);
     }
-    cols.push_back(r.ts.Col("qd" + J(j)));
-    cols.push_back(r.ts.Col(r.ids[sliding] + ".qd_hat" + J(j)));
+    cols.push_back(r.ts.Col("qd" + JointNumber(j)));
+    cols.push_back(r.ts.Col(r.ids[sliding] + ".qd_hat" + JointNumber(j)));
     cols.push_back(raw);
     cols.push_back(filt);
     for (const char* h : {"qd", ".qd_hat", "fd_raw", "fd_filtered"})
-      header.push_back((h[0] == '.' ? r.ids[sliding] : "") + std::string(h) + J(j));
+      header.push_back((h[0] == '.' ? r.ids[sliding] : "") + std::string(h) + JointNumber(j));
   }
   const Window w = ZoomWindow(r, o, 0.2);
   const size_t b = RowAt(t, w.from), e = RowAt(t, w.to + 1e-9);
@@ -317,7 +313,7 @@ void AddFig4(const ObserverRun& r, const FigureOptions& o, FigureSet& set) {
   gp += buf;
   for (int j : joints) {
     const int c = 2 + 4 * j;
-    gp += "set title \"joint " + J(j) + "\"\n";
+    gp += "set title \"joint " + JointNumber(j) + "\"\n";
     gp += "plot \"fig4_velocity_zoom.dat\" using 1:" + std::to_string(c + 2) +
           " with lines lw 1 lc rgb \"" + ColourOf("fd_raw").hex +
           "\" title \"finite difference\", " + "\"\" using 1:" + std::to_string(c + 3) +

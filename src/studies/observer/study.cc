@@ -5,8 +5,8 @@
 #include "core/error.h"
 #include "studies/observer/calibration/calibrate.h"
 #include "studies/observer/observer_pair.h"
-#include "studies/observer/robustness/observer_robustness.h"
 #include "studies/observer/observer_study.h"
+#include "studies/observer/robustness/observer_robustness.h"
 #include "studies/sweep_summary.h"
 
 namespace armbench {
@@ -15,7 +15,7 @@ using nlohmann::json;
 namespace {
 
 // Every single run needs the paper's pair of observer kinds (pair.* choose among them).
-void Accepts(const Scenario& s, const std::string& file) {
+void ObserverAccepts(const Scenario& s, const std::string& file) {
   const bool single = s.variants.is_null() && s.sweep.is_null();
   if (!single) return;  // each child is checked as the single run it is
   bool linear = false, stsmo = false;
@@ -28,11 +28,11 @@ void Accepts(const Scenario& s, const std::string& file) {
             std::string(!linear && !stsmo ? "neither" : (linear ? "no stsmo" : "no linear")));
 }
 
-PostRunHook Analysis(const Scenario&) { return Table2Hook(); }
+PostRunHook ObserverAnalysis(const Scenario&) { return Table2Hook(); }
 
 // One run: its Table 2; variants: one Table 2 per run; a sweep: the sweep's summary.
-std::string Report(const Scenario& parent, const std::vector<ChildResult>& runs, json& metrics,
-                   ResultTree& out) {
+std::string ObserverReport(const Scenario& parent, const std::vector<ChildResult>& runs,
+                           json& metrics, ResultTree& out) {
   if (!parent.sweep.is_null()) return SweepSummary(parent, runs, metrics, out);
   if (runs.size() == 1 && runs[0].spec.label.empty()) {
     if (metrics.contains("table2_diverged"))
@@ -54,8 +54,8 @@ std::string Report(const Scenario& parent, const std::vector<ChildResult>& runs,
   return text;
 }
 
-void Figures(const std::string& dir, const json& metrics, const figures::FigureOptions& o,
-             figures::FigureSet& set) {
+void ObserverFigures(const std::string& dir, const json& metrics, const figures::FigureOptions& o,
+                     figures::FigureSet& set) {
   if (metrics.contains("table2")) figures::AddObserverFigures(dir, o, set);
 }
 
@@ -65,13 +65,13 @@ const StudyInfo& ObserverTable2StudyInfo() {
   static const StudyInfo info{
       "observer_table2",
       "observer study: Table 2 (linear vs sliding-mode torque error), Figs. 2-4, claims T1-T4",
-      &Accepts,
+      &ObserverAccepts,
       "observer_table2",
-      &Analysis,
-      &Report,
+      &ObserverAnalysis,
+      &ObserverReport,
       &Table2EnsembleRun,
       &NoiseStudyEnsembleReport,  // a sweep of replicates: its cells' claims
-      &Figures,
+      &ObserverFigures,
       &ObserverStudyUnits,
       &ObserverTables,
       {"scenarios/er3_table2.json", "scenarios/er3_table2_paper_regime.json",

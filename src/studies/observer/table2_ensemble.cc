@@ -83,7 +83,7 @@ std::vector<double> Errors(const Table2Ensemble& c, const std::string& id, const
   });
 }
 
-Interval Mean(const Table2Ensemble& c, const std::vector<double>& x) {
+Interval ReplicateMean(const Table2Ensemble& c, const std::vector<double>& x) {
   return c.one_run ? stats::AsOneRun(stats::MeanInterval(x)) : stats::MeanInterval(x);
 }
 
@@ -130,7 +130,7 @@ std::string Table2JointRow(const Table2Ensemble& c, const char* stat, int j, jso
   std::snprintf(buf, sizeof(buf), "%-7d", j + 1);
   text += buf;
   for (const auto& o : c.s.observers) {
-    const Interval i = Mean(c, Errors(c, o.id, stat, j));
+    const Interval i = ReplicateMean(c, Errors(c, o.id, stat, j));
     block[o.id].push_back(Cell(i));
     std::string cell = Show(i, "%.3f");
     if (c.paper && (o.id == c.bid || o.id == c.pid)) {
@@ -152,7 +152,7 @@ std::string Table2JointRow(const Table2Ensemble& c, const char* stat, int j, jso
   const std::vector<double> eb = Errors(c, c.bid, stat, j), ep = Errors(c, c.pid, stat, j);
   std::vector<double> imp(eb.size());
   for (size_t k = 0; k < eb.size(); ++k) imp[k] = eb[k] > 0 ? 100.0 * (eb[k] - ep[k]) / eb[k] : 0.0;
-  const Interval ii = Mean(c, imp);
+  const Interval ii = ReplicateMean(c, imp);
   block["improvement_percent"].push_back(Cell(ii));
   std::string cell = Show(ii, "%.1f");
   if (c.paper) {

@@ -25,13 +25,11 @@ std::string Heading(std::string key) {
   return key;
 }
 
-const char* StatName(const std::string& stat) {
-  return stat == "max_error" ? "maximum" : "RMS";
-}
+const char* StatName(const std::string& stat) { return stat == "max_error" ? "maximum" : "RMS"; }
 
 // The observer ids of a table block: the paper's pair (baseline, proposed), then the others.
-std::vector<std::string> ObserverIds(const json& block, const std::string& baseline,
-                                     const std::string& proposed) {
+std::vector<std::string> BlockObserverIds(const json& block, const std::string& baseline,
+                                          const std::string& proposed) {
   std::vector<std::string> ids{baseline, proposed};
   for (const auto& [k, v] : block.items())
     if (v.is_array() && k != baseline && k != proposed && k != "improvement_percent" &&
@@ -46,7 +44,7 @@ void EnsembleTable(const json& m, const std::string& stat, std::vector<ResultTab
   if (!t.contains(stat) || !t[stat].is_object()) return;
   const std::string base = t.value("baseline", "linear"), prop = t.value("proposed", "stsmo");
   const std::string p = "table2_ensemble." + stat;
-  const std::vector<std::string> ids = ObserverIds(t[stat], base, prop);
+  const std::vector<std::string> ids = BlockObserverIds(t[stat], base, prop);
   const int reps = t.value("replicates", 0);
   ResultTable r;
   r.id = "table2_" + stat;
@@ -75,9 +73,8 @@ void EnsembleTable(const json& m, const std::string& stat, std::vector<ResultTab
     row.push_back(WithPaper(IntervalAt(m, p + ".improvement_percent" + jj), m,
                             "table2_ensemble.paper." + stat + ".improvement_percent" + jj));
     const json verdicts = t[stat].value("verdict", json::array());
-    TableCell v = Text(j < verdicts.size() && verdicts[j].is_string()
-                           ? verdicts[j].get<std::string>()
-                           : "-");
+    TableCell v =
+        Text(j < verdicts.size() && verdicts[j].is_string() ? verdicts[j].get<std::string>() : "-");
     v.verdict = v.text;
     row.push_back(v);
     r.rows.push_back(row);
@@ -102,8 +99,9 @@ void VelocityTable(const json& m, std::vector<ResultTable>& out) {
     r.rows.push_back({Text(std::to_string(j + 1)),
                       IntervalAt(m, "table2_ensemble.velocity_roughness_difference[" +
                                         std::to_string(j) + "]")});
-  r.note = "Paired difference of the RMS sample-to-sample change of the velocity estimate, mean "
-           "[95 % interval]; below 0: the STSMO is smoother, as the paper's Fig. 4 shows.";
+  r.note =
+      "Paired difference of the RMS sample-to-sample change of the velocity estimate, mean "
+      "[95 % interval]; below 0: the STSMO is smoother, as the paper's Fig. 4 shows.";
   out.push_back(std::move(r));
 }
 
@@ -149,8 +147,9 @@ void SingleRunTable(const json& m, const std::string& at, const std::string& run
     }
     r.rows.push_back(row);
   }
-  r.note = std::string("One seed: every cell is a point estimate (run with --seeds N for "
-                       "intervals).") +
+  r.note = std::string(
+               "One seed: every cell is a point estimate (run with --seeds N for "
+               "intervals).") +
            (paper ? " The paper's improvement is computed from its rows."
                   : " Not the paper's setup: no paper values.") +
            (roundoff ? " ± is the largest deviation of a round-off copy (same seed, initial "
@@ -184,9 +183,10 @@ void SingleRunVelocityTable(const json& m, const std::string& at, const std::str
       row.push_back(NumberAt(m, at + ".velocity." + k + "[" + std::to_string(j) + "]"));
     r.rows.push_back(row);
   }
-  r.note = "RMS error of the velocity estimate against the true velocity, and its roughness (RMS "
-           "sample-to-sample change); T4 holds where the estimate is smoother than the finite "
-           "difference.";
+  r.note =
+      "RMS error of the velocity estimate against the true velocity, and its roughness (RMS "
+      "sample-to-sample change); T4 holds where the estimate is smoother than the finite "
+      "difference.";
   out.push_back(std::move(r));
 }
 

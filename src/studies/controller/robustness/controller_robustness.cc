@@ -121,14 +121,14 @@ json SyncValue(const Member& m, int band, int sync) {
 }
 json SlowestOf(const Member& m, int band) { return m.measures["bands"][band]["settling_time_all"]; }
 
-std::string Num(const json& v, const char* fmt = "%.3f") {
+std::string Formatted(const json& v, const char* fmt = "%.3f") {
   if (v.is_null()) return "never";
   char buf[48];
   std::snprintf(buf, sizeof(buf), fmt, v.get<double>());
   return buf;
 }
 
-struct Scored {
+struct ScoredChoice {
   bool holds = false;
   std::string ours;
   json parts = json::object();  // the rule's parts (slower, less_synchronized, ratios)
@@ -136,8 +136,8 @@ struct Scored {
 
 // C2 under `torque`: the LOPD+S / SOFPD+S ratio per joint, of the peaks over the run or at the
 // row of SOFPD+S's peak |tau_i|; with LOPD+S above tau_max on some joint.
-Scored ScoreC2(const Member& L, const Member& S, int torque) {
-  Scored r;
+ScoredChoice ScoreC2(const Member& L, const Member& S, int torque) {
+  ScoredChoice r;
   bool twice = true, exceeds = false;
   json ratios = json::array();
   for (int j = 0; j < S.n; ++j) {
@@ -151,15 +151,16 @@ Scored ScoreC2(const Member& L, const Member& S, int torque) {
     twice = twice && ratio >= claim_rules::kC2TorqueFactor;
     exceeds = exceeds || peak_L > L.tau_max[j];
     ratios.push_back(ratio);
-    r.ours += (j ? " " : "ratio ") + Num(json(ratio), "%.2f");
+    r.ours += (j ? " " : "ratio ") + Formatted(json(ratio), "%.2f");
   }
   r.parts = {{"ratio", ratios}, {"lopd_s_exceeds_tau_max", exceeds}};
   r.holds = twice && exceeds;
   return r;
 }
 
-Scored Score(const std::string& id, const std::map<std::string, Member>& by_kind, const Choice& x) {
-  Scored r;
+ScoredChoice Score(const std::string& id, const std::map<std::string, Member>& by_kind,
+                   const Choice& x) {
+  ScoredChoice r;
   auto get = [&](const char* kind) -> const Member* {
     auto it = by_kind.find(kind);
     return it == by_kind.end() || !it->second.ok ? nullptr : &it->second;
@@ -175,15 +176,16 @@ Scored Score(const std::string& id, const std::map<std::string, Member>& by_kind
     const json& b = S->measures["bands"][x.band];
     r.holds = claim_rules::SettlesTogether(b["settling_spread"], b["settling_time_all"]);
     r.ours =
-        "spread " + Num(b["settling_spread"]) + " s, allowed " +
-        (b["settling_time_all"].is_null()
-             ? std::string("-")
-             : Num(json(claim_rules::kC3SpreadFraction * b["settling_time_all"].get<double>()))) +
+        "spread " + Formatted(b["settling_spread"]) + " s, allowed " +
+        (b["settling_time_all"].is_null() ? std::string("-")
+                                          : Formatted(json(claim_rules::kC3SpreadFraction *
+                                                           b["settling_time_all"].get<double>()))) +
         " s";
     return r;
   }
   const bool slower = claim_rules::Worse(SlowestOf(*other, x.band), SlowestOf(*S, x.band));
-  r.ours = "all by " + Num(SlowestOf(*other, x.band)) + " vs " + Num(SlowestOf(*S, x.band)) + " s";
+  r.ours = "all by " + Formatted(SlowestOf(*other, x.band)) + " vs " +
+           Formatted(SlowestOf(*S, x.band)) + " s";
   r.parts["slower"] = slower;
   if (id == "C5") {
     r.holds = slower;
@@ -193,7 +195,7 @@ Scored Score(const std::string& id, const std::map<std::string, Member>& by_kind
   const bool less = claim_rules::Worse(a, b);
   r.parts["less_synchronized"] = less;
   r.parts["sync"] = {a, b};
-  r.ours += "; sync " + Num(a) + " vs " + Num(b);
+  r.ours += "; sync " + Formatted(a) + " vs " + Formatted(b);
   r.holds = id == "C4" ? slower && less : slower || less;
   return r;
 }
@@ -230,8 +232,8 @@ std::map<std::string, Member> RunReplicate(const std::vector<Scenario>& children
 
 // One choice of one claim: its verdict over the replicates (a point estimate for single runs).
 json ChoiceEntry(const ClaimSpec& c, const Choice& choice, const std::vector<SettleBand>& band_list,
-                 const std::vector<std::vector<std::vector<Scored>>>& scored, size_t ci, size_t x,
-                 bool draws) {
+                 const std::vector<std::vector<std::vector<ScoredChoice>>>& scored, size_t ci,
+                 size_t x, bool draws) {
   json e{{"label", Label(c, choice, band_list)}};
   if (c.band) e["band"] = band_list[choice.band].label;
   if (c.sync) e["sync"] = SyncMeasures()[choice.sync];
@@ -239,7 +241,7 @@ json ChoiceEntry(const ClaimSpec& c, const Choice& choice, const std::vector<Set
   std::string verdict;
   const int R = static_cast<int>(scored.size());
   if (!draws) {
-    const Scored& one = scored[0][ci][x];
+    const ScoredChoice& one = scored[0][ci][x];
     verdict = one.holds ? "reproduced" : "not reproduced";
     e["ours"] = one.ours;
     e["parts"] = one.parts;
@@ -268,7 +270,7 @@ json ChoiceEntry(const ClaimSpec& c, const Choice& choice, const std::vector<Set
 // One claim under every choice of its axes: whether its verdict survives them all, with the
 // lines of the text report. Adds 1 to `surviving` when it does.
 json ClaimRobustness(const ClaimSpec& c, const std::vector<SettleBand>& band_list,
-                     const std::vector<std::vector<std::vector<Scored>>>& scored, size_t ci,
+                     const std::vector<std::vector<std::vector<ScoredChoice>>>& scored, size_t ci,
                      bool draws, std::string& text, int& surviving) {
   const std::vector<Choice> choices = ChoicesOf(c, band_list);
   json entries = json::array();
@@ -347,7 +349,7 @@ std::string RobustnessIntro(const Scenario& s, bool draws, int R,
          "  sync: settling spread (the study's); peak |E|, integral |E| (sum over joints), time\n"
          "        |E| enters the band, with E = T e of eq. (11); integral |eps| of eq. (12), "
          "lambda " +
-         Num(json(claim_rules::kCoupledErrorLambda), "%g") +
+         Formatted(json(claim_rules::kCoupledErrorLambda), "%g") +
          "\n  torque (C2): peaks over the run (the study's), or LOPD+S at the row of SOFPD+S's "
          "peak |tau_i|\nC1 and S depend on none of these choices.\n";
 }
@@ -379,7 +381,7 @@ std::string ControllerRobustness(const Scenario& s, int jobs, json& result) {
     if (present.count(Needs(c.id))) claims.push_back(&c);
 
   // scored[replicate][claim][choice]
-  std::vector<std::vector<std::vector<Scored>>> scored(reps.size());
+  std::vector<std::vector<std::vector<ScoredChoice>>> scored(reps.size());
   std::vector<std::vector<std::string>> failures(reps.size());  // "<kind>: <message>"
   ParallelFor(reps.size(), jobs, [&](size_t k) {
     std::vector<Scenario> members;
@@ -388,7 +390,7 @@ std::string ControllerRobustness(const Scenario& s, int jobs, json& result) {
     for (const auto& [kind, m] : by_kind)
       if (!m.ok) failures[k].push_back(kind + ": " + m.failure);
     for (const ClaimSpec* c : claims) {
-      std::vector<Scored> v;
+      std::vector<ScoredChoice> v;
       for (const Choice& x : ChoicesOf(*c, band_list)) v.push_back(Score(c->id, by_kind, x));
       scored[k].push_back(std::move(v));
     }

@@ -15,8 +15,6 @@ using nlohmann::json;
 
 namespace {
 
-std::string Num(double v) { return Significant(v, 4); }
-
 double MeanOf(const double* row, int n) {
   double sum = 0;
   for (int j = 0; j < n; ++j) sum += row[j];
@@ -132,7 +130,9 @@ CalibrationPlan PlanCalibration(const Scenario& s, const CalibrateRequest& r) {
   }
   plan.table = r.table_seeds > 0 && s.n == 6 && has_baseline && [&] {
     for (const auto& o : s.observers)
-      if (o.id == SectionOf<ObserverPair>(s).proposed && o.id != SectionOf<ObserverPair>(s).baseline) return true;
+      if (o.id == SectionOf<ObserverPair>(s).proposed &&
+          o.id != SectionOf<ObserverPair>(s).baseline)
+        return true;
     return false;
   }();
   return plan;
@@ -191,7 +191,8 @@ std::string RunCalibration(const Scenario& s, const CalibrateRequest& r,
                 "Calibration of %s: %s (%s) = %.4f N m target (%s)\n"
                 "bracket [%s, %s], log space, TOMS 748 per seed; %d seeds from %llu\n\n",
                 spec.parameter.c_str(), spec.statistic.c_str(), "mean over joints", spec.target,
-                target_text.c_str(), Num(spec.low).c_str(), Num(spec.high).c_str(), r.seeds,
+                target_text.c_str(), ReportNumber(spec.low).c_str(),
+                ReportNumber(spec.high).c_str(), r.seeds,
                 static_cast<unsigned long long>(spec.first_seed));
   text += buf;
   text += "seed   fitted value   statistic there   runs\n";
@@ -206,15 +207,17 @@ std::string RunCalibration(const Scenario& s, const CalibrateRequest& r,
       "\nfitted %s = %.4g (geometric mean over %d seeds); 95%% CI of it %s; per-seed "
       "95%% prediction interval %s\n",
       spec.parameter.c_str(), fit.value, r.seeds,
-      fj["ci95"].is_null() ? "(one seed: none)"
-                           : ("[" + Num(fj["ci95"][0]) + ", " + Num(fj["ci95"][1]) + "]").c_str(),
-      fj["prediction95"].is_null()
+      fj["ci95"].is_null()
           ? "(one seed: none)"
-          : ("[" + Num(fj["prediction95"][0]) + ", " + Num(fj["prediction95"][1]) + "]").c_str());
+          : ("[" + ReportNumber(fj["ci95"][0]) + ", " + ReportNumber(fj["ci95"][1]) + "]").c_str(),
+      fj["prediction95"].is_null() ? "(one seed: none)"
+                                   : ("[" + ReportNumber(fj["prediction95"][0]) + ", " +
+                                      ReportNumber(fj["prediction95"][1]) + "]")
+                                         .c_str());
   text += buf;
 
-  AppendTableAtFit(s, r, plan, {{spec.parameter, std::stod(Num(fit.value))}}, "mean over joints",
-                   text, result);
+  AppendTableAtFit(s, r, plan, {{spec.parameter, std::stod(ReportNumber(fit.value))}},
+                   "mean over joints", text, result);
   return text;
 }
 

@@ -20,8 +20,6 @@ std::string Significant(double v, int digits) {
 
 namespace {
 
-std::string Num(double v) { return Significant(v, 6); }
-
 auto StatisticAt(const Scenario& base, const FitSpec& spec, SeedFit& fit) {
   return [&base, &spec, &fit](double log_value) {
     ++fit.runs;
@@ -41,11 +39,11 @@ SeedFit BracketOneSeed(const Scenario& base, const FitSpec& spec, std::uint64_t 
   fit.at_high = statistic_at(std::log(spec.high));
   const double fa = fit.at_low - spec.target, fb = fit.at_high - spec.target;
   if (!(fa * fb <= 0))  // also NaN
-    throw InputError(base.file + ": --bracket " + Num(spec.low) + "," + Num(spec.high) +
-                     ": does not contain the target " + Num(spec.target) + " (seed " +
-                     std::to_string(seed) + ": " + spec.statistic + " = " + Num(fit.at_low) +
-                     " at " + Num(spec.low) + ", " + Num(fit.at_high) + " at " + Num(spec.high) +
-                     ")");
+    throw InputError(base.file + ": --bracket " + FitNumber(spec.low) + "," + FitNumber(spec.high) +
+                     ": does not contain the target " + FitNumber(spec.target) + " (seed " +
+                     std::to_string(seed) + ": " + spec.statistic + " = " + FitNumber(fit.at_low) +
+                     " at " + FitNumber(spec.low) + ", " + FitNumber(fit.at_high) + " at " +
+                     FitNumber(spec.high) + ")");
   return fit;
 }
 

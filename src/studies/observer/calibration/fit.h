@@ -59,6 +59,10 @@ FitResult FitParameter(const Scenario& base, const FitSpec& spec,
 
 // `v` with `digits` significant digits (%g), for messages and reports.
 std::string Significant(double v, int digits);
+// The numbers of a fit's messages (brackets, targets, values): 6 significant digits.
+inline std::string FitNumber(double v) { return Significant(v, 6); }
+// The numbers of a calibration's report and its committed values: 4 significant digits.
+inline std::string ReportNumber(double v) { return Significant(v, 4); }
 
 // Throws InputError unless `parameter` names a number of the resolved scenario.
 void CheckParameter(const Scenario& base, const std::string& parameter);

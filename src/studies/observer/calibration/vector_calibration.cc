@@ -9,11 +9,10 @@ using nlohmann::json;
 
 namespace {
 
-std::string Num(double v) { return Significant(v, 4); }
-
 std::string IntervalText(const json& interval) {
-  return interval.is_null() ? "(one seed: none)"
-                            : "[" + Num(interval[0]) + ", " + Num(interval[1]) + "]";
+  return interval.is_null()
+             ? "(one seed: none)"
+             : "[" + ReportNumber(interval[0]) + ", " + ReportNumber(interval[1]) + "]";
 }
 
 // The largest |sensitivity_ik| / |sensitivity_ii| over k != i when unknowns pair with targets
@@ -62,7 +61,7 @@ std::string ProblemText(const CalibrateRequest& r, const CalibrationPlan& plan, 
                 "bracket [%s, %s] for every unknown, log space, Levenberg-Marquardt per seed; "
                 "%d seeds from %llu\n",
                 u, names.c_str(), t, spec.statistic.c_str(), plan.target_text.c_str(),
-                Num(spec.low).c_str(), Num(spec.high).c_str(), spec.seeds,
+                ReportNumber(spec.low).c_str(), ReportNumber(spec.high).c_str(), spec.seeds,
                 static_cast<unsigned long long>(spec.first_seed));
   text += buf;
   std::snprintf(buf, sizeof(buf),
@@ -90,7 +89,7 @@ std::string FitText(const VectorFitSpec& spec, const json& fj) {
     const int at_end = p["seeds_at_bracket_end"];
     std::snprintf(
         buf, sizeof(buf), "%-36s %-10s %-23s %s%s\n", p["unknown"].get<std::string>().c_str(),
-        Num(p["value"]).c_str(), IntervalText(p["ci95"]).c_str(),
+        ReportNumber(p["value"]).c_str(), IntervalText(p["ci95"]).c_str(),
         IntervalText(p["prediction95"]).c_str(),
         at_end ? ("   (" + std::to_string(at_end) + " seeds at a bracket end)").c_str() : "");
     text += buf;
@@ -151,7 +150,7 @@ std::string RunVectorCalibration(const Scenario& s, const CalibrateRequest& r,
   std::string text =
       ProblemText(r, plan, fj) + FitText(spec, fj) + SensitivityText(fit.sensitivity, coupling);
   std::vector<double> committed;  // the values a scenario would commit (4 digits)
-  for (double v : fit.value) committed.push_back(std::stod(Num(v)));
+  for (double v : fit.value) committed.push_back(std::stod(ReportNumber(v)));
   AppendTableAtFit(s, r, plan, SettingsAt(spec.unknowns, committed),
                    spec.per_entry ? "per joint" : "mean over joints", text, result);
   return text;

@@ -19,8 +19,6 @@ std::string Unknown::Name() const {
 
 namespace {
 
-std::string Num(double v) { return Significant(v, 6); }
-
 const char* StatusText(int status) {
   switch (status) {
     case 1:
@@ -129,7 +127,8 @@ std::vector<double> Constant(size_t n, double v) { return std::vector<double>(n,
 
 // The statistics with every unknown at the bracket's ends; throws InputError when a target is
 // not between them.
-VectorSeedFit BracketOneSeed(const Scenario& base, const VectorFitSpec& spec, std::uint64_t seed) {
+VectorSeedFit BracketVectorSeed(const Scenario& base, const VectorFitSpec& spec,
+                                std::uint64_t seed) {
   VectorSeedFit fit;
   fit.seed = seed;
   const size_t u = spec.unknowns.size();
@@ -145,12 +144,12 @@ VectorSeedFit BracketOneSeed(const Scenario& base, const VectorFitSpec& spec, st
   for (size_t i = 0; i < spec.target.size(); ++i) {
     const double fa = fit.at_low[i] - spec.target[i], fb = fit.at_high[i] - spec.target[i];
     if (!(fa * fb <= 0))  // also NaN
-      throw InputError(base.file + ": --bracket " + Num(spec.low) + "," + Num(spec.high) +
-                       ": does not contain target " + std::to_string(i + 1) + " (" +
-                       Num(spec.target[i]) + ") of " + spec.statistic + " (seed " +
-                       std::to_string(seed) + ": " + Num(fit.at_low[i]) +
-                       " with every parameter at " + Num(spec.low) + ", " + Num(fit.at_high[i]) +
-                       " at " + Num(spec.high) + ")");
+      throw InputError(base.file + ": --bracket " + FitNumber(spec.low) + "," +
+                       FitNumber(spec.high) + ": does not contain target " + std::to_string(i + 1) +
+                       " (" + FitNumber(spec.target[i]) + ") of " + spec.statistic + " (seed " +
+                       std::to_string(seed) + ": " + FitNumber(fit.at_low[i]) +
+                       " with every parameter at " + FitNumber(spec.low) + ", " +
+                       FitNumber(fit.at_high[i]) + " at " + FitNumber(spec.high) + ")");
   }
   return fit;
 }
@@ -176,7 +175,7 @@ Eigen::VectorXd Start(const VectorFitSpec& spec, const VectorSeedFit& fit) {
   return start;
 }
 
-void SolveOneSeed(const Scenario& base, const VectorFitSpec& spec, VectorSeedFit& fit) {
+void SolveVectorSeed(const Scenario& base, const VectorFitSpec& spec, VectorSeedFit& fit) {
   SeedProblem problem(base, spec, fit);
   Eigen::VectorXd z = problem.ZOf(Start(spec, fit));
   Eigen::LevenbergMarquardt<SeedProblem> lm(problem);
@@ -289,9 +288,10 @@ VectorFitResult FitVector(const Scenario& base, const VectorFitSpec& spec,
   r.seeds.resize(spec.seeds);
   // Every seed's bracket first, so bad input is one line before any progress line.
   ParallelFor(r.seeds.size(), spec.jobs,
-              [&](size_t k) { r.seeds[k] = BracketOneSeed(base, spec, spec.first_seed + k); });
+              [&](size_t k) { r.seeds[k] = BracketVectorSeed(base, spec, spec.first_seed + k); });
   if (bracketed) bracketed();
-  ParallelFor(r.seeds.size(), spec.jobs, [&](size_t k) { SolveOneSeed(base, spec, r.seeds[k]); });
+  ParallelFor(r.seeds.size(), spec.jobs,
+              [&](size_t k) { SolveVectorSeed(base, spec, r.seeds[k]); });
   const size_t u = spec.unknowns.size();
   r.sensitivity = Eigen::MatrixXd::Zero(spec.target.size(), u);
   for (const VectorSeedFit& f : r.seeds)

@@ -21,29 +21,29 @@ using nlohmann::json;
 
 namespace {
 
-struct Choice {
+struct ObserverChoice {
   double from;
   int lag;
   double exclude;  // [s]; 0 = off
 };
 
 // The committed study's choice is the first: from 0.5 s, lag 1, nothing excluded.
-std::vector<Choice> Choices() {
-  std::vector<Choice> c;
+std::vector<ObserverChoice> Choices() {
+  std::vector<ObserverChoice> c;
   for (double from : {0.5, 2.0})
     for (int lag : {1, 0, 2})
       for (double exclude : {0.0, 0.05}) c.push_back({from, lag, exclude});
   return c;
 }
 
-std::string Label(const Choice& c) {
+std::string ObserverLabel(const ObserverChoice& c) {
   char buf[64];
   std::snprintf(buf, sizeof(buf), "from=%gs lag=%d exclude=%s", c.from, c.lag,
                 c.exclude > 0 ? "50ms" : "off");
   return buf;
 }
 
-void Apply(const Choice& c, Scenario& s) {
+void Apply(const ObserverChoice& c, Scenario& s) {
   s.metrics_from = c.from;
   s.torque_lag = c.lag;
   s.exclude_after_torque_steps = c.exclude;
@@ -79,7 +79,7 @@ struct ItemVerdicts {
 
 // The ensemble Table 2 of every choice; returns each choice's entry of the result.
 json VerdictsPerChoice(const Scenario& base, const Scenario& probe,
-                       const std::vector<Choice>& choices,
+                       const std::vector<ObserverChoice>& choices,
                        const std::vector<std::vector<json>>& metrics, ItemVerdicts& v) {
   json per_choice = json::array();
   for (size_t c = 0; c < choices.size(); ++c) {
@@ -102,7 +102,7 @@ json VerdictsPerChoice(const Scenario& base, const Scenario& probe,
     per_choice.push_back({{"metrics_from", choices[c].from},
                           {"torque_lag", choices[c].lag},
                           {"exclude_after_torque_steps", choices[c].exclude},
-                          {"label", Label(choices[c])},
+                          {"label", ObserverLabel(choices[c])},
                           {"verdicts", verdicts}});
   }
   return per_choice;
@@ -111,7 +111,7 @@ json VerdictsPerChoice(const Scenario& base, const Scenario& probe,
 // One item over the choices: its counts, whether it survives, where it changes; its line of
 // the text report goes to `text`.
 json ItemSurvival(const std::string& item, const std::vector<std::string>& v,
-                  const std::vector<Choice>& choices, std::string& text, int& survived) {
+                  const std::vector<ObserverChoice>& choices, std::string& text, int& survived) {
   int r = 0, u = 0, x = 0;
   for (const std::string& s : v) (s == "reproduced" ? r : s == "undecided" ? u : x) += 1;
   const bool survives = (r == static_cast<int>(v.size()) || u == static_cast<int>(v.size()) ||
@@ -119,7 +119,8 @@ json ItemSurvival(const std::string& item, const std::vector<std::string>& v,
   survived += survives;
   std::string where;  // the choices that change the committed verdict
   for (size_t c = 0; c < v.size(); ++c)
-    if (v[c] != v[0]) where += (where.empty() ? "" : "; ") + Label(choices[c]) + ": " + v[c];
+    if (v[c] != v[0])
+      where += (where.empty() ? "" : "; ") + ObserverLabel(choices[c]) + ": " + v[c];
   char buf[512];
   std::snprintf(buf, sizeof(buf), "%-18s %-14s %2d/%2d/%-18d %s\n", item.c_str(), v[0].c_str(), r,
                 u, x, survives ? ("yes (" + v[0] + ")").c_str() : "no");
@@ -166,7 +167,7 @@ void CheckRobustnessScenario(const Scenario& base) {
 
 std::string ObserverRobustness(const Scenario& base, const RobustnessSpec& spec, json& result) {
   CheckRobustnessScenario(base);
-  const std::vector<Choice> choices = Choices();
+  const std::vector<ObserverChoice> choices = Choices();
   // metrics[choice][replicate]
   std::vector<std::vector<json>> metrics(choices.size(), std::vector<json>(spec.seeds));
   const Scenario probe = SingleRun(base, spec.first_seed);  // validates before any run
