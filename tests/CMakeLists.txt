@@ -80,6 +80,8 @@ add_test(NAME code_checks COMMAND bash ${CMAKE_SOURCE_DIR}/tools/check_function_
 add_test(NAME spdx_headers COMMAND bash ${CMAKE_SOURCE_DIR}/tools/check_spdx.sh ${CMAKE_SOURCE_DIR})
 # Every test case: a name of at most 32 characters and its claim in a comment above it.
 add_test(NAME test_names COMMAND bash ${CMAKE_SOURCE_DIR}/tools/check_test_names.sh)
+# The files of every target can share a unity batch: no file-local name met twice in a target.
+add_test(NAME unity_names COMMAND python3 ${CMAKE_SOURCE_DIR}/tools/check_unity_names.py)
 
 # Plugin libraries the plugin tests load (tests/plugin_host/test_plugins.cc): the two examples built in
 # tree, and one misbehaving fixture per rule the loader enforces.
