@@ -128,11 +128,10 @@ CalibrationPlan PlanCalibration(const Scenario& s, const CalibrateRequest& r) {
     v.jobs = r.jobs;
     CheckDetermined(s, v);
   }
+  const ObserverPair& pair = SectionOf<ObserverPair>(s);
   plan.table = r.table_seeds > 0 && s.n == 6 && has_baseline && [&] {
     for (const auto& o : s.observers)
-      if (o.id == SectionOf<ObserverPair>(s).proposed &&
-          o.id != SectionOf<ObserverPair>(s).baseline)
-        return true;
+      if (o.id == pair.proposed && o.id != pair.baseline) return true;
     return false;
   }();
   return plan;
