@@ -36,20 +36,57 @@ packages+=("${extra_packages[@]}")
 build_dir=${ARMBENCH_BUILD_DIR:-build}
 read -r -a cmake_args <<<"${ARMBENCH_CMAKE_ARGS:-}"
 read -r -a build_targets <<<"${ARMBENCH_BUILD_TARGETS:-all}"
-if [ "${build_targets[*]}" != armbench ]; then packages+=("${test_packages[@]}"); fi
+if [ "${build_targets[*]}" = armbench ]; then test_packages=(); fi
 
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
-done
+# Those of `names` not installed, into the array named by `out`.
+missing_of() {
+  local -n out=$1
+  shift
+  out=()
+  for p in "$@"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || out+=("$p")
+  done
+}
+missing_of missing "${packages[@]}"
+missing_of missing_tests "${test_packages[@]}"
+sudo=""
+if [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi
+apt_install() {
+  $sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "$@"
+}
+if ((${#missing[@]} + ${#missing_tests[@]})); then
+  $sudo apt-get update -qq
+fi
 if ((${#missing[@]})); then
   echo "setup: installing missing Debian packages: ${missing[*]}" >&2
-  sudo=""
-  if [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi
-  $sudo apt-get update -qq
-  $sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
+  apt_install "${missing[@]}" >&2
   echo "setup: installed ${#missing[@]} packages in $SECONDS s" >&2
 fi
+# The packages only the tests use are needed only when ctest runs, so they install while the
+# build runs (apt mostly waits on its downloads; docs/speed.md, "Build and set-up time"). Their
+# output goes to a log, shown if they fail; the script never exits with apt still running.
+tests_apt_pid=""
+if ((${#missing_tests[@]})); then
+  echo "setup: installing the tests' Debian packages while building: ${missing_tests[*]}" >&2
+  tests_apt_log=$(mktemp)
+  tests_apt_started=$SECONDS
+  apt_install "${missing_tests[@]}" >"$tests_apt_log" 2>&1 &
+  tests_apt_pid=$!
+  trap 'if [ -n "$tests_apt_pid" ]; then wait "$tests_apt_pid" || true; fi' EXIT
+fi
+# Waits for the tests' packages; exits 1 with apt's output if they did not install.
+wait_for_test_packages() {
+  [ -n "$tests_apt_pid" ] || return 0
+  if ! wait "$tests_apt_pid"; then
+    tail -20 "$tests_apt_log" >&2
+    echo "setup: installing ${missing_tests[*]} failed (apt's output above)" >&2
+    exit 1
+  fi
+  echo "setup: installed ${#missing_tests[@]} test packages in $((SECONDS - tests_apt_started)) s" \
+    "beside the build" >&2
+  rm -f "$tests_apt_log"
+  tests_apt_pid=""
+}
 
 jobs=$(nproc 2>/dev/null || echo 2)
 # ccache, when present, is used with paths relative to this checkout, so a second clone or
@@ -77,3 +114,4 @@ fi
 if [ "${ARMBENCH_SETUP_TIMES:-0}" = 1 ]; then  # tools/fresh_machine.sh: the phases' times
   echo "setup: configured and built ${build_targets[*]} in $((SECONDS - started)) s" >&2
 fi
+wait_for_test_packages
