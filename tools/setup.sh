@@ -69,8 +69,11 @@ tests_apt_pid=""
 if ((${#missing_tests[@]})); then
   echo "setup: installing the tests' Debian packages while building: ${missing_tests[*]}" >&2
   tests_apt_log=$(mktemp)
-  tests_apt_started=$SECONDS
-  apt_install "${missing_tests[@]}" >"$tests_apt_log" 2>&1 &
+  (
+    started_at=$SECONDS
+    apt_install "${missing_tests[@]}"
+    echo "$((SECONDS - started_at))" >"$tests_apt_log.seconds"
+  ) >"$tests_apt_log" 2>&1 &
   tests_apt_pid=$!
   trap 'if [ -n "$tests_apt_pid" ]; then wait "$tests_apt_pid" || true; fi' EXIT
 fi
@@ -82,9 +85,9 @@ wait_for_test_packages() {
     echo "setup: installing ${missing_tests[*]} failed (apt's output above)" >&2
     exit 1
   fi
-  echo "setup: installed ${#missing_tests[@]} test packages in $((SECONDS - tests_apt_started)) s" \
+  echo "setup: installed ${#missing_tests[@]} test packages in $(cat "$tests_apt_log.seconds") s" \
     "beside the build" >&2
-  rm -f "$tests_apt_log"
+  rm -f "$tests_apt_log" "$tests_apt_log.seconds"
   tests_apt_pid=""
 }
 
