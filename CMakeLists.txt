@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: MIT
 cmake_minimum_required(VERSION 3.18)
-project(armbench VERSION 0.11.1 LANGUAGES CXX C)  # semantic version: CHANGELOG.md, CITATION.cff;
+project(armbench VERSION 0.11.2 LANGUAGES CXX C)  # semantic version: CHANGELOG.md, CITATION.cff;
                                                  # C: the pure-C plugin example and test fixtures
 
 set(CMAKE_CXX_STANDARD 17)
