@@ -10,11 +10,11 @@
 namespace armbench {
 using nlohmann::json;
 
-namespace {
-
 json VectorJson(const Eigen::VectorXd& v) {
   return std::vector<double>(v.data(), v.data() + v.size());
 }
+
+namespace {
 
 // The settling rule of the header, for one joint's last row outside and time of the row after.
 json Settled(long last_out, double t_in, long rows) {

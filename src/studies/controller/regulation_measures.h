@@ -60,4 +60,7 @@ class RegulationMeasures final : public RowAccumulator {
   long rows_ = 0;
 };
 
+// `v` as a JSON array of numbers, as the study's metrics hold vectors.
+nlohmann::json VectorJson(const Eigen::VectorXd& v);
+
 }  // namespace armbench

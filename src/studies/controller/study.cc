@@ -42,8 +42,6 @@ std::string FmtVec(const json& v, const char* fmt = "%.3f") {
   return s;
 }
 
-json Vec(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
-
 // ---- load-time shape --------------------------------------------------------------------
 
 void ControllerAccepts(const Scenario& s, const std::string& file) {
@@ -128,10 +126,10 @@ PostRunHook ControllerAnalysis(const Scenario&) {
           {"settling_spread", band["settling_spread"]}};
     }
     const Eigen::VectorXd kappa = bounds->Get(run);
-    out.study["kappa_g"] = kappa.size() == n ? Vec(kappa) : json(nullptr);
+    out.study["kappa_g"] = kappa.size() == n ? VectorJson(kappa) : json(nullptr);
     std::optional<Eigen::VectorXd> bound;
     if (kappa.size() == n && n >= 2) bound = run.controller.TorqueBound(kappa);
-    out.study["bound_eq22"] = bound ? Vec(*bound) : json(nullptr);
+    out.study["bound_eq22"] = bound ? VectorJson(*bound) : json(nullptr);
   });
   hook.needs_record = false;  // the synchronization error streams
   hook.stream = [](const PreparedRun& run) -> std::unique_ptr<RowAccumulator> {
